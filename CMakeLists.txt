@@ -1,0 +1,67 @@
+cmake_minimum_required(VERSION 3.22)
+project(quad_dds VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default (the compute-floor figures assume it).
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+option(QUAD_WERROR "Treat warnings in project code as errors" OFF)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(fastcdr REQUIRED)
+find_package(fastrtps REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_program(FASTDDSGEN fastddsgen REQUIRED)
+find_program(GNUPLOT gnuplot REQUIRED)
+
+# Warnings for project code (generated code is compiled without them).
+set(QUAD_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
+    -Wcast-align -Wunused -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion)
+if(QUAD_WERROR)
+  list(APPEND QUAD_WARNINGS -Werror)
+endif()
+
+# Pure control/estimation libraries: Eigen and std only, no DDS, no I/O. A pure library may
+# depend only on Eigen and other pure libraries; tests/check_pure_includes.cmake also checks
+# every #include of their sources.
+set(QUAD_PURE_TARGETS "" CACHE INTERNAL "")
+set(QUAD_PURE_DIRS "" CACHE INTERNAL "")
+function(quad_pure_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  foreach(dep IN LISTS ARG_DEPS)
+    if(NOT dep IN_LIST QUAD_PURE_TARGETS)
+      message(FATAL_ERROR "pure library ${name} may not depend on ${dep} (not a pure library)")
+    endif()
+  endforeach()
+  add_library(${name} STATIC ${ARG_SOURCES})
+  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_libraries(${name} PUBLIC Eigen3::Eigen ${ARG_DEPS})
+  target_compile_options(${name} PRIVATE ${QUAD_WARNINGS})
+  set(QUAD_PURE_TARGETS ${QUAD_PURE_TARGETS} ${name} CACHE INTERNAL "")
+  set(QUAD_PURE_DIRS ${QUAD_PURE_DIRS} ${CMAKE_CURRENT_SOURCE_DIR} CACHE INTERNAL "")
+endfunction()
+
+# A library or program that does I/O (files, DDS, logging).
+function(quad_io_target name)
+  target_compile_options(${name} PRIVATE ${QUAD_WARNINGS})
+endfunction()
+
+add_subdirectory(idl)
+add_subdirectory(services)           # pure control and estimation libraries
+add_subdirectory(plant)              # rigid-body plant (pure)
+add_subdirectory(services/loop)      # one vehicle's loop in one process (pure)
+add_subdirectory(services/scenario)  # scenario files (yaml-cpp)
+add_subdirectory(monitor)            # metrics (pure), recording, figures
+add_subdirectory(services/reference) # the reference runner
+
+enable_testing()
+add_subdirectory(tests)

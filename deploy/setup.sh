@@ -1,0 +1,70 @@
+#!/usr/bin/env bash
+# Sets up a Debian 12 machine for the project, builds it, and optionally runs the main job or
+# the test suite. Idempotent: when every package is present it only (re)builds.
+#
+#   deploy/setup.sh            install the packages (as root) and build
+#   deploy/setup.sh run [DIR]  ... then run the main job (paper scenario + figures) into DIR
+#   deploy/setup.sh test       ... then run the whole test suite (ctest -j2)
+#   deploy/setup.sh --help
+#
+# Environment: BUILD_DIR (default: build), BUILD_TYPE (default: Release), JOBS (default: nproc).
+set -euo pipefail
+
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build_dir=${BUILD_DIR:-$here/build}
+build_type=${BUILD_TYPE:-Release}
+jobs=${JOBS:-$(nproc)}
+
+usage() { sed -n '2,11p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+
+action=build
+case "${1:-}" in
+  "" ) ;;
+  run|test) action=$1; shift ;;
+  -h|--help) usage; exit 0 ;;
+  *) echo "setup.sh: unknown argument '$1' (expected: run, test or --help)" >&2; exit 2 ;;
+esac
+
+# Debian packages the project needs: build tools, libraries, code generator, plotting, browser.
+packages=(
+  build-essential cmake pkg-config git
+  libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
+  libeigen3-dev libspdlog-dev libfmt-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  gnuplot-nox
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup.sh: installing ${#missing[@]} package(s): ${missing[*]}"
+  if [ "$(id -u)" -ne 0 ]; then
+    echo "setup.sh: installing packages needs root; run it as root or with sudo" >&2
+    exit 1
+  fi
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
+else
+  echo "setup.sh: all ${#packages[@]} packages present"
+fi
+
+echo "setup.sh: configuring ($build_type) in $build_dir"
+cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE="$build_type" -DQUAD_WERROR=ON >/dev/null
+echo "setup.sh: building with $jobs job(s)"
+cmake --build "$build_dir" -j "$jobs"
+
+case "$action" in
+  run)
+    out=${1:-$here/out/paper}
+    "$build_dir/bin/quad_reference" --scenario "$here/deploy/scenarios/paper.yaml" --out "$out"
+    "$build_dir/bin/quad_figures" "$out"
+    echo "setup.sh: recording and figures in $out"
+    ;;
+  test)
+    cd "$build_dir"
+    ctest -j2 --output-on-failure --timeout 600
+    ;;
+esac

@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# quad_figures: renders the paper's Figures 2-6 as PNG for every vehicle of a recorded run
+# (reference or distributed): RUN_DIR/vehicle_<id>.csv -> OUT_DIR/vehicle_<id>_fig{2..6}_*.png
+set -euo pipefail
+
+usage() {
+  cat <<USAGE
+usage: quad_figures RUN_DIR [--out OUT_DIR] [--vehicle ID]
+
+Renders Figs. 2-6 of the paper (3-D trajectory; |dp| and |p~|; d_eta and |d_eps|; theta_hat;
+T and |tau|) from each vehicle_<id>.csv in RUN_DIR, with gnuplot.
+  --out OUT_DIR   where the PNG files go (default: RUN_DIR/figures)
+  --vehicle ID    only this vehicle (default: every vehicle_*.csv)
+  -h, --help      this text
+USAGE
+}
+
+run_dir="" out_dir="" only=""
+while [ $# -gt 0 ]; do
+  case "$1" in
+    -h|--help) usage; exit 0 ;;
+    --out) [ $# -ge 2 ] || { echo "quad_figures: --out needs a folder" >&2; exit 2; }; out_dir=$2; shift 2 ;;
+    --vehicle) [ $# -ge 2 ] || { echo "quad_figures: --vehicle needs an id" >&2; exit 2; }; only=$2; shift 2 ;;
+    -*) echo "quad_figures: unknown option '$1' (see --help)" >&2; exit 2 ;;
+    *) [ -z "$run_dir" ] || { echo "quad_figures: one RUN_DIR only" >&2; exit 2; }; run_dir=$1; shift ;;
+  esac
+done
+[ -n "$run_dir" ] || { usage >&2; exit 2; }
+[ -d "$run_dir" ] || { echo "quad_figures: $run_dir: no such folder" >&2; exit 2; }
+out_dir=${out_dir:-$run_dir/figures}
+mkdir -p "$out_dir"
+script="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)/figures.gp"
+command -v gnuplot >/dev/null || { echo "quad_figures: gnuplot not found (deploy/setup.sh installs it)" >&2; exit 2; }
+
+shopt -s nullglob
+files=("$run_dir"/vehicle_*.csv)
+[ ${#files[@]} -gt 0 ] || { echo "quad_figures: $run_dir: no vehicle_*.csv recordings" >&2; exit 2; }
+count=0
+for csv in "${files[@]}"; do
+  name=$(basename "$csv" .csv)
+  id=${name#vehicle_}
+  [ -z "$only" ] || [ "$id" = "$only" ] || continue
+  head -n 1 "$csv" | grep -q '\berr_p_obs\b' || { echo "quad_figures: $csv: not a recording (no err_p_obs column)" >&2; exit 2; }
+  [ "$(wc -l < "$csv")" -ge 3 ] || { echo "quad_figures: $csv: fewer than 2 samples" >&2; exit 2; }
+  gnuplot -e "csv='$csv'; out='$out_dir/$name'; title_tag='vehicle $id'" "$script"
+  count=$((count + 1))
+done
+[ $count -gt 0 ] || { echo "quad_figures: no recording for vehicle '$only' in $run_dir" >&2; exit 2; }
+echo "quad_figures: $((count * 5)) figure(s) for $count vehicle(s) in $out_dir"

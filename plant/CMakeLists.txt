@@ -1,0 +1,1 @@
+quad_pure_library(quad_plant SOURCES src/rigid_body.cc DEPS quad_math)

@@ -1,0 +1,59 @@
+#include "quad/rigid_body.h"
+
+#include <cmath>
+
+namespace quad {
+
+std::vector<std::string> RigidBodyParams::check() const {
+  std::vector<std::string> errors;
+  if (!(std::isfinite(mass) && mass > 0.0)) errors.push_back("mass must be a finite number > 0");
+  for (int i = 0; i < 3; ++i) {
+    if (!(std::isfinite(inertia[i]) && inertia[i] > 0.0))
+      errors.push_back("inertia must be 3 finite numbers > 0");
+  }
+  if (!(std::isfinite(gravity) && gravity >= 0.0))
+    errors.push_back("gravity must be a finite number >= 0");
+  return errors;
+}
+
+RigidBodyRate RigidBody::rate(const RigidBodyState& x, const RigidBodyInput& u) const {
+  const Vec3& J = params_.inertia;
+  const Vec3 Jw = J.cwiseProduct(x.w_B);
+  RigidBodyRate r;
+  r.p_dot = x.v_W;
+  r.v_dot = (u.thrust / params_.mass) * (rotation(x.Q_WB) * z0()) - params_.gravity * z0();
+  r.Q_dot = derivative_body_rate(x.Q_WB, x.w_B);
+  r.w_dot = (u.tau_B - x.w_B.cross(Jw)).cwiseQuotient(J);
+  return r;
+}
+
+namespace {
+
+RigidBodyState advance(const RigidBodyState& x, const RigidBodyRate& r, double h) {
+  RigidBodyState y;
+  y.p_W = x.p_W + h * r.p_dot;
+  y.v_W = x.v_W + h * r.v_dot;
+  y.Q_WB = {x.Q_WB.eta + h * r.Q_dot.eta, x.Q_WB.eps + h * r.Q_dot.eps};
+  y.w_B = x.w_B + h * r.w_dot;
+  return y;
+}
+
+}  // namespace
+
+RigidBodyState RigidBody::step(const RigidBodyState& x, const RigidBodyInput& u, double dt) const {
+  const RigidBodyRate k1 = rate(x, u);
+  const RigidBodyRate k2 = rate(advance(x, k1, 0.5 * dt), u);
+  const RigidBodyRate k3 = rate(advance(x, k2, 0.5 * dt), u);
+  const RigidBodyRate k4 = rate(advance(x, k3, dt), u);
+  RigidBodyRate sum;
+  sum.p_dot = k1.p_dot + 2.0 * k2.p_dot + 2.0 * k3.p_dot + k4.p_dot;
+  sum.v_dot = k1.v_dot + 2.0 * k2.v_dot + 2.0 * k3.v_dot + k4.v_dot;
+  sum.Q_dot = {k1.Q_dot.eta + 2.0 * k2.Q_dot.eta + 2.0 * k3.Q_dot.eta + k4.Q_dot.eta,
+               k1.Q_dot.eps + 2.0 * k2.Q_dot.eps + 2.0 * k3.Q_dot.eps + k4.Q_dot.eps};
+  sum.w_dot = k1.w_dot + 2.0 * k2.w_dot + 2.0 * k3.w_dot + k4.w_dot;
+  RigidBodyState y = advance(x, sum, dt / 6.0);
+  y.Q_WB = y.Q_WB.normalized();
+  return y;
+}
+
+}  // namespace quad

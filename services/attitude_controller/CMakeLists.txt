@@ -1,0 +1,1 @@
+quad_pure_library(quad_attitude_controller SOURCES src/attitude_controller.cc DEPS quad_math)

@@ -1,0 +1,1 @@
+quad_pure_library(quad_math SOURCES src/quaternion.cc src/checks.cc)

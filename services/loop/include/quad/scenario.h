@@ -1,0 +1,39 @@
+// A scenario as data: the vehicles (plant, initial state, controller gains, trajectory, limits)
+// and the step size. Loaded and validated by quad/scenario_loader.h; defaults below are the
+// paper's Section 5 (Table 1). Pure: Eigen and std only.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "quad/attitude_controller.h"
+#include "quad/observer.h"
+#include "quad/position_controller.h"
+#include "quad/rigid_body.h"
+#include "quad/trajectory.h"
+
+namespace quad {
+
+struct VehicleConfig {
+  int id = 0;                      // vehicle_id, >= 0, unique in a scenario
+  RigidBodyParams plant;           // the true vehicle
+  RigidBodyState initial;          // plant state at t = 0
+  ObserverParams observer;         // L1, L2 and the controller's nominal mass
+  ObserverState observer_initial;  // p_hat(0), v_hat(0)
+  PositionParams position;         // K1, K2, filter, limits
+  AttitudeParams attitude;         // K_xi, k_eps, Gamma
+  AttitudeState attitude_initial;  // theta_hat(0)
+  TrajectorySpec trajectory;
+};
+
+struct Scenario {
+  std::string name;
+  double dt = 0.001;      // step of plant and controllers [s], > 0
+  double duration = 40;   // [s], > 0
+  std::vector<VehicleConfig> vehicles;
+
+  // Number of steps after t = 0; samples are recorded at k = 0 .. steps().
+  long steps() const;
+};
+
+}  // namespace quad

@@ -1,0 +1,50 @@
+// One vehicle's closed loop in a single process: the discrete-time order of a step, written
+// down once. The distributed processes run the same sequence, message by message.
+//
+// Step k (t_k = k dt), with plant state x_k:
+//   1. plant       -> measurement (p_k, Q_k, w_k) and truth (also v_k)
+//   2. observer    -> estimate_k = output(p_k, R_k)          (state from step k-1)
+//   3. position    -> setpoint_k = update(estimate_k, p_d(t_k))  (T_k, Q_d, w_d, w_d_dot)
+//   4. attitude    -> actuator_k = update(Q_k, w_k, setpoint_k)  (tau_k, theta_hat_k)
+//   5. observer    <- update(p_k, R_k, T_k)                  (advance to k+1)
+//   6. plant       <- x_{k+1} = RK4(x_k, T_k, tau_k, dt)     (zero-order hold)
+// Pure: Eigen and std only.
+#pragma once
+
+#include "quad/scenario.h"
+
+namespace quad {
+
+// Everything that crosses a topic in step k, as a recorder sees it.
+struct VehicleSample {
+  long step = 0;
+  double t = 0.0;                // [s]
+  RigidBodyState truth;          // plant state x_k
+  ObserverOutput estimate;       // estimate_k
+  TrajectorySample reference;    // p_d(t_k) and derivatives
+  PositionOutput setpoint;       // setpoint_k
+  AttitudeOutput actuator;       // actuator_k (tau_k, theta_hat_k)
+};
+
+class VehicleLoop {
+ public:
+  VehicleLoop(const VehicleConfig& config, double dt);
+
+  // Runs step k = step_index() and returns its sample; the loop is then at step k + 1.
+  VehicleSample step();
+
+  long step_index() const { return k_; }
+  const RigidBodyState& plant_state() const { return x_; }
+
+ private:
+  VehicleConfig config_;
+  double dt_;
+  long k_ = 0;
+  RigidBody plant_;
+  RigidBodyState x_;
+  Observer observer_;
+  PositionController position_;
+  AttitudeController attitude_;
+};
+
+}  // namespace quad

@@ -1,0 +1,99 @@
+// quad_reference: the single-process reference run. Composes the same libraries the services
+// wrap, in the order of quad/vehicle_loop.h, for every vehicle of a scenario, and records one
+// CSV per vehicle plus summary.json in the output folder.
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include "quad/recording.h"
+#include "quad/scenario_loader.h"
+#include "quad/vehicle_loop.h"
+
+namespace fs = std::filesystem;
+
+int main(int argc, char** argv) {
+  CLI::App app{"Single-process reference run of a scenario (the numbers the distributed run must "
+               "reproduce).\nWrites <out>/vehicle_<id>.csv and <out>/summary.json."};
+  fs::path scenario_path, out_dir;
+  long decimate = 1;
+  std::string log_level = "info";
+  app.add_option("-s,--scenario", scenario_path, "scenario YAML file")->required();
+  app.add_option("-o,--out", out_dir, "output folder (created if missing)")->required();
+  app.add_option("-d,--decimate", decimate, "keep every N-th step in the CSV (default 1: all)")
+      ->check(CLI::Range(1L, 1000000L));
+  app.add_option("-l,--log-level", log_level, "trace, debug, info, warn, error, off")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  CLI11_PARSE(app, argc, argv);
+  spdlog::set_level(spdlog::level::from_str(log_level));
+
+  quad::Scenario scenario;
+  try {
+    scenario = quad::load_scenario(scenario_path);
+  } catch (const quad::ScenarioError& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  }
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec) {
+    spdlog::error("{}: cannot create output folder: {}", out_dir.string(), ec.message());
+    return 2;
+  }
+
+  try {
+    std::vector<quad::VehicleLoop> loops;
+    std::vector<std::unique_ptr<quad::CsvWriter>> csv;
+    std::vector<quad::RunAccumulator> stats(scenario.vehicles.size());
+    for (const auto& v : scenario.vehicles) {
+      loops.emplace_back(v, scenario.dt);
+      csv.push_back(std::make_unique<quad::CsvWriter>(
+          out_dir / ("vehicle_" + std::to_string(v.id) + ".csv"), decimate));
+    }
+    const long steps = scenario.steps();
+    spdlog::info("scenario '{}': {} vehicle(s), dt {} s, {} s ({} steps)", scenario.name,
+                 loops.size(), scenario.dt, scenario.duration, steps);
+    const auto start = std::chrono::steady_clock::now();
+    long next_report = steps / 10;
+    for (long k = 0; k <= steps; ++k) {
+      for (std::size_t i = 0; i < loops.size(); ++i) {
+        const quad::VehicleSample s = loops[i].step();
+        if (!s.truth.p_W.allFinite() || !s.setpoint.Q_d.eps.allFinite() ||
+            !s.actuator.tau_B.allFinite()) {
+          spdlog::error("vehicle {} diverged (non-finite state) at t = {} s",
+                        scenario.vehicles[i].id, s.t);
+          return 1;
+        }
+        stats[i].add(s);
+        csv[i]->write(s);
+      }
+      if (k == next_report && k < steps) {
+        spdlog::info("t = {:.1f} s ({:.0f} %)", static_cast<double>(k) * scenario.dt,
+                     100.0 * static_cast<double>(k) / static_cast<double>(steps));
+        next_report += steps / 10;
+      }
+    }
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::vector<quad::VehicleSummary> summaries;
+    for (std::size_t i = 0; i < loops.size(); ++i) {
+      csv[i]->close();
+      summaries.push_back({scenario.vehicles[i].id, stats[i].summary()});
+      const auto& r = summaries.back().run;
+      spdlog::info("vehicle {}: final |dp| {:.2e} m, |p~| {:.2e} m, |d_eps| {:.2e}; peak T {:.1f} N",
+                   summaries.back().id, r.err_p.final, r.err_p_obs.final, r.dq_eps.final,
+                   r.thrust.max);
+    }
+    quad::write_summary(out_dir / "summary.json",
+                        {scenario.name, "reference", scenario.dt, steps, wall}, summaries);
+    spdlog::info("done in {:.3f} s wall; wrote {}", wall, out_dir.string());
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,333 @@
+#include "quad/scenario_loader.h"
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+namespace quad {
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+// A YAML node with the key path that led to it, for messages.
+class Field {
+ public:
+  // `fallback_line` (0-based) is reported for nodes that have no position of their own (the
+  // maps that merging vehicle_defaults creates).
+  Field(const YAML::Node& node, std::string path, const std::string* origin, int fallback_line = -1)
+      : node_(node), path_(std::move(path)), origin_(origin), line_(fallback_line) {
+    if (node_ && node_.Mark().line >= 0) line_ = node_.Mark().line;
+  }
+
+  int line() const { return line_; }
+
+  [[noreturn]] void fail(const std::string& reason) const {
+    std::ostringstream msg;
+    msg << *origin_;
+    if (line_ >= 0) msg << ":" << line_ + 1;
+    msg << ": " << (path_.empty() ? "(top level)" : path_) << ": " << reason;
+    throw ScenarioError(msg.str());
+  }
+
+  bool has(const std::string& key) const { return node_.IsMap() && node_[key]; }
+
+  Field operator[](const std::string& key) const {
+    if (!has(key)) fail("missing required key '" + key + "'");
+    return child(key);
+  }
+
+  Field child(const std::string& key) const {
+    return Field(node_[key], path_.empty() ? key : path_ + "." + key, origin_, line_);
+  }
+
+  Field at(std::size_t i) const {
+    return Field(node_[i], path_ + "[" + std::to_string(i) + "]", origin_, line_);
+  }
+
+  std::size_t size() const { return node_.size(); }
+  const YAML::Node& node() const { return node_; }
+  const std::string& path() const { return path_; }
+
+  void require_map(const std::set<std::string>& allowed) const {
+    if (!node_.IsMap()) fail("must be a mapping");
+    for (const auto& kv : node_) {
+      const std::string key = kv.first.as<std::string>();
+      if (!allowed.count(key)) {
+        std::string list;
+        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        Field(kv.first, path_.empty() ? key : path_ + "." + key, origin_, line_)
+            .fail("unknown key (allowed: " + list + ")");
+      }
+    }
+  }
+
+  double number() const {
+    if (!node_.IsScalar()) fail("must be a number");
+    double x;
+    try {
+      x = node_.as<double>();
+    } catch (const YAML::Exception&) {
+      fail("must be a number, got '" + node_.Scalar() + "'");
+    }
+    if (!std::isfinite(x)) fail("must be a finite number");
+    return x;
+  }
+
+  double positive() const {
+    const double x = number();
+    if (!(x > 0.0)) fail("must be > 0");
+    return x;
+  }
+
+  std::string text() const {
+    if (!node_.IsScalar()) fail("must be a string");
+    return node_.Scalar();
+  }
+
+  int integer() const {
+    const double x = number();
+    if (x != std::floor(x) || x < 0 || x > 1e9) fail("must be a whole number >= 0");
+    return static_cast<int>(x);
+  }
+
+  Vec3 vec3() const {
+    if (!node_.IsSequence() || node_.size() != 3) fail("must be a list of 3 numbers");
+    return {at(0).number(), at(1).number(), at(2).number()};
+  }
+
+  // A gain: 3 numbers (the diagonal) or 3 rows of 3; must be symmetric positive definite.
+  Mat3 gain() const {
+    if (!node_.IsSequence() || node_.size() != 3)
+      fail("must be 3 numbers (a diagonal) or 3 rows of 3 numbers");
+    Mat3 m;
+    if (node_[0].IsSequence()) {
+      for (std::size_t r = 0; r < 3; ++r) m.row(static_cast<int>(r)) = at(r).vec3().transpose();
+    } else {
+      m = vec3().asDiagonal();
+    }
+    if (!is_symmetric_positive_definite(m)) fail("must be symmetric positive definite");
+    return m;
+  }
+
+ private:
+  YAML::Node node_;
+  std::string path_;
+  const std::string* origin_;
+  int line_ = -1;
+};
+
+// Overlays `over` onto `base` without changing either: maps merge key by key, anything else is
+// replaced. The result shares the original nodes, so messages keep their line numbers.
+YAML::Node merge(const YAML::Node& base, const YAML::Node& over) {
+  if (!base.IsMap() || !over.IsMap()) return over;
+  YAML::Node out(YAML::NodeType::Map);
+  for (const auto& kv : base) {
+    const std::string key = kv.first.as<std::string>();
+    if (!over[key]) out[key] = kv.second;
+  }
+  for (const auto& kv : over) {
+    const std::string key = kv.first.as<std::string>();
+    const YAML::Node b = base[key];
+    // A trajectory of another type replaces the default trajectory whole.
+    const bool other_type = key == "trajectory" && b && b.IsMap() && kv.second.IsMap() &&
+                            b["type"] && kv.second["type"] &&
+                            b["type"].Scalar() != kv.second["type"].Scalar();
+    out[key] = (b && !other_type) ? merge(b, kv.second) : kv.second;
+  }
+  return out;
+}
+
+void apply_errors(const Field& f, const Errors& errors) {
+  if (!errors.empty()) f.fail(errors.front());
+}
+
+TrajectorySpec parse_trajectory(const Field& f) {
+  f.require_map({"type", "centre", "radius", "period", "phase_deg", "z_amplitude", "z_period",
+                 "z_phase_deg"});
+  const std::string type = f["type"].text();
+  TrajectorySpec s;
+  if (type == "paper") {
+    s = paper_trajectory();
+  } else if (type == "hover") {
+    s.kind = TrajectoryKind::Hover;
+  } else if (type == "circle") {
+    s.kind = TrajectoryKind::Circle;
+  } else if (type == "figure_eight") {
+    s.kind = TrajectoryKind::FigureEight;
+  } else {
+    f["type"].fail("unknown trajectory type '" + type +
+                   "' (allowed: paper, hover, circle, figure_eight)");
+  }
+  const bool moving = s.kind != TrajectoryKind::Hover;
+  if (type == "hover" || type == "paper") {
+    if (type == "hover" && !f.has("centre")) f.fail("missing required key 'centre'");
+  } else {
+    for (const char* key : {"centre", "radius", "period"})
+      if (!f.has(key)) f.fail(std::string("missing required key '") + key + "'");
+  }
+  if (!moving) {
+    for (const char* key : {"radius", "period", "phase_deg", "z_amplitude", "z_period"})
+      if (f.has(key)) f.child(key).fail("not used by a hover trajectory");
+  }
+  if (f.has("centre")) s.centre_W = f.child("centre").vec3();
+  if (f.has("radius")) {
+    const Field r = f.child("radius");
+    if (r.node().IsSequence()) {
+      if (r.size() != 2) r.fail("must be a number or a list of 2 numbers [rx, ry]");
+      s.radius_x = r.at(0).positive();
+      s.radius_y = r.at(1).positive();
+    } else {
+      s.radius_x = s.radius_y = r.positive();
+    }
+  }
+  if (f.has("period")) s.period = f.child("period").positive();
+  if (f.has("phase_deg")) s.phase = f.child("phase_deg").number() * kDeg;
+  if (f.has("z_amplitude")) s.z_amplitude = f.child("z_amplitude").number();
+  if (f.has("z_period")) s.z_period = f.child("z_period").positive();
+  if (f.has("z_phase_deg")) s.z_phase = f.child("z_phase_deg").number() * kDeg;
+  apply_errors(f, s.check());
+  return s;
+}
+
+Quat parse_attitude(const Field& f) {
+  if (!f.node().IsSequence() || f.size() != 4)
+    f.fail("must be a quaternion [eta, eps_x, eps_y, eps_z] (scalar first)");
+  const Quat q{f.at(0).number(), Vec3(f.at(1).number(), f.at(2).number(), f.at(3).number())};
+  if (std::abs(q.norm() - 1.0) > 1e-3)
+    f.fail("must be a unit quaternion (norm " + std::to_string(q.norm()) +
+           " is more than 1e-3 from 1)");
+  return q.normalized();
+}
+
+VehicleConfig parse_vehicle(const Field& f, double gravity) {
+  f.require_map({"id", "mass", "inertia", "controller_mass", "initial", "observer_initial",
+                 "theta_hat_initial", "gains", "trajectory", "limits"});
+  VehicleConfig v;
+  v.id = f["id"].integer();
+  v.plant.mass = f["mass"].positive();
+  const Field inertia = f["inertia"];
+  v.plant.inertia = inertia.vec3();
+  if (!(v.plant.inertia.minCoeff() > 0.0)) inertia.fail("must be 3 numbers > 0 (diag J)");
+  v.plant.gravity = gravity;
+
+  const Field init = f["initial"];
+  init.require_map({"position", "velocity", "attitude", "angular_velocity"});
+  v.initial.p_W = init["position"].vec3();
+  v.initial.Q_WB = parse_attitude(init["attitude"]);
+  if (init.has("velocity")) v.initial.v_W = init.child("velocity").vec3();
+  if (init.has("angular_velocity")) v.initial.w_B = init.child("angular_velocity").vec3();
+
+  if (f.has("observer_initial")) {
+    const Field o = f.child("observer_initial");
+    o.require_map({"position", "velocity"});
+    if (o.has("position")) v.observer_initial.p_hat_W = o.child("position").vec3();
+    if (o.has("velocity")) v.observer_initial.v_hat_W = o.child("velocity").vec3();
+  }
+  if (f.has("theta_hat_initial"))
+    v.attitude_initial.theta_hat = f.child("theta_hat_initial").vec3();
+
+  const double m_nominal = f.has("controller_mass") ? f.child("controller_mass").positive()
+                                                    : v.plant.mass;
+  const Field g = f["gains"];
+  g.require_map({"K1", "K2", "L1", "L2", "K_xi", "k_eps", "Gamma", "lambda", "filter"});
+  v.position.K1 = g["K1"].gain();
+  v.position.K2 = g["K2"].gain();
+  v.observer.L1 = g["L1"].gain();
+  v.observer.L2 = g["L2"].gain();
+  v.attitude.K_xi = g["K_xi"].gain();
+  v.attitude.k_eps = g["k_eps"].positive();
+  v.attitude.Gamma = g["Gamma"].gain();
+  v.position.lambda = g["lambda"].positive();
+  if (g.has("filter")) {
+    const std::string reading = g.child("filter").text();
+    if (reading == "cutoff") {
+      v.position.reading = FilterReading::Cutoff;
+    } else if (reading == "time_constant") {
+      v.position.reading = FilterReading::TimeConstant;
+    } else {
+      g.child("filter").fail("must be 'cutoff' or 'time_constant', got '" + reading + "'");
+    }
+  }
+  v.position.mass = v.observer.mass = m_nominal;
+  v.position.gravity = v.observer.gravity = gravity;
+
+  if (f.has("limits")) {
+    const Field l = f.child("limits");
+    l.require_map({"tilt_max_deg", "thrust_min", "thrust_max"});
+    if (l.has("tilt_max_deg")) {
+      const Field t = l.child("tilt_max_deg");
+      const double deg = t.number();
+      if (!(deg > 0.0 && deg < 180.0)) t.fail("must be in (0, 180) degrees");
+      v.position.limits.tilt_max = deg * kDeg;
+    }
+    if (l.has("thrust_min")) {
+      v.position.limits.thrust_min = l.child("thrust_min").number();
+      if (v.position.limits.thrust_min < 0.0) l.child("thrust_min").fail("must be >= 0");
+    }
+    if (l.has("thrust_max")) v.position.limits.thrust_max = l.child("thrust_max").positive();
+    apply_errors(l, v.position.check());
+  }
+  v.trajectory = parse_trajectory(f["trajectory"]);
+
+  apply_errors(f, v.plant.check());
+  apply_errors(g, v.observer.check());
+  apply_errors(g, v.position.check());
+  apply_errors(g, v.attitude.check());
+  return v;
+}
+
+}  // namespace
+
+Scenario parse_scenario(const std::string& text, const std::string& origin) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(origin + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " +
+                        e.msg);
+  }
+  const Field top(root, "", &origin);
+  if (!root.IsMap()) top.fail("a scenario must be a mapping with keys dt, duration, vehicles");
+  top.require_map({"name", "dt", "duration", "gravity", "vehicle_defaults", "vehicles"});
+  Scenario s;
+  s.name = top.has("name") ? top.child("name").text() : std::filesystem::path(origin).stem().string();
+  s.dt = top["dt"].positive();
+  s.duration = top["duration"].positive();
+  if (s.duration < s.dt) top["duration"].fail("must be at least one step (dt)");
+  if (s.steps() > 100'000'000) top["duration"].fail("more than 1e8 steps: dt too small?");
+  const double gravity = top.has("gravity") ? top.child("gravity").number() : 9.8;
+  if (!(gravity >= 0.0 && gravity < 1e3)) top.child("gravity").fail("must be in [0, 1000)");
+
+  YAML::Node defaults;
+  if (top.has("vehicle_defaults")) {
+    if (!top.child("vehicle_defaults").node().IsMap())
+      top.child("vehicle_defaults").fail("must be a mapping");
+    defaults = root["vehicle_defaults"];
+  }
+  const Field vehicles = top["vehicles"];
+  if (!vehicles.node().IsSequence() || vehicles.size() == 0)
+    vehicles.fail("must be a non-empty list of vehicles");
+  std::set<int> ids;
+  for (std::size_t i = 0; i < vehicles.size(); ++i) {
+    const Field raw = vehicles.at(i);
+    if (!raw.node().IsMap()) raw.fail("must be a mapping");
+    const Field merged(merge(defaults, raw.node()), raw.path(), &origin, raw.line());
+    VehicleConfig v = parse_vehicle(merged, gravity);
+    if (!ids.insert(v.id).second) merged["id"].fail("duplicate vehicle id " + std::to_string(v.id));
+    s.vehicles.push_back(v);
+  }
+  return s;
+}
+
+Scenario load_scenario(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw ScenarioError(path.string() + ": cannot open scenario file");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  return parse_scenario(buf.str(), path.string());
+}
+
+}  // namespace quad

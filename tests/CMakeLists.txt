@@ -1,0 +1,40 @@
+include(GoogleTest)
+
+# Unit tests of the pure libraries and the file I/O; one executable per idea.
+function(quad_unit_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_options(${name} PRIVATE ${QUAD_WARNINGS})
+  target_compile_definitions(${name} PRIVATE
+    QUAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}" QUAD_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit)
+endfunction()
+
+quad_unit_test(test_quaternion SOURCES unit/test_quaternion.cc LIBS quad_math quad_plant)
+quad_unit_test(test_plant SOURCES unit/test_plant.cc LIBS quad_plant)
+quad_unit_test(test_trajectory SOURCES unit/test_trajectory.cc LIBS quad_trajectory)
+quad_unit_test(test_observer SOURCES unit/test_observer.cc LIBS quad_observer quad_plant)
+quad_unit_test(test_position_controller SOURCES unit/test_position_controller.cc
+  LIBS quad_position_controller)
+quad_unit_test(test_attitude_controller SOURCES unit/test_attitude_controller.cc
+  LIBS quad_attitude_controller quad_plant)
+quad_unit_test(test_controller_contract SOURCES unit/test_controller_contract.cc
+  LIBS quad_loop)
+quad_unit_test(test_closed_loop SOURCES unit/test_closed_loop.cc LIBS quad_metrics quad_scenario)
+quad_unit_test(test_scenario_loader SOURCES unit/test_scenario_loader.cc LIBS quad_scenario)
+quad_unit_test(test_recording SOURCES unit/test_recording.cc LIBS quad_recording)
+quad_unit_test(test_messages SOURCES unit/test_messages.cc LIBS quad_msgs)
+
+# The pure libraries include Eigen, std and each other only.
+string(REPLACE ";" "|" pure_dirs "${QUAD_PURE_DIRS}")
+add_test(NAME pure_libraries_include_only_eigen_and_std
+  COMMAND ${CMAKE_COMMAND} "-DDIRS=${pure_dirs}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_pure_includes.cmake)
+set_tests_properties(pure_libraries_include_only_eigen_and_std PROPERTIES LABELS unit)
+
+# The programs, end to end: reference run, figures, bad input.
+add_subdirectory(programs)
+
+# Benchmarks (run by hand or by deploy/bench.sh, never as a timed test).
+add_subdirectory(bench)

@@ -1,0 +1,5 @@
+# The compute floor: the paper scenario in the reference loop, no I/O (Google Benchmark).
+add_executable(bench_reference bench_reference.cc)
+target_link_libraries(bench_reference PRIVATE quad_loop quad_scenario benchmark::benchmark)
+target_compile_options(bench_reference PRIVATE ${QUAD_WARNINGS})
+target_compile_definitions(bench_reference PRIVATE QUAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

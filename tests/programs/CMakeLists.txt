@@ -1,0 +1,9 @@
+# The programs end to end, as a user runs them.
+add_test(NAME reference_run_and_figures
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_reference_and_figures.sh
+          ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+add_test(NAME programs_reject_bad_input
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_bad_input.sh
+          ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+set_tests_properties(reference_run_and_figures programs_reject_bad_input
+  PROPERTIES LABELS programs TIMEOUT 300)

@@ -1,0 +1,203 @@
+// Scenario files: paper.yaml is the paper's Section 5, and each kind of bad file gets one
+// error naming the file, the line, the key and the reason.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <regex>
+#include <string>
+
+#include "quad/scenario_loader.h"
+
+namespace quad {
+namespace {
+
+const char* kGood = R"(name: t
+dt: 0.001
+duration: 1.0
+vehicles:
+  - id: 3
+    mass: 1.0
+    inertia: [0.01, 0.05, 0.05]
+    initial:
+      position: [2.5, 2.5, 0.0]
+      attitude: [1, 0, 0, 0]
+    gains:
+      K1: [4, 3, 15]
+      K2: [5, 3.5, 8]
+      L1: [10, 15, 16]
+      L2: [16, 36, 60]
+      K_xi: [3, 3, 3]
+      k_eps: 2
+      Gamma: [0.02, 0.02, 0.01]
+      lambda: 5
+    trajectory:
+      type: paper
+)";
+
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+  const auto pos = text.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  return text.replace(pos, from.size(), to);
+}
+
+// Parses `text` and returns the error message ("" when it loads).
+std::string error_of(const std::string& text) {
+  try {
+    parse_scenario(text, "bad.yaml");
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ScenarioLoader, PaperFileIsTheSection5Scenario) {
+  const Scenario s = load_scenario(QUAD_SOURCE_DIR "/deploy/scenarios/paper.yaml");
+  ASSERT_EQ(s.vehicles.size(), 1u);
+  const VehicleConfig& v = s.vehicles[0];
+  EXPECT_EQ(s.dt, 0.001);
+  EXPECT_EQ(s.duration, 40.0);
+  EXPECT_EQ(s.steps(), 40000);
+  EXPECT_EQ(v.plant.mass, 1.0);
+  EXPECT_EQ(v.plant.inertia, Vec3(0.01, 0.05, 0.05));
+  EXPECT_EQ(v.initial.p_W, Vec3(2.5, 2.5, 0.0));
+  // Q(0) = {0.8924, (0, 0.2588, 0.3696)} has norm 0.99998; normalised on load.
+  const double n = std::sqrt(0.8924 * 0.8924 + 0.2588 * 0.2588 + 0.3696 * 0.3696);
+  EXPECT_NEAR(v.initial.Q_WB.eta, 0.8924 / n, 1e-15);
+  EXPECT_NEAR(v.initial.Q_WB.norm(), 1.0, 1e-15);
+  EXPECT_EQ(v.observer_initial.p_hat_W, Vec3::Zero());
+  EXPECT_EQ(v.attitude_initial.theta_hat, Vec3::Zero());
+  EXPECT_EQ(Mat3(v.position.K1), Mat3(Vec3(4, 3, 15).asDiagonal()));
+  EXPECT_EQ(Mat3(v.position.K2), Mat3(Vec3(5, 3.5, 8).asDiagonal()));
+  EXPECT_EQ(Mat3(v.observer.L1), Mat3(Vec3(10, 15, 16).asDiagonal()));
+  EXPECT_EQ(Mat3(v.observer.L2), Mat3(Vec3(16, 36, 60).asDiagonal()));
+  EXPECT_EQ(Mat3(v.attitude.K_xi), Mat3(Vec3(3, 3, 3).asDiagonal()));
+  EXPECT_EQ(v.attitude.k_eps, 2.0);
+  EXPECT_EQ(Mat3(v.attitude.Gamma), Mat3(Vec3(0.02, 0.02, 0.01).asDiagonal()));
+  EXPECT_EQ(v.position.lambda, 5.0);
+  EXPECT_EQ(v.position.reading, FilterReading::Cutoff);
+  EXPECT_EQ(v.position.limits.tilt_max, 0.0);
+  EXPECT_EQ(v.trajectory.kind, TrajectoryKind::Circle);
+  EXPECT_EQ(v.trajectory.radius_x, 3.0);
+  EXPECT_EQ(v.trajectory.period, 40.0);
+  EXPECT_EQ(v.trajectory.z_amplitude, 0.5);
+}
+
+TEST(ScenarioLoader, MinimalFileLoadsWithDocumentedDefaults) {
+  const Scenario s = parse_scenario(kGood, "good.yaml");
+  EXPECT_EQ(s.vehicles[0].id, 3);
+  EXPECT_EQ(s.vehicles[0].initial.v_W, Vec3::Zero());
+  EXPECT_EQ(s.vehicles[0].observer.mass, 1.0);  // controller mass defaults to the plant's
+}
+
+TEST(ScenarioLoader, VehicleDefaultsAreMergedUnderEachVehicle) {
+  // Maps merge key by key (vehicle 1 overrides only mass and the trajectory).
+  const char* text = R"(dt: 0.001
+duration: 1.0
+vehicle_defaults:
+  mass: 2.0
+  inertia: [0.01, 0.05, 0.05]
+  initial: {position: [0, 0, 0], attitude: [1, 0, 0, 0]}
+  gains: {K1: [4, 3, 15], K2: [5, 3.5, 8], L1: [10, 15, 16], L2: [16, 36, 60],
+          K_xi: [3, 3, 3], k_eps: 2, Gamma: [0.02, 0.02, 0.01], lambda: 5}
+  trajectory: {type: paper, phase_deg: 90}
+vehicles:
+  - id: 0
+  - id: 1
+    mass: 1.5
+    initial: {position: [1, 1, 0]}
+    trajectory: {type: hover, centre: [1, 2, 3]}
+)";
+  const Scenario s = parse_scenario(text, "merged.yaml");
+  ASSERT_EQ(s.vehicles.size(), 2u);
+  EXPECT_EQ(s.vehicles[0].plant.mass, 2.0);
+  EXPECT_EQ(s.vehicles[1].plant.mass, 1.5);
+  EXPECT_EQ(s.vehicles[1].initial.p_W, Vec3(1, 1, 0));
+  EXPECT_EQ(s.vehicles[1].initial.Q_WB.eta, 1.0);  // kept from the defaults
+  EXPECT_EQ(s.vehicles[0].trajectory.kind, TrajectoryKind::Circle);
+  EXPECT_NEAR(s.vehicles[0].trajectory.phase, M_PI / 2, 1e-15);
+  EXPECT_EQ(s.vehicles[1].trajectory.kind, TrajectoryKind::Hover);
+  EXPECT_EQ(s.vehicles[1].trajectory.centre_W, Vec3(1, 2, 3));
+}
+
+struct BadCase {
+  const char* what;
+  std::string text;
+  const char* expected;  // regex the message must match
+};
+
+std::vector<BadCase> bad_cases() {
+  const std::string g = kGood;
+  return {
+      {"gain not positive definite", replace(g, "K1: [4, 3, 15]", "K1: [4, -3, 15]"),
+       R"(^bad\.yaml:12: vehicles\[0\]\.gains\.K1: must be symmetric positive definite$)"},
+      {"gain not symmetric", replace(g, "K2: [5, 3.5, 8]", "K2: [[5, 1, 0], [0, 3.5, 0], [0, 0, 8]]"),
+       R"(^bad\.yaml:13: vehicles\[0\]\.gains\.K2: must be symmetric positive definite$)"},
+      {"zero mass", replace(g, "mass: 1.0", "mass: 0"),
+       R"(^bad\.yaml:6: vehicles\[0\]\.mass: must be > 0$)"},
+      {"negative inertia", replace(g, "[0.01, 0.05, 0.05]", "[0.01, -0.05, 0.05]"),
+       R"(^bad\.yaml:7: vehicles\[0\]\.inertia: must be 3 numbers > 0 \(diag J\)$)"},
+      {"zero dt", replace(g, "dt: 0.001", "dt: 0"), R"(^bad\.yaml:2: dt: must be > 0$)"},
+      {"negative dt", replace(g, "dt: 0.001", "dt: -0.001"), R"(^bad\.yaml:2: dt: must be > 0$)"},
+      {"not a number", replace(g, "k_eps: 2", "k_eps: two"),
+       R"(^bad\.yaml:17: vehicles\[0\]\.gains\.k_eps: must be a number, got 'two'$)"},
+      {"infinite number", replace(g, "lambda: 5", "lambda: .inf"),
+       R"(^bad\.yaml:19: vehicles\[0\]\.gains\.lambda: must be a finite number$)"},
+      {"NaN", replace(g, "position: [2.5, 2.5, 0.0]", "position: [2.5, .nan, 0.0]"),
+       R"(^bad\.yaml:9: vehicles\[0\]\.initial\.position\[1\]: must be a finite number$)"},
+      {"unknown top-level key", replace(g, "duration: 1.0", "duration: 1.0\nduartion: 2"),
+       R"(^bad\.yaml:4: duartion: unknown key \(allowed: .*\)$)"},
+      {"unknown vehicle key", replace(g, "    mass: 1.0", "    mass: 1.0\n    mas: 2"),
+       R"(^bad\.yaml:7: vehicles\[0\]\.mas: unknown key .*$)"},
+      {"unknown gain", replace(g, "k_eps: 2", "k_eps: 2\n      K3: [1, 1, 1]"),
+       R"(^bad\.yaml:18: vehicles\[0\]\.gains\.K3: unknown key .*$)"},
+      {"missing gain", replace(g, "      lambda: 5\n", ""),
+       R"(^bad\.yaml:\d+: vehicles\[0\]\.gains: missing required key 'lambda'$)"},
+      {"missing dt", replace(g, "dt: 0.001\n", ""), R"(^bad\.yaml:\d+: \(top level\): missing required key 'dt'$)"},
+      {"wrong vector length", replace(g, "position: [2.5, 2.5, 0.0]", "position: [2.5, 2.5]"),
+       R"(^bad\.yaml:9: vehicles\[0\]\.initial\.position: must be a list of 3 numbers$)"},
+      {"non-unit quaternion", replace(g, "attitude: [1, 0, 0, 0]", "attitude: [1, 0.5, 0, 0]"),
+       R"(^bad\.yaml:10: vehicles\[0\]\.initial\.attitude: must be a unit quaternion .*$)"},
+      {"unknown trajectory", replace(g, "type: paper", "type: spiral"),
+       R"(^bad\.yaml:21: vehicles\[0\]\.trajectory\.type: unknown trajectory type 'spiral' .*$)"},
+      {"unknown filter reading", replace(g, "lambda: 5", "lambda: 5\n      filter: bandpass"),
+       R"(^bad\.yaml:20: vehicles\[0\]\.gains\.filter: must be 'cutoff' or 'time_constant', got 'bandpass'$)"},
+      {"duplicate id", g + "  - id: 3\n", R"(^bad\.yaml:\d+: vehicles\[1\].*)"},
+      {"empty vehicle list", replace(g, g.substr(g.find("  - id")), "[]\n"),
+       R"(^bad\.yaml:5: vehicles: must be a non-empty list of vehicles$)"},
+      {"YAML syntax", replace(g, "K2: [5, 3.5, 8]", "K2: [5, 3.5, 8"),
+       R"(^bad\.yaml:\d+: YAML syntax error: .*$)"},
+      {"tilt limit out of range", replace(g, "    trajectory:", "    limits: {tilt_max_deg: 200}\n    trajectory:"),
+       R"(^bad\.yaml:20: vehicles\[0\]\.limits\.tilt_max_deg: must be in \(0, 180\) degrees$)"},
+      {"thrust bounds inverted",
+       replace(g, "    trajectory:", "    limits: {thrust_min: 5, thrust_max: 4}\n    trajectory:"),
+       R"(^bad\.yaml:20: vehicles\[0\]\.limits: thrust_max must be greater than thrust_min$)"},
+      {"not a mapping", "- 1\n- 2\n", R"(^bad\.yaml:1: \(top level\): a scenario must be a mapping.*$)"},
+  };
+}
+
+class BadScenario : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(BadScenario, GetsOneClearError) {
+  const std::string msg = error_of(GetParam().text);
+  EXPECT_TRUE(std::regex_match(msg, std::regex(GetParam().expected)))
+      << GetParam().what << ": got \"" << msg << "\"";
+}
+
+INSTANTIATE_TEST_SUITE_P(Kinds, BadScenario, ::testing::ValuesIn(bad_cases()),
+                         [](const auto& param_info) {
+                           std::string n = param_info.param.what;
+                           for (char& c : n) if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return n;
+                         });
+
+TEST(ScenarioLoader, MissingFileNamesThePath) {
+  try {
+    load_scenario("/nonexistent/dir/x.yaml");
+    FAIL() << "no error";
+  } catch (const ScenarioError& e) {
+    EXPECT_STREQ(e.what(), "/nonexistent/dir/x.yaml: cannot open scenario file");
+  }
+}
+
+}  // namespace
+}  // namespace quad
