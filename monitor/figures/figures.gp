@@ -21,32 +21,32 @@ unset zlabel
 
 # Fig. 3: |dp| and |p~|.
 set output out.'_fig3_errors.png'
-set title sprintf("Fig. 3: norms of the position error {/Symbol D}p and observation error p~ (%s)", title_tag)
+set title sprintf("Fig. 3: norms of the position error Δp and observation error p̃ (%s)", title_tag)
 set xlabel 't [s]'
 set ylabel 'error norm [m]'
-plot csv using (column("t")):(column("err_p")) with lines lc rgb '#1f77b4' title '||{/Symbol D}p|| = ||p_d - p||', \
-     csv using (column("t")):(column("err_p_obs")) with lines lc rgb '#d62728' title '||p~|| = ||p - p^||'
+plot csv using (column("t")):(column("err_p")) with lines lc rgb '#1f77b4' title '||Δp|| = ||p_d - p||', \
+     csv using (column("t")):(column("err_p_obs")) with lines lc rgb '#d62728' title '||p̃|| = ||p - p̂||'
 
 # Fig. 4: quaternion error.
 set output out.'_fig4_attitude.png'
-set multiplot layout 2,1 title sprintf("Fig. 4: unit-quaternion error {/Symbol D}Q = Q^{-1} {/Symbol \304} Q_d (%s)", title_tag)
+set multiplot layout 2,1 title sprintf("Fig. 4: unit-quaternion error ΔQ = Q^{-1} ⊗ Q_d (%s)", title_tag)
 set title '(a) scalar part'
 set xlabel 't [s]'
-set ylabel '{/Symbol D}{/Symbol h} [-]'
+set ylabel 'Δη [-]'
 plot csv using (column("t")):(column("dq_eta")) with lines lc rgb '#1f77b4' notitle
 set title '(b) norm of the vector part'
-set ylabel '||{/Symbol De}|| [-]'
+set ylabel '||Δε|| [-]'
 plot csv using (column("t")):(column("dq_eps")) with lines lc rgb '#d62728' notitle
 unset multiplot
 
 # Fig. 5: estimated inertia parameters.
 set output out.'_fig5_theta.png'
-set title sprintf("Fig. 5: estimated inertial parameters {/Symbol q}^ (%s)", title_tag)
+set title sprintf("Fig. 5: estimated inertial parameters θ̂ (%s)", title_tag)
 set xlabel 't [s]'
-set ylabel '{/Symbol q}^ [kg m^2]'
-plot csv using (column("t")):(column("theta_hat_1")) with lines title '{/Symbol q}^_1 (J_{xx} = 0.01)', \
-     csv using (column("t")):(column("theta_hat_2")) with lines title '{/Symbol q}^_2 (J_{yy} = 0.05)', \
-     csv using (column("t")):(column("theta_hat_3")) with lines title '{/Symbol q}^_3 (J_{zz} = 0.05)'
+set ylabel 'θ̂ [kg m^2]'
+plot csv using (column("t")):(column("theta_hat_1")) with lines title 'θ̂_1 (true J_{xx} = 0.01)', \
+     csv using (column("t")):(column("theta_hat_2")) with lines title 'θ̂_2 (true J_{yy} = 0.05)', \
+     csv using (column("t")):(column("theta_hat_3")) with lines title 'θ̂_3 (true J_{zz} = 0.05)'
 
 # Fig. 6: control inputs.
 set output out.'_fig6_inputs.png'
@@ -56,6 +56,6 @@ set xlabel 't [s]'
 set ylabel 'T [N]'
 plot csv using (column("t")):(column("thrust")) with lines lc rgb '#1f77b4' notitle
 set title '(b) norm of the input torque'
-set ylabel '||{/Symbol t}|| [N m]'
+set ylabel '||τ|| [N m]'
 plot csv using (column("t")):(column("tau_norm")) with lines lc rgb '#d62728' notitle
 unset multiplot

@@ -28,16 +28,18 @@ const PaperRun& paper_run(FilterReading reading = FilterReading::Cutoff) {
 }
 
 TEST(PaperScenario, TrackingAndObserverErrorsAreSmallAfter20s) {
+  // Continuous time they go to 0; sampled at 1 kHz a residual of order dt remains
+  // (|dp| ~ 1e-4 m, falling linearly with dt: README, "Step size").
   const auto& run = paper_run();
   ASSERT_EQ(run.samples.size(), 40001u);
   for (const auto& s : run.samples) {
     if (s.t < 20.0) continue;
     const SampleErrors e = errors(s);
-    ASSERT_LT(e.err_p, 0.02) << "t=" << s.t;
-    ASSERT_LT(e.err_p_obs, 1e-3) << "t=" << s.t;
-    ASSERT_LT(e.err_v_obs, 1e-2) << "t=" << s.t;
-    ASSERT_LT(e.dq_eps, 1e-2) << "t=" << s.t;
-    ASSERT_GT(e.dq_eta, 0.9999) << "t=" << s.t;
+    ASSERT_LT(e.err_p, 1e-3) << "t=" << s.t;
+    ASSERT_LT(e.err_p_obs, 1e-5) << "t=" << s.t;
+    ASSERT_LT(e.err_v_obs, 1e-3) << "t=" << s.t;
+    ASSERT_LT(e.dq_eps, 1e-4) << "t=" << s.t;
+    ASSERT_GT(e.dq_eta, 1.0 - 1e-8) << "t=" << s.t;
   }
 }
 
@@ -58,9 +60,9 @@ TEST(PaperScenario, ThrustIsAboutTenNewtonsAfterTheTransient) {
     lo = std::min(lo, s.setpoint.thrust);
     hi = std::max(hi, s.setpoint.thrust);
   }
-  EXPECT_GT(lo, 9.8 - 0.197 - 0.05);
-  EXPECT_LT(hi, 9.8 + 0.197 + 0.05);
-  EXPECT_GT(hi - lo, 0.3);   // it follows the vertical oscillation
+  EXPECT_GT(lo, 9.8 - 0.197 - 0.01);
+  EXPECT_LT(hi, 9.8 + 0.197 + 0.01);
+  EXPECT_GT(hi - lo, 0.35);  // it follows the vertical oscillation
   EXPECT_GT(peak, 20.0);     // the transient needs large thrust
 }
 
@@ -74,12 +76,16 @@ TEST(PaperScenario, EstimatedInertiaStaysBoundedAndDoesNotConvergeToTheTrueOne) 
   EXPECT_GT((final - J).norm(), 0.2 * J.norm());
 }
 
-TEST(PaperScenario, TorqueIsSmallAfterTheTransient) {
-  // Paper: "the norm of the input torque is about +-0.02 N m" after the transient.
+TEST(PaperScenario, TorqueAfterTheTransientIsWhatTheSlowTiltNeeds) {
+  // Tracking, the vehicle tilts by a_h/g toward the centre of the circle, with
+  // a_h = 3 (2 pi/40)^2 = 0.074 m/s^2 -> tilt 0.0075 rad, turning at W = 2 pi/40 rad/s (the
+  // vertical oscillation needs no tilt). So w_dot ~ tilt W^2 = 1.9e-4 rad/s^2 and
+  // |tau| ~ J_yy w_dot = 9e-6 N m. (The paper says "about +-0.02 N m": see README, notes.)
   double hi = 0.0;
   for (const auto& s : paper_run().samples)
     if (s.t >= 20.0) hi = std::max(hi, s.actuator.tau_B.norm());
-  EXPECT_LT(hi, 0.05);
+  EXPECT_GT(hi, 2e-6);
+  EXPECT_LT(hi, 5e-5);
 }
 
 TEST(PaperScenario, TimeConstantReadingOfTheFilterAlsoConverges) {
