@@ -60,8 +60,16 @@ add_subdirectory(services)           # pure control and estimation libraries
 add_subdirectory(plant)              # rigid-body plant (pure)
 add_subdirectory(services/loop)      # one vehicle's loop in one process (pure)
 add_subdirectory(services/scenario)  # scenario files (yaml-cpp)
-add_subdirectory(monitor)            # metrics (pure), recording, figures
+add_subdirectory(monitor)            # metrics (pure), assembly (pure), recording, figures
 add_subdirectory(services/reference) # the reference runner
+# The distributed system: DDS plumbing, then one thin process per role, and the launcher.
+add_subdirectory(services/dds)
+add_subdirectory(plant/process)
+add_subdirectory(services/observer/process)
+add_subdirectory(services/position_controller/process)
+add_subdirectory(services/attitude_controller/process)
+add_subdirectory(monitor/recorder)
+add_subdirectory(deploy/launcher)
 
 enable_testing()
 add_subdirectory(tests)

@@ -27,7 +27,7 @@ esac
 
 # Debian packages the project needs: build tools, libraries, code generator, plotting, browser.
 packages=(
-  build-essential cmake pkg-config git
+  build-essential cmake pkg-config git python3
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libeigen3-dev libspdlog-dev libfmt-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev

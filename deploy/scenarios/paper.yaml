@@ -6,6 +6,10 @@ name: paper
 dt: 0.001          # [s] plant (RK4) and controller step: 1 kHz
 duration: 40.0     # [s]
 gravity: 9.8       # [m/s^2]
+realtime:          # used by the distributed real-time mode only
+  physics_dt: 0.001      # [s] plant integration on the wall clock (1 kHz)
+  control_dt: 0.002      # [s] sensor and control period (500 Hz)
+  deadline_periods: 3    # DDS deadline of the loop topics: 3 control periods (6 ms)
 vehicles:
   - id: 0
     mass: 1.0                        # [kg]

@@ -4,8 +4,8 @@
 
 #include <fastdds/rtps/common/SerializedPayload.h>
 
-#include "Measurement.h"
-#include "MeasurementPubSubTypes.h"
+#include "Quad.h"
+#include "QuadPubSubTypes.h"
 
 TEST(Messages, MeasurementRoundTripsThroughCdr) {
   quad_msgs::Measurement m;

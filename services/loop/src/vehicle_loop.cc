@@ -6,6 +6,8 @@ namespace quad {
 
 long Scenario::steps() const { return std::lround(duration / dt); }
 
+long Scenario::control_steps(Mode mode) const { return std::lround(duration / control_dt(mode)); }
+
 VehicleLoop::VehicleLoop(const VehicleConfig& config, double dt)
     : config_(config),
       dt_(dt),

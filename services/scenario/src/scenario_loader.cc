@@ -291,13 +291,29 @@ Scenario parse_scenario(const std::string& text, const std::string& origin) {
   }
   const Field top(root, "", &origin);
   if (!root.IsMap()) top.fail("a scenario must be a mapping with keys dt, duration, vehicles");
-  top.require_map({"name", "dt", "duration", "gravity", "vehicle_defaults", "vehicles"});
+  top.require_map(
+      {"name", "dt", "duration", "gravity", "realtime", "vehicle_defaults", "vehicles"});
   Scenario s;
   s.name = top.has("name") ? top.child("name").text() : std::filesystem::path(origin).stem().string();
   s.dt = top["dt"].positive();
   s.duration = top["duration"].positive();
   if (s.duration < s.dt) top["duration"].fail("must be at least one step (dt)");
   if (s.steps() > 100'000'000) top["duration"].fail("more than 1e8 steps: dt too small?");
+  s.realtime.physics_dt = s.realtime.control_dt = s.dt;
+  if (top.has("realtime")) {
+    const Field rt = top.child("realtime");
+    rt.require_map({"physics_dt", "control_dt", "deadline_periods"});
+    if (rt.has("physics_dt")) s.realtime.physics_dt = rt.child("physics_dt").positive();
+    if (rt.has("control_dt")) s.realtime.control_dt = rt.child("control_dt").positive();
+    if (rt.has("deadline_periods")) {
+      s.realtime.deadline_periods = rt.child("deadline_periods").integer();
+      if (s.realtime.deadline_periods < 1) rt.child("deadline_periods").fail("must be >= 1");
+    }
+    const double ratio = s.realtime.control_dt / s.realtime.physics_dt;
+    if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || std::round(ratio) < 1)
+      rt.fail("control_dt must be a whole multiple (>= 1) of physics_dt");
+    if (s.realtime.physics_dt < 1e-5) rt.child("physics_dt").fail("must be >= 1e-5 s");
+  }
   const double gravity = top.has("gravity") ? top.child("gravity").number() : 9.8;
   if (!(gravity >= 0.0 && gravity < 1e3)) top.child("gravity").fail("must be in [0, 1000)");
 

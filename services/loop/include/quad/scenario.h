@@ -26,14 +26,28 @@ struct VehicleConfig {
   TrajectorySpec trajectory;
 };
 
+// Rates of the real-time mode (the lock-step mode and the reference use `dt` for everything).
+struct RealtimeConfig {
+  double physics_dt = 0.001;   // plant integration step on the wall clock [s], > 0
+  double control_dt = 0.002;   // sensor/control period [s], a whole multiple of physics_dt
+  int deadline_periods = 3;    // DDS deadline of the loop topics, in control periods, >= 1
+};
+
+enum class Mode { Lockstep, Realtime };
+
 struct Scenario {
   std::string name;
   double dt = 0.001;      // step of plant and controllers [s], > 0
   double duration = 40;   // [s], > 0
+  RealtimeConfig realtime;
   std::vector<VehicleConfig> vehicles;
 
   // Number of steps after t = 0; samples are recorded at k = 0 .. steps().
   long steps() const;
+  // The controllers' step in a mode: dt (lock-step) or realtime.control_dt.
+  double control_dt(Mode mode) const { return mode == Mode::Lockstep ? dt : realtime.control_dt; }
+  // Control steps after t = 0 in a mode.
+  long control_steps(Mode mode) const;
 };
 
 }  // namespace quad

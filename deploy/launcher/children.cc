@@ -1,0 +1,92 @@
+#include "children.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstring>
+#include <stdexcept>
+#include <thread>
+
+namespace quad::launch {
+
+void start(Child& c) {
+  const int fd = ::open(c.log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw std::runtime_error(c.name + ": cannot write log " + c.log.string());
+  const pid_t parent = ::getpid();
+  std::vector<char*> args;
+  for (auto& a : c.argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fd);
+    throw std::runtime_error(c.name + ": fork failed: " + std::strerror(errno));
+  }
+  if (pid == 0) {
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (::getppid() != parent) ::_exit(127);
+    ::dup2(fd, STDOUT_FILENO);
+    ::dup2(fd, STDERR_FILENO);
+    ::execv(args[0], args.data());
+    const std::string msg = "cannot execute " + c.argv[0] + ": " + std::strerror(errno) + "\n";
+    (void)!::write(STDERR_FILENO, msg.data(), msg.size());
+    ::_exit(127);
+  }
+  ::close(fd);
+  c.pid = pid;
+  c.started = true;
+}
+
+std::vector<Child*> reap(std::vector<Child>& children) {
+  std::vector<Child*> now;
+  for (auto& c : children) {
+    if (!c.started || c.exited) continue;
+    int status = 0;
+    if (::waitpid(c.pid, &status, WNOHANG) == c.pid) {
+      c.exited = true;
+      c.status = status;
+      now.push_back(&c);
+    }
+  }
+  return now;
+}
+
+std::string describe_exit(int status) {
+  if (WIFEXITED(status)) return "exited with status " + std::to_string(WEXITSTATUS(status));
+  if (WIFSIGNALED(status)) return "killed by signal " + std::to_string(WTERMSIG(status));
+  return "ended (status " + std::to_string(status) + ")";
+}
+
+bool exited_ok(const Child& c) {
+  return c.exited && WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0;
+}
+
+void send_term(Child& c) {
+  if (!c.started || c.exited || c.term_sent) return;
+  ::kill(c.pid, SIGTERM);
+  c.term_sent = true;
+  c.term_time = std::chrono::steady_clock::now();
+}
+
+void stop_all(std::vector<Child>& children, std::chrono::milliseconds grace) {
+  for (auto& c : children) send_term(c);
+  const auto until = std::chrono::steady_clock::now() + grace;
+  while (std::chrono::steady_clock::now() < until) {
+    reap(children);
+    bool running = false;
+    for (const auto& c : children) running |= c.started && !c.exited;
+    if (!running) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  for (auto& c : children)
+    if (c.started && !c.exited) ::kill(c.pid, SIGKILL);
+  for (auto& c : children)
+    if (c.started && !c.exited) {
+      ::waitpid(c.pid, &c.status, 0);
+      c.exited = true;
+    }
+}
+
+}  // namespace quad::launch

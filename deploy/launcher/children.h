@@ -1,0 +1,42 @@
+// Child processes of the launcher: started with their output in a log file, watched, and
+// stopped (SIGTERM, then SIGKILL after a grace period). Children die with the launcher
+// (PR_SET_PDEATHSIG), so a killed launcher leaves nothing running.
+#pragma once
+
+#include <sys/types.h>
+
+#include <chrono>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace quad::launch {
+
+struct Child {
+  std::string name;                 // e.g. "observer-0"
+  std::string role;                 // plant, observer, position, attitude, recorder
+  std::vector<std::string> argv;    // argv[0] is the executable path
+  std::filesystem::path log;
+  double start_delay_s = 0.0;       // start this long after the launch
+  pid_t pid = -1;
+  bool started = false, exited = false;
+  int status = 0;                   // waitpid status once exited
+  bool term_sent = false;
+  std::chrono::steady_clock::time_point term_time;
+};
+
+// Starts `c` (fork, exec). Throws std::runtime_error naming the child on failure.
+void start(Child& c);
+
+// Collects children that exited; returns the ones that exited now.
+std::vector<Child*> reap(std::vector<Child>& children);
+
+// "exited with status 3", "killed by signal 9".
+std::string describe_exit(int status);
+bool exited_ok(const Child& c);
+
+void send_term(Child& c);
+// Sends SIGTERM to every running child, waits up to `grace` for them, then SIGKILLs the rest.
+void stop_all(std::vector<Child>& children, std::chrono::milliseconds grace);
+
+}  // namespace quad::launch

@@ -1,0 +1,225 @@
+// quad_launch: the main job. Starts the processes of a scenario on this machine (recorder,
+// then per group of vehicles an observer, a position and an attitude controller, then the
+// plants), publishes every vehicle's mission, waits for the run to end, stops every child
+// (also on Ctrl-C and when a child fails), and leaves the recording, the logs and the figures
+// in the output folder. Exit: 0 success, 1 a child failed or the run timed out, 2 bad
+// configuration, 130 interrupted.
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <map>
+#include <thread>
+
+#include <spdlog/spdlog.h>
+
+#include "QuadPubSubTypes.h"
+#include "children.h"
+#include "quad/dds/codec.h"
+#include "quad/dds/node.h"
+#include "quad/dds/service.h"
+#include "quad/dds/topics.h"
+#include "quad/scenario_loader.h"
+
+using namespace quad;
+using namespace quad::dds;
+using namespace quad::launch;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string join_ids(const std::vector<int>& ids) {
+  std::string s;
+  for (int id : ids) s += (s.empty() ? "" : ",") + std::to_string(id);
+  return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"quad_launch: flies a scenario with one process per role (plant, observer, "
+               "position and attitude controllers) and a recorder, over Fast DDS on this "
+               "machine; leaves <out>/vehicle_<id>.csv, summary.json, figures/ and logs/."};
+  fs::path scenario_path, out_dir, qos, bin_dir;
+  std::string mode = "lockstep", log_level = "info";
+  int domain = 0, per_process = 0;
+  long decimate = 1;
+  double timeout = 900.0;
+  bool no_figures = false;
+  std::vector<std::string> delays;
+  app.add_option("-s,--scenario", scenario_path, "scenario YAML file")->required();
+  app.add_option("-o,--out", out_dir, "output folder (default: out/<scenario name>)");
+  app.add_option("-m,--mode", mode, "lockstep or realtime")
+      ->check(CLI::IsMember({"lockstep", "realtime"}))
+      ->capture_default_str();
+  app.add_option("-D,--domain", domain, "DDS domain id (one per concurrent run)")
+      ->check(CLI::Range(0, 232))
+      ->capture_default_str();
+  app.add_option("-n,--vehicles-per-process", per_process,
+                 "vehicles each role process serves (0: all in one process per role)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("-d,--decimate", decimate, "keep every N-th step in the CSV")
+      ->check(CLI::Range(1L, 1000000L))
+      ->capture_default_str();
+  app.add_option("-q,--qos", qos, "Fast DDS XML QoS profiles (default: beside the executables)");
+  app.add_option("--bin", bin_dir, "folder of the quad_* executables (default: this one's)");
+  app.add_option("-l,--log-level", log_level, "log level of the launcher and its children")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}))
+      ->capture_default_str();
+  app.add_option("--timeout", timeout, "wall seconds before the run is stopped as failed")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--start-delay", delays,
+                 "ROLE=SECONDS: start that role's processes late (plant, observer, position, "
+                 "attitude, recorder); repeatable");
+  app.add_flag("--no-figures", no_figures, "do not render the figures at the end");
+  CLI11_PARSE(app, argc, argv);
+
+  return run_process("launch", [&]() -> int {
+    spdlog::set_level(spdlog::level::from_str(log_level));
+    const Scenario scenario = load_scenario(scenario_path);
+    const Mode m = mode == "realtime" ? Mode::Realtime : Mode::Lockstep;
+    if (bin_dir.empty()) bin_dir = default_qos_file().parent_path();
+    if (qos.empty()) qos = bin_dir / "quad_qos.xml";
+    if (out_dir.empty()) out_dir = fs::path("out") / scenario.name;
+    std::map<std::string, double> delay;
+    for (const auto& d : delays) {
+      const auto eq = d.find('=');
+      const std::string role = d.substr(0, eq);
+      if (eq == std::string::npos ||
+          !(role == "plant" || role == "observer" || role == "position" || role == "attitude" ||
+            role == "recorder"))
+        throw ConfigError("--start-delay '" + d + "': expected ROLE=SECONDS with ROLE one of "
+                          "plant, observer, position, attitude, recorder");
+      try {
+        delay[role] = std::stod(d.substr(eq + 1));
+      } catch (const std::exception&) {
+        throw ConfigError("--start-delay '" + d + "': SECONDS is not a number");
+      }
+    }
+    for (const char* exe : {"quad_plant", "quad_observer", "quad_position", "quad_attitude",
+                            "quad_recorder"})
+      if (::access((bin_dir / exe).c_str(), X_OK) != 0)
+        throw ConfigError((bin_dir / exe).string() + ": not found or not executable (--bin)");
+    fs::create_directories(out_dir / "logs");
+
+    // Missions, by durability to whoever joins.
+    Node node({domain, qos, "quad_participant", "launcher"});
+    auto mission = node.writer<quad_msgs::Mission, quad_msgs::MissionPubSubType>(
+        topics::kMission, profile(m, "config", true));
+    for (const auto& v : scenario.vehicles)
+      mission.write(to_mission(static_cast<unsigned>(v.id), v.trajectory, scenario.control_dt(m),
+                               scenario.control_steps(m)));
+
+    // The processes.
+    std::vector<int> ids;
+    for (const auto& v : scenario.vehicles) ids.push_back(v.id);
+    const std::size_t n = per_process > 0 ? static_cast<std::size_t>(per_process) : ids.size();
+    std::vector<std::vector<int>> groups;
+    for (std::size_t i = 0; i < ids.size(); i += n)
+      groups.emplace_back(ids.begin() + static_cast<long>(i),
+                          ids.begin() + static_cast<long>(std::min(ids.size(), i + n)));
+    const int G = static_cast<int>(groups.size());
+    std::vector<Child> children;
+    const auto add = [&](const std::string& role, std::size_t g, const std::vector<int>& vs,
+                         std::vector<std::string> extra) {
+      Child c;
+      c.role = role;
+      c.name = role + (role == "recorder" ? "" : "-" + std::to_string(g));
+      c.argv = {(bin_dir / ("quad_" + role)).string(), "--scenario", scenario_path.string(),
+                "--vehicles", join_ids(vs), "--domain", std::to_string(domain), "--mode", mode,
+                "--qos", qos.string(), "--log-level", log_level};
+      c.argv.insert(c.argv.end(), extra.begin(), extra.end());
+      c.log = out_dir / "logs" / (c.name + ".log");
+      c.start_delay_s = delay.count(role) ? delay[role] : 0.0;
+      children.push_back(c);
+    };
+    add("recorder", 0, ids, {"--out", out_dir.string(), "--decimate", std::to_string(decimate)});
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      add("observer", g, groups[g], {});
+      add("position", g, groups[g], {});
+      add("attitude", g, groups[g], {});
+    }
+    // Every plant waits for all measurement readers (observers, attitude controllers), the
+    // recorder's truth reader and all actuator writers, so that no one misses
+    // step 0. A role started late is not waited for: it catches up from the durable history.
+    const auto present = [&](const char* role, int count) { return delay.count(role) ? 0 : count; };
+    const int readers = present("observer", G) + present("attitude", G);
+    for (std::size_t g = 0; g < groups.size(); ++g)
+      add("plant", g, groups[g],
+          {"--expect-readers", std::to_string(readers), "--expect-monitors",
+           std::to_string(present("recorder", 1)), "--expect-controllers",
+           std::to_string(present("attitude", G)), "--match-timeout", "60"});
+    spdlog::info("scenario '{}': {} vehicle(s) in {} group(s), {} mode, domain {}; {} processes",
+                 scenario.name, ids.size(), G, mode, domain, children.size());
+
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto elapsed = [&] {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    };
+    bool failed = false, plants_done_logged = false;
+    double plants_done_at = -1.0;
+    while (true) {
+      if (stop_requested()) {
+        spdlog::warn("interrupted: stopping {} children", children.size());
+        stop_all(children, std::chrono::milliseconds(5000));
+        return 130;
+      }
+      for (auto& c : children)
+        if (!c.started && elapsed() >= c.start_delay_s) {
+          start(c);
+          spdlog::info("started {} (pid {})", c.name, c.pid);
+        }
+      for (Child* c : reap(children)) {
+        if (exited_ok(*c) || (c->term_sent && WIFEXITED(c->status))) {
+          spdlog::info("{} finished", c->name);
+        } else {
+          spdlog::error("{} {} (log: {})", c->name, describe_exit(c->status), c->log.string());
+          failed = true;
+        }
+      }
+      if (failed) {
+        spdlog::error("stopping the other processes");
+        stop_all(children, std::chrono::milliseconds(3000));
+        return 1;
+      }
+      bool all_done = true, plants_done = true;
+      for (const auto& c : children) {
+        all_done &= c.exited;
+        if (c.role == "plant") plants_done &= c.exited;
+      }
+      if (all_done) break;
+      if (plants_done && !plants_done_logged) {
+        plants_done_logged = true;
+        plants_done_at = elapsed();
+        spdlog::info("plant(s) finished after {:.2f} s; waiting for the others", plants_done_at);
+      }
+      // Once the plants are done the others have at most a few seconds to finish by themselves
+      // (in real time a lost last sample would keep them waiting): then they are stopped.
+      if (plants_done && elapsed() - plants_done_at > 3.0)
+        for (auto& c : children)
+          if (c.role != "recorder") send_term(c);
+      if (plants_done && elapsed() - plants_done_at > 6.0)
+        for (auto& c : children) send_term(c);
+      if (elapsed() > timeout) {
+        spdlog::error("run not finished after {} s (--timeout): stopping", timeout);
+        stop_all(children, std::chrono::milliseconds(3000));
+        return 1;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    spdlog::info("run finished in {:.2f} s; recording in {}", elapsed(), out_dir.string());
+    if (!no_figures) {
+      const std::string cmd = "'" + (bin_dir / "quad_figures").string() + "' '" +
+                              out_dir.string() + "' > '" + (out_dir / "logs" / "figures.log").string() +
+                              "' 2>&1";
+      if (std::system(cmd.c_str()) != 0) {
+        spdlog::error("figures failed (log: {})", (out_dir / "logs" / "figures.log").string());
+        return 1;
+      }
+      spdlog::info("figures in {}", (out_dir / "figures").string());
+    }
+    return 0;
+  });
+}

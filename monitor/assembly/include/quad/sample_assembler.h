@@ -1,0 +1,43 @@
+// Joins one vehicle's four topic samples of a step (truth, estimate, setpoint, actuator) into
+// the VehicleSample that the reference runner produces directly, and hands them out in step
+// order. Lock-step: waits for every step (window 0). Real time: a step still incomplete when a
+// step `window` or more steps newer is complete is dropped and counted (lost samples).
+// Pure: Eigen and std only.
+#pragma once
+
+#include <map>
+#include <vector>
+
+#include "quad/vehicle_loop.h"
+
+namespace quad {
+
+class SampleAssembler {
+ public:
+  explicit SampleAssembler(long window = 0) : window_(window) {}
+
+  void add_truth(long step, double t, const RigidBodyState& x);
+  void add_estimate(long step, const ObserverOutput& e);
+  void add_setpoint(long step, const PositionOutput& sp, const TrajectorySample& ref);
+  void add_actuator(long step, const AttitudeOutput& a);
+
+  // The complete samples, oldest first (each once).
+  std::vector<VehicleSample> pop_complete();
+
+  long dropped() const { return dropped_; }   // incomplete steps given up (real time)
+  long pending() const { return static_cast<long>(parts_.size()); }
+  long next_step() const { return next_; }    // lock-step: the step it waits for
+
+ private:
+  struct Parts {
+    VehicleSample s;
+    unsigned have = 0;  // bits: truth, estimate, setpoint, actuator
+  };
+  Parts& at(long step);
+  long window_;
+  long next_ = 0;        // no step below this is handed out again
+  long dropped_ = 0;
+  std::map<long, Parts> parts_;
+};
+
+}  // namespace quad

@@ -1,0 +1,70 @@
+#include "quad/sample_assembler.h"
+
+namespace quad {
+namespace {
+constexpr unsigned kTruth = 1, kEstimate = 2, kSetpoint = 4, kActuator = 8, kAll = 15;
+}
+
+SampleAssembler::Parts& SampleAssembler::at(long step) {
+  Parts& p = parts_[step];
+  p.s.step = step;
+  return p;
+}
+
+void SampleAssembler::add_truth(long step, double t, const RigidBodyState& x) {
+  if (step < next_) return;
+  Parts& p = at(step);
+  p.s.t = t;
+  p.s.truth = x;
+  p.have |= kTruth;
+}
+
+void SampleAssembler::add_estimate(long step, const ObserverOutput& e) {
+  if (step < next_) return;
+  Parts& p = at(step);
+  p.s.estimate = e;
+  p.have |= kEstimate;
+}
+
+void SampleAssembler::add_setpoint(long step, const PositionOutput& sp, const TrajectorySample& ref) {
+  if (step < next_) return;
+  Parts& p = at(step);
+  p.s.setpoint = sp;
+  p.s.reference = ref;
+  p.have |= kSetpoint;
+}
+
+void SampleAssembler::add_actuator(long step, const AttitudeOutput& a) {
+  if (step < next_) return;
+  Parts& p = at(step);
+  p.s.actuator = a;
+  p.have |= kActuator;
+}
+
+std::vector<VehicleSample> SampleAssembler::pop_complete() {
+  std::vector<VehicleSample> out;
+  while (!parts_.empty()) {
+    auto first = parts_.begin();
+    if (first->second.have == kAll) {
+      out.push_back(first->second.s);
+      next_ = first->first + 1;
+      parts_.erase(first);
+      continue;
+    }
+    if (window_ <= 0) break;
+    // Real time: give the oldest up once a step `window` newer is complete.
+    bool newer_complete = false;
+    for (auto it = parts_.lower_bound(first->first + window_); it != parts_.end(); ++it)
+      if (it->second.have == kAll) {
+        newer_complete = true;
+        break;
+      }
+    if (!newer_complete) break;
+    ++dropped_;
+    next_ = first->first + 1;
+    parts_.erase(first);
+  }
+  return out;
+}
+
+}  // namespace quad

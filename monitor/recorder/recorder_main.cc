@@ -1,0 +1,144 @@
+// quad_recorder: the monitor's recording process (its live views come with the monitor). It
+// reads every loop topic and writes, for a distributed run, the same per-vehicle CSV and
+// summary JSON as the reference runner (so the two compare with cmp, and quad_figures renders
+// both).
+//
+// Inputs:  truth, estimate, attitude_setpoint, actuator (the only process that reads truth).
+// Outputs: <out>/vehicle_<id>.csv, <out>/summary.json.
+#include <chrono>
+#include <map>
+#include <memory>
+
+#include <spdlog/spdlog.h>
+
+#include "QuadPubSubTypes.h"
+#include "quad/dds/codec.h"
+#include "quad/dds/main_loop.h"
+#include "quad/dds/topics.h"
+#include "quad/recording.h"
+#include "quad/sample_assembler.h"
+
+using namespace quad;
+using namespace quad::dds;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Vehicle {
+  SampleAssembler assembler;
+  std::unique_ptr<CsvWriter> csv;
+  RunAccumulator stats;
+  long last_written = -1;
+  bool done = false;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"quad_recorder: records a distributed run (per-vehicle CSV and summary.json, "
+               "the reference runner's format)."};
+  ServiceOptions opt;
+  add_service_options(app, opt);
+  fs::path out_dir;
+  long decimate = 1;
+  long window = 50;
+  app.add_option("-o,--out", out_dir, "output folder (created if missing)")->required();
+  app.add_option("-d,--decimate", decimate, "keep every N-th step in the CSV")
+      ->check(CLI::Range(1L, 1000000L))
+      ->capture_default_str();
+  app.add_option("--window", window,
+                 "real time: give up a step once one this many steps newer is complete")
+      ->check(CLI::Range(1L, 100000L))
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  return run_process("recorder", [&] {
+    const ServiceSetup S = load_setup(opt);
+    const bool lockstep = S.mode == Mode::Lockstep;
+    std::error_code ec;
+    fs::create_directories(out_dir, ec);
+    if (ec) throw ConfigError(out_dir.string() + ": cannot create output folder: " + ec.message());
+    Node node({opt.domain, S.qos_file, "quad_participant", "recorder"});
+    const std::string rp = profile(S.mode, "loop", false);
+    auto truth = node.reader<quad_msgs::Truth, quad_msgs::TruthPubSubType>(topics::kTruth, rp);
+    auto estimate =
+        node.reader<quad_msgs::Estimate, quad_msgs::EstimatePubSubType>(topics::kEstimate, rp);
+    auto setpoint = node.reader<quad_msgs::AttitudeSetpoint, quad_msgs::AttitudeSetpointPubSubType>(
+        topics::kAttitudeSetpoint, rp);
+    auto actuator = node.reader<quad_msgs::Actuator, quad_msgs::ActuatorPubSubType>(
+        topics::kActuator, profile(S.mode, "actuator", false));
+
+    std::map<unsigned, Vehicle> vehicles;
+    for (const auto& v : S.vehicles) {
+      Vehicle& r = vehicles[v.id];
+      r.assembler = SampleAssembler(lockstep ? 0 : window);
+      r.csv = std::make_unique<CsvWriter>(out_dir / ("vehicle_" + std::to_string(v.id) + ".csv"),
+                                          decimate);
+    }
+    spdlog::info("recording {} vehicle(s) into {}", vehicles.size(), out_dir.string());
+    std::size_t done = 0;
+    bool started = false;
+    auto t_start = std::chrono::steady_clock::now();
+    const auto find = [&](unsigned id) -> Vehicle* {
+      auto it = vehicles.find(id);
+      return it == vehicles.end() ? nullptr : &it->second;
+    };
+
+    const bool finished = run_until_done(node, [&] {
+      quad_msgs::Truth tr;
+      while (truth.take(tr))
+        if (Vehicle* v = find(tr.vehicle_id())) {
+          if (!started) {
+            started = true;
+            t_start = std::chrono::steady_clock::now();
+          }
+          v->assembler.add_truth(static_cast<long>(tr.header().step()), tr.header().t(),
+                                 from_truth(tr));
+        }
+      quad_msgs::Estimate e;
+      while (estimate.take(e))
+        if (Vehicle* v = find(e.vehicle_id()))
+          v->assembler.add_estimate(static_cast<long>(e.header().step()), from_estimate(e));
+      quad_msgs::AttitudeSetpoint sp;
+      while (setpoint.take(sp))
+        if (Vehicle* v = find(sp.vehicle_id())) {
+          TrajectorySample ref;
+          const PositionOutput o = from_setpoint(sp, &ref);
+          v->assembler.add_setpoint(static_cast<long>(sp.header().step()), o, ref);
+        }
+      quad_msgs::Actuator a;
+      while (actuator.take(a))
+        if (Vehicle* v = find(a.vehicle_id()))
+          v->assembler.add_actuator(static_cast<long>(a.header().step()), from_actuator(a));
+      for (auto& [id, v] : vehicles) {
+        for (const VehicleSample& s : v.assembler.pop_complete()) {
+          v.csv->write(s);
+          v.stats.add(s);
+          v.last_written = s.step;
+        }
+        if (!v.done && v.last_written >= S.last_step) {
+          v.done = true;
+          ++done;
+        }
+      }
+      return done == vehicles.size();
+    });
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+    std::vector<VehicleSummary> summaries;
+    long dropped = 0;
+    for (auto& [id, v] : vehicles) {
+      v.csv->close();
+      summaries.push_back({static_cast<int>(id), v.stats.summary()});
+      dropped += v.assembler.dropped();
+      if (!v.done)
+        spdlog::warn("vehicle {}: recorded up to step {} of {}", id, v.last_written, S.last_step);
+    }
+    write_summary(out_dir / "summary.json",
+                  {S.scenario.name, lockstep ? "lockstep" : "realtime", S.control_dt, S.last_step,
+                   wall},
+                  summaries);
+    spdlog::info("{}: {} vehicle(s) complete, {} incomplete step(s) dropped, {:.2f} s; wrote {}",
+                 finished ? "finished" : "stopped", done, dropped, wall, out_dir.string());
+    return 0;
+  });
+}

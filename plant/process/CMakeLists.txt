@@ -1,0 +1,1 @@
+quad_process(quad_plant SOURCES plant_main.cc)

@@ -1,0 +1,172 @@
+// quad_plant: the rigid-body plant, eqs. (1)-(2), as a DDS process, for a set of vehicles.
+//
+// Inputs:  actuator (T, tau of step k; EXCLUSIVE ownership: the strongest live writer wins).
+// Outputs: measurement (p, Q, w: never v) and truth (p, v, Q, w) of step k.
+// Lock-step: publishes step k, integrates to k+1 once actuator_k is in (vehicle_loop.h,
+// steps 1 and 6). Real time: integrates every realtime.physics_dt on the wall clock with the
+// last command held, publishes every realtime.control_dt; a vehicle stays at its initial state
+// until its first command arrives.
+// Start: waits until the expected readers and writers have matched (--expect-*), so that no
+// reader misses step 0.
+#include <chrono>
+#include <map>
+#include <thread>
+
+#include <spdlog/spdlog.h>
+
+#include "QuadPubSubTypes.h"
+#include "quad/dds/codec.h"
+#include "quad/dds/main_loop.h"
+#include "quad/dds/topics.h"
+
+using namespace quad;
+using namespace quad::dds;
+
+namespace {
+
+struct Vehicle {
+  Vehicle(const RigidBody& b, const RigidBodyState& x0) : body(b), x(x0) {}
+  RigidBody body;
+  RigidBodyState x;
+  long k = 0;                    // step of x
+  bool commanded = false;        // a command for step k arrived (lock-step) / ever (real time)
+  RigidBodyInput u;              // held command
+  long u_step = -1;
+  bool done = false;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"quad_plant: rigid-body quadrotor plant of eqs. (1)-(2) over DDS (measurement "
+               "and truth from actuator)."};
+  ServiceOptions opt;
+  add_service_options(app, opt);
+  int expect_readers = 0, expect_monitors = 0, expect_controllers = 0;
+  double match_timeout = 30.0;
+  app.add_option("--expect-readers", expect_readers,
+                 "wait for this many measurement readers before step 0")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--expect-monitors", expect_monitors,
+                 "wait for this many truth readers before step 0")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--expect-controllers", expect_controllers,
+                 "wait for this many actuator writers before step 0")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--match-timeout", match_timeout, "seconds to wait for them (then fail)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+  return run_process("plant", [&] {
+    const ServiceSetup S = load_setup(opt);
+    const bool lockstep = S.mode == Mode::Lockstep;
+    const double deadline = lockstep ? 0.0 : S.scenario.realtime.deadline_periods * S.control_dt;
+    Node node({opt.domain, S.qos_file, "quad_participant", "plant"});
+    auto actuator = node.reader<quad_msgs::Actuator, quad_msgs::ActuatorPubSubType>(
+        topics::kActuator, profile(S.mode, "actuator", false), deadline);
+    auto measurement = node.writer<quad_msgs::Measurement, quad_msgs::MeasurementPubSubType>(
+        topics::kMeasurement, profile(S.mode, "loop", true), deadline);
+    auto truth = node.writer<quad_msgs::Truth, quad_msgs::TruthPubSubType>(
+        topics::kTruth, profile(S.mode, "loop", true), deadline);
+
+    std::map<unsigned, Vehicle> vehicles;
+    for (const auto& v : S.vehicles)
+      vehicles.emplace(v.id, Vehicle(RigidBody(v.plant), v.initial));
+
+    // Wait for the others.
+    const auto t0 = std::chrono::steady_clock::now();
+    spdlog::info("serving {} vehicle(s); waiting for {} measurement reader(s), {} truth "
+                 "reader(s), {} actuator writer(s)",
+                 vehicles.size(), expect_readers, expect_monitors, expect_controllers);
+    while (measurement.status().matched < expect_readers ||
+           truth.status().matched < expect_monitors ||
+           actuator.status().matched < expect_controllers) {
+      if (stop_requested()) return 0;
+      if (std::chrono::steady_clock::now() - t0 > std::chrono::duration<double>(match_timeout))
+        throw std::runtime_error(
+            "not matched after " + std::to_string(match_timeout) + " s: measurement readers " +
+            std::to_string(measurement.status().matched) + "/" + std::to_string(expect_readers) +
+            ", truth readers " + std::to_string(truth.status().matched) + "/" +
+            std::to_string(expect_monitors) + ", actuator writers " +
+            std::to_string(actuator.status().matched) + "/" + std::to_string(expect_controllers));
+      node.wakeup().wait_for(std::chrono::milliseconds(20));
+    }
+    spdlog::info("matched; {} mode, {} steps of {} s", lockstep ? "lock-step" : "real-time",
+                 S.last_step, S.control_dt);
+
+    const auto publish = [&](unsigned id, const Vehicle& v) {
+      const Stamp s{id, v.k, static_cast<double>(v.k) * S.control_dt};
+      truth.write(to_truth(s, v.x));
+      measurement.write(to_measurement(s, v.x));
+    };
+    std::size_t done = 0;
+    const auto take_commands = [&](bool strict) {
+      quad_msgs::Actuator a;
+      while (actuator.take(a)) {
+        auto it = vehicles.find(a.vehicle_id());
+        if (it == vehicles.end()) continue;
+        Vehicle& v = it->second;
+        const long k = static_cast<long>(a.header().step());
+        if (k <= v.u_step) continue;  // replayed or late
+        if (strict && k != v.k)
+          throw std::runtime_error("vehicle " + std::to_string(a.vehicle_id()) +
+                                   ": actuator step " + std::to_string(k) + " at plant step " +
+                                   std::to_string(v.k));
+        v.u = {a.thrust(), Vec3(a.tau_B()[0], a.tau_B()[1], a.tau_B()[2])};
+        v.u_step = k;
+        v.commanded = true;
+      }
+    };
+
+    bool finished = false;
+    if (lockstep) {
+      for (auto& [id, v] : vehicles) publish(id, v);
+      finished = run_until_done(node, [&] {
+        take_commands(true);
+        for (auto& [id, v] : vehicles) {
+          if (v.done || !v.commanded) continue;
+          v.commanded = false;
+          if (v.k >= S.last_step) {  // actuator of the last step is in: this vehicle is done
+            v.done = true;
+            ++done;
+            continue;
+          }
+          v.x = v.body.step(v.x, v.u, S.control_dt);
+          ++v.k;
+          publish(id, v);
+        }
+        return done == vehicles.size();
+      });
+    } else {
+      const double h = S.scenario.realtime.physics_dt;
+      const long substeps = std::lround(S.control_dt / h);
+      long overruns = 0;
+      auto next = std::chrono::steady_clock::now();
+      const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+          std::chrono::duration<double>(h));
+      for (auto& [id, v] : vehicles) publish(id, v);
+      for (long k = 1; k <= S.last_step && !stop_requested(); ++k) {
+        for (long i = 0; i < substeps; ++i) {
+          next += period;
+          std::this_thread::sleep_until(next);
+          if (std::chrono::steady_clock::now() - next > period) ++overruns;
+          take_commands(false);
+          for (auto& [id, v] : vehicles)
+            if (v.commanded) v.x = v.body.step(v.x, v.u, h);
+        }
+        for (auto& [id, v] : vehicles) {
+          v.k = k;
+          publish(id, v);
+        }
+      }
+      finished = !stop_requested();
+      if (overruns > 0) spdlog::warn("{} physics step(s) started more than a step late", overruns);
+      // Let the last commands arrive before leaving.
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    }
+    measurement.wait_for_acks(std::chrono::milliseconds(2000));
+    truth.wait_for_acks(std::chrono::milliseconds(2000));
+    spdlog::info("{}", finished ? "finished" : "stopped");
+    return 0;
+  });
+}

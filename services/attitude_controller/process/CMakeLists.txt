@@ -1,0 +1,1 @@
+quad_process(quad_attitude SOURCES attitude_main.cc)

@@ -1,0 +1,113 @@
+// quad_attitude: the adaptive attitude (inner-loop) controller, eqs. (13)-(19), as a DDS
+// service.
+//
+// Inputs:  measurement (Q, w of step k), attitude_setpoint (of step k).
+// Outputs: actuator (T, tau, theta_hat of step k), EXCLUSIVE ownership.
+// Lock-step: actuator_k once both inputs of step k are in. Real time: on each setpoint, with
+// the newest measurement.
+#include <map>
+
+#include <spdlog/spdlog.h>
+
+#include "QuadPubSubTypes.h"
+#include "quad/dds/codec.h"
+#include "quad/dds/main_loop.h"
+#include "quad/dds/topics.h"
+
+using namespace quad;
+using namespace quad::dds;
+
+namespace {
+
+struct Vehicle {
+  explicit Vehicle(const AttitudeController& c) : controller(c) {}
+  AttitudeController controller;
+  long meas_step = -1, sp_step = -1;
+  RigidBodyState meas;
+  quad_msgs::AttitudeSetpoint sp;
+  long next = 0;   // lock-step: step expected next
+  long last = -1;  // last step computed
+  bool done = false;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"quad_attitude: adaptive attitude (inner-loop) controller of eqs. (13)-(19) "
+               "over DDS (actuator from measurement and attitude setpoint)."};
+  ServiceOptions opt;
+  add_service_options(app, opt);
+  CLI11_PARSE(app, argc, argv);
+  return run_process("attitude", [&] {
+    const ServiceSetup S = load_setup(opt);
+    const double deadline = S.mode == Mode::Realtime
+                                ? S.scenario.realtime.deadline_periods * S.control_dt
+                                : 0.0;
+    Node node({opt.domain, S.qos_file, "quad_participant", "attitude"});
+    auto measurement = node.reader<quad_msgs::Measurement, quad_msgs::MeasurementPubSubType>(
+        topics::kMeasurement, profile(S.mode, "loop", false), deadline);
+    auto setpoint = node.reader<quad_msgs::AttitudeSetpoint, quad_msgs::AttitudeSetpointPubSubType>(
+        topics::kAttitudeSetpoint, profile(S.mode, "loop", false), deadline);
+    auto actuator = node.writer<quad_msgs::Actuator, quad_msgs::ActuatorPubSubType>(
+        topics::kActuator, profile(S.mode, "actuator", true), deadline);
+
+    std::map<unsigned, Vehicle> vehicles;
+    for (const auto& v : S.vehicles)
+      vehicles.emplace(v.id, Vehicle(AttitudeController(v.attitude, v.attitude_initial)));
+    const bool lockstep = S.mode == Mode::Lockstep;
+    std::size_t done = 0;
+    spdlog::info("serving {} vehicle(s), {} mode, dt {} s", vehicles.size(),
+                 lockstep ? "lock-step" : "real-time", S.control_dt);
+
+    const auto compute = [&](unsigned id, Vehicle& v) {
+      const long k = v.sp_step;
+      const double dt = (lockstep || v.last < 0) ? S.control_dt : (k - v.last) * S.control_dt;
+      const PositionOutput sp = from_setpoint(v.sp);
+      const AttitudeOutput out = v.controller.update(
+          {v.meas.Q_WB, v.meas.w_B, sp.Q_d, sp.w_d_B, sp.w_d_dot_B}, dt);
+      actuator.write(to_actuator({id, k, v.sp.header().t()}, sp.thrust, out));
+      v.last = k;
+      v.next = k + 1;
+      if (!v.done && k >= S.last_step) {
+        v.done = true;
+        ++done;
+      }
+    };
+    const auto check_order = [&](unsigned id, const Vehicle& v, long k, const char* what) {
+      if (lockstep && k > v.next)
+        throw std::runtime_error("vehicle " + std::to_string(id) + ": " + what + " step " +
+                                 std::to_string(k) + ", expected " + std::to_string(v.next));
+    };
+
+    const bool finished = run_until_done(node, [&] {
+      quad_msgs::Measurement m;
+      while (measurement.take(m)) {
+        auto it = vehicles.find(m.vehicle_id());
+        if (it == vehicles.end()) continue;
+        Vehicle& v = it->second;
+        const long k = static_cast<long>(m.header().step());
+        if (k <= v.meas_step || k < v.next) continue;
+        check_order(m.vehicle_id(), v, k, "measurement");
+        v.meas = from_measurement(m);
+        v.meas_step = k;
+        if (lockstep && v.sp_step == k) compute(m.vehicle_id(), v);
+      }
+      quad_msgs::AttitudeSetpoint sp;
+      while (setpoint.take(sp)) {
+        auto it = vehicles.find(sp.vehicle_id());
+        if (it == vehicles.end()) continue;
+        Vehicle& v = it->second;
+        const long k = static_cast<long>(sp.header().step());
+        if (k <= v.sp_step || k < v.next) continue;
+        check_order(sp.vehicle_id(), v, k, "setpoint");
+        v.sp = sp;
+        v.sp_step = k;
+        if (lockstep ? v.meas_step == k : v.meas_step >= 0) compute(sp.vehicle_id(), v);
+      }
+      return done == vehicles.size();
+    });
+    actuator.wait_for_acks(std::chrono::milliseconds(2000));
+    spdlog::info("{} ({} vehicle(s) done)", finished ? "finished" : "stopped", done);
+    return 0;
+  });
+}

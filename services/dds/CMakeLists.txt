@@ -1,0 +1,19 @@
+# DDS plumbing shared by the process wrappers: participant, typed endpoints, message codec,
+# common options. Not pure (DDS, logging).
+add_library(quad_dds STATIC src/node.cc src/codec.cc src/service.cc)
+target_include_directories(quad_dds PUBLIC include)
+target_link_libraries(quad_dds PUBLIC quad_msgs quad_loop quad_scenario fastrtps fastcdr
+                      spdlog::spdlog CLI11::CLI11)
+quad_io_target(quad_dds)
+configure_file(${PROJECT_SOURCE_DIR}/deploy/qos/quad_qos.xml ${CMAKE_BINARY_DIR}/bin/quad_qos.xml
+               COPYONLY)
+
+# A process wrapper: one executable, thin, over the pure libraries and quad_dds. The target is
+# <name>_process (the pure library may carry the plain name); the executable is <name>.
+function(quad_process name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name}_process ${ARG_SOURCES})
+  set_target_properties(${name}_process PROPERTIES OUTPUT_NAME ${name})
+  target_link_libraries(${name}_process PRIVATE quad_dds ${ARG_LIBS})
+  quad_io_target(${name}_process)
+endfunction()

@@ -1,0 +1,39 @@
+// Conversions between the library structs and the DDS messages of idl/Quad.idl. The only
+// place that knows both; doubles are copied as they are, so a lock-stepped distributed run can
+// reproduce the single-process numbers bit for bit.
+#pragma once
+
+#include "Quad.h"
+#include "quad/vehicle_loop.h"
+
+namespace quad::dds {
+
+struct Stamp {
+  unsigned vehicle_id = 0;
+  long step = 0;
+  double t = 0.0;  // [s]
+};
+
+quad_msgs::Measurement to_measurement(const Stamp& s, const RigidBodyState& x);
+quad_msgs::Truth to_truth(const Stamp& s, const RigidBodyState& x);
+quad_msgs::Estimate to_estimate(const Stamp& s, const ObserverOutput& e);
+quad_msgs::AttitudeSetpoint to_setpoint(const Stamp& s, const PositionOutput& o,
+                                        const TrajectorySample& ref);
+quad_msgs::Actuator to_actuator(const Stamp& s, double thrust, const AttitudeOutput& a);
+quad_msgs::Mission to_mission(unsigned vehicle_id, const TrajectorySpec& spec, double dt, long steps);
+
+template <typename Msg>
+Stamp stamp_of(const Msg& m) {
+  return {m.vehicle_id(), static_cast<long>(m.header().step()), m.header().t()};
+}
+
+// Measured quantities: p_W, Q_WB, w_B (v stays zero: it is not measured).
+RigidBodyState from_measurement(const quad_msgs::Measurement& m);
+RigidBodyState from_truth(const quad_msgs::Truth& m);
+ObserverOutput from_estimate(const quad_msgs::Estimate& m);
+// Setpoint and the reference it was computed for (p_d, v_d; a_d, j_d are not carried).
+PositionOutput from_setpoint(const quad_msgs::AttitudeSetpoint& m, TrajectorySample* ref = nullptr);
+AttitudeOutput from_actuator(const quad_msgs::Actuator& m, double* thrust = nullptr);
+TrajectorySpec from_mission(const quad_msgs::Mission& m);
+
+}  // namespace quad::dds

@@ -1,0 +1,178 @@
+// One DDS participant per process, and typed writers and readers on it, with every QoS taken
+// from the named profiles of an XML file (deploy/qos/quad_qos.xml); the code names profiles,
+// never QoS values. Readers wake one Wakeup that the process's main loop waits on, so all the
+// process's state is touched by one thread.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <filesystem>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+namespace quad::dds {
+
+namespace fdds = eprosima::fastdds::dds;
+
+class DdsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Wakes the main loop when data or a status change arrives.
+class Wakeup {
+ public:
+  void notify();
+  // Waits until notified since the last call, or for `timeout`; returns true when notified.
+  bool wait_for(std::chrono::microseconds timeout);
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  bool pending_ = false;
+};
+
+// Status counters of one endpoint, updated by DDS threads, read by anyone.
+struct EndpointStatus {
+  std::atomic<int> matched{0};
+  std::atomic<long> deadline_missed{0};
+  std::atomic<int> alive_writers{0};       // readers: writers currently alive
+  std::atomic<long> liveliness_lost{0};    // readers: alive -> not alive transitions seen
+  std::atomic<long> incompatible_qos{0};
+};
+
+class EndpointListener : public fdds::DataReaderListener, public fdds::DataWriterListener {
+ public:
+  EndpointListener(std::string topic, Wakeup* wakeup) : topic_(std::move(topic)), wakeup_(wakeup) {}
+  EndpointStatus status;
+
+  void on_data_available(fdds::DataReader*) override;
+  void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus&) override;
+  void on_requested_deadline_missed(fdds::DataReader*,
+                                    const fdds::RequestedDeadlineMissedStatus&) override;
+  void on_liveliness_changed(fdds::DataReader*, const fdds::LivelinessChangedStatus&) override;
+  void on_requested_incompatible_qos(fdds::DataReader*,
+                                     const fdds::RequestedIncompatibleQosStatus&) override;
+  void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus&) override;
+  void on_offered_deadline_missed(fdds::DataWriter*, const fdds::OfferedDeadlineMissedStatus&) override;
+  void on_offered_incompatible_qos(fdds::DataWriter*,
+                                   const fdds::OfferedIncompatibleQosStatus&) override;
+
+ private:
+  void poke();
+  std::string topic_;
+  Wakeup* wakeup_;
+};
+
+struct NodeOptions {
+  int domain = 0;                     // DDS domain id
+  std::filesystem::path qos_file;     // XML profiles
+  std::string participant_profile = "quad_participant";
+  std::string name;                   // participant name (shown in discovery tools)
+};
+
+template <typename Msg>
+class Writer {
+ public:
+  Writer() = default;
+  Writer(fdds::DataWriter* w, std::shared_ptr<EndpointListener> l) : w_(w), l_(std::move(l)) {}
+  bool write(const Msg& m) { return w_->write(const_cast<Msg*>(&m)); }
+  const EndpointStatus& status() const { return l_->status; }
+  // Waits until every matched reliable reader acknowledged what was written.
+  bool wait_for_acks(std::chrono::milliseconds timeout) {
+    return w_->wait_for_acknowledgments(
+               eprosima::fastrtps::Duration_t(static_cast<double>(timeout.count()) * 1e-3)) == 0;
+  }
+  fdds::DataWriter* raw() const { return w_; }
+
+ private:
+  fdds::DataWriter* w_ = nullptr;
+  std::shared_ptr<EndpointListener> l_;
+};
+
+template <typename Msg>
+class Reader {
+ public:
+  Reader() = default;
+  Reader(fdds::DataReader* r, std::shared_ptr<EndpointListener> l) : r_(r), l_(std::move(l)) {}
+  // Takes the next valid sample; false when there is none.
+  bool take(Msg& m) {
+    fdds::SampleInfo info;
+    while (r_->take_next_sample(&m, &info) == 0) {
+      if (info.valid_data) return true;
+    }
+    return false;
+  }
+  const EndpointStatus& status() const { return l_->status; }
+  fdds::DataReader* raw() const { return r_; }
+
+ private:
+  fdds::DataReader* r_ = nullptr;
+  std::shared_ptr<EndpointListener> l_;
+};
+
+class Node {
+ public:
+  // Loads the XML profiles and creates the participant; throws DdsError naming the file or the
+  // profile that failed.
+  explicit Node(const NodeOptions& options);
+  ~Node();
+  Node(const Node&) = delete;
+  Node& operator=(const Node&) = delete;
+
+  Wakeup& wakeup() { return wakeup_; }
+
+  // `deadline_s` > 0 replaces the profile's deadline period [s]: it is a number of control
+  // periods, and the control period is scenario data, so it cannot live in the XML.
+  template <typename Msg, typename PubSubType>
+  Writer<Msg> writer(const std::string& topic, const std::string& profile,
+                     double deadline_s = 0.0) {
+    auto l = std::make_shared<EndpointListener>(topic, &wakeup_);
+    fdds::DataWriter* w = make_writer(topic_for<PubSubType>(topic), profile, l.get(), deadline_s);
+    return Writer<Msg>(w, l);
+  }
+
+  template <typename Msg, typename PubSubType>
+  Reader<Msg> reader(const std::string& topic, const std::string& profile,
+                     double deadline_s = 0.0) {
+    auto l = std::make_shared<EndpointListener>(topic, &wakeup_);
+    fdds::DataReader* r = make_reader(topic_for<PubSubType>(topic), profile, l.get(), deadline_s);
+    return Reader<Msg>(r, l);
+  }
+
+ private:
+  template <typename PubSubType>
+  fdds::Topic* topic_for(const std::string& name) {
+    return topic(name, fdds::TypeSupport(new PubSubType()));
+  }
+  fdds::Topic* topic(const std::string& name, fdds::TypeSupport type);
+  fdds::DataWriter* make_writer(fdds::Topic* t, const std::string& profile, EndpointListener* l,
+                                double deadline_s);
+  fdds::DataReader* make_reader(fdds::Topic* t, const std::string& profile, EndpointListener* l,
+                                double deadline_s);
+
+  NodeOptions options_;
+  Wakeup wakeup_;
+  fdds::DomainParticipant* participant_ = nullptr;
+  fdds::Publisher* publisher_ = nullptr;
+  fdds::Subscriber* subscriber_ = nullptr;
+};
+
+// Wall-clock time [ns] for send timestamps (CLOCK_REALTIME).
+long long now_ns();
+
+}  // namespace quad::dds

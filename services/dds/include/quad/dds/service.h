@@ -1,0 +1,64 @@
+// What every process shares: its command-line options, loading the scenario and the set of
+// vehicles it serves, QoS profile names, stopping on SIGINT/SIGTERM, and one exit convention:
+// 0 done, 1 failed while running, 2 bad configuration (one message, before anything starts).
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "quad/scenario.h"
+
+namespace quad::dds {
+
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct ServiceOptions {
+  std::filesystem::path scenario;
+  std::string vehicles = "all";  // "all", or ids and ranges: "0,2,4-7"
+  int domain = 0;
+  std::filesystem::path qos;     // default: quad_qos.xml beside the executable
+  std::string mode = "lockstep";
+  std::string log_level = "info";
+};
+
+void add_service_options(CLI::App& app, ServiceOptions& o);
+
+struct ServiceSetup {
+  Scenario scenario;
+  Mode mode = Mode::Lockstep;
+  std::vector<VehicleConfig> vehicles;  // the ones this process serves, in id order
+  double control_dt = 0.0;              // [s]
+  long last_step = 0;                   // control steps 0 .. last_step
+  std::filesystem::path qos_file;
+};
+
+// Loads and validates everything the options name; throws ConfigError (or ScenarioError).
+ServiceSetup load_setup(const ServiceOptions& o);
+
+// "all" | comma-separated ids and ranges a-b; every id must be in the scenario.
+std::vector<int> parse_vehicle_list(const std::string& text, const Scenario& s);
+
+// QoS profile of a topic class in a mode: "<lockstep|realtime>_<loop|actuator>_<writer|reader>";
+// "config_<writer|reader>" for mission and control topics.
+std::string profile(Mode mode, const std::string& topic_class, bool writer);
+
+// The default QoS file: quad_qos.xml beside this executable.
+std::filesystem::path default_qos_file();
+
+// Installs SIGINT/SIGTERM handlers; stop_requested() turns true on either.
+void install_stop_handlers();
+bool stop_requested();
+
+// Runs body() with the exit convention above: logs the one message of a ConfigError,
+// ScenarioError or DdsError and returns 2; any other exception, 1.
+int run_process(const char* name, const std::function<int()>& body);
+
+}  // namespace quad::dds

@@ -1,0 +1,13 @@
+// Topic names (DESIGN.md, "Processes and topics"). Every loop topic is keyed by vehicle_id.
+#pragma once
+
+namespace quad::dds::topics {
+
+inline constexpr const char* kMeasurement = "measurement";            // plant -> observer, attitude, monitor
+inline constexpr const char* kTruth = "truth";                        // plant -> monitor only
+inline constexpr const char* kEstimate = "estimate";                  // observer -> position, monitor
+inline constexpr const char* kAttitudeSetpoint = "attitude_setpoint"; // position -> attitude, monitor
+inline constexpr const char* kActuator = "actuator";                  // attitude -> plant, observer, monitor
+inline constexpr const char* kMission = "mission";                    // launcher -> position, monitor
+
+}  // namespace quad::dds::topics

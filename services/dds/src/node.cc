@@ -1,0 +1,149 @@
+#include "quad/dds/node.h"
+
+#include <time.h>
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/log/Log.hpp>
+#include <spdlog/spdlog.h>
+
+namespace quad::dds {
+
+void Wakeup::notify() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_ = true;
+  }
+  cv_.notify_one();
+}
+
+bool Wakeup::wait_for(std::chrono::microseconds timeout) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  const bool woke = cv_.wait_for(lock, timeout, [this] { return pending_; });
+  pending_ = false;
+  return woke;
+}
+
+void EndpointListener::poke() {
+  if (wakeup_) wakeup_->notify();
+}
+
+void EndpointListener::on_data_available(fdds::DataReader*) { poke(); }
+
+void EndpointListener::on_subscription_matched(fdds::DataReader*,
+                                               const fdds::SubscriptionMatchedStatus& s) {
+  status.matched = s.current_count;
+  spdlog::debug("{}: reader matched {} writer(s)", topic_, s.current_count);
+  poke();
+}
+
+void EndpointListener::on_requested_deadline_missed(fdds::DataReader*,
+                                                    const fdds::RequestedDeadlineMissedStatus&) {
+  ++status.deadline_missed;
+  poke();
+}
+
+void EndpointListener::on_liveliness_changed(fdds::DataReader*,
+                                             const fdds::LivelinessChangedStatus& s) {
+  status.alive_writers = s.alive_count;
+  if (s.not_alive_count_change > 0) {
+    status.liveliness_lost += s.not_alive_count_change;
+    spdlog::warn("{}: {} writer(s) lost liveliness ({} alive)", topic_, s.not_alive_count_change,
+                 s.alive_count);
+  }
+  poke();
+}
+
+void EndpointListener::on_requested_incompatible_qos(fdds::DataReader*,
+                                                     const fdds::RequestedIncompatibleQosStatus& s) {
+  ++status.incompatible_qos;
+  spdlog::error("{}: a writer offers incompatible QoS (policy id {})", topic_, s.last_policy_id);
+}
+
+void EndpointListener::on_publication_matched(fdds::DataWriter*,
+                                              const fdds::PublicationMatchedStatus& s) {
+  status.matched = s.current_count;
+  spdlog::debug("{}: writer matched {} reader(s)", topic_, s.current_count);
+  poke();
+}
+
+void EndpointListener::on_offered_deadline_missed(fdds::DataWriter*,
+                                                  const fdds::OfferedDeadlineMissedStatus&) {
+  ++status.deadline_missed;
+}
+
+void EndpointListener::on_offered_incompatible_qos(fdds::DataWriter*,
+                                                   const fdds::OfferedIncompatibleQosStatus& s) {
+  ++status.incompatible_qos;
+  spdlog::error("{}: a reader requests incompatible QoS (policy id {})", topic_, s.last_policy_id);
+}
+
+Node::Node(const NodeOptions& options) : options_(options) {
+  // Fast DDS's own log goes to stderr at warning level; ours is spdlog.
+  fdds::Log::SetVerbosity(fdds::Log::Warning);
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  if (!std::filesystem::is_regular_file(options.qos_file))
+    throw DdsError(options.qos_file.string() + ": QoS profile file not found");
+  if (factory->load_XML_profiles_file(options.qos_file.string()) != 0)
+    throw DdsError(options.qos_file.string() +
+                   ": not a valid Fast DDS XML profile file (see the Fast DDS log above)");
+  fdds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile(options.participant_profile, qos) != 0)
+    throw DdsError(options.qos_file.string() + ": no participant profile '" +
+                   options.participant_profile + "'");
+  qos.name(options.name);
+  participant_ = factory->create_participant(options.domain, qos);
+  if (!participant_)
+    throw DdsError("cannot create a DDS participant on domain " + std::to_string(options.domain));
+  publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  if (!publisher_ || !subscriber_) throw DdsError("cannot create a publisher or subscriber");
+}
+
+Node::~Node() {
+  if (participant_) {
+    participant_->delete_contained_entities();
+    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  }
+}
+
+fdds::Topic* Node::topic(const std::string& name, fdds::TypeSupport type) {
+  if (auto* d = participant_->lookup_topicdescription(name)) return dynamic_cast<fdds::Topic*>(d);
+  type.register_type(participant_);
+  fdds::Topic* t = participant_->create_topic(name, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  if (!t) throw DdsError("cannot create topic '" + name + "'");
+  return t;
+}
+
+fdds::DataWriter* Node::make_writer(fdds::Topic* t, const std::string& profile,
+                                    EndpointListener* l, double deadline_s) {
+  fdds::DataWriterQos qos;
+  if (publisher_->get_datawriter_qos_from_profile(profile, qos) != 0)
+    throw DdsError(options_.qos_file.string() + ": no data_writer profile '" + profile + "'");
+  if (deadline_s > 0.0) qos.deadline().period = eprosima::fastrtps::Duration_t(deadline_s);
+  fdds::DataWriter* w = publisher_->create_datawriter(t, qos, l, fdds::StatusMask::all());
+  if (!w)
+    throw DdsError("cannot create a writer on '" + t->get_name() + "' with profile '" + profile +
+                   "' (inconsistent QoS? see the Fast DDS log above)");
+  return w;
+}
+
+fdds::DataReader* Node::make_reader(fdds::Topic* t, const std::string& profile,
+                                    EndpointListener* l, double deadline_s) {
+  fdds::DataReaderQos qos;
+  if (subscriber_->get_datareader_qos_from_profile(profile, qos) != 0)
+    throw DdsError(options_.qos_file.string() + ": no data_reader profile '" + profile + "'");
+  if (deadline_s > 0.0) qos.deadline().period = eprosima::fastrtps::Duration_t(deadline_s);
+  fdds::DataReader* r = subscriber_->create_datareader(t, qos, l, fdds::StatusMask::all());
+  if (!r)
+    throw DdsError("cannot create a reader on '" + t->get_name() + "' with profile '" + profile +
+                   "' (inconsistent QoS? see the Fast DDS log above)");
+  return r;
+}
+
+long long now_ns() {
+  timespec ts;
+  clock_gettime(CLOCK_REALTIME, &ts);
+  return static_cast<long long>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
+}
+
+}  // namespace quad::dds

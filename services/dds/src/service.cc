@@ -1,0 +1,124 @@
+#include "quad/dds/service.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+
+#include <spdlog/spdlog.h>
+
+#include "quad/dds/node.h"
+#include "quad/scenario_loader.h"
+
+namespace quad::dds {
+namespace {
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_stop_signal(int) { g_stop = true; }
+
+}  // namespace
+
+void add_service_options(CLI::App& app, ServiceOptions& o) {
+  app.add_option("-s,--scenario", o.scenario, "scenario YAML file")->required();
+  app.add_option("-v,--vehicles", o.vehicles,
+                 "vehicles this process serves: all, or ids and ranges like 0,2,4-7")
+      ->capture_default_str();
+  app.add_option("-D,--domain", o.domain, "DDS domain id")
+      ->check(CLI::Range(0, 232))
+      ->capture_default_str();
+  app.add_option("-q,--qos", o.qos, "Fast DDS XML QoS profiles (default: quad_qos.xml beside "
+                                    "the executable)");
+  app.add_option("-m,--mode", o.mode, "lockstep or realtime")
+      ->check(CLI::IsMember({"lockstep", "realtime"}))
+      ->capture_default_str();
+  app.add_option("-l,--log-level", o.log_level, "trace, debug, info, warn, error, off")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}))
+      ->capture_default_str();
+}
+
+std::vector<int> parse_vehicle_list(const std::string& text, const Scenario& s) {
+  std::set<int> known, chosen;
+  for (const auto& v : s.vehicles) known.insert(v.id);
+  if (text == "all") return {known.begin(), known.end()};
+  std::size_t pos = 0;
+  while (pos <= text.size()) {
+    const std::size_t comma = text.find(',', pos);
+    const std::string item = text.substr(pos, comma == std::string::npos ? comma : comma - pos);
+    int a = -1, b = -1;
+    char extra = 0;
+    const int n = std::sscanf(item.c_str(), "%d-%d%c", &a, &b, &extra);
+    if (n == 1) b = a;
+    if ((n != 1 && n != 2) || a < 0 || b < a)
+      throw ConfigError("--vehicles '" + text + "': '" + item +
+                        "' is not an id or a range a-b (a <= b)");
+    for (int id = a; id <= b; ++id) {
+      if (!known.count(id))
+        throw ConfigError("--vehicles '" + text + "': vehicle " + std::to_string(id) +
+                          " is not in the scenario");
+      chosen.insert(id);
+    }
+    if (comma == std::string::npos) break;
+    pos = comma + 1;
+  }
+  return {chosen.begin(), chosen.end()};
+}
+
+std::filesystem::path default_qos_file() {
+  char buf[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
+  if (n <= 0) return "quad_qos.xml";
+  buf[n] = '\0';
+  return std::filesystem::path(buf).parent_path() / "quad_qos.xml";
+}
+
+ServiceSetup load_setup(const ServiceOptions& o) {
+  spdlog::set_level(spdlog::level::from_str(o.log_level));
+  ServiceSetup s;
+  s.scenario = load_scenario(o.scenario);
+  s.mode = o.mode == "realtime" ? Mode::Realtime : Mode::Lockstep;
+  for (int id : parse_vehicle_list(o.vehicles, s.scenario))
+    for (const auto& v : s.scenario.vehicles)
+      if (v.id == id) s.vehicles.push_back(v);
+  s.control_dt = s.scenario.control_dt(s.mode);
+  s.last_step = s.scenario.control_steps(s.mode);
+  s.qos_file = o.qos.empty() ? default_qos_file() : o.qos;
+  if (!std::filesystem::is_regular_file(s.qos_file))
+    throw ConfigError(s.qos_file.string() + ": QoS profile file not found (--qos)");
+  return s;
+}
+
+std::string profile(Mode mode, const std::string& topic_class, bool writer) {
+  const std::string end = writer ? "_writer" : "_reader";
+  if (topic_class == "config") return "config" + end;
+  return std::string(mode == Mode::Lockstep ? "lockstep_" : "realtime_") + topic_class + end;
+}
+
+void install_stop_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+bool stop_requested() { return g_stop.load(); }
+
+int run_process(const char* name, const std::function<int()>& body) {
+  spdlog::set_pattern(std::string("[%H:%M:%S.%e] [") + name + "] [%^%l%$] %v");
+  install_stop_handlers();
+  try {
+    return body();
+  } catch (const ScenarioError& e) {
+    spdlog::error("{}", e.what());
+  } catch (const ConfigError& e) {
+    spdlog::error("{}", e.what());
+  } catch (const DdsError& e) {
+    spdlog::error("{}", e.what());
+  } catch (const std::exception& e) {
+    spdlog::error("failed: {}", e.what());
+    return 1;
+  }
+  return 2;
+}
+
+}  // namespace quad::dds

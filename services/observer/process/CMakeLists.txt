@@ -1,0 +1,1 @@
+quad_process(quad_observer SOURCES observer_main.cc)

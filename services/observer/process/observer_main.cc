@@ -1,0 +1,148 @@
+// quad_observer: the Luenberger observer of eq. (4) as a DDS service, for a set of vehicles.
+//
+// Inputs:  measurement (p, Q of step k), actuator (the thrust applied at step k).
+// Outputs: estimate (p_hat, v_hat of step k and the derivative terms the position loop needs).
+// Lock-step: estimate_k on measurement_k; advance to k+1 on actuator_k (vehicle_loop.h, steps
+// 2 and 5). Samples come from two writers, so measurement_{k+1} may be taken before
+// actuator_k: inputs wait in a per-vehicle inbox and are used in step order. Real time: the same on arrival; when an actuator sample is missing, the next
+// measurement advances the state with the last thrust over the elapsed time.
+#include <map>
+#include <stdexcept>
+
+#include <spdlog/spdlog.h>
+
+#include "QuadPubSubTypes.h"
+#include "quad/dds/codec.h"
+#include "quad/dds/main_loop.h"
+#include "quad/dds/topics.h"
+
+using namespace quad;
+using namespace quad::dds;
+
+namespace {
+
+struct Vehicle {
+  explicit Vehicle(const Observer& o) : observer(o) {}
+  Observer observer;
+  long next = 0;                 // lock-step: the step expected next
+  long meas_step = -1;           // step of the held measurement (-1: none)
+  bool pending = false;          // held measurement not yet used to advance the state
+  RigidBodyState meas;
+  double last_thrust = 0.0;      // [N]
+  bool done = false;
+  std::map<long, RigidBodyState> early_meas;   // lock-step inbox, by step
+  std::map<long, double> early_thrust;         // lock-step inbox, by step [N]
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"quad_observer: Luenberger observer of eq. (4) over DDS (estimate from "
+               "measurement and actuator)."};
+  ServiceOptions opt;
+  add_service_options(app, opt);
+  CLI11_PARSE(app, argc, argv);
+  return run_process("observer", [&] {
+    const ServiceSetup S = load_setup(opt);
+    const double deadline = S.mode == Mode::Realtime
+                                ? S.scenario.realtime.deadline_periods * S.control_dt
+                                : 0.0;
+    Node node({opt.domain, S.qos_file, "quad_participant", "observer"});
+    auto measurement = node.reader<quad_msgs::Measurement, quad_msgs::MeasurementPubSubType>(
+        topics::kMeasurement, profile(S.mode, "loop", false), deadline);
+    auto actuator = node.reader<quad_msgs::Actuator, quad_msgs::ActuatorPubSubType>(
+        topics::kActuator, profile(S.mode, "actuator", false), deadline);
+    auto estimate = node.writer<quad_msgs::Estimate, quad_msgs::EstimatePubSubType>(
+        topics::kEstimate, profile(S.mode, "loop", true), deadline);
+
+    std::map<unsigned, Vehicle> vehicles;
+    for (const auto& v : S.vehicles)
+      vehicles.emplace(v.id, Vehicle(Observer(v.observer, v.observer_initial)));
+    std::size_t done = 0;
+    const bool lockstep = S.mode == Mode::Lockstep;
+    spdlog::info("serving {} vehicle(s), {} mode, dt {} s", vehicles.size(),
+                 lockstep ? "lock-step" : "real-time", S.control_dt);
+
+    const auto advance = [&](Vehicle& v, double thrust, double dt) {
+      v.observer.update(v.meas.p_W, rotation(v.meas.Q_WB), thrust, dt);
+      v.pending = false;
+    };
+
+    const auto publish_estimate = [&](unsigned id, Vehicle& v, long k, const RigidBodyState& x) {
+      v.meas = x;
+      v.meas_step = k;
+      v.pending = true;
+      estimate.write(to_estimate({id, k, static_cast<double>(k) * S.control_dt},
+                                 v.observer.output(x.p_W, rotation(x.Q_WB))));
+    };
+    const auto mark_done = [&](Vehicle& v, long k) {
+      if (!v.done && k >= S.last_step) {
+        v.done = true;
+        ++done;
+      }
+    };
+    // Lock-step: use the inbox in step order: measurement_k, then actuator_k, then k+1.
+    const auto run_inbox = [&](unsigned id, Vehicle& v) {
+      while (true) {
+        if (!v.pending) {
+          auto m = v.early_meas.find(v.next);
+          if (m == v.early_meas.end()) return;
+          publish_estimate(id, v, v.next, m->second);
+          v.early_meas.erase(m);
+        }
+        auto a = v.early_thrust.find(v.next);
+        if (a == v.early_thrust.end()) return;
+        advance(v, a->second, S.control_dt);
+        v.early_thrust.erase(a);
+        mark_done(v, v.next);
+        ++v.next;
+      }
+    };
+    const auto lockstep_guard = [&](unsigned id, const Vehicle& v, long k, const char* what) {
+      if (k > v.next + 1)
+        throw std::runtime_error("vehicle " + std::to_string(id) + ": " + what + " step " +
+                                 std::to_string(k) + " while at step " + std::to_string(v.next));
+    };
+
+    const bool finished = run_until_done(node, [&] {
+      quad_msgs::Measurement m;
+      while (measurement.take(m)) {
+        auto it = vehicles.find(m.vehicle_id());
+        if (it == vehicles.end()) continue;
+        Vehicle& v = it->second;
+        const long k = static_cast<long>(m.header().step());
+        if (lockstep) {
+          if (k < v.next || (k == v.next && v.pending)) continue;  // replayed
+          lockstep_guard(m.vehicle_id(), v, k, "measurement");
+          v.early_meas.emplace(k, from_measurement(m));
+          run_inbox(m.vehicle_id(), v);
+        } else {
+          if (k <= v.meas_step) continue;  // old
+          if (v.pending) advance(v, v.last_thrust, (k - v.meas_step) * S.control_dt);
+          publish_estimate(m.vehicle_id(), v, k, from_measurement(m));
+        }
+      }
+      quad_msgs::Actuator a;
+      while (actuator.take(a)) {
+        auto it = vehicles.find(a.vehicle_id());
+        if (it == vehicles.end()) continue;
+        Vehicle& v = it->second;
+        const long k = static_cast<long>(a.header().step());
+        if (lockstep) {
+          if (k < v.next) continue;  // replayed
+          lockstep_guard(a.vehicle_id(), v, k, "actuator");
+          v.early_thrust.emplace(k, a.thrust());
+          run_inbox(a.vehicle_id(), v);
+        } else {
+          if (k == v.meas_step && v.pending) advance(v, a.thrust(), S.control_dt);
+          v.last_thrust = a.thrust();
+          mark_done(v, k);
+        }
+      }
+      return done == vehicles.size();
+    });
+    estimate.wait_for_acks(std::chrono::milliseconds(2000));
+    spdlog::info("{} ({} vehicle(s) done)", finished ? "finished" : "stopped", done);
+    return 0;
+  });
+}

@@ -1,0 +1,1 @@
+quad_process(quad_position SOURCES position_main.cc)

@@ -1,0 +1,125 @@
+// quad_position: the position (outer-loop) controller, eqs. (7)-(11), as a DDS service.
+//
+// Inputs:  estimate (step k), mission (the vehicle's trajectory; by durability, so a late
+//          joiner gets it).
+// Outputs: attitude_setpoint (T, Q_d, w_d, w_d_dot, p_d, v_d of step k).
+// Parameters: the scenario's gains and limits; the trajectory comes from the mission topic.
+#include <map>
+#include <optional>
+
+#include <spdlog/spdlog.h>
+
+#include "QuadPubSubTypes.h"
+#include "quad/dds/codec.h"
+#include "quad/dds/main_loop.h"
+#include "quad/dds/topics.h"
+
+using namespace quad;
+using namespace quad::dds;
+
+namespace {
+
+struct Vehicle {
+  explicit Vehicle(const PositionController& c) : controller(c) {}
+  PositionController controller;
+  std::optional<TrajectorySpec> trajectory;      // from the mission topic
+  std::optional<quad_msgs::Estimate> held;       // lock-step: waiting for the mission
+  long next = 0;                                 // lock-step: step expected next
+  long last = -1;                                // last step computed
+  bool done = false;
+};
+
+// A mission sample's trajectory, if it is one this build knows and its numbers are valid.
+std::optional<TrajectorySpec> valid_trajectory(const quad_msgs::Mission& m) {
+  if (m.kind() > static_cast<unsigned>(TrajectoryKind::FigureEight)) return std::nullopt;
+  TrajectorySpec s = from_mission(m);
+  if (!s.check().empty()) return std::nullopt;
+  return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"quad_position: position (outer-loop) controller of eqs. (7)-(11) over DDS "
+               "(attitude setpoint from estimate and mission)."};
+  ServiceOptions opt;
+  add_service_options(app, opt);
+  CLI11_PARSE(app, argc, argv);
+  return run_process("position", [&] {
+    const ServiceSetup S = load_setup(opt);
+    const double deadline = S.mode == Mode::Realtime
+                                ? S.scenario.realtime.deadline_periods * S.control_dt
+                                : 0.0;
+    Node node({opt.domain, S.qos_file, "quad_participant", "position"});
+    auto estimate = node.reader<quad_msgs::Estimate, quad_msgs::EstimatePubSubType>(
+        topics::kEstimate, profile(S.mode, "loop", false), deadline);
+    auto mission = node.reader<quad_msgs::Mission, quad_msgs::MissionPubSubType>(
+        topics::kMission, profile(S.mode, "config", false));
+    auto setpoint = node.writer<quad_msgs::AttitudeSetpoint, quad_msgs::AttitudeSetpointPubSubType>(
+        topics::kAttitudeSetpoint, profile(S.mode, "loop", true), deadline);
+
+    std::map<unsigned, Vehicle> vehicles;
+    for (const auto& v : S.vehicles) vehicles.emplace(v.id, Vehicle(PositionController(v.position)));
+    const bool lockstep = S.mode == Mode::Lockstep;
+    std::size_t done = 0;
+    spdlog::info("serving {} vehicle(s), {} mode, dt {} s; waiting for missions", vehicles.size(),
+                 lockstep ? "lock-step" : "real-time", S.control_dt);
+
+    const auto compute = [&](Vehicle& v, const quad_msgs::Estimate& e) {
+      const long k = static_cast<long>(e.header().step());
+      const double t = e.header().t();
+      const double dt = (lockstep || v.last < 0) ? S.control_dt : (k - v.last) * S.control_dt;
+      const TrajectorySample ref = evaluate(*v.trajectory, t);
+      const PositionOutput out = v.controller.update({from_estimate(e), ref}, dt);
+      setpoint.write(to_setpoint({e.vehicle_id(), k, t}, out, ref));
+      v.last = k;
+      v.next = k + 1;
+      if (!v.done && k >= S.last_step) {
+        v.done = true;
+        ++done;
+      }
+    };
+
+    const bool finished = run_until_done(node, [&] {
+      quad_msgs::Mission m;
+      while (mission.take(m)) {
+        auto it = vehicles.find(m.vehicle_id());
+        if (it == vehicles.end()) continue;
+        const auto spec = valid_trajectory(m);
+        if (!spec) {
+          spdlog::error("vehicle {}: mission rejected (unknown kind {} or invalid numbers)",
+                        m.vehicle_id(), m.kind());
+          continue;
+        }
+        if (!it->second.trajectory) spdlog::info("vehicle {}: mission received", m.vehicle_id());
+        it->second.trajectory = spec;
+        if (it->second.held) {
+          const quad_msgs::Estimate e = *it->second.held;
+          it->second.held.reset();
+          compute(it->second, e);
+        }
+      }
+      quad_msgs::Estimate e;
+      while (estimate.take(e)) {
+        auto it = vehicles.find(e.vehicle_id());
+        if (it == vehicles.end()) continue;
+        Vehicle& v = it->second;
+        const long k = static_cast<long>(e.header().step());
+        if (k < v.next || (v.held && static_cast<long>(v.held->header().step()) == k)) continue;
+        if (lockstep && k > v.next)
+          throw std::runtime_error("vehicle " + std::to_string(e.vehicle_id()) +
+                                   ": estimate step " + std::to_string(k) + ", expected " +
+                                   std::to_string(v.next));
+        if (!v.trajectory) {
+          v.held = e;  // no mission yet: keep the newest estimate
+          continue;
+        }
+        compute(v, e);
+      }
+      return done == vehicles.size();
+    });
+    setpoint.wait_for_acks(std::chrono::milliseconds(2000));
+    spdlog::info("{} ({} vehicle(s) done)", finished ? "finished" : "stopped", done);
+    return 0;
+  });
+}
