@@ -17,8 +17,27 @@
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
+    <transport_descriptors>
+      <!-- Shared memory within a host (a 2 MiB segment: the 512 KiB default overflows during
+           discovery bursts of a fleet) and UDP across hosts. -->
+      <transport_descriptor>
+        <transport_id>quad_shm</transport_id>
+        <type>SHM</type>
+        <segment_size>2097152</segment_size>
+      </transport_descriptor>
+      <transport_descriptor>
+        <transport_id>quad_udp</transport_id>
+        <type>UDPv4</type>
+      </transport_descriptor>
+    </transport_descriptors>
+
     <participant profile_name="quad_participant">
       <rtps>
+        <userTransports>
+          <transport_id>quad_shm</transport_id>
+          <transport_id>quad_udp</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
         <builtin>
           <discovery_config>
             <!-- remote participants are dropped 2 s after their last announcement (default 20 s) -->

@@ -137,8 +137,10 @@ int main(int argc, char** argv) {
                   {S.scenario.name, lockstep ? "lockstep" : "realtime", S.control_dt, S.last_step,
                    wall},
                   summaries);
-    spdlog::info("{}: {} vehicle(s) complete, {} incomplete step(s) dropped, {:.2f} s; wrote {}",
-                 finished ? "finished" : "stopped", done, dropped, wall, out_dir.string());
+    spdlog::info("{}: {} vehicle(s) complete, {} incomplete step(s) dropped, {:.2f} s; wrote {}; "
+                 "status: {}",
+                 finished ? "finished" : "stopped", done, dropped, wall, out_dir.string(),
+                 node.status_report());
     return 0;
   });
 }

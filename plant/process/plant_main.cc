@@ -8,9 +8,13 @@
 // until its first command arrives.
 // Start: waits until the expected readers and writers have matched (--expect-*), so that no
 // reader misses step 0.
+#include <algorithm>
+#include <cstdio>
+#include <array>
 #include <chrono>
 #include <map>
 #include <thread>
+#include <vector>
 
 #include <spdlog/spdlog.h>
 
@@ -33,7 +37,19 @@ struct Vehicle {
   RigidBodyInput u;              // held command
   long u_step = -1;
   bool done = false;
+  std::array<long long, 64> sent_ns{};  // send time of the measurement of step k, at k % 64
 };
+
+// p50, p99 and max of the loop latencies [us], as a log line.
+std::string latency_report(std::vector<double> us) {
+  if (us.empty()) return "no samples";
+  std::sort(us.begin(), us.end());
+  const auto q = [&](double f) { return us[static_cast<std::size_t>(f * (us.size() - 1))]; };
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "p50 %.0f us, p99 %.0f us, max %.0f us over %zu", q(0.5),
+                q(0.99), us.back(), us.size());
+  return buf;
+}
 
 }  // namespace
 
@@ -93,11 +109,16 @@ int main(int argc, char** argv) {
     }
     spdlog::info("matched; {} mode, {} steps of {} s", lockstep ? "lock-step" : "real-time",
                  S.last_step, S.control_dt);
+    const auto t_run = std::chrono::steady_clock::now();
 
-    const auto publish = [&](unsigned id, const Vehicle& v) {
+    std::vector<double> latency_us;  // measurement sent -> its actuator command in
+    latency_us.reserve(static_cast<std::size_t>(S.last_step + 1) * vehicles.size());
+    const auto publish = [&](unsigned id, Vehicle& v) {
       const Stamp s{id, v.k, static_cast<double>(v.k) * S.control_dt};
       truth.write(to_truth(s, v.x));
-      measurement.write(to_measurement(s, v.x));
+      const quad_msgs::Measurement m = to_measurement(s, v.x);
+      v.sent_ns[static_cast<std::size_t>(v.k % 64)] = m.header().send_time_ns();
+      measurement.write(m);
     };
     std::size_t done = 0;
     const auto take_commands = [&](bool strict) {
@@ -113,6 +134,12 @@ int main(int argc, char** argv) {
                                    ": actuator step " + std::to_string(k) + " at plant step " +
                                    std::to_string(v.k));
         v.u = {a.thrust(), Vec3(a.tau_B()[0], a.tau_B()[1], a.tau_B()[2])};
+        if (v.k - k < 64) {
+          const double us =
+              1e-3 * static_cast<double>(now_ns() - v.sent_ns[static_cast<std::size_t>(k % 64)]);
+          latency_us.push_back(us);
+          if (us > 2000.0) spdlog::debug("vehicle {}: step {} command after {:.0f} us", a.vehicle_id(), k, us);
+        }
         v.u_step = k;
         v.commanded = true;
       }
@@ -148,9 +175,17 @@ int main(int argc, char** argv) {
       for (long k = 1; k <= S.last_step && !stop_requested(); ++k) {
         for (long i = 0; i < substeps; ++i) {
           next += period;
-          std::this_thread::sleep_until(next);
-          if (std::chrono::steady_clock::now() - next > period) ++overruns;
-          take_commands(false);
+          // Wait for the physics tick, taking commands the moment they arrive (their latency
+          // is measured on arrival); they act from this tick on (zero-order hold).
+          while (true) {
+            take_commands(false);
+            const auto now = std::chrono::steady_clock::now();
+            if (now >= next) {
+              if (now - next > period) ++overruns;
+              break;
+            }
+            node.wakeup().wait_for(std::chrono::duration_cast<std::chrono::microseconds>(next - now));
+          }
           for (auto& [id, v] : vehicles)
             if (v.commanded) v.x = v.body.step(v.x, v.u, h);
         }
@@ -166,7 +201,12 @@ int main(int argc, char** argv) {
     }
     measurement.wait_for_acks(std::chrono::milliseconds(2000));
     truth.wait_for_acks(std::chrono::milliseconds(2000));
-    spdlog::info("{}", finished ? "finished" : "stopped");
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t_run).count();
+    spdlog::info("{} {} steps in {:.3f} s ({:.0f} steps/s); loop latency {}; status: {}",
+                 finished ? "finished" : "stopped", S.last_step, wall,
+                 static_cast<double>(S.last_step) / wall, latency_report(latency_us),
+                 node.status_report());
     return 0;
   });
 }

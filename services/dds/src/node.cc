@@ -23,11 +23,36 @@ bool Wakeup::wait_for(std::chrono::microseconds timeout) {
   return woke;
 }
 
+void Dispatcher::set(std::function<bool()> handler) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  handler_ = std::move(handler);
+  has_handler_ = static_cast<bool>(handler_);
+}
+
+bool Dispatcher::run(bool wait) {
+  pending_ = true;
+  while (pending_ && !done_) {
+    std::unique_lock<std::mutex> lock(mutex_, std::defer_lock);
+    if (wait) {
+      lock.lock();
+    } else if (!lock.try_lock()) {
+      return done_;  // the thread inside sees pending_ once it leaves
+    }
+    pending_ = false;
+    if (handler_ && handler_()) done_ = true;
+  }
+  return done_;
+}
+
 void EndpointListener::poke() {
   if (wakeup_) wakeup_->notify();
 }
 
-void EndpointListener::on_data_available(fdds::DataReader*) { poke(); }
+void EndpointListener::on_data_available(fdds::DataReader*) {
+  // With a handler the data is dealt with here; the main loop only needs to hear of the end.
+  // Without one, the main loop takes it.
+  if (!dispatcher_ || !dispatcher_->has_handler() || dispatcher_->run()) poke();
+}
 
 void EndpointListener::on_subscription_matched(fdds::DataReader*,
                                                const fdds::SubscriptionMatchedStatus& s) {
@@ -138,6 +163,17 @@ fdds::DataReader* Node::make_reader(fdds::Topic* t, const std::string& profile,
     throw DdsError("cannot create a reader on '" + t->get_name() + "' with profile '" + profile +
                    "' (inconsistent QoS? see the Fast DDS log above)");
   return r;
+}
+
+std::string Node::status_report() const {
+  long deadline = 0, lost = 0, incompatible = 0;
+  for (const auto& l : listeners_) {
+    deadline += l->status.deadline_missed;
+    lost += l->status.liveliness_lost;
+    incompatible += l->status.incompatible_qos;
+  }
+  return "deadline_missed=" + std::to_string(deadline) + " liveliness_lost=" +
+         std::to_string(lost) + " incompatible_qos=" + std::to_string(incompatible);
 }
 
 long long now_ns() {

@@ -119,7 +119,8 @@ int main(int argc, char** argv) {
       return done == vehicles.size();
     });
     setpoint.wait_for_acks(std::chrono::milliseconds(2000));
-    spdlog::info("{} ({} vehicle(s) done)", finished ? "finished" : "stopped", done);
+    spdlog::info("{} ({} vehicle(s) done); status: {}", finished ? "finished" : "stopped", done,
+                 node.status_report());
     return 0;
   });
 }

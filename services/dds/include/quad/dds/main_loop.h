@@ -1,5 +1,6 @@
-// The main loop of a service: wait for data (or a 50 ms tick), let the service drain its
-// readers, stop when it says it is done or on SIGINT/SIGTERM.
+// The main loop of a service: the service's step (drain the readers, act) runs as the node's
+// handler, on the DDS thread that delivers data, and every 50 ms from here; the loop ends when
+// the step says the process is done, or on SIGINT/SIGTERM.
 #pragma once
 
 #include <chrono>
@@ -13,11 +14,14 @@ namespace quad::dds {
 // Calls step() after each wakeup until it returns true (done) or a stop signal arrives;
 // returns true when done, false when stopped.
 inline bool run_until_done(Node& node, const std::function<bool()>& step) {
+  node.dispatcher().set(step);
+  bool done = false;
   while (!stop_requested()) {
-    if (step()) return true;
+    if ((done = node.dispatcher().run(true))) break;
     node.wakeup().wait_for(std::chrono::milliseconds(50));
   }
-  return false;
+  node.dispatcher().clear();
+  return done;
 }
 
 }  // namespace quad::dds

@@ -1,17 +1,20 @@
 // One DDS participant per process, and typed writers and readers on it, with every QoS taken
 // from the named profiles of an XML file (deploy/qos/quad_qos.xml); the code names profiles,
-// never QoS values. Readers wake one Wakeup that the process's main loop waits on, so all the
-// process's state is touched by one thread.
+// never QoS values. A process's state is touched only by its handler, which runs under one
+// mutex: on the DDS thread that delivered the data (no hand-off to another thread, so a hop
+// costs one wake-up), and once from the main loop; readers also wake the main loop.
 #pragma once
 
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
@@ -55,9 +58,30 @@ struct EndpointStatus {
   std::atomic<long> incompatible_qos{0};
 };
 
+// The process's data handler, run by whichever thread has new data, one at a time. A DDS
+// thread never waits for the handler (it holds its reader's lock, which the handler may need):
+// it marks data pending and leaves if another thread is in; that thread runs the handler again
+// before it leaves. Returns true once the handler said the process is done.
+class Dispatcher {
+ public:
+  void set(std::function<bool()> handler);
+  void clear() { set(nullptr); }
+  // Runs the handler now or makes the running thread run it again; `wait` blocks for the lock
+  // instead (the main loop, which holds no DDS lock).
+  bool run(bool wait = false);
+  bool has_handler() const { return has_handler_; }
+  bool done() const { return done_; }
+
+ private:
+  std::mutex mutex_;
+  std::function<bool()> handler_;
+  std::atomic<bool> has_handler_{false}, pending_{false}, done_{false};
+};
+
 class EndpointListener : public fdds::DataReaderListener, public fdds::DataWriterListener {
  public:
-  EndpointListener(std::string topic, Wakeup* wakeup) : topic_(std::move(topic)), wakeup_(wakeup) {}
+  EndpointListener(std::string topic, Wakeup* wakeup, Dispatcher* dispatcher)
+      : topic_(std::move(topic)), wakeup_(wakeup), dispatcher_(dispatcher) {}
   EndpointStatus status;
 
   void on_data_available(fdds::DataReader*) override;
@@ -76,6 +100,7 @@ class EndpointListener : public fdds::DataReaderListener, public fdds::DataWrite
   void poke();
   std::string topic_;
   Wakeup* wakeup_;
+  Dispatcher* dispatcher_;
 };
 
 struct NodeOptions {
@@ -135,13 +160,19 @@ class Node {
   Node& operator=(const Node&) = delete;
 
   Wakeup& wakeup() { return wakeup_; }
+  Dispatcher& dispatcher() { return dispatcher_; }
+
+  // "deadline_missed=N liveliness_lost=N incompatible_qos=N", summed over every endpoint:
+  // the line each process logs at exit, which tests and the launcher read.
+  std::string status_report() const;
 
   // `deadline_s` > 0 replaces the profile's deadline period [s]: it is a number of control
   // periods, and the control period is scenario data, so it cannot live in the XML.
   template <typename Msg, typename PubSubType>
   Writer<Msg> writer(const std::string& topic, const std::string& profile,
                      double deadline_s = 0.0) {
-    auto l = std::make_shared<EndpointListener>(topic, &wakeup_);
+    auto l = std::make_shared<EndpointListener>(topic, &wakeup_, &dispatcher_);
+    listeners_.push_back(l);
     fdds::DataWriter* w = make_writer(topic_for<PubSubType>(topic), profile, l.get(), deadline_s);
     return Writer<Msg>(w, l);
   }
@@ -149,7 +180,8 @@ class Node {
   template <typename Msg, typename PubSubType>
   Reader<Msg> reader(const std::string& topic, const std::string& profile,
                      double deadline_s = 0.0) {
-    auto l = std::make_shared<EndpointListener>(topic, &wakeup_);
+    auto l = std::make_shared<EndpointListener>(topic, &wakeup_, &dispatcher_);
+    listeners_.push_back(l);
     fdds::DataReader* r = make_reader(topic_for<PubSubType>(topic), profile, l.get(), deadline_s);
     return Reader<Msg>(r, l);
   }
@@ -167,6 +199,8 @@ class Node {
 
   NodeOptions options_;
   Wakeup wakeup_;
+  Dispatcher dispatcher_;
+  std::vector<std::shared_ptr<EndpointListener>> listeners_;
   fdds::DomainParticipant* participant_ = nullptr;
   fdds::Publisher* publisher_ = nullptr;
   fdds::Subscriber* subscriber_ = nullptr;
