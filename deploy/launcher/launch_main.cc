@@ -135,7 +135,14 @@ int main(int argc, char** argv) {
       c.start_delay_s = delay.count(role) ? delay[role] : 0.0;
       children.push_back(c);
     };
-    add("recorder", 0, ids, {"--out", out_dir.string(), "--decimate", std::to_string(decimate)});
+    // The recorder subscribes to truth once it sees every service's writers (those not started
+    // late); the plants wait for that truth reader.
+    const auto on_time = [&](const char* role) { return delay.count(role) ? 0 : 1; };
+    const int service_writers =
+        (on_time("observer") && on_time("position") && on_time("attitude")) ? G : 0;
+    add("recorder", 0, ids,
+        {"--out", out_dir.string(), "--decimate", std::to_string(decimate), "--expect-writers",
+         std::to_string(service_writers), "--match-timeout", "60"});
     for (std::size_t g = 0; g < groups.size(); ++g) {
       add("observer", g, groups[g], {});
       add("position", g, groups[g], {});
@@ -144,13 +151,12 @@ int main(int argc, char** argv) {
     // Every plant waits for all measurement readers (observers, attitude controllers), the
     // recorder's truth reader and all actuator writers, so that no one misses
     // step 0. A role started late is not waited for: it catches up from the durable history.
-    const auto present = [&](const char* role, int count) { return delay.count(role) ? 0 : count; };
-    const int readers = present("observer", G) + present("attitude", G);
+    const int readers = on_time("observer") * G + on_time("attitude") * G;
     for (std::size_t g = 0; g < groups.size(); ++g)
       add("plant", g, groups[g],
           {"--expect-readers", std::to_string(readers), "--expect-monitors",
-           std::to_string(present("recorder", 1)), "--expect-controllers",
-           std::to_string(present("attitude", G)), "--match-timeout", "60"});
+           std::to_string(on_time("recorder")), "--expect-controllers",
+           std::to_string(on_time("attitude") * G), "--match-timeout", "60"});
     spdlog::info("scenario '{}': {} vehicle(s) in {} group(s), {} mode, domain {}; {} processes",
                  scenario.name, ids.size(), G, mode, domain, children.size());
 
@@ -172,7 +178,7 @@ int main(int argc, char** argv) {
           spdlog::info("started {} (pid {})", c.name, c.pid);
         }
       for (Child* c : reap(children)) {
-        if (exited_ok(*c) || (c->term_sent && WIFEXITED(c->status))) {
+        if (exited_ok(*c)) {
           spdlog::info("{} finished", c->name);
         } else {
           spdlog::error("{} {} (log: {})", c->name, describe_exit(c->status), c->log.string());

@@ -4,13 +4,19 @@
     <mode>_<class>_<writer|reader>, mode lockstep or realtime, class loop or actuator;
     config_<writer|reader> for the mission and control topics;
     quad_participant for every process's single DomainParticipant.
-  Lock-step loop topics: RELIABLE, KEEP_LAST 256 (the loop never runs more than one step ahead
-    of a reader in the loop; the depth lets a recorder lag without losing a step), and
-    TRANSIENT_LOCAL so a service that joins late gets the samples it missed.
+  Lock-step loop topics: RELIABLE, KEEP_LAST 1024 on writers (64 on readers, which take at
+    once: Fast DDS searches a reader's history linearly), TRANSIENT_LOCAL. The loop never runs
+    more than a step ahead of a reader in the loop; the writers' depth lets a reader outside it
+    (the recorder) lag by 1024 steps without losing one (if it lags more, it reports the lost
+    samples and fails: never a silent gap). TRANSIENT_LOCAL: a service that joins late gets
+    what it missed. (KEEP_ALL would hold the loop back instead, but Fast DDS 2.9 then blocks:
+    a durable KEEP_ALL history is never freed, and a volatile one frees only on heartbeats.)
   Real-time loop topics: BEST_EFFORT, KEEP_LAST 1, VOLATILE. Their deadline (per instance) is
     set by the code from the scenario: realtime.deadline_periods control periods.
-  All loop topics: AUTOMATIC liveliness with a 0.5 s lease, asserted every 0.1 s, so a dead
-    process is noticed in well under a second (Fast DDS's default is infinite).
+  Real-time loop topics: AUTOMATIC liveliness with a 0.5 s lease, asserted every 0.1 s, so a
+    dead process is noticed in well under a second (Fast DDS's default is infinite).
+  Lock-step loop topics: a 10 s lease, asserted every second: lock-step runs as fast as the CPU
+    allows, and a starved process must not be declared dead (its samples would be dropped).
   actuator: EXCLUSIVE ownership; the primary attitude controller writes with strength 10.
   max_instances 512 on every keyed topic (Fast DDS's default is 10). Data sharing off: samples
     go through the shared-memory or UDP transport.
@@ -51,33 +57,33 @@
     <!-- lock-step -->
     <data_writer profile_name="lockstep_loop_writer">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>1024</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>131072</max_samples>
+          <max_samples>524288</max_samples>
           <max_instances>512</max_instances>
-          <max_samples_per_instance>256</max_samples_per_instance>
-          <allocated_samples>4096</allocated_samples>
+          <max_samples_per_instance>1024</max_samples_per_instance>
+          <allocated_samples>64</allocated_samples>
         </resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE</kind></reliability>
+        <reliability><kind>RELIABLE</kind><max_blocking_time><sec>30</sec><nanosec>0</nanosec></max_blocking_time></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <liveliness>
           <kind>AUTOMATIC</kind>
-          <lease_duration><sec>0</sec><nanosec>500000000</nanosec></lease_duration>
-          <announcement_period><sec>0</sec><nanosec>100000000</nanosec></announcement_period>
+          <lease_duration><sec>10</sec><nanosec>0</nanosec></lease_duration>
+          <announcement_period><sec>1</sec><nanosec>0</nanosec></announcement_period>
         </liveliness>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_writer>
     <data_reader profile_name="lockstep_loop_reader">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>131072</max_samples>
+          <max_samples>32768</max_samples>
           <max_instances>512</max_instances>
-          <max_samples_per_instance>256</max_samples_per_instance>
-          <allocated_samples>4096</allocated_samples>
+          <max_samples_per_instance>64</max_samples_per_instance>
+          <allocated_samples>64</allocated_samples>
         </resourceLimitsQos>
       </topic>
       <qos>
@@ -85,28 +91,28 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <liveliness>
           <kind>AUTOMATIC</kind>
-          <lease_duration><sec>0</sec><nanosec>500000000</nanosec></lease_duration>
+          <lease_duration><sec>10</sec><nanosec>0</nanosec></lease_duration>
         </liveliness>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_reader>
     <data_writer profile_name="lockstep_actuator_writer">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>1024</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>131072</max_samples>
+          <max_samples>524288</max_samples>
           <max_instances>512</max_instances>
-          <max_samples_per_instance>256</max_samples_per_instance>
-          <allocated_samples>4096</allocated_samples>
+          <max_samples_per_instance>1024</max_samples_per_instance>
+          <allocated_samples>64</allocated_samples>
         </resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE</kind></reliability>
+        <reliability><kind>RELIABLE</kind><max_blocking_time><sec>30</sec><nanosec>0</nanosec></max_blocking_time></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <liveliness>
           <kind>AUTOMATIC</kind>
-          <lease_duration><sec>0</sec><nanosec>500000000</nanosec></lease_duration>
-          <announcement_period><sec>0</sec><nanosec>100000000</nanosec></announcement_period>
+          <lease_duration><sec>10</sec><nanosec>0</nanosec></lease_duration>
+          <announcement_period><sec>1</sec><nanosec>0</nanosec></announcement_period>
         </liveliness>
         <ownership><kind>EXCLUSIVE</kind></ownership>
         <ownershipStrength><value>10</value></ownershipStrength>
@@ -115,12 +121,12 @@
     </data_writer>
     <data_reader profile_name="lockstep_actuator_reader">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>131072</max_samples>
+          <max_samples>32768</max_samples>
           <max_instances>512</max_instances>
-          <max_samples_per_instance>256</max_samples_per_instance>
-          <allocated_samples>4096</allocated_samples>
+          <max_samples_per_instance>64</max_samples_per_instance>
+          <allocated_samples>64</allocated_samples>
         </resourceLimitsQos>
       </topic>
       <qos>
@@ -128,7 +134,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <liveliness>
           <kind>AUTOMATIC</kind>
-          <lease_duration><sec>0</sec><nanosec>500000000</nanosec></lease_duration>
+          <lease_duration><sec>10</sec><nanosec>0</nanosec></lease_duration>
         </liveliness>
         <ownership><kind>EXCLUSIVE</kind></ownership>
         <data_sharing><kind>OFF</kind></data_sharing>
@@ -143,7 +149,7 @@
           <max_samples>512</max_samples>
           <max_instances>512</max_instances>
           <max_samples_per_instance>1</max_samples_per_instance>
-          <allocated_samples>16</allocated_samples>
+          <allocated_samples>1</allocated_samples>
         </resourceLimitsQos>
       </topic>
       <qos>
@@ -164,7 +170,7 @@
           <max_samples>512</max_samples>
           <max_instances>512</max_instances>
           <max_samples_per_instance>1</max_samples_per_instance>
-          <allocated_samples>16</allocated_samples>
+          <allocated_samples>1</allocated_samples>
         </resourceLimitsQos>
       </topic>
       <qos>
@@ -184,7 +190,7 @@
           <max_samples>512</max_samples>
           <max_instances>512</max_instances>
           <max_samples_per_instance>1</max_samples_per_instance>
-          <allocated_samples>16</allocated_samples>
+          <allocated_samples>1</allocated_samples>
         </resourceLimitsQos>
       </topic>
       <qos>
@@ -207,7 +213,7 @@
           <max_samples>512</max_samples>
           <max_instances>512</max_instances>
           <max_samples_per_instance>1</max_samples_per_instance>
-          <allocated_samples>16</allocated_samples>
+          <allocated_samples>1</allocated_samples>
         </resourceLimitsQos>
       </topic>
       <qos>
@@ -230,11 +236,11 @@
           <max_samples>512</max_samples>
           <max_instances>512</max_instances>
           <max_samples_per_instance>1</max_samples_per_instance>
-          <allocated_samples>16</allocated_samples>
+          <allocated_samples>1</allocated_samples>
         </resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>RELIABLE</kind></reliability>
+        <reliability><kind>RELIABLE</kind><max_blocking_time><sec>30</sec><nanosec>0</nanosec></max_blocking_time></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
@@ -246,7 +252,7 @@
           <max_samples>512</max_samples>
           <max_instances>512</max_instances>
           <max_samples_per_instance>1</max_samples_per_instance>
-          <allocated_samples>16</allocated_samples>
+          <allocated_samples>1</allocated_samples>
         </resourceLimitsQos>
       </topic>
       <qos>

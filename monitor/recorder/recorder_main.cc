@@ -42,6 +42,8 @@ int main(int argc, char** argv) {
   fs::path out_dir;
   long decimate = 1;
   long window = 50;
+  int expect_writers = 0;
+  double match_timeout = 60.0;
   app.add_option("-o,--out", out_dir, "output folder (created if missing)")->required();
   app.add_option("-d,--decimate", decimate, "keep every N-th step in the CSV")
       ->check(CLI::Range(1L, 1000000L))
@@ -49,6 +51,14 @@ int main(int argc, char** argv) {
   app.add_option("--window", window,
                  "real time: give up a step once one this many steps newer is complete")
       ->check(CLI::Range(1L, 100000L))
+      ->capture_default_str();
+  app.add_option("--expect-writers", expect_writers,
+                 "wait until estimate, attitude_setpoint and actuator each have this many "
+                 "writers matched before subscribing to truth (the plant waits for that "
+                 "reader, so the run starts only once the recorder can see all of it)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--match-timeout", match_timeout, "seconds to wait for them (then fail)")
+      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   return run_process("recorder", [&] {
@@ -59,13 +69,29 @@ int main(int argc, char** argv) {
     if (ec) throw ConfigError(out_dir.string() + ": cannot create output folder: " + ec.message());
     Node node({opt.domain, S.qos_file, "quad_participant", "recorder"});
     const std::string rp = profile(S.mode, "loop", false);
-    auto truth = node.reader<quad_msgs::Truth, quad_msgs::TruthPubSubType>(topics::kTruth, rp);
     auto estimate =
         node.reader<quad_msgs::Estimate, quad_msgs::EstimatePubSubType>(topics::kEstimate, rp);
     auto setpoint = node.reader<quad_msgs::AttitudeSetpoint, quad_msgs::AttitudeSetpointPubSubType>(
         topics::kAttitudeSetpoint, rp);
     auto actuator = node.reader<quad_msgs::Actuator, quad_msgs::ActuatorPubSubType>(
         topics::kActuator, profile(S.mode, "actuator", false));
+    // The truth reader comes last: the plant starts when it has matched, and by then this
+    // process sees every writer of the run, so in lock-step no step can be missed.
+    const auto t_match = std::chrono::steady_clock::now();
+    while (estimate.status().matched < expect_writers ||
+           setpoint.status().matched < expect_writers ||
+           actuator.status().matched < expect_writers) {
+      if (stop_requested()) return 0;
+      if (std::chrono::steady_clock::now() - t_match > std::chrono::duration<double>(match_timeout))
+        throw std::runtime_error("not matched after " + std::to_string(match_timeout) +
+                                 " s: estimate, setpoint, actuator writers " +
+                                 std::to_string(estimate.status().matched) + ", " +
+                                 std::to_string(setpoint.status().matched) + ", " +
+                                 std::to_string(actuator.status().matched) + " of " +
+                                 std::to_string(expect_writers));
+      node.wakeup().wait_for(std::chrono::milliseconds(20));
+    }
+    auto truth = node.reader<quad_msgs::Truth, quad_msgs::TruthPubSubType>(topics::kTruth, rp);
 
     std::map<unsigned, Vehicle> vehicles;
     for (const auto& v : S.vehicles) {
@@ -131,7 +157,8 @@ int main(int argc, char** argv) {
       summaries.push_back({static_cast<int>(id), v.stats.summary()});
       dropped += v.assembler.dropped();
       if (!v.done)
-        spdlog::warn("vehicle {}: recorded up to step {} of {}", id, v.last_written, S.last_step);
+        spdlog::warn("vehicle {}: recorded up to step {} of {} ({})", id, v.last_written,
+                     S.last_step, v.assembler.waiting_for());
     }
     write_summary(out_dir / "summary.json",
                   {S.scenario.name, lockstep ? "lockstep" : "realtime", S.control_dt, S.last_step,
@@ -141,6 +168,11 @@ int main(int argc, char** argv) {
                  "status: {}",
                  finished ? "finished" : "stopped", done, dropped, wall, out_dir.string(),
                  node.status_report());
+    if (lockstep && done < vehicles.size()) {
+      spdlog::error("lock-step recording incomplete: {} of {} vehicle(s) recorded to the end",
+                    done, vehicles.size());
+      return 1;
+    }
     return 0;
   });
 }

@@ -147,8 +147,11 @@ int main(int argc, char** argv) {
 
     bool finished = false;
     if (lockstep) {
+      node.set_running(true);
       for (auto& [id, v] : vehicles) publish(id, v);
       finished = run_until_done(node, [&] {
+        measurement.resend_to_new_readers();  // a reader that matched late gets the latest
+        truth.resend_to_new_readers();  // a reader that matched late gets the latest
         take_commands(true);
         for (auto& [id, v] : vehicles) {
           if (v.done || !v.commanded) continue;
@@ -171,7 +174,27 @@ int main(int argc, char** argv) {
       auto next = std::chrono::steady_clock::now();
       const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
           std::chrono::duration<double>(h));
-      for (auto& [id, v] : vehicles) publish(id, v);
+      // Close the loop before the clock starts: step 0 goes out every control period until
+      // every vehicle's command for it is in (a reader that matched late gets a repeat), so no
+      // controller runs against a plant that is not yet listening.
+      const auto t_close = std::chrono::steady_clock::now();
+      const auto control_period = std::chrono::duration_cast<std::chrono::microseconds>(
+          std::chrono::duration<double>(S.control_dt));
+      while (true) {
+        take_commands(false);
+        bool closed = true;
+        for (const auto& [id, v] : vehicles) closed &= v.commanded;
+        if (closed || stop_requested()) break;
+        if (std::chrono::steady_clock::now() - t_close > std::chrono::duration<double>(match_timeout))
+          throw std::runtime_error("no actuator command for step 0 after " +
+                                   std::to_string(match_timeout) + " s");
+        for (auto& [id, v] : vehicles) publish(id, v);
+        node.wakeup().wait_for(control_period);
+      }
+      spdlog::info("loop closed after {:.3f} s; clock started",
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - t_close).count());
+      next = std::chrono::steady_clock::now();
+      node.set_running(true);
       for (long k = 1; k <= S.last_step && !stop_requested(); ++k) {
         for (long i = 0; i < substeps; ++i) {
           next += period;
@@ -196,17 +219,16 @@ int main(int argc, char** argv) {
       }
       finished = !stop_requested();
       if (overruns > 0) spdlog::warn("{} physics step(s) started more than a step late", overruns);
-      // Let the last commands arrive before leaving.
-      std::this_thread::sleep_for(std::chrono::milliseconds(200));
     }
+    node.set_running(false);
+    const std::string status = node.status_report();  // before the others stop
     measurement.wait_for_acks(std::chrono::milliseconds(2000));
     truth.wait_for_acks(std::chrono::milliseconds(2000));
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t_run).count();
     spdlog::info("{} {} steps in {:.3f} s ({:.0f} steps/s); loop latency {}; status: {}",
                  finished ? "finished" : "stopped", S.last_step, wall,
-                 static_cast<double>(S.last_step) / wall, latency_report(latency_us),
-                 node.status_report());
+                 static_cast<double>(S.last_step) / wall, latency_report(latency_us), status);
     return 0;
   });
 }

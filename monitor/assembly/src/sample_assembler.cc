@@ -41,6 +41,16 @@ void SampleAssembler::add_actuator(long step, const AttitudeOutput& a) {
   p.have |= kActuator;
 }
 
+std::string SampleAssembler::waiting_for() const {
+  if (parts_.empty()) return "no step pending";
+  const auto& [step, p] = *parts_.begin();
+  std::string lacks;
+  const char* names[] = {"truth", "estimate", "setpoint", "actuator"};
+  for (unsigned i = 0; i < 4; ++i)
+    if (!(p.have & (1u << i))) lacks += (lacks.empty() ? "" : ", ") + std::string(names[i]);
+  return "step " + std::to_string(step) + " lacks " + lacks;
+}
+
 std::vector<VehicleSample> SampleAssembler::pop_complete() {
   std::vector<VehicleSample> out;
   while (!parts_.empty()) {

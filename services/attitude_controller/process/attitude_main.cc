@@ -27,6 +27,7 @@ struct Vehicle {
   quad_msgs::AttitudeSetpoint sp;
   long next = 0;   // lock-step: step expected next
   long last = -1;  // last step computed
+  quad_msgs::Actuator last_out;  // its command, repeated for a repeated setpoint
   bool done = false;
 };
 
@@ -56,6 +57,7 @@ int main(int argc, char** argv) {
       vehicles.emplace(v.id, Vehicle(AttitudeController(v.attitude, v.attitude_initial)));
     const bool lockstep = S.mode == Mode::Lockstep;
     std::size_t done = 0;
+    bool stepping = false;  // a step >= 1 was handled
     spdlog::info("serving {} vehicle(s), {} mode, dt {} s", vehicles.size(),
                  lockstep ? "lock-step" : "real-time", S.control_dt);
 
@@ -65,9 +67,11 @@ int main(int argc, char** argv) {
       const PositionOutput sp = from_setpoint(v.sp);
       const AttitudeOutput out = v.controller.update(
           {v.meas.Q_WB, v.meas.w_B, sp.Q_d, sp.w_d_B, sp.w_d_dot_B}, dt);
-      actuator.write(to_actuator({id, k, v.sp.header().t()}, sp.thrust, out));
+      v.last_out = to_actuator({id, k, v.sp.header().t()}, sp.thrust, out);
+      actuator.write(v.last_out);
       v.last = k;
       v.next = k + 1;
+      stepping |= k >= 1;
       if (!v.done && k >= S.last_step) {
         v.done = true;
         ++done;
@@ -80,6 +84,7 @@ int main(int argc, char** argv) {
     };
 
     const bool finished = run_until_done(node, [&] {
+      actuator.resend_to_new_readers();  // a reader that matched late gets the latest
       quad_msgs::Measurement m;
       while (measurement.take(m)) {
         auto it = vehicles.find(m.vehicle_id());
@@ -98,12 +103,18 @@ int main(int argc, char** argv) {
         if (it == vehicles.end()) continue;
         Vehicle& v = it->second;
         const long k = static_cast<long>(sp.header().step());
+        if (!lockstep && k == v.last) {
+          actuator.write(v.last_out);  // a repeated step 0 while the loop closes
+          continue;
+        }
         if (k <= v.sp_step || k < v.next) continue;
         check_order(sp.vehicle_id(), v, k, "setpoint");
         v.sp = sp;
         v.sp_step = k;
         if (lockstep ? v.meas_step == k : v.meas_step >= 0) compute(sp.vehicle_id(), v);
       }
+      // Deadline misses count from step 1 (the loop is closed) until this process is done.
+      node.set_running(stepping && done < vehicles.size());
       return done == vehicles.size();
     });
     actuator.wait_for_acks(std::chrono::milliseconds(2000));

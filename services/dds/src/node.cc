@@ -39,9 +39,19 @@ bool Dispatcher::run(bool wait) {
       return done_;  // the thread inside sees pending_ once it leaves
     }
     pending_ = false;
-    if (handler_ && handler_()) done_ = true;
+    try {
+      if (handler_ && handler_()) done_ = true;
+    } catch (...) {
+      error_ = std::current_exception();
+      done_ = true;
+    }
   }
   return done_;
+}
+
+std::exception_ptr Dispatcher::error() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return error_;
 }
 
 void EndpointListener::poke() {
@@ -62,8 +72,9 @@ void EndpointListener::on_subscription_matched(fdds::DataReader*,
 }
 
 void EndpointListener::on_requested_deadline_missed(fdds::DataReader*,
-                                                    const fdds::RequestedDeadlineMissedStatus&) {
-  ++status.deadline_missed;
+                                                    const fdds::RequestedDeadlineMissedStatus& s) {
+  ++(running_->load() ? status.deadline_missed : status.deadline_missed_outside);
+  spdlog::debug("{}: deadline missed (total {})", topic_, s.total_count);
   poke();
 }
 
@@ -84,6 +95,12 @@ void EndpointListener::on_requested_incompatible_qos(fdds::DataReader*,
   spdlog::error("{}: a writer offers incompatible QoS (policy id {})", topic_, s.last_policy_id);
 }
 
+void EndpointListener::on_sample_lost(fdds::DataReader*, const fdds::SampleLostStatus& s) {
+  status.samples_lost = s.total_count;
+  spdlog::warn("{}: {} sample(s) lost so far", topic_, s.total_count);
+  poke();
+}
+
 void EndpointListener::on_publication_matched(fdds::DataWriter*,
                                               const fdds::PublicationMatchedStatus& s) {
   status.matched = s.current_count;
@@ -92,8 +109,9 @@ void EndpointListener::on_publication_matched(fdds::DataWriter*,
 }
 
 void EndpointListener::on_offered_deadline_missed(fdds::DataWriter*,
-                                                  const fdds::OfferedDeadlineMissedStatus&) {
-  ++status.deadline_missed;
+                                                  const fdds::OfferedDeadlineMissedStatus& s) {
+  ++(running_->load() ? status.deadline_missed : status.deadline_missed_outside);
+  spdlog::debug("{}: offered deadline missed (total {})", topic_, s.total_count);
 }
 
 void EndpointListener::on_offered_incompatible_qos(fdds::DataWriter*,
@@ -166,14 +184,18 @@ fdds::DataReader* Node::make_reader(fdds::Topic* t, const std::string& profile,
 }
 
 std::string Node::status_report() const {
-  long deadline = 0, lost = 0, incompatible = 0;
+  long deadline = 0, outside = 0, lost = 0, incompatible = 0, samples_lost = 0;
   for (const auto& l : listeners_) {
+    samples_lost += l->status.samples_lost;
     deadline += l->status.deadline_missed;
+    outside += l->status.deadline_missed_outside;
     lost += l->status.liveliness_lost;
     incompatible += l->status.incompatible_qos;
   }
   return "deadline_missed=" + std::to_string(deadline) + " liveliness_lost=" +
-         std::to_string(lost) + " incompatible_qos=" + std::to_string(incompatible);
+         std::to_string(lost) + " incompatible_qos=" + std::to_string(incompatible) +
+         " samples_lost=" + std::to_string(samples_lost) +
+         " (outside the run: deadline_missed=" + std::to_string(outside) + ")";
 }
 
 long long now_ns() {

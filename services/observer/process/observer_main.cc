@@ -59,6 +59,7 @@ int main(int argc, char** argv) {
     for (const auto& v : S.vehicles)
       vehicles.emplace(v.id, Vehicle(Observer(v.observer, v.observer_initial)));
     std::size_t done = 0;
+    bool stepping = false;  // a step >= 1 was handled
     const bool lockstep = S.mode == Mode::Lockstep;
     spdlog::info("serving {} vehicle(s), {} mode, dt {} s", vehicles.size(),
                  lockstep ? "lock-step" : "real-time", S.control_dt);
@@ -72,6 +73,7 @@ int main(int argc, char** argv) {
       v.meas = x;
       v.meas_step = k;
       v.pending = true;
+      stepping |= k >= 1;
       estimate.write(to_estimate({id, k, static_cast<double>(k) * S.control_dt},
                                  v.observer.output(x.p_W, rotation(x.Q_WB))));
     };
@@ -105,6 +107,7 @@ int main(int argc, char** argv) {
     };
 
     const bool finished = run_until_done(node, [&] {
+      estimate.resend_to_new_readers();  // a reader that matched late gets the latest
       quad_msgs::Measurement m;
       while (measurement.take(m)) {
         auto it = vehicles.find(m.vehicle_id());
@@ -117,7 +120,12 @@ int main(int argc, char** argv) {
           v.early_meas.emplace(k, from_measurement(m));
           run_inbox(m.vehicle_id(), v);
         } else {
-          if (k <= v.meas_step) continue;  // old
+          if (k < v.meas_step) continue;  // old
+          if (k == v.meas_step) {
+            // The plant repeats step 0 until the loop is closed: answer each repeat.
+            if (v.pending) publish_estimate(m.vehicle_id(), v, k, v.meas);
+            continue;
+          }
           if (v.pending) advance(v, v.last_thrust, (k - v.meas_step) * S.control_dt);
           publish_estimate(m.vehicle_id(), v, k, from_measurement(m));
         }
@@ -139,6 +147,8 @@ int main(int argc, char** argv) {
           mark_done(v, k);
         }
       }
+      // Deadline misses count from step 1 (the loop is closed) until this process is done.
+      node.set_running(stepping && done < vehicles.size());
       return done == vehicles.size();
     });
     estimate.wait_for_acks(std::chrono::milliseconds(2000));

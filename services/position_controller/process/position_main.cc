@@ -26,6 +26,7 @@ struct Vehicle {
   std::optional<quad_msgs::Estimate> held;       // lock-step: waiting for the mission
   long next = 0;                                 // lock-step: step expected next
   long last = -1;                                // last step computed
+  quad_msgs::AttitudeSetpoint last_out;          // its setpoint, repeated for a repeated input
   bool done = false;
 };
 
@@ -62,6 +63,7 @@ int main(int argc, char** argv) {
     for (const auto& v : S.vehicles) vehicles.emplace(v.id, Vehicle(PositionController(v.position)));
     const bool lockstep = S.mode == Mode::Lockstep;
     std::size_t done = 0;
+    bool stepping = false;  // a step >= 1 was handled
     spdlog::info("serving {} vehicle(s), {} mode, dt {} s; waiting for missions", vehicles.size(),
                  lockstep ? "lock-step" : "real-time", S.control_dt);
 
@@ -71,9 +73,11 @@ int main(int argc, char** argv) {
       const double dt = (lockstep || v.last < 0) ? S.control_dt : (k - v.last) * S.control_dt;
       const TrajectorySample ref = evaluate(*v.trajectory, t);
       const PositionOutput out = v.controller.update({from_estimate(e), ref}, dt);
-      setpoint.write(to_setpoint({e.vehicle_id(), k, t}, out, ref));
+      v.last_out = to_setpoint({e.vehicle_id(), k, t}, out, ref);
+      setpoint.write(v.last_out);
       v.last = k;
       v.next = k + 1;
+      stepping |= k >= 1;
       if (!v.done && k >= S.last_step) {
         v.done = true;
         ++done;
@@ -81,6 +85,7 @@ int main(int argc, char** argv) {
     };
 
     const bool finished = run_until_done(node, [&] {
+      setpoint.resend_to_new_readers();  // a reader that matched late gets the latest
       quad_msgs::Mission m;
       while (mission.take(m)) {
         auto it = vehicles.find(m.vehicle_id());
@@ -105,6 +110,10 @@ int main(int argc, char** argv) {
         if (it == vehicles.end()) continue;
         Vehicle& v = it->second;
         const long k = static_cast<long>(e.header().step());
+        if (!lockstep && k == v.last) {
+          setpoint.write(v.last_out);  // a repeated step 0 while the loop closes
+          continue;
+        }
         if (k < v.next || (v.held && static_cast<long>(v.held->header().step()) == k)) continue;
         if (lockstep && k > v.next)
           throw std::runtime_error("vehicle " + std::to_string(e.vehicle_id()) +
@@ -116,6 +125,8 @@ int main(int argc, char** argv) {
         }
         compute(v, e);
       }
+      // Deadline misses count from step 1 (the loop is closed) until this process is done.
+      node.set_running(stepping && done < vehicles.size());
       return done == vehicles.size();
     });
     setpoint.wait_for_acks(std::chrono::milliseconds(2000));

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <map>
+#include <string>
 #include <vector>
 
 #include "quad/vehicle_loop.h"
@@ -27,6 +28,8 @@ class SampleAssembler {
   long dropped() const { return dropped_; }   // incomplete steps given up (real time)
   long pending() const { return static_cast<long>(parts_.size()); }
   long next_step() const { return next_; }    // lock-step: the step it waits for
+  // Which parts the oldest pending step lacks, e.g. "step 12 lacks estimate, actuator".
+  std::string waiting_for() const;
 
  private:
   struct Parts {

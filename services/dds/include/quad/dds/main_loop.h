@@ -21,6 +21,7 @@ inline bool run_until_done(Node& node, const std::function<bool()>& step) {
     node.wakeup().wait_for(std::chrono::milliseconds(50));
   }
   node.dispatcher().clear();
+  if (auto e = node.dispatcher().error()) std::rethrow_exception(e);
   return done;
 }
 

@@ -9,7 +9,9 @@
 #include <chrono>
 #include <condition_variable>
 #include <filesystem>
+#include <exception>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
@@ -52,10 +54,12 @@ class Wakeup {
 // Status counters of one endpoint, updated by DDS threads, read by anyone.
 struct EndpointStatus {
   std::atomic<int> matched{0};
-  std::atomic<long> deadline_missed{0};
+  std::atomic<long> deadline_missed{0};          // while the run is on (Node::set_running)
+  std::atomic<long> deadline_missed_outside{0};  // while the loop closes, or after the end
   std::atomic<int> alive_writers{0};       // readers: writers currently alive
   std::atomic<long> liveliness_lost{0};    // readers: alive -> not alive transitions seen
   std::atomic<long> incompatible_qos{0};
+  std::atomic<long> samples_lost{0};       // readers: samples the writer gave up on (RELIABLE)
 };
 
 // The process's data handler, run by whichever thread has new data, one at a time. A DDS
@@ -71,17 +75,22 @@ class Dispatcher {
   bool run(bool wait = false);
   bool has_handler() const { return has_handler_; }
   bool done() const { return done_; }
+  // An exception the handler threw (on whichever thread): the run is over; the main loop
+  // rethrows it.
+  std::exception_ptr error() const;
 
  private:
-  std::mutex mutex_;
+  mutable std::mutex mutex_;
   std::function<bool()> handler_;
+  std::exception_ptr error_;
   std::atomic<bool> has_handler_{false}, pending_{false}, done_{false};
 };
 
 class EndpointListener : public fdds::DataReaderListener, public fdds::DataWriterListener {
  public:
-  EndpointListener(std::string topic, Wakeup* wakeup, Dispatcher* dispatcher)
-      : topic_(std::move(topic)), wakeup_(wakeup), dispatcher_(dispatcher) {}
+  EndpointListener(std::string topic, Wakeup* wakeup, Dispatcher* dispatcher,
+                   const std::atomic<bool>* running)
+      : topic_(std::move(topic)), wakeup_(wakeup), dispatcher_(dispatcher), running_(running) {}
   EndpointStatus status;
 
   void on_data_available(fdds::DataReader*) override;
@@ -91,6 +100,7 @@ class EndpointListener : public fdds::DataReaderListener, public fdds::DataWrite
   void on_liveliness_changed(fdds::DataReader*, const fdds::LivelinessChangedStatus&) override;
   void on_requested_incompatible_qos(fdds::DataReader*,
                                      const fdds::RequestedIncompatibleQosStatus&) override;
+  void on_sample_lost(fdds::DataReader*, const fdds::SampleLostStatus&) override;
   void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus&) override;
   void on_offered_deadline_missed(fdds::DataWriter*, const fdds::OfferedDeadlineMissedStatus&) override;
   void on_offered_incompatible_qos(fdds::DataWriter*,
@@ -101,6 +111,7 @@ class EndpointListener : public fdds::DataReaderListener, public fdds::DataWrite
   std::string topic_;
   Wakeup* wakeup_;
   Dispatcher* dispatcher_;
+  const std::atomic<bool>* running_;
 };
 
 struct NodeOptions {
@@ -110,12 +121,29 @@ struct NodeOptions {
   std::string name;                   // participant name (shown in discovery tools)
 };
 
+// A writer that remembers its latest sample per vehicle, so that it can send it again to a
+// reader that matches late (in lock-step the loop waits for that reader; receivers drop a
+// sample of a step they already have).
 template <typename Msg>
 class Writer {
  public:
   Writer() = default;
   Writer(fdds::DataWriter* w, std::shared_ptr<EndpointListener> l) : w_(w), l_(std::move(l)) {}
-  bool write(const Msg& m) { return w_->write(const_cast<Msg*>(&m)); }
+  // Throws DdsError when the sample cannot be written (e.g. a reliable reader stopped
+  // acknowledging for longer than the profile's max_blocking_time): never a silent loss.
+  void write(const Msg& m) {
+    latest_[m.vehicle_id()] = m;
+    if (!w_->write(const_cast<Msg*>(&m)))
+      throw DdsError("cannot write on '" + w_->get_topic()->get_name() +
+                     "' (a reliable reader stopped acknowledging?)");
+  }
+  // Sends every vehicle's latest sample again if readers matched since the last call.
+  void resend_to_new_readers() {
+    const int matched = l_->status.matched;
+    if (matched > matched_seen_ && !latest_.empty())
+      for (const auto& kv : latest_) w_->write(const_cast<Msg*>(&kv.second));
+    matched_seen_ = matched;
+  }
   const EndpointStatus& status() const { return l_->status; }
   // Waits until every matched reliable reader acknowledged what was written.
   bool wait_for_acks(std::chrono::milliseconds timeout) {
@@ -127,6 +155,8 @@ class Writer {
  private:
   fdds::DataWriter* w_ = nullptr;
   std::shared_ptr<EndpointListener> l_;
+  std::map<unsigned, Msg> latest_;
+  int matched_seen_ = 0;
 };
 
 template <typename Msg>
@@ -162,16 +192,19 @@ class Node {
   Wakeup& wakeup() { return wakeup_; }
   Dispatcher& dispatcher() { return dispatcher_; }
 
-  // "deadline_missed=N liveliness_lost=N incompatible_qos=N", summed over every endpoint:
-  // the line each process logs at exit, which tests and the launcher read.
+  // "deadline_missed=N liveliness_lost=N incompatible_qos=N (outside the run: deadline_missed=N)",
+  // summed over every endpoint: the line each process logs at exit, which tests read.
   std::string status_report() const;
+  // Deadline misses count as the run's between set_running(true) (the loop is closed and
+  // stepping) and set_running(false) (this process is done); others are counted apart.
+  void set_running(bool on) { running_ = on; }
 
   // `deadline_s` > 0 replaces the profile's deadline period [s]: it is a number of control
   // periods, and the control period is scenario data, so it cannot live in the XML.
   template <typename Msg, typename PubSubType>
   Writer<Msg> writer(const std::string& topic, const std::string& profile,
                      double deadline_s = 0.0) {
-    auto l = std::make_shared<EndpointListener>(topic, &wakeup_, &dispatcher_);
+    auto l = std::make_shared<EndpointListener>(topic, &wakeup_, &dispatcher_, &running_);
     listeners_.push_back(l);
     fdds::DataWriter* w = make_writer(topic_for<PubSubType>(topic), profile, l.get(), deadline_s);
     return Writer<Msg>(w, l);
@@ -180,7 +213,7 @@ class Node {
   template <typename Msg, typename PubSubType>
   Reader<Msg> reader(const std::string& topic, const std::string& profile,
                      double deadline_s = 0.0) {
-    auto l = std::make_shared<EndpointListener>(topic, &wakeup_, &dispatcher_);
+    auto l = std::make_shared<EndpointListener>(topic, &wakeup_, &dispatcher_, &running_);
     listeners_.push_back(l);
     fdds::DataReader* r = make_reader(topic_for<PubSubType>(topic), profile, l.get(), deadline_s);
     return Reader<Msg>(r, l);
@@ -200,6 +233,7 @@ class Node {
   NodeOptions options_;
   Wakeup wakeup_;
   Dispatcher dispatcher_;
+  std::atomic<bool> running_{false};
   std::vector<std::shared_ptr<EndpointListener>> listeners_;
   fdds::DomainParticipant* participant_ = nullptr;
   fdds::Publisher* publisher_ = nullptr;

@@ -1,0 +1,16 @@
+# Multi-process tests over real Fast DDS processes. Each gets its own DDS domain id and cleans
+# up the processes and shared-memory files it leaves (lib.sh).
+set(bin ${CMAKE_BINARY_DIR}/bin)
+function(quad_integration_test name domain timeout)
+  add_test(NAME ${name}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${name}.sh ${bin} ${PROJECT_SOURCE_DIR} ${domain})
+  set_tests_properties(${name} PROPERTIES LABELS integration TIMEOUT ${timeout} ${ARGN})
+endfunction()
+
+quad_integration_test(test_lockstep_equals_reference 21 300)
+quad_integration_test(test_fleet_lockstep 22 600)
+quad_integration_test(test_realtime_paper 23 200 RUN_SERIAL TRUE)
+quad_integration_test(test_late_joiner 24 200)
+quad_integration_test(test_killed_child 25 200)
+quad_integration_test(test_truth_readers 26 200)
+quad_integration_test(test_bad_configuration 27 120)

@@ -1,0 +1,76 @@
+# Helpers for the multi-process tests. Usage: source lib.sh BIN SRC DOMAIN
+# - every test runs on its own DDS domain id (given by CMake);
+# - on exit, always: every process started with that domain is killed, and the Fast DDS
+#   shared-memory files the test left in /dev/shm (created since it started and mapped by no
+#   process: a crashed process's leftovers, including the _sl lock files that
+#   `fastdds shm clean` misses) are removed.
+set -euo pipefail
+bin=$1 src=$2 domain=$3
+fail() { echo "FAIL: $*" >&2; exit 1; }
+pass() { echo "ok: $*"; }
+work=$(mktemp -d "${TMPDIR:-/tmp}/quad_it.XXXXXX")
+marker=$work/.started
+touch "$marker"
+
+cleanup() {
+  local rc=$?
+  pkill -KILL -f -- "--domain $domain( |$)" 2>/dev/null || true
+  sleep 0.2
+  # Only files that are surely this test's and dead: a port file of this domain's port range
+  # (7400 + 250 domain ... + 249), or a participant segment that no process maps; with either,
+  # its _el/_sl lock files. Never another concurrent test's live files.
+  local f base n lo=$((7400 + 250 * domain)) hi=$((7400 + 250 * domain + 249))
+  for f in $(find /dev/shm -maxdepth 1 \( -name 'fastrtps_*' -o -name 'fast_datasharing_*' \) \
+               -newer "$marker" 2>/dev/null); do
+    base=${f%_el}; base=${base%_sl}
+    if [[ $base =~ /fastrtps_port([0-9]+)$ ]]; then
+      n=${BASH_REMATCH[1]}
+      [ "$n" -ge $lo ] && [ "$n" -le $hi ] || continue
+    fi
+    grep -qs -- "$base" /proc/[0-9]*/maps 2>/dev/null && continue
+    rm -f "$f"
+  done
+  if [ $rc -ne 0 ] && [ -d "$work" ]; then
+    echo "--- logs of the failed run (kept in $work) ---" >&2
+    for l in "$work"/*/logs/*.log; do [ -f "$l" ] || continue; echo "== $l" >&2; grep -v RTPS_ "$l" | tail -n 15 >&2; done
+  else
+    rm -rf "$work"
+  fi
+  exit $rc
+}
+trap cleanup EXIT
+
+# A copy of a scenario with another duration [s].
+shortened() {  # shortened SCENARIO SECONDS OUT
+  sed "s/^duration: .*/duration: $2/" "$1" > "$3"
+}
+
+# Waits until FILE has a line matching PATTERN, at most SECONDS.
+wait_log() {  # wait_log PATTERN FILE SECONDS
+  local end=$((SECONDS + $3))
+  while [ $SECONDS -lt $end ]; do
+    grep -qE -- "$1" "$2" 2>/dev/null && return 0
+    sleep 0.1
+  done
+  fail "no line matching '$1' in $2 after $3 s"
+}
+
+# Fails unless no process of this test's domain is left.
+assert_none_left() {
+  sleep 0.3
+  if pgrep -f -- "--domain $domain( |$)" >/dev/null; then
+    pgrep -af -- "--domain $domain( |$)" >&2
+    fail "processes of domain $domain are still running"
+  fi
+}
+
+# Same numbers, bit for bit: every vehicle CSV of run A equals run B's.
+assert_same_csvs() {  # assert_same_csvs DIR_A DIR_B
+  local n=0 a
+  for a in "$1"/vehicle_*.csv; do
+    cmp -s "$a" "$2/$(basename "$a")" || fail "$(basename "$a") differs between $1 and $2 ($(cmp "$a" "$2/$(basename "$a")" 2>&1 | head -n 1))"
+    n=$((n + 1))
+  done
+  [ $n -gt 0 ] || fail "no vehicle CSV in $1"
+  echo "$n"
+}

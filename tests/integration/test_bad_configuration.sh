@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# A bad scenario makes every process exit non-zero (2) with one message naming file, line, key
+# and reason, before it joins the domain; so do a bad --vehicles list and a missing QoS file.
+source "$(dirname "$0")/lib.sh" "$@"
+sed 's/k_eps: 2/k_eps: -2/' "$src/deploy/scenarios/paper.yaml" > "$work/bad.yaml"
+check() {  # check WHAT PATTERN COMMAND...
+  local what=$1 pattern=$2; shift 2
+  set +e; "$@" > "$work/out.txt" 2>&1; local rc=$?; set -e
+  [ $rc -eq 2 ] || { cat "$work/out.txt" >&2; fail "$what: exit status $rc (expected 2)"; }
+  grep -qE -- "$pattern" "$work/out.txt" || { cat "$work/out.txt" >&2; fail "$what: no '$pattern'"; }
+  [ "$(grep -cE 'error' "$work/out.txt")" -eq 1 ] || { cat "$work/out.txt" >&2; fail "$what: not one message"; }
+}
+for exe in quad_plant quad_observer quad_position quad_attitude; do
+  check "$exe, bad scenario" "bad.yaml:[0-9]+: vehicles\[0\]\.gains\.k_eps: must be > 0" \
+    "$bin/$exe" --scenario "$work/bad.yaml" --domain "$domain"
+  check "$exe, bad --vehicles" "--vehicles '0,7': vehicle 7 is not in the scenario" \
+    "$bin/$exe" --scenario "$src/deploy/scenarios/paper.yaml" --vehicles 0,7 --domain "$domain"
+  check "$exe, missing QoS file" "nope.xml: QoS profile file not found" \
+    "$bin/$exe" --scenario "$src/deploy/scenarios/paper.yaml" --qos "$work/nope.xml" --domain "$domain"
+done
+check "quad_recorder, bad scenario" "bad.yaml:[0-9]+: vehicles\[0\]\.gains\.k_eps: must be > 0" \
+  "$bin/quad_recorder" --scenario "$work/bad.yaml" --out "$work/rec" --domain "$domain"
+check "quad_launch, bad scenario" "bad.yaml:[0-9]+: vehicles\[0\]\.gains\.k_eps: must be > 0" \
+  "$bin/quad_launch" --scenario "$work/bad.yaml" --out "$work/l" --domain "$domain"
+check "quad_launch, bad --start-delay" "expected ROLE=SECONDS" \
+  "$bin/quad_launch" --scenario "$src/deploy/scenarios/paper.yaml" --start-delay pilot=3 --domain "$domain"
+echo '<dds><profiles><oops' > "$work/broken.xml"
+check "quad_plant, broken QoS XML" "broken.xml: not a valid Fast DDS XML profile file" \
+  "$bin/quad_plant" --scenario "$src/deploy/scenarios/paper.yaml" --qos "$work/broken.xml" --domain "$domain"
+[ ! -e "$work/l/vehicle_0.csv" ] || fail "the launcher started a run with a bad scenario"
+assert_none_left
+pass "every process rejects a bad scenario, vehicle list and QoS file with exit 2 and one message"

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# The 8-vehicle fleet in lock-step. One process per role for all vehicles flies 10 s and equals
+# the reference bit for bit; every vehicle converges. One process per role per vehicle
+# (8 x 4 + recorder = 33 processes, slow on 2 cores) flies the first 3 s, which must equal the
+# first 3 s of the one-process run bit for bit (the run is causal: a longer run's first steps
+# are the shorter run's).
+source "$(dirname "$0")/lib.sh" "$@"
+shortened "$src/deploy/scenarios/fleet.yaml" 10.0 "$work/fleet10.yaml"
+shortened "$src/deploy/scenarios/fleet.yaml" 3.0 "$work/fleet3.yaml"
+"$bin/quad_reference" -s "$work/fleet10.yaml" -o "$work/ref" -d 10 -l warn
+"$bin/quad_launch" -s "$work/fleet10.yaml" -o "$work/one" -D "$domain" -d 10 \
+  --no-figures --timeout 300 || fail "one process per role: quad_launch exited $?"
+"$bin/quad_launch" -s "$work/fleet3.yaml" -o "$work/each" -D "$domain" -d 10 \
+  --vehicles-per-process 1 --no-figures --timeout 400 ||
+  fail "one process per role per vehicle: quad_launch exited $?"
+[ "$(ls "$work/each/logs" | grep -c '^plant-')" -eq 8 ] || fail "expected 8 plant processes"
+n1=$(assert_same_csvs "$work/ref" "$work/one")
+[ "$n1" -eq 8 ] || fail "expected 8 vehicles, got $n1"
+mkdir -p "$work/one3"
+for f in "$work"/one/vehicle_*.csv; do head -n 302 "$f" > "$work/one3/$(basename "$f")"; done  # header + steps 0..3000 by 10
+n2=$(assert_same_csvs "$work/one3" "$work/each")
+[ "$n2" -eq 8 ] || fail "expected 8 vehicles, got $n2"
+[ "$(wc -l < "$work/each/vehicle_7.csv")" -eq 302 ] || fail "the per-vehicle run did not record 3 s"
+python3 - "$work/one/summary.json" <<'PY' || fail "a vehicle did not converge"
+import json, sys
+s = json.load(open(sys.argv[1]))
+assert len(s["vehicles"]) == 8
+for v in s["vehicles"]:
+    # By 10 s every vehicle is within 1 cm of its reference and its observer within 1 mm.
+    assert v["err_p"]["final"] < 0.01 and v["err_p_obs"]["final"] < 1e-3, v
+    assert v["err_p"]["settling_time"] is not None and v["err_p"]["settling_time"] < 8, v
+print("ok: 8 vehicles converged: final |dp| <= %.1e m" % max(v["err_p"]["final"] for v in s["vehicles"]))
+PY
+pass "8 vehicles: per-role == per-vehicle processes == reference, bit for bit"

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# A killed child makes the launcher stop the rest and fail; Ctrl-C (SIGINT) to the launcher
+# stops every child and it exits 130. Nothing is left running either way.
+source "$(dirname "$0")/lib.sh" "$@"
+# 1. SIGKILL the observer mid-flight.
+"$bin/quad_launch" -s "$src/deploy/scenarios/paper.yaml" -o "$work/kill" -D "$domain" \
+  --no-figures --timeout 120 > "$work/launch1.log" 2>&1 &
+launcher=$!
+wait_log "matched;" "$work/kill/logs/plant-0.log" 30
+sleep 0.5
+pkill -KILL -f -- "quad_observer .*--domain $domain( |$)" || fail "no observer to kill"
+set +e; wait $launcher; rc=$?; set -e
+[ $rc -eq 1 ] || fail "launcher exit status $rc after a child was killed (expected 1)"
+grep -q "observer-0 killed by signal 9" "$work/launch1.log" || fail "launcher did not report the killed child"
+grep -q "stopping the other processes" "$work/launch1.log" || fail "launcher did not stop the others"
+assert_none_left
+pass "killed observer: launcher stopped the rest and exited 1"
+
+# 2. Ctrl-C the launcher mid-flight.
+"$bin/quad_launch" -s "$src/deploy/scenarios/paper.yaml" -o "$work/int" -D "$domain" \
+  --no-figures --timeout 120 > "$work/launch2.log" 2>&1 &
+launcher=$!
+wait_log "matched;" "$work/int/logs/plant-0.log" 30
+sleep 0.5
+kill -INT $launcher
+set +e; wait $launcher; rc=$?; set -e
+[ $rc -eq 130 ] || fail "launcher exit status $rc after SIGINT (expected 130)"
+assert_none_left
+for c in plant-0 observer-0 position-0 attitude-0 recorder; do
+  grep -qE "stopped|finished" "$work/int/logs/$c.log" || fail "$c did not stop cleanly"
+done
+pass "SIGINT: every child stopped cleanly, launcher exited 130"

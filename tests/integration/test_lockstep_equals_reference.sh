@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# The paper scenario in lock-step, distributed over four processes (plus recorder), equals the
+# single-process reference run sample for sample, bit for bit (every column of every step).
+source "$(dirname "$0")/lib.sh" "$@"
+"$bin/quad_reference" -s "$src/deploy/scenarios/paper.yaml" -o "$work/ref" -l warn
+"$bin/quad_launch" -s "$src/deploy/scenarios/paper.yaml" -o "$work/dist" -D "$domain" \
+  --no-figures --timeout 240 || fail "quad_launch exited $?"
+n=$(assert_same_csvs "$work/ref" "$work/dist")
+rows=$(($(wc -l < "$work/dist/vehicle_0.csv") - 1))
+[ "$rows" -eq 40001 ] || fail "expected 40001 samples, got $rows"
+grep -q '"mode": "lockstep"' "$work/dist/summary.json" || fail "summary.json mode"
+pass "$n vehicle, $rows samples: distributed lock-step == reference, bit for bit"
+grep -h "steps/s" "$work/dist/logs/plant-0.log" | sed 's/.*finished/plant: finished/'

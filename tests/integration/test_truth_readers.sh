@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Only the monitor reads `truth`: a probe on the domain lists, through real discovery, every
+# reader of a running fleet; the only reader on truth belongs to the recorder, while each
+# controller has the readers DESIGN.md gives it (so the probe does see them).
+source "$(dirname "$0")/lib.sh" "$@"
+"$bin/quad_launch" -s "$src/deploy/scenarios/paper.yaml" -o "$work/run" -D "$domain" \
+  --no-figures --timeout 120 > "$work/launch.log" 2>&1 &
+launcher=$!
+wait_log "matched;" "$work/run/logs/plant-0.log" 30
+"$bin/dds_probe" --domain "$domain" --seconds 3 > "$work/endpoints.txt"
+kill -INT $launcher; wait $launcher || true
+cat "$work/endpoints.txt"
+expect() { grep -qx -- "$1" "$work/endpoints.txt" || fail "no '$1' discovered"; }
+expect "reader measurement observer"; expect "reader actuator observer"
+expect "reader estimate position"; expect "reader mission position"
+expect "reader measurement attitude"; expect "reader attitude_setpoint attitude"
+expect "reader actuator plant"; expect "reader truth recorder"
+expect "writer truth plant"; expect "writer actuator attitude"
+others=$(grep '^reader truth ' "$work/endpoints.txt" | grep -v ' recorder$' || true)
+[ -z "$others" ] || fail "truth is read by a controller: $others"
+pass "truth has exactly one reader, the recorder's"
