@@ -46,6 +46,7 @@ int main(int argc, char** argv) {
   long decimate = 1;
   double timeout = 900.0;
   bool no_figures = false;
+  int rt_priority = -1;
   std::vector<std::string> delays;
   app.add_option("-s,--scenario", scenario_path, "scenario YAML file")->required();
   app.add_option("-o,--out", out_dir, "output folder (default: out/<scenario name>)");
@@ -74,12 +75,17 @@ int main(int argc, char** argv) {
                  "ROLE=SECONDS: start that role's processes late (plant, observer, position, "
                  "attitude, recorder); repeatable");
   app.add_flag("--no-figures", no_figures, "do not render the figures at the end");
+  app.add_option("--rt-priority", rt_priority,
+                 "SCHED_FIFO priority of the children (0: normal; default: 20 in real time, "
+                 "0 in lock-step)")
+      ->check(CLI::Range(0, 99));
   CLI11_PARSE(app, argc, argv);
 
   return run_process("launch", [&]() -> int {
     spdlog::set_level(spdlog::level::from_str(log_level));
     const Scenario scenario = load_scenario(scenario_path);
     const Mode m = mode == "realtime" ? Mode::Realtime : Mode::Lockstep;
+    if (rt_priority < 0) rt_priority = m == Mode::Realtime ? 20 : 0;
     if (bin_dir.empty()) bin_dir = default_qos_file().parent_path();
     if (qos.empty()) qos = bin_dir / "quad_qos.xml";
     if (out_dir.empty()) out_dir = fs::path("out") / scenario.name;
@@ -129,7 +135,8 @@ int main(int argc, char** argv) {
       c.name = role + (role == "recorder" ? "" : "-" + std::to_string(g));
       c.argv = {(bin_dir / ("quad_" + role)).string(), "--scenario", scenario_path.string(),
                 "--vehicles", join_ids(vs), "--domain", std::to_string(domain), "--mode", mode,
-                "--qos", qos.string(), "--log-level", log_level};
+                "--qos", qos.string(), "--log-level", log_level, "--rt-priority",
+                std::to_string(rt_priority)};
       c.argv.insert(c.argv.end(), extra.begin(), extra.end());
       c.log = out_dir / "logs" / (c.name + ".log");
       c.start_delay_s = delay.count(role) ? delay[role] : 0.0;

@@ -4,8 +4,9 @@
     <mode>_<class>_<writer|reader>, mode lockstep or realtime, class loop or actuator;
     config_<writer|reader> for the mission and control topics;
     quad_participant for every process's single DomainParticipant.
-  Lock-step loop topics: RELIABLE, KEEP_LAST 1024 on writers (64 on readers, which take at
-    once: Fast DDS searches a reader's history linearly), TRANSIENT_LOCAL. The loop never runs
+  Lock-step loop topics: RELIABLE, KEEP_LAST 1024 on writers, 64 on the loop's readers (which
+    take at once) and 4096 on the recorder's (<mode>_record_*: it reads 4 topics of every
+    vehicle, so under CPU contention it lags), TRANSIENT_LOCAL. The loop never runs
     more than a step ahead of a reader in the loop; the writers' depth lets a reader outside it
     (the recorder) lag by 1024 steps without losing one (if it lags more, it reports the lost
     samples and fails: never a silent gap). TRANSIENT_LOCAL: a service that joins late gets
@@ -140,6 +141,48 @@
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_reader>
+    <!-- the recorder: outside the loop, so it may lag; a deep reader history absorbs that -->
+    <data_reader profile_name="lockstep_record_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>4096</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>2097152</max_samples>
+          <max_instances>512</max_instances>
+          <max_samples_per_instance>4096</max_samples_per_instance>
+          <allocated_samples>64</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration><sec>10</sec><nanosec>0</nanosec></lease_duration>
+        </liveliness>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+    </data_reader>
+    <data_reader profile_name="lockstep_record_actuator_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>4096</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>2097152</max_samples>
+          <max_instances>512</max_instances>
+          <max_samples_per_instance>4096</max_samples_per_instance>
+          <allocated_samples>64</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration><sec>10</sec><nanosec>0</nanosec></lease_duration>
+        </liveliness>
+        <ownership><kind>EXCLUSIVE</kind></ownership>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+    </data_reader>
 
     <!-- real time -->
     <data_writer profile_name="realtime_loop_writer">
@@ -207,6 +250,47 @@
       </qos>
     </data_writer>
     <data_reader profile_name="realtime_actuator_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>512</max_samples>
+          <max_instances>512</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>1</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration><sec>0</sec><nanosec>500000000</nanosec></lease_duration>
+        </liveliness>
+        <ownership><kind>EXCLUSIVE</kind></ownership>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+    </data_reader>
+    <data_reader profile_name="realtime_record_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>512</max_samples>
+          <max_instances>512</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>1</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <liveliness>
+          <kind>AUTOMATIC</kind>
+          <lease_duration><sec>0</sec><nanosec>500000000</nanosec></lease_duration>
+        </liveliness>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+    </data_reader>
+    <data_reader profile_name="realtime_record_actuator_reader">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
         <resourceLimitsQos>

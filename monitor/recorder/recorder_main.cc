@@ -29,6 +29,7 @@ struct Vehicle {
   std::unique_ptr<CsvWriter> csv;
   RunAccumulator stats;
   long last_written = -1;
+  long last_reported = -1;
   bool done = false;
 };
 
@@ -68,13 +69,13 @@ int main(int argc, char** argv) {
     fs::create_directories(out_dir, ec);
     if (ec) throw ConfigError(out_dir.string() + ": cannot create output folder: " + ec.message());
     Node node({opt.domain, S.qos_file, "quad_participant", "recorder"});
-    const std::string rp = profile(S.mode, "loop", false);
+    const std::string rp = profile(S.mode, "record", false);
     auto estimate =
         node.reader<quad_msgs::Estimate, quad_msgs::EstimatePubSubType>(topics::kEstimate, rp);
     auto setpoint = node.reader<quad_msgs::AttitudeSetpoint, quad_msgs::AttitudeSetpointPubSubType>(
         topics::kAttitudeSetpoint, rp);
     auto actuator = node.reader<quad_msgs::Actuator, quad_msgs::ActuatorPubSubType>(
-        topics::kActuator, profile(S.mode, "actuator", false));
+        topics::kActuator, profile(S.mode, "record_actuator", false));
     // The truth reader comes last: the plant starts when it has matched, and by then this
     // process sees every writer of the run, so in lock-step no step can be missed.
     const auto t_match = std::chrono::steady_clock::now();
@@ -91,6 +92,8 @@ int main(int argc, char** argv) {
                                  std::to_string(expect_writers));
       node.wakeup().wait_for(std::chrono::milliseconds(20));
     }
+    auto progress = node.writer<quad_msgs::RecorderProgress, quad_msgs::RecorderProgressPubSubType>(
+        topics::kRecorderProgress, profile(S.mode, "config", true));
     auto truth = node.reader<quad_msgs::Truth, quad_msgs::TruthPubSubType>(topics::kTruth, rp);
 
     std::map<unsigned, Vehicle> vehicles;
@@ -110,8 +113,7 @@ int main(int argc, char** argv) {
     };
 
     const bool finished = run_until_done(node, [&] {
-      quad_msgs::Truth tr;
-      while (truth.take(tr))
+      truth.take_each([&](const quad_msgs::Truth& tr) {
         if (Vehicle* v = find(tr.vehicle_id())) {
           if (!started) {
             started = true;
@@ -120,26 +122,34 @@ int main(int argc, char** argv) {
           v->assembler.add_truth(static_cast<long>(tr.header().step()), tr.header().t(),
                                  from_truth(tr));
         }
-      quad_msgs::Estimate e;
-      while (estimate.take(e))
+      });
+      estimate.take_each([&](const quad_msgs::Estimate& e) {
         if (Vehicle* v = find(e.vehicle_id()))
           v->assembler.add_estimate(static_cast<long>(e.header().step()), from_estimate(e));
-      quad_msgs::AttitudeSetpoint sp;
-      while (setpoint.take(sp))
+      });
+      setpoint.take_each([&](const quad_msgs::AttitudeSetpoint& sp) {
         if (Vehicle* v = find(sp.vehicle_id())) {
           TrajectorySample ref;
           const PositionOutput o = from_setpoint(sp, &ref);
           v->assembler.add_setpoint(static_cast<long>(sp.header().step()), o, ref);
         }
-      quad_msgs::Actuator a;
-      while (actuator.take(a))
+      });
+      actuator.take_each([&](const quad_msgs::Actuator& a) {
         if (Vehicle* v = find(a.vehicle_id()))
           v->assembler.add_actuator(static_cast<long>(a.header().step()), from_actuator(a));
+      });
       for (auto& [id, v] : vehicles) {
         for (const VehicleSample& s : v.assembler.pop_complete()) {
           v.csv->write(s);
           v.stats.add(s);
           v.last_written = s.step;
+        }
+        if (lockstep && v.last_written - v.last_reported >= 64) {
+          quad_msgs::RecorderProgress p;
+          p.vehicle_id(id);
+          p.step(static_cast<unsigned long long>(v.last_written));
+          progress.write(p);
+          v.last_reported = v.last_written;
         }
         if (!v.done && v.last_written >= S.last_step) {
           v.done = true;

@@ -38,6 +38,7 @@ struct Vehicle {
   long u_step = -1;
   bool done = false;
   std::array<long long, 64> sent_ns{};  // send time of the measurement of step k, at k % 64
+  long recorded = -1;                    // lock-step: last step the recorder has recorded
 };
 
 // p50, p99 and max of the loop latencies [us], as a log line.
@@ -84,6 +85,12 @@ int main(int argc, char** argv) {
         topics::kMeasurement, profile(S.mode, "loop", true), deadline);
     auto truth = node.writer<quad_msgs::Truth, quad_msgs::TruthPubSubType>(
         topics::kTruth, profile(S.mode, "loop", true), deadline);
+    // Lock-step flow control: a vehicle runs at most `kRecordWindow` steps ahead of what the
+    // recorder has recorded (while a recorder is matched), so the recorder, which is outside
+    // the loop, never falls behind the writers' history and loses a step.
+    auto progress = node.reader<quad_msgs::RecorderProgress, quad_msgs::RecorderProgressPubSubType>(
+        topics::kRecorderProgress, profile(S.mode, "config", false));
+    constexpr long kRecordWindow = 512;
 
     std::map<unsigned, Vehicle> vehicles;
     for (const auto& v : S.vehicles)
@@ -122,13 +129,12 @@ int main(int argc, char** argv) {
     };
     std::size_t done = 0;
     const auto take_commands = [&](bool strict) {
-      quad_msgs::Actuator a;
-      while (actuator.take(a)) {
+      actuator.take_each([&](const quad_msgs::Actuator& a) {
         auto it = vehicles.find(a.vehicle_id());
-        if (it == vehicles.end()) continue;
+        if (it == vehicles.end()) return;
         Vehicle& v = it->second;
         const long k = static_cast<long>(a.header().step());
-        if (k <= v.u_step) continue;  // replayed or late
+        if (k <= v.u_step) return;  // replayed or late
         if (strict && k != v.k)
           throw std::runtime_error("vehicle " + std::to_string(a.vehicle_id()) +
                                    ": actuator step " + std::to_string(k) + " at plant step " +
@@ -142,7 +148,7 @@ int main(int argc, char** argv) {
         }
         v.u_step = k;
         v.commanded = true;
-      }
+      });
     };
 
     bool finished = false;
@@ -153,8 +159,15 @@ int main(int argc, char** argv) {
         measurement.resend_to_new_readers();  // a reader that matched late gets the latest
         truth.resend_to_new_readers();  // a reader that matched late gets the latest
         take_commands(true);
+        progress.take_each([&](const quad_msgs::RecorderProgress& p) {
+          auto it = vehicles.find(p.vehicle_id());
+          if (it != vehicles.end())
+            it->second.recorded = std::max(it->second.recorded, static_cast<long>(p.step()));
+        });
+        const bool recorder_present = truth.status().matched > 0;
         for (auto& [id, v] : vehicles) {
           if (v.done || !v.commanded) continue;
+          if (recorder_present && v.k - v.recorded > kRecordWindow) continue;  // let it catch up
           v.commanded = false;
           if (v.k >= S.last_step) {  // actuator of the last step is in: this vehicle is done
             v.done = true;

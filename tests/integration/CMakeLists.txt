@@ -8,7 +8,7 @@ function(quad_integration_test name domain timeout)
 endfunction()
 
 quad_integration_test(test_lockstep_equals_reference 21 300)
-quad_integration_test(test_fleet_lockstep 22 600)
+quad_integration_test(test_fleet_lockstep 22 600 RUN_SERIAL TRUE)
 quad_integration_test(test_realtime_paper 23 200 RUN_SERIAL TRUE)
 quad_integration_test(test_late_joiner 24 200)
 quad_integration_test(test_killed_child 25 200)

@@ -85,34 +85,32 @@ int main(int argc, char** argv) {
 
     const bool finished = run_until_done(node, [&] {
       actuator.resend_to_new_readers();  // a reader that matched late gets the latest
-      quad_msgs::Measurement m;
-      while (measurement.take(m)) {
+      measurement.take_each([&](const quad_msgs::Measurement& m) {
         auto it = vehicles.find(m.vehicle_id());
-        if (it == vehicles.end()) continue;
+        if (it == vehicles.end()) return;
         Vehicle& v = it->second;
         const long k = static_cast<long>(m.header().step());
-        if (k <= v.meas_step || k < v.next) continue;
+        if (k <= v.meas_step || k < v.next) return;
         check_order(m.vehicle_id(), v, k, "measurement");
         v.meas = from_measurement(m);
         v.meas_step = k;
         if (lockstep && v.sp_step == k) compute(m.vehicle_id(), v);
-      }
-      quad_msgs::AttitudeSetpoint sp;
-      while (setpoint.take(sp)) {
+      });
+      setpoint.take_each([&](const quad_msgs::AttitudeSetpoint& sp) {
         auto it = vehicles.find(sp.vehicle_id());
-        if (it == vehicles.end()) continue;
+        if (it == vehicles.end()) return;
         Vehicle& v = it->second;
         const long k = static_cast<long>(sp.header().step());
         if (!lockstep && k == v.last) {
           actuator.write(v.last_out);  // a repeated step 0 while the loop closes
-          continue;
+          return;
         }
-        if (k <= v.sp_step || k < v.next) continue;
+        if (k <= v.sp_step || k < v.next) return;
         check_order(sp.vehicle_id(), v, k, "setpoint");
         v.sp = sp;
         v.sp_step = k;
         if (lockstep ? v.meas_step == k : v.meas_step >= 0) compute(sp.vehicle_id(), v);
-      }
+      });
       // Deadline misses count from step 1 (the loop is closed) until this process is done.
       node.set_running(stepping && done < vehicles.size());
       return done == vehicles.size();

@@ -1,6 +1,9 @@
 #include "quad/dds/service.h"
 
+#include <sched.h>
 #include <unistd.h>
+
+#include <cstring>
 
 #include <atomic>
 #include <csignal>
@@ -34,6 +37,22 @@ void add_service_options(CLI::App& app, ServiceOptions& o) {
   app.add_option("-l,--log-level", o.log_level, "trace, debug, info, warn, error, off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}))
       ->capture_default_str();
+  app.add_option("--rt-priority", o.rt_priority,
+                 "run under SCHED_FIFO at this priority (1-99, needs root or CAP_SYS_NICE); "
+                 "0: normal scheduling")
+      ->check(CLI::Range(0, 99))
+      ->capture_default_str();
+}
+
+void set_realtime_priority(int priority) {
+  if (priority <= 0) return;
+  sched_param p{};
+  p.sched_priority = priority;
+  if (sched_setscheduler(0, SCHED_FIFO, &p) != 0)
+    spdlog::warn("cannot run under SCHED_FIFO {} ({}): normal scheduling", priority,
+                 std::strerror(errno));
+  else
+    spdlog::debug("SCHED_FIFO priority {}", priority);
 }
 
 std::vector<int> parse_vehicle_list(const std::string& text, const Scenario& s) {
@@ -82,6 +101,7 @@ ServiceSetup load_setup(const ServiceOptions& o) {
   s.control_dt = s.scenario.control_dt(s.mode);
   s.last_step = s.scenario.control_steps(s.mode);
   s.qos_file = o.qos.empty() ? default_qos_file() : o.qos;
+  set_realtime_priority(o.rt_priority);  // before the participant starts its threads
   if (!std::filesystem::is_regular_file(s.qos_file))
     throw ConfigError(s.qos_file.string() + ": QoS profile file not found (--qos)");
   return s;

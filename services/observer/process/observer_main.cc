@@ -108,36 +108,34 @@ int main(int argc, char** argv) {
 
     const bool finished = run_until_done(node, [&] {
       estimate.resend_to_new_readers();  // a reader that matched late gets the latest
-      quad_msgs::Measurement m;
-      while (measurement.take(m)) {
+      measurement.take_each([&](const quad_msgs::Measurement& m) {
         auto it = vehicles.find(m.vehicle_id());
-        if (it == vehicles.end()) continue;
+        if (it == vehicles.end()) return;
         Vehicle& v = it->second;
         const long k = static_cast<long>(m.header().step());
         if (lockstep) {
-          if (k < v.next || (k == v.next && v.pending)) continue;  // replayed
+          if (k < v.next || (k == v.next && v.pending)) return;  // replayed
           lockstep_guard(m.vehicle_id(), v, k, "measurement");
           v.early_meas.emplace(k, from_measurement(m));
           run_inbox(m.vehicle_id(), v);
         } else {
-          if (k < v.meas_step) continue;  // old
+          if (k < v.meas_step) return;  // old
           if (k == v.meas_step) {
             // The plant repeats step 0 until the loop is closed: answer each repeat.
             if (v.pending) publish_estimate(m.vehicle_id(), v, k, v.meas);
-            continue;
+            return;
           }
           if (v.pending) advance(v, v.last_thrust, (k - v.meas_step) * S.control_dt);
           publish_estimate(m.vehicle_id(), v, k, from_measurement(m));
         }
-      }
-      quad_msgs::Actuator a;
-      while (actuator.take(a)) {
+      });
+      actuator.take_each([&](const quad_msgs::Actuator& a) {
         auto it = vehicles.find(a.vehicle_id());
-        if (it == vehicles.end()) continue;
+        if (it == vehicles.end()) return;
         Vehicle& v = it->second;
         const long k = static_cast<long>(a.header().step());
         if (lockstep) {
-          if (k < v.next) continue;  // replayed
+          if (k < v.next) return;  // replayed
           lockstep_guard(a.vehicle_id(), v, k, "actuator");
           v.early_thrust.emplace(k, a.thrust());
           run_inbox(a.vehicle_id(), v);
@@ -146,7 +144,7 @@ int main(int argc, char** argv) {
           v.last_thrust = a.thrust();
           mark_done(v, k);
         }
-      }
+      });
       // Deadline misses count from step 1 (the loop is closed) until this process is done.
       node.set_running(stepping && done < vehicles.size());
       return done == vehicles.size();

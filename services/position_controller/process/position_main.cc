@@ -86,15 +86,14 @@ int main(int argc, char** argv) {
 
     const bool finished = run_until_done(node, [&] {
       setpoint.resend_to_new_readers();  // a reader that matched late gets the latest
-      quad_msgs::Mission m;
-      while (mission.take(m)) {
+      mission.take_each([&](const quad_msgs::Mission& m) {
         auto it = vehicles.find(m.vehicle_id());
-        if (it == vehicles.end()) continue;
+        if (it == vehicles.end()) return;
         const auto spec = valid_trajectory(m);
         if (!spec) {
           spdlog::error("vehicle {}: mission rejected (unknown kind {} or invalid numbers)",
                         m.vehicle_id(), m.kind());
-          continue;
+          return;
         }
         if (!it->second.trajectory) spdlog::info("vehicle {}: mission received", m.vehicle_id());
         it->second.trajectory = spec;
@@ -103,28 +102,27 @@ int main(int argc, char** argv) {
           it->second.held.reset();
           compute(it->second, e);
         }
-      }
-      quad_msgs::Estimate e;
-      while (estimate.take(e)) {
+      });
+      estimate.take_each([&](const quad_msgs::Estimate& e) {
         auto it = vehicles.find(e.vehicle_id());
-        if (it == vehicles.end()) continue;
+        if (it == vehicles.end()) return;
         Vehicle& v = it->second;
         const long k = static_cast<long>(e.header().step());
         if (!lockstep && k == v.last) {
           setpoint.write(v.last_out);  // a repeated step 0 while the loop closes
-          continue;
+          return;
         }
-        if (k < v.next || (v.held && static_cast<long>(v.held->header().step()) == k)) continue;
+        if (k < v.next || (v.held && static_cast<long>(v.held->header().step()) == k)) return;
         if (lockstep && k > v.next)
           throw std::runtime_error("vehicle " + std::to_string(e.vehicle_id()) +
                                    ": estimate step " + std::to_string(k) + ", expected " +
                                    std::to_string(v.next));
         if (!v.trajectory) {
           v.held = e;  // no mission yet: keep the newest estimate
-          continue;
+          return;
         }
         compute(v, e);
-      }
+      });
       // Deadline misses count from step 1 (the loop is closed) until this process is done.
       node.set_running(stepping && done < vehicles.size());
       return done == vehicles.size();

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include <fastdds/dds/core/LoanableSequence.hpp>
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
@@ -164,13 +165,23 @@ class Reader {
  public:
   Reader() = default;
   Reader(fdds::DataReader* r, std::shared_ptr<EndpointListener> l) : r_(r), l_(std::move(l)) {}
-  // Takes the next valid sample; false when there is none.
-  bool take(Msg& m) {
-    fdds::SampleInfo info;
-    while (r_->take_next_sample(&m, &info) == 0) {
-      if (info.valid_data) return true;
+  // Takes every sample there is, in one batch (Fast DDS's take_next_sample walks the history
+  // each call, which turns quadratic when a reader has a backlog), and calls f on each valid
+  // one in order; returns how many.
+  template <typename F>
+  std::size_t take_each(F&& f) {
+    std::size_t n = 0;
+    fdds::LoanableSequence<Msg> data;
+    fdds::SampleInfoSeq infos;
+    while (r_->take(data, infos) == 0) {
+      for (fdds::LoanableCollection::size_type i = 0; i < infos.length(); ++i) {
+        if (!infos[i].valid_data) continue;
+        f(static_cast<const Msg&>(data[i]));
+        ++n;
+      }
+      r_->return_loan(data, infos);
     }
-    return false;
+    return n;
   }
   const EndpointStatus& status() const { return l_->status; }
   fdds::DataReader* raw() const { return r_; }

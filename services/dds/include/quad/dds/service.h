@@ -27,6 +27,7 @@ struct ServiceOptions {
   std::filesystem::path qos;     // default: quad_qos.xml beside the executable
   std::string mode = "lockstep";
   std::string log_level = "info";
+  int rt_priority = 0;           // SCHED_FIFO priority of the whole process (0: normal)
 };
 
 void add_service_options(CLI::App& app, ServiceOptions& o);
@@ -46,12 +47,17 @@ ServiceSetup load_setup(const ServiceOptions& o);
 // "all" | comma-separated ids and ranges a-b; every id must be in the scenario.
 std::vector<int> parse_vehicle_list(const std::string& text, const Scenario& s);
 
-// QoS profile of a topic class in a mode: "<lockstep|realtime>_<loop|actuator>_<writer|reader>";
+// QoS profile of a topic class in a mode: "<lockstep|realtime>_<class>_<writer|reader>" with
+// class loop, actuator, record or record_actuator (the recorder's readers);
 // "config_<writer|reader>" for mission and control topics.
 std::string profile(Mode mode, const std::string& topic_class, bool writer);
 
 // The default QoS file: quad_qos.xml beside this executable.
 std::filesystem::path default_qos_file();
+
+// Puts the calling thread (and the threads it starts later, e.g. Fast DDS's) under SCHED_FIFO
+// at `priority` (1-99); 0 does nothing. Logs a warning when not permitted.
+void set_realtime_priority(int priority);
 
 // Installs SIGINT/SIGTERM handlers; stop_requested() turns true on either.
 void install_stop_handlers();

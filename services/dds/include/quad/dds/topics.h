@@ -9,5 +9,6 @@ inline constexpr const char* kEstimate = "estimate";                  // observe
 inline constexpr const char* kAttitudeSetpoint = "attitude_setpoint"; // position -> attitude, monitor
 inline constexpr const char* kActuator = "actuator";                  // attitude -> plant, observer, monitor
 inline constexpr const char* kMission = "mission";                    // launcher -> position, monitor
+inline constexpr const char* kRecorderProgress = "recorder_progress"; // recorder -> plant (lock-step)
 
 }  // namespace quad::dds::topics
