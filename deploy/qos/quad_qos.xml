@@ -58,11 +58,11 @@
     <!-- lock-step -->
     <data_writer profile_name="lockstep_loop_writer">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1024</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>96</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>524288</max_samples>
+          <max_samples>49152</max_samples>
           <max_instances>512</max_instances>
-          <max_samples_per_instance>1024</max_samples_per_instance>
+          <max_samples_per_instance>96</max_samples_per_instance>
           <allocated_samples>64</allocated_samples>
         </resourceLimitsQos>
       </topic>
@@ -99,11 +99,11 @@
     </data_reader>
     <data_writer profile_name="lockstep_actuator_writer">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1024</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>96</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>524288</max_samples>
+          <max_samples>49152</max_samples>
           <max_instances>512</max_instances>
-          <max_samples_per_instance>1024</max_samples_per_instance>
+          <max_samples_per_instance>96</max_samples_per_instance>
           <allocated_samples>64</allocated_samples>
         </resourceLimitsQos>
       </topic>
@@ -144,11 +144,11 @@
     <!-- the recorder: outside the loop, so it may lag; a deep reader history absorbs that -->
     <data_reader profile_name="lockstep_record_reader">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>4096</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>96</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>2097152</max_samples>
+          <max_samples>49152</max_samples>
           <max_instances>512</max_instances>
-          <max_samples_per_instance>4096</max_samples_per_instance>
+          <max_samples_per_instance>96</max_samples_per_instance>
           <allocated_samples>64</allocated_samples>
         </resourceLimitsQos>
       </topic>
@@ -164,11 +164,11 @@
     </data_reader>
     <data_reader profile_name="lockstep_record_actuator_reader">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>4096</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>96</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>2097152</max_samples>
+          <max_samples>49152</max_samples>
           <max_instances>512</max_instances>
-          <max_samples_per_instance>4096</max_samples_per_instance>
+          <max_samples_per_instance>96</max_samples_per_instance>
           <allocated_samples>64</allocated_samples>
         </resourceLimitsQos>
       </topic>

@@ -144,7 +144,8 @@ int main(int argc, char** argv) {
           v.stats.add(s);
           v.last_written = s.step;
         }
-        if (lockstep && v.last_written - v.last_reported >= 64) {
+        if (lockstep && (v.last_written - v.last_reported >= 16 ||
+                         (v.last_written >= S.last_step && v.last_reported < S.last_step))) {
           quad_msgs::RecorderProgress p;
           p.vehicle_id(id);
           p.step(static_cast<unsigned long long>(v.last_written));
@@ -158,6 +159,7 @@ int main(int argc, char** argv) {
       }
       return done == vehicles.size();
     });
+    progress.wait_for_acks(std::chrono::milliseconds(2000));
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
     std::vector<VehicleSummary> summaries;

@@ -21,6 +21,7 @@
 #include "QuadPubSubTypes.h"
 #include "quad/dds/codec.h"
 #include "quad/dds/main_loop.h"
+#include "quad/dds/recorder_wait.h"
 #include "quad/dds/topics.h"
 
 using namespace quad;
@@ -79,6 +80,7 @@ int main(int argc, char** argv) {
     const bool lockstep = S.mode == Mode::Lockstep;
     const double deadline = lockstep ? 0.0 : S.scenario.realtime.deadline_periods * S.control_dt;
     Node node({opt.domain, S.qos_file, "quad_participant", "plant"});
+    RecorderWatch recorder(node, S.mode);
     auto actuator = node.reader<quad_msgs::Actuator, quad_msgs::ActuatorPubSubType>(
         topics::kActuator, profile(S.mode, "actuator", false), deadline);
     auto measurement = node.writer<quad_msgs::Measurement, quad_msgs::MeasurementPubSubType>(
@@ -90,7 +92,8 @@ int main(int argc, char** argv) {
     // the loop, never falls behind the writers' history and loses a step.
     auto progress = node.reader<quad_msgs::RecorderProgress, quad_msgs::RecorderProgressPubSubType>(
         topics::kRecorderProgress, profile(S.mode, "config", false));
-    constexpr long kRecordWindow = 512;
+    constexpr long kRecordWindow = 48;  // < the writers' QoS depth (96)
+    long deferred = 0;  // times a vehicle waited for the recorder
 
     std::map<unsigned, Vehicle> vehicles;
     for (const auto& v : S.vehicles)
@@ -167,7 +170,10 @@ int main(int argc, char** argv) {
         const bool recorder_present = truth.status().matched > 0;
         for (auto& [id, v] : vehicles) {
           if (v.done || !v.commanded) continue;
-          if (recorder_present && v.k - v.recorded > kRecordWindow) continue;  // let it catch up
+          if (recorder_present && v.k - v.recorded > kRecordWindow) {
+            ++deferred;
+            continue;  // let it catch up
+          }
           v.commanded = false;
           if (v.k >= S.last_step) {  // actuator of the last step is in: this vehicle is done
             v.done = true;
@@ -235,10 +241,16 @@ int main(int argc, char** argv) {
     }
     node.set_running(false);
     const std::string status = node.status_report();  // before the others stop
+    if (finished && S.mode == Mode::Lockstep) {
+      std::vector<int> ids;
+      for (const auto& v : S.vehicles) ids.push_back(v.id);
+      recorder.wait_until_recorded(ids, S.last_step, std::chrono::seconds(60));
+    }
     measurement.wait_for_acks(std::chrono::milliseconds(2000));
     truth.wait_for_acks(std::chrono::milliseconds(2000));
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t_run).count();
+    if (deferred > 0) spdlog::info("vehicles waited {} time(s) for the recorder", deferred);
     spdlog::info("{} {} steps in {:.3f} s ({:.0f} steps/s); loop latency {}; status: {}",
                  finished ? "finished" : "stopped", S.last_step, wall,
                  static_cast<double>(S.last_step) / wall, latency_report(latency_us), status);

@@ -12,6 +12,7 @@
 #include "QuadPubSubTypes.h"
 #include "quad/dds/codec.h"
 #include "quad/dds/main_loop.h"
+#include "quad/dds/recorder_wait.h"
 #include "quad/dds/topics.h"
 
 using namespace quad;
@@ -45,6 +46,7 @@ int main(int argc, char** argv) {
                                 ? S.scenario.realtime.deadline_periods * S.control_dt
                                 : 0.0;
     Node node({opt.domain, S.qos_file, "quad_participant", "attitude"});
+    RecorderWatch recorder(node, S.mode);
     auto measurement = node.reader<quad_msgs::Measurement, quad_msgs::MeasurementPubSubType>(
         topics::kMeasurement, profile(S.mode, "loop", false), deadline);
     auto setpoint = node.reader<quad_msgs::AttitudeSetpoint, quad_msgs::AttitudeSetpointPubSubType>(
@@ -115,6 +117,11 @@ int main(int argc, char** argv) {
       node.set_running(stepping && done < vehicles.size());
       return done == vehicles.size();
     });
+    if (finished && S.mode == Mode::Lockstep) {
+      std::vector<int> ids;
+      for (const auto& v : S.vehicles) ids.push_back(v.id);
+      recorder.wait_until_recorded(ids, S.last_step, std::chrono::seconds(60));
+    }
     actuator.wait_for_acks(std::chrono::milliseconds(2000));
     spdlog::info("{} ({} vehicle(s) done); status: {}", finished ? "finished" : "stopped", done,
                  node.status_report());

@@ -12,6 +12,7 @@
 #include "QuadPubSubTypes.h"
 #include "quad/dds/codec.h"
 #include "quad/dds/main_loop.h"
+#include "quad/dds/recorder_wait.h"
 #include "quad/dds/topics.h"
 
 using namespace quad;
@@ -52,6 +53,7 @@ int main(int argc, char** argv) {
                                 ? S.scenario.realtime.deadline_periods * S.control_dt
                                 : 0.0;
     Node node({opt.domain, S.qos_file, "quad_participant", "position"});
+    RecorderWatch recorder(node, S.mode);
     auto estimate = node.reader<quad_msgs::Estimate, quad_msgs::EstimatePubSubType>(
         topics::kEstimate, profile(S.mode, "loop", false), deadline);
     auto mission = node.reader<quad_msgs::Mission, quad_msgs::MissionPubSubType>(
@@ -127,6 +129,11 @@ int main(int argc, char** argv) {
       node.set_running(stepping && done < vehicles.size());
       return done == vehicles.size();
     });
+    if (finished && S.mode == Mode::Lockstep) {
+      std::vector<int> ids;
+      for (const auto& v : S.vehicles) ids.push_back(v.id);
+      recorder.wait_until_recorded(ids, S.last_step, std::chrono::seconds(60));
+    }
     setpoint.wait_for_acks(std::chrono::milliseconds(2000));
     spdlog::info("{} ({} vehicle(s) done); status: {}", finished ? "finished" : "stopped", done,
                  node.status_report());
