@@ -3,7 +3,9 @@
 # the test suite. Idempotent: when every package is present it only (re)builds.
 #
 #   deploy/setup.sh            install the packages (as root) and build
-#   deploy/setup.sh run [DIR]  ... then run the main job (paper scenario + figures) into DIR
+#   deploy/setup.sh run [DIR]  ... then run the main job into DIR (default out/fleet): the
+#                              8-vehicle fleet over Fast DDS in lock-step (one process per
+#                              role, and the recorder), with its figures
 #   deploy/setup.sh test       ... then run the whole test suite (ctest -j2)
 #   deploy/setup.sh --help
 #
@@ -15,7 +17,7 @@ build_dir=${BUILD_DIR:-$here/build}
 build_type=${BUILD_TYPE:-Release}
 jobs=${JOBS:-$(nproc)}
 
-usage() { sed -n '2,11p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,13p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 
 action=build
 case "${1:-}" in
@@ -58,10 +60,10 @@ cmake --build "$build_dir" -j "$jobs"
 
 case "$action" in
   run)
-    out=${1:-$here/out/paper}
-    "$build_dir/bin/quad_reference" --scenario "$here/deploy/scenarios/paper.yaml" --out "$out"
-    "$build_dir/bin/quad_figures" "$out"
-    echo "setup.sh: recording and figures in $out"
+    out=${1:-$here/out/fleet}
+    "$build_dir/bin/quad_launch" --scenario "$here/deploy/scenarios/fleet.yaml" --out "$out" \
+      --decimate 10
+    echo "setup.sh: recording (vehicle_<id>.csv, summary.json), figures/ and logs/ in $out"
     ;;
   test)
     cd "$build_dir"

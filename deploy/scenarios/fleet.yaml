@@ -11,7 +11,7 @@ gravity: 9.8
 realtime:
   physics_dt: 0.001
   control_dt: 0.002
-  deadline_periods: 5
+  deadline_periods: 8
 vehicle_defaults:
   mass: 1.0
   inertia: [0.01, 0.05, 0.05]

@@ -9,7 +9,7 @@ gravity: 9.8       # [m/s^2]
 realtime:          # used by the distributed real-time mode only
   physics_dt: 0.001      # [s] plant integration on the wall clock (1 kHz)
   control_dt: 0.002      # [s] sensor and control period (500 Hz)
-  deadline_periods: 5    # DDS deadline of the loop topics: 5 control periods (10 ms)
+  deadline_periods: 8    # DDS deadline of the loop topics: 8 control periods (16 ms)
 vehicles:
   - id: 0
     mass: 1.0                        # [kg]

@@ -3,3 +3,8 @@ add_executable(bench_reference bench_reference.cc)
 target_link_libraries(bench_reference PRIVATE quad_loop quad_scenario benchmark::benchmark)
 target_compile_options(bench_reference PRIVATE ${QUAD_WARNINGS})
 target_compile_definitions(bench_reference PRIVATE QUAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The DDS hop floor (two processes), for deploy/bench_dds.sh.
+add_executable(dds_pingpong dds_pingpong.cc)
+target_link_libraries(dds_pingpong PRIVATE quad_dds)
+target_compile_options(dds_pingpong PRIVATE ${QUAD_WARNINGS})

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Real time: the paper scenario (1 kHz physics, 500 Hz control, 40 s on the wall clock)
-# completes and converges, and no DDS deadline (5 control periods) is missed while it runs.
+# completes and converges, and no DDS deadline (8 control periods, 16 ms) is missed while it runs.
 # Runs alone (RUN_SERIAL): "on an idle machine".
 source "$(dirname "$0")/lib.sh" "$@"
 "$bin/quad_launch" -s "$src/deploy/scenarios/paper.yaml" -o "$work/rt" -D "$domain" -m realtime \

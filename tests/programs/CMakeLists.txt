@@ -5,5 +5,9 @@ add_test(NAME reference_run_and_figures
 add_test(NAME programs_reject_bad_input
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_bad_input.sh
           ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+add_test(NAME fleet_trajectories_do_not_collide
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_fleet_separation.sh
+          ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 set_tests_properties(reference_run_and_figures programs_reject_bad_input
+  fleet_trajectories_do_not_collide
   PROPERTIES LABELS programs TIMEOUT 300)
