@@ -42,13 +42,13 @@ sed "s/^duration: .*/duration: 5.0/" "$here/deploy/scenarios/fleet.yaml" > "$wor
 sed "s/^duration: .*/duration: 20.0/" "$here/deploy/scenarios/paper.yaml" > "$work/paper20.yaml"
 sed "s/^duration: .*/duration: 20.0/" "$here/deploy/scenarios/fleet.yaml" > "$work/fleet20.yaml"
 echo "[2/5] lock-step, 1 vehicle (paper, 10 s)"
-"$bin/quad_launch" -s "$work/paper10.yaml" -o "$work/ls1" -D $domain --no-figures -d 100 -l warn
+"$bin/quad_launch" -s "$work/paper10.yaml" -o "$work/ls1" -D $domain --no-figures -d 100 > "$work/launch.log" 2>&1 || { cat "$work/launch.log" >&2; exit 1; }
 echo "[3/5] lock-step, 8 vehicles (fleet, 5 s)"
-"$bin/quad_launch" -s "$work/fleet5.yaml" -o "$work/ls8" -D $domain --no-figures -d 100 -l warn
+"$bin/quad_launch" -s "$work/fleet5.yaml" -o "$work/ls8" -D $domain --no-figures -d 100 > "$work/launch.log" 2>&1 || { cat "$work/launch.log" >&2; exit 1; }
 echo "[4/5] real time 500 Hz, 1 vehicle (paper, 20 s)"
-"$bin/quad_launch" -s "$work/paper20.yaml" -o "$work/rt1" -D $domain -m realtime --no-figures -d 100 -l warn
+"$bin/quad_launch" -s "$work/paper20.yaml" -o "$work/rt1" -D $domain -m realtime --no-figures -d 100 > "$work/launch.log" 2>&1 || { cat "$work/launch.log" >&2; exit 1; }
 echo "[5/5] real time 500 Hz, 8 vehicles (fleet, 20 s)"
-"$bin/quad_launch" -s "$work/fleet20.yaml" -o "$work/rt8" -D $domain -m realtime --no-figures -d 100 -l warn
+"$bin/quad_launch" -s "$work/fleet20.yaml" -o "$work/rt8" -D $domain -m realtime --no-figures -d 100 > "$work/launch.log" 2>&1 || { cat "$work/launch.log" >&2; exit 1; }
 s1=$(steps_of "$work/ls1"); s8=$(steps_of "$work/ls8")
 pct=$(python3 -c "print(round(100 * $s1 / $floor))")
 {

@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
   return run_process("plant", [&] {
     const ServiceSetup S = load_setup(opt);
     const bool lockstep = S.mode == Mode::Lockstep;
-    const double deadline = lockstep ? 0.0 : S.scenario.realtime.deadline_periods * S.control_dt;
+    const double deadline = S.deadline_s;
     Node node({opt.domain, S.qos_file, "quad_participant", "plant"});
     RecorderWatch recorder(node, S.mode);
     auto actuator = node.reader<quad_msgs::Actuator, quad_msgs::ActuatorPubSubType>(
@@ -241,11 +241,7 @@ int main(int argc, char** argv) {
     }
     node.set_running(false);
     const std::string status = node.status_report();  // before the others stop
-    if (finished && S.mode == Mode::Lockstep) {
-      std::vector<int> ids;
-      for (const auto& v : S.vehicles) ids.push_back(v.id);
-      recorder.wait_until_recorded(ids, S.last_step, std::chrono::seconds(60));
-    }
+    recorder.wait_at_end(S, finished);
     measurement.wait_for_acks(std::chrono::milliseconds(2000));
     truth.wait_for_acks(std::chrono::milliseconds(2000));
     const double wall =

@@ -100,6 +100,8 @@ ServiceSetup load_setup(const ServiceOptions& o) {
       if (v.id == id) s.vehicles.push_back(v);
   s.control_dt = s.scenario.control_dt(s.mode);
   s.last_step = s.scenario.control_steps(s.mode);
+  if (s.mode == Mode::Realtime)
+    s.deadline_s = s.scenario.realtime.deadline_periods * s.scenario.realtime.control_dt;
   s.qos_file = o.qos.empty() ? default_qos_file() : o.qos;
   set_realtime_priority(o.rt_priority);  // before the participant starts its threads
   if (!std::filesystem::is_regular_file(s.qos_file))

@@ -45,9 +45,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   return run_process("observer", [&] {
     const ServiceSetup S = load_setup(opt);
-    const double deadline = S.mode == Mode::Realtime
-                                ? S.scenario.realtime.deadline_periods * S.control_dt
-                                : 0.0;
+    const double deadline = S.deadline_s;
     Node node({opt.domain, S.qos_file, "quad_participant", "observer"});
     RecorderWatch recorder(node, S.mode);
     auto measurement = node.reader<quad_msgs::Measurement, quad_msgs::MeasurementPubSubType>(
@@ -151,11 +149,7 @@ int main(int argc, char** argv) {
       node.set_running(stepping && done < vehicles.size());
       return done == vehicles.size();
     });
-    if (finished && S.mode == Mode::Lockstep) {
-      std::vector<int> ids;
-      for (const auto& v : S.vehicles) ids.push_back(v.id);
-      recorder.wait_until_recorded(ids, S.last_step, std::chrono::seconds(60));
-    }
+    recorder.wait_at_end(S, finished);
     estimate.wait_for_acks(std::chrono::milliseconds(2000));
     spdlog::info("{} ({} vehicle(s) done); status: {}", finished ? "finished" : "stopped", done,
                  node.status_report());

@@ -23,6 +23,15 @@ class RecorderWatch {
             "recorder_progress", profile(mode, "config", false))),
         node_(node) {}
 
+  // Lock-step runs that finished: waits until the recorder has every step of the process's
+  // vehicles. Other runs: returns at once.
+  void wait_at_end(const ServiceSetup& S, bool finished) {
+    if (!finished || S.mode != Mode::Lockstep) return;
+    std::vector<int> ids;
+    for (const auto& v : S.vehicles) ids.push_back(v.id);
+    wait_until_recorded(ids, S.last_step, std::chrono::seconds(60));
+  }
+
   // Waits until the recorder reports `last_step` for each of `ids`; returns at once when no
   // recorder is matched, and after `timeout` with a warning.
   void wait_until_recorded(const std::vector<int>& ids, long last_step,

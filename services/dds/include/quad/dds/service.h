@@ -38,6 +38,7 @@ struct ServiceSetup {
   std::vector<VehicleConfig> vehicles;  // the ones this process serves, in id order
   double control_dt = 0.0;              // [s]
   long last_step = 0;                   // control steps 0 .. last_step
+  double deadline_s = 0.0;              // loop-topic deadline [s]: real time only, else 0
   std::filesystem::path qos_file;
 };
 
