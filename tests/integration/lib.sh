@@ -3,7 +3,7 @@
 # - on exit, always: every process started with that domain is killed, and the Fast DDS
 #   shared-memory files the test left in /dev/shm (created since it started and mapped by no
 #   process: a crashed process's leftovers, including the _sl lock files that
-#   `fastdds shm clean` misses) are removed.
+#   `fastdds shm clean` misses, and the port semaphores) are removed.
 set -euo pipefail
 bin=$1 src=$2 domain=$3
 fail() { echo "FAIL: $*" >&2; exit 1; }
@@ -20,14 +20,15 @@ cleanup() {
   # (7400 + 250 domain ... + 249), or a participant segment that no process maps; with either,
   # its _el/_sl lock files. Never another concurrent test's live files.
   local f base n lo=$((7400 + 250 * domain)) hi=$((7400 + 250 * domain + 249))
-  for f in $(find /dev/shm -maxdepth 1 \( -name 'fastrtps_*' -o -name 'fast_datasharing_*' \) \
-               -newer "$marker" 2>/dev/null); do
-    base=${f%_el}; base=${base%_sl}
+  for f in $(find /dev/shm -maxdepth 1 \( -name 'fastrtps_*' -o -name 'fast_datasharing_*' \
+               -o -name 'sem.fastrtps_port*_mutex' \) -newer "$marker" 2>/dev/null); do
+    base=${f%_el}; base=${base%_sl}; base=${base%_mutex}; base=${base/sem.fastrtps_/fastrtps_}
     if [[ $base =~ /fastrtps_port([0-9]+)$ ]]; then
       n=${BASH_REMATCH[1]}
       [ "$n" -ge $lo ] && [ "$n" -le $hi ] || continue
     fi
     grep -qs -- "$base" /proc/[0-9]*/maps 2>/dev/null && continue
+    grep -qs -- "$f" /proc/[0-9]*/maps 2>/dev/null && continue
     rm -f "$f"
   done
   if [ $rc -ne 0 ] && [ -d "$work" ]; then
