@@ -112,6 +112,10 @@ int main(int argc, char** argv) {
       return it == vehicles.end() ? nullptr : &it->second;
     };
 
+    // Lock-step: off the loop's critical path, poll every 2 ms instead of waking on every
+    // sample (the reliable, deep histories hold what arrives meanwhile). Real time: the
+    // readers keep one sample, so wake on each.
+    node.set_polling(lockstep);
     const bool finished = run_until_done(node, [&] {
       truth.take_each([&](const quad_msgs::Truth& tr) {
         if (Vehicle* v = find(tr.vehicle_id())) {
@@ -158,7 +162,7 @@ int main(int argc, char** argv) {
         }
       }
       return done == vehicles.size();
-    });
+    }, std::chrono::milliseconds(lockstep ? 2 : 50));
     progress.wait_for_acks(std::chrono::milliseconds(2000));
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();

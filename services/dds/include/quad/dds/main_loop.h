@@ -13,12 +13,13 @@ namespace quad::dds {
 
 // Calls step() after each wakeup until it returns true (done) or a stop signal arrives;
 // returns true when done, false when stopped.
-inline bool run_until_done(Node& node, const std::function<bool()>& step) {
+inline bool run_until_done(Node& node, const std::function<bool()>& step,
+                           std::chrono::microseconds tick = std::chrono::milliseconds(50)) {
   node.dispatcher().set(step);
   bool done = false;
   while (!stop_requested()) {
     if ((done = node.dispatcher().run(true))) break;
-    node.wakeup().wait_for(std::chrono::milliseconds(50));
+    node.wakeup().wait_for(tick);
   }
   node.dispatcher().clear();
   if (auto e = node.dispatcher().error()) std::rethrow_exception(e);
