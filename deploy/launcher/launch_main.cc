@@ -76,8 +76,8 @@ int main(int argc, char** argv) {
                  "attitude, recorder); repeatable");
   app.add_flag("--no-figures", no_figures, "do not render the figures at the end");
   app.add_option("--rt-priority", rt_priority,
-                 "SCHED_FIFO priority of the children (0: normal; default: 20 in real time, "
-                 "0 in lock-step)")
+                 "SCHED_FIFO priority of the services (0: normal; default: 20 in real time, "
+                 "0 in lock-step); the plant gets 10 more, the recorder (off the loop) none")
       ->check(CLI::Range(0, 99));
   CLI11_PARSE(app, argc, argv);
 
@@ -136,7 +136,10 @@ int main(int argc, char** argv) {
       c.argv = {(bin_dir / ("quad_" + role)).string(), "--scenario", scenario_path.string(),
                 "--vehicles", join_ids(vs), "--domain", std::to_string(domain), "--mode", mode,
                 "--qos", qos.string(), "--log-level", log_level, "--rt-priority",
-                std::to_string(rt_priority)};
+                std::to_string(role == "recorder" || rt_priority == 0
+                                   ? 0
+                                   : (role == "plant" ? std::min(99, rt_priority + 10)
+                                                      : rt_priority))};
       c.argv.insert(c.argv.end(), extra.begin(), extra.end());
       c.log = out_dir / "logs" / (c.name + ".log");
       c.start_delay_s = delay.count(role) ? delay[role] : 0.0;

@@ -31,6 +31,7 @@ struct Vehicle {
   RigidBodyState meas;
   double last_thrust = 0.0;      // [N]
   bool done = false;
+  quad_msgs::Estimate last_out;                // the latest estimate, repeated for a repeat
   std::map<long, RigidBodyState> early_meas;   // lock-step inbox, by step
   std::map<long, double> early_thrust;         // lock-step inbox, by step [N]
 };
@@ -74,8 +75,9 @@ int main(int argc, char** argv) {
       v.meas_step = k;
       v.pending = true;
       stepping |= k >= 1;
-      estimate.write(to_estimate({id, k, static_cast<double>(k) * S.control_dt},
-                                 v.observer.output(x.p_W, rotation(x.Q_WB))));
+      v.last_out = to_estimate({id, k, static_cast<double>(k) * S.control_dt},
+                               v.observer.output(x.p_W, rotation(x.Q_WB)));
+      estimate.write(v.last_out);
     };
     const auto mark_done = [&](Vehicle& v, long k) {
       if (!v.done && k >= S.last_step) {
@@ -121,8 +123,10 @@ int main(int argc, char** argv) {
         } else {
           if (k < v.meas_step) return;  // old
           if (k == v.meas_step) {
-            // The plant repeats step 0 until the loop is closed: answer each repeat.
-            if (v.pending) publish_estimate(m.vehicle_id(), v, k, v.meas);
+            // The plant repeats step 0 until the loop is closed: answer each repeat with the
+            // same estimate (even if this observer already advanced: its actuator sample may
+            // have reached us but not the plant).
+            estimate.write(v.last_out);
             return;
           }
           if (v.pending) advance(v, v.last_thrust, (k - v.meas_step) * S.control_dt);
