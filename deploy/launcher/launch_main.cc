@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
   int domain = 0, per_process = 0;
   long decimate = 1;
   double timeout = 900.0;
-  bool no_figures = false;
+  bool no_figures = false, no_recorder = false;
   int rt_priority = -1;
   std::vector<std::string> delays;
   app.add_option("-s,--scenario", scenario_path, "scenario YAML file")->required();
@@ -75,6 +75,9 @@ int main(int argc, char** argv) {
                  "ROLE=SECONDS: start that role's processes late (plant, observer, position, "
                  "attitude, recorder); repeatable");
   app.add_flag("--no-figures", no_figures, "do not render the figures at the end");
+  app.add_flag("--no-recorder", no_recorder,
+               "fly without the recorder (nothing is recorded, no figures; the loop alone, "
+               "e.g. for benchmarks)");
   app.add_option("--rt-priority", rt_priority,
                  "SCHED_FIFO priority of the services (0: normal; default: 20 in real time, "
                  "0 in lock-step); the plant gets 10 more, the recorder (off the loop) none")
@@ -147,12 +150,15 @@ int main(int argc, char** argv) {
     };
     // The recorder subscribes to truth once it sees every service's writers (those not started
     // late); the plants wait for that truth reader.
-    const auto on_time = [&](const char* role) { return delay.count(role) ? 0 : 1; };
+    const auto on_time = [&](const std::string& role) {
+      return delay.count(role) || (role == "recorder" && no_recorder) ? 0 : 1;
+    };
     const int service_writers =
         (on_time("observer") && on_time("position") && on_time("attitude")) ? G : 0;
-    add("recorder", 0, ids,
-        {"--out", out_dir.string(), "--decimate", std::to_string(decimate), "--expect-writers",
-         std::to_string(service_writers), "--match-timeout", "60"});
+    if (!no_recorder)
+      add("recorder", 0, ids,
+          {"--out", out_dir.string(), "--decimate", std::to_string(decimate), "--expect-writers",
+           std::to_string(service_writers), "--match-timeout", "60"});
     for (std::size_t g = 0; g < groups.size(); ++g) {
       add("observer", g, groups[g], {});
       add("position", g, groups[g], {});
@@ -226,7 +232,7 @@ int main(int argc, char** argv) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
     spdlog::info("run finished in {:.2f} s; recording in {}", elapsed(), out_dir.string());
-    if (!no_figures) {
+    if (!no_figures && !no_recorder) {
       const std::string cmd = "'" + (bin_dir / "quad_figures").string() + "' '" +
                               out_dir.string() + "' > '" + (out_dir / "logs" / "figures.log").string() +
                               "' 2>&1";

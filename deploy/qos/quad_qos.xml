@@ -4,20 +4,28 @@
     <mode>_<class>_<writer|reader>, mode lockstep or realtime, class loop or actuator;
     config_<writer|reader> for the mission and control topics;
     quad_participant for every process's single DomainParticipant.
-  Lock-step loop topics: RELIABLE, KEEP_LAST 1024 on writers, 64 on the loop's readers (which
-    take at once) and 4096 on the recorder's (<mode>_record_*: it reads 4 topics of every
-    vehicle, so under CPU contention it lags), TRANSIENT_LOCAL. The loop never runs
-    more than a step ahead of a reader in the loop; the writers' depth lets a reader outside it
-    (the recorder) lag by 1024 steps without losing one (if it lags more, it reports the lost
-    samples and fails: never a silent gap). TRANSIENT_LOCAL: a service that joins late gets
-    what it missed. (KEEP_ALL would hold the loop back instead, but Fast DDS 2.9 then blocks:
-    a durable KEEP_ALL history is never freed, and a volatile one frees only on heartbeats.)
+  Lock-step loop topics: RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 96 on writers, 64 on the loop's
+    readers (which take at once). The loop never runs more than a step ahead of a reader in
+    the loop. The recorder, outside it, reads batches of 16 steps (lockstep_record_*, 16
+    deep) and is kept within 48 steps by flow control (the plant waits for its
+    recorder_progress reports), so it never falls out of a history (if it did, it would
+    report the lost samples and fail: never a silent gap). TRANSIENT_LOCAL: a service that joins late gets what it missed.
+    Depths stay small: Fast DDS 2.9's history operations are linear in the depth. (KEEP_ALL
+    would hold the loop back by itself, but Fast DDS 2.9 then blocks: a durable KEEP_ALL
+    history is never freed, and a volatile one frees only on heartbeats.)
   Real-time loop topics: BEST_EFFORT, KEEP_LAST 1, VOLATILE. Their deadline (per instance) is
     set by the code from the scenario: realtime.deadline_periods control periods.
   Real-time loop topics: AUTOMATIC liveliness with a 0.5 s lease, asserted every 0.1 s, so a
     dead process is noticed in well under a second (Fast DDS's default is infinite).
-  Lock-step loop topics: a 10 s lease, asserted every second: lock-step runs as fast as the CPU
-    allows, and a starved process must not be declared dead (its samples would be dropped).
+  Lock-step loop topics: no liveliness lease (Fast DDS's default, infinite), and writers'
+    nackSupressionDuration 10 ms (default 0). Both for speed: Fast DDS 2.9 restarts a timer
+    for every sample a reader with a finite lease receives (assert_writer_liveliness) and for
+    every sample a writer sends with a zero suppression time, and every restart wakes the
+    participant's event thread; that doubled the thread wake-ups per step (perf sched_wakeup
+    call graphs, README "Where the time goes"). A lock-step process that dies still ends the
+    run: its participant's 2 s lease expires and the launcher sees the child exit. The cost of
+    the 10 ms: a NACK for a sample less than 10 ms old is ignored (repairs over a lossy UDP link
+    wait up to 10 ms; shared memory loses nothing).
   actuator: EXCLUSIVE ownership; the primary attitude controller writes with strength 10.
   max_instances 512 on every keyed topic (Fast DDS's default is 10). Data sharing off: samples
     go through the shared-memory or UDP transport.
@@ -69,13 +77,10 @@
       <qos>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>30</sec><nanosec>0</nanosec></max_blocking_time></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration><sec>10</sec><nanosec>0</nanosec></lease_duration>
-          <announcement_period><sec>1</sec><nanosec>0</nanosec></announcement_period>
-        </liveliness>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
+      <!-- see the header: one nack-suppression timer start per 10 ms, not per sample -->
+      <times><nackSupressionDuration><sec>0</sec><nanosec>10000000</nanosec></nackSupressionDuration></times>
     </data_writer>
     <data_reader profile_name="lockstep_loop_reader">
       <topic>
@@ -90,10 +95,6 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration><sec>10</sec><nanosec>0</nanosec></lease_duration>
-        </liveliness>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_reader>
@@ -110,15 +111,12 @@
       <qos>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>30</sec><nanosec>0</nanosec></max_blocking_time></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration><sec>10</sec><nanosec>0</nanosec></lease_duration>
-          <announcement_period><sec>1</sec><nanosec>0</nanosec></announcement_period>
-        </liveliness>
         <ownership><kind>EXCLUSIVE</kind></ownership>
         <ownershipStrength><value>10</value></ownershipStrength>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
+      <!-- see the header: one nack-suppression timer start per 10 ms, not per sample -->
+      <times><nackSupressionDuration><sec>0</sec><nanosec>10000000</nanosec></nackSupressionDuration></times>
     </data_writer>
     <data_reader profile_name="lockstep_actuator_reader">
       <topic>
@@ -133,52 +131,80 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration><sec>10</sec><nanosec>0</nanosec></lease_duration>
-        </liveliness>
         <ownership><kind>EXCLUSIVE</kind></ownership>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_reader>
     <!-- the recorder: outside the loop, so it may lag; a deep reader history absorbs that -->
+    <!-- Lock-step recording feeds record_* (quad/dds/record_feed.h): a sample is a batch of 16
+         steps of one vehicle; 16 batches (256 steps) of history, far more than the 48 steps
+         the plant's flow control lets the recorder lag. record_actuator: EXCLUSIVE ownership
+         with the strengths of actuator, so the recording follows the controller in charge. -->
+    <data_writer profile_name="lockstep_record_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>8192</max_samples>
+          <max_instances>512</max_instances>
+          <max_samples_per_instance>16</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind><max_blocking_time><sec>30</sec><nanosec>0</nanosec></max_blocking_time></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <times><nackSupressionDuration><sec>0</sec><nanosec>10000000</nanosec></nackSupressionDuration></times>
+    </data_writer>
     <data_reader profile_name="lockstep_record_reader">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>96</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>49152</max_samples>
+          <max_samples>8192</max_samples>
           <max_instances>512</max_instances>
-          <max_samples_per_instance>96</max_samples_per_instance>
-          <allocated_samples>64</allocated_samples>
+          <max_samples_per_instance>16</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
         </resourceLimitsQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration><sec>10</sec><nanosec>0</nanosec></lease_duration>
-        </liveliness>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_reader>
+    <data_writer profile_name="lockstep_record_actuator_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>8192</max_samples>
+          <max_instances>512</max_instances>
+          <max_samples_per_instance>16</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind><max_blocking_time><sec>30</sec><nanosec>0</nanosec></max_blocking_time></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <ownership><kind>EXCLUSIVE</kind></ownership>
+        <ownershipStrength><value>10</value></ownershipStrength>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <times><nackSupressionDuration><sec>0</sec><nanosec>10000000</nanosec></nackSupressionDuration></times>
+    </data_writer>
     <data_reader profile_name="lockstep_record_actuator_reader">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>96</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>49152</max_samples>
+          <max_samples>8192</max_samples>
           <max_instances>512</max_instances>
-          <max_samples_per_instance>96</max_samples_per_instance>
-          <allocated_samples>64</allocated_samples>
+          <max_samples_per_instance>16</max_samples_per_instance>
+          <allocated_samples>16</allocated_samples>
         </resourceLimitsQos>
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration><sec>10</sec><nanosec>0</nanosec></lease_duration>
-        </liveliness>
         <ownership><kind>EXCLUSIVE</kind></ownership>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>

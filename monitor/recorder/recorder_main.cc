@@ -3,7 +3,8 @@
 // summary JSON as the reference runner (so the two compare with cmp, and quad_figures renders
 // both).
 //
-// Inputs:  truth, estimate, attitude_setpoint, actuator (the only process that reads truth).
+// Inputs:  truth, estimate, attitude_setpoint, actuator (the only process that reads truth);
+//          in lock-step their batched feeds record_* instead (quad/dds/record_feed.h).
 // Outputs: <out>/vehicle_<id>.csv, <out>/summary.json.
 #include <chrono>
 #include <map>
@@ -14,6 +15,7 @@
 #include "QuadPubSubTypes.h"
 #include "quad/dds/codec.h"
 #include "quad/dds/main_loop.h"
+#include "quad/dds/record_feed.h"
 #include "quad/dds/topics.h"
 #include "quad/recording.h"
 #include "quad/sample_assembler.h"
@@ -23,6 +25,39 @@ using namespace quad::dds;
 namespace fs = std::filesystem;
 
 namespace {
+
+// One recorded topic: in real time its loop topic, in lock-step its batched feed.
+template <typename Msg, typename Batch, typename PubSub, typename BatchPubSub>
+class Source {
+ public:
+  Source(Node& node, Mode mode, const std::string& topic, const std::string& feed_topic,
+         const std::string& topic_class)
+      : lockstep_(mode == Mode::Lockstep) {
+    if (lockstep_)
+      batches_ = node.reader<Batch, BatchPubSub>(feed_topic, profile(mode, topic_class, false));
+    else
+      samples_ = node.reader<Msg, PubSub>(topic, profile(mode, topic_class, false));
+  }
+  int matched() const {
+    return lockstep_ ? batches_.status().matched.load() : samples_.status().matched.load();
+  }
+  // Calls f on every sample that arrived, in order.
+  template <typename F>
+  void take_each(F&& f) {
+    if (!lockstep_) {
+      samples_.take_each(f);
+      return;
+    }
+    batches_.take_each([&](const Batch& b) {
+      for (const Msg& m : b.samples()) f(m);
+    });
+  }
+
+ private:
+  bool lockstep_;
+  Reader<Msg> samples_;
+  Reader<Batch> batches_;
+};
 
 struct Vehicle {
   SampleAssembler assembler;
@@ -69,32 +104,36 @@ int main(int argc, char** argv) {
     fs::create_directories(out_dir, ec);
     if (ec) throw ConfigError(out_dir.string() + ": cannot create output folder: " + ec.message());
     Node node({opt.domain, S.qos_file, "quad_participant", "recorder"});
-    const std::string rp = profile(S.mode, "record", false);
-    auto estimate =
-        node.reader<quad_msgs::Estimate, quad_msgs::EstimatePubSubType>(topics::kEstimate, rp);
-    auto setpoint = node.reader<quad_msgs::AttitudeSetpoint, quad_msgs::AttitudeSetpointPubSubType>(
-        topics::kAttitudeSetpoint, rp);
-    auto actuator = node.reader<quad_msgs::Actuator, quad_msgs::ActuatorPubSubType>(
-        topics::kActuator, profile(S.mode, "record_actuator", false));
+    Source<quad_msgs::Estimate, quad_msgs::EstimateBatch, quad_msgs::EstimatePubSubType,
+           quad_msgs::EstimateBatchPubSubType>
+        estimate(node, S.mode, topics::kEstimate, topics::kRecordEstimate, "record");
+    Source<quad_msgs::AttitudeSetpoint, quad_msgs::AttitudeSetpointBatch,
+           quad_msgs::AttitudeSetpointPubSubType, quad_msgs::AttitudeSetpointBatchPubSubType>
+        setpoint(node, S.mode, topics::kAttitudeSetpoint, topics::kRecordAttitudeSetpoint,
+                 "record");
+    Source<quad_msgs::Actuator, quad_msgs::ActuatorBatch, quad_msgs::ActuatorPubSubType,
+           quad_msgs::ActuatorBatchPubSubType>
+        actuator(node, S.mode, topics::kActuator, topics::kRecordActuator, "record_actuator");
     // The truth reader comes last: the plant starts when it has matched, and by then this
     // process sees every writer of the run, so in lock-step no step can be missed.
     const auto t_match = std::chrono::steady_clock::now();
-    while (estimate.status().matched < expect_writers ||
-           setpoint.status().matched < expect_writers ||
-           actuator.status().matched < expect_writers) {
+    while (estimate.matched() < expect_writers || setpoint.matched() < expect_writers ||
+           actuator.matched() < expect_writers) {
       if (stop_requested()) return 0;
       if (std::chrono::steady_clock::now() - t_match > std::chrono::duration<double>(match_timeout))
         throw std::runtime_error("not matched after " + std::to_string(match_timeout) +
                                  " s: estimate, setpoint, actuator writers " +
-                                 std::to_string(estimate.status().matched) + ", " +
-                                 std::to_string(setpoint.status().matched) + ", " +
-                                 std::to_string(actuator.status().matched) + " of " +
+                                 std::to_string(estimate.matched()) + ", " +
+                                 std::to_string(setpoint.matched()) + ", " +
+                                 std::to_string(actuator.matched()) + " of " +
                                  std::to_string(expect_writers));
       node.wakeup().wait_for(std::chrono::milliseconds(20));
     }
     auto progress = node.writer<quad_msgs::RecorderProgress, quad_msgs::RecorderProgressPubSubType>(
         topics::kRecorderProgress, profile(S.mode, "config", true));
-    auto truth = node.reader<quad_msgs::Truth, quad_msgs::TruthPubSubType>(topics::kTruth, rp);
+    Source<quad_msgs::Truth, quad_msgs::TruthBatch, quad_msgs::TruthPubSubType,
+           quad_msgs::TruthBatchPubSubType>
+        truth(node, S.mode, topics::kTruth, topics::kRecordTruth, "record");
 
     std::map<unsigned, Vehicle> vehicles;
     for (const auto& v : S.vehicles) {
@@ -112,10 +151,8 @@ int main(int argc, char** argv) {
       return it == vehicles.end() ? nullptr : &it->second;
     };
 
-    // Lock-step: off the loop's critical path, poll every 2 ms instead of waking on every
-    // sample (the reliable, deep histories hold what arrives meanwhile). Real time: the
-    // readers keep one sample, so wake on each.
-    node.set_polling(lockstep);
+    // Handled on arrival: in lock-step a batch of kRecordBatch steps per topic, in real time
+    // each sample.
     const bool finished = run_until_done(node, [&] {
       truth.take_each([&](const quad_msgs::Truth& tr) {
         if (Vehicle* v = find(tr.vehicle_id())) {
@@ -162,7 +199,7 @@ int main(int argc, char** argv) {
         }
       }
       return done == vehicles.size();
-    }, std::chrono::milliseconds(lockstep ? 2 : 50));
+    });
     progress.wait_for_acks(std::chrono::milliseconds(2000));
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();

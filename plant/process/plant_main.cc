@@ -1,7 +1,8 @@
 // quad_plant: the rigid-body plant, eqs. (1)-(2), as a DDS process, for a set of vehicles.
 //
 // Inputs:  actuator (T, tau of step k; EXCLUSIVE ownership: the strongest live writer wins).
-// Outputs: measurement (p, Q, w: never v) and truth (p, v, Q, w) of step k.
+// Outputs: measurement (p, Q, w: never v) and truth (p, v, Q, w) of step k; in lock-step
+//          also record_truth (truth in batches, for the monitor: record_feed.h).
 // Lock-step: publishes step k, integrates to k+1 once actuator_k is in (vehicle_loop.h,
 // steps 1 and 6). Real time: integrates every realtime.physics_dt on the wall clock with the
 // last command held, publishes every realtime.control_dt; a vehicle stays at its initial state
@@ -21,6 +22,7 @@
 #include "QuadPubSubTypes.h"
 #include "quad/dds/codec.h"
 #include "quad/dds/main_loop.h"
+#include "quad/dds/record_feed.h"
 #include "quad/dds/recorder_wait.h"
 #include "quad/dds/topics.h"
 
@@ -87,6 +89,12 @@ int main(int argc, char** argv) {
         topics::kMeasurement, profile(S.mode, "loop", true), deadline);
     auto truth = node.writer<quad_msgs::Truth, quad_msgs::TruthPubSubType>(
         topics::kTruth, profile(S.mode, "loop", true), deadline);
+    auto truth_feed = RecordFeed<quad_msgs::Truth, quad_msgs::TruthBatch>::make<
+        quad_msgs::TruthBatchPubSubType>(node, topics::kRecordTruth, S);
+    // The monitors: lock-step ones read the feed, real-time ones the topic.
+    const auto monitors = [&] {
+      return truth_feed.on() ? truth_feed.matched() : truth.status().matched.load();
+    };
     // Lock-step flow control: a vehicle runs at most `kRecordWindow` steps ahead of what the
     // recorder has recorded (while a recorder is matched), so the recorder, which is outside
     // the loop, never falls behind the writers' history and loses a step.
@@ -104,15 +112,14 @@ int main(int argc, char** argv) {
     spdlog::info("serving {} vehicle(s); waiting for {} measurement reader(s), {} truth "
                  "reader(s), {} actuator writer(s)",
                  vehicles.size(), expect_readers, expect_monitors, expect_controllers);
-    while (measurement.status().matched < expect_readers ||
-           truth.status().matched < expect_monitors ||
+    while (measurement.status().matched < expect_readers || monitors() < expect_monitors ||
            actuator.status().matched < expect_controllers) {
       if (stop_requested()) return 0;
       if (std::chrono::steady_clock::now() - t0 > std::chrono::duration<double>(match_timeout))
         throw std::runtime_error(
             "not matched after " + std::to_string(match_timeout) + " s: measurement readers " +
             std::to_string(measurement.status().matched) + "/" + std::to_string(expect_readers) +
-            ", truth readers " + std::to_string(truth.status().matched) + "/" +
+            ", truth readers " + std::to_string(monitors()) + "/" +
             std::to_string(expect_monitors) + ", actuator writers " +
             std::to_string(actuator.status().matched) + "/" + std::to_string(expect_controllers));
       node.wakeup().wait_for(std::chrono::milliseconds(20));
@@ -125,10 +132,13 @@ int main(int argc, char** argv) {
     latency_us.reserve(static_cast<std::size_t>(S.last_step + 1) * vehicles.size());
     const auto publish = [&](unsigned id, Vehicle& v) {
       const Stamp s{id, v.k, static_cast<double>(v.k) * S.control_dt};
-      truth.write(to_truth(s, v.x));
+      // The loop's sample first: truth goes only to the recorder, off the critical path.
       const quad_msgs::Measurement m = to_measurement(s, v.x);
       v.sent_ns[static_cast<std::size_t>(v.k % 64)] = m.header().send_time_ns();
       measurement.write(m);
+      const quad_msgs::Truth tr = to_truth(s, v.x);
+      truth.write(tr);
+      truth_feed.add(tr);
     };
     std::size_t done = 0;
     const auto take_commands = [&](bool strict) {
@@ -167,7 +177,7 @@ int main(int argc, char** argv) {
           if (it != vehicles.end())
             it->second.recorded = std::max(it->second.recorded, static_cast<long>(p.step()));
         });
-        const bool recorder_present = truth.status().matched > 0;
+        const bool recorder_present = monitors() > 0;
         for (auto& [id, v] : vehicles) {
           if (v.done || !v.commanded) continue;
           if (recorder_present && v.k - v.recorded > kRecordWindow) {
@@ -240,16 +250,23 @@ int main(int argc, char** argv) {
       if (overruns > 0) spdlog::warn("{} physics step(s) started more than a step late", overruns);
     }
     node.set_running(false);
-    const std::string status = node.status_report();  // before the others stop
-    recorder.wait_at_end(S, finished);
-    measurement.wait_for_acks(std::chrono::milliseconds(2000));
-    truth.wait_for_acks(std::chrono::milliseconds(2000));
+    // The loop's own time: from matched to the last step (not the wait for the others below).
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t_run).count();
+    const std::string status = node.status_report();  // before the others stop
+    recorder.wait_at_end(S, finished);
+    if (!lockstep) {
+      // In lock-step every sample was answered before the loop ended; in real time the last
+      // few may still be in flight to the recorder.
+      measurement.wait_for_acks(std::chrono::milliseconds(500));
+      truth.wait_for_acks(std::chrono::milliseconds(500));
+    }
     if (deferred > 0) spdlog::info("vehicles waited {} time(s) for the recorder", deferred);
+    long steps = S.last_step;  // steps integrated (by the slowest vehicle)
+    for (const auto& [id, v] : vehicles) steps = std::min(steps, v.k);
     spdlog::info("{} {} steps in {:.3f} s ({:.0f} steps/s); loop latency {}; status: {}",
-                 finished ? "finished" : "stopped", S.last_step, wall,
-                 static_cast<double>(S.last_step) / wall, latency_report(latency_us), status);
+                 finished ? "finished" : "stopped", steps, wall,
+                 static_cast<double>(steps) / wall, latency_report(latency_us), status);
     return 0;
   });
 }

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Only the monitor reads `truth`: a probe on the domain lists, through real discovery, every
-# reader of a running fleet; the only reader on truth belongs to the recorder, while each
-# controller has the readers DESIGN.md gives it (so the probe does see them).
+# reader of a running lock-step run; the only reader of truth, or of its lock-step recording
+# feed record_truth, belongs to the recorder, while each controller has the readers DESIGN.md
+# gives it (so the probe does see them).
 source "$(dirname "$0")/lib.sh" "$@"
 "$bin/quad_launch" -s "$src/deploy/scenarios/paper.yaml" -o "$work/run" -D "$domain" \
   --no-figures --timeout 120 > "$work/launch.log" 2>&1 &
@@ -14,8 +15,8 @@ expect() { grep -qx -- "$1" "$work/endpoints.txt" || fail "no '$1' discovered"; 
 expect "reader measurement observer"; expect "reader actuator observer"
 expect "reader estimate position"; expect "reader mission position"
 expect "reader measurement attitude"; expect "reader attitude_setpoint attitude"
-expect "reader actuator plant"; expect "reader truth recorder"
-expect "writer truth plant"; expect "writer actuator attitude"
-others=$(grep '^reader truth ' "$work/endpoints.txt" | grep -v ' recorder$' || true)
+expect "reader actuator plant"; expect "reader record_truth recorder"
+expect "writer truth plant"; expect "writer record_truth plant"; expect "writer actuator attitude"
+others=$(grep -E '^reader (record_)?truth ' "$work/endpoints.txt" | grep -v ' recorder$' || true)
 [ -z "$others" ] || fail "truth is read by a controller: $others"
-pass "truth has exactly one reader, the recorder's"
+pass "truth and record_truth have exactly one reader, the recorder's"

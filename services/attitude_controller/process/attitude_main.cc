@@ -2,7 +2,8 @@
 // service.
 //
 // Inputs:  measurement (Q, w of step k), attitude_setpoint (of step k).
-// Outputs: actuator (T, tau, theta_hat of step k), EXCLUSIVE ownership.
+// Outputs: actuator (T, tau, theta_hat of step k), EXCLUSIVE ownership; in lock-step also
+//          record_actuator (the same in batches, for the monitor: record_feed.h).
 // Lock-step: actuator_k once both inputs of step k are in. Real time: on each setpoint, with
 // the newest measurement.
 #include <map>
@@ -12,6 +13,7 @@
 #include "QuadPubSubTypes.h"
 #include "quad/dds/codec.h"
 #include "quad/dds/main_loop.h"
+#include "quad/dds/record_feed.h"
 #include "quad/dds/recorder_wait.h"
 #include "quad/dds/topics.h"
 
@@ -51,6 +53,8 @@ int main(int argc, char** argv) {
         topics::kAttitudeSetpoint, profile(S.mode, "loop", false), deadline);
     auto actuator = node.writer<quad_msgs::Actuator, quad_msgs::ActuatorPubSubType>(
         topics::kActuator, profile(S.mode, "actuator", true), deadline);
+    auto actuator_feed = RecordFeed<quad_msgs::Actuator, quad_msgs::ActuatorBatch>::make<
+        quad_msgs::ActuatorBatchPubSubType>(node, topics::kRecordActuator, S, "record_actuator");
 
     std::map<unsigned, Vehicle> vehicles;
     for (const auto& v : S.vehicles)
@@ -69,6 +73,7 @@ int main(int argc, char** argv) {
           {v.meas.Q_WB, v.meas.w_B, sp.Q_d, sp.w_d_B, sp.w_d_dot_B}, dt);
       v.last_out = to_actuator({id, k, v.sp.header().t()}, sp.thrust, out);
       actuator.write(v.last_out);
+      actuator_feed.add(v.last_out);
       v.last = k;
       v.next = k + 1;
       stepping |= k >= 1;

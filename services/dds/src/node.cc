@@ -59,7 +59,6 @@ void EndpointListener::poke() {
 }
 
 void EndpointListener::on_data_available(fdds::DataReader*) {
-  if (polling_->load()) return;
   // With a handler the data is dealt with here; the main loop only needs to hear of the end.
   // Without one, the main loop takes it.
   if (!dispatcher_ || !dispatcher_->has_handler() || dispatcher_->run()) poke();

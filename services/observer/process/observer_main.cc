@@ -1,7 +1,9 @@
 // quad_observer: the Luenberger observer of eq. (4) as a DDS service, for a set of vehicles.
 //
 // Inputs:  measurement (p, Q of step k), actuator (the thrust applied at step k).
-// Outputs: estimate (p_hat, v_hat of step k and the derivative terms the position loop needs).
+// Outputs: estimate (p_hat, v_hat of step k and the derivative terms the position loop needs);
+//          in lock-step also record_estimate (the same in batches, for the monitor:
+//          record_feed.h).
 // Lock-step: estimate_k on measurement_k; advance to k+1 on actuator_k (vehicle_loop.h, steps
 // 2 and 5). Samples come from two writers, so measurement_{k+1} may be taken before
 // actuator_k: inputs wait in a per-vehicle inbox and are used in step order. Real time: the same on arrival; when an actuator sample is missing, the next
@@ -14,6 +16,7 @@
 #include "QuadPubSubTypes.h"
 #include "quad/dds/codec.h"
 #include "quad/dds/main_loop.h"
+#include "quad/dds/record_feed.h"
 #include "quad/dds/recorder_wait.h"
 #include "quad/dds/topics.h"
 
@@ -55,6 +58,8 @@ int main(int argc, char** argv) {
         topics::kActuator, profile(S.mode, "actuator", false), deadline);
     auto estimate = node.writer<quad_msgs::Estimate, quad_msgs::EstimatePubSubType>(
         topics::kEstimate, profile(S.mode, "loop", true), deadline);
+    auto estimate_feed = RecordFeed<quad_msgs::Estimate, quad_msgs::EstimateBatch>::make<
+        quad_msgs::EstimateBatchPubSubType>(node, topics::kRecordEstimate, S);
 
     std::map<unsigned, Vehicle> vehicles;
     for (const auto& v : S.vehicles)
@@ -78,6 +83,7 @@ int main(int argc, char** argv) {
       v.last_out = to_estimate({id, k, static_cast<double>(k) * S.control_dt},
                                v.observer.output(x.p_W, rotation(x.Q_WB)));
       estimate.write(v.last_out);
+      estimate_feed.add(v.last_out);
     };
     const auto mark_done = [&](Vehicle& v, long k) {
       if (!v.done && k >= S.last_step) {

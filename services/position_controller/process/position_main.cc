@@ -2,7 +2,8 @@
 //
 // Inputs:  estimate (step k), mission (the vehicle's trajectory; by durability, so a late
 //          joiner gets it).
-// Outputs: attitude_setpoint (T, Q_d, w_d, w_d_dot, p_d, v_d of step k).
+// Outputs: attitude_setpoint (T, Q_d, w_d, w_d_dot, p_d, v_d of step k); in lock-step also
+//          record_attitude_setpoint (the same in batches, for the monitor: record_feed.h).
 // Parameters: the scenario's gains and limits; the trajectory comes from the mission topic.
 #include <map>
 #include <optional>
@@ -12,6 +13,7 @@
 #include "QuadPubSubTypes.h"
 #include "quad/dds/codec.h"
 #include "quad/dds/main_loop.h"
+#include "quad/dds/record_feed.h"
 #include "quad/dds/recorder_wait.h"
 #include "quad/dds/topics.h"
 
@@ -58,6 +60,9 @@ int main(int argc, char** argv) {
         topics::kMission, profile(S.mode, "config", false));
     auto setpoint = node.writer<quad_msgs::AttitudeSetpoint, quad_msgs::AttitudeSetpointPubSubType>(
         topics::kAttitudeSetpoint, profile(S.mode, "loop", true), deadline);
+    auto setpoint_feed =
+        RecordFeed<quad_msgs::AttitudeSetpoint, quad_msgs::AttitudeSetpointBatch>::make<
+            quad_msgs::AttitudeSetpointBatchPubSubType>(node, topics::kRecordAttitudeSetpoint, S);
 
     std::map<unsigned, Vehicle> vehicles;
     for (const auto& v : S.vehicles) vehicles.emplace(v.id, Vehicle(PositionController(v.position)));
@@ -75,6 +80,7 @@ int main(int argc, char** argv) {
       const PositionOutput out = v.controller.update({from_estimate(e), ref}, dt);
       v.last_out = to_setpoint({e.vehicle_id(), k, t}, out, ref);
       setpoint.write(v.last_out);
+      setpoint_feed.add(v.last_out);
       v.last = k;
       v.next = k + 1;
       stepping |= k >= 1;

@@ -90,12 +90,8 @@ class Dispatcher {
 class EndpointListener : public fdds::DataReaderListener, public fdds::DataWriterListener {
  public:
   EndpointListener(std::string topic, Wakeup* wakeup, Dispatcher* dispatcher,
-                   const std::atomic<bool>* running, const std::atomic<bool>* polling)
-      : topic_(std::move(topic)),
-        wakeup_(wakeup),
-        dispatcher_(dispatcher),
-        running_(running),
-        polling_(polling) {}
+                   const std::atomic<bool>* running)
+      : topic_(std::move(topic)), wakeup_(wakeup), dispatcher_(dispatcher), running_(running) {}
   EndpointStatus status;
 
   void on_data_available(fdds::DataReader*) override;
@@ -117,7 +113,6 @@ class EndpointListener : public fdds::DataReaderListener, public fdds::DataWrite
   Wakeup* wakeup_;
   Dispatcher* dispatcher_;
   const std::atomic<bool>* running_;
-  const std::atomic<bool>* polling_;
 };
 
 struct NodeOptions {
@@ -214,16 +209,13 @@ class Node {
   // Deadline misses count as the run's between set_running(true) (the loop is closed and
   // stepping) and set_running(false) (this process is done); others are counted apart.
   void set_running(bool on) { running_ = on; }
-  // Polling: data arrivals wake nobody; the process takes on its own schedule (a reader off the
-  // critical path, like the recorder, then costs the loop no wake-ups).
-  void set_polling(bool on) { polling_ = on; }
 
   // `deadline_s` > 0 replaces the profile's deadline period [s]: it is a number of control
   // periods, and the control period is scenario data, so it cannot live in the XML.
   template <typename Msg, typename PubSubType>
   Writer<Msg> writer(const std::string& topic, const std::string& profile,
                      double deadline_s = 0.0) {
-    auto l = std::make_shared<EndpointListener>(topic, &wakeup_, &dispatcher_, &running_, &polling_);
+    auto l = std::make_shared<EndpointListener>(topic, &wakeup_, &dispatcher_, &running_);
     listeners_.push_back(l);
     fdds::DataWriter* w = make_writer(topic_for<PubSubType>(topic), profile, l.get(), deadline_s);
     return Writer<Msg>(w, l);
@@ -232,7 +224,7 @@ class Node {
   template <typename Msg, typename PubSubType>
   Reader<Msg> reader(const std::string& topic, const std::string& profile,
                      double deadline_s = 0.0) {
-    auto l = std::make_shared<EndpointListener>(topic, &wakeup_, &dispatcher_, &running_, &polling_);
+    auto l = std::make_shared<EndpointListener>(topic, &wakeup_, &dispatcher_, &running_);
     listeners_.push_back(l);
     fdds::DataReader* r = make_reader(topic_for<PubSubType>(topic), profile, l.get(), deadline_s);
     return Reader<Msg>(r, l);
@@ -253,7 +245,6 @@ class Node {
   Wakeup wakeup_;
   Dispatcher dispatcher_;
   std::atomic<bool> running_{false};
-  std::atomic<bool> polling_{false};
   std::vector<std::shared_ptr<EndpointListener>> listeners_;
   fdds::DomainParticipant* participant_ = nullptr;
   fdds::Publisher* publisher_ = nullptr;

@@ -9,6 +9,11 @@ inline constexpr const char* kEstimate = "estimate";                  // observe
 inline constexpr const char* kAttitudeSetpoint = "attitude_setpoint"; // position -> attitude, monitor
 inline constexpr const char* kActuator = "actuator";                  // attitude -> plant, observer, monitor
 inline constexpr const char* kMission = "mission";                    // launcher -> position, monitor
+// Lock-step recording feeds (quad/dds/record_feed.h): batches of the loop topics above.
+inline constexpr const char* kRecordTruth = "record_truth";                // plant -> monitor only
+inline constexpr const char* kRecordEstimate = "record_estimate";          // observer -> monitor
+inline constexpr const char* kRecordAttitudeSetpoint = "record_attitude_setpoint";  // position -> monitor
+inline constexpr const char* kRecordActuator = "record_actuator";          // attitude -> monitor
 inline constexpr const char* kRecorderProgress = "recorder_progress"; // recorder -> plant (lock-step)
 
 }  // namespace quad::dds::topics
