@@ -148,31 +148,54 @@ int main(int argc, char** argv) {
       c.start_delay_s = delay.count(role) ? delay[role] : 0.0;
       children.push_back(c);
     };
-    // The recorder subscribes to truth once it sees every service's writers (those not started
-    // late); the plants wait for that truth reader.
-    const auto on_time = [&](const std::string& role) {
+    // What each process waits for before it takes part (startup.h): every endpoint matched
+    // with every process of the run that starts on time (a role started late is not waited
+    // for: it catches up from the durable history). Every process's reader of a loop topic
+    // matches the writers of all groups (the topics are keyed, not partitioned).
+    const auto on = [&](const std::string& role) {
       return delay.count(role) || (role == "recorder" && no_recorder) ? 0 : 1;
     };
-    const int service_writers =
-        (on_time("observer") && on_time("position") && on_time("attitude")) ? G : 0;
+    const bool ls = m == Mode::Lockstep;
+    const int rec = on("recorder");
+    const auto e = [](const std::string& topic, int count) {
+      return "--expect=" + topic + "=" + std::to_string(count);
+    };
+    // The recorder reads the loop topics in real time, their batched feeds in lock-step.
+    const auto recorded = [&](const std::string& topic) { return ls ? "record_" + topic : topic; };
     if (!no_recorder)
       add("recorder", 0, ids,
-          {"--out", out_dir.string(), "--decimate", std::to_string(decimate), "--expect-writers",
-           std::to_string(service_writers), "--match-timeout", "60"});
+          {"--out", out_dir.string(), "--decimate", std::to_string(decimate),
+           e(recorded(topics::kTruth), G * on("plant")), e(recorded(topics::kEstimate), G * on("observer")),
+           e(recorded(topics::kAttitudeSetpoint), G * on("position")),
+           e(recorded(topics::kActuator), G * on("attitude"))});
+    const int rt_rec = ls ? 0 : rec;  // the recorder as a reader of a loop topic
     for (std::size_t g = 0; g < groups.size(); ++g) {
-      add("observer", g, groups[g], {});
-      add("position", g, groups[g], {});
-      add("attitude", g, groups[g], {});
+      std::vector<std::string> obs = {e(topics::kMeasurement, G * on("plant")),
+                                      e(topics::kActuator, G * on("attitude")),
+                                      e(topics::kEstimate, G * on("position") + rt_rec)};
+      std::vector<std::string> pos = {e(topics::kEstimate, G * on("observer")), e(topics::kMission, 1),
+                                      e(topics::kAttitudeSetpoint, G * on("attitude") + rt_rec)};
+      std::vector<std::string> att = {
+          e(topics::kMeasurement, G * on("plant")), e(topics::kAttitudeSetpoint, G * on("position")),
+          e(topics::kActuator, G * on("plant") + G * on("observer") + rt_rec)};
+      if (ls) {
+        obs.push_back(e(topics::kRecordEstimate, rec));
+        pos.push_back(e(topics::kRecordAttitudeSetpoint, rec));
+        att.push_back(e(topics::kRecordActuator, rec));
+      }
+      add("observer", g, groups[g], obs);
+      add("position", g, groups[g], pos);
+      add("attitude", g, groups[g], att);
     }
-    // Every plant waits for all measurement readers (observers, attitude controllers), the
-    // recorder's truth reader and all actuator writers, so that no one misses
-    // step 0. A role started late is not waited for: it catches up from the durable history.
-    const int readers = on_time("observer") * G + on_time("attitude") * G;
-    for (std::size_t g = 0; g < groups.size(); ++g)
-      add("plant", g, groups[g],
-          {"--expect-readers", std::to_string(readers), "--expect-monitors",
-           std::to_string(on_time("recorder")), "--expect-controllers",
-           std::to_string(on_time("attitude") * G), "--match-timeout", "60"});
+    const int ready = G * (on("observer") + on("position") + on("attitude")) + rec;
+    for (std::size_t g = 0; g < groups.size(); ++g) {
+      std::vector<std::string> plant = {
+          e(topics::kMeasurement, G * (on("observer") + on("attitude"))),
+          e(topics::kActuator, G * on("attitude")), e(topics::kTruth, rt_rec),
+          "--expect-ready", std::to_string(ready)};
+      if (ls) plant.push_back(e(topics::kRecordTruth, rec));
+      add("plant", g, groups[g], plant);
+    }
     spdlog::info("scenario '{}': {} vehicle(s) in {} group(s), {} mode, domain {}; {} processes",
                  scenario.name, ids.size(), G, mode, domain, children.size());
 

@@ -80,7 +80,7 @@
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <!-- see the header: one nack-suppression timer start per 10 ms, not per sample -->
-      <times><nackSupressionDuration><sec>0</sec><nanosec>10000000</nanosec></nackSupressionDuration></times>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod><nackSupressionDuration><sec>0</sec><nanosec>10000000</nanosec></nackSupressionDuration></times>
     </data_writer>
     <data_reader profile_name="lockstep_loop_reader">
       <topic>
@@ -116,7 +116,7 @@
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <!-- see the header: one nack-suppression timer start per 10 ms, not per sample -->
-      <times><nackSupressionDuration><sec>0</sec><nanosec>10000000</nanosec></nackSupressionDuration></times>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod><nackSupressionDuration><sec>0</sec><nanosec>10000000</nanosec></nackSupressionDuration></times>
     </data_writer>
     <data_reader profile_name="lockstep_actuator_reader">
       <topic>
@@ -155,7 +155,7 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
-      <times><nackSupressionDuration><sec>0</sec><nanosec>10000000</nanosec></nackSupressionDuration></times>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod><nackSupressionDuration><sec>0</sec><nanosec>10000000</nanosec></nackSupressionDuration></times>
     </data_writer>
     <data_reader profile_name="lockstep_record_reader">
       <topic>
@@ -190,7 +190,7 @@
         <ownershipStrength><value>10</value></ownershipStrength>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
-      <times><nackSupressionDuration><sec>0</sec><nanosec>10000000</nanosec></nackSupressionDuration></times>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod><nackSupressionDuration><sec>0</sec><nanosec>10000000</nanosec></nackSupressionDuration></times>
     </data_writer>
     <data_reader profile_name="lockstep_record_actuator_reader">
       <topic>

@@ -16,6 +16,7 @@
 #include "quad/dds/codec.h"
 #include "quad/dds/main_loop.h"
 #include "quad/dds/record_feed.h"
+#include "quad/dds/startup.h"
 #include "quad/dds/topics.h"
 #include "quad/recording.h"
 #include "quad/sample_assembler.h"
@@ -78,8 +79,6 @@ int main(int argc, char** argv) {
   fs::path out_dir;
   long decimate = 1;
   long window = 50;
-  int expect_writers = 0;
-  double match_timeout = 60.0;
   app.add_option("-o,--out", out_dir, "output folder (created if missing)")->required();
   app.add_option("-d,--decimate", decimate, "keep every N-th step in the CSV")
       ->check(CLI::Range(1L, 1000000L))
@@ -87,14 +86,6 @@ int main(int argc, char** argv) {
   app.add_option("--window", window,
                  "real time: give up a step once one this many steps newer is complete")
       ->check(CLI::Range(1L, 100000L))
-      ->capture_default_str();
-  app.add_option("--expect-writers", expect_writers,
-                 "wait until estimate, attitude_setpoint and actuator each have this many "
-                 "writers matched before subscribing to truth (the plant waits for that "
-                 "reader, so the run starts only once the recorder can see all of it)")
-      ->check(CLI::NonNegativeNumber);
-  app.add_option("--match-timeout", match_timeout, "seconds to wait for them (then fail)")
-      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   return run_process("recorder", [&] {
@@ -104,6 +95,7 @@ int main(int argc, char** argv) {
     fs::create_directories(out_dir, ec);
     if (ec) throw ConfigError(out_dir.string() + ": cannot create output folder: " + ec.message());
     Node node({opt.domain, S.qos_file, "quad_participant", "recorder"});
+    Startup startup(node, Startup::Role::Announces, "recorder");
     Source<quad_msgs::Estimate, quad_msgs::EstimateBatch, quad_msgs::EstimatePubSubType,
            quad_msgs::EstimateBatchPubSubType>
         estimate(node, S.mode, topics::kEstimate, topics::kRecordEstimate, "record");
@@ -114,21 +106,6 @@ int main(int argc, char** argv) {
     Source<quad_msgs::Actuator, quad_msgs::ActuatorBatch, quad_msgs::ActuatorPubSubType,
            quad_msgs::ActuatorBatchPubSubType>
         actuator(node, S.mode, topics::kActuator, topics::kRecordActuator, "record_actuator");
-    // The truth reader comes last: the plant starts when it has matched, and by then this
-    // process sees every writer of the run, so in lock-step no step can be missed.
-    const auto t_match = std::chrono::steady_clock::now();
-    while (estimate.matched() < expect_writers || setpoint.matched() < expect_writers ||
-           actuator.matched() < expect_writers) {
-      if (stop_requested()) return 0;
-      if (std::chrono::steady_clock::now() - t_match > std::chrono::duration<double>(match_timeout))
-        throw std::runtime_error("not matched after " + std::to_string(match_timeout) +
-                                 " s: estimate, setpoint, actuator writers " +
-                                 std::to_string(estimate.matched()) + ", " +
-                                 std::to_string(setpoint.matched()) + ", " +
-                                 std::to_string(actuator.matched()) + " of " +
-                                 std::to_string(expect_writers));
-      node.wakeup().wait_for(std::chrono::milliseconds(20));
-    }
     auto progress = node.writer<quad_msgs::RecorderProgress, quad_msgs::RecorderProgressPubSubType>(
         topics::kRecorderProgress, profile(S.mode, "config", true));
     Source<quad_msgs::Truth, quad_msgs::TruthBatch, quad_msgs::TruthPubSubType,
@@ -153,6 +130,9 @@ int main(int argc, char** argv) {
 
     // Handled on arrival: in lock-step a batch of kRecordBatch steps per topic, in real time
     // each sample.
+    // Every writer it records matched (startup.h): the plant may start.
+    if (!startup.wait_matched(S)) return 0;
+    startup.announce();
     const bool finished = run_until_done(node, [&] {
       truth.take_each([&](const quad_msgs::Truth& tr) {
         if (Vehicle* v = find(tr.vehicle_id())) {

@@ -7,8 +7,8 @@
 // steps 1 and 6). Real time: integrates every realtime.physics_dt on the wall clock with the
 // last command held, publishes every realtime.control_dt; a vehicle stays at its initial state
 // until its first command arrives.
-// Start: waits until the expected readers and writers have matched (--expect-*), so that no
-// reader misses step 0.
+// Start: waits until its endpoints have matched (--expect) and the other processes are ready
+// (--expect-ready, startup.h), so that every sample of step 0 on reaches its readers at once.
 #include <algorithm>
 #include <cstdio>
 #include <array>
@@ -24,6 +24,7 @@
 #include "quad/dds/main_loop.h"
 #include "quad/dds/record_feed.h"
 #include "quad/dds/recorder_wait.h"
+#include "quad/dds/startup.h"
 #include "quad/dds/topics.h"
 
 using namespace quad;
@@ -62,19 +63,11 @@ int main(int argc, char** argv) {
                "and truth from actuator)."};
   ServiceOptions opt;
   add_service_options(app, opt);
-  int expect_readers = 0, expect_monitors = 0, expect_controllers = 0;
-  double match_timeout = 30.0;
-  app.add_option("--expect-readers", expect_readers,
-                 "wait for this many measurement readers before step 0")
-      ->check(CLI::NonNegativeNumber);
-  app.add_option("--expect-monitors", expect_monitors,
-                 "wait for this many truth readers before step 0")
-      ->check(CLI::NonNegativeNumber);
-  app.add_option("--expect-controllers", expect_controllers,
-                 "wait for this many actuator writers before step 0")
-      ->check(CLI::NonNegativeNumber);
-  app.add_option("--match-timeout", match_timeout, "seconds to wait for them (then fail)")
-      ->check(CLI::PositiveNumber)
+  int expect_ready = 0;
+  app.add_option("--expect-ready", expect_ready,
+                 "before step 0, wait until this many processes (services, monitors) have "
+                 "announced on process_ready that all their endpoints matched")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   return run_process("plant", [&] {
@@ -82,6 +75,7 @@ int main(int argc, char** argv) {
     const bool lockstep = S.mode == Mode::Lockstep;
     const double deadline = S.deadline_s;
     Node node({opt.domain, S.qos_file, "quad_participant", "plant"});
+    Startup startup(node, Startup::Role::Waits, "plant");
     RecorderWatch recorder(node, S.mode);
     auto actuator = node.reader<quad_msgs::Actuator, quad_msgs::ActuatorPubSubType>(
         topics::kActuator, profile(S.mode, "actuator", false), deadline);
@@ -107,23 +101,10 @@ int main(int argc, char** argv) {
     for (const auto& v : S.vehicles)
       vehicles.emplace(v.id, Vehicle(RigidBody(v.plant), v.initial));
 
-    // Wait for the others.
-    const auto t0 = std::chrono::steady_clock::now();
-    spdlog::info("serving {} vehicle(s); waiting for {} measurement reader(s), {} truth "
-                 "reader(s), {} actuator writer(s)",
-                 vehicles.size(), expect_readers, expect_monitors, expect_controllers);
-    while (measurement.status().matched < expect_readers || monitors() < expect_monitors ||
-           actuator.status().matched < expect_controllers) {
-      if (stop_requested()) return 0;
-      if (std::chrono::steady_clock::now() - t0 > std::chrono::duration<double>(match_timeout))
-        throw std::runtime_error(
-            "not matched after " + std::to_string(match_timeout) + " s: measurement readers " +
-            std::to_string(measurement.status().matched) + "/" + std::to_string(expect_readers) +
-            ", truth readers " + std::to_string(monitors()) + "/" +
-            std::to_string(expect_monitors) + ", actuator writers " +
-            std::to_string(actuator.status().matched) + "/" + std::to_string(expect_controllers));
-      node.wakeup().wait_for(std::chrono::milliseconds(20));
-    }
+    // Wait for the others (startup.h): own matches, then every process ready.
+    spdlog::info("serving {} vehicle(s); waiting for matches and {} ready process(es)",
+                 vehicles.size(), expect_ready);
+    if (!startup.wait_matched(S) || !startup.wait_ready(expect_ready, S)) return 0;
     spdlog::info("matched; {} mode, {} steps of {} s", lockstep ? "lock-step" : "real-time",
                  S.last_step, S.control_dt);
     const auto t_run = std::chrono::steady_clock::now();
@@ -214,9 +195,9 @@ int main(int argc, char** argv) {
         bool closed = true;
         for (const auto& [id, v] : vehicles) closed &= v.commanded;
         if (closed || stop_requested()) break;
-        if (std::chrono::steady_clock::now() - t_close > std::chrono::duration<double>(match_timeout))
+        if (std::chrono::steady_clock::now() - t_close > std::chrono::duration<double>(S.match_timeout))
           throw std::runtime_error("no actuator command for step 0 after " +
-                                   std::to_string(match_timeout) + " s");
+                                   std::to_string(S.match_timeout) + " s");
         for (auto& [id, v] : vehicles) publish(id, v);
         node.wakeup().wait_for(control_period);
       }

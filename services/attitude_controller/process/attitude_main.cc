@@ -15,6 +15,7 @@
 #include "quad/dds/main_loop.h"
 #include "quad/dds/record_feed.h"
 #include "quad/dds/recorder_wait.h"
+#include "quad/dds/startup.h"
 #include "quad/dds/topics.h"
 
 using namespace quad;
@@ -46,6 +47,7 @@ int main(int argc, char** argv) {
     const ServiceSetup S = load_setup(opt);
     const double deadline = S.deadline_s;
     Node node({opt.domain, S.qos_file, "quad_participant", "attitude"});
+    Startup startup(node, Startup::Role::Announces, "attitude");
     RecorderWatch recorder(node, S.mode);
     auto measurement = node.reader<quad_msgs::Measurement, quad_msgs::MeasurementPubSubType>(
         topics::kMeasurement, profile(S.mode, "loop", false), deadline);
@@ -88,6 +90,9 @@ int main(int argc, char** argv) {
                                  std::to_string(k) + ", expected " + std::to_string(v.next));
     };
 
+    // Every endpoint matched (startup.h), then tell the plant.
+    if (!startup.wait_matched(S)) return 0;
+    startup.announce();
     const bool finished = run_until_done(node, [&] {
       actuator.resend_to_new_readers();  // a reader that matched late gets the latest
       measurement.take_each([&](const quad_msgs::Measurement& m) {

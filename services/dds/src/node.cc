@@ -183,6 +183,23 @@ fdds::DataReader* Node::make_reader(fdds::Topic* t, const std::string& profile,
   return r;
 }
 
+std::string Node::unmatched(const std::map<std::string, int>& expect) const {
+  std::string missing;
+  for (const auto& [topic, n] : expect) {
+    bool found = false;
+    for (const auto& l : listeners_) {
+      if (l->topic() != topic) continue;
+      found = true;
+      const int m = l->status.matched;
+      if (m < n)
+        missing += (missing.empty() ? "" : ", ") + topic + " " + std::to_string(m) + "/" +
+                   std::to_string(n);
+    }
+    if (!found) throw DdsError("--expect " + topic + ": this process has no endpoint on it");
+  }
+  return missing;
+}
+
 std::string Node::status_report() const {
   long deadline = 0, outside = 0, lost = 0, incompatible = 0, samples_lost = 0;
   for (const auto& l : listeners_) {

@@ -42,6 +42,32 @@ void add_service_options(CLI::App& app, ServiceOptions& o) {
                  "0: normal scheduling")
       ->check(CLI::Range(0, 99))
       ->capture_default_str();
+  app.add_option("--expect", o.expect,
+                 "TOPIC=N: before taking part, wait until every endpoint of this process on "
+                 "TOPIC has matched N remote endpoints (repeatable; quad_launch sets them)");
+  app.add_option("--match-timeout", o.match_timeout, "seconds to wait for those matches (then fail)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+}
+
+std::map<std::string, int> parse_expectations(const std::vector<std::string>& items) {
+  std::map<std::string, int> out;
+  for (const auto& item : items) {
+    const auto eq = item.find('=');
+    const std::string topic = item.substr(0, eq);
+    int n = -1;
+    try {
+      std::size_t used = 0;
+      if (eq != std::string::npos) n = std::stoi(item.substr(eq + 1), &used);
+      if (eq + 1 + used != item.size()) n = -1;
+    } catch (const std::exception&) {
+      n = -1;
+    }
+    if (topic.empty() || n < 0)
+      throw ConfigError("--expect '" + item + "': expected TOPIC=N with N a whole number >= 0");
+    out[topic] = n;
+  }
+  return out;
 }
 
 void set_realtime_priority(int priority) {
@@ -103,6 +129,8 @@ ServiceSetup load_setup(const ServiceOptions& o) {
   if (s.mode == Mode::Realtime)
     s.deadline_s = s.scenario.realtime.deadline_periods * s.scenario.realtime.control_dt;
   s.qos_file = o.qos.empty() ? default_qos_file() : o.qos;
+  s.expect = parse_expectations(o.expect);
+  s.match_timeout = o.match_timeout;
   set_realtime_priority(o.rt_priority);  // before the participant starts its threads
   if (!std::filesystem::is_regular_file(s.qos_file))
     throw ConfigError(s.qos_file.string() + ": QoS profile file not found (--qos)");

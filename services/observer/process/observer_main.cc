@@ -18,6 +18,7 @@
 #include "quad/dds/main_loop.h"
 #include "quad/dds/record_feed.h"
 #include "quad/dds/recorder_wait.h"
+#include "quad/dds/startup.h"
 #include "quad/dds/topics.h"
 
 using namespace quad;
@@ -51,6 +52,7 @@ int main(int argc, char** argv) {
     const ServiceSetup S = load_setup(opt);
     const double deadline = S.deadline_s;
     Node node({opt.domain, S.qos_file, "quad_participant", "observer"});
+    Startup startup(node, Startup::Role::Announces, "observer");
     RecorderWatch recorder(node, S.mode);
     auto measurement = node.reader<quad_msgs::Measurement, quad_msgs::MeasurementPubSubType>(
         topics::kMeasurement, profile(S.mode, "loop", false), deadline);
@@ -114,6 +116,9 @@ int main(int argc, char** argv) {
                                  std::to_string(k) + " while at step " + std::to_string(v.next));
     };
 
+    // Every endpoint matched (startup.h), then tell the plant.
+    if (!startup.wait_matched(S)) return 0;
+    startup.announce();
     const bool finished = run_until_done(node, [&] {
       estimate.resend_to_new_readers();  // a reader that matched late gets the latest
       measurement.take_each([&](const quad_msgs::Measurement& m) {

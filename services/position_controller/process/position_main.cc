@@ -5,6 +5,7 @@
 // Outputs: attitude_setpoint (T, Q_d, w_d, w_d_dot, p_d, v_d of step k); in lock-step also
 //          record_attitude_setpoint (the same in batches, for the monitor: record_feed.h).
 // Parameters: the scenario's gains and limits; the trajectory comes from the mission topic.
+#include <chrono>
 #include <map>
 #include <optional>
 
@@ -15,6 +16,7 @@
 #include "quad/dds/main_loop.h"
 #include "quad/dds/record_feed.h"
 #include "quad/dds/recorder_wait.h"
+#include "quad/dds/startup.h"
 #include "quad/dds/topics.h"
 
 using namespace quad;
@@ -53,6 +55,7 @@ int main(int argc, char** argv) {
     const ServiceSetup S = load_setup(opt);
     const double deadline = S.deadline_s;
     Node node({opt.domain, S.qos_file, "quad_participant", "position"});
+    Startup startup(node, Startup::Role::Announces, "position");
     RecorderWatch recorder(node, S.mode);
     auto estimate = node.reader<quad_msgs::Estimate, quad_msgs::EstimatePubSubType>(
         topics::kEstimate, profile(S.mode, "loop", false), deadline);
@@ -90,8 +93,7 @@ int main(int argc, char** argv) {
       }
     };
 
-    const bool finished = run_until_done(node, [&] {
-      setpoint.resend_to_new_readers();  // a reader that matched late gets the latest
+    const auto take_missions = [&] {
       mission.take_each([&](const quad_msgs::Mission& m) {
         auto it = vehicles.find(m.vehicle_id());
         if (it == vehicles.end()) return;
@@ -109,6 +111,28 @@ int main(int argc, char** argv) {
           compute(it->second, e);
         }
       });
+    };
+
+    // Every endpoint matched and every vehicle's mission in (startup.h: a durable sample
+    // reaches a reader some tens of ms after the match), then tell the plant.
+    if (!startup.wait_matched(S)) return 0;
+    const auto t_mission = std::chrono::steady_clock::now();
+    while (true) {
+      take_missions();
+      std::string missing;
+      for (const auto& [id, v] : vehicles)
+        if (!v.trajectory) missing += (missing.empty() ? "" : ",") + std::to_string(id);
+      if (missing.empty()) break;
+      if (stop_requested()) return 0;
+      if (std::chrono::steady_clock::now() - t_mission > std::chrono::duration<double>(S.match_timeout))
+        throw std::runtime_error("start-up: no valid mission for vehicle(s) " + missing + " after " +
+                                 std::to_string(S.match_timeout) + " s (--match-timeout)");
+      node.wakeup().wait_for(std::chrono::milliseconds(5));
+    }
+    startup.announce();
+    const bool finished = run_until_done(node, [&] {
+      setpoint.resend_to_new_readers();  // a reader that matched late gets the latest
+      take_missions();  // a new mission replaces the trajectory
       estimate.take_each([&](const quad_msgs::Estimate& e) {
         auto it = vehicles.find(e.vehicle_id());
         if (it == vehicles.end()) return;

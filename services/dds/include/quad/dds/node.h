@@ -93,6 +93,7 @@ class EndpointListener : public fdds::DataReaderListener, public fdds::DataWrite
                    const std::atomic<bool>* running)
       : topic_(std::move(topic)), wakeup_(wakeup), dispatcher_(dispatcher), running_(running) {}
   EndpointStatus status;
+  const std::string& topic() const { return topic_; }
 
   void on_data_available(fdds::DataReader*) override;
   void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus&) override;
@@ -133,6 +134,8 @@ class Writer {
   // Throws DdsError when the sample cannot be written (e.g. a reliable reader stopped
   // acknowledging for longer than the profile's max_blocking_time): never a silent loss.
   void write(const Msg& m) {
+    // Readers matched at the first write get it: only later ones need a resend.
+    if (latest_.empty()) matched_seen_ = l_->status.matched;
     latest_[m.vehicle_id()] = m;
     if (!w_->write(const_cast<Msg*>(&m)))
       throw DdsError("cannot write on '" + w_->get_topic()->get_name() +
@@ -206,6 +209,10 @@ class Node {
   // "deadline_missed=N liveliness_lost=N incompatible_qos=N (outside the run: deadline_missed=N)",
   // summed over every endpoint: the line each process logs at exit, which tests read.
   std::string status_report() const;
+  // The endpoints of `expect`'s topics that have fewer matches than it asks, as
+  // "estimate 0/1, actuator 1/2" ("" when all have them); throws DdsError naming a topic this
+  // process has no endpoint on (a wrong --expect).
+  std::string unmatched(const std::map<std::string, int>& expect) const;
   // Deadline misses count as the run's between set_running(true) (the loop is closed and
   // stepping) and set_running(false) (this process is done); others are counted apart.
   void set_running(bool on) { running_ = on; }

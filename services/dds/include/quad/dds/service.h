@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -28,6 +29,8 @@ struct ServiceOptions {
   std::string mode = "lockstep";
   std::string log_level = "info";
   int rt_priority = 0;           // SCHED_FIFO priority of the whole process (0: normal)
+  std::vector<std::string> expect;  // "TOPIC=N": wait for N matches on TOPIC before starting
+  double match_timeout = 60.0;      // [s] for those matches (then fail)
 };
 
 void add_service_options(CLI::App& app, ServiceOptions& o);
@@ -40,10 +43,15 @@ struct ServiceSetup {
   long last_step = 0;                   // control steps 0 .. last_step
   double deadline_s = 0.0;              // loop-topic deadline [s]: real time only, else 0
   std::filesystem::path qos_file;
+  std::map<std::string, int> expect;    // topic -> matches each of its endpoints here needs
+  double match_timeout = 60.0;          // [s]
 };
 
 // Loads and validates everything the options name; throws ConfigError (or ScenarioError).
 ServiceSetup load_setup(const ServiceOptions& o);
+
+// "TOPIC=N" items of --expect; throws ConfigError naming a malformed one.
+std::map<std::string, int> parse_expectations(const std::vector<std::string>& items);
 
 // "all" | comma-separated ids and ranges a-b; every id must be in the scenario.
 std::vector<int> parse_vehicle_list(const std::string& text, const Scenario& s);

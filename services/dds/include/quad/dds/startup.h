@@ -1,0 +1,99 @@
+// The start-up handshake. Every process creates its endpoints and waits until each has the
+// matches the launcher expects of it (--expect TOPIC=N); then every process but the plant
+// says so on process_ready. The plant, which starts the loop, waits for its own matches and
+// for the ready of every process the launcher counts (--expect-ready N).
+//
+// So step 0 goes out once every reader and writer of the run has matched, both ways. Without
+// it a sample written while its reader was known to the writer but not yet the writer to the
+// reader was dropped and waited for a reliability repair: lock-step runs stalled at start for
+// tens of ms, and up to a heartbeat period when the first handshake was lost.
+#pragma once
+
+#include <unistd.h>
+
+#include <chrono>
+#include <set>
+#include <stdexcept>
+#include <string>
+
+#include <spdlog/spdlog.h>
+
+#include "QuadPubSubTypes.h"
+#include "quad/dds/node.h"
+#include "quad/dds/service.h"
+#include "quad/dds/topics.h"
+
+namespace quad::dds {
+
+class Startup {
+ public:
+  enum class Role { Announces, Waits };  // services and monitors announce; plants wait
+  // `role_name`: plant, observer, ...; the process is named on process_ready by it, the host
+  // and the pid (unique on a domain).
+  Startup(Node& node, Role role, const std::string& role_name)
+      : node_(node), name_(process_name(role_name)) {
+    const std::string p = profile(Mode::Lockstep, "config", role == Role::Announces);
+    if (role == Role::Announces)
+      writer_ = node.writer<quad_msgs::ProcessReady, quad_msgs::ProcessReadyPubSubType>(
+          topics::kProcessReady, p);
+    else
+      reader_ = node.reader<quad_msgs::ProcessReady, quad_msgs::ProcessReadyPubSubType>(
+          topics::kProcessReady, p);
+  }
+
+  // Waits until every --expect is met; throws std::runtime_error naming what is missing after
+  // the match timeout; returns false when a stop was requested.
+  bool wait_matched(const ServiceSetup& S) {
+    return wait(S, [&] { return node_.unmatched(S.expect); }, "matches");
+  }
+
+  // Announces this process ready (Role::Announces).
+  void announce() {
+    quad_msgs::ProcessReady r;
+    r.name(name_);
+    r.send_time_ns(now_ns());
+    if (!writer_.raw()->write(&r)) throw DdsError("cannot write on '" + std::string(topics::kProcessReady) + "'");
+  }
+
+  // Waits until `n` distinct processes have announced (Role::Waits); like wait_matched.
+  bool wait_ready(int n, const ServiceSetup& S) {
+    return wait(S, [&]() -> std::string {
+      reader_.take_each([&](const quad_msgs::ProcessReady& r) { ready_.insert(r.name().to_string()); });
+      if (static_cast<int>(ready_.size()) >= n) return "";
+      return std::to_string(ready_.size()) + "/" + std::to_string(n) + " processes ready";
+    }, "ready processes");
+  }
+
+ private:
+  static std::string process_name(const std::string& role) {
+    char host[32] = {};
+    ::gethostname(host, sizeof host - 1);
+    return (role + "@" + host).substr(0, 48) + ":" + std::to_string(::getpid());
+  }
+
+  template <typename F>
+  bool wait(const ServiceSetup& S, F&& missing, const char* what) {
+    const auto t0 = std::chrono::steady_clock::now();
+    while (!stop_requested()) {
+      const std::string m = missing();
+      if (m.empty()) {
+        spdlog::debug("{} complete after {:.3f} s", what,
+                      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        return true;
+      }
+      if (std::chrono::steady_clock::now() - t0 > std::chrono::duration<double>(S.match_timeout))
+        throw std::runtime_error("start-up: not all " + std::string(what) + " after " +
+                                 std::to_string(S.match_timeout) + " s (--match-timeout): " + m);
+      node_.wakeup().wait_for(std::chrono::milliseconds(10));
+    }
+    return false;
+  }
+
+  Node& node_;
+  std::string name_;
+  Writer<quad_msgs::ProcessReady> writer_;
+  Reader<quad_msgs::ProcessReady> reader_;
+  std::set<std::string> ready_;
+};
+
+}  // namespace quad::dds
