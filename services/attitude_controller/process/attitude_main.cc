@@ -49,14 +49,19 @@ int main(int argc, char** argv) {
     Node node({opt.domain, S.qos_file, "quad_participant", "attitude"});
     Startup startup(node, Startup::Role::Announces, "attitude");
     RecorderWatch recorder(node, S.mode);
-    auto measurement = node.reader<quad_msgs::Measurement, quad_msgs::MeasurementPubSubType>(
-        topics::kMeasurement, profile(S.mode, "loop", false), deadline);
     auto setpoint = node.reader<quad_msgs::AttitudeSetpoint, quad_msgs::AttitudeSetpointPubSubType>(
         topics::kAttitudeSetpoint, profile(S.mode, "loop", false), deadline);
     auto actuator = node.writer<quad_msgs::Actuator, quad_msgs::ActuatorPubSubType>(
         topics::kActuator, profile(S.mode, "actuator", true), deadline);
     auto actuator_feed = RecordFeed<quad_msgs::Actuator, quad_msgs::ActuatorBatch>::make<
         quad_msgs::ActuatorBatchPubSubType>(node, topics::kRecordActuator, S, "record_actuator");
+    // Fan-out order (startup.h): the measurement goes to the observers first (the critical
+    // path; here it is needed only when the setpoint comes), so this reader is created once
+    // the actuator writer has matched every reader, which is after the plants started and
+    // their measurement writers matched the observers.
+    if (!startup.wait_matched(S, {topics::kActuator})) return 0;
+    auto measurement = node.reader<quad_msgs::Measurement, quad_msgs::MeasurementPubSubType>(
+        topics::kMeasurement, profile(S.mode, "loop", false), deadline);
 
     std::map<unsigned, Vehicle> vehicles;
     for (const auto& v : S.vehicles)

@@ -56,6 +56,10 @@ int main(int argc, char** argv) {
     RecorderWatch recorder(node, S.mode);
     auto measurement = node.reader<quad_msgs::Measurement, quad_msgs::MeasurementPubSubType>(
         topics::kMeasurement, profile(S.mode, "loop", false), deadline);
+    // Fan-out order (startup.h): the actuator goes to the plants first, so this reader is
+    // created once the plants are up (it then matches the attitude controller's writer after
+    // the plants' readers did).
+    if (!startup.wait_matched(S, {topics::kMeasurement})) return 0;
     auto actuator = node.reader<quad_msgs::Actuator, quad_msgs::ActuatorPubSubType>(
         topics::kActuator, profile(S.mode, "actuator", false), deadline);
     auto estimate = node.writer<quad_msgs::Estimate, quad_msgs::EstimatePubSubType>(

@@ -7,11 +7,21 @@
 // it a sample written while its reader was known to the writer but not yet the writer to the
 // reader was dropped and waited for a reliability repair: lock-step runs stalled at start for
 // tens of ms, and up to a heartbeat period when the first handshake was lost.
+//
+// Fan-out order. A Fast DDS writer sends a sample to its readers one after the other, in the
+// order they matched, and each send wakes a process: on two cores the second reader also
+// waits for a free core. So a reader off the critical path is created once the critical
+// reader of the same writer has matched (observer: its actuator reader, after the plants are
+// up; attitude controller: its measurement reader, after its actuator writer matched). In
+// lock-step this took the measurement -> observer hop from 59 to 28 us (p50), the steps/s by
+// about 15 % (README, "Where the time goes").
 #pragma once
 
 #include <unistd.h>
 
 #include <chrono>
+#include <initializer_list>
+#include <map>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -45,6 +55,13 @@ class Startup {
   // the match timeout; returns false when a stop was requested.
   bool wait_matched(const ServiceSetup& S) {
     return wait(S, [&] { return node_.unmatched(S.expect); }, "matches");
+  }
+  // The same for some topics only (those of S.expect among `topics`).
+  bool wait_matched(const ServiceSetup& S, std::initializer_list<const char*> topics) {
+    std::map<std::string, int> some;
+    for (const char* t : topics)
+      if (S.expect.count(t)) some[t] = S.expect.at(t);
+    return wait(S, [&] { return node_.unmatched(some); }, "matches");
   }
 
   // Announces this process ready (Role::Announces).
