@@ -6,8 +6,8 @@
     quad_participant for every process's single DomainParticipant.
   Lock-step loop topics: RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 96 on writers, 64 on the loop's
     readers (which take at once). The loop never runs more than a step ahead of a reader in
-    the loop. The recorder, outside it, reads batches of 16 steps (lockstep_record_*, 16
-    deep) and is kept within 48 steps by flow control (the plant waits for its
+    the loop. The recorder, outside it, reads batches of 32 steps (lockstep_record_*, 16
+    deep) and is kept within 96 steps by flow control (the plant waits for its
     recorder_progress reports), so it never falls out of a history (if it did, it would
     report the lost samples and fail: never a silent gap). TRANSIENT_LOCAL: a service that joins late gets what it missed.
     Depths stay small: Fast DDS 2.9's history operations are linear in the depth. (KEEP_ALL
@@ -136,8 +136,8 @@
       </qos>
     </data_reader>
     <!-- the recorder: outside the loop, so it may lag; a deep reader history absorbs that -->
-    <!-- Lock-step recording feeds record_* (quad/dds/record_feed.h): a sample is a batch of 16
-         steps of one vehicle; 16 batches (256 steps) of history, far more than the 48 steps
+    <!-- Lock-step recording feeds record_* (quad/dds/record_feed.h): a sample is a batch of 32
+         steps of one vehicle; 16 batches (512 steps) of history, far more than the 96 steps
          the plant's flow control lets the recorder lag. record_actuator: EXCLUSIVE ownership
          with the strengths of actuator, so the recording follows the controller in charge. -->
     <data_writer profile_name="lockstep_record_writer">

@@ -165,7 +165,7 @@ int main(int argc, char** argv) {
           v.stats.add(s);
           v.last_written = s.step;
         }
-        if (lockstep && (v.last_written - v.last_reported >= 16 ||
+        if (lockstep && (v.last_written - v.last_reported >= kRecordProgressEvery ||
                          (v.last_written >= S.last_step && v.last_reported < S.last_step))) {
           quad_msgs::RecorderProgress p;
           p.vehicle_id(id);

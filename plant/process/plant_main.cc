@@ -23,7 +23,6 @@
 #include "quad/dds/codec.h"
 #include "quad/dds/main_loop.h"
 #include "quad/dds/record_feed.h"
-#include "quad/dds/recorder_wait.h"
 #include "quad/dds/startup.h"
 #include "quad/dds/topics.h"
 
@@ -76,7 +75,6 @@ int main(int argc, char** argv) {
     const double deadline = S.deadline_s;
     Node node({opt.domain, S.qos_file, "quad_participant", "plant"});
     Startup startup(node, Startup::Role::Waits, "plant");
-    RecorderWatch recorder(node, S.mode);
     auto actuator = node.reader<quad_msgs::Actuator, quad_msgs::ActuatorPubSubType>(
         topics::kActuator, profile(S.mode, "actuator", false), deadline);
     auto measurement = node.writer<quad_msgs::Measurement, quad_msgs::MeasurementPubSubType>(
@@ -94,7 +92,6 @@ int main(int argc, char** argv) {
     // the loop, never falls behind the writers' history and loses a step.
     auto progress = node.reader<quad_msgs::RecorderProgress, quad_msgs::RecorderProgressPubSubType>(
         topics::kRecorderProgress, profile(S.mode, "config", false));
-    constexpr long kRecordWindow = 48;  // < the writers' QoS depth (96)
     long deferred = 0;  // times a vehicle waited for the recorder
 
     std::map<unsigned, Vehicle> vehicles;
@@ -235,7 +232,7 @@ int main(int argc, char** argv) {
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t_run).count();
     const std::string status = node.status_report();  // before the others stop
-    recorder.wait_at_end(S, finished);
+    truth_feed.wait_delivered(finished);
     if (!lockstep) {
       // In lock-step every sample was answered before the loop ended; in real time the last
       // few may still be in flight to the recorder.

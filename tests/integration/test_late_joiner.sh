@@ -10,9 +10,10 @@ start=$SECONDS
   --start-delay position=3 --timeout 120 || fail "quad_launch exited $?"
 [ $((SECONDS - start)) -ge 3 ] || fail "the run finished before the late service started"
 grep -q "vehicle 0: mission received" "$work/dist/logs/position-0.log" || fail "no mission at the late position controller"
-# The position controller really started late: its first log line is >= 3 s after the plant's.
+# The position controller really started late: its first log line comes well after the plant's
+# (3 s later less the plant's own start-up, a few tenths of a second; without the delay, ~0 s).
 first() { grep -v RTPS_ "$1" | head -n 1 | sed 's/^\[\([0-9:.]*\)\].*/\1/' | awk -F: '{print $1*3600+$2*60+$3}'; }
 late=$(python3 -c "print($(first "$work/dist/logs/position-0.log") - $(first "$work/dist/logs/plant-0.log"))")
-python3 -c "import sys; sys.exit(0 if $late >= 2.9 else 1)" || fail "position controller started only $late s after the plant"
+python3 -c "import sys; sys.exit(0 if $late >= 2.0 else 1)" || fail "position controller started only $late s after the plant"
 assert_same_csvs "$work/ref" "$work/dist" >/dev/null
 pass "position controller joined 3 s late; run completed; numbers == reference"

@@ -14,7 +14,6 @@
 #include "quad/dds/codec.h"
 #include "quad/dds/main_loop.h"
 #include "quad/dds/record_feed.h"
-#include "quad/dds/recorder_wait.h"
 #include "quad/dds/startup.h"
 #include "quad/dds/topics.h"
 
@@ -48,7 +47,6 @@ int main(int argc, char** argv) {
     const double deadline = S.deadline_s;
     Node node({opt.domain, S.qos_file, "quad_participant", "attitude"});
     Startup startup(node, Startup::Role::Announces, "attitude");
-    RecorderWatch recorder(node, S.mode);
     auto setpoint = node.reader<quad_msgs::AttitudeSetpoint, quad_msgs::AttitudeSetpointPubSubType>(
         topics::kAttitudeSetpoint, profile(S.mode, "loop", false), deadline);
     auto actuator = node.writer<quad_msgs::Actuator, quad_msgs::ActuatorPubSubType>(
@@ -130,7 +128,7 @@ int main(int argc, char** argv) {
       node.set_running(stepping && done < vehicles.size());
       return done == vehicles.size();
     });
-    recorder.wait_at_end(S, finished);
+    actuator_feed.wait_delivered(finished);
     actuator.wait_for_acks(std::chrono::milliseconds(2000));
     spdlog::info("{} ({} vehicle(s) done); status: {}", finished ? "finished" : "stopped", done,
                  node.status_report());

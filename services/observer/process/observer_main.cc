@@ -17,7 +17,6 @@
 #include "quad/dds/codec.h"
 #include "quad/dds/main_loop.h"
 #include "quad/dds/record_feed.h"
-#include "quad/dds/recorder_wait.h"
 #include "quad/dds/startup.h"
 #include "quad/dds/topics.h"
 
@@ -53,7 +52,6 @@ int main(int argc, char** argv) {
     const double deadline = S.deadline_s;
     Node node({opt.domain, S.qos_file, "quad_participant", "observer"});
     Startup startup(node, Startup::Role::Announces, "observer");
-    RecorderWatch recorder(node, S.mode);
     auto measurement = node.reader<quad_msgs::Measurement, quad_msgs::MeasurementPubSubType>(
         topics::kMeasurement, profile(S.mode, "loop", false), deadline);
     // Fan-out order (startup.h): the actuator goes to the plants first, so this reader is
@@ -168,7 +166,7 @@ int main(int argc, char** argv) {
       node.set_running(stepping && done < vehicles.size());
       return done == vehicles.size();
     });
-    recorder.wait_at_end(S, finished);
+    estimate_feed.wait_delivered(finished);
     estimate.wait_for_acks(std::chrono::milliseconds(2000));
     spdlog::info("{} ({} vehicle(s) done); status: {}", finished ? "finished" : "stopped", done,
                  node.status_report());

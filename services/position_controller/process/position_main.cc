@@ -15,7 +15,6 @@
 #include "quad/dds/codec.h"
 #include "quad/dds/main_loop.h"
 #include "quad/dds/record_feed.h"
-#include "quad/dds/recorder_wait.h"
 #include "quad/dds/startup.h"
 #include "quad/dds/topics.h"
 
@@ -56,7 +55,6 @@ int main(int argc, char** argv) {
     const double deadline = S.deadline_s;
     Node node({opt.domain, S.qos_file, "quad_participant", "position"});
     Startup startup(node, Startup::Role::Announces, "position");
-    RecorderWatch recorder(node, S.mode);
     auto estimate = node.reader<quad_msgs::Estimate, quad_msgs::EstimatePubSubType>(
         topics::kEstimate, profile(S.mode, "loop", false), deadline);
     auto mission = node.reader<quad_msgs::Mission, quad_msgs::MissionPubSubType>(
@@ -157,7 +155,7 @@ int main(int argc, char** argv) {
       node.set_running(stepping && done < vehicles.size());
       return done == vehicles.size();
     });
-    recorder.wait_at_end(S, finished);
+    setpoint_feed.wait_delivered(finished);
     setpoint.wait_for_acks(std::chrono::milliseconds(2000));
     spdlog::info("{} ({} vehicle(s) done); status: {}", finished ? "finished" : "stopped", done,
                  node.status_report());

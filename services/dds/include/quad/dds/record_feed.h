@@ -11,8 +11,11 @@
 // recording of a finished run is complete. Late readers get the writer's history (durable).
 #pragma once
 
+#include <chrono>
 #include <map>
 #include <string>
+
+#include <spdlog/spdlog.h>
 
 #include "Quad.h"
 #include "quad/dds/node.h"
@@ -20,11 +23,15 @@
 
 namespace quad::dds {
 
-// Steps per batch. The plant's recorder window (kRecordWindow, 48 steps) must exceed a batch
-// plus the recorder's progress interval (16 steps), or the plant would wait for a batch that
-// only its own next steps can fill.
-inline constexpr unsigned kRecordBatch = 16;
+// Steps per batch. The plant's recorder window (kRecordWindow) must exceed a batch plus the
+// recorder's progress interval (kRecordProgressEvery), or the plant would wait for a batch
+// that only its own next steps can fill; and stay well inside the feeds' history (16 batches).
+inline constexpr long kRecordProgressEvery = 32;  // steps between recorder_progress reports
+inline constexpr long kRecordWindow = 96;          // steps the plant may run ahead of the recorder
+inline constexpr unsigned kRecordBatch = 32;
 static_assert(kRecordBatch <= quad_msgs::kRecordBatchMax, "IDL bound of the batch sequences");
+static_assert(kRecordWindow > kRecordBatch + kRecordProgressEvery, "the plant would wait forever");
+static_assert(kRecordWindow < 16 * kRecordBatch, "the recorder could fall out of the history");
 
 template <typename Msg, typename Batch>
 class RecordFeed {
@@ -49,6 +56,15 @@ class RecordFeed {
     b.samples().push_back(m);
     if (b.samples().size() >= kRecordBatch || static_cast<long>(m.header().step()) >= last_)
       flush(b);
+  }
+
+  // End of a lock-step run that finished: waits until the monitors acknowledged every batch,
+  // so that none is lost when this writer goes away (warns after `timeout`).
+  void wait_delivered(bool finished, std::chrono::milliseconds timeout = std::chrono::seconds(30)) {
+    if (!on_ || !finished) return;
+    if (!w_.wait_for_acks(timeout))
+      spdlog::warn("recording feed: the monitor has not acknowledged every batch after {} s",
+                   timeout.count() / 1000);
   }
 
   bool on() const { return on_; }
