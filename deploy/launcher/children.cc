@@ -1,6 +1,7 @@
 #include "children.h"
 
 #include <fcntl.h>
+#include <sched.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
@@ -12,6 +13,16 @@
 
 namespace quad::launch {
 
+std::vector<int> allowed_cpus() {
+  std::vector<int> cpus;
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (::sched_getaffinity(0, sizeof set, &set) != 0) return cpus;
+  for (int i = 0; i < CPU_SETSIZE; ++i)
+    if (CPU_ISSET(i, &set)) cpus.push_back(i);
+  return cpus;
+}
+
 void start(Child& c) {
   const int fd = ::open(c.log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw std::runtime_error(c.name + ": cannot write log " + c.log.string());
@@ -19,6 +30,11 @@ void start(Child& c) {
   std::vector<char*> args;
   for (auto& a : c.argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
+  cpu_set_t cpus;
+  CPU_ZERO(&cpus);
+  if (c.cpu >= 0) CPU_SET(c.cpu, &cpus);
+  const std::string pin_failed =
+      "cannot pin to CPU " + std::to_string(c.cpu) + ": running unpinned\n";
   const pid_t pid = ::fork();
   if (pid < 0) {
     ::close(fd);
@@ -29,6 +45,9 @@ void start(Child& c) {
     if (::getppid() != parent) ::_exit(127);
     ::dup2(fd, STDOUT_FILENO);
     ::dup2(fd, STDERR_FILENO);
+    // No allocation between fork and exec (the launcher has threads): all prepared above.
+    if (c.cpu >= 0 && ::sched_setaffinity(0, sizeof cpus, &cpus) != 0)
+      (void)!::write(STDERR_FILENO, pin_failed.data(), pin_failed.size());
     ::execv(args[0], args.data());
     const std::string msg = "cannot execute " + c.argv[0] + ": " + std::strerror(errno) + "\n";
     (void)!::write(STDERR_FILENO, msg.data(), msg.size());

@@ -18,12 +18,16 @@ struct Child {
   std::vector<std::string> argv;    // argv[0] is the executable path
   std::filesystem::path log;
   double start_delay_s = 0.0;       // start this long after the launch
+  int cpu = -1;                     // run it (every thread) on this CPU only; -1: any
   pid_t pid = -1;
   bool started = false, exited = false;
   int status = 0;                   // waitpid status once exited
   bool term_sent = false;
   std::chrono::steady_clock::time_point term_time;
 };
+
+// The CPUs this process may run on, in order.
+std::vector<int> allowed_cpus();
 
 // Starts `c` (fork, exec). Throws std::runtime_error naming the child on failure.
 void start(Child& c);

@@ -46,6 +46,7 @@ int main(int argc, char** argv) {
   long decimate = 1;
   double timeout = 900.0;
   bool no_figures = false, no_recorder = false;
+  std::string pin = "auto";
   int rt_priority = -1;
   std::vector<std::string> delays;
   app.add_option("-s,--scenario", scenario_path, "scenario YAML file")->required();
@@ -78,6 +79,14 @@ int main(int argc, char** argv) {
   app.add_flag("--no-recorder", no_recorder,
                "fly without the recorder (nothing is recorded, no figures; the loop alone, "
                "e.g. for benchmarks)");
+  app.add_option("--pin", pin,
+                 "CPU placement: on puts each group's plant and attitude controller on one CPU "
+                 "and its observer and position controller on the next (hand-offs within a "
+                 "CPU are cheap, and the deliveries off the critical path land on the idle "
+                 "one); off leaves it to the scheduler; auto: on in lock-step, off in real "
+                 "time. The recorder is never pinned")
+      ->check(CLI::IsMember({"auto", "on", "off"}))
+      ->capture_default_str();
   app.add_option("--rt-priority", rt_priority,
                  "SCHED_FIFO priority of the services (0: normal; default: 20 in real time, "
                  "0 in lock-step); the plant gets 10 more, the recorder (off the loop) none")
@@ -195,6 +204,23 @@ int main(int argc, char** argv) {
           "--expect-ready", std::to_string(ready)};
       if (ls) plant.push_back(e(topics::kRecordTruth, rec));
       add("plant", g, groups[g], plant);
+    }
+    // CPU placement (--pin): the loop of group g is plant -> observer -> position -> attitude
+    // -> plant; with plant and attitude on CPU 2g and observer and position on CPU 2g + 1
+    // (modulo the CPUs there are) the two hops within a pair wake a process on the same CPU,
+    // and the measurement to the attitude controller and the actuator to the observer, off
+    // the critical path, go to the CPU that is idle at that moment.
+    const std::vector<int> cpus = allowed_cpus();
+    if ((pin == "on" || (pin == "auto" && ls)) && cpus.size() >= 2) {
+      std::string placement;
+      for (auto& c : children) {
+        if (c.role == "recorder") continue;
+        const std::size_t g = static_cast<std::size_t>(std::stoul(c.name.substr(c.name.rfind('-') + 1)));
+        const bool first = c.role == "plant" || c.role == "attitude";
+        c.cpu = cpus[(2 * g + (first ? 0 : 1)) % cpus.size()];
+        placement += (placement.empty() ? "" : ", ") + c.name + "@" + std::to_string(c.cpu);
+      }
+      spdlog::info("pinned (--pin {}): {}", pin, placement);
     }
     spdlog::info("scenario '{}': {} vehicle(s) in {} group(s), {} mode, domain {}; {} processes",
                  scenario.name, ids.size(), G, mode, domain, children.size());

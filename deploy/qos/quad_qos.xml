@@ -26,6 +26,11 @@
     run: its participant's 2 s lease expires and the launcher sees the child exit. The cost of
     the 10 ms: a NACK for a sample less than 10 ms old is ignored (repairs over a lossy UDP link
     wait up to 10 ms; shared memory loses nothing).
+  Lock-step writers: no piggybacked heartbeats, a periodic one every 100 ms instead. Fast DDS
+    2.9 piggybacks a heartbeat on every sample once a KEEP_LAST history is full (always, after
+    96 steps), and each makes the reader answer with an ACKNACK within 5 ms: a wake-up of the
+    reader's event thread and one of the writer's process per pair every 5 ms. The 100 ms
+    period also bounds how long a lost first handshake can hold a sample back.
   actuator: EXCLUSIVE ownership; the primary attitude controller writes with strength 10.
   max_instances 512 on every keyed topic (Fast DDS's default is 10). Data sharing off: samples
     go through the shared-memory or UDP transport.
@@ -76,6 +81,7 @@
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>30</sec><nanosec>0</nanosec></max_blocking_time></reliability>
+        <disable_heartbeat_piggyback>true</disable_heartbeat_piggyback>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
@@ -110,6 +116,7 @@
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>30</sec><nanosec>0</nanosec></max_blocking_time></reliability>
+        <disable_heartbeat_piggyback>true</disable_heartbeat_piggyback>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <ownership><kind>EXCLUSIVE</kind></ownership>
         <ownershipStrength><value>10</value></ownershipStrength>
@@ -152,6 +159,7 @@
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>30</sec><nanosec>0</nanosec></max_blocking_time></reliability>
+        <disable_heartbeat_piggyback>true</disable_heartbeat_piggyback>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
@@ -185,6 +193,7 @@
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>30</sec><nanosec>0</nanosec></max_blocking_time></reliability>
+        <disable_heartbeat_piggyback>true</disable_heartbeat_piggyback>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <ownership><kind>EXCLUSIVE</kind></ownership>
         <ownershipStrength><value>10</value></ownershipStrength>
