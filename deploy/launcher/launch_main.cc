@@ -241,6 +241,9 @@ int main(int argc, char** argv) {
         if (!c.started && elapsed() >= c.start_delay_s) {
           start(c);
           spdlog::info("started {} (pid {})", c.name, c.pid);
+          std::string cmd;
+          for (const auto& arg : c.argv) cmd += (cmd.empty() ? "" : " ") + arg;
+          spdlog::debug("{}: {}", c.name, cmd);
         }
       for (Child* c : reap(children)) {
         if (exited_ok(*c)) {
