@@ -25,6 +25,7 @@ quad_unit_test(test_closed_loop SOURCES unit/test_closed_loop.cc LIBS quad_metri
 quad_unit_test(test_scenario_loader SOURCES unit/test_scenario_loader.cc LIBS quad_scenario)
 quad_unit_test(test_recording SOURCES unit/test_recording.cc LIBS quad_recording)
 quad_unit_test(test_messages SOURCES unit/test_messages.cc LIBS quad_msgs)
+quad_unit_test(test_aggregation SOURCES unit/test_aggregation.cc LIBS quad_aggregation)
 
 # The pure libraries include Eigen, std and each other only.
 string(REPLACE ";" "|" pure_dirs "${QUAD_PURE_DIRS}")

@@ -1,0 +1,3 @@
+quad_pure_library(quad_aggregation
+  SOURCES src/signal_window.cc src/link_health.cc src/fleet_monitor.cc
+  DEPS quad_metrics quad_loop)

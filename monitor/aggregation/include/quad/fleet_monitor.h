@@ -1,0 +1,95 @@
+// The live monitor's aggregation: per vehicle and for the fleet, the tracking and observer
+// errors (current, RMS over a window, max over the run), settled or diverged; and the health
+// of every link (topic, vehicle). Fed with the recorder's complete samples and with what its
+// readers see; read as a Snapshot by the views (terminal, web). Pure: Eigen and std only.
+#pragma once
+
+#include <array>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "quad/link_health.h"
+#include "quad/metrics.h"
+#include "quad/signal_window.h"
+#include "quad/vehicle_loop.h"
+
+namespace quad {
+
+struct SignalStatus {
+  double current = 0.0, rms = 0.0, max = 0.0;
+};
+
+struct VehicleStatus {
+  int id = 0;
+  long step = -1;          // latest complete step
+  double t = 0.0;          // its time [s]
+  SignalStatus err_p, err_p_obs, err_v_obs, dq_eta, dq_eps, thrust, tau_norm;
+  std::array<double, 3> theta_hat{};  // [kg m^2]
+  bool settled = false;    // every error within its tolerance over the whole window
+  bool diverged = false;   // a non-finite value, or err_p beyond the divergence bound
+};
+
+struct FleetStatus {
+  int vehicles = 0, settled = 0, diverged = 0;
+  // current and max: the worst vehicle's; rms: sqrt(mean over vehicles of their RMS^2).
+  SignalStatus err_p, err_p_obs, err_v_obs, dq_eps;
+  long lost = 0, deadline_missed = 0, liveliness_lost = 0;
+  int stale_links = 0;
+};
+
+struct LinkStatus {
+  std::string topic;
+  int vehicle = 0;
+  LinkStats stats;
+};
+
+struct Snapshot {
+  std::vector<VehicleStatus> vehicles;  // by id
+  FleetStatus fleet;
+  std::vector<LinkStatus> links;        // by topic, then vehicle
+};
+
+class FleetMonitor {
+ public:
+  struct Config {
+    double window_s = 1.0;            // RMS and settling window [s of simulation time]
+    double tol_err_p = 0.05;          // [m]  (the tolerances of summary.json's settling times)
+    double tol_err_p_obs = 0.01;      // [m]
+    double tol_err_v_obs = 0.05;      // [m/s]
+    double tol_dq_eps = 0.01;         // [-]
+    double diverged_err_p = 50.0;     // [m]
+    LinkHealth::Config link;
+  };
+  FleetMonitor() : FleetMonitor(Config{}) {}
+  explicit FleetMonitor(const Config& c) : cfg_(c) {}
+
+  // A vehicle the monitor expects (shown before its first sample).
+  void expect_vehicle(int id);
+  // A complete sample of a vehicle (steps in increasing order).
+  void add(int id, const VehicleSample& s);
+  // The link of `topic` for `vehicle`, created on first use.
+  LinkHealth& link(const std::string& topic, int vehicle);
+
+  Snapshot snapshot(long long now_ns) const;
+
+ private:
+  struct Vehicle {
+    explicit Vehicle(double w)
+        : err_p(w), err_p_obs(w), err_v_obs(w), dq_eta(w), dq_eps(w), thrust(w), tau_norm(w) {}
+    SignalWindow err_p, err_p_obs, err_v_obs, dq_eta, dq_eps, thrust, tau_norm;
+    long step = -1;
+    double t = 0.0, t_first = 0.0;
+    std::array<double, 3> theta_hat{};
+    bool non_finite = false;
+  };
+  Vehicle& vehicle(int id);
+  VehicleStatus status(int id, const Vehicle& v) const;
+
+  Config cfg_;
+  std::map<int, Vehicle> vehicles_;
+  std::map<std::pair<std::string, int>, LinkHealth> links_;
+};
+
+}  // namespace quad

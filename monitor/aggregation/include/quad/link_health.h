@@ -1,0 +1,50 @@
+// Health of one link (a topic, for one vehicle) as the monitor sees it: sample rate, sample
+// age, end-to-end latency (send stamp to arrival), losses counted from gaps in the step
+// numbers, and the DDS status events of its reader (deadline misses, liveliness changes).
+// Pure: std only. Times are wall-clock nanoseconds (CLOCK_REALTIME, as the send stamps).
+#pragma once
+
+#include <cstddef>
+#include <deque>
+#include <vector>
+
+namespace quad {
+
+struct LinkStats {
+  long samples = 0;           // received
+  double rate_hz = 0.0;       // arrivals in the last window / window
+  double age_s = -1.0;        // since the last arrival [s]; -1: none yet
+  double latency_p50_us = 0.0, latency_p99_us = 0.0;  // over the last latency_window samples
+  long lost = 0;              // steps skipped (a gap of g steps counts g - 1)
+  long out_of_order = 0;      // a step not after the last one (replays, reordering)
+  long deadline_missed = 0;
+  long liveliness_lost = 0;   // alive -> not alive transitions of its writers
+  bool stale = false;         // no sample for longer than the stale threshold
+};
+
+class LinkHealth {
+ public:
+  struct Config {
+    double rate_window_s = 1.0;      // [s]
+    std::size_t latency_window = 512;  // samples
+    double stale_after_s = 0.5;      // [s]
+  };
+  LinkHealth() : LinkHealth(Config{}) {}
+  explicit LinkHealth(const Config& c) : cfg_(c) {}
+
+  void on_sample(long step, long long send_ns, long long recv_ns);
+  void on_deadline_missed(long count = 1) { deadline_missed_ += count; }
+  void on_liveliness_lost(long count = 1) { liveliness_lost_ += count; }
+
+  LinkStats stats(long long now_ns) const;
+
+ private:
+  Config cfg_;
+  long samples_ = 0, lost_ = 0, out_of_order_ = 0, deadline_missed_ = 0, liveliness_lost_ = 0;
+  long last_step_ = -1;
+  long long last_recv_ns_ = 0;
+  std::deque<long long> arrivals_ns_;  // within the rate window
+  std::deque<double> latencies_us_;    // the last latency_window
+};
+
+}  // namespace quad

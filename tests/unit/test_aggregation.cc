@@ -1,0 +1,160 @@
+// The live monitor's aggregation: windowed error statistics, link health from step numbers
+// and stamps, and the fleet's settled / diverged counts, each against hand arithmetic.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "quad/fleet_monitor.h"
+
+namespace quad {
+namespace {
+
+constexpr long long kMs = 1000000;  // [ns]
+
+TEST(SignalWindow, ConstantSignalHasItsValueAsCurrentRmsAndMax) {
+  SignalWindow w(1.0);
+  for (int i = 0; i < 1000; ++i) w.add(1e-3 * i, 1.5);
+  EXPECT_DOUBLE_EQ(w.current(), 1.5);
+  EXPECT_DOUBLE_EQ(w.rms(), 1.5);
+  EXPECT_DOUBLE_EQ(w.max(), 1.5);
+}
+
+TEST(SignalWindow, RmsOfAlternatingThreeAndFourIsRootOfTwelveAndAHalf) {
+  SignalWindow w(10.0);
+  for (int i = 0; i < 100; ++i) w.add(1e-3 * i, i % 2 ? 4.0 : 3.0);
+  EXPECT_NEAR(w.rms(), std::sqrt((9.0 + 16.0) / 2.0), 1e-12);  // 3.5355...
+  EXPECT_DOUBLE_EQ(w.max(), 4.0);
+}
+
+TEST(SignalWindow, OldSamplesLeaveTheWindowButNotTheRunMaximum) {
+  // 4 m until t = 0.5 s, then 0: at t = 2 s the 1 s window holds only zeros (exactly: no
+  // running sum keeps a residue of the transient).
+  SignalWindow w(1.0);
+  for (int i = 0; i <= 2000; ++i) w.add(1e-3 * i, i <= 500 ? 4.0 : 0.0);
+  EXPECT_EQ(w.rms(), 0.0);
+  EXPECT_EQ(w.window_max(), 0.0);
+  EXPECT_DOUBLE_EQ(w.max(), 4.0);
+}
+
+TEST(SignalWindow, NonFiniteValuesAreCountedAndLeaveTheStatisticsAlone) {
+  SignalWindow w(1.0);
+  w.add(0.0, 2.0);
+  w.add(0.001, std::numeric_limits<double>::quiet_NaN());
+  w.add(0.002, std::numeric_limits<double>::infinity());
+  EXPECT_EQ(w.non_finite(), 2);
+  EXPECT_DOUBLE_EQ(w.current(), 2.0);
+  EXPECT_DOUBLE_EQ(w.rms(), 2.0);
+}
+
+TEST(LinkHealth, LossesComeFromStepGapsAndRepeatsAreOutOfOrder) {
+  LinkHealth l;
+  long long t = 0;
+  for (long step : {0, 1, 2, 5, 6, 6, 4}) {
+    l.on_sample(step, t, t + 100000);
+    t += kMs;
+  }
+  const LinkStats s = l.stats(t);
+  EXPECT_EQ(s.samples, 7);
+  EXPECT_EQ(s.lost, 2);          // 3 and 4 never came in order (4 came late)
+  EXPECT_EQ(s.out_of_order, 2);  // the second 6, and 4 after 6
+}
+
+TEST(LinkHealth, RateAgeAndLatencyPercentiles) {
+  // 100 samples 10 ms apart; sample i took 100 + i us. Sorted latencies 100..199 us:
+  // p50 = element floor(0.5 * 99) = 49 -> 149 us, p99 = element floor(0.99 * 99) = 98 -> 198.
+  LinkHealth l;
+  const long long t0 = 1000 * kMs;
+  long long last = 0;
+  for (int i = 0; i < 100; ++i) {
+    const long long recv = t0 + 10 * kMs * i;
+    l.on_sample(i, recv - 1000LL * (100 + i), recv);
+    last = recv;
+  }
+  LinkStats s = l.stats(last);
+  EXPECT_DOUBLE_EQ(s.latency_p50_us, 149.0);
+  EXPECT_DOUBLE_EQ(s.latency_p99_us, 198.0);
+  EXPECT_DOUBLE_EQ(s.rate_hz, 100.0);  // all 100 within the last second (0.99 s span)
+  EXPECT_DOUBLE_EQ(s.age_s, 0.0);
+  EXPECT_FALSE(s.stale);
+  s = l.stats(last + 600 * kMs);  // 0.6 s later: past the 0.5 s stale threshold
+  EXPECT_NEAR(s.age_s, 0.6, 1e-9);
+  EXPECT_TRUE(s.stale);
+  EXPECT_DOUBLE_EQ(s.rate_hz, 40.0);  // arrivals in (last - 0.4 s, last + 0.6 s]: 40
+}
+
+TEST(LinkHealth, DdsEventsAreCounted) {
+  LinkHealth l;
+  l.on_deadline_missed(3);
+  l.on_liveliness_lost();
+  const LinkStats s = l.stats(0);
+  EXPECT_EQ(s.deadline_missed, 3);
+  EXPECT_EQ(s.liveliness_lost, 1);
+  EXPECT_EQ(s.age_s, -1.0);  // no sample yet
+}
+
+// A sample with the vehicle `offset_m` metres beside its reference, everything else exact.
+VehicleSample sample(long k, double offset_m) {
+  VehicleSample s;
+  s.step = k;
+  s.t = 1e-3 * static_cast<double>(k);
+  s.truth.p_W = Vec3(1, 2, 3);
+  s.truth.v_W = Vec3(0.5, 0, 0);
+  s.truth.w_B = Vec3::Zero();
+  s.reference = {Vec3(1 + offset_m, 2, 3), Vec3(0.5, 0, 0), Vec3::Zero(), Vec3::Zero()};
+  s.estimate.p_hat_W = s.truth.p_W;
+  s.estimate.v_hat_W = s.truth.v_W;
+  s.estimate.p_hat_dot_W = s.estimate.v_hat_dot_free_W = Vec3::Zero();
+  s.setpoint.Q_d = s.truth.Q_WB;
+  s.setpoint.thrust = 9.81;
+  s.actuator.theta_hat = Vec3(0.01, 0.05, 0.05);
+  return s;
+}
+
+TEST(FleetMonitor, CountsSettledAndDivergedVehiclesAndTheWorstError) {
+  FleetMonitor m;  // 1 s window, err_p tolerance 5 cm
+  m.expect_vehicle(3);  // never heard from
+  for (long k = 0; k <= 1500; ++k) {
+    m.add(0, sample(k, 0.0));  // on its reference for 1.5 s
+    m.add(1, sample(k, 1.0));  // 1 m off
+  }
+  VehicleSample bad = sample(0, 0.0);
+  bad.truth.p_W.x() = std::numeric_limits<double>::quiet_NaN();
+  m.add(2, bad);
+  const Snapshot s = m.snapshot(0);
+  ASSERT_EQ(s.vehicles.size(), 4u);
+  EXPECT_TRUE(s.vehicles[0].settled);
+  EXPECT_FALSE(s.vehicles[1].settled);
+  EXPECT_DOUBLE_EQ(s.vehicles[1].err_p.current, 1.0);
+  EXPECT_TRUE(s.vehicles[2].diverged);
+  EXPECT_FALSE(s.vehicles[3].settled);
+  EXPECT_EQ(s.vehicles[3].step, -1);
+  EXPECT_EQ(s.fleet.vehicles, 4);
+  EXPECT_EQ(s.fleet.settled, 1);
+  EXPECT_EQ(s.fleet.diverged, 1);
+  EXPECT_DOUBLE_EQ(s.fleet.err_p.current, 1.0);  // the worst vehicle
+  // Fleet RMS: sqrt(mean of the vehicles' RMS^2) = sqrt((0 + 1 + 0 + 0) / 4) = 0.5.
+  EXPECT_NEAR(s.fleet.err_p.rms, 0.5, 1e-12);
+  EXPECT_DOUBLE_EQ(s.vehicles[0].theta_hat[1], 0.05);
+}
+
+TEST(FleetMonitor, AVehicleIsNotSettledBeforeAWholeWindowOfSamples) {
+  FleetMonitor m;
+  for (long k = 0; k <= 500; ++k) m.add(0, sample(k, 0.0));  // 0.5 s < the 1 s window
+  EXPECT_FALSE(m.snapshot(0).vehicles[0].settled);
+}
+
+TEST(FleetMonitor, LinkTotalsReachTheFleetLine) {
+  FleetMonitor m;
+  m.link("measurement", 0).on_sample(0, 0, 1000);
+  m.link("measurement", 0).on_sample(3, 0, 2000);  // 2 lost
+  m.link("actuator", 1).on_deadline_missed(2);
+  const Snapshot s = m.snapshot(1 * kMs);
+  ASSERT_EQ(s.links.size(), 2u);
+  EXPECT_EQ(s.links[0].topic, "actuator");  // by topic, then vehicle
+  EXPECT_EQ(s.fleet.lost, 2);
+  EXPECT_EQ(s.fleet.deadline_missed, 2);
+}
+
+}  // namespace
+}  // namespace quad
