@@ -1,6 +1,7 @@
 add_subdirectory(metrics)
 add_subdirectory(assembly)
 add_subdirectory(aggregation)
+add_subdirectory(views)
 add_subdirectory(recording)
 configure_file(figures/quad_figures.sh ${CMAKE_BINARY_DIR}/bin/quad_figures COPYONLY)
 configure_file(figures/figures.gp ${CMAKE_BINARY_DIR}/bin/figures.gp COPYONLY)
