@@ -43,6 +43,7 @@ void start(Child& c) {
   if (pid == 0) {
     ::prctl(PR_SET_PDEATHSIG, SIGTERM);
     if (::getppid() != parent) ::_exit(127);
+    if (c.fd3 >= 0) ::dup2(c.fd3, 3);  // before the log takes fd 1 and 2
     ::dup2(fd, STDOUT_FILENO);
     ::dup2(fd, STDERR_FILENO);
     // No allocation between fork and exec (the launcher has threads): all prepared above.

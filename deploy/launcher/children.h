@@ -19,6 +19,7 @@ struct Child {
   std::filesystem::path log;
   double start_delay_s = 0.0;       // start this long after the launch
   int cpu = -1;                     // run it (every thread) on this CPU only; -1: any
+  int fd3 = -1;                     // a descriptor of the launcher the child gets as fd 3
   pid_t pid = -1;
   bool started = false, exited = false;
   int status = 0;                   // waitpid status once exited

@@ -6,6 +6,7 @@
 // configuration, 130 interrupted.
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <map>
@@ -47,6 +48,7 @@ int main(int argc, char** argv) {
   double timeout = 900.0;
   bool no_figures = false, no_recorder = false;
   std::string pin = "auto";
+  std::string view = "auto";
   int rt_priority = -1;
   std::vector<std::string> delays;
   app.add_option("-s,--scenario", scenario_path, "scenario YAML file")->required();
@@ -86,6 +88,11 @@ int main(int argc, char** argv) {
                  "one); off leaves it to the scheduler; auto: on in lock-step, off in real "
                  "time. The recorder is never pinned")
       ->check(CLI::IsMember({"auto", "on", "off"}))
+      ->capture_default_str();
+  app.add_option("--view", view,
+                 "the monitor's live view: table (refreshing in this terminal), log (lines in "
+                 "logs/recorder.log), none; auto: table when this is a terminal, else log")
+      ->check(CLI::IsMember({"auto", "table", "log", "none"}))
       ->capture_default_str();
   app.add_option("--rt-priority", rt_priority,
                  "SCHED_FIFO priority of the services (0: normal; default: 20 in real time, "
@@ -154,6 +161,8 @@ int main(int argc, char** argv) {
                                                       : rt_priority))};
       c.argv.insert(c.argv.end(), extra.begin(), extra.end());
       c.log = out_dir / "logs" / (c.name + ".log");
+      if (role == "recorder" && std::find(extra.begin(), extra.end(), "table") != extra.end())
+        c.fd3 = STDOUT_FILENO;
       c.start_delay_s = delay.count(role) ? delay[role] : 0.0;
       children.push_back(c);
     };
@@ -171,9 +180,12 @@ int main(int argc, char** argv) {
     };
     // The recorder reads the loop topics in real time, their batched feeds in lock-step.
     const auto recorded = [&](const std::string& topic) { return ls ? "record_" + topic : topic; };
+    // The monitor's live table goes to this terminal (its fd 3); without one, log lines.
+    const bool tty = view == "table" || (view == "auto" && ::isatty(STDOUT_FILENO));
     if (!no_recorder)
       add("recorder", 0, ids,
-          {"--out", out_dir.string(), "--decimate", std::to_string(decimate),
+          {"--out", out_dir.string(), "--decimate", std::to_string(decimate), "--view",
+           tty ? "table" : (view == "none" ? "none" : "log"), "--view-fd", tty ? "3" : "1",
            e(recorded(topics::kTruth), G * on("plant")), e(recorded(topics::kEstimate), G * on("observer")),
            e(recorded(topics::kAttitudeSetpoint), G * on("position")),
            e(recorded(topics::kActuator), G * on("attitude"))});

@@ -6,6 +6,8 @@
 // Inputs:  truth, estimate, attitude_setpoint, actuator (the only process that reads truth);
 //          in lock-step their batched feeds record_* instead (quad/dds/record_feed.h).
 // Outputs: <out>/vehicle_<id>.csv, <out>/summary.json.
+#include <unistd.h>
+
 #include <chrono>
 #include <map>
 #include <memory>
@@ -20,6 +22,7 @@
 #include "quad/dds/topics.h"
 #include "quad/recording.h"
 #include "quad/sample_assembler.h"
+#include "live_view.h"
 
 using namespace quad;
 using namespace quad::dds;
@@ -79,6 +82,9 @@ int main(int argc, char** argv) {
   fs::path out_dir;
   long decimate = 1;
   long window = 50;
+  std::string view = "auto";
+  int view_fd = 1;
+  double view_period = 0.0;
   app.add_option("-o,--out", out_dir, "output folder (created if missing)")->required();
   app.add_option("-d,--decimate", decimate, "keep every N-th step in the CSV")
       ->check(CLI::Range(1L, 1000000L))
@@ -87,6 +93,17 @@ int main(int argc, char** argv) {
                  "real time: give up a step once one this many steps newer is complete")
       ->check(CLI::Range(1L, 100000L))
       ->capture_default_str();
+  app.add_option("--view", view,
+                 "live view: table (refreshing, one row per vehicle), log (a line per period in "
+                 "the log), none; auto: table when --view-fd is a terminal, else log")
+      ->check(CLI::IsMember({"auto", "table", "log", "none"}))
+      ->capture_default_str();
+  app.add_option("--view-fd", view_fd, "file descriptor the table goes to (default 1, stdout)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--view-period", view_period,
+                 "seconds between refreshes (default 0.2 for the table, 2 for log lines)")
+      ->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   return run_process("recorder", [&] {
     const ServiceSetup S = load_setup(opt);
@@ -112,8 +129,11 @@ int main(int argc, char** argv) {
            quad_msgs::TruthBatchPubSubType>
         truth(node, S.mode, topics::kTruth, topics::kRecordTruth, "record");
 
+    LiveView live(view, view_fd,
+                  view_period > 0 ? view_period : (view == "log" || !::isatty(view_fd) ? 2.0 : 0.2));
     std::map<unsigned, Vehicle> vehicles;
     for (const auto& v : S.vehicles) {
+      live.monitor().expect_vehicle(v.id);
       Vehicle& r = vehicles[v.id];
       r.assembler = SampleAssembler(lockstep ? 0 : window);
       r.csv = std::make_unique<CsvWriter>(out_dir / ("vehicle_" + std::to_string(v.id) + ".csv"),
@@ -135,6 +155,7 @@ int main(int argc, char** argv) {
     startup.announce();
     const bool finished = run_until_done(node, [&] {
       truth.take_each([&](const quad_msgs::Truth& tr) {
+        live.arrived(topics::kTruth, tr.vehicle_id(), tr.header().step(), tr.header().send_time_ns());
         if (Vehicle* v = find(tr.vehicle_id())) {
           if (!started) {
             started = true;
@@ -145,10 +166,13 @@ int main(int argc, char** argv) {
         }
       });
       estimate.take_each([&](const quad_msgs::Estimate& e) {
+        live.arrived(topics::kEstimate, e.vehicle_id(), e.header().step(), e.header().send_time_ns());
         if (Vehicle* v = find(e.vehicle_id()))
           v->assembler.add_estimate(static_cast<long>(e.header().step()), from_estimate(e));
       });
       setpoint.take_each([&](const quad_msgs::AttitudeSetpoint& sp) {
+        live.arrived(topics::kAttitudeSetpoint, sp.vehicle_id(), sp.header().step(),
+                     sp.header().send_time_ns());
         if (Vehicle* v = find(sp.vehicle_id())) {
           TrajectorySample ref;
           const PositionOutput o = from_setpoint(sp, &ref);
@@ -156,6 +180,7 @@ int main(int argc, char** argv) {
         }
       });
       actuator.take_each([&](const quad_msgs::Actuator& a) {
+        live.arrived(topics::kActuator, a.vehicle_id(), a.header().step(), a.header().send_time_ns());
         if (Vehicle* v = find(a.vehicle_id()))
           v->assembler.add_actuator(static_cast<long>(a.header().step()), from_actuator(a));
       });
@@ -163,6 +188,7 @@ int main(int argc, char** argv) {
         for (const VehicleSample& s : v.assembler.pop_complete()) {
           v.csv->write(s);
           v.stats.add(s);
+          live.monitor().add(static_cast<int>(id), s);
           v.last_written = s.step;
         }
         if (lockstep && (v.last_written - v.last_reported >= kRecordProgressEvery ||
@@ -178,8 +204,10 @@ int main(int argc, char** argv) {
           ++done;
         }
       }
+      live.render();
       return done == vehicles.size();
     });
+    live.render(true);
     progress.wait_for_acks(std::chrono::milliseconds(2000));
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();

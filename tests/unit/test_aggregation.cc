@@ -156,5 +156,12 @@ TEST(FleetMonitor, LinkTotalsReachTheFleetLine) {
   EXPECT_EQ(s.fleet.deadline_missed, 2);
 }
 
+TEST(FleetMonitor, OnceTheRunIsOverSilentLinksAreNotStale) {
+  FleetMonitor m;
+  m.link("truth", 0).on_sample(0, 0, 0);
+  EXPECT_EQ(m.snapshot(10 * 1000 * kMs).fleet.stale_links, 1);        // 10 s of silence
+  EXPECT_EQ(m.snapshot(10 * 1000 * kMs, true).fleet.stale_links, 0);  // the run is over
+}
+
 }  // namespace
 }  // namespace quad

@@ -75,8 +75,9 @@ VehicleStatus FleetMonitor::status(int id, const Vehicle& v) const {
   return s;
 }
 
-Snapshot FleetMonitor::snapshot(long long now_ns) const {
+Snapshot FleetMonitor::snapshot(long long now_ns, bool finished) const {
   Snapshot snap;
+  snap.finished = finished;
   FleetStatus& f = snap.fleet;
   double ss_p = 0, ss_po = 0, ss_vo = 0, ss_q = 0;
   const auto worst = [](SignalStatus& acc, const SignalStatus& s) {
@@ -107,6 +108,7 @@ Snapshot FleetMonitor::snapshot(long long now_ns) const {
   }
   for (const auto& [key, l] : links_) {
     LinkStatus ls{key.first, key.second, l.stats(now_ns)};
+    if (finished) ls.stats.stale = false;
     f.lost += ls.stats.lost;
     f.deadline_missed += ls.stats.deadline_missed;
     f.liveliness_lost += ls.stats.liveliness_lost;

@@ -46,6 +46,7 @@ struct LinkStatus {
 };
 
 struct Snapshot {
+  bool finished = false;                // the run is over: silence is not staleness
   std::vector<VehicleStatus> vehicles;  // by id
   FleetStatus fleet;
   std::vector<LinkStatus> links;        // by topic, then vehicle
@@ -72,7 +73,8 @@ class FleetMonitor {
   // The link of `topic` for `vehicle`, created on first use.
   LinkHealth& link(const std::string& topic, int vehicle);
 
-  Snapshot snapshot(long long now_ns) const;
+  // `finished`: the run is over (links are then not stale).
+  Snapshot snapshot(long long now_ns, bool finished = false) const;
 
  private:
   struct Vehicle {
