@@ -1,7 +1,7 @@
 // The monitor's terminal view: a table with one row per vehicle and a fleet line, at most 80
 // columns (readable over ssh), colour for state when asked (red: diverged or a stale link,
 // green: settled); and the plain log line used when the output is not a terminal.
-// Pure: std only (formats a Snapshot, prints nothing).
+// Formats a Snapshot (std and snprintf); prints nothing.
 #pragma once
 
 #include <string>
