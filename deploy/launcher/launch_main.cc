@@ -49,6 +49,8 @@ int main(int argc, char** argv) {
   bool no_figures = false, no_recorder = false;
   std::string pin = "auto";
   std::string view = "auto";
+  int http_port = 0;
+  std::string http_bind = "127.0.0.1";
   int rt_priority = -1;
   std::vector<std::string> delays;
   app.add_option("-s,--scenario", scenario_path, "scenario YAML file")->required();
@@ -93,6 +95,13 @@ int main(int argc, char** argv) {
                  "the monitor's live view: table (refreshing in this terminal), log (lines in "
                  "logs/recorder.log), none; auto: table when this is a terminal, else log")
       ->check(CLI::IsMember({"auto", "table", "log", "none"}))
+      ->capture_default_str();
+  app.add_option("--http", http_port,
+                 "the monitor serves its web dashboard on this port (0: off)")
+      ->check(CLI::Range(0, 65535))
+      ->capture_default_str();
+  app.add_option("--http-bind", http_bind,
+                 "address the dashboard listens on (default localhost only; 0.0.0.0: all)")
       ->capture_default_str();
   app.add_option("--rt-priority", rt_priority,
                  "SCHED_FIFO priority of the services (0: normal; default: 20 in real time, "
@@ -186,6 +195,7 @@ int main(int argc, char** argv) {
       add("recorder", 0, ids,
           {"--out", out_dir.string(), "--decimate", std::to_string(decimate), "--view",
            tty ? "table" : (view == "none" ? "none" : "log"), "--view-fd", tty ? "3" : "1",
+           "--http", std::to_string(http_port), "--http-bind", http_bind,
            e(recorded(topics::kTruth), G * on("plant")), e(recorded(topics::kEstimate), G * on("observer")),
            e(recorded(topics::kAttitudeSetpoint), G * on("position")),
            e(recorded(topics::kActuator), G * on("attitude"))});

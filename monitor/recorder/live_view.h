@@ -1,14 +1,17 @@
 // The recorder's live view: feeds the pure aggregation (quad/fleet_monitor.h) with complete
 // samples and with every arrival on the recorded topics, and prints the terminal view
 // (quad/terminal_view.h) every period: the table (screen cleared each time) on a terminal,
-// a plain log line otherwise.
+// a plain log line otherwise. Thread-safe: the web dashboard's threads read it while the DDS
+// thread feeds it.
 #pragma once
 
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
+#include <mutex>
 #include <string>
+#include <vector>
 
 #include <spdlog/spdlog.h>
 
@@ -31,21 +34,41 @@ class LiveView {
     colour_ = ::isatty(fd);
   }
 
-  FleetMonitor& monitor() { return monitor_; }
+  void expect_vehicle(int id) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    monitor_.expect_vehicle(id);
+  }
+  void add(int id, const VehicleSample& s) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    monitor_.add(id, s);
+  }
+  Snapshot snapshot() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return monitor_.snapshot(dds::now_ns(), finished_);
+  }
+  std::vector<SeriesPoint> series(int id, double since) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return monitor_.series(id, since);
+  }
 
   // An arrival on `topic` for `vehicle`.
   void arrived(const char* topic, unsigned vehicle, unsigned long long step, long long send_ns) {
+    std::lock_guard<std::mutex> lock(mutex_);
     monitor_.link(topic, static_cast<int>(vehicle))
         .on_sample(static_cast<long>(step), send_ns, dds::now_ns());
   }
 
   // Renders if a period has passed since the last time; `final`: now, the run being over.
   void render(bool final = false) {
+    if (final) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      finished_ = true;
+    }
     if (mode_ == Mode::None) return;
     const auto now = std::chrono::steady_clock::now();
     if (!final && now - last_ < std::chrono::duration<double>(period_)) return;
     last_ = now;
-    const Snapshot s = monitor_.snapshot(dds::now_ns(), final);
+    const Snapshot s = snapshot();
     if (mode_ == Mode::Log) {
       spdlog::info("monitor: {}", render_log_line(s));
       return;
@@ -57,7 +80,9 @@ class LiveView {
   }
 
  private:
+  mutable std::mutex mutex_;
   FleetMonitor monitor_;
+  bool finished_ = false;
   Mode mode_ = Mode::Log;
   int fd_;
   double period_;

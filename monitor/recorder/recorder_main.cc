@@ -23,6 +23,7 @@
 #include "quad/recording.h"
 #include "quad/sample_assembler.h"
 #include "live_view.h"
+#include "quad/dashboard_server.h"
 
 using namespace quad;
 using namespace quad::dds;
@@ -85,6 +86,8 @@ int main(int argc, char** argv) {
   std::string view = "auto";
   int view_fd = 1;
   double view_period = 0.0;
+  int http_port = 0;
+  std::string http_bind = "127.0.0.1";
   app.add_option("-o,--out", out_dir, "output folder (created if missing)")->required();
   app.add_option("-d,--decimate", decimate, "keep every N-th step in the CSV")
       ->check(CLI::Range(1L, 1000000L))
@@ -104,6 +107,14 @@ int main(int argc, char** argv) {
   app.add_option("--view-period", view_period,
                  "seconds between refreshes (default 0.2 for the table, 2 for log lines)")
       ->check(CLI::PositiveNumber);
+  app.add_option("--http", http_port,
+                 "serve the web dashboard on this TCP port (0: off); page, JSON endpoints "
+                 "/api/fleet and /api/vehicles/<id>/series, server-sent events /events")
+      ->check(CLI::Range(0, 65535))
+      ->capture_default_str();
+  app.add_option("--http-bind", http_bind,
+                 "address the dashboard listens on (default localhost only; 0.0.0.0: all)")
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   return run_process("recorder", [&] {
     const ServiceSetup S = load_setup(opt);
@@ -133,11 +144,27 @@ int main(int argc, char** argv) {
                   view_period > 0 ? view_period : (view == "log" || !::isatty(view_fd) ? 2.0 : 0.2));
     std::map<unsigned, Vehicle> vehicles;
     for (const auto& v : S.vehicles) {
-      live.monitor().expect_vehicle(v.id);
+      live.expect_vehicle(v.id);
       Vehicle& r = vehicles[v.id];
       r.assembler = SampleAssembler(lockstep ? 0 : window);
       r.csv = std::make_unique<CsvWriter>(out_dir / ("vehicle_" + std::to_string(v.id) + ".csv"),
                                           decimate);
+    }
+    std::unique_ptr<DashboardServer> dashboard;
+    if (http_port > 0) {
+      DashboardServer::Config dc;
+      dc.bind = http_bind;
+      dc.port = http_port;
+      dc.web_dir = default_qos_file().parent_path() / "web";
+      try {
+        dashboard = std::make_unique<DashboardServer>(
+            dc, DashboardServer::Source{[&] { return live.snapshot(); },
+                                        [&](int id, double since) { return live.series(id, since); }});
+        dashboard->start();
+      } catch (const std::runtime_error& e) {
+        throw ConfigError(e.what());
+      }
+      spdlog::info("dashboard on http://{}:{}/", http_bind, http_port);
     }
     spdlog::info("recording {} vehicle(s) into {}", vehicles.size(), out_dir.string());
     std::size_t done = 0;
@@ -188,7 +215,7 @@ int main(int argc, char** argv) {
         for (const VehicleSample& s : v.assembler.pop_complete()) {
           v.csv->write(s);
           v.stats.add(s);
-          live.monitor().add(static_cast<int>(id), s);
+          live.add(static_cast<int>(id), s);
           v.last_written = s.step;
         }
         if (lockstep && (v.last_written - v.last_reported >= kRecordProgressEvery ||

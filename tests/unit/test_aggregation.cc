@@ -163,5 +163,19 @@ TEST(FleetMonitor, OnceTheRunIsOverSilentLinksAreNotStale) {
   EXPECT_EQ(m.snapshot(10 * 1000 * kMs, true).fleet.stale_links, 0);  // the run is over
 }
 
+TEST(SeriesBuffer, KeepsOnePointPerStepAndTheWholeRunWhenFull) {
+  // 1 ms samples, a 20 ms step: 1001 samples over 1 s give 51 points (t = 0, 0.02, ..., 1.0).
+  SeriesBuffer b(0.02, 2000);
+  for (int i = 0; i <= 1000; ++i) b.add({1e-3 * i});
+  EXPECT_EQ(b.points().size(), 51u);
+  EXPECT_EQ(b.since(0.5).size(), 25u);  // 0.52 ... 1.0
+  // Capacity 10: when the 11th point comes every other one goes and the step doubles.
+  SeriesBuffer c(1.0, 10);
+  for (int i = 0; i <= 10; ++i) c.add({1.0 * i});
+  EXPECT_EQ(c.points().size(), 6u);  // t = 0, 2, 4, 6, 8, 10
+  EXPECT_DOUBLE_EQ(c.dt(), 2.0);
+  EXPECT_DOUBLE_EQ(c.points().back().t, 10.0);
+}
+
 }  // namespace
 }  // namespace quad

@@ -44,6 +44,13 @@ void FleetMonitor::add(int id, const VehicleSample& s) {
   v.thrust.add(s.t, e.thrust);
   v.tau_norm.add(s.t, e.tau_norm);
   for (int i = 0; i < 3; ++i) v.theta_hat[static_cast<std::size_t>(i)] = s.actuator.theta_hat(i);
+  v.series.add({s.t, e.err_p, e.err_p_obs, e.err_v_obs, e.dq_eps, s.truth.p_W.x(),
+                s.truth.p_W.y(), s.reference.p_W.x(), s.reference.p_W.y()});
+}
+
+std::vector<SeriesPoint> FleetMonitor::series(int id, double since) const {
+  auto it = vehicles_.find(id);
+  return it == vehicles_.end() ? std::vector<SeriesPoint>{} : it->second.series.since(since);
 }
 
 LinkHealth& FleetMonitor::link(const std::string& topic, int vehicle) {

@@ -12,6 +12,7 @@
 
 #include "quad/link_health.h"
 #include "quad/metrics.h"
+#include "quad/series_buffer.h"
 #include "quad/signal_window.h"
 #include "quad/vehicle_loop.h"
 
@@ -75,6 +76,8 @@ class FleetMonitor {
 
   // `finished`: the run is over (links are then not stale).
   Snapshot snapshot(long long now_ns, bool finished = false) const;
+  // A vehicle's chart points after `since` [s] (empty for an unknown vehicle).
+  std::vector<SeriesPoint> series(int id, double since) const;
 
  private:
   struct Vehicle {
@@ -85,6 +88,7 @@ class FleetMonitor {
     double t = 0.0, t_first = 0.0;
     std::array<double, 3> theta_hat{};
     bool non_finite = false;
+    SeriesBuffer series;
   };
   Vehicle& vehicle(int id);
   VehicleStatus status(int id, const Vehicle& v) const;

@@ -1,0 +1,54 @@
+// The web dashboard's HTTP server (cpp-httplib, in its own threads): the page and its script,
+// Chart.js from Debian's libjs-chart.js (never a CDN), the JSON endpoints, and server-sent
+// events at 5 Hz.
+//   GET /                             the page (monitor/web/static/index.html)
+//   GET /app.js, /chart.js            its script; Chart.js
+//   GET /api/fleet                    fleet summary (dashboard_json.h)
+//   GET /api/vehicles/<id>/series     a vehicle's chart points; ?since=T for those after T [s]
+//   GET /events                       text/event-stream: the fleet summary every 200 ms
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "quad/fleet_monitor.h"
+
+namespace httplib {
+class Server;
+}
+
+namespace quad {
+
+class DashboardServer {
+ public:
+  struct Config {
+    std::string bind = "127.0.0.1";  // localhost unless told otherwise
+    int port = 0;
+    std::filesystem::path web_dir;   // index.html, app.js
+    std::filesystem::path chart_js = "/usr/share/javascript/chart.js/chart.min.js";
+    double event_period_s = 0.2;     // [s]
+  };
+  struct Source {
+    std::function<Snapshot()> snapshot;
+    std::function<std::vector<SeriesPoint>(int id, double since)> series;
+  };
+  // Reads the page files; throws std::runtime_error naming a missing one. Does not listen yet.
+  DashboardServer(Config c, Source s);
+  ~DashboardServer();
+  // Binds and serves in a thread; throws std::runtime_error when the address cannot be bound.
+  void start();
+  void stop();
+
+ private:
+  Config cfg_;
+  Source src_;
+  std::string index_html_, app_js_, chart_js_;
+  std::unique_ptr<httplib::Server> server_;
+  std::thread thread_;
+};
+
+}  // namespace quad

@@ -1,0 +1,83 @@
+#include "quad/dashboard_json.h"
+
+#include <cmath>
+
+namespace quad {
+namespace {
+
+// JSON has no NaN or infinity: a non-finite number goes out as null.
+nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
+nlohmann::json signal(const SignalStatus& s) {
+  return {{"current", num(s.current)}, {"rms", num(s.rms)}, {"max", num(s.max)}};
+}
+
+}  // namespace
+
+nlohmann::json fleet_json(const Snapshot& s) {
+  nlohmann::json vehicles = nlohmann::json::array();
+  for (const auto& v : s.vehicles)
+    vehicles.push_back({{"id", v.id},
+                        {"step", v.step},
+                        {"t", num(v.t)},
+                        {"err_p", signal(v.err_p)},
+                        {"err_p_obs", signal(v.err_p_obs)},
+                        {"err_v_obs", signal(v.err_v_obs)},
+                        {"dq_eta", signal(v.dq_eta)},
+                        {"dq_eps", signal(v.dq_eps)},
+                        {"thrust", signal(v.thrust)},
+                        {"tau_norm", signal(v.tau_norm)},
+                        {"theta_hat", {num(v.theta_hat[0]), num(v.theta_hat[1]), num(v.theta_hat[2])}},
+                        {"settled", v.settled},
+                        {"diverged", v.diverged}});
+  nlohmann::json links = nlohmann::json::array();
+  for (const auto& l : s.links)
+    links.push_back({{"topic", l.topic},
+                     {"vehicle", l.vehicle},
+                     {"samples", l.stats.samples},
+                     {"rate_hz", num(l.stats.rate_hz)},
+                     {"age_s", num(l.stats.age_s)},
+                     {"latency_p50_us", num(l.stats.latency_p50_us)},
+                     {"latency_p99_us", num(l.stats.latency_p99_us)},
+                     {"lost", l.stats.lost},
+                     {"out_of_order", l.stats.out_of_order},
+                     {"deadline_missed", l.stats.deadline_missed},
+                     {"liveliness_lost", l.stats.liveliness_lost},
+                     {"stale", l.stats.stale}});
+  const FleetStatus& f = s.fleet;
+  return {{"finished", s.finished},
+          {"fleet",
+           {{"vehicles", f.vehicles},
+            {"settled", f.settled},
+            {"diverged", f.diverged},
+            {"err_p", signal(f.err_p)},
+            {"err_p_obs", signal(f.err_p_obs)},
+            {"err_v_obs", signal(f.err_v_obs)},
+            {"dq_eps", signal(f.dq_eps)},
+            {"lost", f.lost},
+            {"deadline_missed", f.deadline_missed},
+            {"liveliness_lost", f.liveliness_lost},
+            {"stale_links", f.stale_links}}},
+          {"vehicles", vehicles},
+          {"links", links}};
+}
+
+nlohmann::json series_json(int id, const std::vector<SeriesPoint>& points) {
+  nlohmann::json j = {{"id", id}};
+  for (const char* k : {"t", "err_p", "err_p_obs", "err_v_obs", "dq_eps", "x", "y", "x_d", "y_d"})
+    j[k] = nlohmann::json::array();
+  for (const auto& p : points) {
+    j["t"].push_back(num(p.t));
+    j["err_p"].push_back(num(p.err_p));
+    j["err_p_obs"].push_back(num(p.err_p_obs));
+    j["err_v_obs"].push_back(num(p.err_v_obs));
+    j["dq_eps"].push_back(num(p.dq_eps));
+    j["x"].push_back(num(p.x));
+    j["y"].push_back(num(p.y));
+    j["x_d"].push_back(num(p.x_d));
+    j["y_d"].push_back(num(p.y_d));
+  }
+  return j;
+}
+
+}  // namespace quad

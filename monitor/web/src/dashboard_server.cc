@@ -1,0 +1,80 @@
+#include "quad/dashboard_server.h"
+
+#include <chrono>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include <httplib.h>
+
+#include "quad/dashboard_json.h"
+
+namespace quad {
+namespace {
+
+std::string read_file(const std::filesystem::path& p, const char* what) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw std::runtime_error(p.string() + ": cannot read the dashboard's " + what);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+DashboardServer::DashboardServer(Config c, Source s) : cfg_(std::move(c)), src_(std::move(s)) {
+  index_html_ = read_file(cfg_.web_dir / "index.html", "page");
+  app_js_ = read_file(cfg_.web_dir / "app.js", "script");
+  chart_js_ = read_file(cfg_.chart_js, "Chart.js (Debian package libjs-chart.js)");
+}
+
+DashboardServer::~DashboardServer() { stop(); }
+
+void DashboardServer::start() {
+  server_ = std::make_unique<httplib::Server>();
+  httplib::Server& svr = *server_;
+  const auto text = [](const std::string& body, const char* type) {
+    return [body, type](const httplib::Request&, httplib::Response& res) {
+      res.set_content(body, type);
+    };
+  };
+  svr.Get("/", text(index_html_, "text/html; charset=utf-8"));
+  svr.Get("/app.js", text(app_js_, "text/javascript"));
+  svr.Get("/chart.js", text(chart_js_, "text/javascript"));
+  svr.Get("/api/fleet", [this](const httplib::Request&, httplib::Response& res) {
+    res.set_content(fleet_json(src_.snapshot()).dump(), "application/json");
+  });
+  svr.Get(R"(/api/vehicles/(\d+)/series)", [this](const httplib::Request& req, httplib::Response& res) {
+    int id = 0;
+    double since = -1.0;
+    try {
+      id = std::stoi(req.matches[1].str());
+      if (req.has_param("since")) since = std::stod(req.get_param_value("since"));
+    } catch (const std::exception&) {
+      res.status = 400;
+      res.set_content(R"({"error": "bad vehicle id or since"})", "application/json");
+      return;
+    }
+    res.set_content(series_json(id, src_.series(id, since)).dump(), "application/json");
+  });
+  svr.Get("/events", [this](const httplib::Request&, httplib::Response& res) {
+    res.set_header("Cache-Control", "no-cache");
+    res.set_chunked_content_provider("text/event-stream", [this](std::size_t, httplib::DataSink& sink) {
+      const std::string msg = "data: " + fleet_json(src_.snapshot()).dump() + "\n\n";
+      if (!sink.write(msg.data(), msg.size())) return false;
+      std::this_thread::sleep_for(std::chrono::duration<double>(cfg_.event_period_s));
+      return server_ && server_->is_running();
+    });
+  });
+  if (!svr.bind_to_port(cfg_.bind.c_str(), cfg_.port))
+    throw std::runtime_error("dashboard: cannot listen on " + cfg_.bind + ":" +
+                             std::to_string(cfg_.port) + " (in use, or not an address here?)");
+  thread_ = std::thread([this] { server_->listen_after_bind(); });
+}
+
+void DashboardServer::stop() {
+  if (server_) server_->stop();
+  if (thread_.joinable()) thread_.join();
+}
+
+}  // namespace quad
