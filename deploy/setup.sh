@@ -35,6 +35,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
   libcpp-httplib-dev libjs-chart.js
+  chromium python3-websocket
 )
 
 missing=()

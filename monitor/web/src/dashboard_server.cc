@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
@@ -59,10 +60,16 @@ void DashboardServer::start() {
   });
   svr.Get("/events", [this](const httplib::Request&, httplib::Response& res) {
     res.set_header("Cache-Control", "no-cache");
-    res.set_chunked_content_provider("text/event-stream", [this](std::size_t, httplib::DataSink& sink) {
+    // On a fixed schedule (not a sleep after each event), so the rate holds under load.
+    auto next = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
+    res.set_chunked_content_provider("text/event-stream", [this, next](std::size_t, httplib::DataSink& sink) {
       const std::string msg = "data: " + fleet_json(src_.snapshot()).dump() + "\n\n";
       if (!sink.write(msg.data(), msg.size())) return false;
-      std::this_thread::sleep_for(std::chrono::duration<double>(cfg_.event_period_s));
+      *next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+          std::chrono::duration<double>(cfg_.event_period_s));
+      const auto now = std::chrono::steady_clock::now();
+      if (*next < now) *next = now;  // late: do not burst to catch up
+      std::this_thread::sleep_until(*next);
       return server_ && server_->is_running();
     });
   });

@@ -1,11 +1,17 @@
 // The fleet monitor page: the fleet summary and tables from server-sent events (/events,
-// 5 Hz), chart points from /api/vehicles/<id>/series (1 Hz, only what is new).
+// 10 Hz), chart points from /api/vehicles/<id>/series (1 Hz, only what is new).
 'use strict';
 const colours = ['#1f77b4', '#ff7f0e', '#2ca02c', '#d62728', '#9467bd', '#8c564b', '#e377c2',
                  '#7f7f7f', '#bcbd22', '#17becf'];
 const colour = (id) => colours[id % colours.length];
 const fmt = (v) => (v === null || v === undefined) ? '-' : Number(v).toExponential(1);
 const state = (v) => v.diverged ? 'diverged' : (v.settled ? 'settled' : (v.step < 0 ? 'waiting' : 'moving'));
+
+// Log-axis labels at the powers of ten only ("1e-4"), none between.
+function decade(v) {
+  const l = Math.log10(v);
+  return Math.abs(l - Math.round(l)) < 1e-9 ? '1e' + Math.round(l) : '';
+}
 
 function lineChart(id, title, logY) {
   return new Chart(document.getElementById(id), {
@@ -16,7 +22,8 @@ function lineChart(id, title, logY) {
       plugins: { title: { display: true, text: title }, legend: { position: 'bottom' } },
       elements: { point: { radius: 0 }, line: { borderWidth: 1.5 } },
       scales: { x: { type: 'linear', title: { display: true, text: 't [s]' } },
-                y: { type: logY ? 'logarithmic' : 'linear' } },
+                y: { type: logY ? 'logarithmic' : 'linear',
+                     ticks: { callback: decade } } },
     },
   });
 }
@@ -78,7 +85,17 @@ function renderFleet(j) {
 }
 
 let points = 0;
+window.addEventListener('error', (e) => { document.body.dataset.error = String(e.message); });
 async function pollSeries() {
+  try {
+    await fetchSeries();
+  } catch (e) {
+    document.body.dataset.error = String(e);
+  } finally {
+    setTimeout(pollSeries, 1000);
+  }
+}
+async function fetchSeries() {
   if (lastFleet) {
     for (const v of lastFleet.vehicles) {
       const s = datasetsFor(v.id);
@@ -98,7 +115,6 @@ async function pollSeries() {
     document.body.dataset.points = points;
     for (const c of Object.values(charts)) c.update('none');
   }
-  setTimeout(pollSeries, 1000);
 }
 
 const events = new EventSource('/events');

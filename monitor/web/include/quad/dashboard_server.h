@@ -1,11 +1,11 @@
 // The web dashboard's HTTP server (cpp-httplib, in its own threads): the page and its script,
 // Chart.js from Debian's libjs-chart.js (never a CDN), the JSON endpoints, and server-sent
-// events at 5 Hz.
+// events at 10 Hz.
 //   GET /                             the page (monitor/web/static/index.html)
 //   GET /app.js, /chart.js            its script; Chart.js
 //   GET /api/fleet                    fleet summary (dashboard_json.h)
 //   GET /api/vehicles/<id>/series     a vehicle's chart points; ?since=T for those after T [s]
-//   GET /events                       text/event-stream: the fleet summary every 200 ms
+//   GET /events                       text/event-stream: the fleet summary every 100 ms
 #pragma once
 
 #include <filesystem>
@@ -30,7 +30,7 @@ class DashboardServer {
     int port = 0;
     std::filesystem::path web_dir;   // index.html, app.js
     std::filesystem::path chart_js = "/usr/share/javascript/chart.js/chart.min.js";
-    double event_period_s = 0.2;     // [s]
+    double event_period_s = 0.1;     // [s]: 10 Hz
   };
   struct Source {
     std::function<Snapshot()> snapshot;
