@@ -251,7 +251,7 @@ int main(int argc, char** argv) {
     const auto elapsed = [&] {
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     };
-    bool failed = false, plants_done_logged = false;
+    bool failed = false, monitor_failed = false, plants_done_logged = false;
     double plants_done_at = -1.0;
     while (true) {
       if (stop_requested()) {
@@ -270,6 +270,12 @@ int main(int argc, char** argv) {
       for (Child* c : reap(children)) {
         if (exited_ok(*c)) {
           spdlog::info("{} finished", c->name);
+        } else if (c->role == "recorder" && !c->term_sent) {
+          // The monitor is outside the loop: the flight goes on without it (the plants stop
+          // waiting for it once its participant's lease ends), but the run reports failure.
+          spdlog::error("{} {} (log: {}): the flight goes on without a recording", c->name,
+                        describe_exit(c->status), c->log.string());
+          monitor_failed = true;
         } else {
           spdlog::error("{} {} (log: {})", c->name, describe_exit(c->status), c->log.string());
           failed = true;
@@ -304,6 +310,11 @@ int main(int argc, char** argv) {
         return 1;
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    if (monitor_failed) {
+      spdlog::error("run finished in {:.2f} s, but the monitor failed: the recording in {} is "
+                    "incomplete", elapsed(), out_dir.string());
+      return 1;
     }
     spdlog::info("run finished in {:.2f} s; recording in {}", elapsed(), out_dir.string());
     if (!no_figures && !no_recorder) {

@@ -10,7 +10,9 @@
 // Start: waits until its endpoints have matched (--expect) and the other processes are ready
 // (--expect-ready, startup.h), so that every sample of step 0 on reaches its readers at once.
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <array>
 #include <chrono>
 #include <map>
@@ -42,7 +44,20 @@ struct Vehicle {
   bool done = false;
   std::array<long long, 64> sent_ns{};  // send time of the measurement of step k, at k % 64
   long recorded = -1;                    // lock-step: last step the recorder has recorded
+  std::uint64_t digest = 1469598103934665603ULL;  // FNV-1a over the states published
 };
+
+// Folds a state's numbers, bit for bit, into an FNV-1a digest: two lock-step runs flew the
+// same trajectory exactly when their plants log the same digest (tests compare them with and
+// without a monitor).
+void fold(std::uint64_t& h, const RigidBodyState& x) {
+  const double v[13] = {x.p_W.x(), x.p_W.y(), x.p_W.z(), x.v_W.x(), x.v_W.y(), x.v_W.z(),
+                        x.Q_WB.eta, x.Q_WB.eps.x(), x.Q_WB.eps.y(), x.Q_WB.eps.z(),
+                        x.w_B.x(), x.w_B.y(), x.w_B.z()};
+  unsigned char bytes[sizeof v];
+  std::memcpy(bytes, v, sizeof v);
+  for (unsigned char b : bytes) h = (h ^ b) * 1099511628211ULL;
+}
 
 // p50, p99 and max of the loop latencies [us], as a log line.
 std::string latency_report(std::vector<double> us) {
@@ -117,6 +132,7 @@ int main(int argc, char** argv) {
       const quad_msgs::Truth tr = to_truth(s, v.x);
       truth.write(tr);
       truth_feed.add(tr);
+      fold(v.digest, v.x);
     };
     std::size_t done = 0;
     const auto take_commands = [&](bool strict) {
@@ -254,7 +270,12 @@ int main(int argc, char** argv) {
     }
     if (deferred > 0) spdlog::info("vehicles waited {} time(s) for the recorder", deferred);
     long steps = S.last_step;  // steps integrated (by the slowest vehicle)
-    for (const auto& [id, v] : vehicles) steps = std::min(steps, v.k);
+    std::uint64_t digest = 1469598103934665603ULL;  // of the vehicles' digests, in id order
+    for (const auto& [id, v] : vehicles) {
+      steps = std::min(steps, v.k);
+      for (int i = 0; i < 8; ++i) digest = (digest ^ ((v.digest >> (8 * i)) & 0xff)) * 1099511628211ULL;
+    }
+    spdlog::info("state digest {:016x} (FNV-1a of every state published)", digest);
     spdlog::info("{} {} steps in {:.3f} s ({:.0f} steps/s); loop latency {}; status: {}",
                  finished ? "finished" : "stopped", steps, wall,
                  static_cast<double>(steps) / wall, latency_report(latency_us), status);

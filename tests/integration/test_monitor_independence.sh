@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# The monitor is outside the loop: a lock-step run flies exactly the same trajectory (the
+# plant's digest of every state it published, bit for bit) with the monitor, without it, with
+# one that joins 1 s late, and with one killed (SIGKILL) half-way; the late one records, from
+# the first step it has, the same rows as the full recording.
+source "$(dirname "$0")/lib.sh" "$@"
+shortened "$src/deploy/scenarios/paper.yaml" 10.0 "$work/paper10.yaml"
+digest() { grep -o 'state digest [0-9a-f]*' "$1/logs/plant-0.log" | awk '{print $3}'; }
+run() {  # run NAME ARGS...: a lock-step run into $work/NAME; echoes the launcher's exit status
+  local name=$1; shift
+  "$bin/quad_launch" -s "$work/paper10.yaml" -o "$work/$name" -D "$domain" --no-figures \
+    --timeout 120 "$@" > "$work/$name.log" 2>&1
+  echo $?
+}
+[ "$(run full)" = 0 ] || fail "the run with the monitor failed ($(tail -2 "$work/full.log"))"
+[ "$(run alone --no-recorder)" = 0 ] || fail "the run without a monitor failed"
+[ "$(run late --start-delay recorder=1)" = 0 ] || fail "the run with a late monitor failed"
+# Killed half-way: the launcher reports the failed monitor (exit 1) but the flight finishes.
+"$bin/quad_launch" -s "$work/paper10.yaml" -o "$work/killed" -D "$domain" --no-figures \
+  --timeout 120 > "$work/killed.log" 2>&1 &
+launcher=$!
+wait_log "matched;" "$work/killed/logs/plant-0.log" 30
+sleep 0.7
+pkill -KILL -f -- "quad_recorder .*--domain $domain( |$)" || fail "no recorder to kill"
+wait $launcher && fail "the launcher did not report the killed monitor" || true
+grep -q "finished 10000 steps" "$work/killed/logs/plant-0.log" || fail "the flight did not finish after the monitor died"
+d=$(digest "$work/full")
+[ -n "$d" ] || fail "no state digest in the plant's log"
+for r in alone late killed; do
+  [ "$(digest "$work/$r")" = "$d" ] || fail "$r: digest $(digest "$work/$r") != $d with the monitor"
+done
+# The late monitor's rows equal the full recording's rows of the same steps.
+python3 - "$work/full/vehicle_0.csv" "$work/late/vehicle_0.csv" <<'PY' || fail "late monitor's rows differ"
+import sys
+full = {l.split(",", 1)[0]: l for l in open(sys.argv[1]).read().splitlines()[1:]}
+late = open(sys.argv[2]).read().splitlines()[1:]
+assert len(late) > 1000, len(late)
+bad = [l for l in late if full.get(l.split(",", 1)[0]) != l]
+assert not bad, bad[:2]
+print("late monitor: %d rows from step %s, all equal to the full recording's" % (len(late), late[0].split(",")[0]))
+PY
+pass "same digest $d with, without, late and killed monitor"
