@@ -4,6 +4,7 @@
 // (also on Ctrl-C and when a child fails), and leaves the recording, the logs and the figures
 // in the output folder. Exit: 0 success, 1 a child failed or the run timed out, 2 bad
 // configuration, 130 interrupted.
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -270,9 +271,11 @@ int main(int argc, char** argv) {
       for (Child* c : reap(children)) {
         if (exited_ok(*c)) {
           spdlog::info("{} finished", c->name);
-        } else if (c->role == "recorder" && !c->term_sent) {
+        } else if (c->role == "recorder" && !c->term_sent &&
+                   !(WIFEXITED(c->status) && WEXITSTATUS(c->status) == 2)) {
           // The monitor is outside the loop: the flight goes on without it (the plants stop
           // waiting for it once its participant's lease ends), but the run reports failure.
+          // A monitor that exits 2 (bad configuration, e.g. a --http port in use) fails all.
           spdlog::error("{} {} (log: {}): the flight goes on without a recording", c->name,
                         describe_exit(c->status), c->log.string());
           monitor_failed = true;

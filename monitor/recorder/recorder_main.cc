@@ -5,7 +5,7 @@
 //
 // Inputs:  truth, estimate, attitude_setpoint, actuator (the only process that reads truth);
 //          in lock-step their batched feeds record_* instead (quad/dds/record_feed.h).
-// Outputs: <out>/vehicle_<id>.csv, <out>/summary.json.
+// Outputs: <out>/vehicle_<id>.csv, <out>/summary.json, <out>/events.jsonl (event_log.h).
 #include <unistd.h>
 
 #include <chrono>
@@ -22,6 +22,7 @@
 #include "quad/dds/topics.h"
 #include "quad/recording.h"
 #include "quad/sample_assembler.h"
+#include "event_log.h"
 #include "live_view.h"
 #include "quad/dashboard_server.h"
 
@@ -122,7 +123,12 @@ int main(int argc, char** argv) {
     std::error_code ec;
     fs::create_directories(out_dir, ec);
     if (ec) throw ConfigError(out_dir.string() + ": cannot create output folder: " + ec.message());
+    EventLog events(out_dir / "events.jsonl");  // outlives the node: DDS threads write to it
     Node node({opt.domain, S.qos_file, "quad_participant", "recorder"});
+    node.set_event_sink([&](const std::string& topic, const std::string& e) { events.add(topic, e); });
+    // Processes announcing themselves (startup.h): who joined, and when.
+    auto joined = node.reader<quad_msgs::ProcessReady, quad_msgs::ProcessReadyPubSubType>(
+        topics::kProcessReady, profile(S.mode, "config", false));
     Startup startup(node, Startup::Role::Announces, "recorder");
     Source<quad_msgs::Estimate, quad_msgs::EstimateBatch, quad_msgs::EstimatePubSubType,
            quad_msgs::EstimateBatchPubSubType>
@@ -181,6 +187,9 @@ int main(int argc, char** argv) {
     if (!startup.wait_matched(S)) return 0;
     startup.announce();
     const bool finished = run_until_done(node, [&] {
+      joined.take_each([&](const quad_msgs::ProcessReady& r) {
+        events.add(topics::kProcessReady, "process ready: " + r.name().to_string());
+      });
       truth.take_each([&](const quad_msgs::Truth& tr) {
         live.arrived(topics::kTruth, tr.vehicle_id(), tr.header().step(), tr.header().send_time_ns());
         if (Vehicle* v = find(tr.vehicle_id())) {
@@ -256,6 +265,10 @@ int main(int argc, char** argv) {
                  "status: {}",
                  finished ? "finished" : "stopped", done, dropped, wall, out_dir.string(),
                  node.status_report());
+    if (events.failed()) {
+      spdlog::error("the event log could not be written completely");
+      return 1;
+    }
     if (lockstep && done < vehicles.size()) {
       spdlog::error("lock-step recording incomplete: {} of {} vehicle(s) recorded to the end",
                     done, vehicles.size());

@@ -2,7 +2,8 @@
 # The monitor is outside the loop: a lock-step run flies exactly the same trajectory (the
 # plant's digest of every state it published, bit for bit) with the monitor, without it, with
 # one that joins 1 s late, and with one killed (SIGKILL) half-way; the late one records, from
-# the first step it has, the same rows as the full recording.
+# the first step it has, the same rows as the full recording. The event log
+# (events.jsonl) names the processes that joined.
 source "$(dirname "$0")/lib.sh" "$@"
 shortened "$src/deploy/scenarios/paper.yaml" 10.0 "$work/paper10.yaml"
 digest() { grep -o 'state digest [0-9a-f]*' "$1/logs/plant-0.log" | awk '{print $3}'; }
@@ -39,4 +40,11 @@ bad = [l for l in late if full.get(l.split(",", 1)[0]) != l]
 assert not bad, bad[:2]
 print("late monitor: %d rows from step %s, all equal to the full recording's" % (len(late), late[0].split(",")[0]))
 PY
-pass "same digest $d with, without, late and killed monitor"
+# The event log names every process that joined and the writers the monitor matched.
+ev="$work/full/events.jsonl"
+[ "$(grep -c '"process ready: ' "$ev")" = 4 ] || fail "events.jsonl: expected 4 processes ready: $(cat "$ev")"
+for who in observer position attitude recorder; do
+  grep -q "\"process ready: $who@" "$ev" || fail "events.jsonl: no '$who' ready"
+done
+grep -q '"topic":"record_truth"' "$ev" || fail "events.jsonl: no match on record_truth"
+pass "same digest $d with, without, late and killed monitor; event log complete"

@@ -79,8 +79,11 @@ def main():
         time.sleep(3.0)
         p2 = js("Number(document.body.dataset.points || 0)")
         if not (p2 > p1 > 0):
-            print("FAIL: chart points did not grow: %s then %s (page error: %s)"
-                  % (p1, p2, js("document.body.dataset.error || 'none'")))
+            print("FAIL: chart points did not grow: %s then %s (page error: %s; series requests "
+                  "%s sent, %s answered; %s server-sent updates)"
+                  % (p1, p2, js("document.body.dataset.error || 'none'"),
+                     js("document.body.dataset.fetches"), js("document.body.dataset.fetched"),
+                     js("document.body.dataset.updates")))
             return 1
         per_chart = js("Object.values(Chart.instances).map(c => c.data.datasets.reduce((n, d) => n + d.data.length, 0))")
         if not per_chart or len(per_chart) != 3 or min(per_chart) == 0:

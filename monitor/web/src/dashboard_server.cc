@@ -34,6 +34,12 @@ DashboardServer::~DashboardServer() { stop(); }
 void DashboardServer::start() {
   server_ = std::make_unique<httplib::Server>();
   httplib::Server& svr = *server_;
+  // SO_REUSEADDR only: cpp-httplib also sets SO_REUSEPORT, with which a second dashboard on
+  // the same port binds too and the kernel splits the connections between the two.
+  svr.set_socket_options([](socket_t sock) {
+    int yes = 1;
+    ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
   const auto text = [](const std::string& body, const char* type) {
     return [body, type](const httplib::Request&, httplib::Response& res) {
       res.set_content(body, type);

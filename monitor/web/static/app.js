@@ -99,9 +99,11 @@ async function fetchSeries() {
   if (lastFleet) {
     for (const v of lastFleet.vehicles) {
       const s = datasetsFor(v.id);
+      document.body.dataset.fetches = Number(document.body.dataset.fetches || 0) + 1;
       const r = await fetch(`/api/vehicles/${v.id}/series?since=${s.since}`);
       if (!r.ok) continue;
       const j = await r.json();
+      document.body.dataset.fetched = Number(document.body.dataset.fetched || 0) + 1;
       for (let i = 0; i < j.t.length; ++i) {
         const t = j.t[i];
         if (j.err_p[i] > 0) s.err_p.data.push({ x: t, y: j.err_p[i] });

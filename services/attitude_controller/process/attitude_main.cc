@@ -107,7 +107,10 @@ int main(int argc, char** argv) {
         check_order(m.vehicle_id(), v, k, "measurement");
         v.meas = from_measurement(m);
         v.meas_step = k;
-        if (lockstep && v.sp_step == k) compute(m.vehicle_id(), v);
+        // A setpoint waiting for its first measurement is computed now (real time: the
+        // setpoint of step 0 may come first, and its repeats are ignored as old).
+        if (lockstep ? v.sp_step == k : (v.sp_step >= 0 && v.last < v.sp_step))
+          compute(m.vehicle_id(), v);
       });
       setpoint.take_each([&](const quad_msgs::AttitudeSetpoint& sp) {
         auto it = vehicles.find(sp.vehicle_id());

@@ -68,6 +68,8 @@ void EndpointListener::on_subscription_matched(fdds::DataReader*,
                                                const fdds::SubscriptionMatchedStatus& s) {
   status.matched = s.current_count;
   spdlog::debug("{}: reader matched {} writer(s)", topic_, s.current_count);
+  event("reader matched " + std::to_string(s.current_count) + " writer(s) (" +
+        (s.current_count_change >= 0 ? "+" : "") + std::to_string(s.current_count_change) + ")");
   poke();
 }
 
@@ -75,12 +77,15 @@ void EndpointListener::on_requested_deadline_missed(fdds::DataReader*,
                                                     const fdds::RequestedDeadlineMissedStatus& s) {
   ++(running_->load() ? status.deadline_missed : status.deadline_missed_outside);
   spdlog::debug("{}: deadline missed (total {})", topic_, s.total_count);
+  event("requested deadline missed (total " + std::to_string(s.total_count) + ")");
   poke();
 }
 
 void EndpointListener::on_liveliness_changed(fdds::DataReader*,
                                              const fdds::LivelinessChangedStatus& s) {
   status.alive_writers = s.alive_count;
+  event("liveliness changed: " + std::to_string(s.alive_count) + " writer(s) alive, " +
+        std::to_string(s.not_alive_count) + " not alive");
   if (s.not_alive_count_change > 0) {
     status.liveliness_lost += s.not_alive_count_change;
     spdlog::warn("{}: {} writer(s) lost liveliness ({} alive)", topic_, s.not_alive_count_change,
@@ -93,11 +98,13 @@ void EndpointListener::on_requested_incompatible_qos(fdds::DataReader*,
                                                      const fdds::RequestedIncompatibleQosStatus& s) {
   ++status.incompatible_qos;
   spdlog::error("{}: a writer offers incompatible QoS (policy id {})", topic_, s.last_policy_id);
+  event("incompatible QoS offered (policy id " + std::to_string(s.last_policy_id) + ")");
 }
 
 void EndpointListener::on_sample_lost(fdds::DataReader*, const fdds::SampleLostStatus& s) {
   status.samples_lost = s.total_count;
   spdlog::warn("{}: {} sample(s) lost so far", topic_, s.total_count);
+  event("samples lost (total " + std::to_string(s.total_count) + ")");
   poke();
 }
 
@@ -105,6 +112,8 @@ void EndpointListener::on_publication_matched(fdds::DataWriter*,
                                               const fdds::PublicationMatchedStatus& s) {
   status.matched = s.current_count;
   spdlog::debug("{}: writer matched {} reader(s)", topic_, s.current_count);
+  event("writer matched " + std::to_string(s.current_count) + " reader(s) (" +
+        (s.current_count_change >= 0 ? "+" : "") + std::to_string(s.current_count_change) + ")");
   poke();
 }
 

@@ -87,11 +87,19 @@ class Dispatcher {
   std::atomic<bool> has_handler_{false}, pending_{false}, done_{false};
 };
 
+// Receives an endpoint's status events as text ("reader matched 2 writer(s)", "deadline
+// missed", ...), from DDS threads: for an event log. Set before the endpoints are created.
+using EventSink = std::function<void(const std::string& topic, const std::string& event)>;
+
 class EndpointListener : public fdds::DataReaderListener, public fdds::DataWriterListener {
  public:
   EndpointListener(std::string topic, Wakeup* wakeup, Dispatcher* dispatcher,
-                   const std::atomic<bool>* running)
-      : topic_(std::move(topic)), wakeup_(wakeup), dispatcher_(dispatcher), running_(running) {}
+                   const std::atomic<bool>* running, const EventSink* events = nullptr)
+      : topic_(std::move(topic)),
+        wakeup_(wakeup),
+        dispatcher_(dispatcher),
+        running_(running),
+        events_(events) {}
   EndpointStatus status;
   const std::string& topic() const { return topic_; }
 
@@ -110,10 +118,14 @@ class EndpointListener : public fdds::DataReaderListener, public fdds::DataWrite
 
  private:
   void poke();
+  void event(const std::string& what) const {
+    if (events_ && *events_) (*events_)(topic_, what);
+  }
   std::string topic_;
   Wakeup* wakeup_;
   Dispatcher* dispatcher_;
   const std::atomic<bool>* running_;
+  const EventSink* events_;
 };
 
 struct NodeOptions {
@@ -216,13 +228,15 @@ class Node {
   // Deadline misses count as the run's between set_running(true) (the loop is closed and
   // stepping) and set_running(false) (this process is done); others are counted apart.
   void set_running(bool on) { running_ = on; }
+  // Every endpoint created after this reports its status events to `sink`.
+  void set_event_sink(EventSink sink) { events_ = std::move(sink); }
 
   // `deadline_s` > 0 replaces the profile's deadline period [s]: it is a number of control
   // periods, and the control period is scenario data, so it cannot live in the XML.
   template <typename Msg, typename PubSubType>
   Writer<Msg> writer(const std::string& topic, const std::string& profile,
                      double deadline_s = 0.0) {
-    auto l = std::make_shared<EndpointListener>(topic, &wakeup_, &dispatcher_, &running_);
+    auto l = std::make_shared<EndpointListener>(topic, &wakeup_, &dispatcher_, &running_, &events_);
     listeners_.push_back(l);
     fdds::DataWriter* w = make_writer(topic_for<PubSubType>(topic), profile, l.get(), deadline_s);
     return Writer<Msg>(w, l);
@@ -231,7 +245,7 @@ class Node {
   template <typename Msg, typename PubSubType>
   Reader<Msg> reader(const std::string& topic, const std::string& profile,
                      double deadline_s = 0.0) {
-    auto l = std::make_shared<EndpointListener>(topic, &wakeup_, &dispatcher_, &running_);
+    auto l = std::make_shared<EndpointListener>(topic, &wakeup_, &dispatcher_, &running_, &events_);
     listeners_.push_back(l);
     fdds::DataReader* r = make_reader(topic_for<PubSubType>(topic), profile, l.get(), deadline_s);
     return Reader<Msg>(r, l);
@@ -252,6 +266,7 @@ class Node {
   Wakeup wakeup_;
   Dispatcher dispatcher_;
   std::atomic<bool> running_{false};
+  EventSink events_;
   std::vector<std::shared_ptr<EndpointListener>> listeners_;
   fdds::DomainParticipant* participant_ = nullptr;
   fdds::Publisher* publisher_ = nullptr;

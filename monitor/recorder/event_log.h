@@ -1,0 +1,69 @@
+// The monitor's event log: <out>/events.jsonl, one JSON object a line: {"wall_ns", "topic",
+// "event"}, for the status events of its DDS endpoints (matches gained and lost, i.e.
+// processes joining and leaving; deadline misses; liveliness changes; incompatible QoS; lost
+// samples) and the processes announcing themselves ready. Called from DDS threads. Lost
+// samples, deadline misses and liveliness changes of a topic are written at most once a second,
+// with the count of those left out.
+#pragma once
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <string>
+
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
+#include "quad/dds/node.h"
+#include "quad/dds/service.h"
+
+namespace quad {
+
+class EventLog {
+ public:
+  explicit EventLog(const std::filesystem::path& file) : out_(file), path_(file) {
+    if (!out_) throw dds::ConfigError(file.string() + ": cannot write the event log");
+  }
+
+  void add(const std::string& topic, const std::string& event) {
+    const long long now = dds::now_ns();
+    std::lock_guard<std::mutex> lock(mutex_);
+    nlohmann::json j = {{"wall_ns", now}, {"topic", topic}, {"event", event}};
+    // Kinds that can come at the sample rate are thinned; matches and joins never are.
+    for (const char* bursty : {"samples lost", "requested deadline missed", "liveliness changed"}) {
+      if (event.rfind(bursty, 0) != 0) continue;
+      Burst& b = bursts_[topic + "|" + bursty];
+      if (now - b.last_ns < 1000000000LL) {
+        ++b.suppressed;
+        return;
+      }
+      if (b.suppressed > 0) j["suppressed_before"] = b.suppressed;
+      b = {now, 0};
+    }
+    out_ << j.dump() << '\n';
+    out_.flush();
+    // Called on DDS threads: never throw there; say it once, and the recorder's end reports it.
+    if (!out_ && !failed_) {
+      failed_ = true;
+      spdlog::error("{}: write failed; later events are lost", path_.string());
+    }
+  }
+  bool failed() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return failed_;
+  }
+
+ private:
+  struct Burst {
+    long long last_ns = -2000000000LL;
+    long suppressed = 0;
+  };
+  mutable std::mutex mutex_;
+  bool failed_ = false;
+  std::ofstream out_;
+  std::filesystem::path path_;
+  std::map<std::string, Burst> bursts_;
+};
+
+}  // namespace quad
