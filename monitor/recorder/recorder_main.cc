@@ -44,9 +44,6 @@ class Source {
     else
       samples_ = node.reader<Msg, PubSub>(topic, profile(mode, topic_class, false));
   }
-  int matched() const {
-    return lockstep_ ? batches_.status().matched.load() : samples_.status().matched.load();
-  }
   // Calls f on every sample that arrived, in order.
   template <typename F>
   void take_each(F&& f) {
