@@ -10,6 +10,7 @@
 // Start: waits until its endpoints have matched (--expect) and the other processes are ready
 // (--expect-ready, startup.h), so that every sample of step 0 on reaches its readers at once.
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -135,6 +136,7 @@ int main(int argc, char** argv) {
       fold(v.digest, v.x);
     };
     std::size_t done = 0;
+    long rejected = 0;  // non-finite commands refused
     const auto take_commands = [&](bool strict) {
       actuator.take_each([&](const quad_msgs::Actuator& a) {
         auto it = vehicles.find(a.vehicle_id());
@@ -142,6 +144,14 @@ int main(int argc, char** argv) {
         Vehicle& v = it->second;
         const long k = static_cast<long>(a.header().step());
         if (k <= v.u_step) return;  // replayed or late
+        // Never a NaN in the state: a non-finite command is refused, the last good one held.
+        if (!std::isfinite(a.thrust()) || !std::isfinite(a.tau_B()[0]) ||
+            !std::isfinite(a.tau_B()[1]) || !std::isfinite(a.tau_B()[2])) {
+          if (rejected++ == 0)
+            spdlog::error("vehicle {}: non-finite actuator command at step {} refused (holding "
+                          "the last good one; counted in rejected_commands)", a.vehicle_id(), k);
+          return;
+        }
         if (strict && k != v.k)
           throw std::runtime_error("vehicle " + std::to_string(a.vehicle_id()) +
                                    ": actuator step " + std::to_string(k) + " at plant step " +
@@ -275,7 +285,8 @@ int main(int argc, char** argv) {
       steps = std::min(steps, v.k);
       for (int i = 0; i < 8; ++i) digest = (digest ^ ((v.digest >> (8 * i)) & 0xff)) * 1099511628211ULL;
     }
-    spdlog::info("state digest {:016x} (FNV-1a of every state published)", digest);
+    spdlog::info("state digest {:016x} (FNV-1a of every state published); rejected_commands={}",
+                 digest, rejected);
     spdlog::info("{} {} steps in {:.3f} s ({:.0f} steps/s); loop latency {}; status: {}",
                  finished ? "finished" : "stopped", steps, wall,
                  static_cast<double>(steps) / wall, latency_report(latency_us), status);

@@ -15,8 +15,5 @@ quad_integration_test(test_killed_child 25 200)
 quad_integration_test(test_truth_readers 26 200)
 quad_integration_test(test_bad_configuration 27 120)
 quad_integration_test(test_dashboard_json 28 200)
-# test_dashboard_browser.sh (headless Chromium, domain 29) is not in the suite yet: it fails
-# about half of the runs (the chart series stop growing while Chromium loads the 2 cores; being
-# diagnosed, issue "monitor"). Run it by hand: bash tests/integration/test_dashboard_browser.sh
-# build/bin . 29
+quad_integration_test(test_dashboard_browser 29 200 RUN_SERIAL TRUE)
 quad_integration_test(test_monitor_independence 30 400)

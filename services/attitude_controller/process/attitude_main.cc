@@ -6,6 +6,8 @@
 //          record_actuator (the same in batches, for the monitor: record_feed.h).
 // Lock-step: actuator_k once both inputs of step k are in. Real time: on each setpoint, with
 // the newest measurement.
+#include <algorithm>
+#include <cmath>
 #include <map>
 
 #include <spdlog/spdlog.h>
@@ -32,6 +34,7 @@ struct Vehicle {
   long last = -1;  // last step computed
   quad_msgs::Actuator last_out;  // its command, repeated for a repeated setpoint
   bool done = false;
+  bool reported_non_finite = false;
 };
 
 }  // namespace
@@ -72,10 +75,29 @@ int main(int argc, char** argv) {
 
     const auto compute = [&](unsigned id, Vehicle& v) {
       const long k = v.sp_step;
-      const double dt = (lockstep || v.last < 0) ? S.control_dt : (k - v.last) * S.control_dt;
+      // Real time: the time since the last step, but at most a deadline (16 ms): a longer gap
+      // (a stalled process) is not integrated in one forward-Euler step of the filters and
+      // the adaptation, which would be unstable beyond a few hundred ms, on stale inputs.
+      const double dt = (lockstep || v.last < 0)
+                            ? S.control_dt
+                            : std::min(static_cast<double>(k - v.last) * S.control_dt, S.deadline_s);
       const PositionOutput sp = from_setpoint(v.sp);
       const AttitudeOutput out = v.controller.update(
           {v.meas.Q_WB, v.meas.w_B, sp.Q_d, sp.w_d_B, sp.w_d_dot_B}, dt);
+      if (!out.tau_B.allFinite() || !std::isfinite(sp.thrust)) {
+        // Never send a non-finite command; say what came in, once per vehicle.
+        if (!v.reported_non_finite)
+          spdlog::error("vehicle {}: step {}: non-finite command not sent (thrust {}, tau {} {} {}; "
+                        "q_d eta {}, w_d {} {} {}, w_d_dot {} {} {}, q eta {}, w {} {} {}, dt {})",
+                        id, k, sp.thrust, out.tau_B.x(), out.tau_B.y(), out.tau_B.z(), sp.Q_d.eta,
+                        sp.w_d_B.x(), sp.w_d_B.y(), sp.w_d_B.z(), sp.w_d_dot_B.x(),
+                        sp.w_d_dot_B.y(), sp.w_d_dot_B.z(), v.meas.Q_WB.eta, v.meas.w_B.x(),
+                        v.meas.w_B.y(), v.meas.w_B.z(), dt);
+        v.reported_non_finite = true;
+        v.last = k;
+        v.next = k + 1;
+        return;
+      }
       v.last_out = to_actuator({id, k, v.sp.header().t()}, sp.thrust, out);
       actuator.write(v.last_out);
       actuator_feed.add(v.last_out);

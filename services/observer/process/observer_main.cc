@@ -8,6 +8,7 @@
 // 2 and 5). Samples come from two writers, so measurement_{k+1} may be taken before
 // actuator_k: inputs wait in a per-vehicle inbox and are used in step order. Real time: the same on arrival; when an actuator sample is missing, the next
 // measurement advances the state with the last thrust over the elapsed time.
+#include <algorithm>
 #include <map>
 #include <stdexcept>
 
@@ -142,7 +143,16 @@ int main(int argc, char** argv) {
             estimate.write(v.last_out);
             return;
           }
-          if (v.pending) advance(v, v.last_thrust, (k - v.meas_step) * S.control_dt);
+          // Missed steps (lost samples, a stalled process): advance one control period at a
+          // time with the held measurement and thrust. One Euler step over the whole gap is
+          // unstable beyond 2 / 10 s = 0.2 s with the Table 1 gains (error poles at -6 and
+          // -10 1/s on z) and, on a loaded machine, turned the estimates to infinity.
+          if (v.pending) {
+            const long missed = std::min<long>(k - v.meas_step, 100000);
+            for (long i = 1; i < missed; ++i)
+              v.observer.update(v.meas.p_W, rotation(v.meas.Q_WB), v.last_thrust, S.control_dt);
+            advance(v, v.last_thrust, S.control_dt);
+          }
           publish_estimate(m.vehicle_id(), v, k, from_measurement(m));
         }
       });

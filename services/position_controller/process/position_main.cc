@@ -6,6 +6,7 @@
 //          record_attitude_setpoint (the same in batches, for the monitor: record_feed.h).
 // Parameters: the scenario's gains and limits; the trajectory comes from the mission topic.
 #include <chrono>
+#include <algorithm>
 #include <map>
 #include <optional>
 
@@ -76,7 +77,12 @@ int main(int argc, char** argv) {
     const auto compute = [&](Vehicle& v, const quad_msgs::Estimate& e) {
       const long k = static_cast<long>(e.header().step());
       const double t = e.header().t();
-      const double dt = (lockstep || v.last < 0) ? S.control_dt : (k - v.last) * S.control_dt;
+      // Real time: the time since the last step, but at most a deadline (16 ms): a longer gap
+      // (a stalled process) is not integrated in one forward-Euler step of the filters and
+      // the adaptation, which would be unstable beyond a few hundred ms, on stale inputs.
+      const double dt = (lockstep || v.last < 0)
+                            ? S.control_dt
+                            : std::min(static_cast<double>(k - v.last) * S.control_dt, S.deadline_s);
       const TrajectorySample ref = evaluate(*v.trajectory, t);
       const PositionOutput out = v.controller.update({from_estimate(e), ref}, dt);
       v.last_out = to_setpoint({e.vehicle_id(), k, t}, out, ref);
