@@ -9,7 +9,8 @@
 #   deploy/setup.sh test       ... then run the whole test suite (ctest -j2)
 #   deploy/setup.sh --help
 #
-# Environment: BUILD_DIR (default: build), BUILD_TYPE (default: Release), JOBS (default: nproc).
+# Environment: BUILD_DIR (default: build), BUILD_TYPE (default: Release), JOBS (default: nproc),
+# HTTP_PORT (run: the live dashboard's port, default 8080; 0: none).
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -63,8 +64,11 @@ cmake --build "$build_dir" -j "$jobs"
 case "$action" in
   run)
     out=${1:-$here/out/fleet}
+    http=${HTTP_PORT:-8080}
+    [[ "$http" =~ ^[0-9]+$ ]] || { echo "setup.sh: HTTP_PORT '$http': not a port number" >&2; exit 2; }
+    [ "$http" = 0 ] || echo "setup.sh: the live dashboard is on http://localhost:$http/ while the fleet flies"
     "$build_dir/bin/quad_launch" --scenario "$here/deploy/scenarios/fleet.yaml" --out "$out" \
-      --decimate 10
+      --decimate 10 --http "$http"
     echo "setup.sh: recording (vehicle_<id>.csv, summary.json), figures/ and logs/ in $out"
     ;;
   test)
