@@ -17,13 +17,20 @@ assert v["err_p"]["final"] < 1e-3 and v["err_p_obs"]["final"] < 1e-4 and v["dq_e
 assert v["err_p"]["settling_time"] is not None and v["err_p"]["settling_time"] < 10, v
 print("ok: %d samples, final |dp| %.2e m, settled at %.2f s" % (v["samples"], v["err_p"]["final"], v["err_p"]["settling_time"]))
 PY
-# Deadline misses. A miss the loop did not cause: the machine itself stalled, seen by the plant
-# (the highest SCHED_FIFO priority of the run) starting a physics step a whole deadline late
-# (machine_stalls=N). Each stall can cost each reader at most a miss or two (this VM's stalls
-# last up to ~30 ms, under two deadlines), and a process has at most 4 readers with a
-# deadline: more misses than 2 x 4 x stalls in a process, or any miss without a stall, fails.
-stalls=$(grep -o 'machine_stalls=[0-9]*' "$work/rt/logs/plant-0.log" | tr -dc 0-9)
+# Deadline misses. A miss the loop did not cause: the machine itself stalled. Every process
+# counts its own (quad/dds/stall_watch.h: a thread at the top SCHED_FIFO priority that sleeps
+# 1 ms and was woken a deadline late; machine_stalls=N in its status line), and the plant
+# counts physics steps started a deadline late. Each stall can cost each reader at most a
+# miss or two (this VM's stalls last up to ~30 ms, under two deadlines), and a process has at
+# most 4 readers with a deadline: more misses than 2 x 4 x stalls in a process, or any miss
+# without a stall anywhere, fails.
+stalls=$(grep -o 'machine_stalls=[0-9]*' "$work/rt/logs/plant-0.log" | head -n 1 | tr -dc 0-9)
 stalls=${stalls:-0}
+for l in "$work"/rt/logs/{plant-0,observer-0,position-0,attitude-0,recorder}.log; do
+  n=$(grep -o 'status: .*' "$l" | grep -o 'machine_stalls=[0-9]*' | tr -dc 0-9)
+  [ -n "$n" ] || fail "$(basename "$l"): no machine_stalls in its status line"
+  stalls=$((stalls + n))
+done
 total=0
 for l in "$work"/rt/logs/{plant-0,observer-0,position-0,attitude-0,recorder}.log; do
   n=$(grep -o 'status: deadline_missed=[0-9]*' "$l" | tr -dc 0-9)
@@ -32,7 +39,7 @@ for l in "$work"/rt/logs/{plant-0,observer-0,position-0,attitude-0,recorder}.log
   total=$((total + n))
 done
 if [ "$stalls" -gt 0 ]; then
-  echo "WARNING: the machine stalled $stalls time(s) (the plant, at SCHED_FIFO, started a step a deadline late: $(grep -o 'the latest by [0-9.]* ms' "$work/rt/logs/plant-0.log")); $total deadline miss(es) in all, within what the stalls explain"
+  echo "WARNING: the machine stalled $stalls time(s) (seen by the processes' stall watches or the plant's physics steps); $total deadline miss(es) in all, within what the stalls explain"
   pass "no deadline missed beyond the machine's own stalls"
 else
   pass "no deadline missed during the run"

@@ -49,6 +49,7 @@ int main(int argc, char** argv) {
     const ServiceSetup S = load_setup(opt);
     const double deadline = S.deadline_s;
     Node node({opt.domain, S.qos_file, "quad_participant", "attitude"});
+    if (S.mode == Mode::Realtime) node.watch_stalls(S.deadline_s);  // stall_watch.h
     Startup startup(node, Startup::Role::Announces, "attitude");
     auto setpoint = node.reader<quad_msgs::AttitudeSetpoint, quad_msgs::AttitudeSetpointPubSubType>(
         topics::kAttitudeSetpoint, profile(S.mode, "loop", false), deadline);

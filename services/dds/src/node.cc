@@ -1,5 +1,7 @@
 #include "quad/dds/node.h"
 
+#include "quad/dds/stall_watch.h"
+
 #include <time.h>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -209,6 +211,8 @@ std::string Node::unmatched(const std::map<std::string, int>& expect) const {
   return missing;
 }
 
+void Node::watch_stalls(double threshold_s) { stall_watch_ = std::make_shared<StallWatch>(threshold_s); }
+
 std::string Node::status_report() const {
   long deadline = 0, outside = 0, lost = 0, incompatible = 0, samples_lost = 0;
   for (const auto& l : listeners_) {
@@ -221,6 +225,7 @@ std::string Node::status_report() const {
   return "deadline_missed=" + std::to_string(deadline) + " liveliness_lost=" +
          std::to_string(lost) + " incompatible_qos=" + std::to_string(incompatible) +
          " samples_lost=" + std::to_string(samples_lost) +
+         (stall_watch_ ? " machine_stalls=" + std::to_string(stall_watch_->stalls()) : std::string()) +
          " (outside the run: deadline_missed=" + std::to_string(outside) + ")";
 }
 

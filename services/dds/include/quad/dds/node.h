@@ -228,6 +228,8 @@ class Node {
   // Deadline misses count as the run's between set_running(true) (the loop is closed and
   // stepping) and set_running(false) (this process is done); others are counted apart.
   void set_running(bool on) { running_ = on; }
+  // Real time: counts this process's machine stalls (stall_watch.h) for the status line.
+  void watch_stalls(double threshold_s);
   // Every endpoint created after this reports its status events to `sink`.
   void set_event_sink(EventSink sink) { events_ = std::move(sink); }
 
@@ -267,6 +269,7 @@ class Node {
   Dispatcher dispatcher_;
   std::atomic<bool> running_{false};
   EventSink events_;
+  std::shared_ptr<class StallWatch> stall_watch_;
   std::vector<std::shared_ptr<EndpointListener>> listeners_;
   fdds::DomainParticipant* participant_ = nullptr;
   fdds::Publisher* publisher_ = nullptr;
