@@ -170,7 +170,6 @@ int main(int argc, char** argv) {
     };
 
     bool finished = false;
-    long machine_stalls = 0;
     if (lockstep) {
       node.set_running(true);
       for (auto& [id, v] : vehicles) publish(id, v);
@@ -207,11 +206,6 @@ int main(int argc, char** argv) {
       const long substeps = std::lround(S.control_dt / h);
       long overruns = 0;
       std::chrono::steady_clock::duration worst{0};  // the latest a physics step started
-      // Steps that started a deadline or more late: the plant itself (the highest priority of
-      // the run) did not get a CPU for that long, so the machine stalled; every reader's
-      // deadline may be missed then, through no fault of the loop. Counted for the tests.
-      const auto stall = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-          std::chrono::duration<double>(deadline));
       auto next = std::chrono::steady_clock::now();
       const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
           std::chrono::duration<double>(h));
@@ -247,7 +241,6 @@ int main(int argc, char** argv) {
             if (now >= next) {
               if (now - next > period) ++overruns;
               worst = std::max(worst, now - next);
-              if (now - next >= stall) ++machine_stalls;
               break;
             }
             node.wakeup().wait_for(std::chrono::duration_cast<std::chrono::microseconds>(next - now));
@@ -262,10 +255,8 @@ int main(int argc, char** argv) {
       }
       finished = !stop_requested();
       if (overruns > 0)
-        spdlog::warn("{} physics step(s) started more than a step late (the latest by {:.1f} ms); "
-                     "machine_stalls={} (started a deadline, {:.0f} ms, or more late)",
-                     overruns, std::chrono::duration<double, std::milli>(worst).count(),
-                     machine_stalls, 1e3 * deadline);
+        spdlog::warn("{} physics step(s) started more than a step late (the latest by {:.1f} ms)",
+                     overruns, std::chrono::duration<double, std::milli>(worst).count());
     }
     node.set_running(false);
     // The loop's own time: from matched to the last step (not the wait for the others below).

@@ -75,3 +75,16 @@ assert_same_csvs() {  # assert_same_csvs DIR_A DIR_B
   [ $n -gt 0 ] || fail "no vehicle CSV in $1"
   echo "$n"
 }
+
+# The first 4 vehicles of the fleet flying SECONDS in real time with the dashboard on PORT;
+# sets $launcher, returns once the dashboard listens and the loop is closed.
+start_fleet4_dashboard() {  # start_fleet4_dashboard SECONDS PORT
+  sed -n '1,55p' "$src/deploy/scenarios/fleet.yaml" |
+    sed "s/^duration: .*/duration: $1/; s/^name: .*/name: fleet4/" > "$work/fleet4.yaml"
+  [ "$(grep -c '^  - id:' "$work/fleet4.yaml")" = 4 ] || fail "fleet.yaml changed: its first 55 lines are not 4 vehicles"
+  "$bin/quad_launch" -s "$work/fleet4.yaml" -o "$work/rt" -D "$domain" -m realtime --no-figures \
+    --http "$2" --timeout $(($1 + 120)) > "$work/launch.log" 2>&1 &
+  launcher=$!
+  wait_log "dashboard on http://127.0.0.1:$2/" "$work/rt/logs/recorder.log" 30
+  wait_log "loop closed" "$work/rt/logs/plant-0.log" 30
+}

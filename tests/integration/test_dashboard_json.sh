@@ -5,13 +5,7 @@
 # libjs-chart.js, not a CDN) are served. (The page itself in a browser: issue "monitor".)
 source "$(dirname "$0")/lib.sh" "$@"
 port=$((18000 + domain))
-# The first 4 vehicles of the fleet, 20 s.
-sed -n '1,55p' "$src/deploy/scenarios/fleet.yaml" | sed "s/^duration: .*/duration: 20.0/; s/^name: .*/name: fleet4/" > "$work/fleet4.yaml"
-"$bin/quad_launch" -s "$work/fleet4.yaml" -o "$work/rt" -D "$domain" -m realtime --no-figures \
-  --http "$port" --timeout 120 > "$work/launch.log" 2>&1 &
-launcher=$!
-wait_log "dashboard on http://127.0.0.1:$port/" "$work/rt/logs/recorder.log" 30
-wait_log "loop closed" "$work/rt/logs/plant-0.log" 30
+start_fleet4_dashboard 20 "$port"
 python3 - "$port" <<'PY' || fail "dashboard check failed"
 import json, sys, time, urllib.request
 base = "http://127.0.0.1:%s" % sys.argv[1]

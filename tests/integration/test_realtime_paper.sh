@@ -19,13 +19,11 @@ print("ok: %d samples, final |dp| %.2e m, settled at %.2f s" % (v["samples"], v[
 PY
 # Deadline misses. A miss the loop did not cause: the machine itself stalled. Every process
 # counts its own (quad/dds/stall_watch.h: a thread at the top SCHED_FIFO priority that sleeps
-# 1 ms and was woken a deadline late; machine_stalls=N in its status line), and the plant
-# counts physics steps started a deadline late. Each stall can cost each reader at most a
+# 1 ms and was woken a deadline late; machine_stalls=N in its status line). Each stall can cost each reader at most a
 # miss or two (this VM's stalls last up to ~30 ms, under two deadlines), and a process has at
 # most 4 readers with a deadline: more misses than 2 x 4 x stalls in a process, or any miss
 # without a stall anywhere, fails.
-stalls=$(grep -o 'machine_stalls=[0-9]*' "$work/rt/logs/plant-0.log" | head -n 1 | tr -dc 0-9)
-stalls=${stalls:-0}
+stalls=0
 for l in "$work"/rt/logs/{plant-0,observer-0,position-0,attitude-0,recorder}.log; do
   n=$(grep -o 'status: .*' "$l" | grep -o 'machine_stalls=[0-9]*' | tr -dc 0-9)
   [ -n "$n" ] || fail "$(basename "$l"): no machine_stalls in its status line"
@@ -39,7 +37,7 @@ for l in "$work"/rt/logs/{plant-0,observer-0,position-0,attitude-0,recorder}.log
   total=$((total + n))
 done
 if [ "$stalls" -gt 0 ]; then
-  echo "WARNING: the machine stalled $stalls time(s) (seen by the processes' stall watches or the plant's physics steps); $total deadline miss(es) in all, within what the stalls explain"
+  echo "WARNING: the machine stalled $stalls time(s) (seen by the processes' stall watches); $total deadline miss(es) in all, within what the stalls explain"
   pass "no deadline missed beyond the machine's own stalls"
 else
   pass "no deadline missed during the run"

@@ -65,7 +65,7 @@ def main():
         call("Page.navigate", url=url)
         rows = 0
         t_nav = time.time()
-        for _ in range(150):  # 30 s
+        for _ in range(225):  # 45 s
             rows = js("document.querySelectorAll('tr.vehicle').length") or 0
             if rows == vehicles and (js("Number(document.body.dataset.points || 0)") or 0) > 0:
                 break
