@@ -163,7 +163,7 @@ int main(int argc, char** argv) {
       c.role = role;
       c.name = role + (role == "recorder" ? "" : "-" + std::to_string(g));
       c.argv = {(bin_dir / ("quad_" + role)).string(), "--scenario", scenario_path.string(),
-                "--vehicles", join_ids(vs), "--domain", std::to_string(domain), "--mode", mode,
+                "--vehicles", join_ids(vs), "--name", c.name, "--domain", std::to_string(domain), "--mode", mode,
                 "--qos", qos.string(), "--log-level", log_level, "--rt-priority",
                 std::to_string(role == "recorder" || rt_priority == 0
                                    ? 0
@@ -188,8 +188,8 @@ int main(int argc, char** argv) {
     const auto e = [](const std::string& topic, int count) {
       return "--expect=" + topic + "=" + std::to_string(count);
     };
-    // The recorder reads the loop topics in real time, their batched feeds in lock-step.
-    const auto recorded = [&](const std::string& topic) { return ls ? "record_" + topic : topic; };
+    // The recorder reads the loop topics' batched feeds (record_feed.h), never the loop topics.
+    const auto recorded = [](const std::string& topic) { return "record_" + topic; };
     // The monitor's live table goes to this terminal (its fd 3); without one, log lines.
     const bool tty = view == "table" || (view == "auto" && ::isatty(STDOUT_FILENO));
     if (!no_recorder)
@@ -200,21 +200,18 @@ int main(int argc, char** argv) {
            e(recorded(topics::kTruth), G * on("plant")), e(recorded(topics::kEstimate), G * on("observer")),
            e(recorded(topics::kAttitudeSetpoint), G * on("position")),
            e(recorded(topics::kActuator), G * on("attitude"))});
-    const int rt_rec = ls ? 0 : rec;  // the recorder as a reader of a loop topic
     for (std::size_t g = 0; g < groups.size(); ++g) {
       std::vector<std::string> obs = {e(topics::kMeasurement, G * on("plant")),
                                       e(topics::kActuator, G * on("attitude")),
-                                      e(topics::kEstimate, G * on("position") + rt_rec)};
+                                      e(topics::kEstimate, G * on("position")),
+                                      e(topics::kRecordEstimate, rec)};
       std::vector<std::string> pos = {e(topics::kEstimate, G * on("observer")), e(topics::kMission, 1),
-                                      e(topics::kAttitudeSetpoint, G * on("attitude") + rt_rec)};
+                                      e(topics::kAttitudeSetpoint, G * on("attitude")),
+                                      e(topics::kRecordAttitudeSetpoint, rec)};
       std::vector<std::string> att = {
           e(topics::kMeasurement, G * on("plant")), e(topics::kAttitudeSetpoint, G * on("position")),
-          e(topics::kActuator, G * on("plant") + G * on("observer") + rt_rec)};
-      if (ls) {
-        obs.push_back(e(topics::kRecordEstimate, rec));
-        pos.push_back(e(topics::kRecordAttitudeSetpoint, rec));
-        att.push_back(e(topics::kRecordActuator, rec));
-      }
+          e(topics::kActuator, G * on("plant") + G * on("observer")),
+          e(topics::kRecordActuator, rec)};
       add("observer", g, groups[g], obs);
       add("position", g, groups[g], pos);
       add("attitude", g, groups[g], att);
@@ -223,9 +220,8 @@ int main(int argc, char** argv) {
     for (std::size_t g = 0; g < groups.size(); ++g) {
       std::vector<std::string> plant = {
           e(topics::kMeasurement, G * (on("observer") + on("attitude"))),
-          e(topics::kActuator, G * on("attitude")), e(topics::kTruth, rt_rec),
+          e(topics::kActuator, G * on("attitude")), e(topics::kRecordTruth, rec),
           "--expect-ready", std::to_string(ready)};
-      if (ls) plant.push_back(e(topics::kRecordTruth, rec));
       add("plant", g, groups[g], plant);
     }
     // CPU placement (--pin): the loop of group g is plant -> observer -> position -> attitude

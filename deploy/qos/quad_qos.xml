@@ -15,8 +15,11 @@
     history is never freed, and a volatile one frees only on heartbeats.)
   Real-time loop topics: BEST_EFFORT, KEEP_LAST 1, VOLATILE. Their deadline (per instance) is
     set by the code from the scenario: realtime.deadline_periods control periods.
-  Real-time loop topics: AUTOMATIC liveliness with a 0.5 s lease, asserted every 0.1 s, so a
-    dead process is noticed in well under a second (Fast DDS's default is infinite).
+  Real-time loop topics: MANUAL_BY_TOPIC liveliness with a 0.1 s lease, asserted by every
+    write (500 or 250 per second), so a writer that stops (its process killed, frozen or
+    stalled) is noticed within 0.1 s, per writer. Not AUTOMATIC: Fast DDS 2.9 ties a remote
+    AUTOMATIC writer's liveliness to its participant's lease (2 s here), and a process frozen
+    for 2 s was not reported at all (tests/integration/test_link_events.sh).
   Lock-step loop topics: no liveliness lease (Fast DDS's default, infinite), and writers'
     nackSupressionDuration 10 ms (default 0). Both for speed: Fast DDS 2.9 restarts a timer
     for every sample a reader with a finite lease receives (assert_writer_liveliness) and for
@@ -31,6 +34,7 @@
     96 steps), and each makes the reader answer with an ACKNACK within 5 ms: a wake-up of the
     reader's event thread and one of the writer's process per pair every 5 ms. The 100 ms
     period also bounds how long a lost first handshake can hold a sample back.
+  link_report (every reading process's link health, 5 Hz) and process_ready: config_*.
   actuator: EXCLUSIVE ownership; the primary attitude controller writes with strength 10.
   max_instances 512 on every keyed topic (Fast DDS's default is 10). Data sharing off: samples
     go through the shared-memory or UDP transport.
@@ -234,9 +238,8 @@
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration><sec>0</sec><nanosec>500000000</nanosec></lease_duration>
-          <announcement_period><sec>0</sec><nanosec>100000000</nanosec></announcement_period>
+          <kind>MANUAL_BY_TOPIC</kind>
+          <lease_duration><sec>0</sec><nanosec>100000000</nanosec></lease_duration>
         </liveliness>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
@@ -255,8 +258,8 @@
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration><sec>0</sec><nanosec>500000000</nanosec></lease_duration>
+          <kind>MANUAL_BY_TOPIC</kind>
+          <lease_duration><sec>0</sec><nanosec>100000000</nanosec></lease_duration>
         </liveliness>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
@@ -275,9 +278,8 @@
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration><sec>0</sec><nanosec>500000000</nanosec></lease_duration>
-          <announcement_period><sec>0</sec><nanosec>100000000</nanosec></announcement_period>
+          <kind>MANUAL_BY_TOPIC</kind>
+          <lease_duration><sec>0</sec><nanosec>100000000</nanosec></lease_duration>
         </liveliness>
         <ownership><kind>EXCLUSIVE</kind></ownership>
         <ownershipStrength><value>10</value></ownershipStrength>
@@ -298,50 +300,84 @@
         <reliability><kind>BEST_EFFORT</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
         <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration><sec>0</sec><nanosec>500000000</nanosec></lease_duration>
+          <kind>MANUAL_BY_TOPIC</kind>
+          <lease_duration><sec>0</sec><nanosec>100000000</nanosec></lease_duration>
         </liveliness>
         <ownership><kind>EXCLUSIVE</kind></ownership>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_reader>
-    <data_reader profile_name="realtime_record_reader">
+    <!-- Real-time recording feeds record_* (quad/dds/record_feed.h): batches of 32 steps of
+         one vehicle, RELIABLE but KEEP_LAST 8 (a write never waits for the monitor: a monitor
+         that lags 8 batches loses the oldest, and counts those steps as incomplete), VOLATILE
+         (a monitor that joins late records from then on), no liveliness lease. -->
+    <data_writer profile_name="realtime_record_writer">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>512</max_samples>
+          <max_samples>4096</max_samples>
           <max_instances>512</max_instances>
-          <max_samples_per_instance>1</max_samples_per_instance>
-          <allocated_samples>1</allocated_samples>
+          <max_samples_per_instance>8</max_samples_per_instance>
+          <allocated_samples>8</allocated_samples>
         </resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>100000000</nanosec></max_blocking_time></reliability>
+        <disable_heartbeat_piggyback>true</disable_heartbeat_piggyback>
         <durability><kind>VOLATILE</kind></durability>
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration><sec>0</sec><nanosec>500000000</nanosec></lease_duration>
-        </liveliness>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod><nackSupressionDuration><sec>0</sec><nanosec>10000000</nanosec></nackSupressionDuration></times>
+    </data_writer>
+    <data_reader profile_name="realtime_record_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>4096</max_samples>
+          <max_instances>512</max_instances>
+          <max_samples_per_instance>8</max_samples_per_instance>
+          <allocated_samples>8</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_reader>
-    <data_reader profile_name="realtime_record_actuator_reader">
+    <data_writer profile_name="realtime_record_actuator_writer">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>512</max_samples>
+          <max_samples>4096</max_samples>
           <max_instances>512</max_instances>
-          <max_samples_per_instance>1</max_samples_per_instance>
-          <allocated_samples>1</allocated_samples>
+          <max_samples_per_instance>8</max_samples_per_instance>
+          <allocated_samples>8</allocated_samples>
         </resourceLimitsQos>
       </topic>
       <qos>
-        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>100000000</nanosec></max_blocking_time></reliability>
+        <disable_heartbeat_piggyback>true</disable_heartbeat_piggyback>
         <durability><kind>VOLATILE</kind></durability>
-        <liveliness>
-          <kind>AUTOMATIC</kind>
-          <lease_duration><sec>0</sec><nanosec>500000000</nanosec></lease_duration>
-        </liveliness>
+        <ownership><kind>EXCLUSIVE</kind></ownership>
+        <ownershipStrength><value>10</value></ownershipStrength>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod><nackSupressionDuration><sec>0</sec><nanosec>10000000</nanosec></nackSupressionDuration></times>
+    </data_writer>
+    <data_reader profile_name="realtime_record_actuator_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>4096</max_samples>
+          <max_instances>512</max_instances>
+          <max_samples_per_instance>8</max_samples_per_instance>
+          <allocated_samples>8</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
         <ownership><kind>EXCLUSIVE</kind></ownership>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>

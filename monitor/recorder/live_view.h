@@ -1,5 +1,6 @@
 // The recorder's live view: feeds the pure aggregation (quad/fleet_monitor.h) with complete
-// samples and with every arrival on the recorded topics, and prints the terminal view
+// samples and with the link reports of the loop's readers (link_report), and prints the
+// terminal view
 // (quad/terminal_view.h) every period: the table (screen cleared each time) on a terminal,
 // a plain log line otherwise. Thread-safe: the web dashboard's threads read it while the DDS
 // thread feeds it.
@@ -15,6 +16,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "Quad.h"
 #include "quad/dds/node.h"
 #include "quad/fleet_monitor.h"
 #include "quad/terminal_view.h"
@@ -51,11 +53,33 @@ class LiveView {
     return monitor_.series(id, since);
   }
 
-  // An arrival on `topic` for `vehicle`.
-  void arrived(const char* topic, unsigned vehicle, unsigned long long step, long long send_ns) {
+  // A reader's link report; `event(topic, text)` is called for every link whose deadline
+  // misses or liveliness losses rose since its previous report.
+  template <typename F>
+  void report_links(const quad_msgs::LinkReport& r, F&& event) {
+    const long long now = dds::now_ns();
+    const std::string reader = r.reader().to_string();
     std::lock_guard<std::mutex> lock(mutex_);
-    monitor_.link(topic, static_cast<int>(vehicle))
-        .on_sample(static_cast<long>(step), send_ns, dds::now_ns());
+    for (const quad_msgs::LinkEntry& e : r.links()) {
+      LinkStats st;
+      st.samples = e.samples();
+      st.rate_hz = e.rate_hz();
+      st.age_s = e.age_s();
+      st.latency_p50_us = e.latency_p50_us();
+      st.latency_p99_us = e.latency_p99_us();
+      st.lost = e.lost();
+      st.out_of_order = e.out_of_order();
+      st.deadline_missed = e.deadline_missed();
+      st.liveliness_lost = e.liveliness_lost();
+      const std::string topic = e.topic().to_string();
+      const int vehicle = static_cast<int>(e.vehicle_id());
+      const LinkStats before = monitor_.report_link(topic, reader, vehicle, st, now);
+      const std::string who = "vehicle " + std::to_string(vehicle) + " at " + reader + ": ";
+      if (st.deadline_missed > before.deadline_missed)
+        event(topic, who + "requested deadline missed (total " + std::to_string(st.deadline_missed) + ")");
+      if (st.liveliness_lost > before.liveliness_lost)
+        event(topic, who + "writer lost liveliness (total " + std::to_string(st.liveliness_lost) + ")");
+    }
   }
 
   // Renders if a period has passed since the last time; `final`: now, the run being over.

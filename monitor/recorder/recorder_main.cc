@@ -1,11 +1,14 @@
-// quad_recorder: the monitor's recording process (its live views come with the monitor). It
-// reads every loop topic and writes, for a distributed run, the same per-vehicle CSV and
+// quad_recorder: the monitor's recording process, with its live views (terminal, web). It
+// records every loop topic and writes, for a distributed run, the same per-vehicle CSV and
 // summary JSON as the reference runner (so the two compare with cmp, and quad_figures renders
 // both).
 //
-// Inputs:  truth, estimate, attitude_setpoint, actuator (the only process that reads truth);
-//          in lock-step their batched feeds record_* instead (quad/dds/record_feed.h).
-// Outputs: <out>/vehicle_<id>.csv, <out>/summary.json, <out>/events.jsonl (event_log.h).
+// Inputs:  record_truth, record_estimate, record_attitude_setpoint, record_actuator: the loop
+//          topics in batches (quad/dds/record_feed.h; it never reads a loop topic itself);
+//          link_report (what the loop's readers see of their links: link_meter.h);
+//          process_ready (who joined).
+// Outputs: <out>/vehicle_<id>.csv, <out>/summary.json, <out>/events.jsonl (event_log.h);
+//          recorder_progress (lock-step flow control: the plant waits for it).
 #include <unistd.h>
 
 #include <chrono>
@@ -32,33 +35,21 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// One recorded topic: in real time its loop topic, in lock-step its batched feed.
-template <typename Msg, typename Batch, typename PubSub, typename BatchPubSub>
+// One recorded topic: its batched feed, sample by sample.
+template <typename Msg, typename Batch, typename BatchPubSub>
 class Source {
  public:
-  Source(Node& node, Mode mode, const std::string& topic, const std::string& feed_topic,
-         const std::string& topic_class)
-      : lockstep_(mode == Mode::Lockstep) {
-    if (lockstep_)
-      batches_ = node.reader<Batch, BatchPubSub>(feed_topic, profile(mode, topic_class, false));
-    else
-      samples_ = node.reader<Msg, PubSub>(topic, profile(mode, topic_class, false));
-  }
+  Source(Node& node, Mode mode, const std::string& feed_topic, const std::string& topic_class)
+      : batches_(node.reader<Batch, BatchPubSub>(feed_topic, profile(mode, topic_class, false))) {}
   // Calls f on every sample that arrived, in order.
   template <typename F>
   void take_each(F&& f) {
-    if (!lockstep_) {
-      samples_.take_each(f);
-      return;
-    }
     batches_.take_each([&](const Batch& b) {
       for (const Msg& m : b.samples()) f(m);
     });
   }
 
  private:
-  bool lockstep_;
-  Reader<Msg> samples_;
   Reader<Batch> batches_;
 };
 
@@ -121,28 +112,26 @@ int main(int argc, char** argv) {
     fs::create_directories(out_dir, ec);
     if (ec) throw ConfigError(out_dir.string() + ": cannot create output folder: " + ec.message());
     EventLog events(out_dir / "events.jsonl");  // outlives the node: DDS threads write to it
-    Node node({opt.domain, S.qos_file, "quad_participant", "recorder"});
+    Node node({opt.domain, S.qos_file, "quad_participant", opt.name_or("recorder")});
     if (S.mode == Mode::Realtime) node.watch_stalls(S.deadline_s);  // stall_watch.h
     node.set_event_sink([&](const std::string& topic, const std::string& e) { events.add(topic, e); });
     // Processes announcing themselves (startup.h): who joined, and when.
     auto joined = node.reader<quad_msgs::ProcessReady, quad_msgs::ProcessReadyPubSubType>(
         topics::kProcessReady, profile(S.mode, "config", false));
-    Startup startup(node, Startup::Role::Announces, "recorder");
-    Source<quad_msgs::Estimate, quad_msgs::EstimateBatch, quad_msgs::EstimatePubSubType,
-           quad_msgs::EstimateBatchPubSubType>
-        estimate(node, S.mode, topics::kEstimate, topics::kRecordEstimate, "record");
+    Startup startup(node, Startup::Role::Announces, opt.name_or("recorder"));
+    auto link_reports = node.reader<quad_msgs::LinkReport, quad_msgs::LinkReportPubSubType>(
+        topics::kLinkReport, profile(S.mode, "config", false));
+    Source<quad_msgs::Estimate, quad_msgs::EstimateBatch, quad_msgs::EstimateBatchPubSubType>
+        estimate(node, S.mode, topics::kRecordEstimate, "record");
     Source<quad_msgs::AttitudeSetpoint, quad_msgs::AttitudeSetpointBatch,
-           quad_msgs::AttitudeSetpointPubSubType, quad_msgs::AttitudeSetpointBatchPubSubType>
-        setpoint(node, S.mode, topics::kAttitudeSetpoint, topics::kRecordAttitudeSetpoint,
-                 "record");
-    Source<quad_msgs::Actuator, quad_msgs::ActuatorBatch, quad_msgs::ActuatorPubSubType,
-           quad_msgs::ActuatorBatchPubSubType>
-        actuator(node, S.mode, topics::kActuator, topics::kRecordActuator, "record_actuator");
+           quad_msgs::AttitudeSetpointBatchPubSubType>
+        setpoint(node, S.mode, topics::kRecordAttitudeSetpoint, "record");
+    Source<quad_msgs::Actuator, quad_msgs::ActuatorBatch, quad_msgs::ActuatorBatchPubSubType>
+        actuator(node, S.mode, topics::kRecordActuator, "record_actuator");
     auto progress = node.writer<quad_msgs::RecorderProgress, quad_msgs::RecorderProgressPubSubType>(
         topics::kRecorderProgress, profile(S.mode, "config", true));
-    Source<quad_msgs::Truth, quad_msgs::TruthBatch, quad_msgs::TruthPubSubType,
-           quad_msgs::TruthBatchPubSubType>
-        truth(node, S.mode, topics::kTruth, topics::kRecordTruth, "record");
+    Source<quad_msgs::Truth, quad_msgs::TruthBatch, quad_msgs::TruthBatchPubSubType> truth(
+        node, S.mode, topics::kRecordTruth, "record");
 
     LiveView live(view, view_fd,
                   view_period > 0 ? view_period : (view == "log" || !::isatty(view_fd) ? 2.0 : 0.2));
@@ -179,8 +168,7 @@ int main(int argc, char** argv) {
       return it == vehicles.end() ? nullptr : &it->second;
     };
 
-    // Handled on arrival: in lock-step a batch of kRecordBatch steps per topic, in real time
-    // each sample.
+    // Handled on arrival: a batch of up to kRecordBatch steps per topic.
     // Every writer it records matched (startup.h): the plant may start.
     if (!startup.wait_matched(S)) return 0;
     startup.announce();
@@ -188,8 +176,10 @@ int main(int argc, char** argv) {
       joined.take_each([&](const quad_msgs::ProcessReady& r) {
         events.add(topics::kProcessReady, "process ready: " + r.name().to_string());
       });
+      link_reports.take_each([&](const quad_msgs::LinkReport& r) {
+        live.report_links(r, [&](const std::string& topic, const std::string& e) { events.add(topic, e); });
+      });
       truth.take_each([&](const quad_msgs::Truth& tr) {
-        live.arrived(topics::kTruth, tr.vehicle_id(), tr.header().step(), tr.header().send_time_ns());
         if (Vehicle* v = find(tr.vehicle_id())) {
           if (!started) {
             started = true;
@@ -200,13 +190,10 @@ int main(int argc, char** argv) {
         }
       });
       estimate.take_each([&](const quad_msgs::Estimate& e) {
-        live.arrived(topics::kEstimate, e.vehicle_id(), e.header().step(), e.header().send_time_ns());
         if (Vehicle* v = find(e.vehicle_id()))
           v->assembler.add_estimate(static_cast<long>(e.header().step()), from_estimate(e));
       });
       setpoint.take_each([&](const quad_msgs::AttitudeSetpoint& sp) {
-        live.arrived(topics::kAttitudeSetpoint, sp.vehicle_id(), sp.header().step(),
-                     sp.header().send_time_ns());
         if (Vehicle* v = find(sp.vehicle_id())) {
           TrajectorySample ref;
           const PositionOutput o = from_setpoint(sp, &ref);
@@ -214,7 +201,6 @@ int main(int argc, char** argv) {
         }
       });
       actuator.take_each([&](const quad_msgs::Actuator& a) {
-        live.arrived(topics::kActuator, a.vehicle_id(), a.header().step(), a.header().send_time_ns());
         if (Vehicle* v = find(a.vehicle_id()))
           v->assembler.add_actuator(static_cast<long>(a.header().step()), from_actuator(a));
       });

@@ -6,7 +6,7 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(Threads REQUIRED)
 add_library(quad_web STATIC src/dashboard_json.cc src/dashboard_server.cc)
 target_include_directories(quad_web PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(quad_web PUBLIC quad_aggregation nlohmann_json::nlohmann_json Threads::Threads
+target_link_libraries(quad_web PUBLIC quad_aggregation nlohmann_json::nlohmann_json Threads::Threads spdlog::spdlog
   PRIVATE PkgConfig::HTTPLIB)
 target_compile_options(quad_web PRIVATE ${QUAD_WARNINGS})
 foreach(f index.html app.js)

@@ -2,7 +2,7 @@
 //
 // Inputs:  actuator (T, tau of step k; EXCLUSIVE ownership: the strongest live writer wins).
 // Outputs: measurement (p, Q, w: never v) and truth (p, v, Q, w) of step k; in lock-step
-//          also record_truth (truth in batches, for the monitor: record_feed.h).
+//          record_truth (truth in batches, for the monitor: record_feed.h); link_report.
 // Lock-step: publishes step k, integrates to k+1 once actuator_k is in (vehicle_loop.h,
 // steps 1 and 6). Real time: integrates every realtime.physics_dt on the wall clock with the
 // last command held, publishes every realtime.control_dt; a vehicle stays at its initial state
@@ -89,9 +89,9 @@ int main(int argc, char** argv) {
     const ServiceSetup S = load_setup(opt);
     const bool lockstep = S.mode == Mode::Lockstep;
     const double deadline = S.deadline_s;
-    Node node({opt.domain, S.qos_file, "quad_participant", "plant"});
+    Node node({opt.domain, S.qos_file, "quad_participant", opt.name_or("plant")});
     if (S.mode == Mode::Realtime) node.watch_stalls(S.deadline_s);  // stall_watch.h
-    Startup startup(node, Startup::Role::Waits, "plant");
+    Startup startup(node, Startup::Role::Waits, opt.name_or("plant"));
     auto actuator = node.reader<quad_msgs::Actuator, quad_msgs::ActuatorPubSubType>(
         topics::kActuator, profile(S.mode, "actuator", false), deadline);
     auto measurement = node.writer<quad_msgs::Measurement, quad_msgs::MeasurementPubSubType>(
@@ -100,10 +100,8 @@ int main(int argc, char** argv) {
         topics::kTruth, profile(S.mode, "loop", true), deadline);
     auto truth_feed = RecordFeed<quad_msgs::Truth, quad_msgs::TruthBatch>::make<
         quad_msgs::TruthBatchPubSubType>(node, topics::kRecordTruth, S);
-    // The monitors: lock-step ones read the feed, real-time ones the topic.
-    const auto monitors = [&] {
-      return truth_feed.on() ? truth_feed.matched() : truth.status().matched.load();
-    };
+    // The monitors (they read the feed).
+    const auto monitors = [&] { return truth_feed.matched(); };
     // Lock-step flow control: a vehicle runs at most `kRecordWindow` steps ahead of what the
     // recorder has recorded (while a recorder is matched), so the recorder, which is outside
     // the loop, never falls behind the writers' history and loses a step.
@@ -252,6 +250,7 @@ int main(int argc, char** argv) {
           v.k = k;
           publish(id, v);
         }
+        node.report_links();
       }
       finished = !stop_requested();
       if (overruns > 0)
@@ -263,12 +262,11 @@ int main(int argc, char** argv) {
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t_run).count();
     const std::string status = node.status_report();  // before the others stop
-    truth_feed.wait_delivered(finished);
+    truth_feed.finish(finished);
     if (!lockstep) {
-      // In lock-step every sample was answered before the loop ended; in real time the last
-      // few may still be in flight to the recorder.
+      // In lock-step every sample was answered before the loop ended.
       measurement.wait_for_acks(std::chrono::milliseconds(500));
-      truth.wait_for_acks(std::chrono::milliseconds(500));
+      node.report_links(true);  // the final counts
     }
     if (deferred > 0) spdlog::info("vehicles waited {} time(s) for the recorder", deferred);
     long steps = S.last_step;  // steps integrated (by the slowest vehicle)

@@ -15,8 +15,8 @@ quad_integration_test(test_killed_child 25 200)
 quad_integration_test(test_truth_readers 26 200)
 quad_integration_test(test_bad_configuration 27 120)
 quad_integration_test(test_dashboard_json 28 200)
-# test_dashboard_browser.sh (headless Chromium, domain 29) is out of the suite while it is
-# flaky: in about one clean-clone run in five a series request from the page is never
-# answered (6 of 7 answered; the dashboard server's thread pool or lock, under diagnosis in
-# issue "monitor"). Run it by hand: bash tests/integration/test_dashboard_browser.sh build/bin . 29
+# Headless Chromium beside a real-time fleet: alone, so the browser's start does not compete
+# with other tests for the 2 cores.
+quad_integration_test(test_dashboard_browser 29 300 RUN_SERIAL TRUE)
 quad_integration_test(test_monitor_independence 30 400)
+quad_integration_test(test_link_events 31 200)

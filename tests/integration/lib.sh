@@ -78,12 +78,14 @@ assert_same_csvs() {  # assert_same_csvs DIR_A DIR_B
 
 # The first 4 vehicles of the fleet flying SECONDS in real time with the dashboard on PORT;
 # sets $launcher, returns once the dashboard listens and the loop is closed.
+# QUAD_IT_LAUNCH_ARGS: extra launcher options for a run by hand (e.g. "-l debug": every HTTP
+# request in the recorder's log, with the time it took).
 start_fleet4_dashboard() {  # start_fleet4_dashboard SECONDS PORT
   sed -n '1,55p' "$src/deploy/scenarios/fleet.yaml" |
     sed "s/^duration: .*/duration: $1/; s/^name: .*/name: fleet4/" > "$work/fleet4.yaml"
   [ "$(grep -c '^  - id:' "$work/fleet4.yaml")" = 4 ] || fail "fleet.yaml changed: its first 55 lines are not 4 vehicles"
   "$bin/quad_launch" -s "$work/fleet4.yaml" -o "$work/rt" -D "$domain" -m realtime --no-figures \
-    --http "$2" --timeout $(($1 + 120)) > "$work/launch.log" 2>&1 &
+    --http "$2" ${QUAD_IT_LAUNCH_ARGS:-} --timeout $(($1 + 120)) > "$work/launch.log" 2>&1 &
   launcher=$!
   wait_log "dashboard on http://127.0.0.1:$2/" "$work/rt/logs/recorder.log" 30
   wait_log "loop closed" "$work/rt/logs/plant-0.log" 30

@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # The dashboard page in a real browser (Debian's chromium, headless, driven over the DevTools
 # protocol by tests/tools/browser_check.py): 4 vehicles fly in real time with --http; the page
-# shows 4 vehicle rows, its charts' data grow between two reads 3 s apart, and a screenshot
+# shows 4 vehicle rows, its charts' data grow between two reads 3 to 20 s apart, and a screenshot
 # is saved as a test artefact (build/test-artefacts/dashboard.png). Without chromium (or
 # python3-websocket) the test FAILS: deploy/setup.sh installs both.
 # The loop keeps the launcher's SCHED_FIFO priorities: under normal scheduling Chromium's start
 # starves it past the inner loop's ~5 ms delay margin and the vehicles diverge (seen). The
-# monitor and the browser then run on what is left of 2 cores, so the page comes up slowly
-# (up to ~30 s here): the flight lasts 60 s.
+# monitor and the browser then run on what is left of 2 cores (the page came up in 8 s here;
+# 11 to 46 s while the monitor still read every loop sample itself): the flight lasts 60 s.
 source "$(dirname "$0")/lib.sh" "$@"
 command -v chromium > /dev/null || fail "chromium not installed (Debian package chromium; deploy/setup.sh installs it)"
 /usr/bin/python3 -c "import websocket" 2> /dev/null || fail "python3-websocket not installed (deploy/setup.sh installs it)"

@@ -44,7 +44,7 @@ PY
 ev="$work/full/events.jsonl"
 [ "$(grep -c '"process ready: ' "$ev")" = 4 ] || fail "events.jsonl: expected 4 processes ready: $(cat "$ev")"
 for who in observer position attitude recorder; do
-  grep -q "\"process ready: $who@" "$ev" || fail "events.jsonl: no '$who' ready"
+  grep -qE "\"process ready: $who(-0)?@" "$ev" || fail "events.jsonl: no '$who' ready"
 done
 grep -q '"topic":"record_truth"' "$ev" || fail "events.jsonl: no match on record_truth"
 pass "same digest $d with, without, late and killed monitor; event log complete"

@@ -12,11 +12,12 @@ wait_log "matched;" "$work/run/logs/plant-0.log" 30
 kill -INT $launcher; wait $launcher || true
 cat "$work/endpoints.txt"
 expect() { grep -qx -- "$1" "$work/endpoints.txt" || fail "no '$1' discovered"; }
-expect "reader measurement observer"; expect "reader actuator observer"
-expect "reader estimate position"; expect "reader mission position"
-expect "reader measurement attitude"; expect "reader attitude_setpoint attitude"
-expect "reader actuator plant"; expect "reader record_truth recorder"
-expect "writer truth plant"; expect "writer record_truth plant"; expect "writer actuator attitude"
+# Participants are named ROLE-GROUP by the launcher (the recorder: recorder).
+expect "reader measurement observer-0"; expect "reader actuator observer-0"
+expect "reader estimate position-0"; expect "reader mission position-0"
+expect "reader measurement attitude-0"; expect "reader attitude_setpoint attitude-0"
+expect "reader actuator plant-0"; expect "reader record_truth recorder"
+expect "writer truth plant-0"; expect "writer record_truth plant-0"; expect "writer actuator attitude-0"
 others=$(grep -E '^reader (record_)?truth ' "$work/endpoints.txt" | grep -v ' recorder$' || true)
 [ -z "$others" ] || fail "truth is read by a controller: $others"
 pass "truth and record_truth have exactly one reader, the recorder's"

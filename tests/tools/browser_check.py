@@ -3,7 +3,7 @@
 
 browser_check.py URL SCREENSHOT.png VEHICLES
 Opens URL, waits until the page shows VEHICLES vehicle rows, reads the number of chart points
-twice 3 s apart (they must grow: the charts' data change while the fleet flies), checks every
+twice, 3 to 20 s apart (they must grow: the charts' data change while the fleet flies), checks every
 chart has data, saves a screenshot. Exits 1 with a message on any failure; 2 when Chromium
 cannot be started (the test must fail then, never pass).
 """
@@ -75,9 +75,17 @@ def main():
             return 1
         print("page ready after %.1f s (%s server-sent updates)"
               % (time.time() - t_nav, js("document.body.dataset.updates")))
+        # Two reads of the charts' data: the second once it differs, at least 3 s and at most
+        # 20 s after the first (the page polls the series every second; on a loaded machine a
+        # poll can take seconds).
         p1 = js("Number(document.body.dataset.points || 0)")
+        t1 = time.time()
         time.sleep(3.0)
         p2 = js("Number(document.body.dataset.points || 0)")
+        while p2 == p1 and time.time() - t1 < 20.0:
+            time.sleep(0.5)
+            p2 = js("Number(document.body.dataset.points || 0)")
+        dt = time.time() - t1
         if not (p2 > p1 > 0):
             print("FAIL: chart points did not grow: %s then %s (page error: %s; series requests "
                   "%s sent, %s answered; %s server-sent updates)"
@@ -94,8 +102,8 @@ def main():
         import base64
         with open(shot, "wb") as f:
             f.write(base64.b64decode(png))
-        print("ok: %d vehicle rows; chart points %d -> %d (per chart %s); %d server-sent updates; screenshot %s"
-              % (rows, p1, p2, per_chart, updates, shot))
+        print("ok: %d vehicle rows; chart points %d -> %d in %.1f s (per chart %s); %d server-sent "
+              "updates; screenshot %s" % (rows, p1, p2, dt, per_chart, updates, shot))
         return 0
     finally:
         proc.terminate()

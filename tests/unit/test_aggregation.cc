@@ -144,21 +144,49 @@ TEST(FleetMonitor, AVehicleIsNotSettledBeforeAWholeWindowOfSamples) {
   EXPECT_FALSE(m.snapshot(0).vehicles[0].settled);
 }
 
-TEST(FleetMonitor, LinkTotalsReachTheFleetLine) {
+// A reader's measured link as it reports it (quad/dds/link_meter.h measures with LinkHealth).
+LinkStats reported(long lost, long deadline_missed, double age_s) {
+  LinkStats st;
+  st.samples = 10;
+  st.lost = lost;
+  st.deadline_missed = deadline_missed;
+  st.age_s = age_s;
+  return st;
+}
+
+TEST(FleetMonitor, LinkTotalsOverEveryReaderReachTheFleetLine) {
   FleetMonitor m;
-  m.link("measurement", 0).on_sample(0, 0, 1000);
-  m.link("measurement", 0).on_sample(3, 0, 2000);  // 2 lost
-  m.link("actuator", 1).on_deadline_missed(2);
+  m.report_link("measurement", "observer", 0, reported(2, 0, 0.0), 0);
+  m.report_link("measurement", "attitude", 0, reported(1, 0, 0.0), 0);
+  m.report_link("actuator", "plant", 1, reported(0, 2, 0.0), 0);
   const Snapshot s = m.snapshot(1 * kMs);
-  ASSERT_EQ(s.links.size(), 2u);
-  EXPECT_EQ(s.links[0].topic, "actuator");  // by topic, then vehicle
-  EXPECT_EQ(s.fleet.lost, 2);
+  ASSERT_EQ(s.links.size(), 3u);
+  EXPECT_EQ(s.links[0].topic, "actuator");  // by topic, then reader, then vehicle
+  EXPECT_EQ(s.links[1].reader, "attitude");
+  EXPECT_EQ(s.fleet.lost, 3);               // 2 + 1
   EXPECT_EQ(s.fleet.deadline_missed, 2);
+}
+
+TEST(FleetMonitor, ANewReportReplacesTheOldAndReturnsIt) {
+  FleetMonitor m;
+  EXPECT_EQ(m.report_link("estimate", "position", 3, reported(1, 4, 0.0), 0).deadline_missed, 0);
+  EXPECT_EQ(m.report_link("estimate", "position", 3, reported(1, 6, 0.0), 0).deadline_missed, 4);
+  EXPECT_EQ(m.snapshot(0).fleet.deadline_missed, 6);  // the latest counts, not a sum
+}
+
+TEST(FleetMonitor, ALinkAgesFromItsReportUntilStale) {
+  FleetMonitor m;  // stale after 0.5 s
+  m.report_link("truth", "plant", 0, reported(0, 0, 0.1), 1000 * kMs);
+  // At 1.3 s the last sample is 0.1 + 0.3 = 0.4 s old: fresh; at 1.5 s, 0.6 s: stale (also
+  // when the reader itself stopped reporting: it may be the process that died).
+  EXPECT_NEAR(m.snapshot(1300 * kMs).links[0].stats.age_s, 0.4, 1e-9);
+  EXPECT_EQ(m.snapshot(1300 * kMs).fleet.stale_links, 0);
+  EXPECT_EQ(m.snapshot(1500 * kMs).fleet.stale_links, 1);
 }
 
 TEST(FleetMonitor, OnceTheRunIsOverSilentLinksAreNotStale) {
   FleetMonitor m;
-  m.link("truth", 0).on_sample(0, 0, 0);
+  m.report_link("truth", "plant", 0, reported(0, 0, 0.0), 0);
   EXPECT_EQ(m.snapshot(10 * 1000 * kMs).fleet.stale_links, 1);        // 10 s of silence
   EXPECT_EQ(m.snapshot(10 * 1000 * kMs, true).fleet.stale_links, 0);  // the run is over
 }

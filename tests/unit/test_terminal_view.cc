@@ -31,7 +31,10 @@ Snapshot fleet_of_three() {
     m.add(1, sample(k, 123.0));  // beyond the 50 m divergence bound
   }
   m.add(2, sample(0, 0.2));
-  m.link("actuator", 2).on_sample(0, 0, 0);  // then silence: stale at t = 1 s
+  LinkStats l;
+  l.samples = 1;
+  l.age_s = 0.0;
+  m.report_link("actuator", "plant", 2, l, 0);  // then silence: stale at t = 1 s
   return m.snapshot(1000000000LL);
 }
 

@@ -53,10 +53,12 @@ std::vector<SeriesPoint> FleetMonitor::series(int id, double since) const {
   return it == vehicles_.end() ? std::vector<SeriesPoint>{} : it->second.series.since(since);
 }
 
-LinkHealth& FleetMonitor::link(const std::string& topic, int vehicle) {
-  auto it = links_.find({topic, vehicle});
-  if (it == links_.end()) it = links_.emplace(std::make_pair(topic, vehicle), LinkHealth(cfg_.link)).first;
-  return it->second;
+LinkStats FleetMonitor::report_link(const std::string& topic, const std::string& reader,
+                                    int vehicle, const LinkStats& stats, long long received_ns) {
+  Report& r = links_[{topic, reader, vehicle}];
+  const LinkStats before = r.stats;
+  r = Report{stats, received_ns};
+  return before;
 }
 
 VehicleStatus FleetMonitor::status(int id, const Vehicle& v) const {
@@ -113,9 +115,14 @@ Snapshot FleetMonitor::snapshot(long long now_ns, bool finished) const {
     f.err_v_obs.rms = std::sqrt(ss_vo / n);
     f.dq_eps.rms = std::sqrt(ss_q / n);
   }
-  for (const auto& [key, l] : links_) {
-    LinkStatus ls{key.first, key.second, l.stats(now_ns)};
-    if (finished) ls.stats.stale = false;
+  for (const auto& [key, r] : links_) {
+    LinkStatus ls{std::get<0>(key), std::get<1>(key), std::get<2>(key), r.stats};
+    // Its age now: the reader's at the report, plus the report's own (a reader that died
+    // stops reporting; its links go stale too). Never stale once the run is over.
+    const double report_age_s = 1e-9 * static_cast<double>(now_ns - r.received_ns);
+    ls.stats.age_s = r.stats.age_s < 0.0 ? -1.0 : r.stats.age_s + report_age_s;
+    ls.stats.stale = !finished && (ls.stats.age_s > cfg_.stale_after_s ||
+                                   (r.stats.samples == 0 && report_age_s > cfg_.stale_after_s));
     f.lost += ls.stats.lost;
     f.deadline_missed += ls.stats.deadline_missed;
     f.liveliness_lost += ls.stats.liveliness_lost;

@@ -33,6 +33,7 @@ nlohmann::json fleet_json(const Snapshot& s) {
   nlohmann::json links = nlohmann::json::array();
   for (const auto& l : s.links)
     links.push_back({{"topic", l.topic},
+                     {"reader", l.reader},
                      {"vehicle", l.vehicle},
                      {"samples", l.stats.samples},
                      {"rate_hz", num(l.stats.rate_hz)},

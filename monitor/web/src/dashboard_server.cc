@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include <httplib.h>
+#include <spdlog/spdlog.h>
 
 #include "quad/dashboard_json.h"
 
@@ -39,6 +40,18 @@ void DashboardServer::start() {
   svr.set_socket_options([](socket_t sock) {
     int yes = 1;
     ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
+  // Every request in the log at debug level (`-l debug`), with the time it took to serve.
+  static thread_local std::chrono::steady_clock::time_point t_request;
+  svr.set_pre_routing_handler([](const httplib::Request&, httplib::Response&) {
+    t_request = std::chrono::steady_clock::now();
+    return httplib::Server::HandlerResponse::Unhandled;
+  });
+  svr.set_logger([](const httplib::Request& req, const httplib::Response& res) {
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_request).count();
+    spdlog::debug("http {} {} {} from {}:{}: {} ({} bytes, {:.1f} ms)", req.method, req.path,
+                  req.params.empty() ? "" : "?" + req.params.begin()->first + "=" + req.params.begin()->second,
+                  req.remote_addr, req.remote_port, res.status, res.body.size(), ms);
   });
   const auto text = [](const std::string& body, const char* type) {
     return [body, type](const httplib::Request&, httplib::Response& res) {

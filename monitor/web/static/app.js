@@ -75,9 +75,9 @@ function renderFleet(j) {
       `<td>${fmt(v.tau_norm.current)}</td><td class="${s}">${s}</td></tr>`;
   }
   document.getElementById('vehicles').innerHTML = rows;
-  let links = '<tr><th>topic</th><th>veh</th><th>rate [Hz]</th><th>age [s]</th><th>latency p50 / p99 [µs]</th><th>lost</th><th>deadline</th><th>liveliness</th></tr>';
+  let links = '<tr><th>topic</th><th>read by</th><th>veh</th><th>rate [Hz]</th><th>age [s]</th><th>latency p50 / p99 [µs]</th><th>lost</th><th>deadline</th><th>liveliness</th></tr>';
   for (const l of j.links) {
-    links += `<tr class="${l.stale ? 'stale' : ''}"><td>${l.topic}</td><td>${l.vehicle}</td><td>${Number(l.rate_hz).toFixed(0)}</td>` +
+    links += `<tr class="${l.stale ? 'stale' : ''}"><td>${l.topic}</td><td>${l.reader}</td><td>${l.vehicle}</td><td>${Number(l.rate_hz).toFixed(0)}</td>` +
       `<td>${Number(l.age_s).toFixed(2)}</td><td>${Number(l.latency_p50_us).toFixed(0)} / ${Number(l.latency_p99_us).toFixed(0)}</td>` +
       `<td>${l.lost}</td><td>${l.deadline_missed}</td><td>${l.liveliness_lost}</td></tr>`;
   }

@@ -2,8 +2,9 @@
 // service.
 //
 // Inputs:  measurement (Q, w of step k), attitude_setpoint (of step k).
-// Outputs: actuator (T, tau, theta_hat of step k), EXCLUSIVE ownership; in lock-step also
-//          record_actuator (the same in batches, for the monitor: record_feed.h).
+// Outputs: actuator (T, tau, theta_hat of step k), EXCLUSIVE ownership; also
+//          record_actuator (the same in batches, for the monitor: record_feed.h);
+//          link_report (what it saw of its inputs).
 // Lock-step: actuator_k once both inputs of step k are in. Real time: on each setpoint, with
 // the newest measurement.
 #include <algorithm>
@@ -48,9 +49,9 @@ int main(int argc, char** argv) {
   return run_process("attitude", [&] {
     const ServiceSetup S = load_setup(opt);
     const double deadline = S.deadline_s;
-    Node node({opt.domain, S.qos_file, "quad_participant", "attitude"});
+    Node node({opt.domain, S.qos_file, "quad_participant", opt.name_or("attitude")});
     if (S.mode == Mode::Realtime) node.watch_stalls(S.deadline_s);  // stall_watch.h
-    Startup startup(node, Startup::Role::Announces, "attitude");
+    Startup startup(node, Startup::Role::Announces, opt.name_or("attitude"));
     auto setpoint = node.reader<quad_msgs::AttitudeSetpoint, quad_msgs::AttitudeSetpointPubSubType>(
         topics::kAttitudeSetpoint, profile(S.mode, "loop", false), deadline);
     auto actuator = node.writer<quad_msgs::Actuator, quad_msgs::ActuatorPubSubType>(
@@ -154,7 +155,7 @@ int main(int argc, char** argv) {
       node.set_running(stepping && done < vehicles.size());
       return done == vehicles.size();
     });
-    actuator_feed.wait_delivered(finished);
+    actuator_feed.finish(finished);
     actuator.wait_for_acks(std::chrono::milliseconds(2000));
     spdlog::info("{} ({} vehicle(s) done); status: {}", finished ? "finished" : "stopped", done,
                  node.status_report());

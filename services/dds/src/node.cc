@@ -78,6 +78,7 @@ void EndpointListener::on_subscription_matched(fdds::DataReader*,
 void EndpointListener::on_requested_deadline_missed(fdds::DataReader*,
                                                     const fdds::RequestedDeadlineMissedStatus& s) {
   ++(running_->load() ? status.deadline_missed : status.deadline_missed_outside);
+  if (running_->load()) meter.on_deadline_missed(s.last_instance_handle, s.total_count_change);
   spdlog::debug("{}: deadline missed (total {})", topic_, s.total_count);
   event("requested deadline missed (total " + std::to_string(s.total_count) + ")");
   poke();
@@ -88,8 +89,9 @@ void EndpointListener::on_liveliness_changed(fdds::DataReader*,
   status.alive_writers = s.alive_count;
   event("liveliness changed: " + std::to_string(s.alive_count) + " writer(s) alive, " +
         std::to_string(s.not_alive_count) + " not alive");
-  if (s.not_alive_count_change > 0) {
+  if (s.not_alive_count_change > 0 && running_->load()) {
     status.liveliness_lost += s.not_alive_count_change;
+    meter.on_liveliness_lost(s.last_publication_handle, s.not_alive_count_change);
     spdlog::warn("{}: {} writer(s) lost liveliness ({} alive)", topic_, s.not_alive_count_change,
                  s.alive_count);
   }

@@ -45,6 +45,9 @@ void add_service_options(CLI::App& app, ServiceOptions& o) {
   app.add_option("--expect", o.expect,
                  "TOPIC=N: before taking part, wait until every endpoint of this process on "
                  "TOPIC has matched N remote endpoints (repeatable; quad_launch sets them)");
+  app.add_option("--name", o.name,
+                 "process name in discovery tools, link reports and the monitor's event log "
+                 "(default: the role; quad_launch gives ROLE-GROUP, e.g. observer-0)");
   app.add_option("--match-timeout", o.match_timeout, "seconds to wait for those matches (then fail)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

@@ -2,8 +2,8 @@
 //
 // Inputs:  measurement (p, Q of step k), actuator (the thrust applied at step k).
 // Outputs: estimate (p_hat, v_hat of step k and the derivative terms the position loop needs);
-//          in lock-step also record_estimate (the same in batches, for the monitor:
-//          record_feed.h).
+//          also record_estimate (the same in batches, for the monitor:
+//          record_feed.h); link_report (what it saw of its inputs).
 // Lock-step: estimate_k on measurement_k; advance to k+1 on actuator_k (vehicle_loop.h, steps
 // 2 and 5). Samples come from two writers, so measurement_{k+1} may be taken before
 // actuator_k: inputs wait in a per-vehicle inbox and are used in step order. Real time: the same on arrival; when an actuator sample is missing, the next
@@ -51,9 +51,9 @@ int main(int argc, char** argv) {
   return run_process("observer", [&] {
     const ServiceSetup S = load_setup(opt);
     const double deadline = S.deadline_s;
-    Node node({opt.domain, S.qos_file, "quad_participant", "observer"});
+    Node node({opt.domain, S.qos_file, "quad_participant", opt.name_or("observer")});
     if (S.mode == Mode::Realtime) node.watch_stalls(S.deadline_s);  // stall_watch.h
-    Startup startup(node, Startup::Role::Announces, "observer");
+    Startup startup(node, Startup::Role::Announces, opt.name_or("observer"));
     auto measurement = node.reader<quad_msgs::Measurement, quad_msgs::MeasurementPubSubType>(
         topics::kMeasurement, profile(S.mode, "loop", false), deadline);
     // Fan-out order (startup.h): the actuator goes to the plants first, so this reader is
@@ -177,7 +177,7 @@ int main(int argc, char** argv) {
       node.set_running(stepping && done < vehicles.size());
       return done == vehicles.size();
     });
-    estimate_feed.wait_delivered(finished);
+    estimate_feed.finish(finished);
     estimate.wait_for_acks(std::chrono::milliseconds(2000));
     spdlog::info("{} ({} vehicle(s) done); status: {}", finished ? "finished" : "stopped", done,
                  node.status_report());

@@ -2,8 +2,9 @@
 //
 // Inputs:  estimate (step k), mission (the vehicle's trajectory; by durability, so a late
 //          joiner gets it).
-// Outputs: attitude_setpoint (T, Q_d, w_d, w_d_dot, p_d, v_d of step k); in lock-step also
-//          record_attitude_setpoint (the same in batches, for the monitor: record_feed.h).
+// Outputs: attitude_setpoint (T, Q_d, w_d, w_d_dot, p_d, v_d of step k); also
+//          record_attitude_setpoint (the same in batches, for the monitor: record_feed.h);
+//          link_report (what it saw of its inputs).
 // Parameters: the scenario's gains and limits; the trajectory comes from the mission topic.
 #include <chrono>
 #include <algorithm>
@@ -54,9 +55,9 @@ int main(int argc, char** argv) {
   return run_process("position", [&] {
     const ServiceSetup S = load_setup(opt);
     const double deadline = S.deadline_s;
-    Node node({opt.domain, S.qos_file, "quad_participant", "position"});
+    Node node({opt.domain, S.qos_file, "quad_participant", opt.name_or("position")});
     if (S.mode == Mode::Realtime) node.watch_stalls(S.deadline_s);  // stall_watch.h
-    Startup startup(node, Startup::Role::Announces, "position");
+    Startup startup(node, Startup::Role::Announces, opt.name_or("position"));
     auto estimate = node.reader<quad_msgs::Estimate, quad_msgs::EstimatePubSubType>(
         topics::kEstimate, profile(S.mode, "loop", false), deadline);
     auto mission = node.reader<quad_msgs::Mission, quad_msgs::MissionPubSubType>(
@@ -162,7 +163,7 @@ int main(int argc, char** argv) {
       node.set_running(stepping && done < vehicles.size());
       return done == vehicles.size();
     });
-    setpoint_feed.wait_delivered(finished);
+    setpoint_feed.finish(finished);
     setpoint.wait_for_acks(std::chrono::milliseconds(2000));
     spdlog::info("{} ({} vehicle(s) done); status: {}", finished ? "finished" : "stopped", done,
                  node.status_report());

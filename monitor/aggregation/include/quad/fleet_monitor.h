@@ -1,12 +1,14 @@
 // The live monitor's aggregation: per vehicle and for the fleet, the tracking and observer
 // errors (current, RMS over a window, max over the run), settled or diverged; and the health
-// of every link (topic, vehicle). Fed with the recorder's complete samples and with what its
-// readers see; read as a Snapshot by the views (terminal, web). Pure: Eigen and std only.
+// of every link (topic, reading process, vehicle). Fed with the recorder's complete samples
+// and with the link reports of the processes that read the loop topics; read as a Snapshot by
+// the views (terminal, web). Pure: Eigen and std only.
 #pragma once
 
 #include <array>
 #include <map>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -42,15 +44,16 @@ struct FleetStatus {
 
 struct LinkStatus {
   std::string topic;
+  std::string reader;      // the process that reads it ("observer", ...)
   int vehicle = 0;
-  LinkStats stats;
+  LinkStats stats;         // age_s: as of the snapshot (the report's age plus its own)
 };
 
 struct Snapshot {
   bool finished = false;                // the run is over: silence is not staleness
   std::vector<VehicleStatus> vehicles;  // by id
   FleetStatus fleet;
-  std::vector<LinkStatus> links;        // by topic, then vehicle
+  std::vector<LinkStatus> links;        // by topic, then reader, then vehicle
 };
 
 class FleetMonitor {
@@ -62,7 +65,7 @@ class FleetMonitor {
     double tol_err_v_obs = 0.05;      // [m/s]
     double tol_dq_eps = 0.01;         // [-]
     double diverged_err_p = 50.0;     // [m]
-    LinkHealth::Config link;
+    double stale_after_s = 0.5;       // [s] a link (or its reader's reports) silent this long
   };
   FleetMonitor() : FleetMonitor(Config{}) {}
   explicit FleetMonitor(const Config& c) : cfg_(c) {}
@@ -71,8 +74,10 @@ class FleetMonitor {
   void expect_vehicle(int id);
   // A complete sample of a vehicle (steps in increasing order).
   void add(int id, const VehicleSample& s);
-  // The link of `topic` for `vehicle`, created on first use.
-  LinkHealth& link(const std::string& topic, int vehicle);
+  // What `reader` reported of its link `topic` for `vehicle`, received at `received_ns`
+  // (replaces its previous report, which it returns: default counts for a new link).
+  LinkStats report_link(const std::string& topic, const std::string& reader, int vehicle,
+                   const LinkStats& stats, long long received_ns);
 
   // `finished`: the run is over (links are then not stale).
   Snapshot snapshot(long long now_ns, bool finished = false) const;
@@ -95,7 +100,11 @@ class FleetMonitor {
 
   Config cfg_;
   std::map<int, Vehicle> vehicles_;
-  std::map<std::pair<std::string, int>, LinkHealth> links_;
+  struct Report {
+    LinkStats stats;
+    long long received_ns = 0;
+  };
+  std::map<std::tuple<std::string, std::string, int>, Report> links_;
 };
 
 }  // namespace quad

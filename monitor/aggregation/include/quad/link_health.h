@@ -1,6 +1,7 @@
-// Health of one link (a topic, for one vehicle) as the monitor sees it: sample rate, sample
+// Health of one link (a topic, for one vehicle) as its reader sees it: sample rate, sample
 // age, end-to-end latency (send stamp to arrival), losses counted from gaps in the step
-// numbers, and the DDS status events of its reader (deadline misses, liveliness changes).
+// numbers, and the DDS status events of the reader (deadline misses, liveliness changes).
+// Measured by the receiving services (quad/dds/link_meter.h) and reported to the monitor.
 // Pure: std only. Times are wall-clock nanoseconds (CLOCK_REALTIME, as the send stamps).
 #pragma once
 

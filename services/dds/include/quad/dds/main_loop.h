@@ -1,6 +1,7 @@
 // The main loop of a service: the service's step (drain the readers, act) runs as the node's
 // handler, on the DDS thread that delivers data, and every 50 ms from here; the loop ends when
-// the step says the process is done, or on SIGINT/SIGTERM.
+// the step says the process is done, or on SIGINT/SIGTERM. It also sends the process's link
+// reports (Node::report_links).
 #pragma once
 
 #include <chrono>
@@ -19,8 +20,10 @@ inline bool run_until_done(Node& node, const std::function<bool()>& step,
   bool done = false;
   while (!stop_requested()) {
     if ((done = node.dispatcher().run(true))) break;
+    node.report_links();
     node.wakeup().wait_for(tick);
   }
+  node.report_links(true);  // the final counts
   node.dispatcher().clear();
   if (auto e = node.dispatcher().error()) std::rethrow_exception(e);
   return done;

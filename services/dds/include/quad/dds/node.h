@@ -16,6 +16,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <fastdds/dds/core/LoanableSequence.hpp>
@@ -29,6 +30,8 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include "quad/dds/link_meter.h"
 
 namespace quad::dds {
 
@@ -101,6 +104,10 @@ class EndpointListener : public fdds::DataReaderListener, public fdds::DataWrite
         running_(running),
         events_(events) {}
   EndpointStatus status;
+  // Readers of stamped loop samples: their link, per vehicle (reported by Node::report_links).
+  LinkMeter meter;
+  std::atomic<bool> metered{false};
+  bool running() const { return running_->load(); }
   const std::string& topic() const { return topic_; }
 
   void on_data_available(fdds::DataReader*) override;
@@ -175,6 +182,17 @@ class Writer {
   int matched_seen_ = 0;
 };
 
+// Wall-clock time [ns] for send timestamps (CLOCK_REALTIME).
+long long now_ns();
+
+// A loop sample: keyed by vehicle, with a step and a send stamp in its header.
+template <typename Msg, typename = void>
+struct is_stamped : std::false_type {};
+template <typename Msg>
+struct is_stamped<Msg, std::void_t<decltype(std::declval<const Msg&>().vehicle_id()),
+                                   decltype(std::declval<const Msg&>().header().send_time_ns())>>
+    : std::true_type {};
+
 template <typename Msg>
 class Reader {
  public:
@@ -182,7 +200,7 @@ class Reader {
   Reader(fdds::DataReader* r, std::shared_ptr<EndpointListener> l) : r_(r), l_(std::move(l)) {}
   // Takes every sample there is, in one batch (Fast DDS's take_next_sample walks the history
   // each call, which turns quadratic when a reader has a backlog), and calls f on each valid
-  // one in order; returns how many.
+  // one in order; returns how many. Loop samples are metered first (link_meter.h).
   template <typename F>
   std::size_t take_each(F&& f) {
     std::size_t n = 0;
@@ -191,7 +209,13 @@ class Reader {
     while (r_->take(data, infos) == 0) {
       for (fdds::LoanableCollection::size_type i = 0; i < infos.length(); ++i) {
         if (!infos[i].valid_data) continue;
-        f(static_cast<const Msg&>(data[i]));
+        const Msg& m = static_cast<const Msg&>(data[i]);
+        if constexpr (is_stamped<Msg>::value) {
+          l_->meter.on_sample(m.vehicle_id(), static_cast<long>(m.header().step()),
+                              m.header().send_time_ns(), now_ns(), infos[i].instance_handle,
+                              infos[i].publication_handle);
+        }
+        f(m);
         ++n;
       }
       r_->return_loan(data, infos);
@@ -230,6 +254,10 @@ class Node {
   void set_running(bool on) { running_ = on; }
   // Real time: counts this process's machine stalls (stall_watch.h) for the status line.
   void watch_stalls(double threshold_s);
+  // Publishes what every reader of loop samples saw of its link, per vehicle (link_meter.h),
+  // on link_report for the monitor, if `period` passed since the last time (or `now`); does
+  // nothing in a process without such readers.
+  void report_links(bool now = false, std::chrono::milliseconds period = std::chrono::milliseconds(200));
   // Every endpoint created after this reports its status events to `sink`.
   void set_event_sink(EventSink sink) { events_ = std::move(sink); }
 
@@ -249,6 +277,7 @@ class Node {
                      double deadline_s = 0.0) {
     auto l = std::make_shared<EndpointListener>(topic, &wakeup_, &dispatcher_, &running_, &events_);
     listeners_.push_back(l);
+    l->metered = is_stamped<Msg>::value;
     fdds::DataReader* r = make_reader(topic_for<PubSubType>(topic), profile, l.get(), deadline_s);
     return Reader<Msg>(r, l);
   }
@@ -270,13 +299,11 @@ class Node {
   std::atomic<bool> running_{false};
   EventSink events_;
   std::shared_ptr<class StallWatch> stall_watch_;
+  std::shared_ptr<class LinkReporter> link_reporter_;
   std::vector<std::shared_ptr<EndpointListener>> listeners_;
   fdds::DomainParticipant* participant_ = nullptr;
   fdds::Publisher* publisher_ = nullptr;
   fdds::Subscriber* subscriber_ = nullptr;
 };
-
-// Wall-clock time [ns] for send timestamps (CLOCK_REALTIME).
-long long now_ns();
 
 }  // namespace quad::dds

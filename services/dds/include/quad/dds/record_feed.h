@@ -1,14 +1,19 @@
-// The lock-step recording feed of one loop topic: the samples a process writes on the topic,
-// collected per vehicle and sent to the monitor in batches on record_<topic>.
+// The recording feed of one loop topic: the samples a process writes on the topic, collected
+// per vehicle and sent to the monitor in batches on record_<topic>, in both time modes.
 //
-// Why: in lock-step the monitor is outside the loop, yet a sample it reads per topic per step
-// costs the loop a shared-memory push and a wake-up of the monitor's receive thread, on the
-// same two cores the loop runs on (10 deliveries a step instead of 6). Batched, it costs one
-// delivery per kRecordBatch steps per topic. In real time the monitor reads the loop topics
-// themselves (their timing is what it reports), and the feed is off.
+// Why: the monitor is outside the loop, yet a sample it reads per topic per step costs the
+// loop a shared-memory push and a wake-up of the monitor's receive thread, on the same two
+// cores the loop runs on (10 deliveries a step instead of 6 in lock-step; in real time with
+// 4 vehicles the monitor took a third of a core and, at normal priority beside the
+// SCHED_FIFO loop, starved: its dashboard answered in seconds). Batched, it costs one
+// delivery per kRecordBatch steps per topic. The link timing the monitor shows is measured
+// where it matters, by the loop's readers (link_meter.h, Node::report_links).
 //
-// A batch goes out when it holds kRecordBatch samples and at the vehicle's last step, so the
-// recording of a finished run is complete. Late readers get the writer's history (durable).
+// A batch goes out when it holds kRecordBatch samples, at the vehicle's last step, and at
+// finish(), so the recording is complete up to where the run ended. Lock-step: late readers
+// get the writer's history (durable), and the plant's flow control keeps the monitor within
+// it. Real time: never blocks the loop (KEEP_LAST: a monitor that lags loses the oldest
+// batches, which it counts as incomplete steps).
 #pragma once
 
 #include <chrono>
@@ -36,21 +41,18 @@ static_assert(kRecordWindow < 16 * kRecordBatch, "the recorder could fall out of
 template <typename Msg, typename Batch>
 class RecordFeed {
  public:
-  // Off (real time): add() does nothing.
-  RecordFeed() = default;
-  RecordFeed(Writer<Batch> w, long last_step) : w_(std::move(w)), on_(true), last_(last_step) {}
+  RecordFeed(Writer<Batch> w, long last_step, bool lockstep)
+      : w_(std::move(w)), last_(last_step), lockstep_(lockstep) {}
 
   template <typename PubSubType>
   static RecordFeed make(Node& node, const std::string& topic, const ServiceSetup& S,
                          const std::string& topic_class = "record") {
-    if (S.mode != Mode::Lockstep) return RecordFeed();
     return RecordFeed(node.writer<Batch, PubSubType>(topic, profile(S.mode, topic_class, true)),
-                      S.last_step);
+                      S.last_step, S.mode == Mode::Lockstep);
   }
 
   // Call with every sample written on the loop topic, once per step (not with repeats).
   void add(const Msg& m) {
-    if (!on_) return;
     Batch& b = pending_[m.vehicle_id()];
     b.vehicle_id(m.vehicle_id());
     b.samples().push_back(m);
@@ -58,18 +60,20 @@ class RecordFeed {
       flush(b);
   }
 
-  // End of a lock-step run that finished: waits until the monitors acknowledged every batch,
-  // so that none is lost when this writer goes away (warns after `timeout`).
-  void wait_delivered(bool finished, std::chrono::milliseconds timeout = std::chrono::seconds(30)) {
-    if (!on_ || !finished) return;
-    if (!w_.wait_for_acks(timeout))
+  // End of the run: sends what is pending (a run stopped early), then waits until the
+  // monitors acknowledged every batch, so that none is lost when this writer goes away (warns
+  // after 30 s in lock-step when `finished`, 2 s otherwise).
+  void finish(bool finished) {
+    for (auto& [id, b] : pending_)
+      if (!b.samples().empty()) flush(b);
+    const auto timeout = lockstep_ && finished ? std::chrono::seconds(30) : std::chrono::seconds(2);
+    if (w_.status().matched > 0 && !w_.wait_for_acks(timeout))
       spdlog::warn("recording feed: the monitor has not acknowledged every batch after {} s",
-                   timeout.count() / 1000);
+                   timeout.count());
   }
 
-  bool on() const { return on_; }
-  // Monitors reading the feed (0 when off).
-  int matched() const { return on_ ? w_.status().matched.load() : 0; }
+  // Monitors reading the feed.
+  int matched() const { return w_.status().matched.load(); }
 
  private:
   void flush(Batch& b) {
@@ -77,8 +81,8 @@ class RecordFeed {
     b.samples().clear();
   }
   Writer<Batch> w_;
-  bool on_ = false;
   long last_ = 0;
+  bool lockstep_ = true;
   std::map<unsigned, Batch> pending_;
 };
 

@@ -31,6 +31,9 @@ struct ServiceOptions {
   int rt_priority = 0;           // SCHED_FIFO priority of the whole process (0: normal)
   std::vector<std::string> expect;  // "TOPIC=N": wait for N matches on TOPIC before starting
   double match_timeout = 60.0;      // [s] for those matches (then fail)
+  std::string name;                 // process name ("observer-1"); default: the role
+  // The process name: --name, or `role` without one.
+  std::string name_or(const char* role) const { return name.empty() ? role : name; }
 };
 
 void add_service_options(CLI::App& app, ServiceOptions& o);

@@ -1,0 +1,57 @@
+// What a reader sees of its input link, per vehicle (quad/link_health.h): every sample it takes
+// (step gaps, send-to-take latency, rate, age) and its DDS status events, which name an
+// instance or a writer and are mapped to vehicles here (a deadline miss names the instance;
+// a liveliness loss names the writer, and counts on every vehicle that writer served last).
+// Fed by Reader::take_each and by the reader's listener, on DDS threads; read by the
+// process's link reports (Node::report_links). Thread-safe.
+#pragma once
+
+#include <map>
+#include <mutex>
+#include <utility>
+#include <vector>
+
+#include <fastdds/rtps/common/InstanceHandle.h>
+
+#include "quad/link_health.h"
+
+namespace quad::dds {
+
+class LinkMeter {
+ public:
+  using Handle = eprosima::fastrtps::rtps::InstanceHandle_t;
+
+  void on_sample(unsigned vehicle, long step, long long send_ns, long long recv_ns,
+                 const Handle& instance, const Handle& writer) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    links_[vehicle].on_sample(step, send_ns, recv_ns);
+    if (vehicle_of_.find(instance) == vehicle_of_.end()) vehicle_of_.emplace(instance, vehicle);
+    writer_of_[vehicle] = writer;
+  }
+  void on_deadline_missed(const Handle& instance, long count) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = vehicle_of_.find(instance);
+    if (it != vehicle_of_.end()) links_[it->second].on_deadline_missed(count);
+  }
+  void on_liveliness_lost(const Handle& writer, long count) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (auto& [vehicle, w] : writer_of_)
+      if (w == writer) links_[vehicle].on_liveliness_lost(count);
+  }
+  // Every vehicle's link so far, by vehicle id.
+  std::vector<std::pair<unsigned, LinkStats>> stats(long long now_ns) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::vector<std::pair<unsigned, LinkStats>> out;
+    out.reserve(links_.size());
+    for (const auto& [vehicle, l] : links_) out.emplace_back(vehicle, l.stats(now_ns));
+    return out;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::map<unsigned, LinkHealth> links_;
+  std::map<Handle, unsigned> vehicle_of_;  // instance -> vehicle
+  std::map<unsigned, Handle> writer_of_;   // vehicle -> the writer of its latest sample
+};
+
+}  // namespace quad::dds
