@@ -27,6 +27,8 @@ quad_unit_test(test_recording SOURCES unit/test_recording.cc LIBS quad_recording
 quad_unit_test(test_messages SOURCES unit/test_messages.cc LIBS quad_msgs)
 quad_unit_test(test_aggregation SOURCES unit/test_aggregation.cc LIBS quad_aggregation)
 quad_unit_test(test_terminal_view SOURCES unit/test_terminal_view.cc LIBS quad_views)
+quad_unit_test(test_record_flow SOURCES unit/test_record_flow.cc LIBS quad_dds)
+quad_unit_test(test_sample_assembler SOURCES unit/test_sample_assembler.cc LIBS quad_assembly)
 
 # The pure libraries include Eigen, std and each other only.
 string(REPLACE ";" "|" pure_dirs "${QUAD_PURE_DIRS}")

@@ -57,6 +57,7 @@ struct Vehicle {
   SampleAssembler assembler;
   std::unique_ptr<CsvWriter> csv;
   RunAccumulator stats;
+  long first_written = -1;
   long last_written = -1;
   long last_reported = -1;
   bool done = false;
@@ -128,8 +129,22 @@ int main(int argc, char** argv) {
         setpoint(node, S.mode, topics::kRecordAttitudeSetpoint, "record");
     Source<quad_msgs::Actuator, quad_msgs::ActuatorBatch, quad_msgs::ActuatorBatchPubSubType>
         actuator(node, S.mode, topics::kRecordActuator, "record_actuator");
+    // Lock-step flow control (record_flow.h): this monitor's progress per vehicle, keyed by a
+    // name unique to the process, so the plant waits for the slowest of several monitors.
     auto progress = node.writer<quad_msgs::RecorderProgress, quad_msgs::RecorderProgressPubSubType>(
         topics::kRecorderProgress, profile(S.mode, "config", true));
+    const std::string monitor_id = [&] {
+      char host[32] = {};
+      ::gethostname(host, sizeof host - 1);
+      return (opt.name_or("recorder") + "@" + host).substr(0, 48) + ":" + std::to_string(::getpid());
+    }();
+    const auto report_progress = [&](unsigned id, long step) {
+      quad_msgs::RecorderProgress p;
+      p.monitor(monitor_id);
+      p.vehicle_id(id);
+      p.step(step);
+      progress.write(p);
+    };
     Source<quad_msgs::Truth, quad_msgs::TruthBatch, quad_msgs::TruthBatchPubSubType> truth(
         node, S.mode, topics::kRecordTruth, "record");
 
@@ -159,6 +174,8 @@ int main(int argc, char** argv) {
       }
       spdlog::info("dashboard on http://{}:{}/", http_bind, http_port);
     }
+    if (lockstep)  // started, nothing recorded yet: the plant waits for this monitor from now on
+      for (const auto& [id, v] : vehicles) report_progress(id, -1);
     spdlog::info("recording {} vehicle(s) into {}", vehicles.size(), out_dir.string());
     std::size_t done = 0;
     bool started = false;
@@ -209,14 +226,12 @@ int main(int argc, char** argv) {
           v.csv->write(s);
           v.stats.add(s);
           live.add(static_cast<int>(id), s);
+          if (v.first_written < 0) v.first_written = s.step;
           v.last_written = s.step;
         }
         if (lockstep && (v.last_written - v.last_reported >= kRecordProgressEvery ||
                          (v.last_written >= S.last_step && v.last_reported < S.last_step))) {
-          quad_msgs::RecorderProgress p;
-          p.vehicle_id(id);
-          p.step(static_cast<unsigned long long>(v.last_written));
-          progress.write(p);
+          report_progress(id, v.last_written);
           v.last_reported = v.last_written;
         }
         if (!v.done && v.last_written >= S.last_step) {
@@ -237,6 +252,10 @@ int main(int argc, char** argv) {
       v.csv->close();
       summaries.push_back({static_cast<int>(id), v.stats.summary()});
       dropped += v.assembler.dropped();
+      if (v.assembler.skipped_at_start() > 0)
+        spdlog::info("vehicle {}: joined late: recording from step {} ({} older step(s) were no "
+                     "longer in every feed's history)", id, v.first_written,
+                     v.assembler.skipped_at_start());
       if (!v.done)
         spdlog::warn("vehicle {}: recorded up to step {} of {} ({})", id, v.last_written,
                      S.last_step, v.assembler.waiting_for());

@@ -26,6 +26,7 @@
 #include "quad/dds/codec.h"
 #include "quad/dds/main_loop.h"
 #include "quad/dds/record_feed.h"
+#include "quad/dds/record_flow.h"
 #include "quad/dds/startup.h"
 #include "quad/dds/topics.h"
 
@@ -44,7 +45,6 @@ struct Vehicle {
   long u_step = -1;
   bool done = false;
   std::array<long long, 64> sent_ns{};  // send time of the measurement of step k, at k % 64
-  long recorded = -1;                    // lock-step: last step the recorder has recorded
   std::uint64_t digest = 1469598103934665603ULL;  // FNV-1a over the states published
 };
 
@@ -102,9 +102,14 @@ int main(int argc, char** argv) {
         quad_msgs::TruthBatchPubSubType>(node, topics::kRecordTruth, S);
     // The monitors (they read the feed).
     const auto monitors = [&] { return truth_feed.matched(); };
-    // Lock-step flow control: a vehicle runs at most `kRecordWindow` steps ahead of what the
-    // recorder has recorded (while a recorder is matched), so the recorder, which is outside
-    // the loop, never falls behind the writers' history and loses a step.
+    // Lock-step flow control (record_flow.h): a vehicle runs at most `kRecordWindow` steps
+    // ahead of the slowest monitor recording it, so no monitor, which is outside the loop,
+    // falls behind the writers' history and loses a step.
+    RecordFlow flow(kRecordWindow, 3.0);
+    const auto t_flow = std::chrono::steady_clock::now();
+    const auto flow_now = [&] {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - t_flow).count();
+    };
     auto progress = node.reader<quad_msgs::RecorderProgress, quad_msgs::RecorderProgressPubSubType>(
         topics::kRecorderProgress, profile(S.mode, "config", false));
     long deferred = 0;  // times a vehicle waited for the recorder
@@ -175,15 +180,14 @@ int main(int argc, char** argv) {
         measurement.resend_to_new_readers();  // a reader that matched late gets the latest
         truth.resend_to_new_readers();  // a reader that matched late gets the latest
         take_commands(true);
+        const double now_s = flow_now();
         progress.take_each([&](const quad_msgs::RecorderProgress& p) {
-          auto it = vehicles.find(p.vehicle_id());
-          if (it != vehicles.end())
-            it->second.recorded = std::max(it->second.recorded, static_cast<long>(p.step()));
+          flow.report(p.monitor().to_string(), p.vehicle_id(), static_cast<long>(p.step()), now_s);
         });
-        const bool recorder_present = monitors() > 0;
+        const int matched_monitors = monitors();
         for (auto& [id, v] : vehicles) {
           if (v.done || !v.commanded) continue;
-          if (recorder_present && v.k - v.recorded > kRecordWindow) {
+          if (!flow.may_step(id, v.k, matched_monitors, now_s)) {
             ++deferred;
             continue;  // let it catch up
           }
@@ -197,6 +201,7 @@ int main(int argc, char** argv) {
           ++v.k;
           publish(id, v);
         }
+        for (const std::string& e : flow.take_events()) spdlog::warn("recording flow control: {}", e);
         return done == vehicles.size();
       });
     } else {

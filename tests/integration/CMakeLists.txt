@@ -19,4 +19,5 @@ quad_integration_test(test_dashboard_json 28 200)
 # with other tests for the 2 cores.
 quad_integration_test(test_dashboard_browser 29 300 RUN_SERIAL TRUE)
 quad_integration_test(test_monitor_independence 30 400)
-quad_integration_test(test_link_events 31 200)
+quad_integration_test(test_link_events 31 200 RUN_SERIAL TRUE)
+quad_integration_test(test_two_monitors 32 200)

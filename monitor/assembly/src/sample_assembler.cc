@@ -57,11 +57,24 @@ std::vector<VehicleSample> SampleAssembler::pop_complete() {
     auto first = parts_.begin();
     if (first->second.have == kAll) {
       out.push_back(first->second.s);
+      handed_out_ = true;
       next_ = first->first + 1;
       parts_.erase(first);
       continue;
     }
-    if (window_ <= 0) break;
+    if (window_ <= 0) {
+      // Lock-step: every step, in order, once the first one is out. Before it, a monitor that
+      // joined late starts where its feeds' histories overlap: the steps older than the first
+      // complete one lack a part that left some writer's history already, and never come.
+      if (handed_out_) break;
+      bool later_complete = false;
+      for (const auto& [step, p] : parts_) later_complete |= p.have == kAll;
+      if (!later_complete) break;
+      ++skipped_at_start_;
+      next_ = first->first + 1;
+      parts_.erase(first);
+      continue;
+    }
     // Real time: give the oldest up once a step `window` newer is complete.
     bool newer_complete = false;
     for (auto it = parts_.lower_bound(first->first + window_); it != parts_.end(); ++it)

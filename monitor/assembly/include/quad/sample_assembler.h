@@ -1,7 +1,9 @@
 // Joins one vehicle's four topic samples of a step (truth, estimate, setpoint, actuator) into
 // the VehicleSample that the reference runner produces directly, and hands them out in step
-// order. Lock-step: waits for every step (window 0). Real time: a step still incomplete when a
-// step `window` or more steps newer is complete is dropped and counted (lost samples).
+// order. Lock-step: waits for every step (window 0) from the first complete one (a monitor
+// that joined late starts where its feeds' histories overlap). Real time: a step still
+// incomplete when a step `window` or more steps newer is complete is dropped and counted (lost
+// samples).
 // Pure: Eigen and std only.
 #pragma once
 
@@ -26,6 +28,7 @@ class SampleAssembler {
   std::vector<VehicleSample> pop_complete();
 
   long dropped() const { return dropped_; }   // incomplete steps given up (real time)
+  long skipped_at_start() const { return skipped_at_start_; }  // lock-step, joined late
   long pending() const { return static_cast<long>(parts_.size()); }
   long next_step() const { return next_; }    // lock-step: the step it waits for
   // Which parts the oldest pending step lacks, e.g. "step 12 lacks estimate, actuator".
@@ -40,6 +43,8 @@ class SampleAssembler {
   long window_;
   long next_ = 0;        // no step below this is handed out again
   long dropped_ = 0;
+  long skipped_at_start_ = 0;
+  bool handed_out_ = false;
   std::map<long, Parts> parts_;
 };
 

@@ -1,0 +1,63 @@
+// The recorder's sample assembly (quad/sample_assembler.h): a step goes out once its four
+// parts are in, in step order; lock-step waits for every step, except that a monitor joining
+// late starts at the first complete step; real time gives a step up once a newer one is
+// complete `window` steps later.
+#include <gtest/gtest.h>
+
+#include "quad/sample_assembler.h"
+
+using quad::SampleAssembler;
+
+namespace {
+void add_parts(SampleAssembler& a, long step, bool truth, bool estimate, bool setpoint, bool actuator) {
+  if (truth) a.add_truth(step, 0.002 * static_cast<double>(step), {});
+  if (estimate) a.add_estimate(step, {});
+  if (setpoint) a.add_setpoint(step, {}, {});
+  if (actuator) a.add_actuator(step, {});
+}
+void add_all(SampleAssembler& a, long step) { add_parts(a, step, true, true, true, true); }
+}  // namespace
+
+TEST(SampleAssembler, AStepGoesOutOnceItsFourPartsAreIn) {
+  SampleAssembler a;
+  add_parts(a, 0, true, true, true, false);
+  EXPECT_TRUE(a.pop_complete().empty());
+  EXPECT_EQ(a.waiting_for(), "step 0 lacks actuator");
+  a.add_actuator(0, {});
+  ASSERT_EQ(a.pop_complete().size(), 1u);
+}
+
+TEST(SampleAssembler, LockStepWaitsForAMissingStepOnceRecordingStarted) {
+  SampleAssembler a;  // window 0
+  add_all(a, 0);
+  EXPECT_EQ(a.pop_complete().size(), 1u);
+  add_parts(a, 1, true, false, true, true);  // step 1 lacks its estimate
+  add_all(a, 2);
+  EXPECT_TRUE(a.pop_complete().empty());     // 2 is held back behind 1
+  a.add_estimate(1, {});
+  EXPECT_EQ(a.pop_complete().size(), 2u);    // 1, then 2
+}
+
+TEST(SampleAssembler, ALateMonitorStartsWhereItsFeedsOverlap) {
+  // Joined at step ~3 800: the estimate history begins at 3776, the truth history (the plant
+  // is a batch ahead) at 3808; steps 3776..3807 never complete, 3808 on do.
+  SampleAssembler a;
+  for (long k = 3776; k < 3808; ++k) add_parts(a, k, false, true, true, true);
+  EXPECT_TRUE(a.pop_complete().empty());  // nothing complete yet: wait
+  for (long k = 3808; k < 3840; ++k) add_all(a, k);
+  const auto out = a.pop_complete();
+  ASSERT_EQ(out.size(), 32u);
+  EXPECT_EQ(out.front().step, 3808);
+  EXPECT_EQ(a.skipped_at_start(), 32);
+  EXPECT_EQ(a.dropped(), 0);
+}
+
+TEST(SampleAssembler, RealTimeGivesUpAStepOnceOneAWindowNewerIsComplete) {
+  SampleAssembler a(10);
+  add_parts(a, 0, true, false, true, true);  // lost its estimate
+  for (long k = 1; k < 10; ++k) add_all(a, k);
+  EXPECT_TRUE(a.pop_complete().empty());     // 9 is not 10 newer
+  add_all(a, 10);
+  EXPECT_EQ(a.pop_complete().size(), 10u);   // 0 dropped; 1..10 out
+  EXPECT_EQ(a.dropped(), 1);
+}
