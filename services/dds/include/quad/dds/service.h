@@ -50,6 +50,12 @@ struct ServiceSetup {
   double match_timeout = 60.0;          // [s]
 };
 
+// Real time: the shortest machine stall that can make a loop topic miss its deadline. A
+// writer's samples are a control period apart, so a stall of (deadline - control period)
+// already opens a gap of a deadline (seen: a 14.9 ms stall, three deadlines of 16 ms missed
+// and no stall counted while the threshold was the deadline itself).
+inline double stall_threshold_s(const ServiceSetup& S) { return S.deadline_s - S.control_dt; }
+
 // Loads and validates everything the options name; throws ConfigError (or ScenarioError).
 ServiceSetup load_setup(const ServiceOptions& o);
 
