@@ -70,6 +70,7 @@ add_subdirectory(services/position_controller/process)
 add_subdirectory(services/attitude_controller/process)
 add_subdirectory(monitor/recorder)
 add_subdirectory(deploy/launcher)
+add_subdirectory(deploy/quadctl)
 
 enable_testing()
 add_subdirectory(tests)

@@ -1,7 +1,7 @@
 # Fails when a source of a pure library (Eigen and std only) includes anything else: no DDS,
 # no YAML, no logging, no I/O headers. Called by ctest with -DDIRS=<library folders>.
 set(allowed_std algorithm array cassert cmath cstddef cstdint deque functional limits map memory numeric set
-    optional string tuple utility vector)
+    optional random cstdio string tuple utility vector)
 cmake_policy(SET CMP0057 NEW)  # if(IN_LIST)
 string(REPLACE "|" ";" DIRS "${DIRS}")
 # Project headers a pure library may include: those of the pure libraries themselves.

@@ -1,6 +1,7 @@
 // quad_launch: the main job. Starts the processes of a scenario on this machine (recorder,
 // then per group of vehicles an observer, a position and an attitude controller, then the
-// plants), publishes every vehicle's mission, waits for the run to end, stops every child
+// plants), publishes every vehicle's mission and the faults in force (and takes quadctl's
+// fault commands: fault_service.h), waits for the run to end, stops every child
 // (also on Ctrl-C and when a child fails), and leaves the recording, the logs and the figures
 // in the output folder. Exit: 0 success, 1 a child failed or the run timed out, 2 bad
 // configuration, 130 interrupted.
@@ -17,6 +18,7 @@
 
 #include "QuadPubSubTypes.h"
 #include "children.h"
+#include "fault_service.h"
 #include "quad/dds/codec.h"
 #include "quad/dds/node.h"
 #include "quad/dds/service.h"
@@ -146,6 +148,8 @@ int main(int argc, char** argv) {
     for (const auto& v : scenario.vehicles)
       mission.write(to_mission(static_cast<unsigned>(v.id), v.trajectory, scenario.control_dt(m),
                                scenario.control_steps(m)));
+    // The faults in force, by durability too; quadctl changes them (fault_service.h).
+    FaultService faults(node, scenario, m);
 
     // The processes.
     std::vector<int> ids;
@@ -251,6 +255,7 @@ int main(int argc, char** argv) {
     bool failed = false, monitor_failed = false, plants_done_logged = false;
     double plants_done_at = -1.0;
     while (true) {
+      faults.poll();
       if (stop_requested()) {
         spdlog::warn("interrupted: stopping {} children", children.size());
         stop_all(children, std::chrono::milliseconds(5000));

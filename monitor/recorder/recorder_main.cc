@@ -6,7 +6,7 @@
 // Inputs:  record_truth, record_estimate, record_attitude_setpoint, record_actuator: the loop
 //          topics in batches (quad/dds/record_feed.h; it never reads a loop topic itself);
 //          link_report (what the loop's readers see of their links: link_meter.h);
-//          process_ready (who joined).
+//          process_ready (who joined); faults (the faults in force, into the event log).
 // Outputs: <out>/vehicle_<id>.csv, <out>/summary.json, <out>/events.jsonl (event_log.h);
 //          recorder_progress (lock-step flow control: the plant waits for it).
 #include <unistd.h>
@@ -19,6 +19,7 @@
 
 #include "QuadPubSubTypes.h"
 #include "quad/dds/codec.h"
+#include "quad/dds/fault_codec.h"
 #include "quad/dds/main_loop.h"
 #include "quad/dds/record_feed.h"
 #include "quad/dds/startup.h"
@@ -120,6 +121,8 @@ int main(int argc, char** argv) {
     auto joined = node.reader<quad_msgs::ProcessReady, quad_msgs::ProcessReadyPubSubType>(
         topics::kProcessReady, profile(S.mode, "config", false));
     Startup startup(node, Startup::Role::Announces, opt.name_or("recorder"));
+    auto fault_tables = node.reader<quad_msgs::FaultTable, quad_msgs::FaultTablePubSubType>(
+        topics::kFaults, profile(S.mode, "config", false));
     auto link_reports = node.reader<quad_msgs::LinkReport, quad_msgs::LinkReportPubSubType>(
         topics::kLinkReport, profile(S.mode, "config", false));
     Source<quad_msgs::Estimate, quad_msgs::EstimateBatch, quad_msgs::EstimateBatchPubSubType>
@@ -192,6 +195,11 @@ int main(int argc, char** argv) {
     const bool finished = run_until_done(node, [&] {
       joined.take_each([&](const quad_msgs::ProcessReady& r) {
         events.add(topics::kProcessReady, "process ready: " + r.name().to_string());
+      });
+      fault_tables.take_each([&](const quad_msgs::FaultTable& t) {
+        events.add(topics::kFaults, "faults in force (version " + std::to_string(t.version()) +
+                                        ", seed " + std::to_string(t.seed()) + "): " +
+                                        describe(from_msg(t)));
       });
       link_reports.take_each([&](const quad_msgs::LinkReport& r) {
         live.report_links(r, [&](const std::string& topic, const std::string& e) { events.add(topic, e); });

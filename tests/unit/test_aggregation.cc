@@ -47,7 +47,7 @@ TEST(SignalWindow, NonFiniteValuesAreCountedAndLeaveTheStatisticsAlone) {
   EXPECT_DOUBLE_EQ(w.rms(), 2.0);
 }
 
-TEST(LinkHealth, LossesComeFromStepGapsAndRepeatsAreOutOfOrder) {
+TEST(LinkHealth, LossesAreStepsThatNeverCameAndLateOrRepeatedOnesAreOutOfOrder) {
   LinkHealth l;
   long long t = 0;
   for (long step : {0, 1, 2, 5, 6, 6, 4}) {
@@ -56,7 +56,7 @@ TEST(LinkHealth, LossesComeFromStepGapsAndRepeatsAreOutOfOrder) {
   }
   const LinkStats s = l.stats(t);
   EXPECT_EQ(s.samples, 7);
-  EXPECT_EQ(s.lost, 2);          // 3 and 4 never came in order (4 came late)
+  EXPECT_EQ(s.lost, 1);          // 3 never came; 4 came, late (the gap 2 -> 5 counted both)
   EXPECT_EQ(s.out_of_order, 2);  // the second 6, and 4 after 6
 }
 

@@ -8,8 +8,19 @@ void LinkHealth::on_sample(long step, long long send_ns, long long recv_ns) {
   ++samples_;
   if (last_step_ >= 0 && step <= last_step_) {
     ++out_of_order_;
+    // A step of an earlier gap, arriving late (reordered): not lost after all.
+    auto it = std::find(missing_.begin(), missing_.end(), step);
+    if (it != missing_.end()) {
+      missing_.erase(it);
+      --lost_;
+    }
   } else {
-    if (last_step_ >= 0) lost_ += step - last_step_ - 1;
+    if (last_step_ >= 0) {
+      lost_ += step - last_step_ - 1;
+      for (long k = std::max(last_step_ + 1, step - static_cast<long>(kMissingKept)); k < step; ++k)
+        missing_.push_back(k);
+      while (missing_.size() > kMissingKept) missing_.pop_front();
+    }
     last_step_ = step;
   }
   last_recv_ns_ = std::max(last_recv_ns_, recv_ns);

@@ -133,7 +133,11 @@ void EndpointListener::on_offered_incompatible_qos(fdds::DataWriter*,
   spdlog::error("{}: a reader requests incompatible QoS (policy id {})", topic_, s.last_policy_id);
 }
 
-Node::Node(const NodeOptions& options) : options_(options) {
+Node::Node(const NodeOptions& options)
+    : options_(options),
+      // Fault rules name reading roles ("observer"): the name without its group ("-0").
+      faults_(std::make_shared<FaultGate>(options.name.substr(0, options.name.find('-')),
+                                          [this] { wakeup_.notify(); })) {
   // Fast DDS's own log goes to stderr at warning level; ours is spdlog.
   fdds::Log::SetVerbosity(fdds::Log::Warning);
   auto* factory = fdds::DomainParticipantFactory::get_instance();

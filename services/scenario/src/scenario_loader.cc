@@ -7,117 +7,16 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "field.h"
+#include "scenario_faults.h"
+
 namespace quad {
 namespace {
 
+using scenario_detail::Field;
+
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
-// A YAML node with the key path that led to it, for messages.
-class Field {
- public:
-  // `fallback_line` (0-based) is reported for nodes that have no position of their own (the
-  // maps that merging vehicle_defaults creates).
-  Field(const YAML::Node& node, std::string path, const std::string* origin, int fallback_line = -1)
-      : node_(node), path_(std::move(path)), origin_(origin), line_(fallback_line) {
-    if (node_ && node_.Mark().line >= 0) line_ = node_.Mark().line;
-  }
-
-  int line() const { return line_; }
-
-  [[noreturn]] void fail(const std::string& reason) const {
-    std::ostringstream msg;
-    msg << *origin_;
-    if (line_ >= 0) msg << ":" << line_ + 1;
-    msg << ": " << (path_.empty() ? "(top level)" : path_) << ": " << reason;
-    throw ScenarioError(msg.str());
-  }
-
-  bool has(const std::string& key) const { return node_.IsMap() && node_[key]; }
-
-  Field operator[](const std::string& key) const {
-    if (!has(key)) fail("missing required key '" + key + "'");
-    return child(key);
-  }
-
-  Field child(const std::string& key) const {
-    return Field(node_[key], path_.empty() ? key : path_ + "." + key, origin_, line_);
-  }
-
-  Field at(std::size_t i) const {
-    return Field(node_[i], path_ + "[" + std::to_string(i) + "]", origin_, line_);
-  }
-
-  std::size_t size() const { return node_.size(); }
-  const YAML::Node& node() const { return node_; }
-  const std::string& path() const { return path_; }
-
-  void require_map(const std::set<std::string>& allowed) const {
-    if (!node_.IsMap()) fail("must be a mapping");
-    for (const auto& kv : node_) {
-      const std::string key = kv.first.as<std::string>();
-      if (!allowed.count(key)) {
-        std::string list;
-        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        Field(kv.first, path_.empty() ? key : path_ + "." + key, origin_, line_)
-            .fail("unknown key (allowed: " + list + ")");
-      }
-    }
-  }
-
-  double number() const {
-    if (!node_.IsScalar()) fail("must be a number");
-    double x;
-    try {
-      x = node_.as<double>();
-    } catch (const YAML::Exception&) {
-      fail("must be a number, got '" + node_.Scalar() + "'");
-    }
-    if (!std::isfinite(x)) fail("must be a finite number");
-    return x;
-  }
-
-  double positive() const {
-    const double x = number();
-    if (!(x > 0.0)) fail("must be > 0");
-    return x;
-  }
-
-  std::string text() const {
-    if (!node_.IsScalar()) fail("must be a string");
-    return node_.Scalar();
-  }
-
-  int integer() const {
-    const double x = number();
-    if (x != std::floor(x) || x < 0 || x > 1e9) fail("must be a whole number >= 0");
-    return static_cast<int>(x);
-  }
-
-  Vec3 vec3() const {
-    if (!node_.IsSequence() || node_.size() != 3) fail("must be a list of 3 numbers");
-    return {at(0).number(), at(1).number(), at(2).number()};
-  }
-
-  // A gain: 3 numbers (the diagonal) or 3 rows of 3; must be symmetric positive definite.
-  Mat3 gain() const {
-    if (!node_.IsSequence() || node_.size() != 3)
-      fail("must be 3 numbers (a diagonal) or 3 rows of 3 numbers");
-    Mat3 m;
-    if (node_[0].IsSequence()) {
-      for (std::size_t r = 0; r < 3; ++r) m.row(static_cast<int>(r)) = at(r).vec3().transpose();
-    } else {
-      m = vec3().asDiagonal();
-    }
-    if (!is_symmetric_positive_definite(m)) fail("must be symmetric positive definite");
-    return m;
-  }
-
- private:
-  YAML::Node node_;
-  std::string path_;
-  const std::string* origin_;
-  int line_ = -1;
-};
 
 // Overlays `over` onto `base` without changing either: maps merge key by key, anything else is
 // replaced. The result shares the original nodes, so messages keep their line numbers.
@@ -291,8 +190,8 @@ Scenario parse_scenario(const std::string& text, const std::string& origin) {
   }
   const Field top(root, "", &origin);
   if (!root.IsMap()) top.fail("a scenario must be a mapping with keys dt, duration, vehicles");
-  top.require_map(
-      {"name", "dt", "duration", "gravity", "realtime", "vehicle_defaults", "vehicles"});
+  top.require_map({"name", "dt", "duration", "gravity", "realtime", "vehicle_defaults", "vehicles",
+                   "faults", "fault_seed"});
   Scenario s;
   s.name = top.has("name") ? top.child("name").text() : std::filesystem::path(origin).stem().string();
   s.dt = top["dt"].positive();
@@ -335,6 +234,12 @@ Scenario parse_scenario(const std::string& text, const std::string& origin) {
     if (!ids.insert(v.id).second) merged["id"].fail("duplicate vehicle id " + std::to_string(v.id));
     s.vehicles.push_back(v);
   }
+  if (top.has("fault_seed")) {
+    const long seed = top.child("fault_seed").integer();
+    if (seed < 0) top.child("fault_seed").fail("must be >= 0");
+    s.fault_seed = static_cast<std::uint64_t>(seed);
+  }
+  if (top.has("faults")) s.faults = scenario_detail::parse_faults(top.child("faults"), ids);
   return s;
 }
 

@@ -16,8 +16,9 @@ struct LinkStats {
   double rate_hz = 0.0;       // arrivals in the last window / window
   double age_s = -1.0;        // since the last arrival [s]; -1: none yet
   double latency_p50_us = 0.0, latency_p99_us = 0.0;  // over the last latency_window samples
-  long lost = 0;              // steps skipped (a gap of g steps counts g - 1)
-  long out_of_order = 0;      // a step not after the last one (replays, reordering)
+  long lost = 0;              // steps that never came (a gap of g steps counts g - 1, less
+                              // those of its steps that came late)
+  long out_of_order = 0;      // a step not after the last one (repeats, reordering)
   long deadline_missed = 0;
   long liveliness_lost = 0;   // alive -> not alive transitions of its writers
   bool stale = false;         // no sample for longer than the stale threshold
@@ -46,6 +47,8 @@ class LinkHealth {
   long long last_recv_ns_ = 0;
   std::deque<long long> arrivals_ns_;  // within the rate window
   std::deque<double> latencies_us_;    // the last latency_window
+  static constexpr std::size_t kMissingKept = 256;
+  std::deque<long> missing_;           // the latest steps of gaps (late arrivals are found here)
 };
 
 }  // namespace quad

@@ -3,6 +3,10 @@
 // paper's Section 5 (Table 1). Pure: Eigen and std only.
 #pragma once
 
+#include <cstdint>
+
+#include "quad/link_fault.h"
+
 #include <string>
 #include <vector>
 
@@ -41,6 +45,10 @@ struct Scenario {
   double duration = 40;   // [s], > 0
   RealtimeConfig realtime;
   std::vector<VehicleConfig> vehicles;
+  // Faults injected from the start (quad/link_fault.h; real time only for loss), and their
+  // seed: the same seed gives the same faults.
+  std::vector<FaultRule> faults;
+  std::uint64_t fault_seed = 1;
 
   // Number of steps after t = 0; samples are recorded at k = 0 .. steps().
   long steps() const;

@@ -19,9 +19,10 @@ inline bool run_until_done(Node& node, const std::function<bool()>& step,
   node.dispatcher().set(step);
   bool done = false;
   while (!stop_requested()) {
+    node.faults().clear_due();  // the readers note again what they hold (fault_gate.h)
     if ((done = node.dispatcher().run(true))) break;
     node.report_links();
-    node.wakeup().wait_for(tick);
+    node.wakeup().wait_for(node.faults().wait(tick));
   }
   node.report_links(true);  // the final counts
   node.dispatcher().clear();

@@ -31,6 +31,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include "quad/dds/fault_gate.h"
 #include "quad/dds/link_meter.h"
 
 namespace quad::dds {
@@ -142,6 +143,24 @@ struct NodeOptions {
   std::string name;                   // participant name (shown in discovery tools)
 };
 
+// Wall-clock time [ns] for send timestamps (CLOCK_REALTIME).
+long long now_ns();
+
+// A loop sample: keyed by vehicle, with a step and a send stamp in its header.
+template <typename Msg, typename = void>
+struct is_stamped : std::false_type {};
+// A sample keyed by vehicle.
+template <typename Msg, typename = void>
+struct has_vehicle_id : std::false_type {};
+template <typename Msg>
+struct has_vehicle_id<Msg, std::void_t<decltype(std::declval<const Msg&>().vehicle_id())>>
+    : std::true_type {};
+
+template <typename Msg>
+struct is_stamped<Msg, std::void_t<decltype(std::declval<const Msg&>().vehicle_id()),
+                                   decltype(std::declval<const Msg&>().header().send_time_ns())>>
+    : std::true_type {};
+
 // A writer that remembers its latest sample per vehicle, so that it can send it again to a
 // reader that matches late (in lock-step the loop waits for that reader; receivers drop a
 // sample of a step they already have).
@@ -154,8 +173,10 @@ class Writer {
   // acknowledging for longer than the profile's max_blocking_time): never a silent loss.
   void write(const Msg& m) {
     // Readers matched at the first write get it: only later ones need a resend.
-    if (latest_.empty()) matched_seen_ = l_->status.matched;
-    latest_[m.vehicle_id()] = m;
+    if constexpr (has_vehicle_id<Msg>::value) {
+      if (latest_.empty()) matched_seen_ = l_->status.matched;
+      latest_[m.vehicle_id()] = m;
+    }
     if (!w_->write(const_cast<Msg*>(&m)))
       throw DdsError("cannot write on '" + w_->get_topic()->get_name() +
                      "' (a reliable reader stopped acknowledging?)");
@@ -182,25 +203,17 @@ class Writer {
   int matched_seen_ = 0;
 };
 
-// Wall-clock time [ns] for send timestamps (CLOCK_REALTIME).
-long long now_ns();
-
-// A loop sample: keyed by vehicle, with a step and a send stamp in its header.
-template <typename Msg, typename = void>
-struct is_stamped : std::false_type {};
-template <typename Msg>
-struct is_stamped<Msg, std::void_t<decltype(std::declval<const Msg&>().vehicle_id()),
-                                   decltype(std::declval<const Msg&>().header().send_time_ns())>>
-    : std::true_type {};
-
 template <typename Msg>
 class Reader {
  public:
   Reader() = default;
-  Reader(fdds::DataReader* r, std::shared_ptr<EndpointListener> l) : r_(r), l_(std::move(l)) {}
+  Reader(fdds::DataReader* r, std::shared_ptr<EndpointListener> l, FaultGate* faults = nullptr)
+      : r_(r), l_(std::move(l)), faults_(faults), held_(std::make_shared<Held>()) {}
   // Takes every sample there is, in one batch (Fast DDS's take_next_sample walks the history
   // each call, which turns quadratic when a reader has a backlog), and calls f on each valid
-  // one in order; returns how many. Loop samples are metered first (link_meter.h).
+  // one in order; returns how many. Loop samples first pass the process's fault injection
+  // (fault_gate.h: dropped, or held until their time, then released by a later call, in
+  // time order) and are metered as the service gets them (link_meter.h).
   template <typename F>
   std::size_t take_each(F&& f) {
     std::size_t n = 0;
@@ -211,14 +224,34 @@ class Reader {
         if (!infos[i].valid_data) continue;
         const Msg& m = static_cast<const Msg&>(data[i]);
         if constexpr (is_stamped<Msg>::value) {
-          l_->meter.on_sample(m.vehicle_id(), static_cast<long>(m.header().step()),
-                              m.header().send_time_ns(), now_ns(), infos[i].instance_handle,
-                              infos[i].publication_handle);
+          if (faults_ && faults_->active()) {
+            const FaultDecision d = faults_->decide(l_->topic(), static_cast<int>(m.vehicle_id()));
+            if (d.drop) continue;
+            if (d.delay_s > 0.0) {
+              held_->emplace(FaultGate::steady_ns() + static_cast<long long>(d.delay_s * 1e9),
+                             HeldSample{m, infos[i].instance_handle, infos[i].publication_handle});
+              continue;
+            }
+          }
+          deliver(m, infos[i].instance_handle, infos[i].publication_handle, f);
+        } else {
+          f(m);
         }
-        f(m);
         ++n;
       }
       r_->return_loan(data, infos);
+    }
+    if constexpr (is_stamped<Msg>::value) {
+      if (!held_->empty()) {
+        const long long now = FaultGate::steady_ns();
+        while (!held_->empty() && held_->begin()->first <= now) {
+          const HeldSample h = held_->begin()->second;
+          held_->erase(held_->begin());
+          deliver(h.m, h.instance, h.writer, f);
+          ++n;
+        }
+        if (!held_->empty() && faults_) faults_->note_due(held_->begin()->first);
+      }
     }
     return n;
   }
@@ -226,8 +259,22 @@ class Reader {
   fdds::DataReader* raw() const { return r_; }
 
  private:
+  struct HeldSample {
+    Msg m;
+    LinkMeter::Handle instance, writer;
+  };
+  using Held = std::multimap<long long, HeldSample>;  // release time (steady ns) -> sample
+  template <typename F>
+  void deliver(const Msg& m, const LinkMeter::Handle& instance, const LinkMeter::Handle& writer,
+               F& f) {
+    l_->meter.on_sample(m.vehicle_id(), static_cast<long>(m.header().step()),
+                        m.header().send_time_ns(), now_ns(), instance, writer);
+    f(m);
+  }
   fdds::DataReader* r_ = nullptr;
   std::shared_ptr<EndpointListener> l_;
+  FaultGate* faults_ = nullptr;
+  std::shared_ptr<Held> held_;
 };
 
 class Node {
@@ -258,6 +305,9 @@ class Node {
   // on link_report for the monitor, if `period` passed since the last time (or `now`); does
   // nothing in a process without such readers.
   void report_links(bool now = false, std::chrono::milliseconds period = std::chrono::milliseconds(200));
+  // The fault injection on this process's inputs (fault_gate.h), following the launcher's
+  // `faults` table once a reader of loop samples exists.
+  FaultGate& faults() { return *faults_; }
   // Every endpoint created after this reports its status events to `sink`.
   void set_event_sink(EventSink sink) { events_ = std::move(sink); }
 
@@ -279,6 +329,10 @@ class Node {
     listeners_.push_back(l);
     l->metered = is_stamped<Msg>::value;
     fdds::DataReader* r = make_reader(topic_for<PubSubType>(topic), profile, l.get(), deadline_s);
+    if constexpr (is_stamped<Msg>::value) {
+      follow_faults();
+      return Reader<Msg>(r, l, faults_.get());
+    }
     return Reader<Msg>(r, l);
   }
 
@@ -300,6 +354,10 @@ class Node {
   EventSink events_;
   std::shared_ptr<class StallWatch> stall_watch_;
   std::shared_ptr<class LinkReporter> link_reporter_;
+  void follow_faults();  // fault_follow.cc
+  std::shared_ptr<FaultGate> faults_;
+  std::shared_ptr<fdds::DataReaderListener> faults_listener_;
+  fdds::DataReader* faults_reader_ = nullptr;
   std::vector<std::shared_ptr<EndpointListener>> listeners_;
   fdds::DomainParticipant* participant_ = nullptr;
   fdds::Publisher* publisher_ = nullptr;

@@ -16,6 +16,8 @@ inline constexpr const char* kRecordAttitudeSetpoint = "record_attitude_setpoint
 inline constexpr const char* kRecordActuator = "record_actuator";          // attitude -> monitor
 inline constexpr const char* kProcessReady = "process_ready";        // every process -> plants (start-up)
 inline constexpr const char* kLinkReport = "link_report";            // every reading process -> monitor
+inline constexpr const char* kFaults = "faults";                      // launcher -> every process
+inline constexpr const char* kFaultCommand = "fault_command";         // quadctl -> launcher
 inline constexpr const char* kRecorderProgress = "recorder_progress"; // recorder -> plant (lock-step)
 
 }  // namespace quad::dds::topics

@@ -1,0 +1,1 @@
+quad_process(quadctl SOURCES quadctl_main.cc)

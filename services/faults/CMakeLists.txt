@@ -1,0 +1,1 @@
+quad_pure_library(quad_faults SOURCES src/link_fault.cc)

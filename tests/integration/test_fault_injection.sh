@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# Fault injection at the readers (quad/link_fault.h, fault_gate.h), set from the scenario and
+# changed in flight with quadctl:
+# (a) lock-step, 1 ms added to every actuator -> plant sample (scenario `faults:`): the same
+#     plant state digest as without (lock-step waits; a delay changes only the wall time), and
+#     the run is slower by about 1 ms a step;
+# (b) lock-step with loss in the scenario is refused before anything starts (exit 2, naming
+#     the fault): a lock-step loop would wait forever for the lost sample;
+# (c) real time, 4 vehicles: `quadctl fault set --topic measurement --reader observer
+#     --vehicle 2 --delay 20ms --jitter 5ms --loss 0.1` shows in the monitor within seconds
+#     (that link's latency p50 between 20 and 25 ms and losses counted; the other vehicles'
+#     same link untouched), is logged in events.jsonl, and `quadctl fault clear` ends it.
+source "$(dirname "$0")/lib.sh" "$@"
+digest() { grep -o 'state digest [0-9a-f]*' "$1/logs/plant-0.log" | awk '{print $3}'; }
+secs() { grep -o 'finished [0-9]* steps in [0-9.]* s' "$1/logs/plant-0.log" | awk '{print $5}'; }
+shortened "$src/deploy/scenarios/paper.yaml" 2.0 "$work/paper2.yaml"
+{ cat "$work/paper2.yaml"; printf 'faults:\n  - {topic: actuator, reader: plant, delay: 0.001}\n'; } > "$work/delayed.yaml"
+{ cat "$work/paper2.yaml"; printf 'faults:\n  - {topic: measurement, loss: 0.1}\n'; } > "$work/lossy.yaml"
+"$bin/quad_launch" -s "$work/paper2.yaml" -o "$work/clean" -D "$domain" --no-figures --timeout 60 \
+  > "$work/clean.log" 2>&1 || fail "fault-free run failed"
+"$bin/quad_launch" -s "$work/delayed.yaml" -o "$work/delayed" -D "$domain" --no-figures --timeout 60 \
+  > "$work/delayed.log" 2>&1 || fail "delayed run failed ($(tail -n 2 "$work/delayed.log"))"
+[ -n "$(digest "$work/clean")" ] && [ "$(digest "$work/clean")" = "$(digest "$work/delayed")" ] ||
+  fail "(a) a delay changed the lock-step numbers: digest $(digest "$work/delayed") != $(digest "$work/clean")"
+python3 -c "import sys; c, d = float(sys.argv[1]), float(sys.argv[2]); sys.exit(0 if d - c > 1.5 else 1)" \
+  "$(secs "$work/clean")" "$(secs "$work/delayed")" ||
+  fail "(a) 2000 steps with 1 ms added each took $(secs "$work/delayed") s, fault-free $(secs "$work/clean") s"
+grep -q "faults (version 1, seed 1): actuator -> plant, every vehicle: delay 1 ms" "$work/delayed/logs/plant-0.log" ||
+  fail "(a) the plant did not log the fault in force"
+echo "(a) ok: same digest, $(secs "$work/clean") s -> $(secs "$work/delayed") s"
+set +e
+"$bin/quad_launch" -s "$work/lossy.yaml" -o "$work/lossy" -D "$domain" --no-figures --timeout 60 > "$work/lossy.log" 2>&1
+rc=$?
+set -e
+[ $rc = 2 ] || fail "(b) lock-step with loss: exit $rc, expected 2"
+grep -q "faults\[0\].*loss needs real time" "$work/lossy.log" || fail "(b) no clear message: $(tail -n 2 "$work/lossy.log")"
+[ ! -e "$work/lossy/logs/plant-0.log" ] || fail "(b) processes were started"
+echo "(b) ok: $(grep -o 'scenario faults.*' "$work/lossy.log" | head -n 1)"
+port=$((18000 + domain))
+start_fleet4_dashboard 20 "$port"
+sleep 2
+fleet() { python3 -c "import json, sys, urllib.request; print(urllib.request.urlopen('http://127.0.0.1:%s/api/fleet' % sys.argv[1], timeout=5).read().decode())" "$port"; }
+fleet > "$work/before.json"
+"$bin/quadctl" -D "$domain" fault set --topic measurement --reader observer --vehicle 2 \
+  --delay 20ms --jitter 5ms --loss 0.1 > "$work/set.txt" || fail "(c) quadctl fault set failed"
+grep -q "measurement -> observer, vehicle 2: delay 20 ms + uniform jitter 5 ms, loss 10 %" "$work/set.txt" ||
+  fail "(c) quadctl printed: $(cat "$work/set.txt")"
+sleep 2.5  # the latency window (512 samples at 500 Hz) turns over in ~1 s
+fleet > "$work/during.json"
+"$bin/quadctl" -D "$domain" fault clear > "$work/clear.txt" || fail "(c) quadctl fault clear failed"
+grep -q "faults in force (version 3, seed 1): none" "$work/clear.txt" || fail "(c) clear printed: $(cat "$work/clear.txt")"
+sleep 2.5
+fleet > "$work/after.json"
+python3 - "$work/before.json" "$work/during.json" "$work/after.json" <<'PY' || fail "(c) the injected fault does not show in the monitor as set"
+import json, sys
+before, during, after = (json.load(open(f)) for f in sys.argv[1:4])
+def link(j, v):
+    return next(l for l in j["links"] if l["topic"] == "measurement" and l["reader"] == "observer-0" and l["vehicle"] == v)
+b2, d2, d0, a2 = link(before, 2), link(during, 2), link(during, 0), link(after, 2)
+# 20 ms + uniform [0, 5] ms on top of the ~0.2 ms the hop takes: p50 ~22.7 ms, p99 ~25.2 ms.
+assert 20000 < d2["latency_p50_us"] < 25500 and d2["latency_p99_us"] < 27000, d2
+# 10 % of the samples sent between the two reads lost (steps that never came; those the
+# jitter reorders count as out of order instead): n = delivered + lost, ~1 500; sd of the
+# rate ~0.8 %, so [5 %, 15 %] is 6 sd wide.
+lost = d2["lost"] - b2["lost"]
+n = d2["samples"] - b2["samples"] + lost
+assert n > 500 and 0.05 < lost / n < 0.15 and d2["out_of_order"] > 10, (lost, n, d2)
+assert d0["latency_p50_us"] < 5000, d0
+assert a2["latency_p50_us"] < 5000, a2
+print("(c) ok: vehicle 2 latency p50 %.1f ms p99 %.1f ms, %d of %d lost, %d out of order; vehicle 0 p50 %.2f ms; after clear %.2f ms"
+      % (d2["latency_p50_us"] / 1e3, d2["latency_p99_us"] / 1e3, lost, n, d2["out_of_order"],
+         d0["latency_p50_us"] / 1e3, a2["latency_p50_us"] / 1e3))
+PY
+grep -q "measurement -> observer, vehicle 2: delay 20 ms" "$work/rt/events.jsonl" || fail "(c) events.jsonl has no fault"
+kill -INT $launcher; wait $launcher || true
+pass "faults from the scenario and from quadctl: lock-step numbers unchanged by delay, loss refused there, live faults in the monitor"
