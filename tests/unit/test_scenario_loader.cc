@@ -172,6 +172,20 @@ std::vector<BadCase> bad_cases() {
        replace(g, "    trajectory:", "    limits: {thrust_min: 5, thrust_max: 4}\n    trajectory:"),
        R"(^bad\.yaml:20: vehicles\[0\]\.limits: thrust_max must be greater than thrust_min$)"},
       {"not a mapping", "- 1\n- 2\n", R"(^bad\.yaml:1: \(top level\): a scenario must be a mapping.*$)"},
+      {"fault on an unknown topic", g + "faults:\n  - {topic: truth, delay: 0.01}\n",
+       R"(^bad\.yaml:23: faults\[0\]\.topic: 'truth' is not a loop topic with readers .*$)"},
+      {"fault at a process that does not read the topic",
+       g + "faults:\n  - {topic: estimate, reader: plant, delay: 0.01}\n",
+       R"(^bad\.yaml:23: faults\[0\]\.reader: 'plant' does not read estimate$)"},
+      {"fault on an unknown vehicle", g + "faults:\n  - {topic: actuator, vehicle: 7, delay: 0.01}\n",
+       R"(^bad\.yaml:23: faults\[0\]\.vehicle: no vehicle 7 in the scenario$)"},
+      {"loss beyond 1", g + "faults:\n  - {topic: actuator, loss: 1.5}\n",
+       R"(^bad\.yaml:23: faults\[0\]: loss must be in \[0, 1\]$)"},
+      {"burst that never ends", g + "faults:\n  - {topic: actuator, burst: {enter: 0.1, exit: 0}}\n",
+       R"(^bad\.yaml:23: faults\[0\]: burst_exit must be > 0 .*$)"},
+      {"two faults on one link",
+       g + "faults:\n  - {topic: actuator, delay: 0.01}\n  - {topic: actuator, delay: 0.02}\n",
+       R"(^bad\.yaml:24: faults\[1\]: a second fault on the same link .*$)"},
   };
 }
 
@@ -189,6 +203,23 @@ INSTANTIATE_TEST_SUITE_P(Kinds, BadScenario, ::testing::ValuesIn(bad_cases()),
                            for (char& c : n) if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                            return n;
                          });
+
+TEST(ScenarioLoader, FaultsAndTheirSeedLoad) {
+  const Scenario s = parse_scenario(
+      std::string(kGood) + "fault_seed: 7\nfaults:\n"
+                           "  - {topic: measurement, reader: observer, vehicle: 3, delay: 0.02,\n"
+                           "     jitter: 0.005, jitter_distribution: normal}\n"
+                           "  - {topic: actuator, burst: {enter: 0.01, exit: 0.25}}\n",
+      "faults.yaml");
+  EXPECT_EQ(s.fault_seed, 7u);
+  ASSERT_EQ(s.faults.size(), 2u);
+  EXPECT_EQ(s.faults[0].reader, "observer");
+  EXPECT_EQ(s.faults[0].vehicle, 3);
+  EXPECT_DOUBLE_EQ(s.faults[0].fault.jitter_s, 0.005);
+  EXPECT_EQ(s.faults[0].fault.jitter, LinkFault::Jitter::Normal);
+  EXPECT_EQ(s.faults[1].vehicle, -1);  // every vehicle
+  EXPECT_NEAR(s.faults[1].fault.mean_loss(), 0.01 / 0.26, 1e-12);
+}
 
 TEST(ScenarioLoader, MissingFileNamesThePath) {
   try {
