@@ -44,6 +44,10 @@ class LiveView {
     std::lock_guard<std::mutex> lock(mutex_);
     monitor_.add(id, s);
   }
+  void set_failsafe(int id, const std::string& phase, long entries) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    monitor_.set_failsafe(id, phase, entries);
+  }
   Snapshot snapshot() const {
     std::lock_guard<std::mutex> lock(mutex_);
     return monitor_.snapshot(dds::now_ns(), finished_);

@@ -6,12 +6,14 @@
 // Inputs:  record_truth, record_estimate, record_attitude_setpoint, record_actuator: the loop
 //          topics in batches (quad/dds/record_feed.h; it never reads a loop topic itself);
 //          link_report (what the loop's readers see of their links: link_meter.h);
-//          process_ready (who joined); faults (the faults in force, into the event log).
+//          process_ready (who joined); faults (the faults in force, into the event log);
+//          plant_status (the failsafe's phases: event log and live views).
 // Outputs: <out>/vehicle_<id>.csv, <out>/summary.json, <out>/events.jsonl (event_log.h);
 //          recorder_progress (lock-step flow control: the plant waits for it).
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <map>
 #include <memory>
 
@@ -123,6 +125,8 @@ int main(int argc, char** argv) {
     Startup startup(node, Startup::Role::Announces, opt.name_or("recorder"));
     auto fault_tables = node.reader<quad_msgs::FaultTable, quad_msgs::FaultTablePubSubType>(
         topics::kFaults, profile(S.mode, "config", false));
+    auto plant_status = node.reader<quad_msgs::PlantStatus, quad_msgs::PlantStatusPubSubType>(
+        topics::kPlantStatus, profile(S.mode, "config", false));
     auto link_reports = node.reader<quad_msgs::LinkReport, quad_msgs::LinkReportPubSubType>(
         topics::kLinkReport, profile(S.mode, "config", false));
     Source<quad_msgs::Estimate, quad_msgs::EstimateBatch, quad_msgs::EstimateBatchPubSubType>
@@ -200,6 +204,16 @@ int main(int argc, char** argv) {
         events.add(topics::kFaults, "faults in force (version " + std::to_string(t.version()) +
                                         ", seed " + std::to_string(t.seed()) + "): " +
                                         describe(from_msg(t)));
+      });
+      plant_status.take_each([&](const quad_msgs::PlantStatus& p) {
+        static const char* phases[] = {"off", "level", "descend"};
+        const std::string phase = p.failsafe() < 3 ? phases[p.failsafe()] : "?";
+        live.set_failsafe(static_cast<int>(p.vehicle_id()), phase, static_cast<long>(p.failsafe_entries()));
+        char age[32];
+        std::snprintf(age, sizeof age, "%.3f", p.command_age_s());
+        events.add(topics::kPlantStatus, "vehicle " + std::to_string(p.vehicle_id()) + ": failsafe " +
+                                             phase + " (last actuator command " + age + " s old; " +
+                                             std::to_string(p.failsafe_entries()) + " so far)");
       });
       link_reports.take_each([&](const quad_msgs::LinkReport& r) {
         live.report_links(r, [&](const std::string& topic, const std::string& e) { events.add(topic, e); });

@@ -1,12 +1,15 @@
 // quad_plant: the rigid-body plant, eqs. (1)-(2), as a DDS process, for a set of vehicles.
 //
 // Inputs:  actuator (T, tau of step k; EXCLUSIVE ownership: the strongest live writer wins).
-// Outputs: measurement (p, Q, w: never v) and truth (p, v, Q, w) of step k; in lock-step
-//          record_truth (truth in batches, for the monitor: record_feed.h); link_report.
+// Outputs: measurement (p, Q, w: never v) and truth (p, v, Q, w) of step k; record_truth
+//          (truth in batches, for the monitor: record_feed.h); link_report; plant_status
+//          (the failsafe's phase changes).
 // Lock-step: publishes step k, integrates to k+1 once actuator_k is in (vehicle_loop.h,
 // steps 1 and 6). Real time: integrates every realtime.physics_dt on the wall clock with the
 // last command held, publishes every realtime.control_dt; a vehicle stays at its initial state
-// until its first command arrives.
+// until its first command arrives. A command older than realtime.failsafe.timeout hands the
+// vehicle to the failsafe (quad/failsafe.h: level at hover, then a slow descent) until a fresh
+// one arrives.
 // Start: waits until its endpoints have matched (--expect) and the other processes are ready
 // (--expect-ready, startup.h), so that every sample of step 0 on reaches its readers at once.
 #include <algorithm>
@@ -27,6 +30,7 @@
 #include "quad/dds/main_loop.h"
 #include "quad/dds/record_feed.h"
 #include "quad/dds/record_flow.h"
+#include "quad/failsafe.h"
 #include "quad/dds/startup.h"
 #include "quad/dds/topics.h"
 
@@ -46,6 +50,11 @@ struct Vehicle {
   bool done = false;
   std::array<long long, 64> sent_ns{};  // send time of the measurement of step k, at k % 64
   std::uint64_t digest = 1469598103934665603ULL;  // FNV-1a over the states published
+  // Real time: the failsafe (quad/failsafe.h) on stale commands.
+  std::chrono::steady_clock::time_point last_command{};
+  FailsafePhase failsafe = FailsafePhase::Off;
+  std::chrono::steady_clock::time_point failsafe_since{};
+  long failsafe_entries = 0;
 };
 
 // Folds a state's numbers, bit for bit, into an FNV-1a digest: two lock-step runs flew the
@@ -113,6 +122,10 @@ int main(int argc, char** argv) {
     auto progress = node.reader<quad_msgs::RecorderProgress, quad_msgs::RecorderProgressPubSubType>(
         topics::kRecorderProgress, profile(S.mode, "config", false));
     long deferred = 0;  // times a vehicle waited for the recorder
+    // Real time: the failsafe's phase changes, for the monitor.
+    auto plant_status = node.writer<quad_msgs::PlantStatus, quad_msgs::PlantStatusPubSubType>(
+        topics::kPlantStatus, profile(S.mode, "config", true));
+    const FailsafeConfig& fs = S.scenario.realtime.failsafe;
 
     std::map<unsigned, Vehicle> vehicles;
     for (const auto& v : S.vehicles)
@@ -169,6 +182,7 @@ int main(int argc, char** argv) {
         }
         v.u_step = k;
         v.commanded = true;
+        v.last_command = std::chrono::steady_clock::now();
       });
     };
 
@@ -248,8 +262,34 @@ int main(int argc, char** argv) {
             }
             node.wakeup().wait_for(std::chrono::duration_cast<std::chrono::microseconds>(next - now));
           }
-          for (auto& [id, v] : vehicles)
-            if (v.commanded) v.x = v.body.step(v.x, v.u, h);
+          const auto now = std::chrono::steady_clock::now();
+          for (auto& [id, v] : vehicles) {
+            if (!v.commanded) continue;
+            const double age = std::chrono::duration<double>(now - v.last_command).count();
+            const FailsafePhase p = failsafe_phase(fs, age);
+            if (p != v.failsafe) {
+              if (v.failsafe == FailsafePhase::Off) {
+                ++v.failsafe_entries;
+                v.failsafe_since = now;
+                spdlog::warn("vehicle {}: failsafe: {} (no fresh actuator command for {:.3f} s)",
+                             id, to_string(p), age);
+              } else if (p == FailsafePhase::Off) {
+                spdlog::warn("vehicle {}: failsafe left after {:.3f} s: fresh commands again", id,
+                             std::chrono::duration<double>(now - v.failsafe_since).count());
+              } else {
+                spdlog::warn("vehicle {}: failsafe: {}", id, to_string(p));
+              }
+              v.failsafe = p;
+              quad_msgs::PlantStatus st;
+              st.vehicle_id(id);
+              st.send_time_ns(now_ns());
+              st.failsafe(static_cast<unsigned>(p));
+              st.failsafe_entries(v.failsafe_entries);
+              st.command_age_s(age);
+              plant_status.write(st);
+            }
+            v.x = v.body.step(v.x, p == FailsafePhase::Off ? v.u : failsafe_command(fs, v.body.params(), v.x, p), h);
+          }
         }
         for (auto& [id, v] : vehicles) {
           v.k = k;
@@ -280,8 +320,10 @@ int main(int argc, char** argv) {
       steps = std::min(steps, v.k);
       for (int i = 0; i < 8; ++i) digest = (digest ^ ((v.digest >> (8 * i)) & 0xff)) * 1099511628211ULL;
     }
-    spdlog::info("state digest {:016x} (FNV-1a of every state published); rejected_commands={}",
-                 digest, rejected);
+    long failsafes = 0;
+    for (const auto& [id, v] : vehicles) failsafes += v.failsafe_entries;
+    spdlog::info("state digest {:016x} (FNV-1a of every state published); rejected_commands={} "
+                 "failsafe_entries={}", digest, rejected, failsafes);
     spdlog::info("{} {} steps in {:.3f} s ({:.0f} steps/s); loop latency {}; status: {}",
                  finished ? "finished" : "stopped", steps, wall,
                  static_cast<double>(steps) / wall, latency_report(latency_us), status);

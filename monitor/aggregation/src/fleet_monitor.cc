@@ -53,6 +53,12 @@ std::vector<SeriesPoint> FleetMonitor::series(int id, double since) const {
   return it == vehicles_.end() ? std::vector<SeriesPoint>{} : it->second.series.since(since);
 }
 
+void FleetMonitor::set_failsafe(int id, const std::string& phase, long entries) {
+  Vehicle& v = vehicle(id);
+  v.failsafe = phase;
+  v.failsafe_entries = entries;
+}
+
 LinkStats FleetMonitor::report_link(const std::string& topic, const std::string& reader,
                                     int vehicle, const LinkStats& stats, long long received_ns) {
   Report& r = links_[{topic, reader, vehicle}];
@@ -75,6 +81,8 @@ VehicleStatus FleetMonitor::status(int id, const Vehicle& v) const {
   s.tau_norm = of(v.tau_norm);
   s.theta_hat = v.theta_hat;
   s.diverged = v.non_finite || s.err_p.current > cfg_.diverged_err_p;
+  s.failsafe = v.failsafe;
+  s.failsafe_entries = v.failsafe_entries;
   // Settled: a whole window of samples, every one within its tolerance.
   s.settled = !s.diverged && v.step >= 0 && v.t - v.t_first >= cfg_.window_s &&
               v.err_p.window_max() <= cfg_.tol_err_p &&
@@ -98,6 +106,7 @@ Snapshot FleetMonitor::snapshot(long long now_ns, bool finished) const {
     ++f.vehicles;
     f.settled += s.settled ? 1 : 0;
     f.diverged += s.diverged ? 1 : 0;
+    f.failsafe += s.failsafe != "off" ? 1 : 0;
     worst(f.err_p, s.err_p);
     worst(f.err_p_obs, s.err_p_obs);
     worst(f.err_v_obs, s.err_v_obs);

@@ -45,6 +45,9 @@ std::string render_table(const Snapshot& s, const TerminalViewOptions& o) {
     if (v.diverged) {
       state = "DIVERGED";
       c = kRed;
+    } else if (v.failsafe != "off") {
+      state = "FAILSAFE";
+      c = kRed;
     } else if (stale.count(v.id)) {
       state = "STALE";
       c = kRed;

@@ -29,7 +29,9 @@ nlohmann::json fleet_json(const Snapshot& s) {
                         {"tau_norm", signal(v.tau_norm)},
                         {"theta_hat", {num(v.theta_hat[0]), num(v.theta_hat[1]), num(v.theta_hat[2])}},
                         {"settled", v.settled},
-                        {"diverged", v.diverged}});
+                        {"diverged", v.diverged},
+                        {"failsafe", v.failsafe},
+                        {"failsafe_entries", v.failsafe_entries}});
   nlohmann::json links = nlohmann::json::array();
   for (const auto& l : s.links)
     links.push_back({{"topic", l.topic},
@@ -49,6 +51,7 @@ nlohmann::json fleet_json(const Snapshot& s) {
   return {{"finished", s.finished},
           {"fleet",
            {{"vehicles", f.vehicles},
+            {"failsafe", f.failsafe},
             {"settled", f.settled},
             {"diverged", f.diverged},
             {"err_p", signal(f.err_p)},

@@ -5,7 +5,8 @@ const colours = ['#1f77b4', '#ff7f0e', '#2ca02c', '#d62728', '#9467bd', '#8c564b
                  '#7f7f7f', '#bcbd22', '#17becf'];
 const colour = (id) => colours[id % colours.length];
 const fmt = (v) => (v === null || v === undefined) ? '-' : Number(v).toExponential(1);
-const state = (v) => v.diverged ? 'diverged' : (v.settled ? 'settled' : (v.step < 0 ? 'waiting' : 'moving'));
+const state = (v) => v.diverged ? 'diverged' : (v.failsafe && v.failsafe !== 'off' ? 'failsafe ' + v.failsafe :
+  (v.settled ? 'settled' : (v.step < 0 ? 'waiting' : 'moving')));
 
 // Log-axis labels at the powers of ten only ("1e-4"), none between.
 function decade(v) {
@@ -63,6 +64,7 @@ function renderFleet(j) {
   const f = j.fleet;
   document.getElementById('fleet').innerHTML =
     `<b>${f.settled}/${f.vehicles}</b> settled, <span class="${f.diverged ? 'diverged' : ''}">${f.diverged} diverged</span>` +
+    (f.failsafe ? `, <span class="failsafe">${f.failsafe} in failsafe</span>` : '') +
     ` | worst ‖Δp‖ ${fmt(f.err_p.current)} m, RMS ${fmt(f.err_p.rms)} m | worst ‖p̃‖ ${fmt(f.err_p_obs.current)} m` +
     ` | links ${j.links.length}, <span class="${f.stale_links ? 'stale' : ''}">${f.stale_links} stale</span>, lost ${f.lost},` +
     ` deadline misses ${f.deadline_missed}` + (j.finished ? ' | <b>run finished</b>' : '');
@@ -72,7 +74,7 @@ function renderFleet(j) {
     rows += `<tr class="vehicle" data-id="${v.id}"><td style="color:${colour(v.id)}">${v.id}</td><td>${Number(v.t).toFixed(2)}</td>` +
       `<td>${fmt(v.err_p.current)}</td><td>${fmt(v.err_p.rms)}</td><td>${fmt(v.err_p_obs.current)}</td>` +
       `<td>${fmt(v.err_v_obs.current)}</td><td>${fmt(v.dq_eps.current)}</td><td>${Number(v.thrust.current).toFixed(2)}</td>` +
-      `<td>${fmt(v.tau_norm.current)}</td><td class="${s}">${s}</td></tr>`;
+      `<td>${fmt(v.tau_norm.current)}</td><td class="${s.split(' ')[0]}">${s}</td></tr>`;
   }
   document.getElementById('vehicles').innerHTML = rows;
   let links = '<tr><th>topic</th><th>read by</th><th>veh</th><th>rate [Hz]</th><th>age [s]</th><th>latency p50 / p99 [µs]</th><th>lost</th><th>deadline</th><th>liveliness</th></tr>';

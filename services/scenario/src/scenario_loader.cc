@@ -201,7 +201,17 @@ Scenario parse_scenario(const std::string& text, const std::string& origin) {
   s.realtime.physics_dt = s.realtime.control_dt = s.dt;
   if (top.has("realtime")) {
     const Field rt = top.child("realtime");
-    rt.require_map({"physics_dt", "control_dt", "deadline_periods"});
+    rt.require_map({"physics_dt", "control_dt", "deadline_periods", "failsafe"});
+    if (rt.has("failsafe")) {
+      const Field fs = rt.child("failsafe");
+      fs.require_map({"timeout", "level", "descent_rate"});
+      FailsafeConfig& c = s.realtime.failsafe;
+      if (fs.has("timeout")) c.timeout_s = fs.child("timeout").positive();
+      if (fs.has("level")) c.level_s = fs.child("level").number();
+      if (fs.has("descent_rate")) c.descent_rate = fs.child("descent_rate").positive();
+      const auto errors = c.check();
+      if (!errors.empty()) fs.fail(errors.front());
+    }
     if (rt.has("physics_dt")) s.realtime.physics_dt = rt.child("physics_dt").positive();
     if (rt.has("control_dt")) s.realtime.control_dt = rt.child("control_dt").positive();
     if (rt.has("deadline_periods")) {

@@ -32,10 +32,12 @@ struct VehicleStatus {
   std::array<double, 3> theta_hat{};  // [kg m^2]
   bool settled = false;    // every error within its tolerance over the whole window
   bool diverged = false;   // a non-finite value, or err_p beyond the divergence bound
+  std::string failsafe = "off";  // the plant's failsafe phase: off, level, descend
+  long failsafe_entries = 0;
 };
 
 struct FleetStatus {
-  int vehicles = 0, settled = 0, diverged = 0;
+  int vehicles = 0, settled = 0, diverged = 0, failsafe = 0;
   // current and max: the worst vehicle's; rms: sqrt(mean over vehicles of their RMS^2).
   SignalStatus err_p, err_p_obs, err_v_obs, dq_eps;
   long lost = 0, deadline_missed = 0, liveliness_lost = 0;
@@ -72,6 +74,8 @@ class FleetMonitor {
 
   // A vehicle the monitor expects (shown before its first sample).
   void expect_vehicle(int id);
+  // The plant's failsafe phase for a vehicle ("off", "level", "descend") and how often it began.
+  void set_failsafe(int id, const std::string& phase, long entries);
   // A complete sample of a vehicle (steps in increasing order).
   void add(int id, const VehicleSample& s);
   // What `reader` reported of its link `topic` for `vehicle`, received at `received_ns`
@@ -93,6 +97,8 @@ class FleetMonitor {
     double t = 0.0, t_first = 0.0;
     std::array<double, 3> theta_hat{};
     bool non_finite = false;
+    std::string failsafe = "off";
+    long failsafe_entries = 0;
     SeriesBuffer series;
   };
   Vehicle& vehicle(int id);

@@ -4,13 +4,12 @@
 #pragma once
 
 #include <cstdint>
-
-#include "quad/link_fault.h"
-
 #include <string>
 #include <vector>
 
 #include "quad/attitude_controller.h"
+#include "quad/failsafe.h"
+#include "quad/link_fault.h"
 #include "quad/observer.h"
 #include "quad/position_controller.h"
 #include "quad/rigid_body.h"
@@ -35,6 +34,7 @@ struct RealtimeConfig {
   double physics_dt = 0.001;   // plant integration step on the wall clock [s], > 0
   double control_dt = 0.002;   // sensor/control period [s], a whole multiple of physics_dt
   int deadline_periods = 3;    // DDS deadline of the loop topics, in control periods, >= 1
+  FailsafeConfig failsafe;     // the plant's, on stale actuator commands (quad/failsafe.h)
 };
 
 enum class Mode { Lockstep, Realtime };

@@ -18,6 +18,7 @@ inline constexpr const char* kProcessReady = "process_ready";        // every pr
 inline constexpr const char* kLinkReport = "link_report";            // every reading process -> monitor
 inline constexpr const char* kFaults = "faults";                      // launcher -> every process
 inline constexpr const char* kFaultCommand = "fault_command";         // quadctl -> launcher
+inline constexpr const char* kPlantStatus = "plant_status";          // plant -> monitor (failsafe)
 inline constexpr const char* kRecorderProgress = "recorder_progress"; // recorder -> plant (lock-step)
 
 }  // namespace quad::dds::topics

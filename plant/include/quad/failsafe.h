@@ -1,0 +1,46 @@
+// The plant's failsafe (real time): what a vehicle's own autopilot does when its actuator
+// commands go stale. After `timeout_s` without a fresh command it levels the vehicle at hover
+// thrust, holding its altitude, for `level_s`; then it descends at `descent_rate` down to the
+// ground plane z = 0 and holds there (the plant has no ground contact). A fresh command ends
+// it at once. The law uses the plant's own state (as an onboard autopilot would use its IMU
+// and altimeter): torque J (kp a_B - kd w_B) with a_B the body-frame axis that turns the
+// thrust axis b3 onto z0; thrust m (g + kv (vz_d - vz)) / b3.z (b3.z at least 0.5).
+//
+// Inputs:     the state, the age of the last fresh command [s].
+// Outputs:    FailsafeOutput {phase, command}.
+// Parameters: FailsafeConfig (below, validated by check()).
+// Pure math: Eigen and std only.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "quad/rigid_body.h"
+
+namespace quad {
+
+struct FailsafeConfig {
+  double timeout_s = 0.1;      // command age that starts it [s], > 0
+  double level_s = 1.0;        // levelled at hover before descending [s], >= 0
+  double descent_rate = 0.5;   // [m/s], > 0
+  double kp = 16.0;            // attitude stiffness [1/s^2] (4 rad/s, critically damped)
+  double kd = 8.0;             // attitude damping [1/s]
+  double kv = 2.0;             // vertical-speed gain [1/s]
+  std::vector<std::string> check() const;
+};
+
+enum class FailsafePhase { Off, Level, Descend };
+const char* to_string(FailsafePhase p);
+
+struct FailsafeOutput {
+  FailsafePhase phase = FailsafePhase::Off;
+  RigidBodyInput command;  // meaningful when phase != Off
+};
+
+// The phase for a command `age_s` old.
+FailsafePhase failsafe_phase(const FailsafeConfig& c, double age_s);
+// The failsafe's command for state x in phase p (p != Off).
+RigidBodyInput failsafe_command(const FailsafeConfig& c, const RigidBodyParams& body,
+                                const RigidBodyState& x, FailsafePhase p);
+
+}  // namespace quad

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# The plant's failsafe (quad/failsafe.h) in a real-time flight: 4 vehicles; the attitude
+# controller is frozen (SIGSTOP) for 1.6 s, so the plant hears no fresh actuator command:
+# after 0.1 s (realtime.failsafe.timeout) every vehicle is levelled at hover thrust, after 1 s
+# more it descends; once the controller runs again the failsafe ends and the flight finishes
+# converged. The monitor shows the failsafe live (/api/fleet) and logs each phase.
+source "$(dirname "$0")/lib.sh" "$@"
+port=$((18000 + domain))
+start_fleet4_dashboard 30 "$port"
+sleep 8
+attitude=$(pgrep -f -- "quad_attitude .*--domain $domain( |$)") || fail "no attitude controller"
+kill -STOP $attitude
+sleep 0.5
+python3 -c "import urllib.request, sys; print(urllib.request.urlopen('http://127.0.0.1:%s/api/fleet' % sys.argv[1], timeout=5).read().decode())" "$port" > "$work/during.json" || true
+sleep 1.1
+kill -CONT $attitude
+wait $launcher || fail "the run failed ($(tail -n 2 "$work/launch.log"))"
+plant="$work/rt/logs/plant-0.log"
+for v in 0 1 2 3; do
+  grep -qE "vehicle $v: failsafe: level \(no fresh actuator command for 0\.1[0-9]* s\)" "$plant" ||
+    fail "vehicle $v did not enter the failsafe after 0.1 s: $(grep failsafe "$plant" | head -n 3)"
+  grep -q "vehicle $v: failsafe: descend" "$plant" || fail "vehicle $v did not descend"
+  grep -qE "vehicle $v: failsafe left after [0-9.]+ s: fresh commands again" "$plant" || fail "vehicle $v did not leave the failsafe"
+  grep -q "vehicle $v: failsafe level" "$work/rt/events.jsonl" || fail "events.jsonl: no failsafe of vehicle $v"
+  grep -q "vehicle $v: failsafe off" "$work/rt/events.jsonl" || fail "events.jsonl: vehicle $v never left it"
+done
+python3 - "$work/during.json" "$work/rt/summary.json" <<'PY' || fail "failsafe not shown live, or the flight did not converge"
+import json, sys
+during = json.load(open(sys.argv[1]))
+assert during["fleet"]["failsafe"] == 4, during["fleet"]
+assert all(v["failsafe"] in ("level", "descend") for v in during["vehicles"]), [v["failsafe"] for v in during["vehicles"]]
+s = json.load(open(sys.argv[2]))
+finals = [v["err_p"]["final"] for v in s["vehicles"]]
+assert all(f < 0.05 for f in finals), finals
+print("ok: 4 vehicles in failsafe (%s) while frozen; final |dp| %s m"
+      % ([v["failsafe"] for v in during["vehicles"]], ["%.1e" % f for f in finals]))
+PY
+pass "stale commands: level, descend, recovered; shown live and logged"
