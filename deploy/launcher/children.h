@@ -24,6 +24,7 @@ struct Child {
   bool started = false, exited = false;
   int status = 0;                   // waitpid status once exited
   bool term_sent = false;
+  int restarts = 0;                 // times restarted after dying (--respawn)
   std::chrono::steady_clock::time_point term_time;
 };
 

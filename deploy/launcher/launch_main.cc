@@ -50,6 +50,7 @@ int main(int argc, char** argv) {
   long decimate = 1;
   double timeout = 900.0;
   bool no_figures = false, no_recorder = false;
+  int respawn = 0;
   std::string pin = "auto";
   std::string view = "auto";
   int http_port = 0;
@@ -83,6 +84,12 @@ int main(int argc, char** argv) {
                  "ROLE=SECONDS: start that role's processes late (plant, observer, position, "
                  "attitude, recorder); repeatable");
   app.add_flag("--no-figures", no_figures, "do not render the figures at the end");
+  app.add_option("--respawn", respawn,
+                 "restart an observer, position or attitude controller that dies, 0.5 s later, "
+                 "up to N times each (it rejoins: mission and faults by durability); 0: a "
+                 "dying child stops the run")
+      ->check(CLI::Range(0, 100))
+      ->capture_default_str();
   app.add_flag("--no-recorder", no_recorder,
                "fly without the recorder (nothing is recorded, no figures; the loop alone, "
                "e.g. for benchmarks)");
@@ -272,6 +279,13 @@ int main(int argc, char** argv) {
       for (Child* c : reap(children)) {
         if (exited_ok(*c)) {
           spdlog::info("{} finished", c->name);
+        } else if (respawn > 0 && c->restarts < respawn && !c->term_sent &&
+                   (c->role == "observer" || c->role == "position" || c->role == "attitude")) {
+          ++c->restarts;
+          spdlog::error("{} {} (log: {}): restarting it in 0.5 s ({} of {})", c->name,
+                        describe_exit(c->status), c->log.string(), c->restarts, respawn);
+          c->started = c->exited = false;
+          c->start_delay_s = elapsed() + 0.5;
         } else if (c->role == "recorder" && !c->term_sent &&
                    !(WIFEXITED(c->status) && WEXITSTATUS(c->status) == 2)) {
           // The monitor is outside the loop: the flight goes on without it (the plants stop

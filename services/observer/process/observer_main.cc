@@ -137,6 +137,16 @@ int main(int argc, char** argv) {
           run_inbox(m.vehicle_id(), v);
         } else {
           if (k < v.meas_step) return;  // old
+          if (v.meas_step < 0 && k > 0) {
+            // Joined a flight under way (started late, or restarted): start at the measured
+            // position, at rest, rather than at the take-off point of the scenario.
+            for (const auto& c : S.vehicles)
+              if (static_cast<unsigned>(c.id) == m.vehicle_id())
+                v.observer = Observer(c.observer, ObserverState{Vec3(m.p_W()[0], m.p_W()[1], m.p_W()[2]),
+                                                                Vec3::Zero()});
+            spdlog::info("vehicle {}: joined at step {}: the observer starts at the measured position",
+                         m.vehicle_id(), k);
+          }
           if (k == v.meas_step) {
             // The plant repeats step 0 until the loop is closed: answer each repeat with the
             // same estimate (even if this observer already advanced: its actuator sample may

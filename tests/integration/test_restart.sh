@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Kill and restart: in a real-time flight (4 vehicles, the launcher with --respawn 1) each
+# service in turn is killed with SIGKILL mid-flight; the launcher starts it again, it rejoins
+# (mission and faults by durability; a restarted observer starts at the measured position),
+# the plant's failsafe holds the vehicles meanwhile, and the flight finishes converged.
+source "$(dirname "$0")/lib.sh" "$@"
+sed -n '1,55p' "$src/deploy/scenarios/fleet.yaml" | sed "s/^duration: .*/duration: 40/; s/^name: .*/name: fleet4/" > "$work/fleet4.yaml"
+"$bin/quad_launch" -s "$work/fleet4.yaml" -o "$work/rt" -D "$domain" -m realtime --no-figures \
+  --respawn 1 --timeout 160 > "$work/launch.log" 2>&1 &
+launcher=$!
+wait_log "loop closed" "$work/rt/logs/plant-0.log" 30
+for role in observer position attitude; do
+  sleep 6
+  pkill -KILL -f -- "quad_$role .*--domain $domain( |$)" || fail "no $role to kill"
+  wait_log "$role-0 killed by signal 9 .*restarting it in 0.5 s" "$work/launch.log" 10
+  wait_log "started $role-0" "$work/launch.log" 10
+done
+wait $launcher || fail "the run failed ($(grep -v RTPS_ "$work/launch.log" | tail -n 3))"
+grep -q "vehicle 0: joined at step" "$work/rt/logs/observer-0.log" ||
+  fail "the restarted observer did not start at the measured position"
+python3 - "$work/rt/summary.json" <<'PY' || fail "the flight did not finish converged"
+import json, sys
+s = json.load(open(sys.argv[1]))
+finals = [v["err_p"]["final"] for v in s["vehicles"]]
+assert len(finals) == 4 and all(f < 0.05 for f in finals), finals
+print("ok: final |dp| %s m" % ["%.1e" % f for f in finals])
+PY
+pass "observer, position and attitude controller each killed and restarted in flight: converged"
