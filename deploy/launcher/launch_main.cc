@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
   double timeout = 900.0;
   bool no_figures = false, no_recorder = false;
   int respawn = 0;
+  bool standby = false;
   std::string pin = "auto";
   std::string view = "auto";
   int http_port = 0;
@@ -84,6 +85,10 @@ int main(int argc, char** argv) {
                  "ROLE=SECONDS: start that role's processes late (plant, observer, position, "
                  "attitude, recorder); repeatable");
   app.add_flag("--no-figures", no_figures, "do not render the figures at the end");
+  app.add_flag("--standby", standby,
+               "real time: a hot-standby attitude controller per group beside the primary "
+               "(quad_attitude --standby, lower ownership strength): the plant follows it when "
+               "the primary dies");
   app.add_option("--respawn", respawn,
                  "restart an observer, position or attitude controller that dies, 0.5 s later, "
                  "up to N times each (it rejoins: mission and faults by durability); 0: a "
@@ -123,6 +128,8 @@ int main(int argc, char** argv) {
     spdlog::set_level(spdlog::level::from_str(log_level));
     const Scenario scenario = load_scenario(scenario_path);
     const Mode m = mode == "realtime" ? Mode::Realtime : Mode::Lockstep;
+    if (standby && m == Mode::Lockstep)
+      throw ConfigError("--standby needs -m realtime (a lock-step loop has no failover to do)");
     if (rt_priority < 0) rt_priority = m == Mode::Realtime ? 20 : 0;
     if (bin_dir.empty()) bin_dir = default_qos_file().parent_path();
     if (qos.empty()) qos = bin_dir / "quad_qos.xml";
@@ -226,8 +233,16 @@ int main(int argc, char** argv) {
       add("observer", g, groups[g], obs);
       add("position", g, groups[g], pos);
       add("attitude", g, groups[g], att);
+      if (standby) {
+        att.push_back("--standby");
+        add("attitude", g, groups[g], att);
+        children.back().name = "attitude-standby-" + std::to_string(g);
+        children.back().log = out_dir / "logs" / (children.back().name + ".log");
+        auto& args = children.back().argv;
+        *(std::find(args.begin(), args.end(), "--name") + 1) = children.back().name;
+      }
     }
-    const int ready = G * (on("observer") + on("position") + on("attitude")) + rec;
+    const int ready = G * (on("observer") + on("position") + on("attitude") * (standby ? 2 : 1)) + rec;
     for (std::size_t g = 0; g < groups.size(); ++g) {
       std::vector<std::string> plant = {
           e(topics::kMeasurement, G * (on("observer") + on("attitude"))),
@@ -260,6 +275,7 @@ int main(int argc, char** argv) {
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     };
     bool failed = false, monitor_failed = false, plants_done_logged = false;
+    std::string failed_over;  // primaries that died with a standby flying on
     double plants_done_at = -1.0;
     while (true) {
       faults.poll();
@@ -286,6 +302,11 @@ int main(int argc, char** argv) {
                         describe_exit(c->status), c->log.string(), c->restarts, respawn);
           c->started = c->exited = false;
           c->start_delay_s = elapsed() + 0.5;
+        } else if (standby && c->role == "attitude" && !c->term_sent &&
+                   c->name.find("standby") == std::string::npos) {
+          spdlog::error("{} {} (log: {}): its hot standby flies on", c->name,
+                        describe_exit(c->status), c->log.string());
+          failed_over += (failed_over.empty() ? "" : ", ") + c->name;
         } else if (c->role == "recorder" && !c->term_sent &&
                    !(WIFEXITED(c->status) && WEXITSTATUS(c->status) == 2)) {
           // The monitor is outside the loop: the flight goes on without it (the plants stop
@@ -335,6 +356,8 @@ int main(int argc, char** argv) {
       return 1;
     }
     spdlog::info("run finished in {:.2f} s; recording in {}", elapsed(), out_dir.string());
+    if (!failed_over.empty())
+      spdlog::error("{} died during the run; the hot standby flew on (exit 1)", failed_over);
     if (!no_figures && !no_recorder) {
       const std::string cmd = "'" + (bin_dir / "quad_figures").string() + "' '" +
                               out_dir.string() + "' > '" + (out_dir / "logs" / "figures.log").string() +
@@ -345,6 +368,6 @@ int main(int argc, char** argv) {
       }
       spdlog::info("figures in {}", (out_dir / "figures").string());
     }
-    return 0;
+    return failed_over.empty() ? 0 : 1;
   });
 }

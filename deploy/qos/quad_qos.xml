@@ -35,7 +35,11 @@
     reader's event thread and one of the writer's process per pair every 5 ms. The 100 ms
     period also bounds how long a lost first handshake can hold a sample back.
   link_report (every reading process's link health, 5 Hz) and process_ready: config_*.
-  actuator: EXCLUSIVE ownership; the primary attitude controller writes with strength 10.
+  actuator: EXCLUSIVE ownership; the primary attitude controller writes with strength 10, a
+    hot standby (quad_attitude with its standby flag) with 5 (*_standby profiles): a reader follows the
+    standby once the primary's liveliness is lost (0.1 s after its last sample). Its
+    real-time recording feed record_actuator likewise, with a 0.25 s lease (a batch goes out
+    every 32 control periods, 64 ms at 500 Hz).
   max_instances 512 on every keyed topic (Fast DDS's default is 10). Data sharing off: samples
     go through the shared-memory or UDP transport.
 -->
@@ -286,6 +290,29 @@
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_writer>
+    <!-- hot standby (quad_attitude with its standby flag): strength 5, so readers follow it only while the primary (10) is not alive -->
+    <data_writer profile_name="realtime_actuator_standby_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>512</max_samples>
+          <max_instances>512</max_instances>
+          <max_samples_per_instance>1</max_samples_per_instance>
+          <allocated_samples>1</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <liveliness>
+          <kind>MANUAL_BY_TOPIC</kind>
+          <lease_duration><sec>0</sec><nanosec>100000000</nanosec></lease_duration>
+        </liveliness>
+        <ownership><kind>EXCLUSIVE</kind></ownership>
+        <ownershipStrength><value>5</value></ownershipStrength>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+    </data_writer>
     <data_reader profile_name="realtime_actuator_reader">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
@@ -358,9 +385,32 @@
       <qos>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>100000000</nanosec></max_blocking_time></reliability>
         <disable_heartbeat_piggyback>true</disable_heartbeat_piggyback>
+        <liveliness><kind>MANUAL_BY_TOPIC</kind><lease_duration><sec>0</sec><nanosec>250000000</nanosec></lease_duration></liveliness>
         <durability><kind>VOLATILE</kind></durability>
         <ownership><kind>EXCLUSIVE</kind></ownership>
         <ownershipStrength><value>10</value></ownershipStrength>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod><nackSupressionDuration><sec>0</sec><nanosec>10000000</nanosec></nackSupressionDuration></times>
+    </data_writer>
+    <!-- its recording feed, likewise -->
+    <data_writer profile_name="realtime_record_actuator_standby_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>4096</max_samples>
+          <max_instances>512</max_instances>
+          <max_samples_per_instance>8</max_samples_per_instance>
+          <allocated_samples>8</allocated_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>100000000</nanosec></max_blocking_time></reliability>
+        <disable_heartbeat_piggyback>true</disable_heartbeat_piggyback>
+        <liveliness><kind>MANUAL_BY_TOPIC</kind><lease_duration><sec>0</sec><nanosec>250000000</nanosec></lease_duration></liveliness>
+        <durability><kind>VOLATILE</kind></durability>
+        <ownership><kind>EXCLUSIVE</kind></ownership>
+        <ownershipStrength><value>5</value></ownershipStrength>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod><nackSupressionDuration><sec>0</sec><nanosec>10000000</nanosec></nackSupressionDuration></times>
@@ -377,6 +427,7 @@
       </topic>
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
+        <liveliness><kind>MANUAL_BY_TOPIC</kind><lease_duration><sec>0</sec><nanosec>250000000</nanosec></lease_duration></liveliness>
         <durability><kind>VOLATILE</kind></durability>
         <ownership><kind>EXCLUSIVE</kind></ownership>
         <data_sharing><kind>OFF</kind></data_sharing>

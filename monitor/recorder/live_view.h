@@ -75,6 +75,8 @@ class LiveView {
       st.out_of_order = e.out_of_order();
       st.deadline_missed = e.deadline_missed();
       st.liveliness_lost = e.liveliness_lost();
+      st.writer_changes = e.writer_changes();
+      st.gap_max_s = e.gap_max_s();
       const std::string topic = e.topic().to_string();
       const int vehicle = static_cast<int>(e.vehicle_id());
       const LinkStats before = monitor_.report_link(topic, reader, vehicle, st, now);

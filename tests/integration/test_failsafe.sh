@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The plant's failsafe (quad/failsafe.h) in a real-time flight: 4 vehicles; the attitude
 # controller is frozen (SIGSTOP) for 1.6 s, so the plant hears no fresh actuator command:
-# after 0.1 s (realtime.failsafe.timeout) every vehicle is levelled at hover thrust, after 1 s
+# after 0.25 s (realtime.failsafe.timeout) every vehicle is levelled at hover thrust, after 1 s
 # more it descends; once the controller runs again the failsafe ends and the flight finishes
 # converged. The monitor shows the failsafe live (/api/fleet) and logs each phase.
 source "$(dirname "$0")/lib.sh" "$@"
@@ -17,8 +17,8 @@ kill -CONT $attitude
 wait $launcher || fail "the run failed ($(tail -n 2 "$work/launch.log"))"
 plant="$work/rt/logs/plant-0.log"
 for v in 0 1 2 3; do
-  grep -qE "vehicle $v: failsafe: level \(no fresh actuator command for 0\.1[0-9]* s\)" "$plant" ||
-    fail "vehicle $v did not enter the failsafe after 0.1 s: $(grep failsafe "$plant" | head -n 3)"
+  grep -qE "vehicle $v: failsafe: level \(no fresh actuator command for 0\.2[5-9][0-9]* s\)" "$plant" ||
+    fail "vehicle $v did not enter the failsafe after 0.25 s: $(grep failsafe "$plant" | head -n 3)"
   grep -q "vehicle $v: failsafe: descend" "$plant" || fail "vehicle $v did not descend"
   grep -qE "vehicle $v: failsafe left after [0-9.]+ s: fresh commands again" "$plant" || fail "vehicle $v did not leave the failsafe"
   grep -q "vehicle $v: failsafe level" "$work/rt/events.jsonl" || fail "events.jsonl: no failsafe of vehicle $v"

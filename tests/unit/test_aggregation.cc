@@ -83,6 +83,16 @@ TEST(LinkHealth, RateAgeAndLatencyPercentiles) {
   EXPECT_DOUBLE_EQ(s.rate_hz, 40.0);  // arrivals in (last - 0.4 s, last + 0.6 s]: 40
 }
 
+TEST(LinkHealth, TheLongestGapBetweenArrivalsAndWriterChangesAreKept) {
+  LinkHealth l;
+  // Arrivals at 0, 2, 4, then 110 ms (a failover), 112 ms: the longest gap is 106 ms.
+  for (long long t_ms : {0, 2, 4, 110, 112}) l.on_sample(t_ms / 2, 0, t_ms * kMs);
+  l.on_writer_change();
+  const LinkStats s = l.stats(112 * kMs);
+  EXPECT_NEAR(s.gap_max_s, 0.106, 1e-12);
+  EXPECT_EQ(s.writer_changes, 1);
+}
+
 TEST(LinkHealth, DdsEventsAreCounted) {
   LinkHealth l;
   l.on_deadline_missed(3);

@@ -29,11 +29,11 @@ RigidBodyState fly(RigidBodyState x, FailsafePhase p, double seconds) {
 }  // namespace
 
 TEST(Failsafe, PhasesFollowTheCommandsAge) {
-  const FailsafeConfig c;  // 0.1 s timeout, 1 s level
-  EXPECT_EQ(failsafe_phase(c, 0.05), FailsafePhase::Off);
-  EXPECT_EQ(failsafe_phase(c, 0.1), FailsafePhase::Level);
-  EXPECT_EQ(failsafe_phase(c, 1.09), FailsafePhase::Level);
-  EXPECT_EQ(failsafe_phase(c, 1.1), FailsafePhase::Descend);
+  const FailsafeConfig c;  // 0.25 s timeout, 1 s level
+  EXPECT_EQ(failsafe_phase(c, 0.2), FailsafePhase::Off);
+  EXPECT_EQ(failsafe_phase(c, 0.25), FailsafePhase::Level);
+  EXPECT_EQ(failsafe_phase(c, 1.24), FailsafePhase::Level);
+  EXPECT_EQ(failsafe_phase(c, 1.25), FailsafePhase::Descend);
   EXPECT_TRUE(c.check().empty());
   FailsafeConfig bad;
   bad.descent_rate = 0.0;

@@ -23,6 +23,7 @@ void LinkHealth::on_sample(long step, long long send_ns, long long recv_ns) {
     }
     last_step_ = step;
   }
+  if (samples_ > 1) gap_max_ns_ = std::max(gap_max_ns_, recv_ns - last_recv_ns_);
   last_recv_ns_ = std::max(last_recv_ns_, recv_ns);
   arrivals_ns_.push_back(recv_ns);
   const long long window_ns = static_cast<long long>(cfg_.rate_window_s * 1e9);
@@ -39,6 +40,8 @@ LinkStats LinkHealth::stats(long long now_ns) const {
   s.out_of_order = out_of_order_;
   s.deadline_missed = deadline_missed_;
   s.liveliness_lost = liveliness_lost_;
+  s.writer_changes = writer_changes_;
+  s.gap_max_s = 1e-9 * static_cast<double>(gap_max_ns_);
   const long long window_ns = static_cast<long long>(cfg_.rate_window_s * 1e9);
   const auto recent = std::count_if(arrivals_ns_.begin(), arrivals_ns_.end(),
                                     [&](long long t) { return t > now_ns - window_ns; });

@@ -46,6 +46,8 @@ nlohmann::json fleet_json(const Snapshot& s) {
                      {"out_of_order", l.stats.out_of_order},
                      {"deadline_missed", l.stats.deadline_missed},
                      {"liveliness_lost", l.stats.liveliness_lost},
+                     {"writer_changes", l.stats.writer_changes},
+                     {"gap_max_s", num(l.stats.gap_max_s)},
                      {"stale", l.stats.stale}});
   const FleetStatus& f = s.fleet;
   return {{"finished", s.finished},

@@ -2,7 +2,8 @@
 // service.
 //
 // Inputs:  measurement (Q, w of step k), attitude_setpoint (of step k).
-// Outputs: actuator (T, tau, theta_hat of step k), EXCLUSIVE ownership; also
+// Outputs: actuator (T, tau, theta_hat of step k), EXCLUSIVE ownership (strength 10; 5 with
+//          --standby, a hot standby); also
 //          record_actuator (the same in batches, for the monitor: record_feed.h);
 //          link_report (what it saw of its inputs).
 // Lock-step: actuator_k once both inputs of step k are in. Real time: on each setpoint, with
@@ -45,6 +46,11 @@ int main(int argc, char** argv) {
                "over DDS (actuator from measurement and attitude setpoint)."};
   ServiceOptions opt;
   add_service_options(app, opt);
+  bool standby = false;
+  app.add_flag("--standby", standby,
+               "hot standby (real time): write actuator with the lower ownership strength of the "
+               "*_standby profiles, so the plant follows this controller only while the primary "
+               "is not alive; it runs its own adaptation on the same inputs meanwhile");
   CLI11_PARSE(app, argc, argv);
   return run_process("attitude", [&] {
     const ServiceSetup S = load_setup(opt);
@@ -54,10 +60,14 @@ int main(int argc, char** argv) {
     Startup startup(node, Startup::Role::Announces, opt.name_or("attitude"));
     auto setpoint = node.reader<quad_msgs::AttitudeSetpoint, quad_msgs::AttitudeSetpointPubSubType>(
         topics::kAttitudeSetpoint, profile(S.mode, "loop", false), deadline);
+    if (standby && S.mode == Mode::Lockstep)
+      throw ConfigError("--standby needs real time (a lock-step loop has no failover to do)");
+    const std::string role = standby ? "_standby" : "";
     auto actuator = node.writer<quad_msgs::Actuator, quad_msgs::ActuatorPubSubType>(
-        topics::kActuator, profile(S.mode, "actuator", true), deadline);
+        topics::kActuator, profile(S.mode, "actuator" + role, true), deadline);
     auto actuator_feed = RecordFeed<quad_msgs::Actuator, quad_msgs::ActuatorBatch>::make<
-        quad_msgs::ActuatorBatchPubSubType>(node, topics::kRecordActuator, S, "record_actuator");
+        quad_msgs::ActuatorBatchPubSubType>(node, topics::kRecordActuator, S, "record_actuator" + role);
+    if (standby) spdlog::info("hot standby: the plant follows this controller while the primary is not alive");
     // Fan-out order (startup.h): the measurement goes to the observers first (the critical
     // path; here it is needed only when the setpoint comes), so this reader is created once
     // the actuator writer has matched every reader, which is after the plants started and

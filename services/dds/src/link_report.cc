@@ -56,6 +56,8 @@ void Node::report_links(bool now, std::chrono::milliseconds period) {
       e.out_of_order(st.out_of_order);
       e.deadline_missed(st.deadline_missed);
       e.liveliness_lost(st.liveliness_lost);
+      e.writer_changes(st.writer_changes);
+      e.gap_max_s(st.gap_max_s);
       r.links().push_back(e);
     }
   }

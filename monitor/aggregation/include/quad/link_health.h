@@ -21,6 +21,8 @@ struct LinkStats {
   long out_of_order = 0;      // a step not after the last one (repeats, reordering)
   long deadline_missed = 0;
   long liveliness_lost = 0;   // alive -> not alive transitions of its writers
+  long writer_changes = 0;    // samples from another writer than the last (a failover)
+  double gap_max_s = 0.0;     // the longest time between two arrivals [s]
   bool stale = false;         // no sample for longer than the stale threshold
 };
 
@@ -37,12 +39,15 @@ class LinkHealth {
   void on_sample(long step, long long send_ns, long long recv_ns);
   void on_deadline_missed(long count = 1) { deadline_missed_ += count; }
   void on_liveliness_lost(long count = 1) { liveliness_lost_ += count; }
+  void on_writer_change() { ++writer_changes_; }
 
   LinkStats stats(long long now_ns) const;
 
  private:
   Config cfg_;
   long samples_ = 0, lost_ = 0, out_of_order_ = 0, deadline_missed_ = 0, liveliness_lost_ = 0;
+  long writer_changes_ = 0;
+  long long gap_max_ns_ = 0;
   long last_step_ = -1;
   long long last_recv_ns_ = 0;
   std::deque<long long> arrivals_ns_;  // within the rate window

@@ -24,9 +24,16 @@ class LinkMeter {
   void on_sample(unsigned vehicle, long step, long long send_ns, long long recv_ns,
                  const Handle& instance, const Handle& writer) {
     std::lock_guard<std::mutex> lock(mutex_);
-    links_[vehicle].on_sample(step, send_ns, recv_ns);
+    LinkHealth& l = links_[vehicle];
+    l.on_sample(step, send_ns, recv_ns);
     if (vehicle_of_.find(instance) == vehicle_of_.end()) vehicle_of_.emplace(instance, vehicle);
-    writer_of_[vehicle] = writer;
+    auto w = writer_of_.find(vehicle);
+    if (w == writer_of_.end()) {
+      writer_of_.emplace(vehicle, writer);
+    } else if (!(w->second == writer)) {
+      w->second = writer;
+      l.on_writer_change();
+    }
   }
   void on_deadline_missed(const Handle& instance, long count) {
     std::lock_guard<std::mutex> lock(mutex_);
