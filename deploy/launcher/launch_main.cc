@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
   double timeout = 900.0;
   bool no_figures = false, no_recorder = false;
   int respawn = 0;
+  double transport_loss = -1.0;
   bool standby = false;
   std::string pin = "auto";
   std::string view = "auto";
@@ -85,6 +86,11 @@ int main(int argc, char** argv) {
                  "ROLE=SECONDS: start that role's processes late (plant, observer, position, "
                  "attitude, recorder); repeatable");
   app.add_flag("--no-figures", no_figures, "do not render the figures at the end");
+  app.add_option("--transport-loss", transport_loss,
+                 "every process (and the launcher) on UDP only, dropping this fraction of the "
+                 "datagrams it receives: RELIABLE traffic is repaired by retransmission, so a "
+                 "lock-step run gives the same numbers, slower (default: the QoS file's transports)")
+      ->check(CLI::Range(0.0, 0.99));
   app.add_flag("--standby", standby,
                "real time: a hot-standby attitude controller per group beside the primary "
                "(quad_attitude --standby, lower ownership strength): the plant follows it when "
@@ -156,7 +162,7 @@ int main(int argc, char** argv) {
     fs::create_directories(out_dir / "logs");
 
     // Missions, by durability to whoever joins.
-    Node node({domain, qos, "quad_participant", "launcher"});
+    Node node({domain, qos, "quad_participant", "launcher", transport_loss});
     auto mission = node.writer<quad_msgs::Mission, quad_msgs::MissionPubSubType>(
         topics::kMission, profile(m, "config", true));
     for (const auto& v : scenario.vehicles)
@@ -187,6 +193,10 @@ int main(int argc, char** argv) {
                                    ? 0
                                    : (role == "plant" ? std::min(99, rt_priority + 10)
                                                       : rt_priority))};
+      if (transport_loss >= 0.0) {
+        c.argv.push_back("--transport-loss");
+        c.argv.push_back(std::to_string(transport_loss));
+      }
       c.argv.insert(c.argv.end(), extra.begin(), extra.end());
       c.log = out_dir / "logs" / (c.name + ".log");
       if (role == "recorder" && std::find(extra.begin(), extra.end(), "table") != extra.end())

@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
     const ServiceSetup S = load_setup(opt);
     const bool lockstep = S.mode == Mode::Lockstep;
     const double deadline = S.deadline_s;
-    Node node({opt.domain, S.qos_file, "quad_participant", opt.name_or("plant")});
+    Node node({opt.domain, S.qos_file, "quad_participant", opt.name_or("plant"), opt.transport_loss});
     if (S.mode == Mode::Realtime) node.watch_stalls(stall_threshold_s(S));  // stall_watch.h
     Startup startup(node, Startup::Role::Waits, opt.name_or("plant"));
     auto actuator = node.reader<quad_msgs::Actuator, quad_msgs::ActuatorPubSubType>(

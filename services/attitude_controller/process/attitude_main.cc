@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
   return run_process("attitude", [&] {
     const ServiceSetup S = load_setup(opt);
     const double deadline = S.deadline_s;
-    Node node({opt.domain, S.qos_file, "quad_participant", opt.name_or("attitude")});
+    Node node({opt.domain, S.qos_file, "quad_participant", opt.name_or("attitude"), opt.transport_loss});
     if (S.mode == Mode::Realtime) node.watch_stalls(stall_threshold_s(S));  // stall_watch.h
     Startup startup(node, Startup::Role::Announces, opt.name_or("attitude"));
     auto setpoint = node.reader<quad_msgs::AttitudeSetpoint, quad_msgs::AttitudeSetpointPubSubType>(

@@ -1,5 +1,6 @@
 #include "quad/dds/node.h"
 
+#include "quad/dds/lossy_transport.h"
 #include "quad/dds/stall_watch.h"
 
 #include <time.h>
@@ -151,6 +152,16 @@ Node::Node(const NodeOptions& options)
     throw DdsError(options.qos_file.string() + ": no participant profile '" +
                    options.participant_profile + "'");
   qos.name(options.name);
+  if (options.transport_loss >= 0.0) {
+    // Seeded by the process's name: the same run drops the same datagrams' share.
+    std::uint64_t seed = 1469598103934665603ULL;
+    for (char c : options.name) seed = (seed ^ static_cast<unsigned char>(c)) * 1099511628211ULL;
+    lossy_ = std::make_shared<LossyUdpDescriptor>(options.transport_loss, seed);
+    qos.transport().user_transports.clear();
+    qos.transport().user_transports.push_back(lossy_);
+    qos.transport().use_builtin_transports = false;
+    spdlog::info("transport: UDP only, {:.3g} % of received datagrams dropped", 100.0 * options.transport_loss);
+  }
   participant_ = factory->create_participant(options.domain, qos);
   if (!participant_)
     throw DdsError("cannot create a DDS participant on domain " + std::to_string(options.domain));
@@ -160,6 +171,9 @@ Node::Node(const NodeOptions& options)
 }
 
 Node::~Node() {
+  if (lossy_)
+    spdlog::info("transport: {} of {} received datagrams dropped", lossy_->dropped->load(),
+                 lossy_->received->load());
   if (participant_) {
     participant_->delete_contained_entities();
     fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);

@@ -48,6 +48,11 @@ void add_service_options(CLI::App& app, ServiceOptions& o) {
   app.add_option("--name", o.name,
                  "process name in discovery tools, link reports and the monitor's event log "
                  "(default: the role; quad_launch gives ROLE-GROUP, e.g. observer-0)");
+  app.add_option("--transport-loss", o.transport_loss,
+                 "UDP only (no shared memory), dropping this fraction of the received datagrams "
+                 "(a fault for RELIABLE traffic, which retransmission repairs); default: the "
+                 "QoS file's transports")
+      ->check(CLI::Range(0.0, 0.99));
   app.add_option("--match-timeout", o.match_timeout, "seconds to wait for those matches (then fail)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

@@ -141,6 +141,9 @@ struct NodeOptions {
   std::filesystem::path qos_file;     // XML profiles
   std::string participant_profile = "quad_participant";
   std::string name;                   // participant name (shown in discovery tools)
+  // >= 0: UDP only, through a transport that drops this fraction of the datagrams it
+  // receives (lossy_transport.h); < 0: the profile's transports.
+  double transport_loss = -1.0;
 };
 
 // Wall-clock time [ns] for send timestamps (CLOCK_REALTIME).
@@ -356,6 +359,7 @@ class Node {
   std::shared_ptr<class LinkReporter> link_reporter_;
   void follow_faults();  // fault_follow.cc
   std::shared_ptr<FaultGate> faults_;
+  std::shared_ptr<struct LossyUdpDescriptor> lossy_;
   std::shared_ptr<fdds::DataReaderListener> faults_listener_;
   fdds::DataReader* faults_reader_ = nullptr;
   std::vector<std::shared_ptr<EndpointListener>> listeners_;

@@ -32,6 +32,7 @@ struct ServiceOptions {
   std::vector<std::string> expect;  // "TOPIC=N": wait for N matches on TOPIC before starting
   double match_timeout = 60.0;      // [s] for those matches (then fail)
   std::string name;                 // process name ("observer-1"); default: the role
+  double transport_loss = -1.0;     // >= 0: UDP only, dropping this share of datagrams
   // The process name: --name, or `role` without one.
   std::string name_or(const char* role) const { return name.empty() ? role : name; }
 };

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Transport-level loss (lossy_transport.h): every process on UDP only, each dropping 20 % of
+# the datagrams it receives (data, heartbeats, acknacks, discovery). RELIABLE lock-step
+# traffic is repaired by retransmission: the recording equals the fault-free run's bit for
+# bit, only slower. For repairs in milliseconds rather than at the 100 ms periodic heartbeat
+# of the lock-step profiles, this run's QoS file has a 5 ms heartbeat and no NACK suppression
+# (a lossy link's setting; the default favours a loss-free one).
+source "$(dirname "$0")/lib.sh" "$@"
+digest() { grep -o 'state digest [0-9a-f]*' "$1/logs/plant-0.log" | awk '{print $3}'; }
+secs() { grep -o 'finished [0-9]* steps in [0-9.]* s' "$1/logs/plant-0.log" | awk '{print $5}'; }
+shortened "$src/deploy/scenarios/paper.yaml" 2.0 "$work/paper2.yaml"
+sed -e 's|<heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>|<heartbeatPeriod><sec>0</sec><nanosec>5000000</nanosec></heartbeatPeriod>|g' \
+    -e 's|<nackSupressionDuration><sec>0</sec><nanosec>10000000</nanosec></nackSupressionDuration>|<nackSupressionDuration><sec>0</sec><nanosec>0</nanosec></nackSupressionDuration>|g' \
+    "$bin/quad_qos.xml" > "$work/lossy_qos.xml"
+grep -q "<nanosec>5000000</nanosec></heartbeatPeriod>" "$work/lossy_qos.xml" || fail "the QoS file changed: no lock-step heartbeat to shorten"
+run() {  # run NAME ARGS...
+  local name=$1; shift
+  "$bin/quad_launch" -s "$work/paper2.yaml" -o "$work/$name" -D "$domain" --no-figures --timeout 200 "$@" \
+    > "$work/$name.log" 2>&1 || fail "$name failed ($(grep -v RTPS_ "$work/$name.log" | tail -n 2))"
+}
+run shm
+run udp -q "$work/lossy_qos.xml" --transport-loss 0
+run lossy -q "$work/lossy_qos.xml" --transport-loss 0.2
+d=$(digest "$work/shm")
+[ -n "$d" ] || fail "no digest"
+for r in udp lossy; do [ "$(digest "$work/$r")" = "$d" ] || fail "$r: digest $(digest "$work/$r") != $d"; done
+n=$(assert_same_csvs "$work/shm" "$work/lossy")
+python3 - "$work/lossy/logs" <<'PY' || fail "the transport did not drop about 20 % of the datagrams"
+import glob, re, sys
+dropped = received = 0
+for f in glob.glob(sys.argv[1] + "/*.log"):
+    for m in re.finditer(r"transport: (\d+) of (\d+) received datagrams dropped", open(f).read()):
+        dropped += int(m.group(1)); received += int(m.group(2))
+assert received > 10000 and 0.18 < dropped / received < 0.22, (dropped, received)
+print("dropped %d of %d datagrams (%.1f %%)" % (dropped, received, 100.0 * dropped / received))
+PY
+echo "2000 lock-step steps: shared memory $(secs "$work/shm") s, UDP $(secs "$work/udp") s, UDP with 20 % dropped $(secs "$work/lossy") s"
+pass "20 % of datagrams dropped: the same numbers bit for bit ($n CSV), only slower"
