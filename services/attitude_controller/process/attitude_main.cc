@@ -7,8 +7,10 @@
 //          record_actuator (the same in batches, for the monitor: record_feed.h);
 //          link_report (what it saw of its inputs).
 // Lock-step: actuator_k once both inputs of step k are in. Real time: on each setpoint, with
-// the newest measurement.
+// the newest measurement, unless one of the two links has been silent for more than a deadline
+// (a stale input: no command, and the plant's failsafe takes over).
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <map>
 
@@ -37,6 +39,9 @@ struct Vehicle {
   quad_msgs::Actuator last_out;  // its command, repeated for a repeated setpoint
   bool done = false;
   bool reported_non_finite = false;
+  bool stale = false;    // real time: an input silent for more than a deadline; not acted on
+  long stale_skipped = 0;
+  std::chrono::steady_clock::time_point meas_at{}, sp_at{};  // arrival of the latest ones
 };
 
 }  // namespace
@@ -85,8 +90,30 @@ int main(int argc, char** argv) {
     spdlog::info("serving {} vehicle(s), {} mode, dt {} s", vehicles.size(),
                  lockstep ? "lock-step" : "real-time", S.control_dt);
 
+    // Real time: an input whose link has been silent for more than a deadline (dead, not
+    // merely late: a delayed link still delivers at the full rate) is not combined with the
+    // other one: no command then, so that the plant's failsafe takes over rather than a
+    // command computed on old data.
+    const auto stale_after = std::chrono::duration<double>(S.deadline_s);
+    long stale_total = 0;
     const auto compute = [&](unsigned id, Vehicle& v) {
       const long k = v.sp_step;
+      const auto now = std::chrono::steady_clock::now();
+      if (!lockstep && v.last >= 0 && (now - v.meas_at > stale_after || now - v.sp_at > stale_after)) {
+        if (!v.stale)
+          spdlog::warn("vehicle {}: {} silent for more than a deadline: stale input, no command "
+                       "until it is fresh", id, now - v.meas_at > stale_after ? "measurement" : "setpoint");
+        v.stale = true;
+        ++v.stale_skipped;
+        ++stale_total;
+        return;
+      }
+      if (v.stale) {
+        spdlog::warn("vehicle {}: inputs fresh again at step {} ({} stale step(s) skipped)", id, k,
+                     v.stale_skipped);
+        v.stale = false;
+        v.stale_skipped = 0;
+      }
       // Real time: the time since the last step, but at most a deadline (16 ms): a longer gap
       // (a stalled process) is not integrated in one forward-Euler step of the filters and
       // the adaptation, which would be unstable beyond a few hundred ms, on stale inputs.
@@ -141,6 +168,7 @@ int main(int argc, char** argv) {
         check_order(m.vehicle_id(), v, k, "measurement");
         v.meas = from_measurement(m);
         v.meas_step = k;
+        v.meas_at = std::chrono::steady_clock::now();
         // A setpoint waiting for its first measurement is computed now (real time: the
         // setpoint of step 0 may come first, and its repeats are ignored as old).
         if (lockstep ? v.sp_step == k : (v.sp_step >= 0 && v.last < v.sp_step))
@@ -159,6 +187,7 @@ int main(int argc, char** argv) {
         check_order(sp.vehicle_id(), v, k, "setpoint");
         v.sp = sp;
         v.sp_step = k;
+        v.sp_at = std::chrono::steady_clock::now();
         if (lockstep ? v.meas_step == k : v.meas_step >= 0) compute(sp.vehicle_id(), v);
       });
       // Deadline misses count from step 1 (the loop is closed) until this process is done.
@@ -167,8 +196,8 @@ int main(int argc, char** argv) {
     });
     actuator_feed.finish(finished);
     actuator.wait_for_acks(std::chrono::milliseconds(2000));
-    spdlog::info("{} ({} vehicle(s) done); status: {}", finished ? "finished" : "stopped", done,
-                 node.status_report());
+    spdlog::info("{} ({} vehicle(s) done); stale_inputs_skipped={}; status: {}",
+                 finished ? "finished" : "stopped", done, stale_total, node.status_report());
     return 0;
   });
 }

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Services do not act on stale inputs: in a real-time flight (4 vehicles) vehicle 1's
+# measurement link to the attitude controller loses every sample for 1.5 s (`quadctl fault set
+# --topic measurement --reader attitude --vehicle 1 --loss 1`) while its setpoints keep
+# coming. The attitude controller stops commanding vehicle 1 (its measurement silent for more
+# than a deadline) instead of combining fresh setpoints with an old attitude; the plant's
+# failsafe holds vehicle 1 only; once the fault is cleared both resume and the flight
+# converges.
+source "$(dirname "$0")/lib.sh" "$@"
+port=$((18000 + domain))
+start_fleet4_dashboard 30 "$port"
+sleep 6
+"$bin/quadctl" -D "$domain" fault set --topic measurement --reader attitude --vehicle 1 --loss 1 > /dev/null ||
+  fail "quadctl fault set failed"
+sleep 1.5
+"$bin/quadctl" -D "$domain" fault clear > /dev/null || fail "quadctl fault clear failed"
+wait $launcher || fail "the run failed ($(grep -v RTPS_ "$work/launch.log" | tail -n 2))"
+att="$work/rt/logs/attitude-0.log" plant="$work/rt/logs/plant-0.log"
+grep -q "vehicle 1: measurement silent for more than a deadline: stale input" "$att" ||
+  fail "the attitude controller acted on a stale measurement: $(grep -i stale "$att" | head -n 2)"
+grep -q "vehicle 1: inputs fresh again" "$att" || fail "vehicle 1's inputs never came back"
+grep -q "vehicle 1: failsafe: level" "$plant" || fail "no failsafe for vehicle 1"
+grep -q "vehicle 1: failsafe left" "$plant" || fail "vehicle 1 never left the failsafe"
+for v in 0 2 3; do
+  ! grep -q "vehicle $v: failsafe:" "$plant" || fail "vehicle $v went into the failsafe too"
+  ! grep -q "vehicle $v: .*stale input" "$att" || fail "vehicle $v had stale inputs too"
+done
+python3 - "$work/rt/summary.json" <<'PY' || fail "the flight did not finish converged"
+import json, sys
+finals = [v["err_p"]["final"] for v in json.load(open(sys.argv[1]))["vehicles"]]
+assert all(f < 0.05 for f in finals), finals
+print("ok: final |dp| %s m" % ["%.1e" % f for f in finals])
+PY
+pass "a dead measurement link: no command on stale input, the failsafe for that vehicle only, recovered"
