@@ -11,3 +11,8 @@ add_test(NAME fleet_trajectories_do_not_collide
 set_tests_properties(reference_run_and_figures programs_reject_bad_input
   fleet_trajectories_do_not_collide
   PROPERTIES LABELS programs TIMEOUT 300)
+# Real-time flights (3 of 8 s): alone, like the other real-time tests.
+add_test(NAME fault_sweep_small_grid
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_fault_sweep.sh
+          ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+set_tests_properties(fault_sweep_small_grid PROPERTIES LABELS programs TIMEOUT 300 RUN_SERIAL TRUE)

@@ -1,0 +1,141 @@
+#!/usr/bin/env bash
+# The measured delay and loss margin of each link of the loop: flies the paper scenario in
+# real time over a grid of injected latency and loss on one link at a time, and tabulates
+# the tracking error after the transient (RMS of |p_d - p| over t >= 5 s), the worst error,
+# the failsafe entries and whether the flight diverged.
+#   links: measurement->observer, estimate->position, attitude_setpoint->attitude,
+#          actuator->plant (the fault at that reader only: quad/link_fault.h)
+#   latency: fixed delays; loss: independent, and bursty (Gilbert-Elliott, mean burst 5
+#          samples) at the same mean
+# Usage: deploy/fault_sweep.sh [--out DIR] [--duration S] [--delays "0 0.01 ..."]
+#        [--losses "0.1 0.3 ..."] [--links "measurement:observer ..."] [--domain N]
+# Defaults: out/sweep, 12 s flights, delays 0 5 10 20 50 100 ms, losses 10 30 50 %, the four
+# links: 4 x (6 + 2 x 3) = 48 flights, about 13 minutes. Writes DIR/sweep.csv and
+# DIR/sweep.png and prints the table. Build first (deploy/setup.sh).
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+out=$here/out/sweep
+duration=12
+delays="0 0.005 0.01 0.02 0.05 0.1"
+losses="0.1 0.3 0.5"
+links="measurement:observer estimate:position attitude_setpoint:attitude actuator:plant"
+domain=42
+while [ $# -gt 0 ]; do
+  case "$1" in
+    -h|--help) sed -n '2,16p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --out) out=${2:?--out needs a folder}; shift 2 ;;
+    --duration) duration=${2:?--duration needs seconds}; shift 2 ;;
+    --delays) delays=${2?--delays needs a list}; shift 2 ;;
+    --losses) losses=${2?--losses needs a list}; shift 2 ;;
+    --links) links=${2:?--links needs a list}; shift 2 ;;
+    --domain) domain=${2:?--domain needs a number}; shift 2
+      [[ "$domain" =~ ^[0-9]+$ ]] && [ "$domain" -le 232 ] || { echo "fault_sweep.sh: --domain '$domain': 0 to 232" >&2; exit 2; } ;;
+    *) echo "fault_sweep.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
+  esac
+done
+python3 -c "import sys; d = float(sys.argv[1]); sys.exit(0 if 6 <= d <= 600 else 1)" "$duration" 2>/dev/null ||
+  { echo "fault_sweep.sh: --duration '$duration': seconds in [6, 600] (the error is taken from t = 5 s)" >&2; exit 2; }
+for x in $delays $losses; do
+  python3 -c "import sys; float(sys.argv[1])" "$x" 2>/dev/null || { echo "fault_sweep.sh: '$x' is not a number" >&2; exit 2; }
+done
+bin=${BUILD_DIR:-$here/build}/bin
+[ -x "$bin/quad_launch" ] || { echo "fault_sweep.sh: $bin/quad_launch missing: build first (deploy/setup.sh)" >&2; exit 2; }
+command -v gnuplot > /dev/null || { echo "fault_sweep.sh: gnuplot missing (deploy/setup.sh installs it)" >&2; exit 2; }
+mkdir -p "$out"
+# On exit: stop this sweep's flight processes (not this script, whose own arguments may
+# name the domain too) and remove the work folder.
+work=$(mktemp -d); trap 'pkill -f -- "bin/quad_[a-z]* .*--domain $domain( |$)" 2>/dev/null || true; rm -rf "$work"' EXIT
+base="$work/base.yaml"
+sed "s/^duration: .*/duration: $duration/" "$here/deploy/scenarios/paper.yaml" > "$base"
+csv="$out/sweep.csv"
+echo "link,kind,delay_s,loss,rms_err_p_after_5s_m,max_err_p_after_5s_m,failsafe_entries,diverged,exit" > "$csv"
+runs=()
+for l in $links; do
+  for d in $delays; do runs+=("$l delay $d 0"); done
+  for p in $losses; do runs+=("$l independent 0 $p" "$l bursty 0 $p"); done
+done
+echo "fault sweep: ${#runs[@]} real-time flights of $duration s (paper scenario), into $out"
+i=0
+for r in "${runs[@]}"; do
+  read -r link kind delay loss <<< "$r"
+  i=$((i + 1))
+  topic=${link%%:*} reader=${link##*:}
+  scen="$work/run.yaml"
+  cp "$base" "$scen"
+  case "$kind" in
+    delay) [ "$delay" = 0 ] || printf 'faults:\n  - {topic: %s, reader: %s, delay: %s}\n' "$topic" "$reader" "$delay" >> "$scen" ;;
+    independent) printf 'faults:\n  - {topic: %s, reader: %s, loss: %s}\n' "$topic" "$reader" "$loss" >> "$scen" ;;
+    bursty)  # exit 0.2 (bursts of 5 on average); enter so that the mean loss is `loss`
+      enter=$(python3 -c "import sys; p = float(sys.argv[1]); print(0.2 * p / (1 - p))" "$loss")
+      printf 'faults:\n  - {topic: %s, reader: %s, burst: {enter: %s, exit: 0.2}}\n' "$topic" "$reader" "$enter" >> "$scen" ;;
+  esac
+  rm -rf "$work/run"
+  set +e
+  "$bin/quad_launch" -s "$scen" -o "$work/run" -D $domain -m realtime --no-figures --view none \
+    --timeout $((${duration%.*} + 60)) > "$work/launch.log" 2>&1
+  rc=$?
+  set -e
+  python3 - "$work/run" "$link" "$kind" "$delay" "$loss" "$rc" >> "$csv" <<'PY'
+import csv, math, re, sys
+run, link, kind, delay, loss, rc = sys.argv[1:7]
+errs = []
+try:
+    for row in csv.DictReader(open(run + "/vehicle_0.csv")):
+        if float(row["t"]) >= 5.0:
+            errs.append(float(row["err_p"]))
+except (OSError, KeyError, ValueError):
+    pass
+fin = [e for e in errs if math.isfinite(e)]
+rms = math.sqrt(sum(e * e for e in fin) / len(fin)) if fin else float("nan")
+worst = max(fin) if fin else float("nan")
+try:
+    fs = int(re.search(r"failsafe_entries=(\d+)", open(run + "/logs/plant-0.log").read()).group(1))
+except (OSError, AttributeError):
+    fs = -1
+diverged = int(not fin or len(fin) < len(errs) or worst > 1.0)
+print("%s,%s,%s,%s,%.6g,%.6g,%d,%d,%s" % (link.replace(":", "->"), kind, delay, loss, rms, worst, fs, diverged, rc))
+PY
+  echo "[$i/${#runs[@]}] $(tail -n 1 "$csv")"
+done
+# Plot: RMS error against delay (left) and against mean loss (right), one line per link.
+python3 - "$csv" "$work" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+links = sorted(set(r["link"] for r in rows), key=[r["link"] for r in rows].index)
+for i, l in enumerate(links):
+    with open("%s/delay_%d.dat" % (sys.argv[2], i), "w") as f:
+        for r in rows:
+            if r["link"] == l and r["kind"] == "delay":
+                f.write("%g %s\n" % (1e3 * float(r["delay_s"]), r["rms_err_p_after_5s_m"]))
+    for kind in ("independent", "bursty"):
+        with open("%s/%s_%d.dat" % (sys.argv[2], kind, i), "w") as f:
+            for r in rows:
+                if r["link"] == l and r["kind"] == kind:
+                    f.write("%g %s\n" % (100 * float(r["loss"]), r["rms_err_p_after_5s_m"]))
+with open(sys.argv[2] + "/links.txt", "w") as f:
+    f.write("\n".join(links))
+PY
+n=$(wc -l < "$work/links.txt"); n=$((n + 1))
+{
+  echo "set terminal pngcairo size 1400,560 font 'sans,10'"
+  echo "set output '$out/sweep.png'"
+  echo "set multiplot layout 1,2"
+  echo "set logscale y; set grid; set key top left; set ylabel 'RMS |p_d - p| after 5 s [m]'"
+  echo "set title 'injected latency (one link at a time)'; set xlabel 'delay [ms]'"
+  printf "plot "
+  for ((i = 0; i < n; i++)); do
+    printf "'%s/delay_%d.dat' w lp title '%s'%s" "$work" $i "$(sed -n "$((i + 1))p" "$work/links.txt")" "$([ $i -lt $((n - 1)) ] && echo ', ')"
+  done
+  echo
+  echo "set title 'injected loss: independent (solid), bursty, mean burst 5 (dashed)'; set xlabel 'mean loss [%]'"
+  printf "plot "
+  for ((i = 0; i < n; i++)); do
+    printf "'%s/independent_%d.dat' w lp lc %d dt 1 title '%s', '%s/bursty_%d.dat' w lp lc %d dt 2 notitle%s" \
+      "$work" $i $((i + 1)) "$(sed -n "$((i + 1))p" "$work/links.txt")" "$work" $i $((i + 1)) "$([ $i -lt $((n - 1)) ] && echo ', ')"
+  done
+  echo
+  echo "unset multiplot"
+} > "$work/plot.gp"
+gnuplot "$work/plot.gp" || { echo "fault_sweep.sh: gnuplot failed" >&2; exit 1; }
+column -s, -t < "$csv"
+echo "wrote $csv and $out/sweep.png"
