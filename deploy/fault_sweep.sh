@@ -9,8 +9,9 @@
 #          samples) at the same mean
 # Usage: deploy/fault_sweep.sh [--out DIR] [--duration S] [--delays "0 0.01 ..."]
 #        [--losses "0.1 0.3 ..."] [--links "measurement:observer ..."] [--domain N]
+#        [--plot-only]   (redraws DIR/sweep.png from DIR/sweep.csv, no flights)
 # Defaults: out/sweep, 12 s flights, delays 0 5 10 20 50 100 ms, losses 10 30 50 %, the four
-# links: 4 x (6 + 2 x 3) = 48 flights, about 13 minutes. Writes DIR/sweep.csv and
+# links: 4 x (6 + 2 x 3) = 48 flights, about 15 minutes. Writes DIR/sweep.csv and
 # DIR/sweep.png and prints the table. Build first (deploy/setup.sh).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -20,14 +21,16 @@ delays="0 0.005 0.01 0.02 0.05 0.1"
 losses="0.1 0.3 0.5"
 links="measurement:observer estimate:position attitude_setpoint:attitude actuator:plant"
 domain=42
+plot_only=0
 while [ $# -gt 0 ]; do
   case "$1" in
-    -h|--help) sed -n '2,16p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,15p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     --out) out=${2:?--out needs a folder}; shift 2 ;;
     --duration) duration=${2:?--duration needs seconds}; shift 2 ;;
     --delays) delays=${2?--delays needs a list}; shift 2 ;;
     --losses) losses=${2?--losses needs a list}; shift 2 ;;
     --links) links=${2:?--links needs a list}; shift 2 ;;
+    --plot-only) plot_only=1; shift ;;
     --domain) domain=${2:?--domain needs a number}; shift 2
       [[ "$domain" =~ ^[0-9]+$ ]] && [ "$domain" -le 232 ] || { echo "fault_sweep.sh: --domain '$domain': 0 to 232" >&2; exit 2; } ;;
     *) echo "fault_sweep.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
@@ -48,6 +51,9 @@ work=$(mktemp -d); trap 'pkill -f -- "bin/quad_[a-z]* .*--domain $domain( |$)" 2
 base="$work/base.yaml"
 sed "s/^duration: .*/duration: $duration/" "$here/deploy/scenarios/paper.yaml" > "$base"
 csv="$out/sweep.csv"
+if [ $plot_only = 1 ]; then
+  [ -s "$csv" ] || { echo "fault_sweep.sh: --plot-only: no $csv" >&2; exit 2; }
+else
 echo "link,kind,delay_s,loss,rms_err_p_after_5s_m,max_err_p_after_5s_m,failsafe_entries,diverged,exit" > "$csv"
 runs=()
 for l in $links; do
@@ -97,6 +103,7 @@ print("%s,%s,%s,%s,%.6g,%.6g,%d,%d,%s" % (link.replace(":", "->"), kind, delay, 
 PY
   echo "[$i/${#runs[@]}] $(tail -n 1 "$csv")"
 done
+fi
 # Plot: RMS error against delay (left) and against mean loss (right), one line per link.
 python3 - "$csv" "$work" <<'PY'
 import csv, sys
@@ -117,17 +124,17 @@ with open(sys.argv[2] + "/links.txt", "w") as f:
 PY
 n=$(wc -l < "$work/links.txt"); n=$((n + 1))
 {
-  echo "set terminal pngcairo size 1400,560 font 'sans,10'"
+  echo "set terminal pngcairo noenhanced size 1400,560 font 'sans,10'"
   echo "set output '$out/sweep.png'"
   echo "set multiplot layout 1,2"
   echo "set logscale y; set grid; set key top left; set ylabel 'RMS |p_d - p| after 5 s [m]'"
-  echo "set title 'injected latency (one link at a time)'; set xlabel 'delay [ms]'"
+  echo "set title 'injected latency (one link at a time; a diverged flight has no point)'; set xlabel 'delay [ms]'"
   printf "plot "
   for ((i = 0; i < n; i++)); do
     printf "'%s/delay_%d.dat' w lp title '%s'%s" "$work" $i "$(sed -n "$((i + 1))p" "$work/links.txt")" "$([ $i -lt $((n - 1)) ] && echo ', ')"
   done
   echo
-  echo "set title 'injected loss: independent (solid), bursty, mean burst 5 (dashed)'; set xlabel 'mean loss [%]'"
+  echo "set title 'injected loss: independent (solid), bursty with mean burst 5 (dashed)'; set xlabel 'mean loss [%]'"
   printf "plot "
   for ((i = 0; i < n; i++)); do
     printf "'%s/independent_%d.dat' w lp lc %d dt 1 title '%s', '%s/bursty_%d.dat' w lp lc %d dt 2 notitle%s" \

@@ -38,8 +38,10 @@
   actuator: EXCLUSIVE ownership; the primary attitude controller writes with strength 10, a
     hot standby (quad_attitude with its standby flag) with 5 (*_standby profiles): a reader follows the
     standby once the primary's liveliness is lost (0.1 s after its last sample). Its
-    real-time recording feed record_actuator likewise, with a 0.25 s lease (a batch goes out
-    every 32 control periods, 64 ms at 500 Hz).
+    real-time recording feed record_actuator is SHARED (the recorder keeps the first command
+    of a step it gets): EXCLUSIVE, the recorder once never got a vehicle's batches again from
+    a primary restarted after a SIGKILL (Fast DDS 2.9 left the instance with the dead writer).
+    With a standby running, a step's recorded command may be the standby's.
   max_instances 512 on every keyed topic (Fast DDS's default is 10). Data sharing off: samples
     go through the shared-memory or UDP transport.
 -->
@@ -387,8 +389,6 @@
         <disable_heartbeat_piggyback>true</disable_heartbeat_piggyback>
         <liveliness><kind>MANUAL_BY_TOPIC</kind><lease_duration><sec>0</sec><nanosec>250000000</nanosec></lease_duration></liveliness>
         <durability><kind>VOLATILE</kind></durability>
-        <ownership><kind>EXCLUSIVE</kind></ownership>
-        <ownershipStrength><value>10</value></ownershipStrength>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod><nackSupressionDuration><sec>0</sec><nanosec>10000000</nanosec></nackSupressionDuration></times>
@@ -409,8 +409,6 @@
         <disable_heartbeat_piggyback>true</disable_heartbeat_piggyback>
         <liveliness><kind>MANUAL_BY_TOPIC</kind><lease_duration><sec>0</sec><nanosec>250000000</nanosec></lease_duration></liveliness>
         <durability><kind>VOLATILE</kind></durability>
-        <ownership><kind>EXCLUSIVE</kind></ownership>
-        <ownershipStrength><value>5</value></ownershipStrength>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod><nackSupressionDuration><sec>0</sec><nanosec>10000000</nanosec></nackSupressionDuration></times>
@@ -429,7 +427,6 @@
         <reliability><kind>RELIABLE</kind></reliability>
         <liveliness><kind>MANUAL_BY_TOPIC</kind><lease_duration><sec>0</sec><nanosec>250000000</nanosec></lease_duration></liveliness>
         <durability><kind>VOLATILE</kind></durability>
-        <ownership><kind>EXCLUSIVE</kind></ownership>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_reader>

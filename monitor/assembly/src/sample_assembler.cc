@@ -37,6 +37,7 @@ void SampleAssembler::add_setpoint(long step, const PositionOutput& sp, const Tr
 void SampleAssembler::add_actuator(long step, const AttitudeOutput& a) {
   if (step < next_) return;
   Parts& p = at(step);
+  if (p.have & kActuator) return;  // the first command of a step (a standby's comes too)
   p.s.actuator = a;
   p.have |= kActuator;
 }

@@ -158,11 +158,17 @@ int main(int argc, char** argv) {
           // time with the held measurement and thrust. One Euler step over the whole gap is
           // unstable beyond 2 / 10 s = 0.2 s with the Table 1 gains (error poles at -6 and
           // -10 1/s on z) and, on a loaded machine, turned the estimates to infinity.
-          if (v.pending) {
-            const long missed = std::min<long>(k - v.meas_step, 100000);
-            for (long i = 1; i < missed; ++i)
+          // The state is at step meas_step + 1 once the held measurement was used (its
+          // actuator came), at meas_step while it is pending: it must reach step k. (Until
+          // this was counted from the state's step, a lost measurement whose actuator had come
+          // left the observer a step behind for good: 10 % loss on this link raised the RMS
+          // error ninefold and 30 % diverged, fault sweep.)
+          if (v.meas_step >= 0) {
+            const long gap = std::min<long>(k - v.meas_step, 100000);
+            const long updates = v.pending ? gap : gap - 1;
+            for (long i = 0; i < updates; ++i)
               v.observer.update(v.meas.p_W, rotation(v.meas.Q_WB), v.last_thrust, S.control_dt);
-            advance(v, v.last_thrust, S.control_dt);
+            v.pending = false;
           }
           publish_estimate(m.vehicle_id(), v, k, from_measurement(m));
         }
