@@ -14,7 +14,9 @@ quad_integration_test(test_late_joiner 24 200)
 quad_integration_test(test_killed_child 25 200)
 quad_integration_test(test_truth_readers 26 200)
 quad_integration_test(test_bad_configuration 27 120)
-quad_integration_test(test_dashboard_json 28 200)
+# Real time (SCHED_FIFO loop): alone, like every real-time test. In a CI run beside two
+# lock-step tests, its check script did not get to its first request for 18 s.
+quad_integration_test(test_dashboard_json 28 200 RUN_SERIAL TRUE)
 # Headless Chromium beside a real-time fleet: alone, so the browser's start does not compete
 # with other tests for the 2 cores.
 quad_integration_test(test_dashboard_browser 29 300 RUN_SERIAL TRUE)

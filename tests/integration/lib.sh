@@ -56,6 +56,13 @@ wait_log() {  # wait_log PATTERN FILE SECONDS
   fail "no line matching '$1' in $2 after $3 s"
 }
 
+# Prints the dashboard's fleet JSON (GET /api/fleet on 127.0.0.1:PORT); a failure says when.
+fleet_json() {  # fleet_json PORT
+  python3 -c "import sys, time, urllib.request
+try: print(urllib.request.urlopen('http://127.0.0.1:%s/api/fleet' % sys.argv[1], timeout=5).read().decode())
+except OSError as e: sys.exit('%s GET /api/fleet: %s' % (time.strftime('%H:%M:%S'), e))" "$1"
+}
+
 # Fails unless no process of this test's domain is left.
 assert_none_left() {
   sleep 0.3

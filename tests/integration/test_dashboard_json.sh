@@ -8,10 +8,15 @@
 source "$(dirname "$0")/lib.sh" "$@"
 port=$((18000 + domain))
 start_fleet4_dashboard 20 "$port"
+echo "$(date +%T.%N): the loop is closed; checking the dashboard"
 python3 - "$port" <<'PY' || fail "dashboard check failed"
 import json, sys, time, urllib.request
 base = "http://127.0.0.1:%s" % sys.argv[1]
-get = lambda path: urllib.request.urlopen(base + path, timeout=5).read()
+def get(path):  # a failure says when (against the processes' log times) and what
+    try:
+        return urllib.request.urlopen(base + path, timeout=5).read()
+    except OSError as e:
+        sys.exit("%s GET %s: %s" % (time.strftime("%H:%M:%S"), path, e))
 time.sleep(2.0)
 a = json.loads(get("/api/fleet"))
 sa = json.loads(get("/api/vehicles/1/series"))

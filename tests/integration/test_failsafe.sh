@@ -11,7 +11,7 @@ sleep 8
 attitude=$(pgrep -f -- "quad_attitude .*--domain $domain( |$)") || fail "no attitude controller"
 kill -STOP $attitude
 sleep 0.5
-python3 -c "import urllib.request, sys; print(urllib.request.urlopen('http://127.0.0.1:%s/api/fleet' % sys.argv[1], timeout=5).read().decode())" "$port" > "$work/during.json" || true
+fleet_json "$port" > "$work/during.json" || true
 sleep 1.1
 kill -CONT $attitude
 wait $launcher || fail "the run failed ($(tail -n 2 "$work/launch.log"))"

@@ -39,18 +39,17 @@ echo "(b) ok: $(grep -o 'scenario faults.*' "$work/lossy.log" | head -n 1)"
 port=$((18000 + domain))
 start_fleet4_dashboard 20 "$port"
 sleep 2
-fleet() { python3 -c "import json, sys, urllib.request; print(urllib.request.urlopen('http://127.0.0.1:%s/api/fleet' % sys.argv[1], timeout=5).read().decode())" "$port"; }
-fleet > "$work/before.json"
+fleet_json "$port" > "$work/before.json"
 "$bin/quadctl" -D "$domain" fault set --topic measurement --reader observer --vehicle 2 \
   --delay 20ms --jitter 5ms --loss 0.1 > "$work/set.txt" || fail "(c) quadctl fault set failed"
 grep -q "measurement -> observer, vehicle 2: delay 20 ms + uniform jitter 5 ms, loss 10 %" "$work/set.txt" ||
   fail "(c) quadctl printed: $(cat "$work/set.txt")"
 sleep 2.5  # the latency window (512 samples at 500 Hz) turns over in ~1 s
-fleet > "$work/during.json"
+fleet_json "$port" > "$work/during.json"
 "$bin/quadctl" -D "$domain" fault clear > "$work/clear.txt" || fail "(c) quadctl fault clear failed"
 grep -q "faults in force (version 3, seed 1): none" "$work/clear.txt" || fail "(c) clear printed: $(cat "$work/clear.txt")"
 sleep 2.5
-fleet > "$work/after.json"
+fleet_json "$port" > "$work/after.json"
 python3 - "$work/before.json" "$work/during.json" "$work/after.json" <<'PY' || fail "(c) the injected fault does not show in the monitor as set"
 import json, sys
 before, during, after = (json.load(open(f)) for f in sys.argv[1:4])

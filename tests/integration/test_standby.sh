@@ -17,7 +17,7 @@ sleep 8
 pkill -KILL -f -- "quad_attitude .*--name attitude-0 " || fail "no primary attitude controller"
 t_kill=$(grep -o '^\[[0-9:.]*\]' "$work/rt/logs/plant-0.log" | tail -n 1)
 sleep 3
-python3 -c "import urllib.request, sys; print(urllib.request.urlopen('http://127.0.0.1:%s/api/fleet' % sys.argv[1], timeout=5).read().decode())" "$port" > "$work/after.json"
+fleet_json "$port" > "$work/after.json"
 set +e; wait $launcher; rc=$?; set -e
 [ $rc = 1 ] || fail "launcher exit $rc, expected 1 (a child died, the standby flew on)"
 grep -q "attitude-0 killed by signal 9 .*its hot standby flies on" "$work/launch.log" || fail "no failover in the launcher's log"

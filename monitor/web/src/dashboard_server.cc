@@ -1,6 +1,8 @@
 #include "quad/dashboard_server.h"
 
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -95,7 +97,13 @@ void DashboardServer::start() {
   if (!svr.bind_to_port(cfg_.bind.c_str(), cfg_.port))
     throw std::runtime_error("dashboard: cannot listen on " + cfg_.bind + ":" +
                              std::to_string(cfg_.port) + " (in use, or not an address here?)");
-  thread_ = std::thread([this] { server_->listen_after_bind(); });
+  thread_ = std::thread([this] {
+    // Returns at stop(), or early if accept() failed: then the port no longer answers.
+    const bool stopped_cleanly = server_->listen_after_bind();
+    if (!stopped_cleanly)
+      spdlog::error("dashboard: stopped listening on {}:{} (accept failed: {})", cfg_.bind, cfg_.port,
+                    std::strerror(errno));
+  });
 }
 
 void DashboardServer::stop() {
