@@ -31,6 +31,7 @@ quad_unit_test(test_record_flow SOURCES unit/test_record_flow.cc LIBS quad_dds)
 quad_unit_test(test_sample_assembler SOURCES unit/test_sample_assembler.cc LIBS quad_assembly)
 quad_unit_test(test_link_fault SOURCES unit/test_link_fault.cc LIBS quad_faults)
 quad_unit_test(test_failsafe SOURCES unit/test_failsafe.cc LIBS quad_plant)
+quad_unit_test(test_owner_arbiter SOURCES unit/test_owner_arbiter.cc LIBS quad_dds)
 
 # The pure libraries include Eigen, std and each other only.
 string(REPLACE ";" "|" pure_dirs "${QUAD_PURE_DIRS}")

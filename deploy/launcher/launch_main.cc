@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
   bool no_figures = false, no_recorder = false;
   int respawn = 0;
   double transport_loss = -1.0;
+  double transport_delay = 0.0;
   bool standby = false;
   std::string pin = "auto";
   std::string view = "auto";
@@ -91,6 +92,10 @@ int main(int argc, char** argv) {
                  "datagrams it receives: RELIABLE traffic is repaired by retransmission, so a "
                  "lock-step run gives the same numbers, slower (default: the QoS file's transports)")
       ->check(CLI::Range(0.0, 0.99));
+  app.add_option("--transport-delay", transport_delay,
+                 "every process (and the launcher) on UDP only, handing each datagram it receives "
+                 "on this many seconds late; with --transport-loss, the ones not dropped")
+      ->check(CLI::Range(0.0, 1.0));
   app.add_flag("--standby", standby,
                "real time: a hot-standby attitude controller per group beside the primary "
                "(quad_attitude --standby, lower ownership strength): the plant follows it when "
@@ -162,7 +167,9 @@ int main(int argc, char** argv) {
     fs::create_directories(out_dir / "logs");
 
     // Missions, by durability to whoever joins.
-    Node node({domain, qos, "quad_participant", "launcher", transport_loss});
+    NodeOptions node_opts{domain, qos, "quad_participant", "launcher", transport_loss};
+    node_opts.transport_delay = transport_delay;
+    Node node(node_opts);
     auto mission = node.writer<quad_msgs::Mission, quad_msgs::MissionPubSubType>(
         topics::kMission, profile(m, "config", true));
     for (const auto& v : scenario.vehicles)
@@ -196,6 +203,10 @@ int main(int argc, char** argv) {
       if (transport_loss >= 0.0) {
         c.argv.push_back("--transport-loss");
         c.argv.push_back(std::to_string(transport_loss));
+      }
+      if (transport_delay > 0.0) {
+        c.argv.push_back("--transport-delay");
+        c.argv.push_back(std::to_string(transport_delay));
       }
       c.argv.insert(c.argv.end(), extra.begin(), extra.end());
       c.log = out_dir / "logs" / (c.name + ".log");

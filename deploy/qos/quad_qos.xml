@@ -35,13 +35,16 @@
     reader's event thread and one of the writer's process per pair every 5 ms. The 100 ms
     period also bounds how long a lost first handshake can hold a sample back.
   link_report (every reading process's link health, 5 Hz) and process_ready: config_*.
-  actuator: EXCLUSIVE ownership; the primary attitude controller writes with strength 10, a
-    hot standby (quad_attitude with its standby flag) with 5 (*_standby profiles): a reader follows the
-    standby once the primary's liveliness is lost (0.1 s after its last sample). Its
-    real-time recording feed record_actuator is SHARED (the recorder keeps the first command
-    of a step it gets): EXCLUSIVE, the recorder once never got a vehicle's batches again from
-    a primary restarted after a SIGKILL (Fast DDS 2.9 left the instance with the dead writer).
-    With a standby running, a step's recorded command may be the standby's.
+  actuator: exclusive ownership decided by its readers, not by DDS (SHARED here): the primary
+    attitude controller's profile has strength 10, a hot standby's (quad_attitude with its
+    standby flag; *_standby profiles) 5; the writer stamps its strength in every command and
+    the plant and the observer follow the strongest writer heard within their liveliness
+    lease, 0.1 s (quad/dds/owner_arbiter.h). With DDS EXCLUSIVE ownership, Fast DDS 2.9
+    sometimes left a vehicle's instance with a SIGKILLed writer: for good after a restart of
+    the primary, for 4 s with a standby. The real-time reader keeps 4 samples per vehicle
+    (not 1): both writers' commands arrive, and the newest must not push out the owner's.
+    The recording feed record_actuator is SHARED too (the recorder keeps the first command of
+    a step it gets; with a standby running, it may be the standby's).
   max_instances 512 on every keyed topic (Fast DDS's default is 10). Data sharing off: samples
     go through the shared-memory or UDP transport.
 -->
@@ -128,7 +131,7 @@
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>30</sec><nanosec>0</nanosec></max_blocking_time></reliability>
         <disable_heartbeat_piggyback>true</disable_heartbeat_piggyback>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
-        <ownership><kind>EXCLUSIVE</kind></ownership>
+        <ownership><kind>SHARED</kind></ownership>
         <ownershipStrength><value>10</value></ownershipStrength>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
@@ -148,15 +151,14 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
-        <ownership><kind>EXCLUSIVE</kind></ownership>
+        <ownership><kind>SHARED</kind></ownership>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_reader>
     <!-- the recorder: outside the loop, so it may lag; a deep reader history absorbs that -->
     <!-- Lock-step recording feeds record_* (quad/dds/record_feed.h): a sample is a batch of 32
          steps of one vehicle; 16 batches (512 steps) of history, far more than the 96 steps
-         the plant's flow control lets the recorder lag. record_actuator: EXCLUSIVE ownership
-         with the strengths of actuator, so the recording follows the controller in charge. -->
+         the plant's flow control lets the recorder lag. -->
     <data_writer profile_name="lockstep_record_writer">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>16</depth></historyQos>
@@ -205,8 +207,7 @@
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>30</sec><nanosec>0</nanosec></max_blocking_time></reliability>
         <disable_heartbeat_piggyback>true</disable_heartbeat_piggyback>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
-        <ownership><kind>EXCLUSIVE</kind></ownership>
-        <ownershipStrength><value>10</value></ownershipStrength>
+        <ownership><kind>SHARED</kind></ownership>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
       <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod><nackSupressionDuration><sec>0</sec><nanosec>10000000</nanosec></nackSupressionDuration></times>
@@ -224,7 +225,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
-        <ownership><kind>EXCLUSIVE</kind></ownership>
+        <ownership><kind>SHARED</kind></ownership>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_reader>
@@ -287,7 +288,7 @@
           <kind>MANUAL_BY_TOPIC</kind>
           <lease_duration><sec>0</sec><nanosec>100000000</nanosec></lease_duration>
         </liveliness>
-        <ownership><kind>EXCLUSIVE</kind></ownership>
+        <ownership><kind>SHARED</kind></ownership>
         <ownershipStrength><value>10</value></ownershipStrength>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
@@ -310,19 +311,19 @@
           <kind>MANUAL_BY_TOPIC</kind>
           <lease_duration><sec>0</sec><nanosec>100000000</nanosec></lease_duration>
         </liveliness>
-        <ownership><kind>EXCLUSIVE</kind></ownership>
+        <ownership><kind>SHARED</kind></ownership>
         <ownershipStrength><value>5</value></ownershipStrength>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_writer>
     <data_reader profile_name="realtime_actuator_reader">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>512</max_samples>
+          <max_samples>2048</max_samples>
           <max_instances>512</max_instances>
-          <max_samples_per_instance>1</max_samples_per_instance>
-          <allocated_samples>1</allocated_samples>
+          <max_samples_per_instance>4</max_samples_per_instance>
+          <allocated_samples>4</allocated_samples>
         </resourceLimitsQos>
       </topic>
       <qos>
@@ -332,7 +333,7 @@
           <kind>MANUAL_BY_TOPIC</kind>
           <lease_duration><sec>0</sec><nanosec>100000000</nanosec></lease_duration>
         </liveliness>
-        <ownership><kind>EXCLUSIVE</kind></ownership>
+        <ownership><kind>SHARED</kind></ownership>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_reader>

@@ -116,7 +116,7 @@ int main(int argc, char** argv) {
     fs::create_directories(out_dir, ec);
     if (ec) throw ConfigError(out_dir.string() + ": cannot create output folder: " + ec.message());
     EventLog events(out_dir / "events.jsonl");  // outlives the node: DDS threads write to it
-    Node node({opt.domain, S.qos_file, "quad_participant", opt.name_or("recorder"), opt.transport_loss});
+    Node node(node_options(opt, S, "recorder"));
     if (S.mode == Mode::Realtime) node.watch_stalls(stall_threshold_s(S));  // stall_watch.h
     node.set_event_sink([&](const std::string& topic, const std::string& e) { events.add(topic, e); });
     // Processes announcing themselves (startup.h): who joined, and when.

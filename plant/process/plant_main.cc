@@ -1,6 +1,7 @@
 // quad_plant: the rigid-body plant, eqs. (1)-(2), as a DDS process, for a set of vehicles.
 //
-// Inputs:  actuator (T, tau of step k; EXCLUSIVE ownership: the strongest live writer wins).
+// Inputs:  actuator (T, tau of step k; per vehicle, the strongest writer heard within the
+//          liveliness lease wins: owner_arbiter.h).
 // Outputs: measurement (p, Q, w: never v) and truth (p, v, Q, w) of step k; record_truth
 //          (truth in batches, for the monitor: record_feed.h); link_report; plant_status
 //          (the failsafe's phase changes).
@@ -98,7 +99,7 @@ int main(int argc, char** argv) {
     const ServiceSetup S = load_setup(opt);
     const bool lockstep = S.mode == Mode::Lockstep;
     const double deadline = S.deadline_s;
-    Node node({opt.domain, S.qos_file, "quad_participant", opt.name_or("plant"), opt.transport_loss});
+    Node node(node_options(opt, S, "plant"));
     if (S.mode == Mode::Realtime) node.watch_stalls(stall_threshold_s(S));  // stall_watch.h
     Startup startup(node, Startup::Role::Waits, opt.name_or("plant"));
     auto actuator = node.reader<quad_msgs::Actuator, quad_msgs::ActuatorPubSubType>(

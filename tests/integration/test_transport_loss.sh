@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# Transport-level loss (lossy_transport.h): every process on UDP only, each dropping 20 % of
-# the datagrams it receives (data, heartbeats, acknacks, discovery). RELIABLE lock-step
-# traffic is repaired by retransmission: the recording equals the fault-free run's bit for
-# bit, only slower. For repairs in milliseconds rather than at the 100 ms periodic heartbeat
+# Transport-level loss and delay (lossy_transport.h): every process on UDP only, each
+# dropping 20 % of the datagrams it receives (data, heartbeats, acknacks, discovery), or
+# handing each on 1 ms late. RELIABLE lock-step traffic is repaired by retransmission: the
+# recording equals the fault-free run's bit for bit, only slower. For repairs in milliseconds rather than at the 100 ms periodic heartbeat
 # of the lock-step profiles, this run's QoS file has a 5 ms heartbeat and no NACK suppression
 # (a lossy link's setting; the default favours a loss-free one).
 source "$(dirname "$0")/lib.sh" "$@"
@@ -21,10 +21,12 @@ run() {  # run NAME ARGS...
 run shm
 run udp -q "$work/lossy_qos.xml" --transport-loss 0
 run lossy -q "$work/lossy_qos.xml" --transport-loss 0.2
+run delayed -q "$work/lossy_qos.xml" --transport-delay 0.001
 d=$(digest "$work/shm")
 [ -n "$d" ] || fail "no digest"
-for r in udp lossy; do [ "$(digest "$work/$r")" = "$d" ] || fail "$r: digest $(digest "$work/$r") != $d"; done
+for r in udp lossy delayed; do [ "$(digest "$work/$r")" = "$d" ] || fail "$r: digest $(digest "$work/$r") != $d"; done
 n=$(assert_same_csvs "$work/shm" "$work/lossy")
+assert_same_csvs "$work/shm" "$work/delayed" > /dev/null
 python3 - "$work/lossy/logs" <<'PY' || fail "the transport did not drop about 20 % of the datagrams"
 import glob, re, sys
 dropped = received = 0
@@ -34,5 +36,19 @@ for f in glob.glob(sys.argv[1] + "/*.log"):
 assert received > 10000 and 0.18 < dropped / received < 0.22, (dropped, received)
 print("dropped %d of %d datagrams (%.1f %%)" % (dropped, received, 100.0 * dropped / received))
 PY
-echo "2000 lock-step steps: shared memory $(secs "$work/shm") s, UDP $(secs "$work/udp") s, UDP with 20 % dropped $(secs "$work/lossy") s"
-pass "20 % of datagrams dropped: the same numbers bit for bit ($n CSV), only slower"
+# Every datagram 1 ms late: a lock-step step crosses four hops one after the other
+# (measurement -> observer -> position -> attitude -> plant), so 2000 steps take at least
+# 2000 x 4 x 1 ms = 8 s; the delay really was applied, to every process's input.
+python3 - "$work/delayed/logs" "$(secs "$work/delayed")" <<'PY' || fail "the datagrams were not delayed"
+import glob, re, sys
+late = {}
+for f in glob.glob(sys.argv[1] + "/*.log"):
+    m = re.search(r"transport: \d+ of (\d+) received datagrams dropped, (\d+) handed on late", open(f).read())
+    assert m, "no transport line in " + f
+    late[f.split("/")[-1]] = int(m.group(2))
+assert len(late) >= 5 and all(n > 1000 for n in late.values()), late
+assert float(sys.argv[2]) >= 8.0, ("2000 steps in %s s: faster than four 1 ms hops a step" % sys.argv[2])
+print("delayed: %d datagrams handed on 1 ms late over %d processes" % (sum(late.values()), len(late)))
+PY
+echo "2000 lock-step steps: shared memory $(secs "$work/shm") s, UDP $(secs "$work/udp") s, UDP with 20 % dropped $(secs "$work/lossy") s, UDP with every datagram 1 ms late $(secs "$work/delayed") s"
+pass "20 % of datagrams dropped, or every datagram 1 ms late: the same numbers bit for bit ($n CSV), only slower"

@@ -2,8 +2,8 @@
 // service.
 //
 // Inputs:  measurement (Q, w of step k), attitude_setpoint (of step k).
-// Outputs: actuator (T, tau, theta_hat of step k), EXCLUSIVE ownership (strength 10; 5 with
-//          --standby, a hot standby); also
+// Outputs: actuator (T, tau, theta_hat of step k, and this writer's ownership strength from
+//          its profile: 10; 5 with --standby, a hot standby; owner_arbiter.h); also
 //          record_actuator (the same in batches, for the monitor: record_feed.h);
 //          link_report (what it saw of its inputs).
 // Lock-step: actuator_k once both inputs of step k are in. Real time: on each setpoint, with
@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <map>
 
 #include <spdlog/spdlog.h>
@@ -60,7 +61,7 @@ int main(int argc, char** argv) {
   return run_process("attitude", [&] {
     const ServiceSetup S = load_setup(opt);
     const double deadline = S.deadline_s;
-    Node node({opt.domain, S.qos_file, "quad_participant", opt.name_or("attitude"), opt.transport_loss});
+    Node node(node_options(opt, S, "attitude"));
     if (S.mode == Mode::Realtime) node.watch_stalls(stall_threshold_s(S));  // stall_watch.h
     Startup startup(node, Startup::Role::Announces, opt.name_or("attitude"));
     auto setpoint = node.reader<quad_msgs::AttitudeSetpoint, quad_msgs::AttitudeSetpointPubSubType>(
@@ -72,7 +73,10 @@ int main(int argc, char** argv) {
         topics::kActuator, profile(S.mode, "actuator" + role, true), deadline);
     auto actuator_feed = RecordFeed<quad_msgs::Actuator, quad_msgs::ActuatorBatch>::make<
         quad_msgs::ActuatorBatchPubSubType>(node, topics::kRecordActuator, S, "record_actuator" + role);
-    if (standby) spdlog::info("hot standby: the plant follows this controller while the primary is not alive");
+    // Readers follow the strongest writer alive (owner_arbiter.h): the strength is the
+    // profile's, stamped in every command.
+    const auto strength = static_cast<std::uint32_t>(actuator.raw()->get_qos().ownership_strength().value);
+    if (standby) spdlog::info("hot standby (strength {}): the plant follows this controller while the primary is not alive", strength);
     // Fan-out order (startup.h): the measurement goes to the observers first (the critical
     // path; here it is needed only when the setpoint comes), so this reader is created once
     // the actuator writer has matched every reader, which is after the plants started and
@@ -138,6 +142,7 @@ int main(int argc, char** argv) {
         return;
       }
       v.last_out = to_actuator({id, k, v.sp.header().t()}, sp.thrust, out);
+      v.last_out.strength(strength);
       actuator.write(v.last_out);
       actuator_feed.add(v.last_out);
       v.last = k;

@@ -1,6 +1,8 @@
 #include "quad/dds/node.h"
 
 #include "quad/dds/lossy_transport.h"
+
+#include <algorithm>
 #include "quad/dds/stall_watch.h"
 
 #include <time.h>
@@ -70,6 +72,7 @@ void EndpointListener::on_data_available(fdds::DataReader*) {
 void EndpointListener::on_subscription_matched(fdds::DataReader*,
                                                const fdds::SubscriptionMatchedStatus& s) {
   status.matched = s.current_count;
+  if (s.current_count_change < 0 && owners) owners->forget(s.last_publication_handle);
   spdlog::debug("{}: reader matched {} writer(s)", topic_, s.current_count);
   event("reader matched " + std::to_string(s.current_count) + " writer(s) (" +
         (s.current_count_change >= 0 ? "+" : "") + std::to_string(s.current_count_change) + ")");
@@ -152,15 +155,17 @@ Node::Node(const NodeOptions& options)
     throw DdsError(options.qos_file.string() + ": no participant profile '" +
                    options.participant_profile + "'");
   qos.name(options.name);
-  if (options.transport_loss >= 0.0) {
+  if (options.transport_loss >= 0.0 || options.transport_delay > 0.0) {
     // Seeded by the process's name: the same run drops the same datagrams' share.
     std::uint64_t seed = 1469598103934665603ULL;
     for (char c : options.name) seed = (seed ^ static_cast<unsigned char>(c)) * 1099511628211ULL;
-    lossy_ = std::make_shared<LossyUdpDescriptor>(options.transport_loss, seed);
+    const double loss = std::max(0.0, options.transport_loss);
+    lossy_ = std::make_shared<LossyUdpDescriptor>(loss, options.transport_delay, seed);
     qos.transport().user_transports.clear();
     qos.transport().user_transports.push_back(lossy_);
     qos.transport().use_builtin_transports = false;
-    spdlog::info("transport: UDP only, {:.3g} % of received datagrams dropped", 100.0 * options.transport_loss);
+    spdlog::info("transport: UDP only, {:.3g} % of received datagrams dropped, the rest delayed {:.3g} ms",
+                 100.0 * loss, 1e3 * options.transport_delay);
   }
   participant_ = factory->create_participant(options.domain, qos);
   if (!participant_)
@@ -171,9 +176,13 @@ Node::Node(const NodeOptions& options)
 }
 
 Node::~Node() {
-  if (lossy_)
-    spdlog::info("transport: {} of {} received datagrams dropped", lossy_->dropped->load(),
-                 lossy_->received->load());
+  if (lossy_) {
+    // Nothing held back is handed to a receiver after this: the participant goes next.
+    if (lossy_->delay) lossy_->delay->stop();
+    spdlog::info("transport: {} of {} received datagrams dropped{}", lossy_->dropped->load(),
+                 lossy_->received->load(),
+                 lossy_->delay ? ", " + std::to_string(lossy_->delay->delivered()) + " handed on late" : "");
+  }
   if (participant_) {
     participant_->delete_contained_entities();
     fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
@@ -212,6 +221,12 @@ fdds::DataReader* Node::make_reader(fdds::Topic* t, const std::string& profile,
     throw DdsError("cannot create a reader on '" + t->get_name() + "' with profile '" + profile +
                    "' (inconsistent QoS? see the Fast DDS log above)");
   return r;
+}
+
+long long Node::lease_ns(fdds::DataReader* r) {
+  const eprosima::fastrtps::Duration_t d = r->get_qos().liveliness().lease_duration;
+  if (d == eprosima::fastrtps::c_TimeInfinite) return 0;
+  return static_cast<long long>(d.seconds) * 1000000000LL + static_cast<long long>(d.nanosec);
 }
 
 std::string Node::unmatched(const std::map<std::string, int>& expect) const {

@@ -53,6 +53,10 @@ void add_service_options(CLI::App& app, ServiceOptions& o) {
                  "(a fault for RELIABLE traffic, which retransmission repairs); default: the "
                  "QoS file's transports")
       ->check(CLI::Range(0.0, 0.99));
+  app.add_option("--transport-delay", o.transport_delay,
+                 "UDP only (no shared memory), handing every received datagram on this many "
+                 "seconds late (with --transport-loss: the ones not dropped)")
+      ->check(CLI::Range(0.0, 1.0));
   app.add_option("--match-timeout", o.match_timeout, "seconds to wait for those matches (then fail)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
@@ -143,6 +147,16 @@ ServiceSetup load_setup(const ServiceOptions& o) {
   if (!std::filesystem::is_regular_file(s.qos_file))
     throw ConfigError(s.qos_file.string() + ": QoS profile file not found (--qos)");
   return s;
+}
+
+NodeOptions node_options(const ServiceOptions& o, const ServiceSetup& S, const char* role) {
+  NodeOptions n;
+  n.domain = o.domain;
+  n.qos_file = S.qos_file;
+  n.name = o.name_or(role);
+  n.transport_loss = o.transport_loss;
+  n.transport_delay = o.transport_delay;
+  return n;
 }
 
 std::string profile(Mode mode, const std::string& topic_class, bool writer) {

@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
   return run_process("observer", [&] {
     const ServiceSetup S = load_setup(opt);
     const double deadline = S.deadline_s;
-    Node node({opt.domain, S.qos_file, "quad_participant", opt.name_or("observer"), opt.transport_loss});
+    Node node(node_options(opt, S, "observer"));
     if (S.mode == Mode::Realtime) node.watch_stalls(stall_threshold_s(S));  // stall_watch.h
     Startup startup(node, Startup::Role::Announces, opt.name_or("observer"));
     auto measurement = node.reader<quad_msgs::Measurement, quad_msgs::MeasurementPubSubType>(

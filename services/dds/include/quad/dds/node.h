@@ -33,6 +33,7 @@
 
 #include "quad/dds/fault_gate.h"
 #include "quad/dds/link_meter.h"
+#include "quad/dds/owner_arbiter.h"
 
 namespace quad::dds {
 
@@ -108,6 +109,9 @@ class EndpointListener : public fdds::DataReaderListener, public fdds::DataWrite
   // Readers of stamped loop samples: their link, per vehicle (reported by Node::report_links).
   LinkMeter meter;
   std::atomic<bool> metered{false};
+  // Readers of samples that carry their writer's ownership strength (actuator): which writer
+  // each vehicle follows (owner_arbiter.h); an unmatched writer is forgotten here.
+  std::shared_ptr<OwnerArbiter<LinkMeter::Handle>> owners;
   bool running() const { return running_->load(); }
   const std::string& topic() const { return topic_; }
 
@@ -144,6 +148,8 @@ struct NodeOptions {
   // >= 0: UDP only, through a transport that drops this fraction of the datagrams it
   // receives (lossy_transport.h); < 0: the profile's transports.
   double transport_loss = -1.0;
+  // > 0: UDP only too, every received datagram handed on this much later [s].
+  double transport_delay = 0.0;
 };
 
 // Wall-clock time [ns] for send timestamps (CLOCK_REALTIME).
@@ -157,6 +163,13 @@ template <typename Msg, typename = void>
 struct has_vehicle_id : std::false_type {};
 template <typename Msg>
 struct has_vehicle_id<Msg, std::void_t<decltype(std::declval<const Msg&>().vehicle_id())>>
+    : std::true_type {};
+
+// A sample that carries its writer's ownership strength: its readers arbitrate (owner_arbiter.h).
+template <typename Msg, typename = void>
+struct has_strength : std::false_type {};
+template <typename Msg>
+struct has_strength<Msg, std::void_t<decltype(std::declval<const Msg&>().strength())>>
     : std::true_type {};
 
 template <typename Msg>
@@ -216,7 +229,8 @@ class Reader {
   // each call, which turns quadratic when a reader has a backlog), and calls f on each valid
   // one in order; returns how many. Loop samples first pass the process's fault injection
   // (fault_gate.h: dropped, or held until their time, then released by a later call, in
-  // time order) and are metered as the service gets them (link_meter.h).
+  // time order); a sample of a writer that does not own its vehicle (owner_arbiter.h) is
+  // dropped; the rest are metered as the service gets them (link_meter.h).
   template <typename F>
   std::size_t take_each(F&& f) {
     std::size_t n = 0;
@@ -236,11 +250,11 @@ class Reader {
               continue;
             }
           }
-          deliver(m, infos[i].instance_handle, infos[i].publication_handle, f);
+          if (deliver(m, infos[i].instance_handle, infos[i].publication_handle, f)) ++n;
         } else {
           f(m);
+          ++n;
         }
-        ++n;
       }
       r_->return_loan(data, infos);
     }
@@ -250,8 +264,7 @@ class Reader {
         while (!held_->empty() && held_->begin()->first <= now) {
           const HeldSample h = held_->begin()->second;
           held_->erase(held_->begin());
-          deliver(h.m, h.instance, h.writer, f);
-          ++n;
+          if (deliver(h.m, h.instance, h.writer, f)) ++n;
         }
         if (!held_->empty() && faults_) faults_->note_due(held_->begin()->first);
       }
@@ -268,11 +281,17 @@ class Reader {
   };
   using Held = std::multimap<long long, HeldSample>;  // release time (steady ns) -> sample
   template <typename F>
-  void deliver(const Msg& m, const LinkMeter::Handle& instance, const LinkMeter::Handle& writer,
+  bool deliver(const Msg& m, const LinkMeter::Handle& instance, const LinkMeter::Handle& writer,
                F& f) {
+    if constexpr (has_strength<Msg>::value) {
+      if (l_->owners && !l_->owners->accept(m.vehicle_id(), writer, static_cast<long>(m.strength()),
+                                            FaultGate::steady_ns()))
+        return false;
+    }
     l_->meter.on_sample(m.vehicle_id(), static_cast<long>(m.header().step()),
                         m.header().send_time_ns(), now_ns(), instance, writer);
     f(m);
+    return true;
   }
   fdds::DataReader* r_ = nullptr;
   std::shared_ptr<EndpointListener> l_;
@@ -332,6 +351,8 @@ class Node {
     listeners_.push_back(l);
     l->metered = is_stamped<Msg>::value;
     fdds::DataReader* r = make_reader(topic_for<PubSubType>(topic), profile, l.get(), deadline_s);
+    if constexpr (has_strength<Msg>::value)
+      l->owners = std::make_shared<OwnerArbiter<LinkMeter::Handle>>(lease_ns(r));
     if constexpr (is_stamped<Msg>::value) {
       follow_faults();
       return Reader<Msg>(r, l, faults_.get());
@@ -349,6 +370,7 @@ class Node {
                                 double deadline_s);
   fdds::DataReader* make_reader(fdds::Topic* t, const std::string& profile, EndpointListener* l,
                                 double deadline_s);
+  static long long lease_ns(fdds::DataReader* r);  // its liveliness lease; 0: infinite
 
   NodeOptions options_;
   Wakeup wakeup_;

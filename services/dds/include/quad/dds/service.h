@@ -12,6 +12,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "quad/dds/node.h"
 #include "quad/scenario.h"
 
 namespace quad::dds {
@@ -33,6 +34,7 @@ struct ServiceOptions {
   double match_timeout = 60.0;      // [s] for those matches (then fail)
   std::string name;                 // process name ("observer-1"); default: the role
   double transport_loss = -1.0;     // >= 0: UDP only, dropping this share of datagrams
+  double transport_delay = 0.0;     // > 0: UDP only, received datagrams handed on later [s]
   // The process name: --name, or `role` without one.
   std::string name_or(const char* role) const { return name.empty() ? role : name; }
 };
@@ -56,6 +58,9 @@ struct ServiceSetup {
 // already opens a gap of a deadline (seen: a 14.9 ms stall, three deadlines of 16 ms missed
 // and no stall counted while the threshold was the deadline itself).
 inline double stall_threshold_s(const ServiceSetup& S) { return S.deadline_s - S.control_dt; }
+
+// The participant of a process in `role`: domain, QoS file, name and transport faults.
+NodeOptions node_options(const ServiceOptions& o, const ServiceSetup& S, const char* role);
 
 // Loads and validates everything the options name; throws ConfigError (or ScenarioError).
 ServiceSetup load_setup(const ServiceOptions& o);
