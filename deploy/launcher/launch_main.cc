@@ -99,7 +99,7 @@ int main(int argc, char** argv) {
   app.add_flag("--standby", standby,
                "real time: a hot-standby attitude controller per group beside the primary "
                "(quad_attitude --standby, lower ownership strength): the plant follows it when "
-               "the primary dies");
+               "the primary dies; both attitude controllers then use UDP only");
   app.add_option("--respawn", respawn,
                  "restart an observer, position or attitude controller that dies, 0.5 s later, "
                  "up to N times each (it rejoins: mission and faults by durability); 0: a "
@@ -253,6 +253,9 @@ int main(int argc, char** argv) {
           e(topics::kRecordActuator, rec)};
       add("observer", g, groups[g], obs);
       add("position", g, groups[g], pos);
+      // With a standby, both attitude controllers on UDP only: a primary SIGKILLed while it
+      // held the lock of the plant's shared-memory port froze the standby's writes for ~1 s.
+      if (standby) att.push_back("--udp-only");
       add("attitude", g, groups[g], att);
       if (standby) {
         att.push_back("--standby");

@@ -25,12 +25,10 @@ quad_integration_test(test_link_events 31 200 RUN_SERIAL TRUE)
 quad_integration_test(test_two_monitors 32 200)
 quad_integration_test(test_fault_injection 33 300 RUN_SERIAL TRUE)
 quad_integration_test(test_failsafe 34 300 RUN_SERIAL TRUE)
-# test_restart.sh (domain 35) is out of the suite: in about 1 run in 4 the restarted attitude
-# controller's commands never reach the plant (the plant's EXCLUSIVE actuator instances stay
-# with the SIGKILLed writer of the same strength; issue "faults"). Run it by hand:
-# bash tests/integration/test_restart.sh build/bin . 35
-# test_standby.sh (domain 36) is out of the suite for the same reason: in a clean-clone run
-# one vehicle's actuator instance stayed with the killed primary for 4 s (the failsafe flew
-# it). Run it by hand: bash tests/integration/test_standby.sh build/bin . 36
+# Kill and restart, hot standby: real time, alone. (They were out of the suite while Fast DDS
+# 2.9's EXCLUSIVE ownership sometimes kept a vehicle with a SIGKILLed writer; the readers
+# arbitrate now, owner_arbiter.h.)
+quad_integration_test(test_restart 35 300 RUN_SERIAL TRUE)
+quad_integration_test(test_standby 36 300 RUN_SERIAL TRUE)
 quad_integration_test(test_transport_loss 37 300)
 quad_integration_test(test_stale_input 38 300 RUN_SERIAL TRUE)

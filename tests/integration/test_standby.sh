@@ -3,7 +3,8 @@
 # same inputs, its own adaptation, ownership strength 5 against the primary's 10). The
 # primary is killed (SIGKILL) mid-flight: the plant's actuator link of every vehicle changes
 # writer, with no gap longer than the liveliness lease plus a period and a margin (0.1 +
-# 0.002 + 0.05 s), the failsafe never starts, the attitude error ‖Δε‖ stays below 0.01 in
+# 0.002 + 0.05 s), the plant and the observer notice the kill within 200 ms (liveliness lost),
+# the failsafe never starts, the attitude error ‖Δε‖ stays below 0.01 in
 # the 3 s after the kill, and the flight finishes converged (the launcher exits 1: a child
 # died, its standby flew on).
 source "$(dirname "$0")/lib.sh" "$@"
@@ -14,8 +15,9 @@ sed -n '1,55p' "$src/deploy/scenarios/fleet.yaml" | sed "s/^duration: .*/duratio
 launcher=$!
 wait_log "loop closed" "$work/rt/logs/plant-0.log" 30
 sleep 8
-pkill -KILL -f -- "quad_attitude .*--name attitude-0 " || fail "no primary attitude controller"
-t_kill=$(grep -o '^\[[0-9:.]*\]' "$work/rt/logs/plant-0.log" | tail -n 1)
+primary=$(pgrep -f -- "quad_attitude .*--name attitude-0 ") || fail "no primary attitude controller"
+t_kill=$(date +%T.%N)
+kill -KILL $primary
 sleep 3
 fleet_json "$port" > "$work/after.json"
 set +e; wait $launcher; rc=$?; set -e
@@ -23,6 +25,18 @@ set +e; wait $launcher; rc=$?; set -e
 grep -q "attitude-0 killed by signal 9 .*its hot standby flies on" "$work/launch.log" || fail "no failover in the launcher's log"
 ! grep -q "failsafe:" "$work/rt/logs/plant-0.log" || fail "the failsafe started: $(grep "failsafe:" "$work/rt/logs/plant-0.log" | head -n 2)"
 grep -q "failsafe_entries=0" "$work/rt/logs/plant-0.log" || fail "no failsafe count in the plant's log"
+# A killed process is noticed within 200 ms: the actuator writers' liveliness lease is 0.1 s,
+# so its readers (plant, observer) report the primary's loss 0.1 s after its last command.
+for r in plant-0 observer-0; do
+  t_lost=$(grep -m1 "actuator: 1 writer(s) lost liveliness" "$work/rt/logs/$r.log" | grep -o '^\[[0-9:.]*\]' | tr -d '[]')
+  [ -n "$t_lost" ] || fail "$r never reported the killed primary's liveliness lost"
+  python3 -c "
+import sys
+s = lambda t: sum(float(x) * f for x, f in zip(t.split(':'), (3600, 60, 1)))
+dt = s(sys.argv[2]) - s(sys.argv[1])
+assert 0.0 < dt < 0.2, 'killed at %s, liveliness lost at %s: %.3f s' % (sys.argv[1], sys.argv[2], dt)
+print('$r: the killed primary noticed after %.0f ms' % (dt * 1e3))" "$t_kill" "$t_lost" || fail "$r did not notice the kill within 200 ms"
+done
 python3 - "$work/after.json" "$work/rt" <<'PY' || fail "the standby did not take over cleanly"
 import csv, json, sys
 j = json.load(open(sys.argv[1]))

@@ -9,6 +9,7 @@
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/log/Log.hpp>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <spdlog/spdlog.h>
 
 namespace quad::dds {
@@ -166,6 +167,11 @@ Node::Node(const NodeOptions& options)
     qos.transport().use_builtin_transports = false;
     spdlog::info("transport: UDP only, {:.3g} % of received datagrams dropped, the rest delayed {:.3g} ms",
                  100.0 * loss, 1e3 * options.transport_delay);
+  } else if (options.udp_only) {
+    qos.transport().user_transports.clear();
+    qos.transport().user_transports.push_back(std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
+    qos.transport().use_builtin_transports = false;
+    spdlog::info("transport: UDP only (no shared memory)");
   }
   participant_ = factory->create_participant(options.domain, qos);
   if (!participant_)

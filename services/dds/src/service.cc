@@ -57,6 +57,9 @@ void add_service_options(CLI::App& app, ServiceOptions& o) {
                  "UDP only (no shared memory), handing every received datagram on this many "
                  "seconds late (with --transport-loss: the ones not dropped)")
       ->check(CLI::Range(0.0, 1.0));
+  app.add_flag("--udp-only", o.udp_only,
+               "UDP only, no shared memory: the others survive this process's SIGKILL without "
+               "a freeze (quad_launch --standby sets it on both attitude controllers)");
   app.add_option("--match-timeout", o.match_timeout, "seconds to wait for those matches (then fail)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
@@ -156,6 +159,7 @@ NodeOptions node_options(const ServiceOptions& o, const ServiceSetup& S, const c
   n.name = o.name_or(role);
   n.transport_loss = o.transport_loss;
   n.transport_delay = o.transport_delay;
+  n.udp_only = o.udp_only;
   return n;
 }
 

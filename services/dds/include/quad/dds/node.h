@@ -150,6 +150,10 @@ struct NodeOptions {
   double transport_loss = -1.0;
   // > 0: UDP only too, every received datagram handed on this much later [s].
   double transport_delay = 0.0;
+  // UDP only, no shared memory: a process whose SIGKILL others must survive (a hot standby's
+  // primary). Killed while it holds a shared-memory port's lock, a process froze the other
+  // writers to that port (its other controller) for about a second.
+  bool udp_only = false;
 };
 
 // Wall-clock time [ns] for send timestamps (CLOCK_REALTIME).
