@@ -7,8 +7,12 @@
 // Lock-step: estimate_k on measurement_k; advance to k+1 on actuator_k (vehicle_loop.h, steps
 // 2 and 5). Samples come from two writers, so measurement_{k+1} may be taken before
 // actuator_k: inputs wait in a per-vehicle inbox and are used in step order. Real time: the same on arrival; when an actuator sample is missing, the next
-// measurement advances the state with the last thrust over the elapsed time.
+// measurement advances the state with the last thrust over the elapsed time; once the
+// actuator link has been silent for realtime.failsafe.timeout, the plant flies the vehicle
+// on its failsafe (quad/failsafe.h), and the thrust used is the failsafe law's, evaluated on
+// the estimate: a stale thrust is not used past the point where the plant stops using it.
 #include <algorithm>
+#include <chrono>
 #include <map>
 #include <stdexcept>
 
@@ -20,6 +24,7 @@
 #include "quad/dds/record_feed.h"
 #include "quad/dds/startup.h"
 #include "quad/dds/topics.h"
+#include "quad/failsafe.h"
 
 using namespace quad;
 using namespace quad::dds;
@@ -34,6 +39,11 @@ struct Vehicle {
   bool pending = false;          // held measurement not yet used to advance the state
   RigidBodyState meas;
   double last_thrust = 0.0;      // [N]
+  // Real time: when the last thrust came (steady clock), and the failsafe's phase it implies.
+  std::chrono::steady_clock::time_point last_actuator{};
+  bool commanded = false;
+  FailsafePhase failsafe = FailsafePhase::Off;
+  long failsafe_entries = 0;
   bool done = false;
   quad_msgs::Estimate last_out;                // the latest estimate, repeated for a repeat
   std::map<long, RigidBodyState> early_meas;   // lock-step inbox, by step
@@ -75,6 +85,37 @@ int main(int argc, char** argv) {
     const bool lockstep = S.mode == Mode::Lockstep;
     spdlog::info("serving {} vehicle(s), {} mode, dt {} s", vehicles.size(),
                  lockstep ? "lock-step" : "real-time", S.control_dt);
+
+    // Real time: the thrust the plant applies now, as far as this process can tell: the last
+    // command, or, once that is older than the failsafe's timeout, the failsafe's thrust for
+    // the estimated state (with the observer's nominal mass: the failsafe commands an
+    // acceleration, m (g + kv (vz_d - vz)) / b3.z with the plant's own mass).
+    const FailsafeConfig& fs = S.scenario.realtime.failsafe;
+    std::map<unsigned, RigidBodyParams> nominal;
+    for (const auto& c : S.vehicles) {
+      RigidBodyParams b = c.plant;
+      b.mass = c.observer.mass;
+      b.gravity = c.observer.gravity;
+      nominal[static_cast<unsigned>(c.id)] = b;
+    }
+    const auto thrust_now = [&](unsigned id, Vehicle& v) {
+      if (lockstep || !v.commanded) return v.last_thrust;
+      const double age = std::chrono::duration<double>(std::chrono::steady_clock::now() - v.last_actuator).count();
+      const FailsafePhase p = failsafe_phase(fs, age);
+      if (p != v.failsafe) {
+        if (v.failsafe == FailsafePhase::Off) {
+          ++v.failsafe_entries;
+          spdlog::warn("vehicle {}: no thrust for {:.3f} s: integrating with the plant failsafe's ({})",
+                       id, age, to_string(p));
+        }
+        v.failsafe = p;
+      }
+      if (p == FailsafePhase::Off) return v.last_thrust;
+      RigidBodyState x = v.meas;
+      x.p_W = v.observer.state().p_hat_W;
+      x.v_W = v.observer.state().v_hat_W;
+      return failsafe_command(fs, nominal.at(id), x, p).thrust;
+    };
 
     const auto advance = [&](Vehicle& v, double thrust, double dt) {
       v.observer.update(v.meas.p_W, rotation(v.meas.Q_WB), thrust, dt);
@@ -167,7 +208,7 @@ int main(int argc, char** argv) {
             const long gap = std::min<long>(k - v.meas_step, 100000);
             const long updates = v.pending ? gap : gap - 1;
             for (long i = 0; i < updates; ++i)
-              v.observer.update(v.meas.p_W, rotation(v.meas.Q_WB), v.last_thrust, S.control_dt);
+              v.observer.update(v.meas.p_W, rotation(v.meas.Q_WB), thrust_now(m.vehicle_id(), v), S.control_dt);
             v.pending = false;
           }
           publish_estimate(m.vehicle_id(), v, k, from_measurement(m));
@@ -186,6 +227,12 @@ int main(int argc, char** argv) {
         } else {
           if (k == v.meas_step && v.pending) advance(v, a.thrust(), S.control_dt);
           v.last_thrust = a.thrust();
+          v.last_actuator = std::chrono::steady_clock::now();
+          v.commanded = true;
+          if (v.failsafe != FailsafePhase::Off) {
+            spdlog::warn("vehicle {}: thrust again at step {}: the plant's failsafe is over", a.vehicle_id(), k);
+            v.failsafe = FailsafePhase::Off;
+          }
           mark_done(v, k);
         }
       });
@@ -195,8 +242,10 @@ int main(int argc, char** argv) {
     });
     estimate_feed.finish(finished);
     estimate.wait_for_acks(std::chrono::milliseconds(2000));
-    spdlog::info("{} ({} vehicle(s) done); status: {}", finished ? "finished" : "stopped", done,
-                 node.status_report());
+    long failsafe_entries = 0;
+    for (const auto& [id, v] : vehicles) failsafe_entries += v.failsafe_entries;
+    spdlog::info("{} ({} vehicle(s) done); failsafe_thrust_entries={}; status: {}",
+                 finished ? "finished" : "stopped", done, failsafe_entries, node.status_report());
     return 0;
   });
 }
