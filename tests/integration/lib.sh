@@ -6,6 +6,7 @@
 #   `fastdds shm clean` misses, and the port semaphores) are removed.
 set -euo pipefail
 bin=$1 src=$2 domain=$3
+source "$src/deploy/shm_cleanup.sh"
 fail() { echo "FAIL: $*" >&2; exit 1; }
 pass() { echo "ok: $*"; }
 work=$(mktemp -d "${TMPDIR:-/tmp}/quad_it.XXXXXX")
@@ -16,21 +17,7 @@ cleanup() {
   local rc=$?
   pkill -KILL -f -- "--domain $domain( |$)" 2>/dev/null || true
   sleep 0.2
-  # Only files that are surely this test's and dead: a port file of this domain's port range
-  # (7400 + 250 domain ... + 249), or a participant segment that no process maps; with either,
-  # its _el/_sl lock files. Never another concurrent test's live files.
-  local f base n lo=$((7400 + 250 * domain)) hi=$((7400 + 250 * domain + 249))
-  for f in $(find /dev/shm -maxdepth 1 \( -name 'fastrtps_*' -o -name 'fast_datasharing_*' \
-               -o -name 'sem.fastrtps_port*_mutex' \) -newer "$marker" 2>/dev/null); do
-    base=${f%_el}; base=${base%_sl}; base=${base%_mutex}; base=${base/sem.fastrtps_/fastrtps_}
-    if [[ $base =~ /fastrtps_port([0-9]+)$ ]]; then
-      n=${BASH_REMATCH[1]}
-      [ "$n" -ge $lo ] && [ "$n" -le $hi ] || continue
-    fi
-    grep -qs -- "$base" /proc/[0-9]*/maps 2>/dev/null && continue
-    grep -qs -- "$f" /proc/[0-9]*/maps 2>/dev/null && continue
-    rm -f "$f"
-  done
+  shm_cleanup "$domain" "$marker"
   if [ $rc -ne 0 ] && [ -d "$work" ]; then
     echo "--- logs of the failed run (kept in $work) ---" >&2
     for l in "$work"/*/logs/*.log; do [ -f "$l" ] || continue; echo "== $l" >&2; grep -v RTPS_ "$l" | tail -n 15 >&2; done

@@ -114,3 +114,33 @@ TEST(FaultInjector, AVehicleRuleOverridesTheFleetRuleAndOtherReadersAreUntouched
   EXPECT_FALSE(obs.any());
   EXPECT_DOUBLE_EQ(obs.decide("measurement", 2).delay_s, 0.0);
 }
+
+TEST(FaultInjector, ALinkKeepsItsSequenceUnlessItsRuleOrTheSeedChanges) {
+  // Decisions of a 50 % loss link: the same table again continues the sequence; any changed
+  // field (here only loss_bad of a bursty rule) or seed restarts it from the seed.
+  FaultRule r{"measurement", "", -1, {}};
+  r.fault.burst_enter = 0.2;
+  r.fault.burst_exit = 0.2;
+  r.fault.loss_bad = 0.9;
+  const auto first = [](FaultInjector& f, int n) {
+    std::string s;
+    for (int i = 0; i < n; ++i) s += f.decide("measurement", 0).drop ? 'x' : '.';
+    return s;
+  };
+  FaultInjector ref;
+  ref.set_rules({r}, 7);
+  const std::string seq = first(ref, 64);  // the sequence from the seed
+
+  FaultInjector a;
+  a.set_rules({r}, 7);
+  EXPECT_EQ(first(a, 32), seq.substr(0, 32));
+  a.set_rules({r}, 7);  // unchanged: goes on where it was
+  EXPECT_EQ(first(a, 32), seq.substr(32, 32));
+
+  FaultRule changed = r;
+  changed.fault.loss_bad = 0.8;
+  a.set_rules({changed}, 7);
+  a.set_rules({r}, 7);  // back to the first rule: a new sequence, from the seed
+  EXPECT_EQ(first(a, 32), seq.substr(0, 32));
+  EXPECT_TRUE(changed.fault != r.fault);
+}

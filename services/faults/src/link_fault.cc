@@ -109,23 +109,18 @@ void FaultInjector::set_rules(const std::vector<FaultRule>& rules, std::uint64_t
   // Links keep their decision state only if their rule and the seed are unchanged.
   std::vector<std::pair<std::pair<std::string, int>, Link>> kept;
   for (auto& l : links_) {
-    rules_.swap(mine);
-    const LinkFault* now = rule(l.first.first, l.first.second);
-    rules_.swap(mine);
-    if (now && seed == seed_ && now->delay_s == l.second.fault.delay_s &&
-        now->jitter_s == l.second.fault.jitter_s && now->loss == l.second.fault.loss &&
-        now->burst_enter == l.second.fault.burst_enter && now->burst_exit == l.second.fault.burst_exit &&
-        now->jitter == l.second.fault.jitter)
-      kept.push_back(std::move(l));
+    const LinkFault* now = find_rule(mine, l.first.first, l.first.second);
+    if (now && seed == seed_ && *now == l.second.fault) kept.push_back(std::move(l));
   }
   links_.swap(kept);
   rules_.swap(mine);
   seed_ = seed;
 }
 
-const LinkFault* FaultInjector::rule(const std::string& topic, int vehicle) const {
+const LinkFault* FaultInjector::find_rule(const std::vector<FaultRule>& rules, const std::string& topic,
+                                          int vehicle) {
   const LinkFault* all = nullptr;
-  for (const FaultRule& r : rules_) {
+  for (const FaultRule& r : rules) {
     if (r.topic != topic) continue;
     if (r.vehicle == vehicle) return &r.fault;
     if (r.vehicle < 0) all = &r.fault;
@@ -149,6 +144,12 @@ FaultDecision FaultInjector::decide(const std::string& topic, int vehicle) {
   dropped_ += d.drop;
   delayed_ += !d.drop && d.delay_s > 0.0;
   return d;
+}
+
+bool LinkFault::operator==(const LinkFault& o) const {
+  return delay_s == o.delay_s && jitter_s == o.jitter_s && jitter == o.jitter && loss == o.loss &&
+         burst_enter == o.burst_enter && burst_exit == o.burst_exit && loss_good == o.loss_good &&
+         loss_bad == o.loss_bad;
 }
 
 }  // namespace quad

@@ -31,6 +31,9 @@ struct LinkFault {
   std::string invalid() const;
   // "delay 20 ms + uniform jitter 5 ms, loss 10 %" (or "none").
   std::string describe() const;
+  // Every field equal.
+  bool operator==(const LinkFault& o) const;
+  bool operator!=(const LinkFault& o) const { return !(*this == o); }
 };
 
 // A rule: `fault` on `topic` as read by `reader` (a role: "observer", ...; "" every reader),
@@ -80,7 +83,8 @@ class FaultInjector {
   // Replaces the rules; links whose rule changed start a new decision sequence.
   void set_rules(const std::vector<FaultRule>& rules, std::uint64_t seed);
   // The rule in force for `topic` and `vehicle` here (nullptr: none).
-  const LinkFault* rule(const std::string& topic, int vehicle) const;
+  const LinkFault* rule(const std::string& topic, int vehicle) const { return find_rule(rules_, topic, vehicle); }
+  static const LinkFault* find_rule(const std::vector<FaultRule>& rules, const std::string& topic, int vehicle);
   FaultDecision decide(const std::string& topic, int vehicle);
   bool any() const { return !rules_.empty(); }
   long dropped() const { return dropped_; }
