@@ -36,6 +36,11 @@ void start(Child& c) {
   if (c.cpu >= 0) CPU_SET(c.cpu, &cpus);
   const std::string pin_failed =
       "cannot pin to CPU " + std::to_string(c.cpu) + ": running unpinned\n";
+  int in[2] = {-1, -1};
+  if (c.stdin_pipe && ::pipe2(in, O_CLOEXEC) != 0) {
+    ::close(fd);
+    throw std::runtime_error(c.name + ": pipe failed: " + std::strerror(errno));
+  }
   const pid_t pid = ::fork();
   if (pid < 0) {
     ::close(fd);
@@ -47,15 +52,21 @@ void start(Child& c) {
     if (c.fd3 >= 0) ::dup2(c.fd3, 3);  // before the log takes fd 1 and 2
     ::dup2(fd, STDOUT_FILENO);
     ::dup2(fd, STDERR_FILENO);
+    if (in[0] >= 0) ::dup2(in[0], STDIN_FILENO);
     // No allocation between fork and exec (the launcher has threads): all prepared above.
     if (c.cpu >= 0 && ::sched_setaffinity(0, sizeof cpus, &cpus) != 0)
       (void)!::write(STDERR_FILENO, pin_failed.data(), pin_failed.size());
-    ::execv(args[0], args.data());
+    ::execvp(args[0], args.data());
     const std::string msg = "cannot execute " + c.argv[0] + ": " + std::strerror(errno) + "\n";
     (void)!::write(STDERR_FILENO, msg.data(), msg.size());
     ::_exit(127);
   }
   ::close(fd);
+  if (in[0] >= 0) {
+    ::close(in[0]);
+    if (c.stdin_fd >= 0) ::close(c.stdin_fd);
+    c.stdin_fd = in[1];
+  }
   c.pid = pid;
   c.started = true;
 }

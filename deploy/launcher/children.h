@@ -20,6 +20,8 @@ struct Child {
   double start_delay_s = 0.0;       // start this long after the launch
   int cpu = -1;                     // run it (every thread) on this CPU only; -1: any
   int fd3 = -1;                     // a descriptor of the launcher the child gets as fd 3
+  bool stdin_pipe = false;          // stdin: a pipe from the launcher, closed when it exits
+  int stdin_fd = -1;                // its write end (held, never written)
   pid_t pid = -1;
   bool started = false, exited = false;
   int status = 0;                   // waitpid status once exited
@@ -31,7 +33,8 @@ struct Child {
 // The CPUs this process may run on, in order.
 std::vector<int> allowed_cpus();
 
-// Starts `c` (fork, exec). Throws std::runtime_error naming the child on failure.
+// Starts `c` (fork, exec; argv[0] looked up in PATH when it has no '/'). Throws
+// std::runtime_error naming the child on failure.
 void start(Child& c);
 
 // Collects children that exited; returns the ones that exited now.

@@ -11,14 +11,20 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <csignal>
+#include <iostream>
 #include <map>
+#include <optional>
 #include <thread>
 
 #include <spdlog/spdlog.h>
 
 #include "QuadPubSubTypes.h"
 #include "children.h"
+#include "deploy_host.h"
+#include "deployment.h"
 #include "fault_service.h"
+#include "plan.h"
 #include "quad/dds/codec.h"
 #include "quad/dds/node.h"
 #include "quad/dds/service.h"
@@ -29,16 +35,6 @@ using namespace quad;
 using namespace quad::dds;
 using namespace quad::launch;
 namespace fs = std::filesystem;
-
-namespace {
-
-std::string join_ids(const std::vector<int>& ids) {
-  std::string s;
-  for (int id : ids) s += (s.empty() ? "" : ",") + std::to_string(id);
-  return s;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"quad_launch: flies a scenario with one process per role (plant, observer, "
@@ -60,7 +56,23 @@ int main(int argc, char** argv) {
   std::string http_bind = "127.0.0.1";
   int rt_priority = -1;
   std::vector<std::string> delays;
-  app.add_option("-s,--scenario", scenario_path, "scenario YAML file")->required();
+  fs::path deploy_path;
+  std::string host, remote = "ssh -o BatchMode=yes {address}";
+  bool all_hosts = false, stop_on_eof = false;
+  app.add_option("-s,--scenario", scenario_path, "scenario YAML file (with --deploy: the file's)");
+  app.add_option("--deploy", deploy_path,
+                 "deployment file (deploy/deployments/*.yaml): which host runs which processes, "
+                 "discovery, transport, the scenario; with --host");
+  app.add_option("--host", host, "with --deploy: start this host's share of the run");
+  app.add_flag("--all", all_hosts,
+               "with --deploy and --host: also start every other host's share, through --remote, "
+               "and stop them all when this launcher ends");
+  app.add_option("--remote", remote,
+                 "with --all: the command prefix that runs a launcher on another host; {host} "
+                 "and {address} are replaced (e.g. \"ip netns exec ns-{host}\")")
+      ->capture_default_str();
+  app.add_flag("--stop-on-eof", stop_on_eof,
+               "stop (as on SIGTERM) when standard input closes: how --all stops the others");
   app.add_option("-o,--out", out_dir, "output folder (default: out/<scenario name>)");
   app.add_option("-m,--mode", mode, "lockstep or realtime")
       ->check(CLI::IsMember({"lockstep", "realtime"}))
@@ -137,7 +149,44 @@ int main(int argc, char** argv) {
 
   return run_process("launch", [&]() -> int {
     spdlog::set_level(spdlog::level::from_str(log_level));
+    std::optional<Deployment> deployment;
+    if (!deploy_path.empty()) {
+      try {
+        deployment = load_deployment(deploy_path);
+      } catch (const DeploymentError& e) {
+        throw ConfigError(e.what());
+      }
+      if (host.empty()) throw ConfigError("--deploy needs --host NAME (one of the file's hosts)");
+      if (!deployment->host(host))
+        throw ConfigError("--host '" + host + "': not a host of " + deploy_path.string());
+      if (!scenario_path.empty() && scenario_path != deployment->scenario)
+        throw ConfigError("--scenario: the deployment file names its own scenario (" +
+                          deployment->scenario.string() + ")");
+      scenario_path = deployment->scenario;
+    } else if (!host.empty() || all_hosts) {
+      throw ConfigError("--host and --all need --deploy FILE");
+    } else if (scenario_path.empty()) {
+      throw ConfigError("--scenario is required (or --deploy FILE --host NAME)");
+    }
+    if (all_hosts && (per_process > 0))
+      throw ConfigError("--vehicles-per-process: with --deploy the file says which vehicles run where");
+    if (stop_on_eof)  // the parent launcher (--all) is gone when its pipe closes
+      std::thread([] {
+        std::cin.ignore(std::numeric_limits<std::streamsize>::max());
+        std::raise(SIGTERM);
+      }).detach();
     const Scenario scenario = load_scenario(scenario_path);
+    if (deployment) {
+      std::vector<int> scenario_ids;
+      for (const auto& v : scenario.vehicles) scenario_ids.push_back(v.id);
+      try {
+        check_vehicles(*deployment, scenario_ids);
+      } catch (const DeploymentError& e) {
+        throw ConfigError(e.what());
+      }
+      set_discovery_environment(*deployment);
+    }
+    const bool is_coordinator = !deployment || deployment->coordinator == host;
     const Mode m = mode == "realtime" ? Mode::Realtime : Mode::Lockstep;
     if (standby && m == Mode::Lockstep)
       throw ConfigError("--standby needs -m realtime (a lock-step loop has no failover to do)");
@@ -166,114 +215,87 @@ int main(int argc, char** argv) {
         throw ConfigError((bin_dir / exe).string() + ": not found or not executable (--bin)");
     fs::create_directories(out_dir / "logs");
 
-    // Missions, by durability to whoever joins.
-    NodeOptions node_opts{domain, qos, "quad_participant", "launcher", transport_loss};
+    // Missions, by durability to whoever joins; the coordinator's launcher only.
+    NodeOptions node_opts;
+    node_opts.domain = domain;
+    node_opts.qos_file = qos;
+    node_opts.name = "launcher";
+    node_opts.transport_loss = transport_loss;
     node_opts.transport_delay = transport_delay;
-    Node node(node_opts);
-    auto mission = node.writer<quad_msgs::Mission, quad_msgs::MissionPubSubType>(
-        topics::kMission, profile(m, "config", true));
-    for (const auto& v : scenario.vehicles)
-      mission.write(to_mission(static_cast<unsigned>(v.id), v.trajectory, scenario.control_dt(m),
-                               scenario.control_steps(m)));
-    // The faults in force, by durability too; quadctl changes them (fault_service.h).
-    FaultService faults(node, scenario, m);
+    if (deployment) {
+      node_opts.udp_only = deployment->udp_only;
+      node_opts.initial_peers = deployment->discovery == Deployment::Discovery::Peers
+                                    ? deployment->peer_addresses()
+                                    : std::vector<std::string>{};
+    }
+    std::optional<Node> node;
+    std::optional<FaultService> faults;
+    if (is_coordinator) {
+      node.emplace(node_opts);
+      auto mission = node->writer<quad_msgs::Mission, quad_msgs::MissionPubSubType>(
+          topics::kMission, profile(m, "config", true));
+      for (const auto& v : scenario.vehicles)
+        mission.write(to_mission(static_cast<unsigned>(v.id), v.trajectory, scenario.control_dt(m),
+                                 scenario.control_steps(m)));
+      // The faults in force, by durability too; quadctl changes them (fault_service.h).
+      faults.emplace(*node, scenario, m);
+    }
 
-    // The processes.
-    std::vector<int> ids;
-    for (const auto& v : scenario.vehicles) ids.push_back(v.id);
-    const std::size_t n = per_process > 0 ? static_cast<std::size_t>(per_process) : ids.size();
-    std::vector<std::vector<int>> groups;
-    for (std::size_t i = 0; i < ids.size(); i += n)
-      groups.emplace_back(ids.begin() + static_cast<long>(i),
-                          ids.begin() + static_cast<long>(std::min(ids.size(), i + n)));
-    const int G = static_cast<int>(groups.size());
-    std::vector<Child> children;
-    const auto add = [&](const std::string& role, std::size_t g, const std::vector<int>& vs,
-                         std::vector<std::string> extra) {
-      Child c;
-      c.role = role;
-      c.name = role + (role == "recorder" ? "" : "-" + std::to_string(g));
-      c.argv = {(bin_dir / ("quad_" + role)).string(), "--scenario", scenario_path.string(),
-                "--vehicles", join_ids(vs), "--name", c.name, "--domain", std::to_string(domain), "--mode", mode,
-                "--qos", qos.string(), "--log-level", log_level, "--rt-priority",
-                std::to_string(role == "recorder" || rt_priority == 0
-                                   ? 0
-                                   : (role == "plant" ? std::min(99, rt_priority + 10)
-                                                      : rt_priority))};
-      if (transport_loss >= 0.0) {
-        c.argv.push_back("--transport-loss");
-        c.argv.push_back(std::to_string(transport_loss));
-      }
-      if (transport_delay > 0.0) {
-        c.argv.push_back("--transport-delay");
-        c.argv.push_back(std::to_string(transport_delay));
-      }
-      c.argv.insert(c.argv.end(), extra.begin(), extra.end());
-      c.log = out_dir / "logs" / (c.name + ".log");
-      if (role == "recorder" && std::find(extra.begin(), extra.end(), "table") != extra.end())
-        c.fd3 = STDOUT_FILENO;
-      c.start_delay_s = delay.count(role) ? delay[role] : 0.0;
-      children.push_back(c);
-    };
-    // What each process waits for before it takes part (startup.h): every endpoint matched
-    // with every process of the run that starts on time (a role started late is not waited
-    // for: it catches up from the durable history). Every process's reader of a loop topic
-    // matches the writers of all groups (the topics are keyed, not partitioned).
-    const auto on = [&](const std::string& role) {
-      return delay.count(role) || (role == "recorder" && no_recorder) ? 0 : 1;
-    };
-    const bool ls = m == Mode::Lockstep;
-    const int rec = on("recorder");
-    const auto e = [](const std::string& topic, int count) {
-      return "--expect=" + topic + "=" + std::to_string(count);
-    };
-    // The recorder reads the loop topics' batched feeds (record_feed.h), never the loop topics.
-    const auto recorded = [](const std::string& topic) { return "record_" + topic; };
+    // The processes of the whole run (plan.h); this host starts its share.
+    PlanOptions po;
+    po.scenario = scenario_path;
+    po.bin_dir = bin_dir;
+    po.qos = qos;
+    po.out_dir = out_dir;
+    po.mode = mode;
+    po.log_level = log_level;
+    po.domain = domain;
+    po.rt_priority = rt_priority;
+    po.transport_loss = transport_loss;
+    po.transport_delay = transport_delay;
+    po.udp_only = deployment && deployment->udp_only;
+    po.standby = standby;
+    po.no_recorder = no_recorder;
+    po.per_process = static_cast<std::size_t>(per_process);
+    po.decimate = decimate;
     // The monitor's live table goes to this terminal (its fd 3); without one, log lines.
     const bool tty = view == "table" || (view == "auto" && ::isatty(STDOUT_FILENO));
-    if (!no_recorder)
-      add("recorder", 0, ids,
-          {"--out", out_dir.string(), "--decimate", std::to_string(decimate), "--view",
-           tty ? "table" : (view == "none" ? "none" : "log"), "--view-fd", tty ? "3" : "1",
-           "--http", std::to_string(http_port), "--http-bind", http_bind,
-           e(recorded(topics::kTruth), G * on("plant")), e(recorded(topics::kEstimate), G * on("observer")),
-           e(recorded(topics::kAttitudeSetpoint), G * on("position")),
-           e(recorded(topics::kActuator), G * on("attitude"))});
-    for (std::size_t g = 0; g < groups.size(); ++g) {
-      std::vector<std::string> obs = {e(topics::kMeasurement, G * on("plant")),
-                                      e(topics::kActuator, G * on("attitude")),
-                                      e(topics::kEstimate, G * on("position")),
-                                      e(topics::kRecordEstimate, rec)};
-      std::vector<std::string> pos = {e(topics::kEstimate, G * on("observer")), e(topics::kMission, 1),
-                                      e(topics::kAttitudeSetpoint, G * on("attitude")),
-                                      e(topics::kRecordAttitudeSetpoint, rec)};
-      std::vector<std::string> att = {
-          e(topics::kMeasurement, G * on("plant")), e(topics::kAttitudeSetpoint, G * on("position")),
-          e(topics::kActuator, G * on("plant") + G * on("observer")),
-          e(topics::kRecordActuator, rec)};
-      add("observer", g, groups[g], obs);
-      add("position", g, groups[g], pos);
-      // With a standby, both attitude controllers on UDP only: a primary SIGKILLed while it
-      // held the lock of the plant's shared-memory port froze the standby's writes for ~1 s.
-      if (standby) att.push_back("--udp-only");
-      add("attitude", g, groups[g], att);
-      if (standby) {
-        att.push_back("--standby");
-        add("attitude", g, groups[g], att);
-        children.back().name = "attitude-standby-" + std::to_string(g);
-        children.back().log = out_dir / "logs" / (children.back().name + ".log");
-        auto& args = children.back().argv;
-        *(std::find(args.begin(), args.end(), "--name") + 1) = children.back().name;
+    po.recorder_view = tty ? "table" : (view == "none" ? "none" : "log");
+    po.view_fd = tty ? "3" : "1";
+    po.http_port = http_port;
+    po.http_bind = http_bind;
+    po.start_delay = delay;
+    po.deployment = deployment ? &*deployment : nullptr;
+    std::vector<int> ids;
+    for (const auto& v : scenario.vehicles) ids.push_back(v.id);
+    std::vector<Child> children;
+    std::vector<int> group_of;
+    for (auto& pc : plan_run(po, ids)) {
+      if (deployment && pc.host != host) continue;
+      children.push_back(pc.child);
+      group_of.push_back(pc.group);
+    }
+    if (deployment) {
+      const auto peers = peer_arguments(*deployment);
+      for (auto& c : children) c.argv.insert(c.argv.end(), peers.begin(), peers.end());
+      add_discovery_server(*deployment, host, out_dir, children, group_of);
+      if (all_hosts) {
+        // The others get this launcher's arguments but --all, --host and --remote.
+        std::vector<std::string> args = {argv[0]};
+        for (int i = 1; i < argc; ++i) {
+          const std::string a = argv[i];
+          if (a == "--all" || a == "--stop-on-eof") continue;
+          if (a == "--host" || a == "--remote") { ++i; continue; }
+          if (a.rfind("--host=", 0) == 0 || a.rfind("--remote=", 0) == 0) continue;
+          args.push_back(a);
+        }
+        for (auto& r : remote_launchers(*deployment, host, remote, args, out_dir)) {
+          children.push_back(r);
+          group_of.push_back(0);
+        }
       }
     }
-    const int ready = G * (on("observer") + on("position") + on("attitude") * (standby ? 2 : 1)) + rec;
-    for (std::size_t g = 0; g < groups.size(); ++g) {
-      std::vector<std::string> plant = {
-          e(topics::kMeasurement, G * (on("observer") + on("attitude"))),
-          e(topics::kActuator, G * on("attitude")), e(topics::kRecordTruth, rec),
-          "--expect-ready", std::to_string(ready)};
-      add("plant", g, groups[g], plant);
-    }
+    const bool ls = m == Mode::Lockstep;
     // CPU placement (--pin): the loop of group g is plant -> observer -> position -> attitude
     // -> plant; with plant and attitude on CPU 2g and observer and position on CPU 2g + 1
     // (modulo the CPUs there are) the two hops within a pair wake a process on the same CPU,
@@ -282,17 +304,23 @@ int main(int argc, char** argv) {
     const std::vector<int> cpus = allowed_cpus();
     if ((pin == "on" || (pin == "auto" && ls)) && cpus.size() >= 2) {
       std::string placement;
-      for (auto& c : children) {
-        if (c.role == "recorder") continue;
-        const std::size_t g = static_cast<std::size_t>(std::stoul(c.name.substr(c.name.rfind('-') + 1)));
+      for (std::size_t i = 0; i < children.size(); ++i) {
+        Child& c = children[i];
+        if (c.role == "recorder" || c.role == "discovery") continue;
+        const std::size_t g = static_cast<std::size_t>(group_of[i]);
         const bool first = c.role == "plant" || c.role == "attitude";
         c.cpu = cpus[(2 * g + (first ? 0 : 1)) % cpus.size()];
         placement += (placement.empty() ? "" : ", ") + c.name + "@" + std::to_string(c.cpu);
       }
       spdlog::info("pinned (--pin {}): {}", pin, placement);
     }
-    spdlog::info("scenario '{}': {} vehicle(s) in {} group(s), {} mode, domain {}; {} processes",
-                 scenario.name, ids.size(), G, mode, domain, children.size());
+    if (deployment)
+      spdlog::info("scenario '{}': {} vehicle(s), {} mode, domain {}; host {} of {}: {} processes{}",
+                   scenario.name, ids.size(), mode, domain, host, deployment->file.string(),
+                   children.size(), is_coordinator ? " (and the missions and faults)" : "");
+    else
+      spdlog::info("scenario '{}': {} vehicle(s), {} mode, domain {}; {} processes",
+                   scenario.name, ids.size(), mode, domain, children.size());
 
     const auto t0 = std::chrono::steady_clock::now();
     const auto elapsed = [&] {
@@ -301,8 +329,10 @@ int main(int argc, char** argv) {
     bool failed = false, monitor_failed = false, plants_done_logged = false;
     std::string failed_over;  // primaries that died with a standby flying on
     double plants_done_at = -1.0;
+    bool have_plants = false;
+    for (const auto& c : children) have_plants |= c.role == "plant";
     while (true) {
-      faults.poll();
+      if (faults) faults->poll();
       if (stop_requested()) {
         spdlog::warn("interrupted: stopping {} children", children.size());
         stop_all(children, std::chrono::milliseconds(5000));
@@ -317,7 +347,9 @@ int main(int argc, char** argv) {
           spdlog::debug("{}: {}", c.name, cmd);
         }
       for (Child* c : reap(children)) {
-        if (exited_ok(*c)) {
+        if (c->role == "discovery" && c->term_sent) {
+          spdlog::info("discovery server stopped");
+        } else if (exited_ok(*c)) {
           spdlog::info("{} finished", c->name);
         } else if (respawn > 0 && c->restarts < respawn && !c->term_sent &&
                    (c->role == "observer" || c->role == "position" || c->role == "attitude")) {
@@ -349,24 +381,37 @@ int main(int argc, char** argv) {
         stop_all(children, std::chrono::milliseconds(3000));
         return 1;
       }
-      bool all_done = true, plants_done = true;
+      // The run's end: here, its plants are done; on a host without plants, the first of its
+      // processes finished by itself. The discovery server runs until the others are done.
+      bool all_done = true, plants_done = have_plants, one_done = false;
       for (const auto& c : children) {
+        if (c.role == "discovery") continue;
         all_done &= c.exited;
         if (c.role == "plant") plants_done &= c.exited;
+        one_done |= c.exited && exited_ok(c) && c.role != "launcher";
       }
-      if (all_done) break;
+      if (!have_plants) plants_done = one_done;
+      if (all_done) {
+        for (auto& c : children)
+          if (c.role == "discovery") send_term(c);
+        stop_all(children, std::chrono::milliseconds(2000));
+        break;
+      }
       if (plants_done && !plants_done_logged) {
         plants_done_logged = true;
         plants_done_at = elapsed();
-        spdlog::info("plant(s) finished after {:.2f} s; waiting for the others", plants_done_at);
+        spdlog::info("{} finished after {:.2f} s; waiting for the others",
+                     have_plants ? "plant(s)" : "a process", plants_done_at);
       }
       // Once the plants are done the others have at most a few seconds to finish by themselves
       // (in real time a lost last sample would keep them waiting): then they are stopped.
+      // Other hosts' launchers (--all) end by themselves, within their own limits.
       if (plants_done && elapsed() - plants_done_at > 3.0)
         for (auto& c : children)
-          if (c.role != "recorder") send_term(c);
+          if (c.role != "recorder" && c.role != "launcher") send_term(c);
       if (plants_done && elapsed() - plants_done_at > 6.0)
-        for (auto& c : children) send_term(c);
+        for (auto& c : children)
+          if (c.role != "launcher") send_term(c);
       if (elapsed() > timeout) {
         spdlog::error("run not finished after {} s (--timeout): stopping", timeout);
         stop_all(children, std::chrono::milliseconds(3000));
@@ -382,7 +427,9 @@ int main(int argc, char** argv) {
     spdlog::info("run finished in {:.2f} s; recording in {}", elapsed(), out_dir.string());
     if (!failed_over.empty())
       spdlog::error("{} died during the run; the hot standby flew on (exit 1)", failed_over);
-    if (!no_figures && !no_recorder) {
+    bool recorded_here = false;
+    for (const auto& c : children) recorded_here |= c.role == "recorder";
+    if (!no_figures && recorded_here) {
       const std::string cmd = "'" + (bin_dir / "quad_figures").string() + "' '" +
                               out_dir.string() + "' > '" + (out_dir / "logs" / "figures.log").string() +
                               "' 2>&1";

@@ -132,7 +132,11 @@ int main(int argc, char** argv) {
       cmd.op(set->parsed() ? "set" : "clear");
       cmd.rule(to_msg(r));
     }
-    Node node({domain, qos.empty() ? default_qos_file() : qos, "quad_participant", "quadctl"});
+    NodeOptions no;
+    no.domain = domain;
+    no.qos_file = qos.empty() ? default_qos_file() : qos;
+    no.name = "quadctl";
+    Node node(no);
     auto tables = node.reader<quad_msgs::FaultTable, quad_msgs::FaultTablePubSubType>(
         topics::kFaults, profile(Mode::Lockstep, "config", false));
     Writer<quad_msgs::FaultCommand> commands;

@@ -25,7 +25,11 @@ int main(int argc, char** argv) {
   app.add_option("--profile", qos_profile, "QoS profile class: lockstep_loop or realtime_loop");
   CLI11_PARSE(app, argc, argv);
   return run_process(role.c_str(), [&] {
-    Node node({domain, default_qos_file(), "quad_participant", "bench-" + role});
+    NodeOptions no;
+    no.domain = domain;
+    no.qos_file = default_qos_file();
+    no.name = "bench-" + role;
+    Node node(no);
     const bool ping = role == "ping";
     auto out = node.writer<quad_msgs::Measurement, quad_msgs::MeasurementPubSubType>(
         ping ? "bench_ping" : "bench_pong", qos_profile + "_writer");

@@ -32,3 +32,7 @@ quad_integration_test(test_restart 35 300 RUN_SERIAL TRUE)
 quad_integration_test(test_standby 36 300 RUN_SERIAL TRUE)
 quad_integration_test(test_transport_loss 37 300)
 quad_integration_test(test_stale_input 38 300 RUN_SERIAL TRUE)
+# Network-namespace hosts (netns.sh; root): real time, alone.
+quad_integration_test(test_hosts_multicast 40 300 RUN_SERIAL TRUE)
+quad_integration_test(test_hosts_server 41 300 RUN_SERIAL TRUE)
+quad_integration_test(test_hosts_cut 42 300 RUN_SERIAL TRUE)

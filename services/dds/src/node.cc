@@ -10,6 +10,8 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/log/Log.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
 #include <spdlog/spdlog.h>
 
 namespace quad::dds {
@@ -172,6 +174,24 @@ Node::Node(const NodeOptions& options)
     qos.transport().user_transports.push_back(std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
     qos.transport().use_builtin_transports = false;
     spdlog::info("transport: UDP only (no shared memory)");
+  }
+  if (!options.initial_peers.empty()) {
+    // A peer address without a port stands for participants 0 .. maxInitialPeersRange - 1 of
+    // the domain there; Fast DDS's default of 4 is fewer than a host's processes.
+    constexpr std::uint32_t kPeersPerHost = 32;
+    if (qos.transport().user_transports.empty()) {
+      qos.transport().user_transports.push_back(std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
+      qos.transport().user_transports.push_back(std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
+      qos.transport().use_builtin_transports = false;
+    }
+    for (auto& t : qos.transport().user_transports) t->maxInitialPeersRange = kPeersPerHost;
+    for (const auto& a : options.initial_peers) {
+      eprosima::fastrtps::rtps::Locator_t loc;
+      if (!eprosima::fastrtps::rtps::IPLocator::setIPv4(loc, a))
+        throw DdsError("initial peer '" + a + "': not an IPv4 address");
+      loc.port = 0;
+      qos.wire_protocol().builtin.initialPeersList.push_back(loc);
+    }
   }
   participant_ = factory->create_participant(options.domain, qos);
   if (!participant_)

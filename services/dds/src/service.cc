@@ -60,6 +60,9 @@ void add_service_options(CLI::App& app, ServiceOptions& o) {
   app.add_flag("--udp-only", o.udp_only,
                "UDP only, no shared memory: the others survive this process's SIGKILL without "
                "a freeze (quad_launch --standby sets it on both attitude controllers)");
+  app.add_option("--peers", o.peers,
+                 "discovery by initial peers too: comma-separated IPv4 addresses of the hosts "
+                 "of the run (for networks without multicast; quad_launch --deploy sets it)");
   app.add_option("--match-timeout", o.match_timeout, "seconds to wait for those matches (then fail)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
@@ -160,6 +163,12 @@ NodeOptions node_options(const ServiceOptions& o, const ServiceSetup& S, const c
   n.transport_loss = o.transport_loss;
   n.transport_delay = o.transport_delay;
   n.udp_only = o.udp_only;
+  for (std::size_t pos = 0; !o.peers.empty() && pos <= o.peers.size();) {
+    const std::size_t comma = o.peers.find(',', pos);
+    n.initial_peers.push_back(o.peers.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos));
+    if (comma == std::string::npos) break;
+    pos = comma + 1;
+  }
   return n;
 }
 

@@ -154,6 +154,9 @@ struct NodeOptions {
   // primary). Killed while it holds a shared-memory port's lock, a process froze the other
   // writers to that port (its other controller) for about a second.
   bool udp_only = false;
+  // Discovery by initial peers (IPv4 addresses; each stands for the first 32 participants of
+  // the domain on that host), beside multicast: for networks without it.
+  std::vector<std::string> initial_peers;
 };
 
 // Wall-clock time [ns] for send timestamps (CLOCK_REALTIME).

@@ -1,0 +1,133 @@
+#include "plan.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+
+namespace quad::launch {
+namespace {
+
+std::string join_ids(const std::vector<int>& ids) {
+  std::string s;
+  for (int id : ids) s += (s.empty() ? "" : ",") + std::to_string(id);
+  return s;
+}
+
+struct Process {
+  std::string role, suffix, host;  // name: role-suffix (the recorder: "recorder")
+  std::vector<int> vehicles;
+  int group = 0;
+};
+
+}  // namespace
+
+std::vector<PlannedChild> plan_run(const PlanOptions& o, const std::vector<int>& ids) {
+  // Where each process runs, and for which vehicles.
+  std::vector<Process> procs;
+  bool have_recorder = false;
+  if (o.deployment) {
+    const Deployment& d = *o.deployment;
+    int g = 0;
+    for (const auto& h : d.hosts) {
+      const auto vs = vehicle_ids(h.vehicles, ids, d.file.string() + ": " + h.name);
+      for (const auto& r : h.roles) {
+        if (r == "recorder") {
+          have_recorder = !o.no_recorder;
+          if (have_recorder) procs.push_back({r, "", h.name, ids, 0});
+        } else {
+          procs.push_back({r, h.name, h.name, vs, g});
+        }
+      }
+      ++g;
+    }
+  } else {
+    const std::size_t n = o.per_process > 0 ? o.per_process : ids.size();
+    have_recorder = !o.no_recorder;
+    if (have_recorder) procs.push_back({"recorder", "", "", ids, 0});
+    int g = 0;
+    for (std::size_t i = 0; i < ids.size(); i += n, ++g) {
+      const std::vector<int> vs(ids.begin() + static_cast<long>(i),
+                                ids.begin() + static_cast<long>(std::min(ids.size(), i + n)));
+      for (const char* r : {"observer", "position", "attitude", "plant"})
+        procs.push_back({r, std::to_string(g), "", vs, g});
+    }
+  }
+  // Start order: recorder, services, plants (the plants start step 0 once all are ready).
+  std::stable_sort(procs.begin(), procs.end(), [](const Process& a, const Process& b) {
+    const auto rank = [](const std::string& r) { return r == "recorder" ? 0 : r == "plant" ? 2 : 1; };
+    return rank(a.role) < rank(b.role);
+  });
+
+  // What each process waits for: every endpoint matched with every process of the run that
+  // starts on time (a role started late is not waited for: it catches up from the durable
+  // history).
+  std::map<std::string, int> count;
+  for (const auto& p : procs) ++count[p.role];
+  const auto on = [&](const std::string& role) {
+    return o.start_delay.count(role) ? 0 : count[role];
+  };
+  const int rec = have_recorder && !o.start_delay.count("recorder") ? 1 : 0;
+  const auto e = [](const std::string& topic, int n) {
+    return "--expect=" + topic + "=" + std::to_string(n);
+  };
+  // The recorder reads the loop topics' batched feeds (record_feed.h), never the loop topics.
+  const int ready = on("observer") + on("position") + on("attitude") * (o.standby ? 2 : 1) + rec;
+  std::map<std::string, std::vector<std::string>> expect = {
+      {"recorder", {e("record_truth", on("plant")), e("record_estimate", on("observer")),
+                    e("record_attitude_setpoint", on("position")), e("record_actuator", on("attitude"))}},
+      {"observer", {e("measurement", on("plant")), e("actuator", on("attitude")),
+                    e("estimate", on("position")), e("record_estimate", rec)}},
+      {"position", {e("estimate", on("observer")), e("mission", 1),
+                    e("attitude_setpoint", on("attitude")), e("record_attitude_setpoint", rec)}},
+      {"attitude", {e("measurement", on("plant")), e("attitude_setpoint", on("position")),
+                    e("actuator", on("plant") + on("observer")), e("record_actuator", rec)}},
+      {"plant", {e("measurement", on("observer") + on("attitude")), e("actuator", on("attitude")),
+                 e("record_truth", rec), "--expect-ready", std::to_string(ready)}}};
+  expect["recorder"].insert(expect["recorder"].begin(),
+                            {"--out", o.out_dir.string(), "--decimate", std::to_string(o.decimate),
+                             "--view", o.recorder_view, "--view-fd", o.view_fd, "--http",
+                             std::to_string(o.http_port), "--http-bind", o.http_bind});
+
+  std::vector<PlannedChild> out;
+  const auto add = [&](const Process& p, const std::string& name, std::vector<std::string> extra) {
+    Child c;
+    c.role = p.role;
+    c.name = name;
+    const int prio = p.role == "recorder" || o.rt_priority == 0
+                         ? 0
+                         : (p.role == "plant" ? std::min(99, o.rt_priority + 10) : o.rt_priority);
+    c.argv = {(o.bin_dir / ("quad_" + p.role)).string(), "--scenario", o.scenario.string(),
+              "--vehicles", join_ids(p.vehicles), "--name", c.name, "--domain",
+              std::to_string(o.domain), "--mode", o.mode, "--qos", o.qos.string(),
+              "--log-level", o.log_level, "--rt-priority", std::to_string(prio)};
+    if (o.transport_loss >= 0.0) {
+      c.argv.push_back("--transport-loss");
+      c.argv.push_back(std::to_string(o.transport_loss));
+    }
+    if (o.transport_delay > 0.0) {
+      c.argv.push_back("--transport-delay");
+      c.argv.push_back(std::to_string(o.transport_delay));
+    }
+    if (o.udp_only) c.argv.push_back("--udp-only");
+    c.argv.insert(c.argv.end(), extra.begin(), extra.end());
+    c.log = o.out_dir / "logs" / (c.name + ".log");
+    if (p.role == "recorder" && o.recorder_view == "table") c.fd3 = STDOUT_FILENO;
+    c.start_delay_s = o.start_delay.count(p.role) ? o.start_delay.at(p.role) : 0.0;
+    out.push_back({c, p.host, p.group});
+  };
+  for (const auto& p : procs) {
+    const std::string name = p.suffix.empty() ? p.role : p.role + "-" + p.suffix;
+    std::vector<std::string> extra = expect.at(p.role);
+    // With a standby, both attitude controllers on UDP only: a primary SIGKILLed while it
+    // held the lock of the plant's shared-memory port froze the standby's writes for ~1 s.
+    if (p.role == "attitude" && o.standby && !o.udp_only) extra.push_back("--udp-only");
+    add(p, name, extra);
+    if (p.role == "attitude" && o.standby) {
+      extra.push_back("--standby");
+      add(p, "attitude-standby-" + p.suffix, extra);
+    }
+  }
+  return out;
+}
+
+}  // namespace quad::launch

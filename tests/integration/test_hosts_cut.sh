@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# The three namespace hosts of test_hosts_multicast; 6 s into the flight the controllers'
+# host is cut off (its link down) for 1 s: the plant hears no command and every vehicle goes
+# into the failsafe after its timeout (0.25 s); with the link back the commands return, the
+# failsafe ends and the flight finishes converged.
+source "$(dirname "$0")/lib.sh" "$@"
+source "$(dirname "$0")/netns.sh"
+netns_require
+netns_deployment 20 multicast
+netns_fly
+wait_log "loop closed" "$work/rt/logs/plant-plant-host.log" 60
+sleep 6
+netns_link 2 down
+sleep 1
+netns_link 2 up
+wait $launcher || fail "the run failed ($(grep -v RTPS_ "$work/launch.log" | tail -n 3))"
+plant="$work/rt/logs/plant-plant-host.log"
+for v in 0 1 2 3; do
+  grep -qE "vehicle $v: failsafe: level \(no fresh actuator command for 0\.2[5-9][0-9]* s\)" "$plant" ||
+    fail "vehicle $v did not enter the failsafe after 0.25 s: $(grep failsafe "$plant" | head -n 3)"
+  grep -qE "vehicle $v: failsafe left after [0-9.]+ s: fresh commands again" "$plant" || fail "vehicle $v did not recover"
+done
+netns_assert_converged
+pass "controllers' host cut off 1 s: failsafe after 0.25 s, recovered, converged"

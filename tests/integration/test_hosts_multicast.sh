@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Three network-namespace hosts (plant; observer, position and attitude controller; monitor)
+# joined by veth links to a bridge, UDP only, multicast discovery: the launcher on the plant's
+# host starts the others' launchers (--all), a 4-vehicle real-time flight converges and every
+# host's processes took part (their logs are on their host's launcher's side).
+source "$(dirname "$0")/lib.sh" "$@"
+source "$(dirname "$0")/netns.sh"
+netns_require
+netns_deployment 12 multicast
+netns_fly
+wait $launcher || fail "the run failed ($(grep -v RTPS_ "$work/launch.log" | tail -n 3))"
+for l in plant-plant-host observer-control-host position-control-host attitude-control-host recorder; do
+  grep -q "finished" "$work/rt/logs/$l.log" || fail "$l did not finish: $(tail -n 2 "$work/rt/logs/$l.log")"
+done
+grep -q "transport: UDP only" "$work/rt/logs/plant-plant-host.log" || fail "the plant was not on UDP only"
+netns_assert_converged
+# Interrupted on the plant's host, the launcher stops the other hosts' launchers (their
+# standard input closes) and they stop their processes: nothing of the run is left anywhere.
+mv "$work/rt" "$work/first"
+netns_fly
+wait_log "loop closed" "$work/rt/logs/plant-plant-host.log" 60
+kill -INT $launcher
+wait $launcher && fail "an interrupted launcher exited 0" || true
+for i in $(seq 50); do
+  left=$(for h in plant-host control-host monitor-host; do ip netns pids "$(netns_ns $h)"; done)
+  [ -z "$left" ] && break
+  sleep 0.1
+done
+[ -z "$left" ] || fail "processes left on the hosts after the interrupt: $(ps -o pid=,args= -p $(echo $left | tr ' ' ','))"
+pass "three namespace hosts, multicast discovery, UDP only: converged; an interrupt stops every host"
