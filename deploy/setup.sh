@@ -28,7 +28,8 @@ case "${1:-}" in
   *) echo "setup.sh: unknown argument '$1' (expected: run, test or --help)" >&2; exit 2 ;;
 esac
 
-# Debian packages the project needs: build tools, libraries, code generator, plotting, browser.
+# Debian packages the project needs: build tools, libraries, code generator, plotting, browser,
+# network namespaces for the multi-host tests (iproute2), ssh for quad_launch --all.
 packages=(
   build-essential cmake pkg-config git python3
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
@@ -37,6 +38,7 @@ packages=(
   gnuplot-nox
   libcpp-httplib-dev libjs-chart.js
   chromium python3-websocket
+  iproute2 openssh-client
 )
 
 missing=()

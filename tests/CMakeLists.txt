@@ -32,6 +32,7 @@ quad_unit_test(test_sample_assembler SOURCES unit/test_sample_assembler.cc LIBS 
 quad_unit_test(test_link_fault SOURCES unit/test_link_fault.cc LIBS quad_faults)
 quad_unit_test(test_failsafe SOURCES unit/test_failsafe.cc LIBS quad_plant)
 quad_unit_test(test_owner_arbiter SOURCES unit/test_owner_arbiter.cc LIBS quad_dds)
+quad_unit_test(test_host_links SOURCES unit/test_host_links.cc LIBS quad_aggregation)
 quad_unit_test(test_deployment SOURCES unit/test_deployment.cc LIBS quad_deployment)
 
 # The pure libraries include Eigen, std and each other only.

@@ -59,6 +59,7 @@ int main(int argc, char** argv) {
   fs::path deploy_path;
   std::string host, remote = "ssh -o BatchMode=yes {address}";
   bool all_hosts = false, stop_on_eof = false;
+  double clock_offset = 0.0;
   app.add_option("-s,--scenario", scenario_path, "scenario YAML file (with --deploy: the file's)");
   app.add_option("--deploy", deploy_path,
                  "deployment file (deploy/deployments/*.yaml): which host runs which processes, "
@@ -71,6 +72,10 @@ int main(int argc, char** argv) {
                  "with --all: the command prefix that runs a launcher on another host; {host} "
                  "and {address} are replaced (e.g. \"ip netns exec ns-{host}\")")
       ->capture_default_str();
+  app.add_option("--clock-offset", clock_offset,
+                 "seconds added to the wall clock of this launcher's processes (a host whose "
+                 "clock is off: the monitor's clock check flags it)")
+      ->check(CLI::Range(-10.0, 10.0));
   app.add_flag("--stop-on-eof", stop_on_eof,
                "stop (as on SIGTERM) when standard input closes: how --all stops the others");
   app.add_option("-o,--out", out_dir, "output folder (default: out/<scenario name>)");
@@ -191,7 +196,7 @@ int main(int argc, char** argv) {
     if (standby && m == Mode::Lockstep)
       throw ConfigError("--standby needs -m realtime (a lock-step loop has no failover to do)");
     if (rt_priority < 0) rt_priority = m == Mode::Realtime ? 20 : 0;
-    if (bin_dir.empty()) bin_dir = default_qos_file().parent_path();
+    bin_dir = bin_dir.empty() ? default_qos_file().parent_path() : fs::absolute(bin_dir);
     if (qos.empty()) qos = bin_dir / "quad_qos.xml";
     if (out_dir.empty()) out_dir = fs::path("out") / scenario.name;
     std::map<std::string, double> delay;
@@ -275,19 +280,26 @@ int main(int argc, char** argv) {
       children.push_back(pc.child);
       group_of.push_back(pc.group);
     }
+    if (clock_offset != 0.0)
+      for (auto& c : children) c.argv.insert(c.argv.end(), {"--clock-offset", std::to_string(clock_offset)});
     if (deployment) {
       const auto peers = peer_arguments(*deployment);
       for (auto& c : children) c.argv.insert(c.argv.end(), peers.begin(), peers.end());
       add_discovery_server(*deployment, host, out_dir, children, group_of);
       if (all_hosts) {
-        // The others get this launcher's arguments but --all, --host and --remote.
-        std::vector<std::string> args = {argv[0]};
+        // The others get this launcher's arguments but --all, --host and --remote, with
+        // absolute paths (an ssh command runs in the home folder): the repository and the
+        // files must be at the same place on every machine.
+        std::vector<std::string> args = {(bin_dir / "quad_launch").string()};
         for (int i = 1; i < argc; ++i) {
           const std::string a = argv[i];
           if (a == "--all" || a == "--stop-on-eof") continue;
           if (a == "--host" || a == "--remote") { ++i; continue; }
           if (a.rfind("--host=", 0) == 0 || a.rfind("--remote=", 0) == 0) continue;
           args.push_back(a);
+          const bool path = a == "--deploy" || a == "-o" || a == "--out" || a == "-q" ||
+                            a == "--qos" || a == "--bin";
+          if (path && i + 1 < argc) args.push_back(fs::absolute(argv[++i]).string());
         }
         for (auto& r : remote_launchers(*deployment, host, remote, args, out_dir)) {
           children.push_back(r);

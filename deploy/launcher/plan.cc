@@ -83,6 +83,8 @@ std::vector<PlannedChild> plan_run(const PlanOptions& o, const std::vector<int>&
                     e("actuator", on("plant") + on("observer")), e("record_actuator", rec)}},
       {"plant", {e("measurement", on("observer") + on("attitude")), e("actuator", on("attitude")),
                  e("record_truth", rec), "--expect-ready", std::to_string(ready)}}};
+  if (o.deployment)
+    expect["recorder"].insert(expect["recorder"].end(), {"--deploy", o.deployment->file.string()});
   expect["recorder"].insert(expect["recorder"].begin(),
                             {"--out", o.out_dir.string(), "--decimate", std::to_string(o.decimate),
                              "--view", o.recorder_view, "--view-fd", o.view_fd, "--http",

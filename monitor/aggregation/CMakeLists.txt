@@ -3,5 +3,5 @@
 # aggregates it with the errors.
 quad_pure_library(quad_link_health SOURCES src/link_health.cc)
 quad_pure_library(quad_aggregation
-  SOURCES src/signal_window.cc src/fleet_monitor.cc src/series_buffer.cc
+  SOURCES src/signal_window.cc src/fleet_monitor.cc src/series_buffer.cc src/host_links.cc
   DEPS quad_metrics quad_loop quad_link_health)

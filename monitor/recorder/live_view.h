@@ -44,6 +44,10 @@ class LiveView {
     std::lock_guard<std::mutex> lock(mutex_);
     monitor_.add(id, s);
   }
+  void set_hosts(std::map<std::pair<std::string, int>, std::string> host_of) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    monitor_.set_hosts(std::move(host_of));
+  }
   void set_failsafe(int id, const std::string& phase, long entries) {
     std::lock_guard<std::mutex> lock(mutex_);
     monitor_.set_failsafe(id, phase, entries);

@@ -29,6 +29,7 @@
 #include "quad/recording.h"
 #include "quad/sample_assembler.h"
 #include "event_log.h"
+#include "deployment.h"
 #include "live_view.h"
 #include "quad/dashboard_server.h"
 
@@ -81,6 +82,7 @@ int main(int argc, char** argv) {
   double view_period = 0.0;
   int http_port = 0;
   std::string http_bind = "127.0.0.1";
+  fs::path deploy_path;
   app.add_option("-o,--out", out_dir, "output folder (created if missing)")->required();
   app.add_option("-d,--decimate", decimate, "keep every N-th step in the CSV")
       ->check(CLI::Range(1L, 1000000L))
@@ -108,6 +110,9 @@ int main(int argc, char** argv) {
   app.add_option("--http-bind", http_bind,
                  "address the dashboard listens on (default localhost only; 0.0.0.0: all)")
       ->capture_default_str();
+  app.add_option("--deploy", deploy_path,
+                 "the run's deployment file: the monitor then reports the latency between hosts "
+                 "and flags clock offsets (quad_launch --deploy sets it)");
   CLI11_PARSE(app, argc, argv);
   return run_process("recorder", [&] {
     const ServiceSetup S = load_setup(opt);
@@ -158,6 +163,23 @@ int main(int argc, char** argv) {
     LiveView live(view, view_fd,
                   view_period > 0 ? view_period : (view == "log" || !::isatty(view_fd) ? 2.0 : 0.2));
     std::map<unsigned, Vehicle> vehicles;
+    if (!deploy_path.empty()) {
+      // Where each (role, vehicle) runs: the latency between hosts (host_links.h).
+      std::map<std::pair<std::string, int>, std::string> host_of;
+      std::vector<int> ids;
+      for (const auto& v : S.scenario.vehicles) ids.push_back(v.id);
+      try {
+        const launch::Deployment d = launch::load_deployment(deploy_path);
+        for (const auto& h : d.hosts)
+          for (const auto& role : h.roles)
+            if (role != "recorder")
+              for (int id : launch::vehicle_ids(h.vehicles, ids, deploy_path.string() + ": " + h.name))
+                host_of[{role, id}] = h.name;
+      } catch (const launch::DeploymentError& e) {
+        throw ConfigError(e.what());
+      }
+      live.set_hosts(std::move(host_of));
+    }
     for (const auto& v : S.vehicles) {
       live.expect_vehicle(v.id);
       Vehicle& r = vehicles[v.id];
@@ -265,6 +287,21 @@ int main(int argc, char** argv) {
       return done == vehicles.size();
     });
     live.render(true);
+    // Between hosts: what the loop's links measured, and the clock check (host_links.h).
+    const Snapshot last = live.snapshot();
+    for (const auto& h : last.hosts.latencies)
+      if (h.from != h.to)
+        spdlog::info("hosts: {} -> {}: latency p50 {:.0f} us (median of {} link(s))", h.from, h.to,
+                     h.latency_p50_us, h.links);
+    for (const auto& p : last.hosts.pairs) {
+      if (p.both_ways)
+        spdlog::log(p.clock_suspect ? spdlog::level::warn : spdlog::level::info,
+                    "hosts: {} <-> {}: round trip {:.0f} us; clock of {} minus {}'s ~ {:.0f} us{}",
+                    p.a, p.b, p.round_trip_us, p.b, p.a, p.offset_us,
+                    p.clock_suspect ? ": clock offset suspected, one-way latencies are not meaningful" : "");
+      else if (p.clock_suspect)
+        spdlog::warn("hosts: {} <-> {}: a negative one-way latency: clock offset suspected", p.a, p.b);
+    }
     progress.wait_for_acks(std::chrono::milliseconds(2000));
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();

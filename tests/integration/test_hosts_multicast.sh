@@ -14,6 +14,13 @@ for l in plant-plant-host observer-control-host position-control-host attitude-c
 done
 grep -q "transport: UDP only" "$work/rt/logs/plant-plant-host.log" || fail "the plant was not on UDP only"
 netns_assert_converged
+# The monitor measured the latency between the hosts both ways; same machine, same clock:
+# no offset flagged.
+rec="$work/rt/logs/recorder.log"
+grep -q "hosts: plant-host -> control-host: latency p50" "$rec" || fail "no host latency in the monitor's log"
+line=$(grep "hosts: control-host <-> plant-host: round trip" "$rec") || fail "no clock check in the monitor's log"
+echo "$line"
+! echo "$line" | grep -q "suspected" || fail "synchronised clocks flagged: $line"
 # Interrupted on the plant's host, the launcher stops the other hosts' launchers (their
 # standard input closes) and they stop their processes: nothing of the run is left anywhere.
 mv "$work/rt" "$work/first"

@@ -138,6 +138,12 @@ Snapshot FleetMonitor::snapshot(long long now_ns, bool finished) const {
     f.stale_links += ls.stats.stale ? 1 : 0;
     snap.links.push_back(std::move(ls));
   }
+  if (!host_of_.empty()) {
+    std::vector<LinkSample> samples;
+    for (const auto& l : snap.links)
+      samples.push_back({l.topic, l.reader, l.vehicle, l.stats.latency_p50_us, l.stats.samples});
+    snap.hosts = host_links(samples, host_of_);
+  }
   return snap;
 }
 

@@ -49,8 +49,20 @@ nlohmann::json fleet_json(const Snapshot& s) {
                      {"writer_changes", l.stats.writer_changes},
                      {"gap_max_s", num(l.stats.gap_max_s)},
                      {"stale", l.stats.stale}});
+  // Between hosts (a deployment's run): latency per direction, and per pair the clock check.
+  nlohmann::json latencies = nlohmann::json::array(), pairs = nlohmann::json::array();
+  for (const auto& h : s.hosts.latencies)
+    latencies.push_back({{"from", h.from}, {"to", h.to}, {"links", h.links},
+                         {"latency_p50_us", num(h.latency_p50_us)}});
+  for (const auto& p : s.hosts.pairs)
+    pairs.push_back({{"a", p.a}, {"b", p.b}, {"a_to_b_us", num(p.a_to_b_us)},
+                     {"b_to_a_us", num(p.b_to_a_us)}, {"both_ways", p.both_ways},
+                     {"round_trip_us", p.both_ways ? num(p.round_trip_us) : nlohmann::json()},
+                     {"clock_offset_us", p.both_ways ? num(p.offset_us) : nlohmann::json()},
+                     {"clock_suspect", p.clock_suspect}});
   const FleetStatus& f = s.fleet;
   return {{"finished", s.finished},
+          {"hosts", {{"latencies", latencies}, {"pairs", pairs}}},
           {"fleet",
            {{"vehicles", f.vehicles},
             {"failsafe", f.failsafe},

@@ -16,6 +16,11 @@
 
 namespace quad::dds {
 
+namespace {
+std::atomic<long long> g_clock_offset_ns{0};  // NodeOptions::clock_offset
+}  // namespace
+
+
 void Wakeup::notify() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -158,6 +163,11 @@ Node::Node(const NodeOptions& options)
     throw DdsError(options.qos_file.string() + ": no participant profile '" +
                    options.participant_profile + "'");
   qos.name(options.name);
+  if (options.clock_offset != 0.0) {
+    g_clock_offset_ns = static_cast<long long>(options.clock_offset * 1e9);
+    spdlog::warn("clock: this process's send and receive stamps are {:+.3f} ms off the host's clock "
+                 "(--clock-offset: a host whose clock is off)", 1e3 * options.clock_offset);
+  }
   if (options.transport_loss >= 0.0 || options.transport_delay > 0.0) {
     // Seeded by the process's name: the same run drops the same datagrams' share.
     std::uint64_t seed = 1469598103934665603ULL;
@@ -293,7 +303,7 @@ std::string Node::status_report() const {
 long long now_ns() {
   timespec ts;
   clock_gettime(CLOCK_REALTIME, &ts);
-  return static_cast<long long>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
+  return static_cast<long long>(ts.tv_sec) * 1000000000LL + ts.tv_nsec + g_clock_offset_ns.load();
 }
 
 }  // namespace quad::dds

@@ -63,6 +63,10 @@ void add_service_options(CLI::App& app, ServiceOptions& o) {
   app.add_option("--peers", o.peers,
                  "discovery by initial peers too: comma-separated IPv4 addresses of the hosts "
                  "of the run (for networks without multicast; quad_launch --deploy sets it)");
+  app.add_option("--clock-offset", o.clock_offset,
+                 "seconds added to this process's wall clock (send stamps, receive times): "
+                 "shows what a host with an offset clock does to the latency figures")
+      ->check(CLI::Range(-10.0, 10.0));
   app.add_option("--match-timeout", o.match_timeout, "seconds to wait for those matches (then fail)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
@@ -163,6 +167,7 @@ NodeOptions node_options(const ServiceOptions& o, const ServiceSetup& S, const c
   n.transport_loss = o.transport_loss;
   n.transport_delay = o.transport_delay;
   n.udp_only = o.udp_only;
+  n.clock_offset = o.clock_offset;
   for (std::size_t pos = 0; !o.peers.empty() && pos <= o.peers.size();) {
     const std::size_t comma = o.peers.find(',', pos);
     n.initial_peers.push_back(o.peers.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos));

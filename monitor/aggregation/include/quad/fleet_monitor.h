@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "quad/host_links.h"
 #include "quad/link_health.h"
 #include "quad/metrics.h"
 #include "quad/series_buffer.h"
@@ -56,6 +57,7 @@ struct Snapshot {
   std::vector<VehicleStatus> vehicles;  // by id
   FleetStatus fleet;
   std::vector<LinkStatus> links;        // by topic, then reader, then vehicle
+  HostLinks hosts;                      // latency between hosts (with set_hosts only)
 };
 
 class FleetMonitor {
@@ -76,6 +78,9 @@ class FleetMonitor {
   void expect_vehicle(int id);
   // The plant's failsafe phase for a vehicle ("off", "level", "descend") and how often it began.
   void set_failsafe(int id, const std::string& phase, long entries);
+  // Where each (role, vehicle) runs (a deployment file's hosts): the snapshot then has the
+  // latency between hosts and the clock check (host_links.h).
+  void set_hosts(std::map<std::pair<std::string, int>, std::string> host_of) { host_of_ = std::move(host_of); }
   // A complete sample of a vehicle (steps in increasing order).
   void add(int id, const VehicleSample& s);
   // What `reader` reported of its link `topic` for `vehicle`, received at `received_ns`
@@ -111,6 +116,7 @@ class FleetMonitor {
     long long received_ns = 0;
   };
   std::map<std::tuple<std::string, std::string, int>, Report> links_;
+  std::map<std::pair<std::string, int>, std::string> host_of_;
 };
 
 }  // namespace quad

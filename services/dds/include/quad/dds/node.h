@@ -157,9 +157,13 @@ struct NodeOptions {
   // Discovery by initial peers (IPv4 addresses; each stands for the first 32 participants of
   // the domain on that host), beside multicast: for networks without it.
   std::vector<std::string> initial_peers;
+  // [s] added to this process's wall clock (now_ns: send stamps, receive times): a host whose
+  // clock is off, for what the monitor's clock check does with it. Control uses the steady
+  // clock and is not affected.
+  double clock_offset = 0.0;
 };
 
-// Wall-clock time [ns] for send timestamps (CLOCK_REALTIME).
+// Wall-clock time [ns] for send timestamps (CLOCK_REALTIME, plus NodeOptions::clock_offset).
 long long now_ns();
 
 // A loop sample: keyed by vehicle, with a step and a send stamp in its header.

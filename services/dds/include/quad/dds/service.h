@@ -37,6 +37,7 @@ struct ServiceOptions {
   double transport_delay = 0.0;     // > 0: UDP only, received datagrams handed on later [s]
   bool udp_only = false;            // UDP only, no shared memory (NodeOptions::udp_only)
   std::string peers;                // "a.b.c.d,..." discovery by initial peers
+  double clock_offset = 0.0;        // [s] NodeOptions::clock_offset
   // The process name: --name, or `role` without one.
   std::string name_or(const char* role) const { return name.empty() ? role : name; }
 };
