@@ -54,6 +54,14 @@ TEST(Deployment, TheShippedExampleLoads) {
   EXPECT_TRUE(std::filesystem::exists(d.scenario)) << d.scenario;
 }
 
+TEST(Deployment, TheTwoMachineExampleOfTheReadmeLoads) {
+  const Deployment d = load_deployment(std::string(QUAD_SOURCE_DIR) + "/deploy/deployments/two_machines.yaml");
+  ASSERT_EQ(d.hosts.size(), 2u);
+  EXPECT_FALSE(d.udp_only);
+  EXPECT_EQ(d.coordinator, "desk");
+  check_vehicles(d, {0, 1, 2, 3, 4, 5, 6, 7});  // fleet.yaml's 8 vehicles, each served once
+}
+
 TEST(Deployment, ADiscoveryServerIsAtItsHostsAddress) {
   const Deployment d = load_deployment(write("server", "scenario: s.yaml\ndiscovery: {server: b, port: 11900}\n" + kHosts));
   EXPECT_EQ(d.discovery, Deployment::Discovery::Server);
