@@ -173,7 +173,7 @@ int main(int argc, char** argv) {
     } else if (scenario_path.empty()) {
       throw ConfigError("--scenario is required (or --deploy FILE --host NAME)");
     }
-    if (all_hosts && (per_process > 0))
+    if (deployment && per_process > 0)
       throw ConfigError("--vehicles-per-process: with --deploy the file says which vehicles run where");
     if (stop_on_eof)  // the parent launcher (--all) is gone when its pipe closes
       std::thread([] {
