@@ -4,6 +4,7 @@
 #include <sched.h>
 #include <signal.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -76,9 +77,13 @@ std::vector<Child*> reap(std::vector<Child>& children) {
   for (auto& c : children) {
     if (!c.started || c.exited) continue;
     int status = 0;
-    if (::waitpid(c.pid, &status, WNOHANG) == c.pid) {
+    rusage ru{};
+    if (::wait4(c.pid, &status, WNOHANG, &ru) == c.pid) {
       c.exited = true;
       c.status = status;
+      c.cpu_s = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+                1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+      c.max_rss_kb = ru.ru_maxrss;
       now.push_back(&c);
     }
   }

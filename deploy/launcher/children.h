@@ -25,6 +25,8 @@ struct Child {
   pid_t pid = -1;
   bool started = false, exited = false;
   int status = 0;                   // waitpid status once exited
+  double cpu_s = 0.0;               // once exited: user + system CPU time [s] (wait4)
+  long max_rss_kb = 0;              // once exited: peak resident memory [KiB]
   bool term_sent = false;
   int restarts = 0;                 // times restarted after dying (--respawn)
   std::chrono::steady_clock::time_point term_time;

@@ -362,7 +362,8 @@ int main(int argc, char** argv) {
         if (c->role == "discovery" && c->term_sent) {
           spdlog::info("discovery server stopped");
         } else if (exited_ok(*c)) {
-          spdlog::info("{} finished", c->name);
+          spdlog::info("{} finished (cpu {:.2f} s, peak memory {:.1f} MiB)", c->name, c->cpu_s,
+                       static_cast<double>(c->max_rss_kb) / 1024.0);
         } else if (respawn > 0 && c->restarts < respawn && !c->term_sent &&
                    (c->role == "observer" || c->role == "position" || c->role == "attitude")) {
           ++c->restarts;

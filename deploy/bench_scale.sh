@@ -1,0 +1,152 @@
+#!/usr/bin/env bash
+# Scale benchmark: how big a fleet this machine flies, against what Fast DDS itself allows,
+# all measured in one run (about 4 minutes):
+#   (a) the Fast DDS hop floor: ping-pong between two processes (the services' participant,
+#       QoS and handler model), median of 3; a lock-step step needs 4 sequential hops;
+#   (b) lock-step throughput for 1, 8, 32 and 64 vehicles, one process per role serving all
+#       of them, the loop alone (no recorder): steps/s, vehicle-steps/s, multiple of real time
+#       (dt 1 ms), CPU (all processes, user + system) and peak memory;
+#   (c) real-time capacity at 250 Hz control and 1 kHz physics: fleets of 8, 16, 24, 32, 48,
+#       64 for 10 s each until one fails the limits: deadline misses under 0.1 % of the
+#       (reader, vehicle, period) slots of the loop's 6 reader links, and the plant's
+#       end-to-end loop latency p99 under one control period (4 ms); CPU per vehicle;
+#   (d) the reference runner (the same loop in one process, no DDS) on the same work.
+# Usage: deploy/bench_scale.sh [--out DIR] [--quick]   (default out/bench; --quick: only
+# 1 and 8 vehicles, for a test). Prints a table; writes DIR/bench_scale.csv and .json.
+# Build first (deploy/setup.sh).
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+out=$here/out/bench
+quick=0
+while [ $# -gt 0 ]; do
+  case "$1" in
+    -h|--help) sed -n '2,17p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --out) out=${2:?--out needs a folder}; shift 2 ;;
+    --quick) quick=1; shift ;;
+    *) echo "bench_scale.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
+  esac
+done
+bin=${BUILD_DIR:-$here/build}/bin
+for exe in dds_pingpong quad_launch quad_reference; do
+  [ -x "$bin/$exe" ] || { echo "bench_scale.sh: $bin/$exe missing: build first (deploy/setup.sh)" >&2; exit 2; }
+done
+domain=44
+source "$here/deploy/shm_cleanup.sh"
+mkdir -p "$out"
+work=$(mktemp -d); touch "$work/.started"
+trap 'pkill -KILL -f -- "bin/[a-z_]* .*--domain $domain( |$)" 2>/dev/null || true; sleep 0.2; shm_cleanup $domain "$work/.started"; rm -rf "$work"' EXIT
+
+if [ $quick = 1 ]; then lockstep_fleets="1 8"; realtime_fleets="8"; else
+  lockstep_fleets="1 8 32 64"; realtime_fleets="8 16 24 32 48 64"; fi
+# Simulated seconds per lock-step run: about the same wall time for each size.
+ls_duration() { case $1 in 1) echo 10;; 8) echo 5;; 32) echo 2;; *) echo 1;; esac; }
+
+echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(free -g | awk '/Mem:/{print $2}') GiB, $(uname -r)"
+median() { tr ' ' '\n' | grep . | sort -g | awk '{a[NR]=$1} END {print (NR%2 ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2)}'; }
+launch() {  # launch DIR ARGS...: one run; the benchmark fails with its log if it fails
+  local dir=$1; shift
+  "$bin/quad_launch" -o "$dir" -D $domain --no-figures "$@" > "$work/launch.log" 2>&1 ||
+    { grep -v RTPS_ "$work/launch.log" | tail -n 20 >&2; exit 1; }
+  cp "$work/launch.log" "$dir/launch.log"
+}
+# Sums over a run's processes, from the launcher's log: CPU seconds and peak memory [MiB].
+cpu_of() { grep -o 'finished (cpu [0-9.]* s' "$1/launch.log" | awk '{s += $3} END {printf "%.2f", s}'; }
+mem_of() { grep -o 'peak memory [0-9.]* MiB' "$1/launch.log" | awk '{s += $3} END {printf "%.1f", s}'; }
+
+# (a) The floor.
+echo "[a] Fast DDS ping-pong floor (3 x 10000 round trips)"
+rtts=""
+for i in 1 2 3; do
+  "$bin/dds_pingpong" pong --domain $domain > "$work/pong.log" 2>&1 &
+  pong=$!
+  rtts+=" $("$bin/dds_pingpong" ping --domain $domain -n 10000 2>/dev/null | grep round_trips | sed 's/.*mean_us=\([0-9.]*\).*/\1/')"
+  kill -INT $pong; wait $pong || true
+done
+rtt=$(echo "$rtts" | median)
+floor=$(python3 -c "print(round(1e6 / (2 * $rtt)))")
+
+rows=()  # kind,vehicles,sim_s,wall_s,steps_per_s,vehicle_steps_per_s,x_real_time,cpu_s,cpu_cores_per_vehicle,peak_mem_mib,miss_pct,latency_p99_us,ok
+# (b) Lock-step, and (d) the reference runner on the same work.
+for n in $lockstep_fleets; do
+  d=$(ls_duration $n)
+  python3 "$here/deploy/fleet_scenario.py" $n --duration $d -o "$work/ls$n.yaml"
+  echo "[b] lock-step, $n vehicle(s), $d s simulated"
+  launch "$work/ls$n" -s "$work/ls$n.yaml" --no-recorder
+  line=$(grep -o 'finished [0-9]* steps in [0-9.]* s ([0-9]* steps/s)' "$work/ls$n/logs/plant-0.log")
+  steps=$(echo "$line" | awk '{print $2}'); wall=$(echo "$line" | awk '{print $5}')
+  sps=$(echo "$line" | grep -o '([0-9]*' | tr -d '(')
+  cpu=$(cpu_of "$work/ls$n"); mem=$(mem_of "$work/ls$n")
+  rows+=("lockstep,$n,$d,$wall,$sps,$((sps * n)),$(python3 -c "print(round($sps * 0.001, 2))"),$cpu,$(python3 -c "print(round($cpu / $wall / $n, 4))"),$mem,,,")
+  echo "[d] reference runner, $n vehicle(s), $d s simulated"
+  "$bin/quad_reference" -s "$work/ls$n.yaml" -o "$work/ref$n" -d 1000 -l warn > /dev/null
+  rw=$(python3 -c "import json; print(json.load(open('$work/ref$n/summary.json'))['wall_time_s'])")
+  rows+=("reference,$n,$d,$rw,$(python3 -c "print(round($d * 1000 / $rw))"),$(python3 -c "print(round($d * 1000 * $n / $rw))"),$(python3 -c "print(round($d / $rw, 1))"),,,,,,")
+done
+
+# (c) Real-time capacity at 250 Hz.
+capacity=0
+for n in $realtime_fleets; do
+  python3 "$here/deploy/fleet_scenario.py" $n --duration 10 --control-hz 250 --physics-hz 1000 -o "$work/rt$n.yaml"
+  echo "[c] real time 250 Hz, $n vehicles, 10 s"
+  launch "$work/rt$n" -s "$work/rt$n.yaml" -m realtime --no-recorder
+  plant="$work/rt$n/logs/plant-0.log"
+  p99=$(grep -o 'loop latency p50 [0-9]* us, p99 [0-9]* us' "$plant" | awk '{print $6}')
+  wall=$(grep -o 'finished [0-9]* steps in [0-9.]* s' "$plant" | awk '{print $5}')
+  misses=$(grep -ho 'status: deadline_missed=[0-9]*' "$work/rt$n"/logs/*.log | cut -d= -f2 | awk '{s += $1} END {print s + 0}')
+  # Slots: 6 reader links (measurement at the observer and the attitude controller, actuator
+  # at the plant and the observer, estimate, attitude_setpoint) x vehicles x control steps.
+  slots=$((6 * n * 2500))
+  miss_pct=$(python3 -c "print(round(100.0 * $misses / $slots, 4))")
+  cpu=$(cpu_of "$work/rt$n"); mem=$(mem_of "$work/rt$n")
+  ok=$(python3 -c "print('yes' if $miss_pct < 0.1 and $p99 < 4000 else 'no')")
+  rows+=("realtime_250hz,$n,10,$wall,250,$((250 * n)),1,$cpu,$(python3 -c "print(round($cpu / $wall / $n, 4))"),$mem,$miss_pct,$p99,$ok")
+  echo "    deadline misses $misses of $slots slots ($miss_pct %), loop latency p99 $p99 us: within the limits: $ok"
+  [ "$ok" = yes ] && capacity=$n || break
+done
+
+csv="$out/bench_scale.csv"
+{
+  echo "kind,vehicles,sim_s,wall_s,steps_per_s,vehicle_steps_per_s,x_real_time,cpu_s,cpu_cores_per_vehicle,peak_mem_mib,deadline_miss_pct,loop_latency_p99_us,within_limits"
+  printf '%s\n' "${rows[@]}"
+} > "$csv"
+python3 - "$csv" "$out/bench_scale.json" "$rtt" "$floor" "$capacity" <<'PY'
+import csv, json, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+rtt, floor, capacity = float(sys.argv[3]), int(sys.argv[4]), int(sys.argv[5])
+ls = {int(r["vehicles"]): r for r in rows if r["kind"] == "lockstep"}
+one = float(ls[1]["steps_per_s"])
+res = {"pingpong_round_trip_us": rtt, "four_hop_floor_steps_per_s": floor,
+       "lockstep_1_vehicle_pct_of_floor": round(100 * one / floor, 1),
+       "realtime_250hz_capacity_vehicles": capacity, "runs": rows}
+big = [n for n in ls if n > 1]
+for n in big:
+    res["lockstep_%d_vehicles_aggregate_x_one" % n] = round(float(ls[n]["vehicle_steps_per_s"]) / one, 2)
+if len(ls) >= 2:
+    lo, hi = min(ls), max(ls)
+    res["memory_per_vehicle_mib"] = round((float(ls[hi]["peak_mem_mib"]) - float(ls[lo]["peak_mem_mib"])) / (hi - lo), 3)
+json.dump(res, open(sys.argv[2], "w"), indent=1)
+print()
+print("| what | value |")
+print("|---|---|")
+print("| Fast DDS ping-pong round trip (median of 3) | %.1f us |" % rtt)
+print("| four-hop floor 1 / (2 round trips) | %d steps/s |" % floor)
+for n in sorted(ls):
+    r = ls[n]
+    extra = "" if n == 1 else ", %.2f x the one-vehicle aggregate" % res["lockstep_%d_vehicles_aggregate_x_one" % n]
+    pct = " (%.1f %% of the floor)" % res["lockstep_1_vehicle_pct_of_floor"] if n == 1 else ""
+    print("| lock-step, %d vehicle(s) | %s steps/s%s = %s vehicle-steps/s (%s x real time)%s; CPU %s s, peak memory %s MiB |"
+          % (n, r["steps_per_s"], pct, r["vehicle_steps_per_s"], r["x_real_time"], extra, r["cpu_s"], r["peak_mem_mib"]))
+for r in rows:
+    if r["kind"] == "reference":
+        print("| reference runner, %s vehicle(s), same work | %s vehicle-steps/s (%s x real time) |" % (r["vehicles"], r["vehicle_steps_per_s"], r["x_real_time"]))
+for r in rows:
+    if r["kind"] == "realtime_250hz":
+        print("| real time 250 Hz, %s vehicles | deadline misses %s %%, loop latency p99 %s us, CPU %s cores per vehicle: %s |"
+              % (r["vehicles"], r["deadline_miss_pct"], r["loop_latency_p99_us"], r["cpu_cores_per_vehicle"],
+                 "within the limits" if r["within_limits"] == "yes" else "over the limits"))
+print("| real-time capacity at 250 Hz | %d vehicles |" % capacity)
+if "memory_per_vehicle_mib" in res:
+    print("| memory per vehicle beyond the fixed cost (lock-step, %d vs %d) | %.2f MiB |" % (max(ls), min(ls), res["memory_per_vehicle_mib"]))
+PY
+echo
+echo "bench_scale.sh: $csv, $out/bench_scale.json"
