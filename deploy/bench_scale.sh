@@ -89,8 +89,9 @@ for n in $realtime_fleets; do
   python3 "$here/deploy/fleet_scenario.py" $n --duration 10 --control-hz 250 --physics-hz 1000 -o "$work/rt$n.yaml"
   echo "[c] real time 250 Hz, $n vehicles, 10 s"
   launch "$work/rt$n" -s "$work/rt$n.yaml" -m realtime --no-recorder
+  [ -n "${BENCH_KEEP:-}" ] && cp -r "$work/rt$n" "$BENCH_KEEP/"
   plant="$work/rt$n/logs/plant-0.log"
-  p99=$(grep -o 'loop latency p50 [0-9]* us, p99 [0-9]* us' "$plant" | awk '{print $6}')
+  p99=$(grep -o 'loop latency p50 [0-9]* us, p99 [0-9]* us' "$plant" | awk '{print $7}')
   wall=$(grep -o 'finished [0-9]* steps in [0-9.]* s' "$plant" | awk '{print $5}')
   misses=$(grep -ho 'status: deadline_missed=[0-9]*' "$work/rt$n"/logs/*.log | cut -d= -f2 | awk '{s += $1} END {print s + 0}')
   # Slots: 6 reader links (measurement at the observer and the attitude controller, actuator
