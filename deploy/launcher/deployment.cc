@@ -97,7 +97,7 @@ Deployment load_deployment(const std::filesystem::path& file) {
   } catch (const YAML::Exception& e) {
     throw DeploymentError(file.string() + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }
-  L.only(root, "", {"scenario", "discovery", "transport", "coordinator", "hosts"});
+  L.only(root, "", {"scenario", "discovery", "transport", "security", "coordinator", "hosts"});
   Deployment d;
   d.file = file;
   if (!root["scenario"]) L.fail(root, "scenario", "missing (the scenario file to fly)");
@@ -191,6 +191,7 @@ Deployment load_deployment(const std::filesystem::path& file) {
       throw DeploymentError(file.string() + ":" + std::to_string(h.line) + ": hosts: " + h.name +
                             ": the recorder records every vehicle ('vehicles' is for the loop's roles)");
 
+  if (root["security"]) d.security = file.parent_path() / L.text(root["security"], "security");
   if (root["coordinator"]) {
     d.coordinator = L.text(root["coordinator"], "coordinator");
     if (!d.host(d.coordinator)) L.fail(root["coordinator"], "coordinator", "unknown host '" + d.coordinator + "'");

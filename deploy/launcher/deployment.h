@@ -7,6 +7,8 @@
 //                                       # or: {peers: [HOST, ...]}
 //   transport: udp                      # udp: UDP only; default: shared memory within a
 //                                       # host, UDP across hosts (Fast DDS's choice)
+//   security: ../security/run           # optional: DDS Security for the whole run (the folder
+//                                       # deploy/security/make_security.sh made)
 //   coordinator: HOST                   # publishes missions and faults (default: the first
 //                                       # host that runs a plant)
 //   hosts:
@@ -49,6 +51,7 @@ struct Deployment {
   int server_port = 11811;         // [1, 65535]
   std::vector<std::string> peers;  // Discovery::Peers: host names
   bool udp_only = false;
+  std::filesystem::path security;  // DDS Security folder, resolved against the file's; "" off
   std::string coordinator;
   std::vector<HostShare> hosts;
 

@@ -60,6 +60,7 @@ int main(int argc, char** argv) {
   std::string host, remote = "ssh -o BatchMode=yes {address}";
   bool all_hosts = false, stop_on_eof = false;
   double clock_offset = 0.0;
+  fs::path security;
   app.add_option("-s,--scenario", scenario_path, "scenario YAML file (with --deploy: the file's)");
   app.add_option("--deploy", deploy_path,
                  "deployment file (deploy/deployments/*.yaml): which host runs which processes, "
@@ -76,6 +77,9 @@ int main(int argc, char** argv) {
                  "seconds added to the wall clock of this launcher's processes (a host whose "
                  "clock is off: the monitor's clock check flags it)")
       ->check(CLI::Range(-10.0, 10.0));
+  app.add_option("--security", security,
+                 "DDS Security for the whole run: the folder deploy/security/make_security.sh "
+                 "made (with --deploy: the file's 'security' key)");
   app.add_flag("--stop-on-eof", stop_on_eof,
                "stop (as on SIGTERM) when standard input closes: how --all stops the others");
   app.add_option("-o,--out", out_dir, "output folder (default: out/<scenario name>)");
@@ -192,6 +196,17 @@ int main(int argc, char** argv) {
       set_discovery_environment(*deployment);
     }
     const bool is_coordinator = !deployment || deployment->coordinator == host;
+    if (deployment && !deployment->security.empty()) {
+      if (!security.empty() && fs::absolute(security) != fs::absolute(deployment->security))
+        throw ConfigError("--security: the deployment file names its own (" + deployment->security.string() + ")");
+      security = deployment->security;
+    }
+    if (!security.empty()) {
+      security = fs::absolute(security);
+      if (!fs::is_regular_file(security / "governance.smime"))
+        throw ConfigError("--security " + security.string() +
+                          ": no governance.smime there (make it with deploy/security/make_security.sh)");
+    }
     const Mode m = mode == "realtime" ? Mode::Realtime : Mode::Lockstep;
     if (standby && m == Mode::Lockstep)
       throw ConfigError("--standby needs -m realtime (a lock-step loop has no failover to do)");
@@ -227,6 +242,8 @@ int main(int argc, char** argv) {
     node_opts.name = "launcher";
     node_opts.transport_loss = transport_loss;
     node_opts.transport_delay = transport_delay;
+    node_opts.security_dir = security;
+    node_opts.security_role = "launcher";
     if (deployment) {
       node_opts.udp_only = deployment->udp_only;
       node_opts.initial_peers = deployment->discovery == Deployment::Discovery::Peers
@@ -282,6 +299,8 @@ int main(int argc, char** argv) {
     }
     if (clock_offset != 0.0)
       for (auto& c : children) c.argv.insert(c.argv.end(), {"--clock-offset", std::to_string(clock_offset)});
+    if (!security.empty())
+      for (auto& c : children) c.argv.insert(c.argv.end(), {"--security", security.string()});
     if (deployment) {
       const auto peers = peer_arguments(*deployment);
       for (auto& c : children) c.argv.insert(c.argv.end(), peers.begin(), peers.end());

@@ -72,6 +72,10 @@ int main(int argc, char** argv) {
   std::filesystem::path qos;
   double timeout = 10.0;
   std::string log_level = "warn";
+  std::filesystem::path security;
+  app.add_option("--security", security,
+                 "DDS Security folder of the run (deploy/security/make_security.sh): quadctl "
+                 "authenticates with its own identity");
   app.add_option("-D,--domain", domain, "DDS domain id of the run")->check(CLI::Range(0, 232))->capture_default_str();
   app.add_option("-q,--qos", qos, "Fast DDS XML QoS profiles (default: quad_qos.xml beside the executable)");
   app.add_option("--timeout", timeout, "seconds to wait for the launcher's answer")
@@ -136,6 +140,8 @@ int main(int argc, char** argv) {
     no.domain = domain;
     no.qos_file = qos.empty() ? default_qos_file() : qos;
     no.name = "quadctl";
+    no.security_dir = security;
+    no.security_role = "quadctl";
     Node node(no);
     auto tables = node.reader<quad_msgs::FaultTable, quad_msgs::FaultTablePubSubType>(
         topics::kFaults, profile(Mode::Lockstep, "config", false));

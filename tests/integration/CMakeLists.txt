@@ -36,3 +36,5 @@ quad_integration_test(test_stale_input 38 300 RUN_SERIAL TRUE)
 quad_integration_test(test_hosts_multicast 40 300 RUN_SERIAL TRUE)
 quad_integration_test(test_hosts_server 41 300 RUN_SERIAL TRUE)
 quad_integration_test(test_hosts_cut 42 300 RUN_SERIAL TRUE)
+# DDS Security (deploy/security): identities, permissions, refusals.
+quad_integration_test(test_security 43 300)

@@ -69,6 +69,12 @@ TEST(Deployment, ADiscoveryServerIsAtItsHostsAddress) {
   EXPECT_FALSE(d.udp_only);
 }
 
+TEST(Deployment, TheSecurityFolderIsRelativeToTheFile) {
+  const auto f = write("security", "scenario: s.yaml\nsecurity: keys/run\n" + kHosts);
+  EXPECT_EQ(load_deployment(f).security, f.parent_path() / "keys/run");
+  EXPECT_TRUE(load_deployment(write("no_security", "scenario: s.yaml\n" + kHosts)).security.empty());
+}
+
 TEST(Deployment, PeersAreTheirHostsAddresses) {
   const Deployment d = load_deployment(write("peers", "scenario: s.yaml\ndiscovery: {peers: [a, c]}\n" + kHosts));
   EXPECT_EQ(d.peer_addresses(), (std::vector<std::string>{"198.18.0.1", "198.18.0.3"}));

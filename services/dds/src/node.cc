@@ -163,6 +163,28 @@ Node::Node(const NodeOptions& options)
     throw DdsError(options.qos_file.string() + ": no participant profile '" +
                    options.participant_profile + "'");
   qos.name(options.name);
+  if (!options.security_dir.empty()) {
+    // Authentication (PKI-DH), access control (signed governance and permissions), crypto.
+    const auto& d = options.security_dir;
+    const std::string& r = options.security_role;
+    const auto file = [&](const std::string& name) {
+      const auto p = std::filesystem::absolute(d / name);
+      if (!std::filesystem::is_regular_file(p))
+        throw DdsError(p.string() + ": missing (security: make it with deploy/security/make_security.sh)");
+      return "file://" + p.string();
+    };
+    auto& props = qos.properties().properties();
+    props.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
+    props.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_ca", file("ca.cert.pem"));
+    props.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_certificate", file(r + ".cert.pem"));
+    props.emplace_back("dds.sec.auth.builtin.PKI-DH.private_key", file(r + ".key.pem"));
+    props.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
+    props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions_ca", file("ca.cert.pem"));
+    props.emplace_back("dds.sec.access.builtin.Access-Permissions.governance", file("governance.smime"));
+    props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions", file(r + "_permissions.smime"));
+    props.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+    spdlog::info("security: identity and permissions of '{}' from {}", r, d.string());
+  }
   if (options.clock_offset != 0.0) {
     g_clock_offset_ns = static_cast<long long>(options.clock_offset * 1e9);
     spdlog::warn("clock: this process's send and receive stamps are {:+.3f} ms off the host's clock "
@@ -205,7 +227,10 @@ Node::Node(const NodeOptions& options)
   }
   participant_ = factory->create_participant(options.domain, qos);
   if (!participant_)
-    throw DdsError("cannot create a DDS participant on domain " + std::to_string(options.domain));
+    throw DdsError("cannot create a DDS participant on domain " + std::to_string(options.domain) +
+                   (options.security_dir.empty() ? std::string()
+                                                 : " (security: identity, permissions or governance refused; "
+                                                   "see the Fast DDS SECURITY errors above)"));
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (!publisher_ || !subscriber_) throw DdsError("cannot create a publisher or subscriber");
@@ -242,7 +267,7 @@ fdds::DataWriter* Node::make_writer(fdds::Topic* t, const std::string& profile,
   fdds::DataWriter* w = publisher_->create_datawriter(t, qos, l, fdds::StatusMask::all());
   if (!w)
     throw DdsError("cannot create a writer on '" + t->get_name() + "' with profile '" + profile +
-                   "' (inconsistent QoS? see the Fast DDS log above)");
+                   "' (inconsistent QoS, or not permitted by the security permissions? see the Fast DDS log above)");
   return w;
 }
 
@@ -255,7 +280,7 @@ fdds::DataReader* Node::make_reader(fdds::Topic* t, const std::string& profile,
   fdds::DataReader* r = subscriber_->create_datareader(t, qos, l, fdds::StatusMask::all());
   if (!r)
     throw DdsError("cannot create a reader on '" + t->get_name() + "' with profile '" + profile +
-                   "' (inconsistent QoS? see the Fast DDS log above)");
+                   "' (inconsistent QoS, or not permitted by the security permissions? see the Fast DDS log above)");
   return r;
 }
 

@@ -67,6 +67,9 @@ void add_service_options(CLI::App& app, ServiceOptions& o) {
                  "seconds added to this process's wall clock (send stamps, receive times): "
                  "shows what a host with an offset clock does to the latency figures")
       ->check(CLI::Range(-10.0, 10.0));
+  app.add_option("--security", o.security,
+                 "DDS Security: the folder deploy/security/make_security.sh made; this process "
+                 "authenticates with its role's identity and may use only its role's topics");
   app.add_option("--match-timeout", o.match_timeout, "seconds to wait for those matches (then fail)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
@@ -168,6 +171,8 @@ NodeOptions node_options(const ServiceOptions& o, const ServiceSetup& S, const c
   n.transport_delay = o.transport_delay;
   n.udp_only = o.udp_only;
   n.clock_offset = o.clock_offset;
+  n.security_dir = o.security;
+  n.security_role = role;
   for (std::size_t pos = 0; !o.peers.empty() && pos <= o.peers.size();) {
     const std::size_t comma = o.peers.find(',', pos);
     n.initial_peers.push_back(o.peers.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos));

@@ -161,6 +161,12 @@ struct NodeOptions {
   // clock is off, for what the monitor's clock check does with it. Control uses the steady
   // clock and is not affected.
   double clock_offset = 0.0;
+  // DDS Security (deploy/security/make_security.sh): the folder with the CA, the identities,
+  // the governance and the permissions, and the role whose identity and permissions this
+  // participant uses (plant, observer, position, attitude, recorder, launcher, quadctl).
+  // Empty: no security.
+  std::filesystem::path security_dir;
+  std::string security_role;
 };
 
 // Wall-clock time [ns] for send timestamps (CLOCK_REALTIME, plus NodeOptions::clock_offset).

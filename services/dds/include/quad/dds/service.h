@@ -38,6 +38,7 @@ struct ServiceOptions {
   bool udp_only = false;            // UDP only, no shared memory (NodeOptions::udp_only)
   std::string peers;                // "a.b.c.d,..." discovery by initial peers
   double clock_offset = 0.0;        // [s] NodeOptions::clock_offset
+  std::filesystem::path security;   // DDS Security folder (NodeOptions::security_dir)
   // The process name: --name, or `role` without one.
   std::string name_or(const char* role) const { return name.empty() ? role : name; }
 };

@@ -1,0 +1,76 @@
+#!/usr/bin/env bash
+# DDS Security (deploy/security/make_security.sh, --security): a secure lock-step run of 4
+# vehicles flies with the same plant state digest as an open one; a participant without
+# an identity of the run's CA never sees a sample and its actuator commands never reach the
+# plant; a process holding the monitor's identity cannot create an actuator writer; an
+# expired certificate and one from a foreign CA are refused, with a clear log line.
+source "$(dirname "$0")/lib.sh" "$@"
+command -v openssl > /dev/null || fail "needs openssl (deploy/setup.sh installs it)"
+sec="$work/sec"
+"$src/deploy/security/make_security.sh" "$sec" > /dev/null || fail "make_security.sh failed"
+# The fleet's first 4 vehicles, 2 s in lock-step.
+sed -n '1,55p' "$src/deploy/scenarios/fleet.yaml" | sed "s/^duration: .*/duration: 2.0/; s/^name: .*/name: fleet4/" > "$work/paper2.yaml"
+[ "$(grep -c '^  - id:' "$work/paper2.yaml")" = 4 ] || fail "fleet.yaml changed: its first 55 lines are not 4 vehicles"
+digest() { grep -o 'state digest [0-9a-f]*' "$1/logs/plant-0.log" | awk '{print $3}'; }
+run() {  # run NAME ARGS...
+  local name=$1; shift
+  "$bin/quad_launch" -s "$work/paper2.yaml" -o "$work/$name" -D "$domain" --no-figures --timeout 120 "$@" \
+    > "$work/$name.log" 2>&1 || fail "$name failed ($(grep -v RTPS_ "$work/$name.log" | tail -n 3))"
+}
+run open
+# The secure run, with an intruder beside it: an attitude controller of the same scenario
+# with no identity (plain DDS) on the same domain, which would write actuator commands.
+"$bin/quad_attitude" --scenario "$work/paper2.yaml" --domain "$domain" --name intruder \
+  --expect actuator=1 --match-timeout 8 > "$work/intruder.log" 2>&1 &
+intruder=$!
+run secure --security "$sec"
+grep -q "security: identity and permissions of 'plant'" "$work/secure/logs/plant-0.log" || fail "the plant did not run secure"
+d=$(digest "$work/open")
+[ -n "$d" ] && [ "$(digest "$work/secure")" = "$d" ] || fail "secure digest $(digest "$work/secure") != open $d"
+grep -q "rejected_commands=0" "$work/secure/logs/plant-0.log" || fail "the plant rejected commands: $(grep rejected "$work/secure/logs/plant-0.log")"
+set +e; wait $intruder; rc=$?; set -e
+[ $rc != 0 ] || fail "the intruder ran as if it had matched"
+grep -q "actuator 0/1" "$work/intruder.log" || fail "the intruder's actuator writer matched someone: $(tail -n 2 "$work/intruder.log")"
+echo "ok: secure run, digest $d as the open run; the intruder matched nobody (exit $rc)"
+
+# The monitor's identity and permissions used by an attitude controller: no actuator writer.
+mon="$work/monitor_as_attitude"
+cp -r "$sec" "$mon"
+for f in cert.pem key.pem; do cp "$sec/recorder.$f" "$mon/attitude.$f"; done
+cp "$sec/recorder_permissions.smime" "$mon/attitude_permissions.smime"
+set +e
+"$bin/quad_attitude" --scenario "$work/paper2.yaml" --domain "$domain" --security "$mon" --match-timeout 5 > "$work/monitor_as_attitude.log" 2>&1
+rc=$?; set -e
+[ $rc != 0 ] || fail "a process with the monitor's identity ran as an attitude controller"
+grep -q "cannot create a writer on 'actuator'" "$work/monitor_as_attitude.log" ||
+  fail "no clear refusal of the actuator writer: $(grep -v RTPS_ "$work/monitor_as_attitude.log" | tail -n 3)"
+echo "ok: the monitor's identity cannot create an actuator writer (exit $rc)"
+
+# An expired certificate (valid for 0 days) for the plant: refused when the participant starts.
+exp="$work/expired"
+cp -r "$sec" "$exp"
+openssl req -new -key "$exp/plant.key.pem" -out "$work/plant.csr" -subj "/CN=quad-plant" 2> /dev/null
+openssl x509 -req -in "$work/plant.csr" -CA "$sec/ca.cert.pem" -CAkey "$sec/ca.key.pem" -out "$exp/plant.cert.pem" -days 0 2> /dev/null
+sleep 1.1
+set +e
+"$bin/quad_plant" --scenario "$work/paper2.yaml" --domain "$domain" --security "$exp" --match-timeout 5 > "$work/expired.log" 2>&1
+rc=$?; set -e
+[ $rc != 0 ] || fail "a plant with an expired certificate ran"
+grep -q "security: identity, permissions or governance refused" "$work/expired.log" ||
+  fail "no clear refusal of the expired certificate: $(grep -v RTPS_ "$work/expired.log" | tail -n 3)"
+grep -q "certificate has expired" "$work/expired.log" || fail "Fast DDS did not say the certificate expired"
+echo "ok: an expired certificate is refused (exit $rc): $(grep -o 'Invalidation error of certificate *(certificate has expired)' "$work/expired.log")"
+
+# A foreign CA: a complete set of its own; its plant never matches the run's observer.
+"$src/deploy/security/make_security.sh" "$work/foreign" > /dev/null
+"$bin/quad_observer" --scenario "$work/paper2.yaml" --domain "$domain" --security "$sec" \
+  --expect measurement=1 --match-timeout 6 > "$work/observer.log" 2>&1 &
+observer=$!
+set +e
+"$bin/quad_plant" --scenario "$work/paper2.yaml" --domain "$domain" --security "$work/foreign" \
+  --expect measurement=1 --match-timeout 6 > "$work/foreign.log" 2>&1
+rc=$?; wait $observer; rco=$?; set -e
+[ $rc != 0 ] && [ $rco != 0 ] || fail "a plant of a foreign CA matched the run's observer (exit $rc, $rco)"
+grep -q "certificate signature failure" "$work/observer.log" "$work/foreign.log" || fail "no certificate refusal logged for the foreign CA"
+echo "ok: a foreign CA's participant is refused (plant exit $rc, observer exit $rco): certificate signature failure"
+pass "secure run as the open one; intruder, monitor identity, expired and foreign certificates refused"
