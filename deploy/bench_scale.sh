@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Scale benchmark: how big a fleet this machine flies, against what Fast DDS itself allows,
-# all measured in one run (about 4 minutes):
+# all measured in one run (about 2 minutes):
 #   (a) the Fast DDS hop floor: ping-pong between two processes (the services' participant,
 #       QoS and handler model), median of 3; a lock-step step needs 4 sequential hops;
 #   (b) lock-step throughput for 1, 8, 32 and 64 vehicles, one process per role serving all
@@ -10,7 +10,8 @@
 #       64 for 10 s each until one fails the limits: deadline misses under 0.1 % of the
 #       (reader, vehicle, period) slots of the loop's 6 reader links, and the plant's
 #       end-to-end loop latency p99 under one control period (4 ms); CPU per vehicle;
-#   (d) the reference runner (the same loop in one process, no DDS) on the same work.
+#   (d) the reference runner (the same loop in one process, no DDS) on the same work;
+#   (e) the cost of DDS Security: the 8-vehicle lock-step and real-time runs, secured.
 # Usage: deploy/bench_scale.sh [--out DIR] [--quick]   (default out/bench; --quick: only
 # 1 and 8 vehicles, for a test). Prints a table; writes DIR/bench_scale.csv and .json.
 # Build first (deploy/setup.sh).
@@ -20,7 +21,7 @@ out=$here/out/bench
 quick=0
 while [ $# -gt 0 ]; do
   case "$1" in
-    -h|--help) sed -n '2,17p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,/^set /p' "${BASH_SOURCE[0]}" | grep '^#' | sed 's/^# \{0,1\}//'; exit 0 ;;
     --out) out=${2:?--out needs a folder}; shift 2 ;;
     --quick) quick=1; shift ;;
     *) echo "bench_scale.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
@@ -105,6 +106,26 @@ for n in $realtime_fleets; do
   [ "$ok" = yes ] && capacity=$n || break
 done
 
+# (e) The cost of DDS Security (deploy/security): the 8-vehicle lock-step run and the
+# 8-vehicle real-time run again, every participant authenticated, RTPS messages encrypted.
+"$here/deploy/security/make_security.sh" "$work/sec" > /dev/null
+echo "[e] security: lock-step, 8 vehicles, $(ls_duration 8) s simulated"
+launch "$work/ls8s" -s "$work/ls8.yaml" --no-recorder --security "$work/sec"
+line=$(grep -o 'finished [0-9]* steps in [0-9.]* s ([0-9]* steps/s)' "$work/ls8s/logs/plant-0.log")
+wall=$(echo "$line" | awk '{print $5}'); sps=$(echo "$line" | grep -o '([0-9]*' | tr -d '(')
+cpu=$(cpu_of "$work/ls8s"); mem=$(mem_of "$work/ls8s")
+rows+=("lockstep_secure,8,$(ls_duration 8),$wall,$sps,$((sps * 8)),$(python3 -c "print(round($sps * 0.001, 2))"),$cpu,$(python3 -c "print(round($cpu / $wall / 8, 4))"),$mem,,,")
+echo "[e] security: real time 250 Hz, 8 vehicles, 10 s"
+launch "$work/rt8s" -s "$work/rt8.yaml" -m realtime --no-recorder --security "$work/sec"
+plant="$work/rt8s/logs/plant-0.log"
+p99=$(grep -o 'loop latency p50 [0-9]* us, p99 [0-9]* us' "$plant" | awk '{print $7}')
+wall=$(grep -o 'finished [0-9]* steps in [0-9.]* s' "$plant" | awk '{print $5}')
+misses=$(grep -ho 'status: deadline_missed=[0-9]*' "$work/rt8s"/logs/*.log | cut -d= -f2 | awk '{s += $1} END {print s + 0}')
+miss_pct=$(python3 -c "print(round(100.0 * $misses / (6 * 8 * 2500), 4))")
+cpu=$(cpu_of "$work/rt8s"); mem=$(mem_of "$work/rt8s")
+ok=$(python3 -c "print('yes' if $miss_pct < 0.1 and $p99 < 4000 else 'no')")
+rows+=("realtime_250hz_secure,8,10,$wall,250,2000,1,$cpu,$(python3 -c "print(round($cpu / $wall / 8, 4))"),$mem,$miss_pct,$p99,$ok")
+
 csv="$out/bench_scale.csv"
 {
   echo "kind,vehicles,sim_s,wall_s,steps_per_s,vehicle_steps_per_s,x_real_time,cpu_s,cpu_cores_per_vehicle,peak_mem_mib,deadline_miss_pct,loop_latency_p99_us,within_limits"
@@ -125,7 +146,6 @@ for n in big:
 if len(ls) >= 2:
     lo, hi = min(ls), max(ls)
     res["memory_per_vehicle_mib"] = round((float(ls[hi]["peak_mem_mib"]) - float(ls[lo]["peak_mem_mib"])) / (hi - lo), 3)
-json.dump(res, open(sys.argv[2], "w"), indent=1)
 print()
 print("| what | value |")
 print("|---|---|")
@@ -146,6 +166,18 @@ for r in rows:
               % (r["vehicles"], r["deadline_miss_pct"], r["loop_latency_p99_us"], r["cpu_cores_per_vehicle"],
                  "within the limits" if r["within_limits"] == "yes" else "over the limits"))
 print("| real-time capacity at 250 Hz | %d vehicles |" % capacity)
+sec = {r["kind"]: r for r in rows if r["kind"].endswith("_secure")}
+plain_rt = [r for r in rows if r["kind"] == "realtime_250hz" and r["vehicles"] == "8"]
+if "lockstep_secure" in sec and 8 in ls:
+    a, b = ls[8], sec["lockstep_secure"]
+    res["security_lockstep_8_throughput_ratio"] = round(float(b["steps_per_s"]) / float(a["steps_per_s"]), 3)
+    print("| security, lock-step 8 vehicles | %s steps/s (%.0f %% of the open run's), CPU %s s (open: %s s) |"
+          % (b["steps_per_s"], 100 * float(b["steps_per_s"]) / float(a["steps_per_s"]), b["cpu_s"], a["cpu_s"]))
+if "realtime_250hz_secure" in sec and plain_rt:
+    a, b = plain_rt[0], sec["realtime_250hz_secure"]
+    print("| security, real time 250 Hz 8 vehicles | loop latency p99 %s us (open: %s us), %s cores per vehicle (open: %s), misses %s %% |"
+          % (b["loop_latency_p99_us"], a["loop_latency_p99_us"], b["cpu_cores_per_vehicle"], a["cpu_cores_per_vehicle"], b["deadline_miss_pct"]))
+json.dump(res, open(sys.argv[2], "w"), indent=1)
 if "memory_per_vehicle_mib" in res:
     print("| memory per vehicle beyond the fixed cost (lock-step, %d vs %d) | %.2f MiB |" % (max(ls), min(ls), res["memory_per_vehicle_mib"]))
 PY

@@ -7,8 +7,10 @@
 # script: only the attitude controller writes actuator, only the plant measurement and
 # truth; the monitor writes only its flow control and its start-up notice, and reads the
 # rest); everything else is denied. Governance: no unauthenticated participant joins, join
-# access control on, RTPS messages, discovery and liveliness encrypted (AES-GCM), read and
-# write access control on every topic. Turn it on for a run with `security: OUT_DIR` in the
+# access control on, discovery, liveliness and every topic's data encrypted (AES-GCM), read
+# and write access control on every topic. (Whole-message RTPS protection is off: with it,
+# in about one secure run in eight some endpoint of Fast DDS 2.9 never matched; with data
+# protection per topic instead, 20 runs of 20 matched.) Turn it on for a run with `security: OUT_DIR` in the
 # scenario, or `quad_launch --security OUT_DIR`.
 # Writes OUT_DIR/ca.{key,cert}.pem, ROLE.{key,cert}.pem, governance.{xml,smime},
 # ROLE_permissions.{xml,smime}. Keys are EC prime256v1, unencrypted (mode 600).
@@ -81,7 +83,7 @@ cat > governance.xml <<'XML'
       <enable_join_access_control>true</enable_join_access_control>
       <discovery_protection_kind>ENCRYPT</discovery_protection_kind>
       <liveliness_protection_kind>ENCRYPT</liveliness_protection_kind>
-      <rtps_protection_kind>ENCRYPT</rtps_protection_kind>
+      <rtps_protection_kind>NONE</rtps_protection_kind>
       <topic_access_rules>
         <topic_rule>
           <topic_expression>*</topic_expression>
@@ -90,7 +92,7 @@ cat > governance.xml <<'XML'
           <enable_read_access_control>true</enable_read_access_control>
           <enable_write_access_control>true</enable_write_access_control>
           <metadata_protection_kind>NONE</metadata_protection_kind>
-          <data_protection_kind>NONE</data_protection_kind>
+          <data_protection_kind>ENCRYPT</data_protection_kind>
         </topic_rule>
       </topic_access_rules>
     </domain_rule>
