@@ -50,6 +50,14 @@ try: print(urllib.request.urlopen('http://127.0.0.1:%s/api/fleet' % sys.argv[1],
 except OSError as e: sys.exit('%s GET /api/fleet: %s' % (time.strftime('%H:%M:%S'), e))" "$1"
 }
 
+# Fails unless the plant's log shows vehicle V entering the failsafe after its 0.25 s timeout
+# and leaving it when commands came back.
+assert_failsafe_and_back() {  # assert_failsafe_and_back PLANT_LOG VEHICLE
+  grep -qE "vehicle $2: failsafe: level \(no fresh actuator command for 0\.2[5-9][0-9]* s\)" "$1" ||
+    fail "vehicle $2 did not enter the failsafe after 0.25 s: $(grep failsafe "$1" | head -n 3)"
+  grep -qE "vehicle $2: failsafe left after [0-9.]+ s: fresh commands again" "$1" || fail "vehicle $2 did not leave the failsafe"
+}
+
 # Fails unless no process of this test's domain is left.
 assert_none_left() {
   sleep 0.3

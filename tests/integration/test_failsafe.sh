@@ -18,10 +18,8 @@ kill -CONT $attitude
 wait $launcher || fail "the run failed ($(tail -n 2 "$work/launch.log"))"
 plant="$work/rt/logs/plant-0.log"
 for v in 0 1 2 3; do
-  grep -qE "vehicle $v: failsafe: level \(no fresh actuator command for 0\.2[5-9][0-9]* s\)" "$plant" ||
-    fail "vehicle $v did not enter the failsafe after 0.25 s: $(grep failsafe "$plant" | head -n 3)"
+  assert_failsafe_and_back "$plant" $v
   grep -q "vehicle $v: failsafe: descend" "$plant" || fail "vehicle $v did not descend"
-  grep -qE "vehicle $v: failsafe left after [0-9.]+ s: fresh commands again" "$plant" || fail "vehicle $v did not leave the failsafe"
   grep -q "vehicle $v: failsafe level" "$work/rt/events.jsonl" || fail "events.jsonl: no failsafe of vehicle $v"
   grep -q "vehicle $v: failsafe off" "$work/rt/events.jsonl" || fail "events.jsonl: vehicle $v never left it"
 done

@@ -15,10 +15,6 @@ sleep 1
 netns_link 2 up
 wait $launcher || fail "the run failed ($(grep -v RTPS_ "$work/launch.log" | tail -n 3))"
 plant="$work/rt/logs/plant-plant-host.log"
-for v in 0 1 2 3; do
-  grep -qE "vehicle $v: failsafe: level \(no fresh actuator command for 0\.2[5-9][0-9]* s\)" "$plant" ||
-    fail "vehicle $v did not enter the failsafe after 0.25 s: $(grep failsafe "$plant" | head -n 3)"
-  grep -qE "vehicle $v: failsafe left after [0-9.]+ s: fresh commands again" "$plant" || fail "vehicle $v did not recover"
-done
+for v in 0 1 2 3; do assert_failsafe_and_back "$plant" $v; done
 netns_assert_converged
 pass "controllers' host cut off 1 s: failsafe after 0.25 s, recovered, converged"
