@@ -29,7 +29,8 @@ case "${1:-}" in
 esac
 
 # Debian packages the project needs: build tools, libraries, code generator, plotting, browser,
-# network namespaces for the multi-host tests (iproute2), ssh for quad_launch --all.
+# network namespaces for the multi-host tests (iproute2), ssh for quad_launch --all, openssl
+# for deploy/security.
 packages=(
   build-essential cmake pkg-config git python3
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
@@ -38,7 +39,7 @@ packages=(
   gnuplot-nox
   libcpp-httplib-dev libjs-chart.js
   chromium python3-websocket
-  iproute2 openssh-client
+  iproute2 openssh-client openssl
 )
 
 missing=()
