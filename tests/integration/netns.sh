@@ -59,8 +59,9 @@ netns_down() {
   netns_hosts=()
 }
 
-# lib.sh's cleanup runs after this one (both on EXIT).
-trap 'rc=$?; netns_down; (exit $rc); cleanup' EXIT
+# lib.sh's cleanup runs after this one (both on EXIT). A discovery server (`fastdds
+# discovery`) is a participant of domain 0 whatever the run's domain: its files too.
+trap 'rc=$?; netns_down; sleep 0.2; shm_cleanup 0 "$marker"; (exit $rc); cleanup' EXIT
 
 # The three hosts of the issue, as a deployment: plant-host (the plants), control-host (the
 # three controllers), monitor-host (the recorder), UDP only, flying the fleet's first 4
