@@ -9,8 +9,10 @@
 # rest); everything else is denied. Governance: no unauthenticated participant joins, join
 # access control on, discovery, liveliness and every topic's data encrypted (AES-GCM), read
 # and write access control on every topic. (Whole-message RTPS protection is off: with it,
-# in about one secure run in eight some endpoint of Fast DDS 2.9 never matched; with data
-# protection per topic instead, 20 runs of 20 matched.) Turn it on for a run with `security: OUT_DIR` in the
+# 1 run in 8 of a 4-process secure flight left an endpoint unmatched; with per-topic data
+# protection 20 such runs of 20 matched; but with the monitor too (5 processes) about 1 run
+# in 8 still leaves a pair of participants that never complete their handshake, in Fast DDS
+# 2.9: not understood yet.) Turn it on for a run with `security: OUT_DIR` in the
 # scenario, or `quad_launch --security OUT_DIR`.
 # Writes OUT_DIR/ca.{key,cert}.pem, ROLE.{key,cert}.pem, governance.{xml,smime},
 # ROLE_permissions.{xml,smime}. Keys are EC prime256v1, unencrypted (mode 600).

@@ -7,6 +7,8 @@
 
 #include <time.h>
 
+#include <regex>
+
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/log/Log.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
@@ -150,8 +152,11 @@ Node::Node(const NodeOptions& options)
       // Fault rules name reading roles ("observer"): the name without its group ("-0").
       faults_(std::make_shared<FaultGate>(options.name.substr(0, options.name.find('-')),
                                           [this] { wakeup_.notify(); })) {
-  // Fast DDS's own log goes to stderr at warning level; ours is spdlog.
+  // Fast DDS's own log goes to stderr at warning level; ours is spdlog. With security, the
+  // crypto plugin warns "No key material yet" for every sample that comes before its keys, by
+  // the hundred at start-up: those are left out, every other message stays.
   fdds::Log::SetVerbosity(fdds::Log::Warning);
+  if (!options.security_dir.empty()) fdds::Log::SetErrorStringFilter(std::regex("^(?!No key material yet).*"));
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   if (!std::filesystem::is_regular_file(options.qos_file))
     throw DdsError(options.qos_file.string() + ": QoS profile file not found");

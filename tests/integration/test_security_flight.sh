@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# A secure flight (deploy/security/make_security.sh, --security): a secure lock-step run of 4
+# vehicles flies with the same plant state digest as an open one; a participant without an
+# identity of the run's CA, beside it, never sees a sample and its actuator commands never
+# reach the plant. Out of the suite: in about 1 secure run in 8 two of Fast DDS 2.9's
+# participants never complete their handshake (tests/integration/CMakeLists.txt).
+source "$(dirname "$0")/lib.sh" "$@"
+command -v openssl > /dev/null || fail "needs openssl (deploy/setup.sh installs it)"
+sec="$work/sec"
+"$src/deploy/security/make_security.sh" "$sec" > /dev/null || fail "make_security.sh failed"
+# The fleet's first 4 vehicles, 2 s in lock-step.
+sed -n '1,55p' "$src/deploy/scenarios/fleet.yaml" | sed "s/^duration: .*/duration: 2.0/; s/^name: .*/name: fleet4/" > "$work/paper2.yaml"
+[ "$(grep -c '^  - id:' "$work/paper2.yaml")" = 4 ] || fail "fleet.yaml changed: its first 55 lines are not 4 vehicles"
+digest() { grep -o 'state digest [0-9a-f]*' "$1/logs/plant-0.log" | awk '{print $3}'; }
+run() {  # run NAME ARGS...
+  local name=$1; shift
+  "$bin/quad_launch" -s "$work/paper2.yaml" -o "$work/$name" -D "$domain" --no-figures --timeout 120 "$@" \
+    > "$work/$name.log" 2>&1 || fail "$name failed ($(grep -v RTPS_ "$work/$name.log" | tail -n 3))"
+}
+run open
+# The secure run, with an intruder beside it: an attitude controller of the same scenario
+# with no identity (plain DDS) on the same domain, which would write actuator commands.
+"$bin/quad_attitude" --scenario "$work/paper2.yaml" --domain "$domain" --name intruder \
+  --expect actuator=1 --match-timeout 8 > "$work/intruder.log" 2>&1 &
+intruder=$!
+run secure --security "$sec"
+grep -q "security: identity and permissions of 'plant'" "$work/secure/logs/plant-0.log" || fail "the plant did not run secure"
+d=$(digest "$work/open")
+[ -n "$d" ] && [ "$(digest "$work/secure")" = "$d" ] || fail "secure digest $(digest "$work/secure") != open $d"
+grep -q "rejected_commands=0" "$work/secure/logs/plant-0.log" || fail "the plant rejected commands: $(grep rejected "$work/secure/logs/plant-0.log")"
+set +e; wait $intruder; rc=$?; set -e
+[ $rc != 0 ] || fail "the intruder ran as if it had matched"
+grep -q "actuator 0/1" "$work/intruder.log" || fail "the intruder's actuator writer matched someone: $(tail -n 2 "$work/intruder.log")"
+pass "secure run, digest $d as the open run; the intruder matched nobody (exit $rc)"
+
