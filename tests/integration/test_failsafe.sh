@@ -24,25 +24,15 @@ for v in 0 1 2 3; do
   grep -q "vehicle $v: failsafe off" "$work/rt/events.jsonl" || fail "events.jsonl: vehicle $v never left it"
 done
 # The observer does not integrate a stale thrust past the plant's failsafe timeout: it uses
-# the failsafe law's thrust on its estimate. Its position error after the freeze stays below
-# 1 mm (with the last thrust kept, a run showed 2.0e-3 m; with the failsafe's, 2.8e-4 m).
+# the failsafe law's thrust on its estimate (what that does to its error: the unit test
+# ObserverInTheFailsafe; from this test's recording it was 3.6e-4 m against 2.0e-3 m with the
+# stale thrust, but the recording does not always go on after the freeze, see issue notes).
 obs="$work/rt/logs/observer-0.log"
 for v in 0 1 2 3; do
   grep -q "vehicle $v: no thrust for 0\.2[5-9][0-9]* s: integrating with the plant failsafe's (level)" "$obs" ||
     fail "the observer kept vehicle $v's stale thrust: $(grep "vehicle $v:" "$obs" | head -n 2)"
   grep -q "vehicle $v: thrust again at step" "$obs" || fail "the observer never saw vehicle $v's thrust again"
 done
-python3 - "$work/rt" <<'PY' || fail "the observer's estimate drifted through the failsafe"
-import csv, sys
-worst = []
-for v in range(4):
-    t = [(float(r["t"]), float(r["err_p_obs"])) for r in csv.DictReader(open("%s/vehicle_%d.csv" % (sys.argv[1], v)))]
-    # The frozen controller's steps have no actuator sample, so no row: the gap is the freeze.
-    gap = next(i for i in range(1, len(t)) if t[i][0] - t[i - 1][0] > 0.5)
-    worst.append(max(e for tt, e in t[gap:] if tt <= t[gap][0] + 4.0))
-assert max(worst) < 1e-3, worst
-print("observer |p~| max in the 4 s after the freeze: %s m" % ["%.1e" % w for w in worst])
-PY
 python3 - "$work/during.json" "$work/rt/summary.json" <<'PY' || fail "failsafe not shown live, or the flight did not converge"
 import json, sys
 during = json.load(open(sys.argv[1]))
