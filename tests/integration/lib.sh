@@ -78,14 +78,19 @@ assert_same_csvs() {  # assert_same_csvs DIR_A DIR_B
   echo "$n"
 }
 
+# The fleet's first 4 vehicles (its first 55 lines), flying SECONDS, as scenario OUT.
+fleet4() {  # fleet4 SECONDS OUT
+  sed -n '1,55p' "$src/deploy/scenarios/fleet.yaml" |
+    sed "s/^duration: .*/duration: $1/; s/^name: .*/name: fleet4/" > "$2"
+  [ "$(grep -c '^  - id:' "$2")" = 4 ] || fail "fleet.yaml changed: its first 55 lines are not 4 vehicles"
+}
+
 # The first 4 vehicles of the fleet flying SECONDS in real time with the dashboard on PORT;
 # sets $launcher, returns once the dashboard listens and the loop is closed.
 # QUAD_IT_LAUNCH_ARGS: extra launcher options for a run by hand (e.g. "-l debug": every HTTP
 # request in the recorder's log, with the time it took).
 start_fleet4_dashboard() {  # start_fleet4_dashboard SECONDS PORT
-  sed -n '1,55p' "$src/deploy/scenarios/fleet.yaml" |
-    sed "s/^duration: .*/duration: $1/; s/^name: .*/name: fleet4/" > "$work/fleet4.yaml"
-  [ "$(grep -c '^  - id:' "$work/fleet4.yaml")" = 4 ] || fail "fleet.yaml changed: its first 55 lines are not 4 vehicles"
+  fleet4 "$1" "$work/fleet4.yaml"
   "$bin/quad_launch" -s "$work/fleet4.yaml" -o "$work/rt" -D "$domain" -m realtime --no-figures \
     --http "$2" ${QUAD_IT_LAUNCH_ARGS:-} --timeout $(($1 + 120)) > "$work/launch.log" 2>&1 &
   launcher=$!

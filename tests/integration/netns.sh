@@ -68,9 +68,7 @@ trap 'rc=$?; netns_down; sleep 0.2; shm_cleanup 0 "$marker"; (exit $rc); cleanup
 # vehicles for SECONDS in real time. netns_deployment SECONDS DISCOVERY writes
 # $work/hosts.yaml (DISCOVERY: the file's discovery value).
 netns_deployment() {
-  sed -n '1,55p' "$src/deploy/scenarios/fleet.yaml" |
-    sed "s/^duration: .*/duration: $1/; s/^name: .*/name: fleet4/" > "$work/fleet4.yaml"
-  [ "$(grep -c '^  - id:' "$work/fleet4.yaml")" = 4 ] || fail "fleet.yaml changed: its first 55 lines are not 4 vehicles"
+  fleet4 "$1" "$work/fleet4.yaml"
   cat > "$work/hosts.yaml" <<YAML
 scenario: fleet4.yaml
 discovery: $2

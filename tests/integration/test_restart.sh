@@ -4,7 +4,7 @@
 # (mission and faults by durability; a restarted observer starts at the measured position),
 # the plant's failsafe holds the vehicles meanwhile, and the flight finishes converged.
 source "$(dirname "$0")/lib.sh" "$@"
-sed -n '1,55p' "$src/deploy/scenarios/fleet.yaml" | sed "s/^duration: .*/duration: 40/; s/^name: .*/name: fleet4/" > "$work/fleet4.yaml"
+fleet4 40 "$work/fleet4.yaml"
 "$bin/quad_launch" -s "$work/fleet4.yaml" -o "$work/rt" -D "$domain" -m realtime --no-figures \
   --respawn 1 --timeout 160 > "$work/launch.log" 2>&1 &
 launcher=$!

@@ -8,8 +8,7 @@ command -v openssl > /dev/null || fail "needs openssl (deploy/setup.sh installs 
 sec="$work/sec"
 "$src/deploy/security/make_security.sh" "$sec" > /dev/null || fail "make_security.sh failed"
 # The fleet's first 4 vehicles, 2 s in lock-step.
-sed -n '1,55p' "$src/deploy/scenarios/fleet.yaml" | sed "s/^duration: .*/duration: 2.0/; s/^name: .*/name: fleet4/" > "$work/paper2.yaml"
-[ "$(grep -c '^  - id:' "$work/paper2.yaml")" = 4 ] || fail "fleet.yaml changed: its first 55 lines are not 4 vehicles"
+fleet4 2.0 "$work/paper2.yaml"
 # The monitor's identity and permissions used by an attitude controller: no actuator writer.
 mon="$work/monitor_as_attitude"
 cp -r "$sec" "$mon"

@@ -9,8 +9,7 @@ command -v openssl > /dev/null || fail "needs openssl (deploy/setup.sh installs 
 sec="$work/sec"
 "$src/deploy/security/make_security.sh" "$sec" > /dev/null || fail "make_security.sh failed"
 # The fleet's first 4 vehicles, 2 s in lock-step.
-sed -n '1,55p' "$src/deploy/scenarios/fleet.yaml" | sed "s/^duration: .*/duration: 2.0/; s/^name: .*/name: fleet4/" > "$work/paper2.yaml"
-[ "$(grep -c '^  - id:' "$work/paper2.yaml")" = 4 ] || fail "fleet.yaml changed: its first 55 lines are not 4 vehicles"
+fleet4 2.0 "$work/paper2.yaml"
 digest() { grep -o 'state digest [0-9a-f]*' "$1/logs/plant-0.log" | awk '{print $3}'; }
 run() {  # run NAME ARGS...
   local name=$1; shift

@@ -9,7 +9,7 @@
 # died, its standby flew on).
 source "$(dirname "$0")/lib.sh" "$@"
 port=$((18000 + domain))
-sed -n '1,55p' "$src/deploy/scenarios/fleet.yaml" | sed "s/^duration: .*/duration: 25/; s/^name: .*/name: fleet4/" > "$work/fleet4.yaml"
+fleet4 25 "$work/fleet4.yaml"
 "$bin/quad_launch" -s "$work/fleet4.yaml" -o "$work/rt" -D "$domain" -m realtime --no-figures \
   --standby --http "$port" --timeout 150 > "$work/launch.log" 2>&1 &
 launcher=$!
