@@ -33,6 +33,7 @@ quad_unit_test(test_link_fault SOURCES unit/test_link_fault.cc LIBS quad_faults)
 quad_unit_test(test_failsafe SOURCES unit/test_failsafe.cc LIBS quad_plant)
 quad_unit_test(test_observer_failsafe SOURCES unit/test_observer_failsafe.cc LIBS quad_observer quad_plant)
 quad_unit_test(test_owner_arbiter SOURCES unit/test_owner_arbiter.cc LIBS quad_dds)
+quad_unit_test(test_input_guard SOURCES unit/test_input_guard.cc LIBS quad_input_guard)
 quad_unit_test(test_host_links SOURCES unit/test_host_links.cc LIBS quad_aggregation)
 quad_unit_test(test_deployment SOURCES unit/test_deployment.cc LIBS quad_deployment)
 

@@ -1,7 +1,9 @@
-// quadctl: changes a running fleet while it flies. Today: its faults (issue "faults").
+// quadctl: changes a running fleet while it flies: its faults, and bad samples for its input
+// guards to refuse.
 //   quadctl fault set --topic measurement --vehicle 2 --delay 20ms --jitter 5ms --loss 0.1
 //   quadctl fault clear [--topic T [--reader R] [--vehicle N]]
 //   quadctl fault list
+//   quadctl inject --topic measurement --kind nan --vehicle 0 --count 20   (inject.h)
 // The launcher of the run holds the fault table (it lives as long as the run); quadctl sends
 // it a command on fault_command, waits for the table that answers it on `faults`, and prints
 // the faults in force. Exit: 0 done, 1 no launcher answered, 2 bad input or refused.
@@ -16,6 +18,7 @@
 #include <spdlog/spdlog.h>
 
 #include "QuadPubSubTypes.h"
+#include "inject.h"
 #include "quad/dds/fault_codec.h"
 #include "quad/dds/node.h"
 #include "quad/dds/service.h"
@@ -67,7 +70,9 @@ void print(const quad_msgs::FaultTable& t) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"quadctl: changes a flying fleet (its faults) through the run's launcher."};
+  CLI::App app{"quadctl: changes a flying fleet: its faults (through the run's launcher), and "
+               "bad samples injected into its loop topics."};
+  app.require_subcommand(1);
   int domain = 0;
   std::filesystem::path qos;
   double timeout = 10.0;
@@ -105,9 +110,35 @@ int main(int argc, char** argv) {
   clear->add_option("--reader", reader, "only at this reader");
   clear->add_option("--vehicle", vehicle, "only this vehicle's (or all)")->capture_default_str();
   fault->add_subcommand("list", "print the faults in force");
+  auto* inj = app.add_subcommand(
+      "inject", "write bad copies of a vehicle's latest real sample on a loop topic (the "
+                "readers' input guards refuse, count and report them); exit 1 if no sample came");
+  inject::Options io;
+  std::string kind = "nan", mode = "realtime";
+  inj->add_option("--topic", io.topic, "measurement, estimate, attitude_setpoint or actuator")
+      ->required()->check(CLI::IsMember({"measurement", "estimate", "attitude_setpoint", "actuator"}));
+  inj->add_option("--kind", kind,
+                  "nan, inf (first number of the sample), quaternion (norm 1.5), past, future "
+                  "(step moved by --steps), unknown-vehicle (id --as-vehicle)")
+      ->check(CLI::IsMember({"nan", "inf", "quaternion", "past", "future", "unknown-vehicle"}))
+      ->capture_default_str();
+  inj->add_option("--vehicle", io.vehicle, "the vehicle whose samples are copied")->capture_default_str();
+  inj->add_option("--as-vehicle", io.unknown_id, "unknown-vehicle: the id written instead")->capture_default_str();
+  inj->add_option("--steps", io.steps, "past, future: steps the step number moves")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  inj->add_option("--count", io.count, "samples written")->check(CLI::Range(1, 100000))->capture_default_str();
+  inj->add_option("--period", io.period_s, "seconds between two")->check(CLI::Range(0.0, 10.0))->capture_default_str();
+  inj->add_option("--mode", mode, "the run's mode (its QoS profiles): realtime or lockstep")
+      ->check(CLI::IsMember({"realtime", "lockstep"}))->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   spdlog::set_level(spdlog::level::from_str(log_level));
   try {
+    if (inj->parsed()) {
+      io.kind = inject::kind_of(kind);
+      io.lockstep = mode == "lockstep";
+      io.timeout_s = timeout;
+      return inject::run(io, domain, qos, security);
+    }
     quad_msgs::FaultCommand cmd;
     char host[32] = {};
     ::gethostname(host, sizeof host - 1);

@@ -62,7 +62,7 @@ class LiveView {
   }
 
   // A reader's link report; `event(topic, text)` is called for every link whose deadline
-  // misses or liveliness losses rose since its previous report.
+  // misses, liveliness losses or refused samples rose since its previous report.
   template <typename F>
   void report_links(const quad_msgs::LinkReport& r, F&& event) {
     const long long now = dds::now_ns();
@@ -81,6 +81,7 @@ class LiveView {
       st.liveliness_lost = e.liveliness_lost();
       st.writer_changes = e.writer_changes();
       st.gap_max_s = e.gap_max_s();
+      for (int k = 0; k < kRejectionKinds; ++k) st.rejected.by_kind[k] = e.rejected()[k];
       const std::string topic = e.topic().to_string();
       const int vehicle = static_cast<int>(e.vehicle_id());
       const LinkStats before = monitor_.report_link(topic, reader, vehicle, st, now);
@@ -89,6 +90,8 @@ class LiveView {
         event(topic, who + "requested deadline missed (total " + std::to_string(st.deadline_missed) + ")");
       if (st.liveliness_lost > before.liveliness_lost)
         event(topic, who + "writer lost liveliness (total " + std::to_string(st.liveliness_lost) + ")");
+      if (st.rejected.total() > before.rejected.total())
+        event(topic, who + "refused samples (" + st.rejected.describe() + ")");
     }
   }
 

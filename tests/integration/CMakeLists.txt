@@ -38,6 +38,8 @@ quad_integration_test(test_hosts_server 41 300 RUN_SERIAL TRUE)
 quad_integration_test(test_hosts_cut 42 300 RUN_SERIAL TRUE)
 # DDS Security (deploy/security): identities, permissions, refusals.
 quad_integration_test(test_security 43 300)
+# Bad samples injected into a real-time flight (quadctl inject): refused, counted, reported.
+quad_integration_test(test_bad_samples 45 300 RUN_SERIAL TRUE)
 # test_security_flight.sh (domain 44) is out of the suite: the secure flight and an intruder
 # beside it pass in about 7 runs of 8, but in the others two of Fast DDS 2.9's participants
 # never complete their secure handshake (e.g. the plant and the attitude controller: actuator

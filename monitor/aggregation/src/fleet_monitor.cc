@@ -135,6 +135,7 @@ Snapshot FleetMonitor::snapshot(long long now_ns, bool finished) const {
     f.lost += ls.stats.lost;
     f.deadline_missed += ls.stats.deadline_missed;
     f.liveliness_lost += ls.stats.liveliness_lost;
+    for (int k = 0; k < kRejectionKinds; ++k) f.rejected.by_kind[k] += ls.stats.rejected.by_kind[k];
     f.stale_links += ls.stats.stale ? 1 : 0;
     snap.links.push_back(std::move(ls));
   }

@@ -81,6 +81,11 @@ std::string render_table(const Snapshot& s, const TerminalViewOptions& o) {
                 s.links.size(), f.stale_links, f.lost, f.deadline_missed, f.liveliness_lost);
   const bool bad = f.stale_links > 0 || f.deadline_missed > 0 || f.liveliness_lost > 0;
   out += (bad ? paint(kRed, line) : std::string(line)) + "\n";
+  // Refused input samples (input_guard.h), only when there are any: a line of their own.
+  if (f.rejected.total() > 0) {
+    std::snprintf(line, sizeof line, "refused samples: %.70s", f.rejected.describe().c_str());
+    out += paint(kRed, line) + "\n";
+  }
   return out;
 }
 
@@ -91,10 +96,11 @@ std::string render_log_line(const Snapshot& s) {
   char line[320];
   std::snprintf(line, sizeof line,
                 "t=%.2f s settled %d/%d diverged %d |dp| max %.2e m rms %.2e m |p~| max %.2e m "
-                "|de| max %.2e | links %zu stale %d lost %ld deadline_missed %ld liveliness_lost %ld",
+                "|de| max %.2e | links %zu stale %d lost %ld deadline_missed %ld liveliness_lost %ld "
+                "refused %ld",
                 t, f.settled, f.vehicles, f.diverged, f.err_p.current, f.err_p.rms,
                 f.err_p_obs.current, f.dq_eps.current, s.links.size(), f.stale_links, f.lost,
-                f.deadline_missed, f.liveliness_lost);
+                f.deadline_missed, f.liveliness_lost, f.rejected.total());
   return line;
 }
 

@@ -8,6 +8,13 @@ namespace {
 // JSON has no NaN or infinity: a non-finite number goes out as null.
 nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 
+// {"total": n, "non-finite": n, "quaternion norm": n, ...}
+nlohmann::json rejected_json(const RejectCounts& r) {
+  nlohmann::json j = {{"total", r.total()}};
+  for (int k = 0; k < kRejectionKinds; ++k) j[to_string(static_cast<Rejection>(k))] = r.by_kind[k];
+  return j;
+}
+
 nlohmann::json signal(const SignalStatus& s) {
   return {{"current", num(s.current)}, {"rms", num(s.rms)}, {"max", num(s.max)}};
 }
@@ -48,6 +55,7 @@ nlohmann::json fleet_json(const Snapshot& s) {
                      {"liveliness_lost", l.stats.liveliness_lost},
                      {"writer_changes", l.stats.writer_changes},
                      {"gap_max_s", num(l.stats.gap_max_s)},
+                     {"rejected", rejected_json(l.stats.rejected)},
                      {"stale", l.stats.stale}});
   // Between hosts (a deployment's run): latency per direction, and per pair the clock check.
   nlohmann::json latencies = nlohmann::json::array(), pairs = nlohmann::json::array();
@@ -75,7 +83,8 @@ nlohmann::json fleet_json(const Snapshot& s) {
             {"lost", f.lost},
             {"deadline_missed", f.deadline_missed},
             {"liveliness_lost", f.liveliness_lost},
-            {"stale_links", f.stale_links}}},
+            {"stale_links", f.stale_links},
+            {"rejected", rejected_json(f.rejected)}}},
           {"vehicles", vehicles},
           {"links", links}};
 }

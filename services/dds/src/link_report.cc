@@ -58,6 +58,7 @@ void Node::report_links(bool now, std::chrono::milliseconds period) {
       e.liveliness_lost(st.liveliness_lost);
       e.writer_changes(st.writer_changes);
       e.gap_max_s(st.gap_max_s);
+      for (int k = 0; k < kRejectionKinds; ++k) e.rejected()[k] = st.rejected.by_kind[k];
       r.links().push_back(e);
     }
   }

@@ -69,6 +69,12 @@ std::exception_ptr Dispatcher::error() const {
   return error_;
 }
 
+void log_refusal(const std::string& topic, unsigned vehicle, unsigned long long step, Rejection why) {
+  spdlog::warn("{}: vehicle {}: refused a sample of step {}: {} (the last good value is kept; "
+               "further refusals of this kind are counted in the link reports)",
+               topic, vehicle, step, to_string(why));
+}
+
 void EndpointListener::poke() {
   if (wakeup_) wakeup_->notify();
 }

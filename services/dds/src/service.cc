@@ -3,6 +3,8 @@
 #include <sched.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include <atomic>
@@ -173,6 +175,22 @@ NodeOptions node_options(const ServiceOptions& o, const ServiceSetup& S, const c
   n.clock_offset = o.clock_offset;
   n.security_dir = o.security;
   n.security_role = role;
+  // Lock-step: one step either way (a resend; the next step), never a jump. Real time: a
+  // second of steps either way, and a writer back from a freeze or a cut link is followed
+  // after 3 agreeing steps.
+  InputGuardParams g;
+  if (S.mode == Mode::Lockstep) {
+    g.max_lag_steps = 1;
+    g.max_lead_steps = 1;
+    g.resync_after = 0;
+  } else {
+    const long second = std::max(1L, std::lround(1.0 / S.control_dt));
+    g.max_lag_steps = second;
+    g.max_lead_steps = second;
+    g.resync_after = 3;
+  }
+  n.input_guard = g;
+  for (const auto& v : S.scenario.vehicles) n.known_vehicles.insert(static_cast<unsigned>(v.id));
   for (std::size_t pos = 0; !o.peers.empty() && pos <= o.peers.size();) {
     const std::size_t comma = o.peers.find(',', pos);
     n.initial_peers.push_back(o.peers.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos));

@@ -43,6 +43,7 @@ struct FleetStatus {
   SignalStatus err_p, err_p_obs, err_v_obs, dq_eps;
   long lost = 0, deadline_missed = 0, liveliness_lost = 0;
   int stale_links = 0;
+  RejectCounts rejected;  // samples the loop's readers refused (input_guard.h), over all links
 };
 
 struct LinkStatus {

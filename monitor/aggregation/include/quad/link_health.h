@@ -9,6 +9,8 @@
 #include <deque>
 #include <vector>
 
+#include "quad/input_guard.h"
+
 namespace quad {
 
 struct LinkStats {
@@ -23,6 +25,7 @@ struct LinkStats {
   long liveliness_lost = 0;   // alive -> not alive transitions of its writers
   long writer_changes = 0;    // samples from another writer than the last (a failover)
   double gap_max_s = 0.0;     // the longest time between two arrivals [s]
+  RejectCounts rejected;      // samples refused before the service saw them (input_guard.h)
   bool stale = false;         // no sample for longer than the stale threshold
 };
 

@@ -3,16 +3,20 @@
 // instance or a writer and are mapped to vehicles here (a deadline miss names the instance;
 // a liveliness loss names the writer, and counts on every vehicle that writer served last).
 // Fed by Reader::take_each and by the reader's listener, on DDS threads; read by the
-// process's link reports (Node::report_links). Thread-safe.
+// process's link reports (Node::report_links). With a guard (quad/input_guard.h), samples
+// are admitted or refused here first, and the refusals are counted per vehicle. Thread-safe.
 #pragma once
 
 #include <map>
+#include <memory>
 #include <mutex>
+#include <set>
 #include <utility>
 #include <vector>
 
 #include <fastdds/rtps/common/InstanceHandle.h>
 
+#include "quad/input_guard.h"
 #include "quad/link_health.h"
 
 namespace quad::dds {
@@ -20,6 +24,21 @@ namespace quad::dds {
 class LinkMeter {
  public:
   using Handle = eprosima::fastrtps::rtps::InstanceHandle_t;
+
+  // Checks every sample from now on (before the first one).
+  void guard(const InputGuardParams& params, std::set<unsigned> known) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    guard_ = std::make_unique<InputGuard>(params, std::move(known));
+  }
+  // Whether the service may have this sample (always, without a guard); a refusal is counted
+  // and its kind given in `why`; `first` tells whether it is the vehicle's first of that kind.
+  bool admit(unsigned vehicle, unsigned long long step, const SampleContent& content,
+             Rejection* why, bool* first) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!guard_ || guard_->accept(vehicle, step, content, why)) return true;
+    *first = guard_->rejected(vehicle)[*why] == 1;
+    return false;
+  }
 
   void on_sample(unsigned vehicle, long step, long long send_ns, long long recv_ns,
                  const Handle& instance, const Handle& writer) {
@@ -50,7 +69,18 @@ class LinkMeter {
     std::lock_guard<std::mutex> lock(mutex_);
     std::vector<std::pair<unsigned, LinkStats>> out;
     out.reserve(links_.size());
-    for (const auto& [vehicle, l] : links_) out.emplace_back(vehicle, l.stats(now_ns));
+    for (const auto& [vehicle, l] : links_) {
+      out.emplace_back(vehicle, l.stats(now_ns));
+      if (guard_) out.back().second.rejected = guard_->rejected(vehicle);
+    }
+    // Vehicles whose every sample was refused (an unknown id, say) have no link otherwise.
+    if (guard_)
+      for (const auto& [vehicle, counts] : guard_->rejected())
+        if (links_.find(vehicle) == links_.end()) {
+          LinkStats st;
+          st.rejected = counts;
+          out.emplace_back(vehicle, st);
+        }
     return out;
   }
 
@@ -59,6 +89,7 @@ class LinkMeter {
   std::map<unsigned, LinkHealth> links_;
   std::map<Handle, unsigned> vehicle_of_;  // instance -> vehicle
   std::map<unsigned, Handle> writer_of_;   // vehicle -> the writer of its latest sample
+  std::unique_ptr<InputGuard> guard_;
 };
 
 }  // namespace quad::dds

@@ -14,6 +14,8 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -34,6 +36,8 @@
 #include "quad/dds/fault_gate.h"
 #include "quad/dds/link_meter.h"
 #include "quad/dds/owner_arbiter.h"
+#include "quad/dds/sample_content.h"
+#include "quad/input_guard.h"
 
 namespace quad::dds {
 
@@ -167,7 +171,16 @@ struct NodeOptions {
   // Empty: no security.
   std::filesystem::path security_dir;
   std::string security_role;
+  // Loop samples checked by every reader before the service sees them (quad/input_guard.h):
+  // non-finite numbers, quaternion norm, steps, and vehicles not in `known_vehicles` (the
+  // scenario's; empty: any). Unset: no checks.
+  std::optional<InputGuardParams> input_guard;
+  std::set<unsigned> known_vehicles;
 };
+
+// Logs a refused loop sample (the first of each kind per vehicle and topic; the rest are
+// counted in the link reports).
+void log_refusal(const std::string& topic, unsigned vehicle, unsigned long long step, Rejection why);
 
 // Wall-clock time [ns] for send timestamps (CLOCK_REALTIME, plus NodeOptions::clock_offset).
 long long now_ns();
@@ -246,8 +259,10 @@ class Reader {
   // each call, which turns quadratic when a reader has a backlog), and calls f on each valid
   // one in order; returns how many. Loop samples first pass the process's fault injection
   // (fault_gate.h: dropped, or held until their time, then released by a later call, in
-  // time order); a sample of a writer that does not own its vehicle (owner_arbiter.h) is
-  // dropped; the rest are metered as the service gets them (link_meter.h).
+  // time order); a sample the input guard refuses (input_guard.h: bad numbers, steps or
+  // vehicle) is counted and dropped, the service keeps its last good value; a sample of a
+  // writer that does not own its vehicle (owner_arbiter.h) is dropped; the rest are metered
+  // as the service gets them (link_meter.h).
   template <typename F>
   std::size_t take_each(F&& f) {
     std::size_t n = 0;
@@ -300,6 +315,12 @@ class Reader {
   template <typename F>
   bool deliver(const Msg& m, const LinkMeter::Handle& instance, const LinkMeter::Handle& writer,
                F& f) {
+    Rejection why{};
+    bool first = false;
+    if (!l_->meter.admit(m.vehicle_id(), m.header().step(), content_of(m), &why, &first)) {
+      if (first) log_refusal(l_->topic(), m.vehicle_id(), m.header().step(), why);
+      return false;
+    }
     if constexpr (has_strength<Msg>::value) {
       if (l_->owners && !l_->owners->accept(m.vehicle_id(), writer, static_cast<long>(m.strength()),
                                             FaultGate::steady_ns()))
@@ -367,6 +388,8 @@ class Node {
     auto l = std::make_shared<EndpointListener>(topic, &wakeup_, &dispatcher_, &running_, &events_);
     listeners_.push_back(l);
     l->metered = is_stamped<Msg>::value;
+    if (is_stamped<Msg>::value && options_.input_guard)
+      l->meter.guard(*options_.input_guard, options_.known_vehicles);
     fdds::DataReader* r = make_reader(topic_for<PubSubType>(topic), profile, l.get(), deadline_s);
     if constexpr (has_strength<Msg>::value)
       l->owners = std::make_shared<OwnerArbiter<LinkMeter::Handle>>(lease_ns(r));

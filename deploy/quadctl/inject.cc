@@ -1,0 +1,170 @@
+#include "inject.h"
+
+#include <chrono>
+#include <iostream>
+#include <limits>
+#include <thread>
+
+#include "QuadPubSubTypes.h"
+#include "quad/dds/node.h"
+#include "quad/dds/service.h"
+#include "quad/dds/topics.h"
+
+namespace quad::inject {
+namespace {
+
+using dds::ConfigError;
+namespace fdds = eprosima::fastdds::dds;
+
+template <typename Msg>
+void spoil_common(Msg& m, double& first_number, std::array<double, 4>* q, const Options& o) {
+  switch (o.kind) {
+    case Kind::Nan:
+      first_number = std::numeric_limits<double>::quiet_NaN();
+      break;
+    case Kind::Inf:
+      first_number = std::numeric_limits<double>::infinity();
+      break;
+    case Kind::Quaternion:
+      if (!q)
+        throw ConfigError("--kind quaternion: topic '" + o.topic +
+                          "' has no quaternion (measurement, attitude_setpoint)");
+      for (double& c : *q) c *= 1.5;
+      break;
+    case Kind::Past: {
+      const auto k = m.header().step();
+      if (k <= static_cast<unsigned long long>(o.steps))
+        throw ConfigError("--kind past: the flight is at step " + std::to_string(k) +
+                          ", not above --steps " + std::to_string(o.steps) +
+                          " (wait, or fewer steps)");
+      m.header().step(k - static_cast<unsigned long long>(o.steps));
+      break;
+    }
+    case Kind::Future:
+      m.header().step(m.header().step() + static_cast<unsigned long long>(o.steps));
+      break;
+    case Kind::UnknownVehicle:
+      m.vehicle_id(o.unknown_id);
+      break;
+  }
+  m.header().send_time_ns(dds::now_ns());
+}
+
+template <typename Msg, typename PubSubType>
+int inject(dds::Node& node, const Options& o, const std::string& topic_class) {
+  const Mode mode = o.lockstep ? Mode::Lockstep : Mode::Realtime;
+  auto reader = node.reader<Msg, PubSubType>(o.topic, dds::profile(mode, topic_class, false));
+  // The loop's readers request a deadline (a few control periods, real time); a writer must
+  // offer one as short or shorter to match them: 1 ms, shorter than any scenario's.
+  auto writer = node.writer<Msg, PubSubType>(o.topic, dds::profile(mode, topic_class, true),
+                                             o.lockstep ? 0.0 : 1e-3);
+  // A sample written before a reader matched never reaches it: wait until the writer's matches
+  // have not changed for a second (discovery of a new participant takes some 100 ms).
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  int matched = -1;
+  double matched_since = 0.0;
+  while (writer.status().matched < 1 || elapsed() - matched_since < 1.0) {
+    if (writer.status().matched != matched) {
+      matched = writer.status().matched;
+      matched_since = elapsed();
+    }
+    if (elapsed() > o.timeout_s) {
+      std::cerr << "quadctl inject: no reader of '" << o.topic << "' matched within " << o.timeout_s
+                << " s (is a fleet flying on this domain and mode?)\n";
+      return 1;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  Msg latest;
+  bool have = false;
+  int written = 0;
+  while (written < o.count) {
+    reader.take_each([&](const Msg& m) {
+      if (m.vehicle_id() == o.vehicle) {
+        latest = m;
+        have = true;
+      }
+    });
+    if (!have) {
+      if (elapsed() > o.timeout_s) {
+        std::cerr << "quadctl inject: no '" << o.topic << "' sample of vehicle " << o.vehicle
+                  << " within " << o.timeout_s
+                  << " s (is a fleet flying on this domain and mode?)\n";
+        return 1;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      continue;
+    }
+    Msg bad = latest;
+    spoil(bad, o);
+    writer.write(bad);
+    ++written;
+    std::this_thread::sleep_for(std::chrono::duration<double>(o.period_s));
+  }
+  // Leave as a well-behaved writer does: an instance of its own (an unknown vehicle's) is
+  // disposed, so that readers stop expecting it by its deadline.
+  Msg last = latest;
+  spoil(last, o);
+  if (o.kind == Kind::UnknownVehicle) writer.raw()->dispose(&last, fdds::HANDLE_NIL);
+  writer.raw()->unregister_instance(&last, fdds::HANDLE_NIL);
+  std::cout << "quadctl inject: wrote " << written << " '" << o.topic << "' sample(s) of vehicle "
+            << o.vehicle << " to " << writer.status().matched << " reader(s)"
+            << " with "
+            << (o.kind == Kind::UnknownVehicle ? "an unknown vehicle id" : "a bad field") << "\n";
+  return 0;
+}
+
+}  // namespace
+
+Kind kind_of(const std::string& name) {
+  if (name == "nan") return Kind::Nan;
+  if (name == "inf") return Kind::Inf;
+  if (name == "quaternion") return Kind::Quaternion;
+  if (name == "past") return Kind::Past;
+  if (name == "future") return Kind::Future;
+  if (name == "unknown-vehicle") return Kind::UnknownVehicle;
+  throw ConfigError("--kind '" + name +
+                    "': one of nan, inf, quaternion, past, future, unknown-vehicle");
+}
+
+void spoil(quad_msgs::Measurement& m, const Options& o) {
+  spoil_common(m, m.p_W()[0], &m.q_WB(), o);
+}
+void spoil(quad_msgs::Estimate& m, const Options& o) {
+  spoil_common(m, m.p_hat_W()[0], nullptr, o);
+}
+void spoil(quad_msgs::AttitudeSetpoint& m, const Options& o) {
+  spoil_common(m, m.thrust(), &m.q_d(), o);
+}
+void spoil(quad_msgs::Actuator& m, const Options& o) {
+  spoil_common(m, m.thrust(), nullptr, o);
+  m.strength(m.strength() + 1);  // stronger than its writer: owner at once, were it accepted
+}
+
+int run(const Options& o, int domain, const std::filesystem::path& qos,
+        const std::filesystem::path& security) {
+  dds::NodeOptions no;
+  no.domain = domain;
+  no.qos_file = qos.empty() ? dds::default_qos_file() : qos;
+  no.name = "quadctl-inject";
+  no.security_dir = security;
+  no.security_role = "quadctl";
+  dds::Node node(no);
+  namespace t = dds::topics;
+  if (o.topic == t::kMeasurement)
+    return inject<quad_msgs::Measurement, quad_msgs::MeasurementPubSubType>(node, o, "loop");
+  if (o.topic == t::kEstimate)
+    return inject<quad_msgs::Estimate, quad_msgs::EstimatePubSubType>(node, o, "loop");
+  if (o.topic == t::kAttitudeSetpoint)
+    return inject<quad_msgs::AttitudeSetpoint, quad_msgs::AttitudeSetpointPubSubType>(node, o,
+                                                                                      "loop");
+  if (o.topic == t::kActuator)
+    return inject<quad_msgs::Actuator, quad_msgs::ActuatorPubSubType>(node, o, "actuator");
+  throw ConfigError("--topic '" + o.topic +
+                    "': one of measurement, estimate, attitude_setpoint, actuator");
+}
+
+}  // namespace quad::inject
