@@ -10,6 +10,9 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(QUAD_WERROR "Treat warnings in project code as errors" OFF)
+# libFuzzer targets (tests/fuzz): a build of their own with clang and sanitizers, made by
+# deploy/fuzz.sh; the main build's tests run them from there.
+option(QUAD_FUZZ "Build the libFuzzer targets (clang; see deploy/fuzz.sh)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fastcdr REQUIRED)
@@ -74,3 +77,6 @@ add_subdirectory(deploy/quadctl)
 
 enable_testing()
 add_subdirectory(tests)
+if(QUAD_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()

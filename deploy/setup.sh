@@ -6,7 +6,8 @@
 #   deploy/setup.sh run [DIR]  ... then run the main job into DIR (default out/fleet): the
 #                              8-vehicle fleet over Fast DDS in lock-step (one process per
 #                              role, and the recorder), with its figures
-#   deploy/setup.sh test       ... then run the whole test suite (ctest -j2)
+#   deploy/setup.sh test       ... then build the fuzz targets (deploy/fuzz.sh) and run the
+#                              whole test suite (ctest -j2)
 #   deploy/setup.sh --help
 #
 # Environment: BUILD_DIR (default: build), BUILD_TYPE (default: Release), JOBS (default: nproc),
@@ -18,7 +19,7 @@ build_dir=${BUILD_DIR:-$here/build}
 build_type=${BUILD_TYPE:-Release}
 jobs=${JOBS:-$(nproc)}
 
-usage() { sed -n '2,13p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,14p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 
 action=build
 case "${1:-}" in
@@ -30,7 +31,7 @@ esac
 
 # Debian packages the project needs: build tools, libraries, code generator, plotting, browser,
 # network namespaces for the multi-host tests (iproute2), ssh for quad_launch --all, openssl
-# for deploy/security.
+# for deploy/security, clang and its libFuzzer runtime for the fuzz targets (deploy/fuzz.sh).
 packages=(
   build-essential cmake pkg-config git python3
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
@@ -40,6 +41,7 @@ packages=(
   libcpp-httplib-dev libjs-chart.js
   chromium python3-websocket
   iproute2 openssh-client openssl
+  clang libclang-rt-14-dev
 )
 
 missing=()
@@ -75,6 +77,8 @@ case "$action" in
     echo "setup.sh: recording (vehicle_<id>.csv, summary.json), figures/ and logs/ in $out"
     ;;
   test)
+    # The fuzz targets build apart, with clang and sanitizers; the suite runs them from there.
+    FUZZ_BUILD_DIR="$build_dir-fuzz" JOBS="$jobs" "$here/deploy/fuzz.sh" build
     cd "$build_dir"
     ctest -j2 --output-on-failure --timeout 600
     ;;

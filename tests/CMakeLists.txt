@@ -34,6 +34,7 @@ quad_unit_test(test_failsafe SOURCES unit/test_failsafe.cc LIBS quad_plant)
 quad_unit_test(test_observer_failsafe SOURCES unit/test_observer_failsafe.cc LIBS quad_observer quad_plant)
 quad_unit_test(test_owner_arbiter SOURCES unit/test_owner_arbiter.cc LIBS quad_dds)
 quad_unit_test(test_input_guard SOURCES unit/test_input_guard.cc LIBS quad_input_guard)
+quad_unit_test(test_sample_content SOURCES unit/test_sample_content.cc LIBS quad_dds)
 quad_unit_test(test_host_links SOURCES unit/test_host_links.cc LIBS quad_aggregation)
 quad_unit_test(test_deployment SOURCES unit/test_deployment.cc LIBS quad_deployment)
 
@@ -57,3 +58,12 @@ target_compile_options(dds_probe PRIVATE ${QUAD_WARNINGS})
 
 # Multi-process tests over DDS: each on its own domain id, cleaning up after itself.
 add_subdirectory(integration)
+
+# The libFuzzer targets (tests/fuzz), built apart with clang by deploy/fuzz.sh build (setup.sh
+# test does it first), each run 20 s on its corpus: a crash, a leak, an uncaught exception or
+# a slow input fails; a missing fuzz build fails too.
+foreach(t scenario deployment measurement estimate setpoint actuator mission)
+  add_test(NAME fuzz_${t} COMMAND ${PROJECT_SOURCE_DIR}/deploy/fuzz.sh run ${t} 20)
+  set_tests_properties(fuzz_${t} PROPERTIES LABELS fuzz TIMEOUT 120
+                       ENVIRONMENT "FUZZ_BUILD_DIR=${PROJECT_BINARY_DIR}-fuzz")
+endforeach()

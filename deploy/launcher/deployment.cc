@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <fstream>
 #include <regex>
+#include <sstream>
 #include <set>
 
 #include <yaml-cpp/yaml.h>
@@ -88,12 +90,34 @@ std::vector<int> vehicle_ids(const std::string& list, const std::vector<int>& kn
 }
 
 Deployment load_deployment(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::ostringstream text;
+  if (!in || !(text << in.rdbuf())) throw DeploymentError(file.string() + ": cannot read the deployment file");
+  return parse_deployment(text.str(), file);
+}
+
+namespace {
+Deployment parse_checked(const std::string& text, const std::filesystem::path& file);
+}
+
+// Every check raises DeploymentError with its place; a yaml-cpp error from a node of the
+// wrong kind that no check foresaw becomes one too.
+Deployment parse_deployment(const std::string& text, const std::filesystem::path& file) {
+  try {
+    return parse_checked(text, file);
+  } catch (const YAML::Exception& e) {
+    throw DeploymentError(file.string() + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg +
+                          " (a value or key of the wrong kind)");
+  }
+}
+
+namespace {
+
+Deployment parse_checked(const std::string& text, const std::filesystem::path& file) {
   Loader L(file);
   YAML::Node root;
   try {
-    root = YAML::LoadFile(file.string());
-  } catch (const YAML::BadFile&) {
-    throw DeploymentError(file.string() + ": cannot read the deployment file");
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw DeploymentError(file.string() + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }
@@ -204,6 +228,7 @@ Deployment load_deployment(const std::filesystem::path& file) {
   }
   return d;
 }
+}  // namespace
 
 void check_vehicles(const Deployment& d, const std::vector<int>& scenario_ids) {
   for (const char* role : {"plant", "observer", "position", "attitude"}) {

@@ -65,6 +65,8 @@ struct Deployment {
 
 // Loads and validates what the file alone can tell (check_vehicles needs the scenario).
 Deployment load_deployment(const std::filesystem::path& file);
+// The same from text; `file` names it in messages and anchors its relative paths.
+Deployment parse_deployment(const std::string& text, const std::filesystem::path& file);
 // Checks every role's vehicles against the scenario's ids: each served exactly once.
 void check_vehicles(const Deployment& d, const std::vector<int>& scenario_ids);
 // "all" or "0,2,4-7" -> ids (every id must be in `known`); throws DeploymentError with `what`.

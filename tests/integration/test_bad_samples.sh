@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Bad samples (quad/input_guard.h) in a real-time flight of 4 vehicles: `quadctl inject`
 # writes copies of real samples with one thing wrong, one kind per topic and vehicle:
-#   measurement NaN (vehicle 0)        -> refused by the observer and the attitude controller
+#   measurement NaN (vehicle 0)        -> refused (bad number) by the observer and the attitude controller
 #   actuator +inf (vehicle 1)          -> refused by the plant and the observer
 #   attitude_setpoint |q| 1.5 (v. 2)   -> refused by the attitude controller
 #   estimate 2000 steps back (v. 3)    -> refused by the position controller (lag 500 steps)
@@ -35,8 +35,8 @@ for l in fleet["links"]:
 # (topic, reader role, vehicle) -> the kind refused; 10 written each, all of them on this
 # machine's loopback (a sample can only be missed if a newer one overwrote it first).
 expected = {
-    ("measurement", "observer", 0): "non-finite", ("measurement", "attitude", 0): "non-finite",
-    ("actuator", "plant", 1): "non-finite", ("actuator", "observer", 1): "non-finite",
+    ("measurement", "observer", 0): "bad number", ("measurement", "attitude", 0): "bad number",
+    ("actuator", "plant", 1): "bad number", ("actuator", "observer", 1): "bad number",
     ("attitude_setpoint", "attitude", 2): "quaternion norm",
     ("estimate", "position", 3): "past step",
     ("actuator", "plant", 0): "future step", ("actuator", "observer", 0): "future step",
@@ -59,7 +59,7 @@ print("ok: refused %d samples (%s); final |dp| %s m; recordings finite"
       % (total, ", ".join("%s at %s v%d: %s" % (k[0], k[1], k[2], r) for k, r in sorted(got.items())),
          ["%.1e" % f for f in finals]))
 PY
-grep -q "measurement: vehicle 0: refused a sample of step [0-9]*: non-finite" "$work/rt/logs/observer-0.log" ||
+grep -q "measurement: vehicle 0: refused a sample of step [0-9]*: bad number" "$work/rt/logs/observer-0.log" ||
   fail "the observer did not log its refusal: $(grep -i refused "$work/rt/logs/observer-0.log" | head -n 2)"
 grep -q "refused samples (future step" "$work/rt/events.jsonl" || fail "events.jsonl: no refusal event"
 pass "bad samples refused, counted, reported; the flight converged"

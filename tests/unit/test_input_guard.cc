@@ -30,13 +30,13 @@ TEST(InputGuard, TakesASteadyStreamAndItsRepeatsAndSmallReorderings) {
   EXPECT_EQ(g.rejected(0).total(), 0);
 }
 
-TEST(InputGuard, RefusesNonFiniteNumbersAndAFarFromUnitQuaternion) {
+TEST(InputGuard, RefusesBadNumberNumbersAndAFarFromUnitQuaternion) {
   InputGuard g(realtime());
   SampleContent nan;
   nan.finite = false;
   Rejection why{};
   EXPECT_FALSE(g.accept(0, 0, nan, &why));
-  EXPECT_EQ(why, Rejection::NonFinite);
+  EXPECT_EQ(why, Rejection::BadNumber);
   SampleContent q;
   q.has_quaternion = true;
   q.quaternion_norm = 1.0 + 2e-3;  // tolerance 1e-3
@@ -46,9 +46,9 @@ TEST(InputGuard, RefusesNonFiniteNumbersAndAFarFromUnitQuaternion) {
   EXPECT_FALSE(g.accept(0, 0, q, &why));
   q.quaternion_norm = 1.0 - 5e-4;
   EXPECT_TRUE(g.accept(0, 0, q));
-  EXPECT_EQ(g.rejected(0)[Rejection::NonFinite], 1);
+  EXPECT_EQ(g.rejected(0)[Rejection::BadNumber], 1);
   EXPECT_EQ(g.rejected(0)[Rejection::QuaternionNorm], 2);
-  EXPECT_EQ(g.rejected(0).describe(), "non-finite 1, quaternion norm 2");
+  EXPECT_EQ(g.rejected(0).describe(), "bad number 1, quaternion norm 2");
 }
 
 TEST(InputGuard, RefusesAVehicleTheScenarioDoesNotHave) {

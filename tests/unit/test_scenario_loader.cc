@@ -166,6 +166,11 @@ std::vector<BadCase> bad_cases() {
        R"(^bad\.yaml:5: vehicles: must be a non-empty list of vehicles$)"},
       {"YAML syntax", replace(g, "K2: [5, 3.5, 8]", "K2: [5, 3.5, 8"),
        R"(^bad\.yaml:\d+: YAML syntax error: .*$)"},
+      // Found by fuzz_scenario: a mapping as a key escaped as a yaml-cpp exception.
+      {"mapping as a key", replace(g, "    mass: 1.0", "    {a: 1}: 2\n    mass: 1.0"),
+       R"(^bad\.yaml:\d+: .*\(a value or key of the wrong kind\)$)"},
+      {"trajectory radius beyond 1e4 m", replace(g, "type: paper", "type: circle\n      centre: [0, 0, 2]\n      radius: 1e300\n      period: 10"),
+       R"(^bad\.yaml:\d+: vehicles\[0\]\.trajectory.*radius must be finite, >= 0 and <= 1e4 m$)"},
       {"tilt limit out of range", replace(g, "    trajectory:", "    limits: {tilt_max_deg: 200}\n    trajectory:"),
        R"(^bad\.yaml:20: vehicles\[0\]\.limits\.tilt_max_deg: must be in \(0, 180\) degrees$)"},
       {"thrust bounds inverted",

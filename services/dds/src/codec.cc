@@ -163,4 +163,11 @@ TrajectorySpec from_mission(const quad_msgs::Mission& m) {
   return s;
 }
 
+std::optional<TrajectorySpec> valid_mission(const quad_msgs::Mission& m) {
+  if (m.kind() > static_cast<unsigned>(TrajectoryKind::FigureEight)) return std::nullopt;
+  TrajectorySpec s = from_mission(m);
+  if (!s.check().empty()) return std::nullopt;
+  return s;
+}
+
 }  // namespace quad::dds

@@ -6,8 +6,8 @@ namespace quad {
 
 const char* to_string(Rejection r) {
   switch (r) {
-    case Rejection::NonFinite:
-      return "non-finite";
+    case Rejection::BadNumber:
+      return "bad number";
     case Rejection::QuaternionNorm:
       return "quaternion norm";
     case Rejection::PastStep:
@@ -55,7 +55,7 @@ bool InputGuard::refuse(unsigned vehicle, Rejection r, Rejection* why) {
 
 bool InputGuard::accept(unsigned vehicle, unsigned long long step, const SampleContent& content,
                         Rejection* why) {
-  if (!content.finite) return refuse(vehicle, Rejection::NonFinite, why);
+  if (!content.finite) return refuse(vehicle, Rejection::BadNumber, why);
   if (content.has_quaternion &&
       !(std::abs(content.quaternion_norm - 1.0) <= params_.quaternion_tolerance))
     return refuse(vehicle, Rejection::QuaternionNorm, why);

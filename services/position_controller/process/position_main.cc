@@ -36,14 +36,6 @@ struct Vehicle {
   bool done = false;
 };
 
-// A mission sample's trajectory, if it is one this build knows and its numbers are valid.
-std::optional<TrajectorySpec> valid_trajectory(const quad_msgs::Mission& m) {
-  if (m.kind() > static_cast<unsigned>(TrajectoryKind::FigureEight)) return std::nullopt;
-  TrajectorySpec s = from_mission(m);
-  if (!s.check().empty()) return std::nullopt;
-  return s;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -103,7 +95,7 @@ int main(int argc, char** argv) {
       mission.take_each([&](const quad_msgs::Mission& m) {
         auto it = vehicles.find(m.vehicle_id());
         if (it == vehicles.end()) return;
-        const auto spec = valid_trajectory(m);
+        const auto spec = valid_mission(m);
         if (!spec) {
           spdlog::error("vehicle {}: mission rejected (unknown kind {} or invalid numbers)",
                         m.vehicle_id(), m.kind());

@@ -180,7 +180,23 @@ VehicleConfig parse_vehicle(const Field& f, double gravity) {
 
 }  // namespace
 
+namespace {
+Scenario parse_checked(const std::string& text, const std::string& origin);
+}
+
+// Every check raises ScenarioError with its place; a yaml-cpp error from a node of the wrong
+// kind that a check did not foresee (found by fuzzing: a mapping as a key) becomes one too.
 Scenario parse_scenario(const std::string& text, const std::string& origin) {
+  try {
+    return parse_checked(text, origin);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(origin + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg +
+                        " (a value or key of the wrong kind)");
+  }
+}
+
+namespace {
+Scenario parse_checked(const std::string& text, const std::string& origin) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -252,6 +268,7 @@ Scenario parse_scenario(const std::string& text, const std::string& origin) {
   if (top.has("faults")) s.faults = scenario_detail::parse_faults(top.child("faults"), ids);
   return s;
 }
+}  // namespace
 
 Scenario load_scenario(const std::filesystem::path& path) {
   std::ifstream in(path);

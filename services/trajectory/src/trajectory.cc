@@ -32,15 +32,20 @@ void put(TrajectorySample& out, int axis, const Harmonic& h) {
 }  // namespace
 
 Errors TrajectorySpec::check() const {
+  // Bounds that keep every derivative up to the jerk finite (a mission sample is network
+  // input; fuzzing found a 1e300 m radius that made the jerk infinite): positions within
+  // 1e6 m, radii and amplitude within 1e4 m, periods at least 0.01 s (jerk <= 1e4 (2 pi /
+  // 0.01)^3 ~ 2.5e12 m/s^3), phases within 1e6 rad.
   Errors e;
-  if (!centre_W.allFinite()) e.push_back("centre must be 3 finite numbers");
-  if (!(std::isfinite(radius_x) && radius_x >= 0.0 && std::isfinite(radius_y) && radius_y >= 0.0))
-    e.push_back("radius must be finite and >= 0");
-  check_positive(period, "period", e);
-  check_positive(z_period, "z_period", e);
-  if (!(std::isfinite(z_amplitude) && z_amplitude >= 0.0))
-    e.push_back("z_amplitude must be finite and >= 0");
-  if (!std::isfinite(phase) || !std::isfinite(z_phase)) e.push_back("phase must be finite");
+  const auto within = [](double x, double lo, double hi) { return std::isfinite(x) && x >= lo && x <= hi; };
+  if (!(centre_W.allFinite() && centre_W.cwiseAbs().maxCoeff() <= 1e6))
+    e.push_back("centre must be 3 finite numbers within 1e6 m");
+  if (!(within(radius_x, 0.0, 1e4) && within(radius_y, 0.0, 1e4)))
+    e.push_back("radius must be finite, >= 0 and <= 1e4 m");
+  if (!within(period, 0.01, 1e9)) e.push_back("period must be in [0.01, 1e9] s");
+  if (!within(z_period, 0.01, 1e9)) e.push_back("z_period must be in [0.01, 1e9] s");
+  if (!within(z_amplitude, 0.0, 1e4)) e.push_back("z_amplitude must be finite, >= 0 and <= 1e4 m");
+  if (!within(phase, -1e6, 1e6) || !within(z_phase, -1e6, 1e6)) e.push_back("phase must be finite, within 1e6 rad");
   return e;
 }
 

@@ -1,6 +1,7 @@
-// Which loop samples a reader refuses before its service sees them: a sample with a
-// non-finite number, a quaternion far from unit norm, a step far from the ones its vehicle
-// has been at, or a vehicle the scenario does not have. A refused sample is counted by
+// Which loop samples a reader refuses before its service sees them: a sample with a bad
+// number (NaN, infinite, or beyond +-1e6: no quantity of a flight in SI units comes near, and
+// larger ones overflow the controllers), a quaternion far from unit norm, a step far from the ones
+// its vehicle has been at, or a vehicle the scenario does not have. A refused sample is counted by
 // kind; the service keeps the last good value it had (it never hears of the sample).
 //
 // Steps: per vehicle, the newest step taken so far is the anchor; a step more than
@@ -22,9 +23,12 @@
 
 namespace quad {
 
-enum class Rejection { NonFinite, QuaternionNorm, PastStep, FutureStep, UnknownVehicle };
+// The largest magnitude a number of a loop sample may have (SI units).
+constexpr double kMaxMagnitude = 1e6;
+
+enum class Rejection { BadNumber, QuaternionNorm, PastStep, FutureStep, UnknownVehicle };
 constexpr int kRejectionKinds = 5;
-// "non-finite", "quaternion norm", "past step", "future step", "unknown vehicle"
+// "bad number", "quaternion norm", "past step", "future step", "unknown vehicle"
 const char* to_string(Rejection r);
 
 // Refused samples by kind (indexed by Rejection).
@@ -33,7 +37,7 @@ struct RejectCounts {
   long& operator[](Rejection r) { return by_kind[static_cast<int>(r)]; }
   long operator[](Rejection r) const { return by_kind[static_cast<int>(r)]; }
   long total() const;
-  // "non-finite 2, future step 1" ("none" when nothing was refused).
+  // "bad number 2, future step 1" ("none" when nothing was refused).
   std::string describe() const;
 };
 

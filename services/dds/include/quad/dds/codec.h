@@ -3,6 +3,8 @@
 // reproduce the single-process numbers bit for bit.
 #pragma once
 
+#include <optional>
+
 #include "Quad.h"
 #include "quad/vehicle_loop.h"
 
@@ -35,5 +37,8 @@ ObserverOutput from_estimate(const quad_msgs::Estimate& m);
 PositionOutput from_setpoint(const quad_msgs::AttitudeSetpoint& m, TrajectorySample* ref = nullptr);
 AttitudeOutput from_actuator(const quad_msgs::Actuator& m, double* thrust = nullptr);
 TrajectorySpec from_mission(const quad_msgs::Mission& m);
+// A mission sample's trajectory, if it is of a kind this build knows and its numbers are
+// valid (TrajectorySpec::check); nothing otherwise.
+std::optional<TrajectorySpec> valid_mission(const quad_msgs::Mission& m);
 
 }  // namespace quad::dds

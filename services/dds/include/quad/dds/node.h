@@ -36,6 +36,7 @@
 #include "quad/dds/fault_gate.h"
 #include "quad/dds/link_meter.h"
 #include "quad/dds/owner_arbiter.h"
+#include "quad/dds/safe_type.h"
 #include "quad/dds/sample_content.h"
 #include "quad/input_guard.h"
 
@@ -403,7 +404,7 @@ class Node {
  private:
   template <typename PubSubType>
   fdds::Topic* topic_for(const std::string& name) {
-    return topic(name, fdds::TypeSupport(new PubSubType()));
+    return topic(name, fdds::TypeSupport(new SafeType<PubSubType>()));
   }
   fdds::Topic* topic(const std::string& name, fdds::TypeSupport type);
   fdds::DataWriter* make_writer(fdds::Topic* t, const std::string& profile, EndpointListener* l,

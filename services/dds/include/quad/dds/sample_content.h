@@ -1,6 +1,6 @@
 // What quad/input_guard.h needs to know of a loop sample's numbers: whether every
-// floating-point field is finite, and the norm of its quaternion if it has one (measurement
-// and truth: q_WB; attitude setpoint: q_d). One overload per loop type.
+// floating-point field is finite and within +-kMaxMagnitude, and the norm of its quaternion if it
+// has one (measurement and truth: q_WB; attitude setpoint: q_d). One overload per loop type.
 #pragma once
 
 #include <array>
@@ -16,10 +16,10 @@ namespace content_detail {
 template <std::size_t N>
 bool finite(const std::array<double, N>& a) {
   for (double x : a)
-    if (!std::isfinite(x)) return false;
+    if (!(std::abs(x) <= kMaxMagnitude)) return false;  // NaN compares false
   return true;
 }
-inline bool finite(double x) { return std::isfinite(x); }
+inline bool finite(double x) { return std::abs(x) <= kMaxMagnitude; }
 template <typename... T>
 bool all_finite(const T&... fields) {
   return (finite(fields) && ...);

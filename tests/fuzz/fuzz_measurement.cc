@@ -1,0 +1,26 @@
+// measurement -> the observer (its estimate and update) and the attitude controller (its
+// torque and inertia estimate), as their processes use it.
+#include "QuadPubSubTypes.h"
+#include "fuzz_message.h"
+#include "quad/dds/codec.h"
+#include "quad/vehicle_loop.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace quad;
+  quad_msgs::Measurement m;
+  if (!fuzz::decode<quad_msgs::MeasurementPubSubType>(data, size, m) || !fuzz::admitted(m))
+    return 0;
+  const RigidBodyState x = dds::from_measurement(m);
+  Observer obs(ObserverParams{}, ObserverState{Vec3::Zero(), Vec3::Zero()});
+  const ObserverOutput e = obs.output(x.p_W, rotation(x.Q_WB));
+  fuzz::require_finite(e.p_hat_dot_W, "the estimate");
+  fuzz::require_finite(e.v_hat_dot_free_W, "the estimate");
+  obs.update(x.p_W, rotation(x.Q_WB), 9.8, 0.002);
+  fuzz::require_finite(obs.output(x.p_W, rotation(x.Q_WB)).v_hat_W, "the observer's state");
+  AttitudeController att{AttitudeParams{}};
+  const AttitudeOutput a =
+      att.update(AttitudeInput{x.Q_WB, x.w_B, Quat{}, Vec3::Zero(), Vec3::Zero()}, 0.002);
+  fuzz::require_finite(a.tau_B, "the torque");
+  fuzz::require_finite(a.theta_hat, "the inertia estimate");
+  return 0;
+}

@@ -1,0 +1,61 @@
+// Shared by the message fuzz targets: the bytes are a sample's CDR payload as it would come
+// off the wire; each target runs what the receiving process does with it (decode, the input
+// guard of quad/input_guard.h, the conversion, the pure code that consumes it) and aborts
+// when an admitted sample makes that code's output or state non-finite.
+#pragma once
+
+#include <fastdds/rtps/common/SerializedPayload.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+#include "quad/dds/safe_type.h"
+#include "quad/dds/sample_content.h"
+#include "quad/input_guard.h"
+
+namespace quad::fuzz {
+
+template <typename PubSubType, typename Msg>
+bool decode(const std::uint8_t* data, std::size_t size, Msg& m) {
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(size));
+  if (size > 0) std::memcpy(payload.data, data, size);
+  payload.length = static_cast<std::uint32_t>(size);
+  dds::SafeType<PubSubType> type;  // as the processes' readers decode (node.h)
+  return type.deserialize(&payload, &m);
+}
+
+// A real-time reader (500 Hz: a second of steps either way) of a 4-vehicle scenario whose
+// vehicles are all at step 1000.
+inline InputGuard realtime_guard() {
+  InputGuardParams p;
+  p.max_lag_steps = 500;
+  p.max_lead_steps = 500;
+  p.resync_after = 3;
+  InputGuard g(p, {0, 1, 2, 3});
+  for (unsigned v = 0; v < 4; ++v) g.accept(v, 1000, SampleContent{});
+  return g;
+}
+
+template <typename Msg>
+bool admitted(const Msg& m) {
+  InputGuard g = realtime_guard();
+  return g.accept(m.vehicle_id(), m.header().step(), dds::content_of(m));
+}
+
+template <typename Derived>
+void require_finite(const Derived& x, const char* what) {
+  if (!x.allFinite()) {
+    std::fprintf(stderr, "fuzz: an admitted sample made %s non-finite\n", what);
+    std::abort();
+  }
+}
+inline void require_finite(double x, const char* what) {
+  if (!std::isfinite(x)) {
+    std::fprintf(stderr, "fuzz: an admitted sample made %s non-finite\n", what);
+    std::abort();
+  }
+}
+
+}  // namespace quad::fuzz

@@ -1,0 +1,20 @@
+// attitude_setpoint -> the attitude controller, as quad_attitude uses it (the vehicle at rest,
+// level).
+#include "QuadPubSubTypes.h"
+#include "fuzz_message.h"
+#include "quad/dds/codec.h"
+#include "quad/vehicle_loop.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace quad;
+  quad_msgs::AttitudeSetpoint m;
+  if (!fuzz::decode<quad_msgs::AttitudeSetpointPubSubType>(data, size, m) || !fuzz::admitted(m))
+    return 0;
+  const PositionOutput sp = dds::from_setpoint(m);
+  AttitudeController att{AttitudeParams{}};
+  const AttitudeOutput a =
+      att.update(AttitudeInput{Quat{}, Vec3::Zero(), sp.Q_d, sp.w_d_B, sp.w_d_dot_B}, 0.002);
+  fuzz::require_finite(a.tau_B, "the torque");
+  fuzz::require_finite(a.theta_hat, "the inertia estimate");
+  return 0;
+}
