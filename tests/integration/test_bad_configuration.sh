@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # A bad scenario makes every process exit non-zero (2) with one message naming file, line, key
-# and reason, before it joins the domain; so do a bad --vehicles list and a missing QoS file.
+# and reason, before it joins the domain; so do a bad --vehicles list, a missing QoS file and
+# bad deployment files.
 source "$(dirname "$0")/lib.sh" "$@"
 sed 's/k_eps: 2/k_eps: -2/' "$src/deploy/scenarios/paper.yaml" > "$work/bad.yaml"
 check() {  # check WHAT PATTERN COMMAND...
@@ -24,6 +25,13 @@ check "quad_launch, bad scenario" "bad.yaml:[0-9]+: vehicles\[0\]\.gains\.k_eps:
   "$bin/quad_launch" --scenario "$work/bad.yaml" --out "$work/l" --domain "$domain"
 check "quad_launch, bad --start-delay" "expected ROLE=SECONDS" \
   "$bin/quad_launch" --scenario "$src/deploy/scenarios/paper.yaml" --start-delay pilot=3 --domain "$domain"
+# Deployment files (the scenario path in them is relative to the file: keep them beside it).
+sed 's/^transport:/transprt:/' "$src/deploy/deployments/three_hosts.yaml" > "$work/bad_key.yaml"
+check "quad_launch, unknown deployment key" "bad_key.yaml:[0-9]+: transprt: unknown key" \
+  "$bin/quad_launch" --deploy "$work/bad_key.yaml" --host plant-host --domain "$domain"
+printf 'scenario: paper.yaml\n{a: 1}: 2\n' > "$work/bad_node.yaml"
+check "quad_launch, a mapping as a deployment key" "bad_node.yaml:2: .*a value or key of the wrong kind" \
+  "$bin/quad_launch" --deploy "$work/bad_node.yaml" --host plant-host --domain "$domain"
 echo '<dds><profiles><oops' > "$work/broken.xml"
 check "quad_plant, broken QoS XML" "broken.xml: not a valid Fast DDS XML profile file" \
   "$bin/quad_plant" --scenario "$src/deploy/scenarios/paper.yaml" --qos "$work/broken.xml" --domain "$domain"
