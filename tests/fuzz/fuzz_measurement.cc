@@ -17,10 +17,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   fuzz::require_finite(e.v_hat_dot_free_W, "the estimate");
   obs.update(x.p_W, rotation(x.Q_WB), 9.8, 0.002);
   fuzz::require_finite(obs.output(x.p_W, rotation(x.Q_WB)).v_hat_W, "the observer's state");
-  AttitudeController att{AttitudeParams{}};
-  const AttitudeOutput a =
-      att.update(AttitudeInput{x.Q_WB, x.w_B, Quat{}, Vec3::Zero(), Vec3::Zero()}, 0.002);
-  fuzz::require_finite(a.tau_B, "the torque");
-  fuzz::require_finite(a.theta_hat, "the inertia estimate");
+  fuzz::run_attitude_controller(AttitudeInput{x.Q_WB, x.w_B, Quat{}, Vec3::Zero(), Vec3::Zero()});
   return 0;
 }

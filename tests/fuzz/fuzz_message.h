@@ -14,6 +14,7 @@
 #include "quad/dds/safe_type.h"
 #include "quad/dds/sample_content.h"
 #include "quad/input_guard.h"
+#include "quad/vehicle_loop.h"
 
 namespace quad::fuzz {
 
@@ -56,6 +57,15 @@ inline void require_finite(double x, const char* what) {
     std::fprintf(stderr, "fuzz: an admitted sample made %s non-finite\n", what);
     std::abort();
   }
+}
+
+// One step of the attitude controller (measurement and setpoint targets): torque and inertia
+// estimate must stay finite.
+inline void run_attitude_controller(const AttitudeInput& in) {
+  AttitudeController att{AttitudeParams{}};
+  const AttitudeOutput a = att.update(in, 0.002);
+  require_finite(a.tau_B, "the torque");
+  require_finite(a.theta_hat, "the inertia estimate");
 }
 
 }  // namespace quad::fuzz

@@ -11,10 +11,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!fuzz::decode<quad_msgs::AttitudeSetpointPubSubType>(data, size, m) || !fuzz::admitted(m))
     return 0;
   const PositionOutput sp = dds::from_setpoint(m);
-  AttitudeController att{AttitudeParams{}};
-  const AttitudeOutput a =
-      att.update(AttitudeInput{Quat{}, Vec3::Zero(), sp.Q_d, sp.w_d_B, sp.w_d_dot_B}, 0.002);
-  fuzz::require_finite(a.tau_B, "the torque");
-  fuzz::require_finite(a.theta_hat, "the inertia estimate");
+  fuzz::run_attitude_controller(
+      AttitudeInput{Quat{}, Vec3::Zero(), sp.Q_d, sp.w_d_B, sp.w_d_dot_B});
   return 0;
 }

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # DDS Security refusals (deploy/security/make_security.sh, --security): a process holding the
 # monitor's identity cannot create an actuator writer; an expired certificate and one from a
-# foreign CA are refused, with Fast DDS's reason in the log. (The secure flight itself, with an
-# intruder beside it: test_security_flight.sh.)
+# foreign CA are refused, with Fast DDS's reason in the log; an intruder with no identity
+# matches nothing of a secure plant. (The secure flight itself, with an intruder beside it:
+# test_security_flight.sh.)
 source "$(dirname "$0")/lib.sh" "$@"
 command -v openssl > /dev/null || fail "needs openssl (deploy/setup.sh installs it)"
 sec="$work/sec"
@@ -49,4 +50,21 @@ rc=$?; wait $observer; rco=$?; set -e
 [ $rc != 0 ] && [ $rco != 0 ] || fail "a plant of a foreign CA matched the run's observer (exit $rc, $rco)"
 grep -q "certificate signature failure" "$work/observer.log" "$work/foreign.log" || fail "no certificate refusal logged for the foreign CA"
 echo "ok: a foreign CA's participant is refused (plant exit $rc, observer exit $rco): certificate signature failure"
-pass "monitor identity on actuator, expired and foreign certificates refused"
+
+# No identity at all: an attitude controller in plain DDS beside a secure plant. Neither
+# matches the other, so its actuator commands never reach the plant (and it sees none of the
+# plant's measurements). One secure participant only, so no secure handshake is involved
+# (test_security_flight.sh flies the whole secure run beside such an intruder).
+"$bin/quad_plant" --scenario "$work/paper2.yaml" --domain "$domain" --security "$sec" \
+  --expect actuator=1 --match-timeout 6 > "$work/secure_plant.log" 2>&1 &
+plant=$!
+set +e
+"$bin/quad_attitude" --scenario "$work/paper2.yaml" --domain "$domain" --name intruder \
+  --expect actuator=1 --expect measurement=1 --match-timeout 6 > "$work/intruder.log" 2>&1
+rc=$?; wait $plant; rcp=$?; set -e
+[ $rc != 0 ] && [ $rcp != 0 ] || fail "the intruder and the secure plant matched (exit $rc, $rcp)"
+grep -q "actuator 0/1" "$work/intruder.log" || fail "the intruder's actuator writer matched someone: $(grep -v RTPS_ "$work/intruder.log" | tail -n 2)"
+grep -q "actuator 0/1" "$work/secure_plant.log" || fail "the secure plant's actuator reader matched someone: $(grep -v RTPS_ "$work/secure_plant.log" | tail -n 2)"
+grep -q "rejected_commands\|loop closed" "$work/secure_plant.log" && fail "the secure plant got commands"
+echo "ok: an intruder without an identity matches nothing (its actuator writer 0/1, the plant's reader 0/1)"
+pass "monitor identity on actuator, expired and foreign certificates refused, intruder unmatched"
