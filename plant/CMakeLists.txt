@@ -1,1 +1,1 @@
-quad_pure_library(quad_plant SOURCES src/rigid_body.cc src/failsafe.cc DEPS quad_math)
+quad_pure_library(quad_plant SOURCES src/rigid_body.cc src/failsafe.cc src/crash.cc DEPS quad_math)

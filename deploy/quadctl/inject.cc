@@ -146,6 +146,10 @@ void spoil(quad_msgs::Actuator& m, const Options& o) {
 
 int run(const Options& o, int domain, const std::filesystem::path& qos,
         const std::filesystem::path& security) {
+  if (o.kind == Kind::Quaternion && o.topic != dds::topics::kMeasurement &&
+      o.topic != dds::topics::kAttitudeSetpoint)
+    throw ConfigError("--kind quaternion: topic '" + o.topic +
+                      "' has no quaternion (measurement, attitude_setpoint)");
   dds::NodeOptions no;
   no.domain = domain;
   no.qos_file = qos.empty() ? dds::default_qos_file() : qos;

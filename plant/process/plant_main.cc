@@ -31,6 +31,7 @@
 #include "quad/dds/main_loop.h"
 #include "quad/dds/record_feed.h"
 #include "quad/dds/record_flow.h"
+#include "quad/crash.h"
 #include "quad/failsafe.h"
 #include "quad/dds/startup.h"
 #include "quad/dds/topics.h"
@@ -56,6 +57,7 @@ struct Vehicle {
   FailsafePhase failsafe = FailsafePhase::Off;
   std::chrono::steady_clock::time_point failsafe_since{};
   long failsafe_entries = 0;
+  bool crashed = false;          // its state left any flight's bounds (quad/crash.h): held
 };
 
 // Folds a state's numbers, bit for bit, into an FNV-1a digest: two lock-step runs flew the
@@ -68,6 +70,21 @@ void fold(std::uint64_t& h, const RigidBodyState& x) {
   unsigned char bytes[sizeof v];
   std::memcpy(bytes, v, sizeof v);
   for (unsigned char b : bytes) h = (h ^ b) * 1099511628211ULL;
+}
+
+// One step of a vehicle's body; a state beyond any flight (quad/crash.h) is not taken: the
+// vehicle has crashed, its last plausible state is held from then on, and it is said once.
+void integrate(unsigned id, Vehicle& v, const RigidBodyInput& u, double dt, long& crashed) {
+  if (v.crashed) return;
+  const RigidBodyState next = v.body.step(v.x, u, dt);
+  const std::string why = crash_reason(next);
+  if (why.empty()) {
+    v.x = next;
+    return;
+  }
+  v.crashed = true;
+  ++crashed;
+  spdlog::error("vehicle {}: crashed at step {} ({}): its state is held from now on", id, v.k, why);
 }
 
 // p50, p99 and max of the loop latencies [us], as a log line.
@@ -155,6 +172,7 @@ int main(int argc, char** argv) {
     };
     std::size_t done = 0;
     long rejected = 0;  // non-finite commands refused
+    long crashed = 0;   // vehicles whose state left any flight's bounds (quad/crash.h)
     const auto take_commands = [&](bool strict) {
       actuator.take_each([&](const quad_msgs::Actuator& a) {
         auto it = vehicles.find(a.vehicle_id());
@@ -212,7 +230,7 @@ int main(int argc, char** argv) {
             ++done;
             continue;
           }
-          v.x = v.body.step(v.x, v.u, S.control_dt);
+          integrate(id, v, v.u, S.control_dt, crashed);
           ++v.k;
           publish(id, v);
         }
@@ -289,7 +307,7 @@ int main(int argc, char** argv) {
               st.command_age_s(age);
               plant_status.write(st);
             }
-            v.x = v.body.step(v.x, p == FailsafePhase::Off ? v.u : failsafe_command(fs, v.body.params(), v.x, p), h);
+            integrate(id, v, p == FailsafePhase::Off ? v.u : failsafe_command(fs, v.body.params(), v.x, p), h, crashed);
           }
         }
         for (auto& [id, v] : vehicles) {
@@ -324,7 +342,7 @@ int main(int argc, char** argv) {
     long failsafes = 0;
     for (const auto& [id, v] : vehicles) failsafes += v.failsafe_entries;
     spdlog::info("state digest {:016x} (FNV-1a of every state published); rejected_commands={} "
-                 "failsafe_entries={}", digest, rejected, failsafes);
+                 "failsafe_entries={} crashed_vehicles={}", digest, rejected, failsafes, crashed);
     spdlog::info("{} {} steps in {:.3f} s ({:.0f} steps/s); loop latency {}; status: {}",
                  finished ? "finished" : "stopped", steps, wall,
                  static_cast<double>(steps) / wall, latency_report(latency_us), status);

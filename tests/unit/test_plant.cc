@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "quad/crash.h"
 #include "quad/rigid_body.h"
 
 namespace quad {
@@ -73,6 +74,42 @@ TEST(RigidBodyParams, RejectsNonPositiveMassAndInertia) {
   P = {};
   P.inertia.y() = -1.0;
   EXPECT_FALSE(P.check().empty());
+}
+
+}  // namespace
+}  // namespace quad
+
+namespace quad {
+namespace {
+
+// quad/crash.h: a state beyond any flight is a crash, with its reason.
+TEST(Crash, AStateBeyondAnyFlightIsACrashWithItsReason) {
+  RigidBodyState x;
+  x.p_W = Vec3(3.0, 0.0, 2.0);
+  x.v_W = Vec3(0.5, 0.0, 0.0);
+  x.w_B = Vec3(0.1, 0.0, 0.0);
+  EXPECT_EQ(crash_reason(x), "");
+  RigidBodyState spin = x;
+  spin.w_B = Vec3(3e4, 0.0, 4e4);  // |w| = 5e4 rad/s
+  EXPECT_EQ(crash_reason(spin), "body rate 5e+04 rad/s beyond 1e+03");
+  RigidBodyState away = x;
+  away.p_W = Vec3(0.0, 2e6, 0.0);
+  EXPECT_EQ(crash_reason(away), "position 2e+06 m beyond 1e+06");
+  RigidBodyState fast = x;
+  fast.v_W = Vec3(0.0, 0.0, -1500.0);
+  EXPECT_EQ(crash_reason(fast), "speed 1.5e+03 m/s beyond 1e+03");
+  RigidBodyState nan = x;
+  nan.Q_WB.eta = std::nan("");
+  EXPECT_EQ(crash_reason(nan), "a state that is not finite");
+}
+
+// A torque far beyond any actuator spins the body past the bound within a step: the plant
+// would carry it to infinity (a 1e6 N m torque on J = 0.01 kg m^2: 1e8 rad/s^2, so 1e5 rad/s
+// after 1 ms), which the crash check catches at once.
+TEST(Crash, AWildTorqueIsCaughtInTheFirstStep) {
+  const RigidBody body{RigidBodyParams{}};
+  const RigidBodyState x = body.step(RigidBodyState{}, RigidBodyInput{9.8, Vec3(1e6, 0.0, 0.0)}, 1e-3);
+  EXPECT_NE(crash_reason(x), "");
 }
 
 }  // namespace
