@@ -29,6 +29,7 @@ struct Child {
   long max_rss_kb = 0;              // once exited: peak resident memory [KiB]
   bool term_sent = false;
   int restarts = 0;                 // times restarted after dying (--respawn)
+  int startup_restarts = 0;         // times restarted after an incomplete start-up
   std::chrono::steady_clock::time_point term_time;
 };
 

@@ -47,6 +47,8 @@ int main(int argc, char** argv) {
   double timeout = 900.0;
   bool no_figures = false, no_recorder = false;
   int respawn = 0;
+  double match_timeout = -1.0;  // [s]; < 0: 10 with --security, else 60
+  int startup_retries = -1;     // < 0: 3 with --security, else 0
   double transport_loss = -1.0;
   double transport_delay = 0.0;
   bool standby = false;
@@ -127,6 +129,16 @@ int main(int argc, char** argv) {
                  "dying child stops the run")
       ->check(CLI::Range(0, 100))
       ->capture_default_str();
+  app.add_option("--match-timeout", match_timeout,
+                 "seconds each process waits for its start-up (its matches, the missions, the "
+                 "first commands) before it gives up with exit status 3 (default: 10 with "
+                 "--security, else 60)")
+      ->check(CLI::Range(1.0, 3600.0));
+  app.add_option("--startup-retries", startup_retries,
+                 "start a process whose start-up did not complete (exit status 3) again, 0.5 s "
+                 "later, up to N times (default: 3 with --security, where Fast DDS 2.9's "
+                 "authentication between two participants sometimes never completes; else 0)")
+      ->check(CLI::Range(0, 100));
   app.add_flag("--no-recorder", no_recorder,
                "fly without the recorder (nothing is recorded, no figures; the loop alone, "
                "e.g. for benchmarks)");
@@ -301,6 +313,10 @@ int main(int argc, char** argv) {
       for (auto& c : children) c.argv.insert(c.argv.end(), {"--clock-offset", std::to_string(clock_offset)});
     if (!security.empty())
       for (auto& c : children) c.argv.insert(c.argv.end(), {"--security", security.string()});
+    if (match_timeout < 0.0) match_timeout = security.empty() ? 60.0 : 10.0;
+    if (startup_retries < 0) startup_retries = security.empty() ? 0 : 3;
+    for (auto& c : children)
+      if (c.role != "discovery") c.argv.insert(c.argv.end(), {"--match-timeout", std::to_string(match_timeout)});
     if (deployment) {
       const auto peers = peer_arguments(*deployment);
       for (auto& c : children) c.argv.insert(c.argv.end(), peers.begin(), peers.end());
@@ -360,6 +376,10 @@ int main(int argc, char** argv) {
     bool failed = false, monitor_failed = false, plants_done_logged = false;
     std::string failed_over;  // primaries that died with a standby flying on
     double plants_done_at = -1.0;
+    // Exit status 3: the child's start-up did not complete (quad::dds::StartupIncomplete).
+    const auto startup_incomplete = [](const Child& c) {
+      return WIFEXITED(c.status) && WEXITSTATUS(c.status) == kExitStartupIncomplete;
+    };
     bool have_plants = false;
     for (const auto& c : children) have_plants |= c.role == "plant";
     while (true) {
@@ -383,6 +403,13 @@ int main(int argc, char** argv) {
         } else if (exited_ok(*c)) {
           spdlog::info("{} finished (cpu {:.2f} s, peak memory {:.1f} MiB)", c->name, c->cpu_s,
                        static_cast<double>(c->max_rss_kb) / 1024.0);
+        } else if (startup_incomplete(*c) && c->startup_restarts < startup_retries && !c->term_sent) {
+          ++c->startup_restarts;
+          spdlog::warn("{}: its start-up did not complete in {:.0f} s (log: {}): starting it again "
+                       "in 0.5 s ({} of {}, --startup-retries)", c->name, match_timeout,
+                       c->log.string(), c->startup_restarts, startup_retries);
+          c->started = c->exited = false;
+          c->start_delay_s = elapsed() + 0.5;
         } else if (respawn > 0 && c->restarts < respawn && !c->term_sent &&
                    (c->role == "observer" || c->role == "position" || c->role == "attitude")) {
           ++c->restarts;

@@ -257,7 +257,7 @@ int main(int argc, char** argv) {
         for (const auto& [id, v] : vehicles) closed &= v.commanded;
         if (closed || stop_requested()) break;
         if (std::chrono::steady_clock::now() - t_close > std::chrono::duration<double>(S.match_timeout))
-          throw std::runtime_error("no actuator command for step 0 after " +
+          throw StartupIncomplete("start-up: no actuator command for step 0 after " +
                                    std::to_string(S.match_timeout) + " s");
         for (auto& [id, v] : vehicles) publish(id, v);
         node.wakeup().wait_for(control_period);

@@ -40,8 +40,9 @@ quad_integration_test(test_hosts_cut 42 300 RUN_SERIAL TRUE)
 quad_integration_test(test_security 43 300)
 # Bad samples injected into a real-time flight (quadctl inject): refused, counted, reported.
 quad_integration_test(test_bad_samples 45 300 RUN_SERIAL TRUE)
-# test_security_flight.sh (domain 44) is out of the suite: the secure flight and an intruder
-# beside it pass in about 7 runs of 8, but in the others two of Fast DDS 2.9's participants
-# never complete their secure handshake (e.g. the plant and the attitude controller: actuator
-# 0/1 after 60 s), whole-message or per-topic protection alike. Run it by hand:
-# bash tests/integration/test_security_flight.sh build/bin . 44
+# A secure lock-step flight with an intruder beside it. Fast DDS 2.9's authentication between
+# two participants sometimes never completes (about 1 secure start in 5 on 2 cores); the
+# launcher starts such a process again (--startup-retries), which the test reports.
+quad_integration_test(test_security_flight 44 300)
+# Start-up retries made deterministic (a late attitude controller, a short match timeout).
+quad_integration_test(test_startup_retry 46 200)

@@ -2,8 +2,9 @@
 # A secure flight (deploy/security/make_security.sh, --security): a secure lock-step run of 4
 # vehicles flies with the same plant state digest as an open one; a participant without an
 # identity of the run's CA, beside it, never sees a sample and its actuator commands never
-# reach the plant. Out of the suite: in about 1 secure run in 8 two of Fast DDS 2.9's
-# participants never complete their handshake (tests/integration/CMakeLists.txt).
+# reach the plant. In about 1 secure start in 5 here two of Fast DDS 2.9's participants never
+# complete their authentication; the launcher then starts them again (--startup-retries, whose
+# mechanism test_startup_retry checks deterministically): the test reports how often.
 source "$(dirname "$0")/lib.sh" "$@"
 command -v openssl > /dev/null || fail "needs openssl (deploy/setup.sh installs it)"
 sec="$work/sec"
@@ -20,15 +21,19 @@ run open
 # The secure run, with an intruder beside it: an attitude controller of the same scenario
 # with no identity (plain DDS) on the same domain, which would write actuator commands.
 "$bin/quad_attitude" --scenario "$work/paper2.yaml" --domain "$domain" --name intruder \
-  --expect actuator=1 --match-timeout 8 > "$work/intruder.log" 2>&1 &
+  --expect actuator=1 --match-timeout 280 > "$work/intruder.log" 2>&1 &
 intruder=$!
 run secure --security "$sec"
 grep -q "security: identity and permissions of 'plant'" "$work/secure/logs/plant-0.log" || fail "the plant did not run secure"
 d=$(digest "$work/open")
 [ -n "$d" ] && [ "$(digest "$work/secure")" = "$d" ] || fail "secure digest $(digest "$work/secure") != open $d"
 grep -q "rejected_commands=0" "$work/secure/logs/plant-0.log" || fail "the plant rejected commands: $(grep rejected "$work/secure/logs/plant-0.log")"
+# The intruder, stopped once the secure run is over, never got past its start-up.
+kill -0 $intruder 2>/dev/null || fail "the intruder ended by itself: $(tail -n 2 "$work/intruder.log")"
+kill -TERM $intruder
 set +e; wait $intruder; rc=$?; set -e
-[ $rc != 0 ] || fail "the intruder ran as if it had matched"
-grep -q "actuator 0/1" "$work/intruder.log" || fail "the intruder's actuator writer matched someone: $(tail -n 2 "$work/intruder.log")"
-pass "secure run, digest $d as the open run; the intruder matched nobody (exit $rc)"
-
+[ $rc = 0 ] || fail "the intruder exited with status $rc on SIGTERM"
+grep -q "stopped during start-up; still waiting for matches: actuator 0/1" "$work/intruder.log" ||
+  fail "the intruder's actuator writer matched someone: $(grep -v RTPS_ "$work/intruder.log" | tail -n 2)"
+retries=$(grep -c "starting it again" "$work/secure.log" || true)
+pass "secure run, digest $d as the open run (start-up retries: $retries); the intruder matched nobody"

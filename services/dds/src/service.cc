@@ -72,7 +72,7 @@ void add_service_options(CLI::App& app, ServiceOptions& o) {
   app.add_option("--security", o.security,
                  "DDS Security: the folder deploy/security/make_security.sh made; this process "
                  "authenticates with its role's identity and may use only its role's topics");
-  app.add_option("--match-timeout", o.match_timeout, "seconds to wait for those matches (then fail)")
+  app.add_option("--match-timeout", o.match_timeout, "seconds to wait for those matches, a mission or a first command (then exit 3)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
 }
@@ -227,6 +227,9 @@ int run_process(const char* name, const std::function<int()>& body) {
     spdlog::error("{}", e.what());
   } catch (const DdsError& e) {
     spdlog::error("{}", e.what());
+  } catch (const StartupIncomplete& e) {
+    spdlog::error("{}", e.what());
+    return kExitStartupIncomplete;
   } catch (const std::exception& e) {
     spdlog::error("failed: {}", e.what());
     return 1;

@@ -123,7 +123,7 @@ int main(int argc, char** argv) {
       if (missing.empty()) break;
       if (stop_requested()) return 0;
       if (std::chrono::steady_clock::now() - t_mission > std::chrono::duration<double>(S.match_timeout))
-        throw std::runtime_error("start-up: no valid mission for vehicle(s) " + missing + " after " +
+        throw StartupIncomplete("start-up: no valid mission for vehicle(s) " + missing + " after " +
                                  std::to_string(S.match_timeout) + " s (--match-timeout)");
       node.wakeup().wait_for(std::chrono::milliseconds(5));
     }

@@ -52,7 +52,7 @@ class Startup {
   }
 
   // Waits until every --expect is met; throws std::runtime_error naming what is missing after
-  // the match timeout; returns false when a stop was requested.
+  // the match timeout (StartupIncomplete); returns false when a stop was requested.
   bool wait_matched(const ServiceSetup& S) {
     return wait(S, [&] { return node_.unmatched(S.expect); }, "matches");
   }
@@ -91,19 +91,28 @@ class Startup {
   template <typename F>
   bool wait(const ServiceSetup& S, F&& missing, const char* what) {
     const auto t0 = std::chrono::steady_clock::now();
-    while (!stop_requested()) {
+    double next_note = 5.0;  // [s] since t0: say what is still missing, then every 10 s
+    while (true) {
       const std::string m = missing();
+      if (stop_requested()) {
+        if (!m.empty()) spdlog::info("stopped during start-up; still waiting for {}: {}", what, m);
+        return false;
+      }
+      const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (!m.empty() && waited >= next_note) {
+        spdlog::info("start-up: still waiting for {} after {:.0f} s: {}", what, waited, m);
+        next_note += 10.0;
+      }
       if (m.empty()) {
         spdlog::debug("{} complete after {:.3f} s", what,
                       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
         return true;
       }
       if (std::chrono::steady_clock::now() - t0 > std::chrono::duration<double>(S.match_timeout))
-        throw std::runtime_error("start-up: not all " + std::string(what) + " after " +
+        throw StartupIncomplete("start-up: not all " + std::string(what) + " after " +
                                  std::to_string(S.match_timeout) + " s (--match-timeout): " + m);
       node_.wakeup().wait_for(std::chrono::milliseconds(10));
     }
-    return false;
   }
 
   Node& node_;

@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# Start-up retries (quad_launch --match-timeout, --startup-retries): a process whose start-up
+# does not complete in time exits with status 3, naming what it still lacks; its launcher
+# starts it again while retries are left, and the run then flies as if nothing had happened.
+# Made deterministic with a two-host deployment on this machine whose second host comes up
+# 4 s after the first: the first host's plant, with a 3 s match timeout, gives up at least
+# once. (The same mechanism answers Fast DDS 2.9's authentication that sometimes never
+# completes: test_security_flight.)
+source "$(dirname "$0")/lib.sh" "$@"
+fleet4 1.0 "$work/s.yaml"
+cat > "$work/two.yaml" <<YAML
+scenario: s.yaml
+discovery: multicast
+transport: default
+hosts:
+  - name: a
+    address: 127.0.0.1
+    run: [plant]
+  - name: b
+    address: 127.0.0.1
+    run: [observer, position, attitude, recorder]
+YAML
+launch() {  # launch HOST OUT ARGS...
+  local h=$1 out=$2; shift 2
+  "$bin/quad_launch" --deploy "$work/two.yaml" --host "$h" --domain "$domain" -o "$work/$out" \
+    --no-figures --timeout 90 "$@"
+}
+
+# Without retries: host a alone fails, and its plant says what it waited for.
+set +e
+launch a none --match-timeout 2 --startup-retries 0 > "$work/none.log" 2>&1
+rc=$?
+set -e
+[ $rc != 0 ] || fail "host a without its peers and without retries succeeded"
+grep -q "plant-a exited with status 3" "$work/none.log" ||
+  fail "the plant did not exit with status 3: $(grep -E 'exited|killed' "$work/none.log" | head -n 3)"
+grep -qE "start-up: not all matches after 2\.0+ s \(--match-timeout\): .*actuator 0/1" "$work/none/logs/plant-a.log" ||
+  fail "the plant did not name the missing actuator match: $(grep start-up "$work/none/logs/plant-a.log")"
+assert_none_left
+
+# With retries: host b comes 4 s after host a; a's plant is started again until b is there.
+launch a a --match-timeout 3 --startup-retries 5 > "$work/a.log" 2>&1 &
+a=$!
+sleep 4
+launch b b > "$work/b.log" 2>&1 || fail "host b failed: $(grep -v RTPS_ "$work/b.log" | tail -n 3)"
+wait $a || fail "host a failed: $(grep -v RTPS_ "$work/a.log" | tail -n 3)"
+grep -qE "plant-a: its start-up did not complete in 3 s .*starting it again in 0\.5 s \(1 of 5" "$work/a.log" ||
+  fail "the launcher did not start the plant again: $(grep -iE 'start|exit' "$work/a.log" | head -n 5)"
+starts=$(grep -c 'serving 4 vehicle' "$work/a/logs/plant-a.log")
+[ "$starts" -ge 2 ] || fail "the plant's log shows $starts start(s), not every one (it is appended to)"
+
+# The same flight on one host, undisturbed: the same plant state digest.
+"$bin/quad_launch" -s "$work/s.yaml" --domain "$domain" --no-figures --timeout 60 -o "$work/plain" \
+  > "$work/plain.log" 2>&1 || fail "the undisturbed run failed"
+digest() { grep -o 'state digest [0-9a-f]*' "$1" | awk '{print $3}'; }
+d=$(digest "$work/plain/logs/plant-0.log")
+[ -n "$d" ] && [ "$(digest "$work/a/logs/plant-a.log")" = "$d" ] ||
+  fail "digest after retries $(digest "$work/a/logs/plant-a.log") != undisturbed $d"
+pass "no retries: exit $rc, the plant named 'actuator 0/1'; with retries: $starts plant starts, digest $d as undisturbed"
