@@ -1,16 +1,16 @@
 #!/usr/bin/env bash
 # A secure flight (deploy/security/make_security.sh, --security): a secure lock-step run of 4
-# vehicles flies with the same plant state digest as an open one; a participant without an
-# identity of the run's CA, beside it, never sees a sample and its actuator commands never
-# reach the plant. In about 1 secure start in 5 here two of Fast DDS 2.9's participants never
+# vehicles flies 10 s with the plant state digest of an open one and converges; a participant
+# without an identity of the run's CA, beside it, never sees a sample and its actuator
+# commands never reach the plant. In about 1 secure start in 5 here two of Fast DDS 2.9's participants never
 # complete their authentication; the launcher then starts them again (--startup-retries, whose
 # mechanism test_startup_retry checks deterministically): the test reports how often.
 source "$(dirname "$0")/lib.sh" "$@"
 command -v openssl > /dev/null || fail "needs openssl (deploy/setup.sh installs it)"
 sec="$work/sec"
 "$src/deploy/security/make_security.sh" "$sec" > /dev/null || fail "make_security.sh failed"
-# The fleet's first 4 vehicles, 2 s in lock-step.
-fleet4 2.0 "$work/paper2.yaml"
+# The fleet's first 4 vehicles, 10 s in lock-step.
+fleet4 10.0 "$work/paper2.yaml"
 digest() { grep -o 'state digest [0-9a-f]*' "$1/logs/plant-0.log" | awk '{print $3}'; }
 run() {  # run NAME ARGS...
   local name=$1; shift
@@ -27,6 +27,14 @@ run secure --security "$sec"
 grep -q "security: identity and permissions of 'plant'" "$work/secure/logs/plant-0.log" || fail "the plant did not run secure"
 d=$(digest "$work/open")
 [ -n "$d" ] && [ "$(digest "$work/secure")" = "$d" ] || fail "secure digest $(digest "$work/secure") != open $d"
+python3 - "$work/secure/summary.json" <<'PY' || fail "a vehicle of the secure run did not converge"
+import json, sys
+s = json.load(open(sys.argv[1]))
+assert len(s["vehicles"]) == 4
+for v in s["vehicles"]:
+    # By 10 s every vehicle is within 1 cm of its reference, its observer within 1 mm.
+    assert v["err_p"]["final"] < 0.01 and v["err_p_obs"]["final"] < 1e-3, v
+PY
 grep -q "rejected_commands=0" "$work/secure/logs/plant-0.log" || fail "the plant rejected commands: $(grep rejected "$work/secure/logs/plant-0.log")"
 # The intruder, stopped once the secure run is over, never got past its start-up.
 kill -0 $intruder 2>/dev/null || fail "the intruder ended by itself: $(tail -n 2 "$work/intruder.log")"
