@@ -44,5 +44,7 @@ quad_integration_test(test_bad_samples 45 300 RUN_SERIAL TRUE)
 # two participants sometimes never completes (about 1 secure start in 5 on 2 cores); the
 # launcher starts such a process again (--startup-retries), which the test reports.
 quad_integration_test(test_security_flight 44 300)
+# What a secure run leaves readable on the wire (a capture on lo; root).
+quad_integration_test(test_security_wire 47 300)
 # Start-up retries made deterministic (a late attitude controller, a short match timeout).
 quad_integration_test(test_startup_retry 46 200)

@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# What DDS Security leaves readable on the wire (governance: discovery, liveliness and topic
+# data encrypted, and the RTPS messages protected whole). The same 4-vehicle lock-step flight,
+# open and then secure, over UDP on this machine, with every RTPS datagram to the run's domain
+# captured on the loopback interface (tests/tools/rtps_sniff.py; root, as CI runs the suite):
+# - open: the topic and type names are readable, and no message is protected;
+# - secure: no topic or type name anywhere, every message but the participant announcements
+#   and the authentication handshake (clear by design) protected, and at least 90 % of them
+#   whole (SRTPS_PREFIX first; the rest is the key exchange, secured submessage by submessage).
+source "$(dirname "$0")/lib.sh" "$@"
+[ "$(id -u)" = 0 ] || fail "needs root to capture the loopback interface (run the suite as root, as CI does)"
+sec="$work/sec"
+"$src/deploy/security/make_security.sh" "$sec" > /dev/null || fail "make_security.sh failed"
+fleet4 1.0 "$work/s.yaml"
+cat > "$work/udp.yaml" <<YAML
+scenario: s.yaml
+discovery: multicast
+transport: udp
+hosts:
+  - name: a
+    address: 127.0.0.1
+    run: [plant, observer, position, attitude, recorder]
+YAML
+strings=actuator,measurement,estimate,attitude_setpoint,quad_msgs,Actuator,Measurement
+capture() {  # capture NAME LAUNCH-ARGS...: runs the flight under the sniffer, leaves NAME.json
+  local name=$1; shift
+  python3 "$src/tests/tools/rtps_sniff.py" --out "$work/$name.json" --domain "$domain" \
+    --strings "$strings" --ready "$work/$name.ready" --seconds 200 2> "$work/$name.sniff.log" &
+  local sniffer=$!
+  for _ in $(seq 100); do [ -f "$work/$name.ready" ] && break; kill -0 $sniffer 2>/dev/null || break; sleep 0.1; done
+  [ -f "$work/$name.ready" ] || fail "the sniffer did not start: $(cat "$work/$name.sniff.log")"
+  "$bin/quad_launch" --deploy "$work/udp.yaml" --host a --domain "$domain" -o "$work/$name" \
+    --no-figures --timeout 120 "$@" > "$work/$name.log" 2>&1 ||
+    fail "the $name flight failed: $(grep -v RTPS_ "$work/$name.log" | tail -n 3)"
+  kill -TERM $sniffer
+  wait $sniffer || fail "the sniffer failed: $(cat "$work/$name.sniff.log")"
+}
+capture open
+capture secure --security "$sec"
+python3 - "$work/open.json" "$work/secure.json" <<'PY' || fail "the wire check failed"
+import json, sys
+o, s = (json.load(open(f)) for f in sys.argv[1:3])
+print("open:", o)
+print("secure:", s)
+assert o["messages"] > 1000, "too few messages captured in the open run"
+assert {"actuator", "quad_msgs"} <= set(o["strings_found"]), "the open run's names were not seen: the capture is blind"
+assert o["whole"] == 0 and o["submessage"] == 0, "an open run with protected messages"
+assert s["messages"] > 1000, "too few messages captured in the secure run"
+assert s["strings_found"] == [], "readable in the secure run: %s" % s["strings_found"]
+assert s["clear"] == 0, "messages in clear in the secure run: %s" % s["clear_kinds"]
+others = s["messages"] - s["discovery"]
+assert s["whole"] >= 0.9 * others, "only %d of %d messages protected whole" % (s["whole"], others)
+print("ok: secure: %d of %d messages protected whole, %d by submessage, %d announcements" %
+      (s["whole"], others, s["submessage"], s["discovery"]))
+PY
+pass "open: names readable; secure: nothing readable, every message protected"
