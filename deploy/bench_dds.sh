@@ -29,8 +29,8 @@ for exe in dds_pingpong quad_launch; do
   [ -x "$bin/$exe" ] || { echo "bench_dds.sh: $bin/$exe missing: build first (deploy/setup.sh)" >&2; exit 2; }
 done
 mkdir -p "$out"
-work=$(mktemp -d); trap 'pkill -f -- "--domain 41( |$)" 2>/dev/null || true; rm -rf "$work"' EXIT
-domain=41
+work=$(mktemp -d); trap 'pkill -f -- "--domain 101( |$)" 2>/dev/null || true; rm -rf "$work"' EXIT
+domain=101
 
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(free -g | awk '/Mem:/{print $2}') GiB, $(uname -r)"
 pingpong() {  # prints the mean round trip [us] of N round trips

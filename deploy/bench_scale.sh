@@ -31,7 +31,7 @@ bin=${BUILD_DIR:-$here/build}/bin
 for exe in dds_pingpong quad_launch quad_reference; do
   [ -x "$bin/$exe" ] || { echo "bench_scale.sh: $bin/$exe missing: build first (deploy/setup.sh)" >&2; exit 2; }
 done
-domain=44
+domain=102
 source "$here/deploy/shm_cleanup.sh"
 mkdir -p "$out"
 work=$(mktemp -d); touch "$work/.started"

@@ -20,7 +20,7 @@ duration=12
 delays="0 0.005 0.01 0.02 0.05 0.1"
 losses="0.1 0.3 0.5"
 links="measurement:observer estimate:position attitude_setpoint:attitude actuator:plant"
-domain=42
+domain=103
 plot_only=0
 while [ $# -gt 0 ]; do
   case "$1" in

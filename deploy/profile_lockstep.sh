@@ -13,7 +13,7 @@ bin=${BUILD_DIR:-$here/build}/bin
 work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
 python3 "$here/deploy/fleet_scenario.py" "$n" --duration 2 -o "$work/f.yaml"
 perf record -q -F 499 -o "$work/perf.data" -- "$bin/quad_launch" -s "$work/f.yaml" -o "$work/run" \
-  -D 46 --no-figures --no-recorder > "$work/launch.log" 2>&1 || { tail "$work/launch.log" >&2; exit 1; }
+  -D 104 --no-figures --no-recorder > "$work/launch.log" 2>&1 || { tail "$work/launch.log" >&2; exit 1; }
 grep -o 'finished [0-9]* steps in [0-9.]* s ([0-9]* steps/s)' "$work/run/logs/plant-0.log"
 grep -o '[a-z]*-0 finished (cpu [0-9.]* s, peak memory [0-9.]* MiB)' "$work/launch.log"
 echo "--- CPU samples per library"
