@@ -251,14 +251,16 @@
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_writer>
+    <!-- depth 4: an instance is a writer's sample set (sample_set.h); a set that came in a step's
+         second part must not replace its first before the service takes them -->
     <data_reader profile_name="realtime_loop_reader">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>4</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>512</max_samples>
+          <max_samples>2048</max_samples>
           <max_instances>512</max_instances>
-          <max_samples_per_instance>1</max_samples_per_instance>
-          <allocated_samples>1</allocated_samples>
+          <max_samples_per_instance>4</max_samples_per_instance>
+          <allocated_samples>4</allocated_samples>
         </resourceLimitsQos>
       </topic>
       <qos>

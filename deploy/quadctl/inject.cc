@@ -3,6 +3,7 @@
 #include <chrono>
 #include <iostream>
 #include <limits>
+#include <set>
 #include <thread>
 
 #include "QuadPubSubTypes.h"
@@ -81,9 +82,12 @@ int inject(dds::Node& node, const Options& o, const std::string& topic_class) {
   Msg latest;
   bool have = false;
   int written = 0;
+  // This process's reader hears its own writer too: its own bad samples (known by their send
+  // stamps) are no template.
+  std::set<long long> own_stamps;
   while (written < o.count) {
     reader.take_each([&](const Msg& m) {
-      if (m.vehicle_id() == o.vehicle) {
+      if (m.vehicle_id() == o.vehicle && own_stamps.count(m.header().send_time_ns()) == 0) {
         latest = m;
         have = true;
       }
@@ -100,16 +104,15 @@ int inject(dds::Node& node, const Options& o, const std::string& topic_class) {
     }
     Msg bad = latest;
     spoil(bad, o);
+    own_stamps.insert(bad.header().send_time_ns());
     writer.write(bad);
+    writer.flush();  // one sample set (sample_set.h) per bad sample
     ++written;
     std::this_thread::sleep_for(std::chrono::duration<double>(o.period_s));
   }
-  // Leave as a well-behaved writer does: an instance of its own (an unknown vehicle's) is
-  // disposed, so that readers stop expecting it by its deadline.
-  Msg last = latest;
-  spoil(last, o);
-  if (o.kind == Kind::UnknownVehicle) writer.raw()->dispose(&last, fdds::HANDLE_NIL);
-  writer.raw()->unregister_instance(&last, fdds::HANDLE_NIL);
+  // Leave as a well-behaved writer does: its instance (its own sample set's) disposed, so
+  // that readers stop expecting it by its deadline.
+  writer.retire();
   std::cout << "quadctl inject: wrote " << written << " '" << o.topic << "' sample(s) of vehicle "
             << o.vehicle << " to " << writer.status().matched << " reader(s)"
             << " with "

@@ -209,6 +209,7 @@ int main(int argc, char** argv) {
     if (lockstep) {
       node.set_running(true);
       for (auto& [id, v] : vehicles) publish(id, v);
+      node.flush_sets();  // step 0 of every vehicle, in one sample per topic (sample_set.h)
       finished = run_until_done(node, [&] {
         measurement.resend_to_new_readers();  // a reader that matched late gets the latest
         truth.resend_to_new_readers();  // a reader that matched late gets the latest
@@ -260,6 +261,7 @@ int main(int argc, char** argv) {
           throw StartupIncomplete("start-up: no actuator command for step 0 after " +
                                    std::to_string(S.match_timeout) + " s");
         for (auto& [id, v] : vehicles) publish(id, v);
+        node.flush_sets();
         node.wakeup().wait_for(control_period);
       }
       spdlog::info("loop closed after {:.3f} s; clock started",
@@ -314,6 +316,7 @@ int main(int argc, char** argv) {
           v.k = k;
           publish(id, v);
         }
+        node.flush_sets();
         node.report_links();
       }
       finished = !stop_requested();

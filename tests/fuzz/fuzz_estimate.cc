@@ -7,14 +7,14 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace quad;
-  quad_msgs::Estimate m;
-  if (!fuzz::decode<quad_msgs::EstimatePubSubType>(data, size, m) || !fuzz::admitted(m)) return 0;
-  PositionController pos{PositionParams{}};
-  const PositionOutput o =
-      pos.update(PositionInput{dds::from_estimate(m), evaluate(paper_trajectory(), 2.0)}, 0.002);
-  fuzz::require_finite(o.thrust, "the thrust");
-  fuzz::require_finite(o.Q_d.eps, "the desired attitude");
-  fuzz::require_finite(o.w_d_B, "the desired rate");
-  fuzz::require_finite(o.w_d_dot_B, "the desired rate's derivative");
+  fuzz::each_admitted<quad_msgs::Estimate>(data, size, [](const quad_msgs::Estimate& m) {
+    PositionController pos{PositionParams{}};
+    const PositionOutput o =
+        pos.update(PositionInput{dds::from_estimate(m), evaluate(paper_trajectory(), 2.0)}, 0.002);
+    fuzz::require_finite(o.thrust, "the thrust");
+    fuzz::require_finite(o.Q_d.eps, "the desired attitude");
+    fuzz::require_finite(o.w_d_B, "the desired rate");
+    fuzz::require_finite(o.w_d_dot_B, "the desired rate's derivative");
+  });
   return 0;
 }

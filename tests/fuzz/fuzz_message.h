@@ -1,7 +1,8 @@
-// Shared by the message fuzz targets: the bytes are a sample's CDR payload as it would come
-// off the wire; each target runs what the receiving process does with it (decode, the input
-// guard of quad/input_guard.h, the conversion, the pure code that consumes it) and aborts
-// when an admitted sample makes that code's output or state non-finite.
+// Shared by the message fuzz targets: the bytes are a sample set's CDR payload as it would
+// come off the wire (quad/dds/sample_set.h); each target runs what the receiving process does
+// with each of its samples (decode, the input guard of quad/input_guard.h, the conversion, the
+// pure code that consumes it) and aborts when an admitted sample makes that code's output or
+// state non-finite.
 #pragma once
 
 #include <fastdds/rtps/common/SerializedPayload.h>
@@ -13,6 +14,7 @@
 
 #include "quad/dds/safe_type.h"
 #include "quad/dds/sample_content.h"
+#include "quad/dds/sample_set.h"
 #include "quad/input_guard.h"
 #include "quad/vehicle_loop.h"
 
@@ -43,6 +45,15 @@ template <typename Msg>
 bool admitted(const Msg& m) {
   InputGuard g = realtime_guard();
   return g.accept(m.vehicle_id(), m.header().step(), dds::content_of(m));
+}
+
+// Decodes a sample set of Msg and calls f on each of its samples the guard admits.
+template <typename Msg, typename F>
+void each_admitted(const std::uint8_t* data, std::size_t size, F&& f) {
+  typename dds::set_of<Msg>::type set;
+  if (!decode<typename dds::set_of<Msg>::pubsub>(data, size, set)) return;
+  for (const Msg& m : set.items())
+    if (admitted(m)) f(m);
 }
 
 template <typename Derived>

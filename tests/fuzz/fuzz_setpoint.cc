@@ -7,11 +7,11 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace quad;
-  quad_msgs::AttitudeSetpoint m;
-  if (!fuzz::decode<quad_msgs::AttitudeSetpointPubSubType>(data, size, m) || !fuzz::admitted(m))
-    return 0;
-  const PositionOutput sp = dds::from_setpoint(m);
-  fuzz::run_attitude_controller(
-      AttitudeInput{Quat{}, Vec3::Zero(), sp.Q_d, sp.w_d_B, sp.w_d_dot_B});
+  fuzz::each_admitted<quad_msgs::AttitudeSetpoint>(
+      data, size, [](const quad_msgs::AttitudeSetpoint& m) {
+        const PositionOutput sp = dds::from_setpoint(m);
+        fuzz::run_attitude_controller(
+            AttitudeInput{Quat{}, Vec3::Zero(), sp.Q_d, sp.w_d_B, sp.w_d_dot_B});
+      });
   return 0;
 }

@@ -1,6 +1,6 @@
-// Writes the seed corpora of the message fuzz targets: typical samples of each loop type,
-// serialised as Fast DDS sends them. Usage: fuzz_make_seeds CORPUS_DIR (its subfolders
-// measurement/, estimate/, setpoint/, actuator/, mission/ are written).
+// Writes the seed corpora of the message fuzz targets: typical samples of each loop type, in
+// sample sets of one and two, serialised as Fast DDS sends them. Usage: fuzz_make_seeds CORPUS_DIR
+// (its subfolders measurement/, estimate/, setpoint/, actuator/, mission/ are written).
 #include <fastdds/rtps/common/SerializedPayload.h>
 
 #include <filesystem>
@@ -9,6 +9,7 @@
 
 #include "QuadPubSubTypes.h"
 #include "quad/dds/codec.h"
+#include "quad/dds/sample_set.h"
 #include "quad/vehicle_loop.h"
 
 namespace {
@@ -21,6 +22,19 @@ void write(const std::filesystem::path& dir, const std::string& name, Msg m) {
   std::filesystem::create_directories(dir);
   std::ofstream(dir / name, std::ios::binary)
       .write(reinterpret_cast<const char*>(payload.data), payload.length);
+}
+
+// A set of one sample and one of two (vehicles 2 and 3), as the loop topics carry them.
+template <typename Msg>
+void write_sets(const std::filesystem::path& dir, const std::string& name, const Msg& m) {
+  typename quad::dds::set_of<Msg>::type set;
+  set.writer_id(0x5eed);
+  set.items().push_back(m);
+  write<typename quad::dds::set_of<Msg>::pubsub>(dir, name + ".bin", set);
+  Msg other = m;
+  other.vehicle_id(m.vehicle_id() + 1);
+  set.items().push_back(other);
+  write<typename quad::dds::set_of<Msg>::pubsub>(dir, name + "_two.bin", set);
 }
 
 }  // namespace
@@ -37,21 +51,18 @@ int main(int argc, char** argv) {
   x.p_W = Vec3(1.0, -0.5, 2.0);
   x.v_W = Vec3(0.1, 0.2, 0.0);
   x.w_B = Vec3(0.01, -0.02, 0.0);
-  write<quad_msgs::MeasurementPubSubType>(out / "measurement", "hover.bin",
-                                          dds::to_measurement(stamp, x));
+  write_sets(out / "measurement", "hover", dds::to_measurement(stamp, x));
   Observer obs(ObserverParams{}, ObserverState{x.p_W, Vec3::Zero()});
   const ObserverOutput e = obs.output(x.p_W, rotation(x.Q_WB));
-  write<quad_msgs::EstimatePubSubType>(out / "estimate", "hover.bin", dds::to_estimate(stamp, e));
+  write_sets(out / "estimate", "hover", dds::to_estimate(stamp, e));
   PositionController pos{PositionParams{}};
   const TrajectorySample ref = evaluate(paper_trajectory(), 2.0);
   const PositionOutput sp = pos.update(PositionInput{e, ref}, 0.002);
-  write<quad_msgs::AttitudeSetpointPubSubType>(out / "setpoint", "paper.bin",
-                                               dds::to_setpoint(stamp, sp, ref));
+  write_sets(out / "setpoint", "paper", dds::to_setpoint(stamp, sp, ref));
   AttitudeController att{AttitudeParams{}};
   const AttitudeOutput a =
       att.update(AttitudeInput{x.Q_WB, x.w_B, sp.Q_d, sp.w_d_B, sp.w_d_dot_B}, 0.002);
-  write<quad_msgs::ActuatorPubSubType>(out / "actuator", "paper.bin",
-                                       dds::to_actuator(stamp, sp.thrust, a));
+  write_sets(out / "actuator", "paper", dds::to_actuator(stamp, sp.thrust, a));
   write<quad_msgs::MissionPubSubType>(out / "mission", "paper.bin",
                                       dds::to_mission(2, paper_trajectory(), 0.002, 20000));
   TrajectorySpec eight;

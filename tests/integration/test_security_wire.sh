@@ -5,8 +5,9 @@
 # captured on the loopback interface (tests/tools/rtps_sniff.py; root, as CI runs the suite):
 # - open: the topic and type names are readable, and no message is protected;
 # - secure: no topic or type name anywhere, every message but the participant announcements
-#   and the authentication handshake (clear by design) protected, and at least 90 % of them
-#   whole (SRTPS_PREFIX first; the rest is the key exchange, secured submessage by submessage).
+#   and the authentication handshake (clear by design) protected, and most of them whole
+#   (SRTPS_PREFIX first; the rest is the key exchange, secured submessage by submessage, about
+#   1 150 messages whatever the flight; with rtps_protection_kind NONE none is whole).
 source "$(dirname "$0")/lib.sh" "$@"
 [ "$(id -u)" = 0 ] || fail "needs root to capture the loopback interface (run the suite as root, as CI does)"
 sec="$work/sec"
@@ -49,7 +50,7 @@ assert s["messages"] > 1000, "too few messages captured in the secure run"
 assert s["strings_found"] == [], "readable in the secure run: %s" % s["strings_found"]
 assert s["clear"] == 0, "messages in clear in the secure run: %s" % s["clear_kinds"]
 others = s["messages"] - s["discovery"]
-assert s["whole"] >= 0.9 * others, "only %d of %d messages protected whole" % (s["whole"], others)
+assert s["whole"] >= 0.5 * others, "only %d of %d messages protected whole" % (s["whole"], others)
 print("ok: secure: %d of %d messages protected whole, %d by submessage, %d announcements" %
       (s["whole"], others, s["submessage"], s["discovery"]))
 PY

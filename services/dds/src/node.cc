@@ -242,6 +242,10 @@ Node::Node(const NodeOptions& options)
                    (options.security_dir.empty() ? std::string()
                                                  : " (security: identity, permissions or governance refused; "
                                                    "see the Fast DDS SECURITY errors above)"));
+  // The writer_id of this process's sample sets: FNV-1a of the participant's GUID prefix.
+  std::uint32_t h = 2166136261u;
+  for (const auto b : participant_->guid().guidPrefix.value) h = (h ^ b) * 16777619u;
+  writer_id_ = h;
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (!publisher_ || !subscriber_) throw DdsError("cannot create a publisher or subscriber");

@@ -1,6 +1,7 @@
 // What a reader sees of its input link, per vehicle (quad/link_health.h): every sample it takes
 // (step gaps, send-to-take latency, rate, age) and its DDS status events, which name an
-// instance or a writer and are mapped to vehicles here (a deadline miss names the instance;
+// instance or a writer and are mapped to vehicles here (a deadline miss names the instance,
+// a sample set (sample_set.h), and counts on every vehicle seen in it;
 // a liveliness loss names the writer, and counts on every vehicle that writer served last).
 // Fed by Reader::take_each and by the reader's listener, on DDS threads; read by the
 // process's link reports (Node::report_links). With a guard (quad/input_guard.h), samples
@@ -45,7 +46,7 @@ class LinkMeter {
     std::lock_guard<std::mutex> lock(mutex_);
     LinkHealth& l = links_[vehicle];
     l.on_sample(step, send_ns, recv_ns);
-    if (vehicle_of_.find(instance) == vehicle_of_.end()) vehicle_of_.emplace(instance, vehicle);
+    vehicles_of_[instance].insert(vehicle);
     auto w = writer_of_.find(vehicle);
     if (w == writer_of_.end()) {
       writer_of_.emplace(vehicle, writer);
@@ -56,8 +57,9 @@ class LinkMeter {
   }
   void on_deadline_missed(const Handle& instance, long count) {
     std::lock_guard<std::mutex> lock(mutex_);
-    auto it = vehicle_of_.find(instance);
-    if (it != vehicle_of_.end()) links_[it->second].on_deadline_missed(count);
+    auto it = vehicles_of_.find(instance);
+    if (it != vehicles_of_.end())
+      for (const unsigned v : it->second) links_[v].on_deadline_missed(count);
   }
   void on_liveliness_lost(const Handle& writer, long count) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -87,7 +89,7 @@ class LinkMeter {
  private:
   mutable std::mutex mutex_;
   std::map<unsigned, LinkHealth> links_;
-  std::map<Handle, unsigned> vehicle_of_;  // instance -> vehicle
+  std::map<Handle, std::set<unsigned>> vehicles_of_;  // instance -> its vehicles (a sample set's)
   std::map<unsigned, Handle> writer_of_;   // vehicle -> the writer of its latest sample
   std::unique_ptr<InputGuard> guard_;
 };

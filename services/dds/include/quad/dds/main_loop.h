@@ -1,5 +1,6 @@
 // The main loop of a service: the service's step (drain the readers, act) runs as the node's
-// handler, on the DDS thread that delivers data, and every 50 ms from here; the loop ends when
+// handler, on the DDS thread that delivers data, and every 50 ms from here (what it wrote
+// goes out when it returns: sample sets); the loop ends when
 // the step says the process is done, or on SIGINT/SIGTERM. It also sends the process's link
 // reports (Node::report_links).
 #pragma once
@@ -16,7 +17,12 @@ namespace quad::dds {
 // returns true when done, false when stopped.
 inline bool run_until_done(Node& node, const std::function<bool()>& step,
                            std::chrono::microseconds tick = std::chrono::milliseconds(50)) {
-  node.dispatcher().set(step);
+  // What the step wrote goes out as sample sets once it is over (sample_set.h).
+  node.dispatcher().set([&node, &step] {
+    const bool done = step();
+    node.flush_sets();
+    return done;
+  });
   bool done = false;
   while (!stop_requested()) {
     node.faults().clear_due();  // the readers note again what they hold (fault_gate.h)

@@ -5,6 +5,7 @@
 // costs one wake-up), and once from the main loop; readers also wake the main loop.
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -38,6 +39,7 @@
 #include "quad/dds/owner_arbiter.h"
 #include "quad/dds/safe_type.h"
 #include "quad/dds/sample_content.h"
+#include "quad/dds/sample_set.h"
 #include "quad/input_guard.h"
 
 namespace quad::dds {
@@ -208,14 +210,35 @@ struct is_stamped<Msg, std::void_t<decltype(std::declval<const Msg&>().vehicle_i
                                    decltype(std::declval<const Msg&>().header().send_time_ns())>>
     : std::true_type {};
 
+// What a topic of Msg carries on the wire: Msg, or its sample set (sample_set.h).
+template <typename Msg, typename = void>
+struct wire_type {
+  using type = Msg;
+};
+template <typename Msg>
+struct wire_type<Msg, std::enable_if_t<has_set<Msg>::value>> {
+  using type = typename set_of<Msg>::type;
+};
+
 // A writer that remembers its latest sample per vehicle, so that it can send it again to a
 // reader that matches late (in lock-step the loop waits for that reader; receivers drop a
-// sample of a step they already have).
+// sample of a step they already have). On a topic of sample sets (sample_set.h) it gathers
+// the samples written until flush() (Node::flush_sets) and sends them as sets; a second
+// sample of a vehicle already gathered sends the gathered ones first (a set holds one sample
+// per vehicle, in the order written).
 template <typename Msg>
 class Writer {
  public:
+  // Sends gathered samples as sets: (first, count) of one set's items.
+  using SetSender = std::function<bool(const Msg* items, std::size_t n, unsigned part)>;
   Writer() = default;
-  Writer(fdds::DataWriter* w, std::shared_ptr<EndpointListener> l) : w_(w), l_(std::move(l)) {}
+  // `retire_sets`: disposes and unregisters every set instance written (retire()).
+  Writer(fdds::DataWriter* w, std::shared_ptr<EndpointListener> l, SetSender send_set = nullptr,
+         std::function<void()> retire_sets = nullptr)
+      : w_(w), l_(std::move(l)), gather_(std::make_shared<Gather>()) {
+    gather_->send = std::move(send_set);
+    gather_->retire = std::move(retire_sets);
+  }
   // Throws DdsError when the sample cannot be written (e.g. a reliable reader stopped
   // acknowledging for longer than the profile's max_blocking_time): never a silent loss.
   void write(const Msg& m) {
@@ -224,28 +247,76 @@ class Writer {
       if (latest_.empty()) matched_seen_ = l_->status.matched;
       latest_[m.vehicle_id()] = m;
     }
-    if (!w_->write(const_cast<Msg*>(&m)))
-      throw DdsError("cannot write on '" + w_->get_topic()->get_name() +
-                     "' (a reliable reader stopped acknowledging?)");
+    if constexpr (has_set<Msg>::value) {
+      auto& p = gather_->pending;
+      for (const Msg& q : p)
+        if (q.vehicle_id() == m.vehicle_id()) {
+          flush();
+          break;
+        }
+      p.push_back(m);
+      return;
+    }
+    if (!w_->write(const_cast<Msg*>(&m))) fail();
+  }
+  // Sends what was gathered (sample sets; nothing otherwise).
+  void flush() {
+    if constexpr (has_set<Msg>::value) {
+      auto& p = gather_->pending;
+      for (std::size_t first = 0, part = 0; first < p.size(); first += kSampleSetMax, ++part)
+        if (!gather_->send(p.data() + first, std::min(kSampleSetMax, p.size() - first),
+                           static_cast<unsigned>(part)))
+          fail();
+      p.clear();
+    }
+  }
+  // Leaves as a well-behaved writer does: what was gathered goes out, then every instance
+  // this writer wrote is disposed and unregistered (its readers stop expecting it by their
+  // deadline). For sample sets only (a per-vehicle instance may be another writer's too).
+  void retire() {
+    if constexpr (has_set<Msg>::value) {
+      flush();
+      gather_->retire();
+    }
   }
   // Sends every vehicle's latest sample again if readers matched since the last call.
   void resend_to_new_readers() {
     const int matched = l_->status.matched;
-    if (matched > matched_seen_ && !latest_.empty())
-      for (const auto& kv : latest_) w_->write(const_cast<Msg*>(&kv.second));
+    if (matched > matched_seen_ && !latest_.empty()) {
+      if constexpr (has_set<Msg>::value) {
+        flush();
+        for (const auto& kv : latest_) gather_->pending.push_back(kv.second);
+        flush();
+      } else {
+        for (const auto& kv : latest_) w_->write(const_cast<Msg*>(&kv.second));
+      }
+    }
     matched_seen_ = matched;
   }
   const EndpointStatus& status() const { return l_->status; }
   // Waits until every matched reliable reader acknowledged what was written.
   bool wait_for_acks(std::chrono::milliseconds timeout) {
+    flush();
     return w_->wait_for_acknowledgments(
                eprosima::fastrtps::Duration_t(static_cast<double>(timeout.count()) * 1e-3)) == 0;
   }
   fdds::DataWriter* raw() const { return w_; }
+  // What flush() needs, shared by the copies of this writer and Node::flush_sets.
+  struct Gather {
+    std::vector<Msg> pending;
+    SetSender send;
+    std::function<void()> retire;
+  };
+  std::shared_ptr<Gather> gather() const { return gather_; }
 
  private:
+  [[noreturn]] void fail() const {
+    throw DdsError("cannot write on '" + w_->get_topic()->get_name() +
+                   "' (a reliable reader stopped acknowledging?)");
+  }
   fdds::DataWriter* w_ = nullptr;
   std::shared_ptr<EndpointListener> l_;
+  std::shared_ptr<Gather> gather_;
   std::map<unsigned, Msg> latest_;
   int matched_seen_ = 0;
 };
@@ -267,26 +338,17 @@ class Reader {
   template <typename F>
   std::size_t take_each(F&& f) {
     std::size_t n = 0;
-    fdds::LoanableSequence<Msg> data;
+    using Wire = typename wire_type<Msg>::type;  // Msg, or its sample set
+    fdds::LoanableSequence<Wire> data;
     fdds::SampleInfoSeq infos;
     while (r_->take(data, infos) == 0) {
       for (fdds::LoanableCollection::size_type i = 0; i < infos.length(); ++i) {
         if (!infos[i].valid_data) continue;
-        const Msg& m = static_cast<const Msg&>(data[i]);
-        if constexpr (is_stamped<Msg>::value) {
-          if (faults_ && faults_->active()) {
-            const FaultDecision d = faults_->decide(l_->topic(), static_cast<int>(m.vehicle_id()));
-            if (d.drop) continue;
-            if (d.delay_s > 0.0) {
-              held_->emplace(FaultGate::steady_ns() + static_cast<long long>(d.delay_s * 1e9),
-                             HeldSample{m, infos[i].instance_handle, infos[i].publication_handle});
-              continue;
-            }
-          }
-          if (deliver(m, infos[i].instance_handle, infos[i].publication_handle, f)) ++n;
+        const Wire& w = static_cast<const Wire&>(data[i]);
+        if constexpr (has_set<Msg>::value) {
+          for (const Msg& m : w.items()) n += handle(m, infos[i], f);
         } else {
-          f(m);
-          ++n;
+          n += handle(w, infos[i], f);
         }
       }
       r_->return_loan(data, infos);
@@ -313,6 +375,25 @@ class Reader {
     LinkMeter::Handle instance, writer;
   };
   using Held = std::multimap<long long, HeldSample>;  // release time (steady ns) -> sample
+  // One sample as it came (alone, or out of a set): 1 if the service got it.
+  template <typename F>
+  std::size_t handle(const Msg& m, const fdds::SampleInfo& info, F& f) {
+    if constexpr (is_stamped<Msg>::value) {
+      if (faults_ && faults_->active()) {
+        const FaultDecision d = faults_->decide(l_->topic(), static_cast<int>(m.vehicle_id()));
+        if (d.drop) return 0;
+        if (d.delay_s > 0.0) {
+          held_->emplace(FaultGate::steady_ns() + static_cast<long long>(d.delay_s * 1e9),
+                         HeldSample{m, info.instance_handle, info.publication_handle});
+          return 0;
+        }
+      }
+      return deliver(m, info.instance_handle, info.publication_handle, f) ? 1 : 0;
+    } else {
+      f(m);
+      return 1;
+    }
+  }
   template <typename F>
   bool deliver(const Msg& m, const LinkMeter::Handle& instance, const LinkMeter::Handle& writer,
                F& f) {
@@ -379,8 +460,40 @@ class Node {
                      double deadline_s = 0.0) {
     auto l = std::make_shared<EndpointListener>(topic, &wakeup_, &dispatcher_, &running_, &events_);
     listeners_.push_back(l);
-    fdds::DataWriter* w = make_writer(topic_for<PubSubType>(topic), profile, l.get(), deadline_s);
-    return Writer<Msg>(w, l);
+    if constexpr (has_set<Msg>::value) {
+      using Set = typename set_of<Msg>::type;
+      fdds::DataWriter* w =
+          make_writer(topic_for<typename set_of<Msg>::pubsub>(topic), profile, l.get(), deadline_s);
+      auto set = std::make_shared<Set>();
+      set->writer_id(writer_id_);
+      auto parts = std::make_shared<unsigned>(0);  // parts written so far
+      Writer<Msg> out(
+          w, l,
+          [w, set, parts](const Msg* items, std::size_t n, unsigned part) {
+            set->part(part);
+            set->items().assign(items, items + n);
+            *parts = std::max(*parts, part + 1);
+            return static_cast<bool>(w->write(set.get()));
+          },
+          [w, id = writer_id_, parts] {
+            Set key;
+            key.writer_id(id);
+            for (unsigned p = 0; p < *parts; ++p) {
+              key.part(p);
+              w->dispose(&key, fdds::HANDLE_NIL);
+              w->unregister_instance(&key, fdds::HANDLE_NIL);
+            }
+          });
+      flushers_.push_back([out]() mutable { out.flush(); });
+      return out;
+    } else {
+      fdds::DataWriter* w = make_writer(topic_for<PubSubType>(topic), profile, l.get(), deadline_s);
+      return Writer<Msg>(w, l);
+    }
+  }
+  // Sends what every writer of sample sets gathered (after each run of the handler: main_loop.h).
+  void flush_sets() {
+    for (auto& f : flushers_) f();
   }
 
   template <typename Msg, typename PubSubType>
@@ -391,7 +504,12 @@ class Node {
     l->metered = is_stamped<Msg>::value;
     if (is_stamped<Msg>::value && options_.input_guard)
       l->meter.guard(*options_.input_guard, options_.known_vehicles);
-    fdds::DataReader* r = make_reader(topic_for<PubSubType>(topic), profile, l.get(), deadline_s);
+    fdds::Topic* t;
+    if constexpr (has_set<Msg>::value)
+      t = topic_for<typename set_of<Msg>::pubsub>(topic);
+    else
+      t = topic_for<PubSubType>(topic);
+    fdds::DataReader* r = make_reader(t, profile, l.get(), deadline_s);
     if constexpr (has_strength<Msg>::value)
       l->owners = std::make_shared<OwnerArbiter<LinkMeter::Handle>>(lease_ns(r));
     if constexpr (is_stamped<Msg>::value) {
@@ -426,6 +544,8 @@ class Node {
   std::shared_ptr<fdds::DataReaderListener> faults_listener_;
   fdds::DataReader* faults_reader_ = nullptr;
   std::vector<std::shared_ptr<EndpointListener>> listeners_;
+  std::vector<std::function<void()>> flushers_;  // writers of sample sets
+  std::uint32_t writer_id_ = 0;                  // sets' writer_id: the participant's GUID, hashed
   fdds::DomainParticipant* participant_ = nullptr;
   fdds::Publisher* publisher_ = nullptr;
   fdds::Subscriber* subscriber_ = nullptr;
