@@ -37,6 +37,8 @@ quad_unit_test(test_input_guard SOURCES unit/test_input_guard.cc LIBS quad_input
 quad_unit_test(test_sample_content SOURCES unit/test_sample_content.cc LIBS quad_dds)
 quad_unit_test(test_host_links SOURCES unit/test_host_links.cc LIBS quad_aggregation)
 quad_unit_test(test_deployment SOURCES unit/test_deployment.cc LIBS quad_deployment)
+# Through a real participant (UDP on loopback): the loop topics' sample sets.
+quad_unit_test(test_sample_sets SOURCES unit/test_sample_sets.cc LIBS quad_dds)
 
 # The pure libraries include Eigen, std and each other only.
 string(REPLACE ";" "|" pure_dirs "${QUAD_PURE_DIRS}")

@@ -1,0 +1,113 @@
+// Sample sets (quad/dds/sample_set.h) through a real Fast DDS participant in this process
+// (UDP only, so no shared-memory files are left; domains 120-122, one per test, used by no
+// other test): what a
+// Writer gathers goes out at flush(), each vehicle's sample reaches the Reader as its own,
+// in the order written; a second sample of a vehicle already gathered sends the first set
+// ahead of it; more vehicles than a set holds go out in parts; and on the wire a step of 3
+// vehicles is one DDS sample.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+#include <vector>
+
+#include "QuadPubSubTypes.h"
+#include "quad/dds/codec.h"
+#include "quad/dds/node.h"
+#include "quad/dds/sample_set.h"
+#include "quad/dds/service.h"
+#include "quad/dds/topics.h"
+
+namespace {
+
+using namespace quad;
+using namespace quad::dds;
+using Clock = std::chrono::steady_clock;
+
+quad_msgs::Measurement measurement(unsigned id, long step) {
+  RigidBodyState x;
+  x.p_W = Vec3(static_cast<double>(id), 0.0, static_cast<double>(step));
+  return to_measurement(Stamp{id, step, 0.001 * static_cast<double>(step)}, x);
+}
+
+struct Pair {
+  Node node;
+  Writer<quad_msgs::Measurement> writer;
+  Reader<quad_msgs::Measurement> reader;
+  explicit Pair(int domain) : node(options(domain)) {
+    writer = node.writer<quad_msgs::Measurement, quad_msgs::MeasurementPubSubType>(
+        topics::kMeasurement, profile(Mode::Lockstep, "loop", true));
+    reader = node.reader<quad_msgs::Measurement, quad_msgs::MeasurementPubSubType>(
+        topics::kMeasurement, profile(Mode::Lockstep, "loop", false));
+    const auto end = Clock::now() + std::chrono::seconds(10);
+    while ((writer.status().matched < 1 || reader.status().matched < 1) && Clock::now() < end)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  static NodeOptions options(int domain) {
+    NodeOptions o;
+    o.domain = domain;
+    o.qos_file = std::string(QUAD_BINARY_DIR) + "/bin/quad_qos.xml";
+    o.name = "test_sample_sets";
+    o.udp_only = true;
+    return o;
+  }
+  // (vehicle, step) of every sample taken within `wait`, in the order taken.
+  std::vector<std::pair<unsigned, long>> take(std::chrono::milliseconds wait) {
+    std::vector<std::pair<unsigned, long>> got;
+    const auto end = Clock::now() + wait;
+    while (Clock::now() < end) {
+      reader.take_each([&](const quad_msgs::Measurement& m) {
+        got.emplace_back(m.vehicle_id(), static_cast<long>(m.header().step()));
+      });
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return got;
+  }
+};
+
+using Got = std::vector<std::pair<unsigned, long>>;
+
+TEST(SampleSets, WhatIsGatheredGoesOutAtFlushOneSamplePerVehicleInOrder) {
+  Pair p(120);
+  ASSERT_GE(p.writer.status().matched, 1) << "the writer and reader did not match in 10 s";
+  for (unsigned id : {2u, 0u, 1u}) p.writer.write(measurement(id, 7));
+  EXPECT_EQ(p.take(std::chrono::milliseconds(200)), Got{}) << "sent before flush()";
+  p.writer.flush();
+  EXPECT_EQ(p.take(std::chrono::milliseconds(300)), (Got{{2, 7}, {0, 7}, {1, 7}}));
+  // On the wire that step was one sample: the reader's DDS history got one set (the unpacked
+  // reader above counted three samples from it).
+  for (unsigned id : {0u, 1u, 2u}) p.writer.write(measurement(id, 8));
+  p.writer.flush();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  fdds::LoanableSequence<quad_msgs::MeasurementSet> sets;
+  fdds::SampleInfoSeq infos;
+  ASSERT_EQ(p.reader.raw()->take(sets, infos), 0u);
+  ASSERT_EQ(sets.length(), 1);
+  EXPECT_EQ(sets[0].items().size(), 3u);
+  p.reader.raw()->return_loan(sets, infos);
+}
+
+TEST(SampleSets, ASecondSampleOfAVehicleSendsTheGatheredOnesFirst) {
+  Pair p(121);
+  ASSERT_GE(p.writer.status().matched, 1);
+  p.writer.write(measurement(0, 1));
+  p.writer.write(measurement(1, 1));
+  p.writer.write(measurement(0, 2));  // vehicle 0 again: {0@1, 1@1} go out now
+  EXPECT_EQ(p.take(std::chrono::milliseconds(300)), (Got{{0, 1}, {1, 1}}));
+  p.writer.flush();
+  EXPECT_EQ(p.take(std::chrono::milliseconds(300)), (Got{{0, 2}}));
+}
+
+TEST(SampleSets, MoreVehiclesThanASetHoldsGoOutInParts) {
+  Pair p(122);
+  ASSERT_GE(p.writer.status().matched, 1);
+  // kSampleSetMax (64) + 6 vehicles: parts 0 (64) and 1 (6), every one delivered once.
+  const unsigned n = static_cast<unsigned>(kSampleSetMax) + 6;
+  for (unsigned id = 0; id < n; ++id) p.writer.write(measurement(id, 3));
+  p.writer.flush();
+  const Got got = p.take(std::chrono::milliseconds(500));
+  ASSERT_EQ(got.size(), n);
+  for (unsigned id = 0; id < n; ++id) EXPECT_EQ(got[id], (std::pair<unsigned, long>{id, 3}));
+}
+
+}  // namespace
