@@ -1,14 +1,16 @@
 #!/usr/bin/env bash
 # Scale benchmark: how big a fleet this machine flies, against what Fast DDS itself allows,
-# all measured in one run (about 2 minutes):
+# all measured in one run (about 4 minutes):
 #   (a) the Fast DDS hop floor: ping-pong between two processes (the services' participant,
 #       QoS and handler model), median of 3; a lock-step step needs 4 sequential hops;
 #   (b) lock-step throughput for 1, 8, 32 and 64 vehicles, one process per role serving all
 #       of them, the loop alone (no recorder): steps/s, vehicle-steps/s, multiple of real time
-#       (dt 1 ms), CPU (all processes, user + system) and peak memory;
-#   (c) real-time capacity at 250 Hz control and 1 kHz physics: fleets of 8, 16, 24, 32, 48,
-#       64 for 10 s each until one fails the limits: deadline misses under 0.1 % of the
-#       (reader, vehicle, period) slots of the loop's 6 reader links, and the plant's
+#       (dt 1 ms), CPU (all processes, user + system) and peak memory; three runs each, the
+#       median reported;
+#   (c) real-time capacity at 250 Hz control and 1 kHz physics: fleets of 8, 16, 32, 64, 96,
+#       128 for 10 s each until one fails the limits: deadline misses under 0.1 % of the
+#       (reader, vehicle, period) slots of the loop's 6 reader links (a DDS deadline miss
+#       names a sample set: it counts for every vehicle in it), and the plant's
 #       end-to-end loop latency p99 under one control period (4 ms); CPU per vehicle;
 #   (d) the reference runner (the same loop in one process, no DDS) on the same work;
 #   (e) the cost of DDS Security: the 8-vehicle lock-step and real-time runs, secured.
@@ -38,9 +40,9 @@ work=$(mktemp -d); touch "$work/.started"
 trap 'pkill -KILL -f -- "bin/[a-z_]* .*--domain $domain( |$)" 2>/dev/null || true; sleep 0.2; shm_cleanup $domain "$work/.started"; rm -rf "$work"' EXIT
 
 if [ $quick = 1 ]; then lockstep_fleets="1 8"; realtime_fleets="8"; else
-  lockstep_fleets="1 8 32 64"; realtime_fleets="8 16 24 32 48 64"; fi
+  lockstep_fleets="1 8 32 64"; realtime_fleets="8 16 32 64 96 128"; fi
 # Simulated seconds per lock-step run: about the same wall time for each size.
-ls_duration() { case $1 in 1) echo 10;; 8) echo 5;; 32) echo 2;; *) echo 1;; esac; }
+ls_duration() { case $1 in 1) echo 10;; 8) echo 10;; 32) echo 5;; *) echo 3;; esac; }
 
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(free -g | awk '/Mem:/{print $2}') GiB, $(uname -r)"
 median() { tr ' ' '\n' | grep . | sort -g | awk '{a[NR]=$1} END {print (NR%2 ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2)}'; }
@@ -72,11 +74,19 @@ for n in $lockstep_fleets; do
   d=$(ls_duration $n)
   python3 "$here/deploy/fleet_scenario.py" $n --duration $d -o "$work/ls$n.yaml"
   echo "[b] lock-step, $n vehicle(s), $d s simulated"
-  launch "$work/ls$n" -s "$work/ls$n.yaml" --no-recorder
-  line=$(grep -o 'finished [0-9]* steps in [0-9.]* s ([0-9]* steps/s)' "$work/ls$n/logs/plant-0.log")
+  # Three runs; the one with the median steps/s is reported (CPU and memory are its own).
+  runs=""
+  for r in 1 2 3; do
+    launch "$work/ls$n.$r" -s "$work/ls$n.yaml" --no-recorder
+    line=$(grep -o 'finished [0-9]* steps in [0-9.]* s ([0-9]* steps/s)' "$work/ls$n.$r/logs/plant-0.log")
+    runs+="$(echo "$line" | grep -o '([0-9]*' | tr -d '(') $r"$'\n'
+  done
+  r=$(echo "$runs" | grep . | sort -n | sed -n 2p | awk '{print $2}')
+  echo "    steps/s of the 3 runs: $(echo "$runs" | awk '{print $1}' | xargs); median: run $r"
+  line=$(grep -o 'finished [0-9]* steps in [0-9.]* s ([0-9]* steps/s)' "$work/ls$n.$r/logs/plant-0.log")
   steps=$(echo "$line" | awk '{print $2}'); wall=$(echo "$line" | awk '{print $5}')
   sps=$(echo "$line" | grep -o '([0-9]*' | tr -d '(')
-  cpu=$(cpu_of "$work/ls$n"); mem=$(mem_of "$work/ls$n")
+  cpu=$(cpu_of "$work/ls$n.$r"); mem=$(mem_of "$work/ls$n.$r")
   rows+=("lockstep,$n,$d,$wall,$sps,$((sps * n)),$(python3 -c "print(round($sps * 0.001, 2))"),$cpu,$(python3 -c "print(round($cpu / $wall / $n, 4))"),$mem,,,")
   echo "[d] reference runner, $n vehicle(s), $d s simulated"
   "$bin/quad_reference" -s "$work/ls$n.yaml" -o "$work/ref$n" -d 1000 -l warn > /dev/null
@@ -98,6 +108,10 @@ for n in $realtime_fleets; do
   # Slots: 6 reader links (measurement at the observer and the attitude controller, actuator
   # at the plant and the observer, estimate, attitude_setpoint) x vehicles x control steps.
   slots=$((6 * n * 2500))
+  # A DDS deadline miss names a sample set (sample_set.h): every vehicle in it (all of them
+  # here, up to 64 a set) missed that slot.
+  per_set=$((n < 64 ? n : 64))
+  misses=$((misses * per_set))
   miss_pct=$(python3 -c "print(round(100.0 * $misses / $slots, 4))")
   cpu=$(cpu_of "$work/rt$n"); mem=$(mem_of "$work/rt$n")
   ok=$(python3 -c "print('yes' if $miss_pct < 0.1 and $p99 < 4000 else 'no')")
@@ -121,6 +135,7 @@ plant="$work/rt8s/logs/plant-0.log"
 p99=$(grep -o 'loop latency p50 [0-9]* us, p99 [0-9]* us' "$plant" | awk '{print $7}')
 wall=$(grep -o 'finished [0-9]* steps in [0-9.]* s' "$plant" | awk '{print $5}')
 misses=$(grep -ho 'status: deadline_missed=[0-9]*' "$work/rt8s"/logs/*.log | cut -d= -f2 | awk '{s += $1} END {print s + 0}')
+misses=$((misses * 8))  # a miss names a sample set of the 8 vehicles, as in (c)
 miss_pct=$(python3 -c "print(round(100.0 * $misses / (6 * 8 * 2500), 4))")
 cpu=$(cpu_of "$work/rt8s"); mem=$(mem_of "$work/rt8s")
 ok=$(python3 -c "print('yes' if $miss_pct < 0.1 and $p99 < 4000 else 'no')")
