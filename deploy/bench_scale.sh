@@ -58,13 +58,14 @@ mem_of() { grep -o 'peak memory [0-9.]* MiB' "$1/launch.log" | awk '{s += $3} EN
 
 # (a) The floor.
 echo "[a] Fast DDS ping-pong floor (3 x 10000 round trips)"
-rtts=""
-for i in 1 2 3; do
+pingpong() {  # prints the mean round trip [us] of 10000 ping-pongs
   "$bin/dds_pingpong" pong --domain $domain > "$work/pong.log" 2>&1 &
-  pong=$!
-  rtts+=" $("$bin/dds_pingpong" ping --domain $domain -n 10000 2>/dev/null | grep round_trips | sed 's/.*mean_us=\([0-9.]*\).*/\1/')"
+  local pong=$!
+  "$bin/dds_pingpong" ping --domain $domain -n 10000 2>/dev/null | grep round_trips | sed 's/.*mean_us=\([0-9.]*\).*/\1/'
   kill -INT $pong; wait $pong || true
-done
+}
+rtts=""
+for i in 1 2 3; do rtts+=" $(pingpong)"; done
 rtt=$(echo "$rtts" | median)
 floor=$(python3 -c "print(round(1e6 / (2 * $rtt)))")
 
@@ -76,11 +77,18 @@ for n in $lockstep_fleets; do
   echo "[b] lock-step, $n vehicle(s), $d s simulated"
   # Three runs; the one with the median steps/s is reported (CPU and memory are its own).
   runs=""
+  # One vehicle: each run right after a floor measurement of its own, and the share of the
+  # floor as the median of the three pairs' ratios (this machine's speed drifts by tens of
+  # per cent within minutes; bench_dds.sh does the same).
+  ratios=""
   for r in 1 2 3; do
+    [ "$n" = 1 ] && pair_floor=$(python3 -c "print(1e6 / (2 * $(pingpong)))")
     launch "$work/ls$n.$r" -s "$work/ls$n.yaml" --no-recorder
     line=$(grep -o 'finished [0-9]* steps in [0-9.]* s ([0-9]* steps/s)' "$work/ls$n.$r/logs/plant-0.log")
     runs+="$(echo "$line" | grep -o '([0-9]*' | tr -d '(') $r"$'\n'
+    [ "$n" = 1 ] && ratios+=" $(python3 -c "print(round(100 * $(echo "$line" | grep -o '([0-9]*' | tr -d '(') / $pair_floor, 1))")"
   done
+  [ "$n" = 1 ] && { pct_pairs=$(echo "$ratios" | median); echo "    per cent of each run's own floor: $(echo $ratios); median $pct_pairs"; }
   r=$(echo "$runs" | grep . | sort -n | sed -n 2p | awk '{print $2}')
   echo "    steps/s of the 3 runs: $(echo "$runs" | awk '{print $1}' | xargs); median: run $r"
   line=$(grep -o 'finished [0-9]* steps in [0-9.]* s ([0-9]* steps/s)' "$work/ls$n.$r/logs/plant-0.log")
@@ -146,14 +154,16 @@ csv="$out/bench_scale.csv"
   echo "kind,vehicles,sim_s,wall_s,steps_per_s,vehicle_steps_per_s,x_real_time,cpu_s,cpu_cores_per_vehicle,peak_mem_mib,deadline_miss_pct,loop_latency_p99_us,within_limits"
   printf '%s\n' "${rows[@]}"
 } > "$csv"
-python3 - "$csv" "$out/bench_scale.json" "$rtt" "$floor" "$capacity" <<'PY'
+python3 - "$csv" "$out/bench_scale.json" "$rtt" "$floor" "$capacity" "${pct_pairs:-nan}" <<'PY'
 import csv, json, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 rtt, floor, capacity = float(sys.argv[3]), int(sys.argv[4]), int(sys.argv[5])
+pct_pairs = float(sys.argv[6])
 ls = {int(r["vehicles"]): r for r in rows if r["kind"] == "lockstep"}
 one = float(ls[1]["steps_per_s"])
 res = {"pingpong_round_trip_us": rtt, "four_hop_floor_steps_per_s": floor,
        "lockstep_1_vehicle_pct_of_floor": round(100 * one / floor, 1),
+       "lockstep_1_vehicle_pct_of_own_floor_median_of_3": pct_pairs,
        "realtime_250hz_capacity_vehicles": capacity, "runs": rows}
 big = [n for n in ls if n > 1]
 for n in big:
@@ -169,7 +179,8 @@ print("| four-hop floor 1 / (2 round trips) | %d steps/s |" % floor)
 for n in sorted(ls):
     r = ls[n]
     extra = "" if n == 1 else ", %.2f x the one-vehicle aggregate" % res["lockstep_%d_vehicles_aggregate_x_one" % n]
-    pct = " (%.1f %% of the floor)" % res["lockstep_1_vehicle_pct_of_floor"] if n == 1 else ""
+    pct = (" (%.1f %% of the floor; %.1f %%: median of the 3 runs' shares of their own floor)"
+           % (res["lockstep_1_vehicle_pct_of_floor"], pct_pairs)) if n == 1 else ""
     print("| lock-step, %d vehicle(s) | %s steps/s%s = %s vehicle-steps/s (%s x real time)%s; CPU %s s, peak memory %s MiB |"
           % (n, r["steps_per_s"], pct, r["vehicle_steps_per_s"], r["x_real_time"], extra, r["cpu_s"], r["peak_mem_mib"]))
 for r in rows:
