@@ -1,0 +1,135 @@
+// A process's endpoints as Fast DDS sees them: their status counters and events, the
+// handler dispatcher that runs the process's step on whichever thread has data, and the
+// wake-up of its main loop (node.h has the participant; writer.h and reader.h the typed
+// endpoints).
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <exception>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+
+#include "quad/dds/link_meter.h"
+#include "quad/dds/owner_arbiter.h"
+#include "quad/input_guard.h"
+
+namespace quad::dds {
+
+namespace fdds = eprosima::fastdds::dds;
+
+class DdsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Wakes the main loop when data or a status change arrives.
+class Wakeup {
+ public:
+  void notify();
+  // Waits until notified since the last call, or for `timeout`; returns true when notified.
+  bool wait_for(std::chrono::microseconds timeout);
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  bool pending_ = false;
+};
+
+// Status counters of one endpoint, updated by DDS threads, read by anyone.
+struct EndpointStatus {
+  std::atomic<int> matched{0};
+  std::atomic<long> deadline_missed{0};          // while the run is on (Node::set_running)
+  std::atomic<long> deadline_missed_outside{0};  // while the loop closes, or after the end
+  std::atomic<int> alive_writers{0};       // readers: writers currently alive
+  std::atomic<long> liveliness_lost{0};    // readers: alive -> not alive transitions seen
+  std::atomic<long> incompatible_qos{0};
+  std::atomic<long> samples_lost{0};       // readers: samples the writer gave up on (RELIABLE)
+};
+
+// The process's data handler, run by whichever thread has new data, one at a time. A DDS
+// thread never waits for the handler (it holds its reader's lock, which the handler may need):
+// it marks data pending and leaves if another thread is in; that thread runs the handler again
+// before it leaves. Returns true once the handler said the process is done.
+class Dispatcher {
+ public:
+  void set(std::function<bool()> handler);
+  void clear() { set(nullptr); }
+  // Runs the handler now or makes the running thread run it again; `wait` blocks for the lock
+  // instead (the main loop, which holds no DDS lock).
+  bool run(bool wait = false);
+  bool has_handler() const { return has_handler_; }
+  bool done() const { return done_; }
+  // An exception the handler threw (on whichever thread): the run is over; the main loop
+  // rethrows it.
+  std::exception_ptr error() const;
+
+ private:
+  mutable std::mutex mutex_;
+  std::function<bool()> handler_;
+  std::exception_ptr error_;
+  std::atomic<bool> has_handler_{false}, pending_{false}, done_{false};
+};
+
+// Receives an endpoint's status events as text ("reader matched 2 writer(s)", "deadline
+// missed", ...), from DDS threads: for an event log. Set before the endpoints are created.
+using EventSink = std::function<void(const std::string& topic, const std::string& event)>;
+
+class EndpointListener : public fdds::DataReaderListener, public fdds::DataWriterListener {
+ public:
+  EndpointListener(std::string topic, Wakeup* wakeup, Dispatcher* dispatcher,
+                   const std::atomic<bool>* running, const EventSink* events = nullptr)
+      : topic_(std::move(topic)),
+        wakeup_(wakeup),
+        dispatcher_(dispatcher),
+        running_(running),
+        events_(events) {}
+  EndpointStatus status;
+  // Readers of stamped loop samples: their link, per vehicle (reported by Node::report_links).
+  LinkMeter meter;
+  std::atomic<bool> metered{false};
+  // Readers of samples that carry their writer's ownership strength (actuator): which writer
+  // each vehicle follows (owner_arbiter.h); an unmatched writer is forgotten here.
+  std::shared_ptr<OwnerArbiter<LinkMeter::Handle>> owners;
+  bool running() const { return running_->load(); }
+  const std::string& topic() const { return topic_; }
+
+  void on_data_available(fdds::DataReader*) override;
+  void on_subscription_matched(fdds::DataReader*, const fdds::SubscriptionMatchedStatus&) override;
+  void on_requested_deadline_missed(fdds::DataReader*,
+                                    const fdds::RequestedDeadlineMissedStatus&) override;
+  void on_liveliness_changed(fdds::DataReader*, const fdds::LivelinessChangedStatus&) override;
+  void on_requested_incompatible_qos(fdds::DataReader*,
+                                     const fdds::RequestedIncompatibleQosStatus&) override;
+  void on_sample_lost(fdds::DataReader*, const fdds::SampleLostStatus&) override;
+  void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus&) override;
+  void on_offered_deadline_missed(fdds::DataWriter*, const fdds::OfferedDeadlineMissedStatus&) override;
+  void on_offered_incompatible_qos(fdds::DataWriter*,
+                                   const fdds::OfferedIncompatibleQosStatus&) override;
+
+ private:
+  void poke();
+  void event(const std::string& what) const {
+    if (events_ && *events_) (*events_)(topic_, what);
+  }
+  std::string topic_;
+  Wakeup* wakeup_;
+  Dispatcher* dispatcher_;
+  const std::atomic<bool>* running_;
+  const EventSink* events_;
+};
+
+// Logs a refused loop sample (the first of each kind per vehicle and topic; the rest are
+// counted in the link reports).
+void log_refusal(const std::string& topic, unsigned vehicle, unsigned long long step, Rejection why);
+
+// Wall-clock time [ns] for send timestamps (CLOCK_REALTIME, plus NodeOptions::clock_offset).
+long long now_ns();
+
+}  // namespace quad::dds

@@ -1,0 +1,122 @@
+// Typed writers (Node::writer): the latest sample per vehicle for late readers, and the
+// sample sets of the loop topics (sample_set.h).
+#pragma once
+
+#include <algorithm>
+#include <chrono>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+
+#include "quad/dds/endpoint.h"
+#include "quad/dds/sample_traits.h"
+
+namespace quad::dds {
+
+// A writer that remembers its latest sample per vehicle, so that it can send it again to a
+// reader that matches late (in lock-step the loop waits for that reader; receivers drop a
+// sample of a step they already have). On a topic of sample sets (sample_set.h) it gathers
+// the samples written until flush() (Node::flush_sets) and sends them as sets; a second
+// sample of a vehicle already gathered sends the gathered ones first (a set holds one sample
+// per vehicle, in the order written).
+template <typename Msg>
+class Writer {
+ public:
+  // Sends gathered samples as sets: (first, count) of one set's items.
+  using SetSender = std::function<bool(const Msg* items, std::size_t n, unsigned part)>;
+  Writer() = default;
+  // `retire_sets`: disposes and unregisters every set instance written (retire()).
+  Writer(fdds::DataWriter* w, std::shared_ptr<EndpointListener> l, SetSender send_set = nullptr,
+         std::function<void()> retire_sets = nullptr)
+      : w_(w), l_(std::move(l)), gather_(std::make_shared<Gather>()) {
+    gather_->send = std::move(send_set);
+    gather_->retire = std::move(retire_sets);
+  }
+  // Throws DdsError when the sample cannot be written (e.g. a reliable reader stopped
+  // acknowledging for longer than the profile's max_blocking_time): never a silent loss.
+  void write(const Msg& m) {
+    // Readers matched at the first write get it: only later ones need a resend.
+    if constexpr (has_vehicle_id<Msg>::value) {
+      if (latest_.empty()) matched_seen_ = l_->status.matched;
+      latest_[m.vehicle_id()] = m;
+    }
+    if constexpr (has_set<Msg>::value) {
+      auto& p = gather_->pending;
+      for (const Msg& q : p)
+        if (q.vehicle_id() == m.vehicle_id()) {
+          flush();
+          break;
+        }
+      p.push_back(m);
+      return;
+    }
+    if (!w_->write(const_cast<Msg*>(&m))) fail();
+  }
+  // Sends what was gathered (sample sets; nothing otherwise).
+  void flush() {
+    if constexpr (has_set<Msg>::value) {
+      auto& p = gather_->pending;
+      for (std::size_t first = 0, part = 0; first < p.size(); first += kSampleSetMax, ++part)
+        if (!gather_->send(p.data() + first, std::min(kSampleSetMax, p.size() - first),
+                           static_cast<unsigned>(part)))
+          fail();
+      p.clear();
+    }
+  }
+  // Leaves as a well-behaved writer does: what was gathered goes out, then every instance
+  // this writer wrote is disposed and unregistered (its readers stop expecting it by their
+  // deadline). For sample sets only (a per-vehicle instance may be another writer's too).
+  void retire() {
+    if constexpr (has_set<Msg>::value) {
+      flush();
+      gather_->retire();
+    }
+  }
+  // Sends every vehicle's latest sample again if readers matched since the last call.
+  void resend_to_new_readers() {
+    const int matched = l_->status.matched;
+    if (matched > matched_seen_ && !latest_.empty()) {
+      if constexpr (has_set<Msg>::value) {
+        flush();
+        for (const auto& kv : latest_) gather_->pending.push_back(kv.second);
+        flush();
+      } else {
+        for (const auto& kv : latest_) w_->write(const_cast<Msg*>(&kv.second));
+      }
+    }
+    matched_seen_ = matched;
+  }
+  const EndpointStatus& status() const { return l_->status; }
+  // Waits until every matched reliable reader acknowledged what was written.
+  bool wait_for_acks(std::chrono::milliseconds timeout) {
+    flush();
+    return w_->wait_for_acknowledgments(
+               eprosima::fastrtps::Duration_t(static_cast<double>(timeout.count()) * 1e-3)) == 0;
+  }
+  fdds::DataWriter* raw() const { return w_; }
+  // What flush() needs, shared by the copies of this writer and Node::flush_sets.
+  struct Gather {
+    std::vector<Msg> pending;
+    SetSender send;
+    std::function<void()> retire;
+  };
+  std::shared_ptr<Gather> gather() const { return gather_; }
+
+ private:
+  [[noreturn]] void fail() const {
+    throw DdsError("cannot write on '" + w_->get_topic()->get_name() +
+                   "' (a reliable reader stopped acknowledging?)");
+  }
+  fdds::DataWriter* w_ = nullptr;
+  std::shared_ptr<EndpointListener> l_;
+  std::shared_ptr<Gather> gather_;
+  std::map<unsigned, Msg> latest_;
+  int matched_seen_ = 0;
+};
+
+}  // namespace quad::dds
