@@ -3,10 +3,18 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <ostream>
+#include <string>
 
 #include "quad/trajectory.h"
 
 namespace quad {
+
+// How gtest shows a parameter (in test names too): kind and period, not the struct's bytes.
+void PrintTo(const TrajectorySpec& s, std::ostream* os) {
+  *os << "kind " << static_cast<int>(s.kind) << ", period " << s.period << " s";
+}
+
 namespace {
 
 TEST(Trajectory, PaperEquation36) {
@@ -66,8 +74,14 @@ TrajectorySpec eight() {
   return s;
 }
 
+// Named by position (paper, circle, eight): the default name prints the struct's bytes,
+// padding included, which differ from build to build.
+std::string kind_name(const ::testing::TestParamInfo<TrajectorySpec>& p) {
+  static const char* const kNames[] = {"paper", "circle", "eight"};
+  return kNames[p.index];
+}
 INSTANTIATE_TEST_SUITE_P(Kinds, DerivativeCheck,
-                         ::testing::Values(paper_trajectory(), circle(), eight()));
+                         ::testing::Values(paper_trajectory(), circle(), eight()), kind_name);
 
 TEST(Trajectory, CentreAndPhaseOffsetAVehicle) {
   // Same circle, phase pi: the two vehicles are a diameter apart at every instant.
