@@ -203,8 +203,6 @@ int main(int argc, char** argv) {
       }
       spdlog::info("dashboard on http://{}:{}/", http_bind, http_port);
     }
-    if (lockstep)  // started, nothing recorded yet: the plant waits for this monitor from now on
-      for (const auto& [id, v] : vehicles) report_progress(id, -1);
     spdlog::info("recording {} vehicle(s) into {}", vehicles.size(), out_dir.string());
     std::size_t done = 0;
     bool started = false;
@@ -217,6 +215,11 @@ int main(int argc, char** argv) {
     // Handled on arrival: a batch of up to kRecordBatch steps per topic.
     // Every writer it records matched (startup.h): the plant may start.
     if (!startup.wait_matched(S)) return 0;
+    // Matched, nothing recorded yet: the plant waits for this monitor from now on. Not before
+    // its feeds matched: a monitor that cannot hear them yet (a secure handshake still under
+    // way) must not hold the loop.
+    if (lockstep)
+      for (const auto& [id, v] : vehicles) report_progress(id, -1);
     startup.announce();
     const bool finished = run_until_done(node, [&] {
       joined.take_each([&](const quad_msgs::ProcessReady& r) {
