@@ -188,9 +188,16 @@ for r in rows:
         print("| reference runner, %s vehicle(s), same work | %s vehicle-steps/s (%s x real time) |" % (r["vehicles"], r["vehicle_steps_per_s"], r["x_real_time"]))
 for r in rows:
     if r["kind"] == "realtime_250hz":
-        print("| real time 250 Hz, %s vehicles | deadline misses %s %%, loop latency p99 %s us, CPU %s cores per vehicle: %s |"
+        print("| real time 250 Hz, %s vehicles | deadline misses %s %%, loop latency p99 %s us, CPU %s cores per vehicle, peak memory %s MiB: %s |"
               % (r["vehicles"], r["deadline_miss_pct"], r["loop_latency_p99_us"], r["cpu_cores_per_vehicle"],
-                 "within the limits" if r["within_limits"] == "yes" else "over the limits"))
+                 r["peak_mem_mib"], "within the limits" if r["within_limits"] == "yes" else "over the limits"))
+rt = {int(r["vehicles"]): r for r in rows if r["kind"] == "realtime_250hz" and r["within_limits"] == "yes"}
+if len(rt) >= 2:
+    lo, hi = min(rt), max(rt)
+    res["realtime_memory_per_vehicle_mib"] = round(
+        (float(rt[hi]["peak_mem_mib"]) - float(rt[lo]["peak_mem_mib"])) / (hi - lo), 3)
+    print("| real-time memory per vehicle beyond the fixed cost (%d vs %d, within the limits) | %.2f MiB |"
+          % (hi, lo, res["realtime_memory_per_vehicle_mib"]))
 print("| real-time capacity at 250 Hz | %d vehicles |" % capacity)
 sec = {r["kind"]: r for r in rows if r["kind"].endswith("_secure")}
 plain_rt = [r for r in rows if r["kind"] == "realtime_250hz" and r["vehicles"] == "8"]
