@@ -99,15 +99,14 @@ class Writer {
                eprosima::fastrtps::Duration_t(static_cast<double>(timeout.count()) * 1e-3)) == 0;
   }
   fdds::DataWriter* raw() const { return w_; }
-  // What flush() needs, shared by the copies of this writer and Node::flush_sets.
+
+ private:
+  // What flush() needs, shared by the copies of this writer (Node::flush_sets holds one).
   struct Gather {
     std::vector<Msg> pending;
     SetSender send;
     std::function<void()> retire;
   };
-  std::shared_ptr<Gather> gather() const { return gather_; }
-
- private:
   [[noreturn]] void fail() const {
     throw DdsError("cannot write on '" + w_->get_topic()->get_name() +
                    "' (a reliable reader stopped acknowledging?)");
