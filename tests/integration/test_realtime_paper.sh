@@ -29,6 +29,16 @@ for l in "$work"/rt/logs/{plant-0,observer-0,position-0,attitude-0,recorder}.log
   [ -n "$n" ] || fail "$(basename "$l"): no machine_stalls in its status line"
   stalls=$((stalls + n))
 done
+# The plant's physics ticks are its own stall watch too: at the run's top priority, a tick that
+# starts 7 ms or more late (its log's "physics step(s) started more than a step late (the
+# latest by X ms)") is the machine, and half the extra 14 ms a miss needs; a second hop's
+# smaller stall then makes up the rest, under every stall watch's 14 ms threshold. (Seen: a
+# tick 12.4 ms late, loop latency max 14.6 ms, one miss at the end of the chain, 0 stalls.)
+late=$(grep -o 'the latest by [0-9.]* ms' "$work/rt/logs/plant-0.log" | grep -o '[0-9.]*' || true)
+if [ -n "$late" ] && python3 -c "import sys; sys.exit(0 if $late >= 7.0 else 1)"; then
+  echo "the plant's physics ticks: the latest started $late ms late (a machine stall)"
+  stalls=$((stalls + 1))
+fi
 total=0
 for l in "$work"/rt/logs/{plant-0,observer-0,position-0,attitude-0,recorder}.log; do
   n=$(grep -o 'status: deadline_missed=[0-9]*' "$l" | tr -dc 0-9)
