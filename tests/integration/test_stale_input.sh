@@ -21,9 +21,20 @@ grep -q "vehicle 1: measurement silent for more than a deadline: stale input" "$
 grep -q "vehicle 1: inputs fresh again" "$att" || fail "vehicle 1's inputs never came back"
 grep -q "vehicle 1: failsafe: level" "$plant" || fail "no failsafe for vehicle 1"
 grep -q "vehicle 1: failsafe left" "$plant" || fail "vehicle 1 never left the failsafe"
+# The other vehicles: no failsafe, and no stale input either, but for what a machine stall
+# explains: one the attitude controller's stall watch counted (machine_stalls > 0), which
+# leaves every vehicle's measurement late by a deadline at once and costs each at most a
+# deadline of steps (8). (Seen: a 15.8 ms stall, every vehicle stale for 1 step.)
+att_stalls=$(grep -o 'status: .*' "$att" | grep -o 'machine_stalls=[0-9]*' | tr -dc 0-9)
 for v in 0 2 3; do
   ! grep -q "vehicle $v: failsafe:" "$plant" || fail "vehicle $v went into the failsafe too"
-  ! grep -q "vehicle $v: .*stale input" "$att" || fail "vehicle $v had stale inputs too"
+  if grep -q "vehicle $v: .*stale input" "$att"; then
+    [ "${att_stalls:-0}" -gt 0 ] || fail "vehicle $v had stale inputs too, and the machine did not stall"
+    worst=$(grep -o "vehicle $v: inputs fresh again at step [0-9]* ([0-9]* stale" "$att" | awk '{print $9}' | tr -d '(' | sort -n | tail -n 1)
+    [ -n "$worst" ] && [ "$worst" -le 8 ] ||
+      fail "vehicle $v had stale inputs for ${worst:-?} steps (a machine stall explains at most 8)"
+    echo "vehicle $v: stale for at most $worst step(s) during a machine stall ($att_stalls counted)"
+  fi
 done
 python3 - "$work/rt/summary.json" <<'PY' || fail "the flight did not finish converged"
 import json, sys
