@@ -63,6 +63,7 @@ add_subdirectory(services)           # pure control and estimation libraries
 add_subdirectory(plant)              # rigid-body plant (pure)
 add_subdirectory(services/loop)      # one vehicle's loop in one process (pure)
 add_subdirectory(services/scenario)  # scenario files (yaml-cpp)
+add_subdirectory(services/roles)     # each role's decisions (pure)
 add_subdirectory(monitor)            # metrics (pure), assembly (pure), recording, figures
 add_subdirectory(services/reference) # the reference runner
 # The distributed system: DDS plumbing, then one thin process per role, and the launcher.

@@ -27,7 +27,12 @@ quad_unit_test(test_recording SOURCES unit/test_recording.cc LIBS quad_recording
 quad_unit_test(test_messages SOURCES unit/test_messages.cc LIBS quad_msgs)
 quad_unit_test(test_aggregation SOURCES unit/test_aggregation.cc LIBS quad_aggregation)
 quad_unit_test(test_terminal_view SOURCES unit/test_terminal_view.cc LIBS quad_views)
-quad_unit_test(test_record_flow SOURCES unit/test_record_flow.cc LIBS quad_dds)
+quad_unit_test(test_record_flow SOURCES unit/test_record_flow.cc LIBS quad_roles)
+# The role services: each process's decisions, without DDS.
+quad_unit_test(test_plant_service SOURCES unit/test_plant_service.cc LIBS quad_roles)
+quad_unit_test(test_observer_service SOURCES unit/test_observer_service.cc LIBS quad_roles)
+quad_unit_test(test_position_service SOURCES unit/test_position_service.cc LIBS quad_roles)
+quad_unit_test(test_attitude_service SOURCES unit/test_attitude_service.cc LIBS quad_roles)
 quad_unit_test(test_sample_assembler SOURCES unit/test_sample_assembler.cc LIBS quad_assembly)
 quad_unit_test(test_link_fault SOURCES unit/test_link_fault.cc LIBS quad_faults)
 quad_unit_test(test_failsafe SOURCES unit/test_failsafe.cc LIBS quad_plant)

@@ -2,9 +2,9 @@
 // slowest live monitor, never for a silent one, and runs free without monitors.
 #include <gtest/gtest.h>
 
-#include "quad/dds/record_flow.h"
+#include "quad/roles/record_flow.h"
 
-using quad::dds::RecordFlow;
+using quad::roles::RecordFlow;
 
 TEST(RecordFlow, RunsFreeWithoutAMonitorReadingTheFeed) {
   RecordFlow f(96, 3.0);

@@ -170,4 +170,51 @@ std::optional<TrajectorySpec> valid_mission(const quad_msgs::Mission& m) {
   return s;
 }
 
+roles::MeasurementSample measurement_sample(const quad_msgs::Measurement& m) {
+  return {stamp_of(m), from_measurement(m)};
+}
+
+roles::EstimateSample estimate_sample(const quad_msgs::Estimate& m) {
+  return {stamp_of(m), from_estimate(m)};
+}
+
+roles::SetpointSample setpoint_sample(const quad_msgs::AttitudeSetpoint& m) {
+  roles::SetpointSample s;
+  s.stamp = stamp_of(m);
+  s.setpoint = from_setpoint(m, &s.reference);
+  return s;
+}
+
+roles::ActuatorSample actuator_sample(const quad_msgs::Actuator& m) {
+  roles::ActuatorSample s;
+  s.stamp = stamp_of(m);
+  s.output = from_actuator(m, &s.thrust);
+  s.strength = m.strength();
+  return s;
+}
+
+quad_msgs::Estimate to_message(const roles::EstimateSample& s) {
+  return to_estimate(s.stamp, s.estimate);
+}
+
+quad_msgs::AttitudeSetpoint to_message(const roles::SetpointSample& s) {
+  return to_setpoint(s.stamp, s.setpoint, s.reference);
+}
+
+quad_msgs::Actuator to_message(const roles::ActuatorSample& s) {
+  quad_msgs::Actuator m = to_actuator(s.stamp, s.thrust, s.output);
+  m.strength(s.strength);
+  return m;
+}
+
+quad_msgs::PlantStatus to_message(const roles::PlantStatusSample& s) {
+  quad_msgs::PlantStatus m;
+  m.vehicle_id(s.vehicle_id);
+  m.send_time_ns(now_ns());
+  m.failsafe(static_cast<unsigned>(s.phase));
+  m.failsafe_entries(s.failsafe_entries);
+  m.command_age_s(s.command_age_s);
+  return m;
+}
+
 }  // namespace quad::dds

@@ -237,4 +237,25 @@ int run_process(const char* name, const std::function<int()>& body) {
   return 2;
 }
 
+roles::RoleSetup role_setup(const ServiceSetup& S) {
+  roles::RoleSetup r;
+  r.mode = S.mode;
+  r.control_dt = S.control_dt;
+  r.last_step = S.last_step;
+  r.deadline_s = S.deadline_s;
+  r.realtime = S.scenario.realtime;
+  r.vehicles = S.vehicles;
+  return r;
+}
+
+void log_event(const roles::Event& e) {
+  using L = roles::Event::Level;
+  switch (e.level) {
+    case L::Debug: spdlog::debug("{}", e.text); break;
+    case L::Info: spdlog::info("{}", e.text); break;
+    case L::Warn: spdlog::warn("{}", e.text); break;
+    case L::Error: spdlog::error("{}", e.text); break;
+  }
+}
+
 }  // namespace quad::dds

@@ -6,15 +6,12 @@
 #include <optional>
 
 #include "Quad.h"
+#include "quad/roles/samples.h"
 #include "quad/vehicle_loop.h"
 
 namespace quad::dds {
 
-struct Stamp {
-  unsigned vehicle_id = 0;
-  long step = 0;
-  double t = 0.0;  // [s]
-};
+using roles::Stamp;
 
 quad_msgs::Measurement to_measurement(const Stamp& s, const RigidBodyState& x);
 quad_msgs::Truth to_truth(const Stamp& s, const RigidBodyState& x);
@@ -40,5 +37,16 @@ TrajectorySpec from_mission(const quad_msgs::Mission& m);
 // A mission sample's trajectory, if it is of a kind this build knows and its numbers are
 // valid (TrajectorySpec::check); nothing otherwise.
 std::optional<TrajectorySpec> valid_mission(const quad_msgs::Mission& m);
+
+// The role services' samples (quad/roles/samples.h) from and to the messages; a message's
+// send time is stamped when it is made.
+roles::MeasurementSample measurement_sample(const quad_msgs::Measurement& m);
+roles::EstimateSample estimate_sample(const quad_msgs::Estimate& m);
+roles::SetpointSample setpoint_sample(const quad_msgs::AttitudeSetpoint& m);
+roles::ActuatorSample actuator_sample(const quad_msgs::Actuator& m);
+quad_msgs::Estimate to_message(const roles::EstimateSample& s);
+quad_msgs::AttitudeSetpoint to_message(const roles::SetpointSample& s);
+quad_msgs::Actuator to_message(const roles::ActuatorSample& s);
+quad_msgs::PlantStatus to_message(const roles::PlantStatusSample& s);
 
 }  // namespace quad::dds

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <exception>
 #include <functional>
@@ -131,5 +132,11 @@ void log_refusal(const std::string& topic, unsigned vehicle, unsigned long long 
 
 // Wall-clock time [ns] for send timestamps (CLOCK_REALTIME, plus NodeOptions::clock_offset).
 long long now_ns();
+// Steady-clock time [ns] (ages, timeouts: what the role services are given).
+inline long long steady_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
 
 }  // namespace quad::dds

@@ -13,6 +13,7 @@
 #include <CLI/CLI.hpp>
 
 #include "quad/dds/node.h"
+#include "quad/roles/samples.h"
 #include "quad/scenario.h"
 
 namespace quad::dds {
@@ -65,6 +66,12 @@ struct ServiceSetup {
   std::map<std::string, int> expect;    // topic -> matches each of its endpoints here needs
   double match_timeout = 60.0;          // [s]
 };
+
+// What a role service (quad/roles/) needs of the setup.
+roles::RoleSetup role_setup(const ServiceSetup& S);
+
+// Logs a role service's event at its level.
+void log_event(const roles::Event& e);
 
 // Real time: the shortest machine stall that can make a loop topic miss its deadline. A
 // writer's samples are a control period apart, so a stall of (deadline - control period)

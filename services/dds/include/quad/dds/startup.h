@@ -64,6 +64,12 @@ class Startup {
     return wait(S, [&] { return node_.unmatched(some); }, "matches");
   }
 
+  // Waits until `missing()` returns "" (it says what is still missing); like wait_matched.
+  template <typename F>
+  bool wait_for(const char* what, const ServiceSetup& S, F&& missing) {
+    return wait(S, std::forward<F>(missing), what);
+  }
+
   // Announces this process ready (Role::Announces).
   void announce() {
     quad_msgs::ProcessReady r;

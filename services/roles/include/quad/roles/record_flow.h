@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace quad::dds {
+namespace quad::roles {
 
 class RecordFlow {
  public:
@@ -68,4 +68,4 @@ class RecordFlow {
   std::vector<std::string> events_;
 };
 
-}  // namespace quad::dds
+}  // namespace quad::roles

@@ -1,0 +1,78 @@
+// The attitude-controller role: the adaptive inner loop of eqs. (13)-(19)
+// (quad/attitude_controller.h) for a set of vehicles, and when its process commands.
+//
+// @system AttitudeService
+//   inputs:  measurement (Q, w of step k), setpoint (T, Q_d, w_d, w_d_dot of step k)
+//   outputs: actuator (T, tau, theta_hat of step k, stamped with this writer's ownership
+//            strength), events
+//
+// Lock-step: actuator_k once both inputs of step k are in; an input ahead of the step
+// expected is a broken loop (std::runtime_error).
+// Real time: on each setpoint, with the newest measurement; a measurement that comes after a
+// setpoint still waiting for its first one computes it. The stale-input rule: an input whose
+// link has been silent for more than a deadline (dead, not merely late: a delayed link still
+// delivers at the full rate) is not combined with the other one; no command then, so that the
+// plant's failsafe takes over rather than a command computed on old data. A repeated setpoint
+// (step 0 while the loop closes) is answered with the same command. A command that is not
+// finite is never sent (said once per vehicle).
+// Pure: Eigen and std only.
+#pragma once
+
+#include <map>
+
+#include "quad/attitude_controller.h"
+#include "quad/roles/samples.h"
+
+namespace quad::roles {
+
+class AttitudeService {
+ public:
+  struct Outputs {
+    // `fresh`: a new step (the recording takes it); false for a repeat of the last one.
+    std::function<void(const ActuatorSample&, bool fresh)> actuator;
+    EventSink event;
+  };
+  // `strength`: the ownership strength stamped in every command (owner_arbiter.h).
+  AttitudeService(const RoleSetup& setup, std::uint32_t strength, Outputs out);
+
+  void on_measurement(const MeasurementSample& m, std::int64_t steady_ns);
+  void on_setpoint(const SetpointSample& sp, std::int64_t steady_ns);
+
+  bool stepping() const { return stepping_; }
+  std::size_t vehicles_done() const { return done_; }
+  bool done() const { return done_ == vehicles_.size(); }
+  // Steps not commanded because an input was stale (real time).
+  long stale_skipped() const { return stale_total_; }
+  bool stale(unsigned id) const { return vehicles_.at(id).stale; }
+
+ private:
+  struct Vehicle {
+    explicit Vehicle(const VehicleConfig& c) : controller(c.attitude, c.attitude_initial) {}
+    AttitudeController controller;
+    long meas_step = -1, sp_step = -1;
+    RigidBodyState meas;
+    SetpointSample sp;
+    long next = 0;   // lock-step: step expected next
+    long last = -1;  // last step computed
+    ActuatorSample last_out;  // repeated for a repeated setpoint
+    bool done = false;
+    bool reported_non_finite = false;
+    bool stale = false;  // real time: an input silent for more than a deadline
+    long stale_skipped = 0;
+    std::int64_t meas_ns = 0, sp_ns = 0;  // arrival of the latest ones (steady)
+  };
+  void compute(unsigned id, Vehicle& v, std::int64_t steady_ns);
+  void check_order(unsigned id, const Vehicle& v, long k, const char* what) const;
+  void say(Event::Level level, const std::string& text) const;
+
+  RoleSetup setup_;
+  std::uint32_t strength_;
+  Outputs out_;
+  std::int64_t stale_after_ns_;
+  std::map<unsigned, Vehicle> vehicles_;
+  std::size_t done_ = 0;
+  bool stepping_ = false;
+  long stale_total_ = 0;
+};
+
+}  // namespace quad::roles

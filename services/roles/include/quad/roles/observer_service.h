@@ -1,0 +1,89 @@
+// The observer role: the Luenberger observer of eq. (4) (quad/observer.h) for a set of
+// vehicles, and every decision its process makes about when to use which sample.
+//
+// @system ObserverService
+//   inputs:  measurement (p, Q of step k), actuator (the thrust applied at step k)
+//   outputs: estimate (p_hat, v_hat of step k and the terms the position loop needs for
+//            u_dot), events
+//
+// Lock-step: estimate_k on measurement_k; advance to k+1 on actuator_k (vehicle_loop.h, steps
+// 2 and 5). The inputs come from two writers, so measurement_{k+1} may come before
+// actuator_k: they wait in a per-vehicle inbox and are used in step order. A sample more than
+// one step ahead is a broken loop (std::runtime_error).
+// Real time: the same on arrival. Missed steps (lost samples, a stalled process) are caught
+// up one control period at a time with the held measurement and thrust: one Euler step over
+// the whole gap is unstable beyond 2 / 10 s = 0.2 s with the Table 1 gains (error poles at
+// -6 and -10 1/s on z). Once the actuator link has been silent for the failsafe's timeout, the
+// plant flies the vehicle on its failsafe (quad/failsafe.h), and the thrust used is the
+// failsafe law's on the estimate, with the observer's nominal mass. A vehicle that joins a
+// flight under way (a restart) starts at the measured position, at rest. A repeated
+// measurement (the plant repeats step 0 until the loop is closed) is answered with the same
+// estimate.
+// Pure: Eigen and std only.
+#pragma once
+
+#include <map>
+
+#include "quad/observer.h"
+#include "quad/roles/samples.h"
+
+namespace quad::roles {
+
+class ObserverService {
+ public:
+  struct Outputs {
+    // `fresh`: a new step (the recording takes it); false for a repeat of the last one.
+    std::function<void(const EstimateSample&, bool fresh)> estimate;
+    EventSink event;
+  };
+  ObserverService(const RoleSetup& setup, Outputs out);
+
+  void on_measurement(const MeasurementSample& m, std::int64_t steady_ns);
+  void on_actuator(const ActuatorSample& a, std::int64_t steady_ns);
+
+  // A step >= 1 was handled (the loop is closed; deadline misses count from then on).
+  bool stepping() const { return stepping_; }
+  std::size_t vehicles_done() const { return done_; }
+  bool done() const { return done_ == vehicles_.size(); }
+  // Times a vehicle's thrust switched to the failsafe law's (real time).
+  long failsafe_entries() const;
+  // The observer state of a vehicle (tests).
+  const ObserverState& state(unsigned id) const { return vehicles_.at(id).observer.state(); }
+
+ private:
+  struct Vehicle {
+    Vehicle(const VehicleConfig& c, const RigidBodyParams& body)
+        : config(c), nominal(body), observer(c.observer, c.observer_initial) {}
+    VehicleConfig config;
+    RigidBodyParams nominal;  // the plant's parameters with the observer's mass and gravity
+    Observer observer;
+    long next = 0;        // lock-step: the step expected next
+    long meas_step = -1;  // step of the held measurement (-1: none)
+    bool pending = false;  // held measurement not yet used to advance the state
+    RigidBodyState meas;
+    double last_thrust = 0.0;  // [N]
+    std::int64_t last_actuator_ns = 0;  // real time: when the last thrust came
+    bool commanded = false;
+    FailsafePhase failsafe = FailsafePhase::Off;
+    long failsafe_entries = 0;
+    bool done = false;
+    EstimateSample last_out;                    // repeated for a repeated measurement
+    std::map<long, RigidBodyState> early_meas;  // lock-step inbox, by step
+    std::map<long, double> early_thrust;        // lock-step inbox, by step [N]
+  };
+  double thrust_now(unsigned id, Vehicle& v, std::int64_t steady_ns);
+  void advance(Vehicle& v, double thrust);
+  void publish(unsigned id, Vehicle& v, long k, const RigidBodyState& x);
+  void mark_done(Vehicle& v, long k);
+  void run_inbox(unsigned id, Vehicle& v);
+  void check_order(unsigned id, const Vehicle& v, long k, const char* what) const;
+  void say(Event::Level level, const std::string& text) const;
+
+  RoleSetup setup_;
+  Outputs out_;
+  std::map<unsigned, Vehicle> vehicles_;
+  std::size_t done_ = 0;
+  bool stepping_ = false;
+};
+
+}  // namespace quad::roles

@@ -1,0 +1,137 @@
+// The plant role: the rigid bodies of eqs. (1)-(2) (quad/rigid_body.h) of a set of vehicles,
+// and every decision its process makes about stepping them.
+//
+// @system PlantService
+//   inputs:  actuator (T, tau of step k), the recorders' progress (lock-step flow control)
+//   outputs: measurement (p, Q, w: never v) and truth (p, v, Q, w) of step k, plant status
+//            (the failsafe's phase changes), events
+//
+// Lock-step (step()): a vehicle whose command for its step k is in integrates to k + 1 and
+// publishes it (vehicle_loop.h, steps 1 and 6), unless the recording's flow control
+// (record_flow.h) holds it; a command of another step is a broken loop (std::runtime_error).
+// The vehicle is done once the command of the last step is in.
+// Real time (physics_tick(), publish_step()): every physics_dt on the wall clock each vehicle
+// integrates with its last command held (zero-order hold: a command acts from the next tick
+// on); every control period the plant publishes. A vehicle stays at its initial state until
+// its first command arrives. A command older than the failsafe's timeout hands the vehicle to
+// the failsafe (quad/failsafe.h: level at hover, then a slow descent) until a fresh one
+// arrives; each phase change goes out on plant status.
+// Both: a non-finite command is refused (the last good one held); a state beyond any flight's
+// bounds (quad/crash.h) is not taken: the vehicle has crashed and its last plausible state is
+// held. The digest folds every published state bit for bit (FNV-1a): two lock-step runs flew
+// the same trajectories exactly when their digests agree.
+// Pure: Eigen and std only.
+#pragma once
+
+#include <array>
+#include <map>
+
+#include "quad/rigid_body.h"
+#include "quad/roles/record_flow.h"
+#include "quad/roles/samples.h"
+
+namespace quad::roles {
+
+class PlantService {
+ public:
+  struct Outputs {
+    // Both samples of one vehicle's step; the measurement first (the loop's), truth after.
+    std::function<void(const MeasurementSample&, const TruthSample&)> publish;
+    std::function<void(const PlantStatusSample&)> status;
+    EventSink event;
+  };
+  // `record_window`: steps a vehicle may run ahead of the slowest recorder (lock-step).
+  PlantService(const RoleSetup& setup, long record_window, Outputs out);
+
+  // Publishes every vehicle's current step (step 0 at the start; its repeats while the real-time
+  // loop closes). `wall_ns`: the send time, for the loop latency.
+  void publish_all(std::int64_t wall_ns);
+  // A command. Lock-step: it must be of the vehicle's current step.
+  void on_actuator(const ActuatorSample& a, std::int64_t steady_ns, std::int64_t wall_ns);
+  // A recorder `monitor` has recorded `vehicle` up to `step`, heard at `flow_s` (seconds on a
+  // steady clock).
+  void on_progress(const std::string& monitor, unsigned vehicle, long step, double flow_s);
+
+  // Lock-step: advances every vehicle that may; true once every vehicle is done.
+  // `monitors`: recorders reading the truth feed now.
+  bool step(int monitors, double flow_s, std::int64_t wall_ns);
+
+  // Real time: every vehicle has its command of step 0 (the clock may start).
+  bool loop_closed() const;
+  // Real time: one physics step of physics_dt for every commanded vehicle, at `steady_ns`.
+  void physics_tick(std::int64_t steady_ns);
+  // Real time: the control period of step k is over: every vehicle is at step k, published.
+  void publish_step(long k, std::int64_t wall_ns);
+
+  // The digest of every vehicle's digest, in id order.
+  std::uint64_t digest() const;
+  long steps() const;  // steps integrated by the slowest vehicle
+  long rejected_commands() const { return rejected_; }
+  long crashed_vehicles() const { return crashed_; }
+  long failsafe_entries() const;
+  long deferred() const { return deferred_; }  // times a vehicle waited for the recorder
+  const std::vector<double>& latencies_us() const { return latency_us_; }
+  const RigidBodyState& state(unsigned id) const { return vehicles_.at(id).x; }
+  long step_of(unsigned id) const { return vehicles_.at(id).k; }
+  FailsafePhase failsafe(unsigned id) const { return vehicles_.at(id).failsafe; }
+
+ private:
+  struct Vehicle {
+    Vehicle(const VehicleConfig& c) : body(c.plant), x(c.initial) {}
+    RigidBody body;
+    RigidBodyState x;
+    long k = 0;              // step of x
+    bool commanded = false;  // a command for step k arrived (lock-step) / ever (real time)
+    RigidBodyInput u;        // held command
+    long u_step = -1;
+    bool done = false;
+    std::array<std::int64_t, 64> sent_ns{};  // send time of the measurement of step k, at k % 64
+    std::uint64_t digest = 1469598103934665603ULL;  // FNV-1a over the states published
+    std::int64_t last_command_ns = 0;  // real time: steady arrival of the latest command
+    FailsafePhase failsafe = FailsafePhase::Off;
+    std::int64_t failsafe_since_ns = 0;
+    long failsafe_entries = 0;
+    bool crashed = false;
+  };
+  void publish(unsigned id, Vehicle& v, std::int64_t wall_ns);
+  void integrate(unsigned id, Vehicle& v, const RigidBodyInput& u, double dt);
+  void say(Event::Level level, const std::string& text) const;
+
+  RoleSetup setup_;
+  Outputs out_;
+  RecordFlow flow_;
+  std::map<unsigned, Vehicle> vehicles_;
+  std::size_t done_ = 0;
+  long rejected_ = 0;
+  long crashed_ = 0;
+  long deferred_ = 0;
+  std::vector<double> latency_us_;  // measurement sent -> its command in
+};
+
+// Real time: the physics ticks of the plant's clock, period `period_ns` from `start_ns`, and
+// how late each was taken up (a tick taken more than a period late is an overrun).
+class TickClock {
+ public:
+  TickClock(std::int64_t start_ns, std::int64_t period_ns) : next_(start_ns), period_(period_ns) {}
+  // The time of the next tick (call once per tick).
+  std::int64_t advance() { return next_ += period_; }
+  std::int64_t next() const { return next_; }
+  // The tick is taken up at `now_ns` (>= next()).
+  void taken(std::int64_t now_ns) {
+    const std::int64_t late = now_ns - next_;
+    if (late > period_) ++overruns_;
+    if (late > worst_) worst_ = late;
+  }
+  long overruns() const { return overruns_; }
+  std::int64_t worst_ns() const { return worst_; }
+
+ private:
+  std::int64_t next_, period_;
+  long overruns_ = 0;
+  std::int64_t worst_ = 0;
+};
+
+// Substeps of physics_dt in a control period.
+long physics_substeps(const RoleSetup& s);
+
+}  // namespace quad::roles

@@ -1,0 +1,116 @@
+#include "quad/roles/attitude_service.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "text.h"
+
+namespace quad::roles {
+
+AttitudeService::AttitudeService(const RoleSetup& setup, std::uint32_t strength, Outputs out)
+    : setup_(setup),
+      strength_(strength),
+      out_(std::move(out)),
+      stale_after_ns_(static_cast<std::int64_t>(setup.deadline_s * 1e9)) {
+  for (const VehicleConfig& c : setup_.vehicles)
+    vehicles_.emplace(static_cast<unsigned>(c.id), Vehicle(c));
+}
+
+void AttitudeService::say(Event::Level level, const std::string& text) const {
+  if (out_.event) out_.event({level, text});
+}
+
+void AttitudeService::check_order(unsigned id, const Vehicle& v, long k, const char* what) const {
+  if (setup_.lockstep() && k > v.next)
+    throw std::runtime_error("vehicle " + std::to_string(id) + ": " + what + " step " +
+                             std::to_string(k) + ", expected " + std::to_string(v.next));
+}
+
+void AttitudeService::compute(unsigned id, Vehicle& v, std::int64_t steady_ns) {
+  const long k = v.sp_step;
+  const bool meas_stale = steady_ns - v.meas_ns > stale_after_ns_;
+  const bool sp_stale = steady_ns - v.sp_ns > stale_after_ns_;
+  if (!setup_.lockstep() && v.last >= 0 && (meas_stale || sp_stale)) {
+    if (!v.stale)
+      say(Event::Level::Warn, "vehicle " + std::to_string(id) + ": " +
+                                  (meas_stale ? "measurement" : "setpoint") +
+                                  " silent for more than a deadline: stale input, no command "
+                                  "until it is fresh");
+    v.stale = true;
+    ++v.stale_skipped;
+    ++stale_total_;
+    return;
+  }
+  if (v.stale) {
+    say(Event::Level::Warn, "vehicle " + std::to_string(id) + ": inputs fresh again at step " +
+                                std::to_string(k) + " (" + std::to_string(v.stale_skipped) +
+                                " stale step(s) skipped)");
+    v.stale = false;
+    v.stale_skipped = 0;
+  }
+  const double dt = control_step(setup_, k, v.last);
+  const PositionOutput& sp = v.sp.setpoint;
+  const AttitudeOutput out =
+      v.controller.update({v.meas.Q_WB, v.meas.w_B, sp.Q_d, sp.w_d_B, sp.w_d_dot_B}, dt);
+  v.last = k;
+  v.next = k + 1;
+  if (!out.tau_B.allFinite() || !std::isfinite(sp.thrust)) {
+    // Never send a non-finite command; say what came in, once per vehicle.
+    if (!v.reported_non_finite) {
+      const auto n = [](double x) { return fixed(x, 6); };
+      say(Event::Level::Error,
+          "vehicle " + std::to_string(id) + ": step " + std::to_string(k) +
+              ": non-finite command not sent (thrust " + n(sp.thrust) + ", tau " +
+              n(out.tau_B.x()) + " " + n(out.tau_B.y()) + " " + n(out.tau_B.z()) + "; q_d eta " +
+              n(sp.Q_d.eta) + ", w_d " + n(sp.w_d_B.x()) + " " + n(sp.w_d_B.y()) + " " +
+              n(sp.w_d_B.z()) + ", q eta " + n(v.meas.Q_WB.eta) + ", w " + n(v.meas.w_B.x()) +
+              " " + n(v.meas.w_B.y()) + " " + n(v.meas.w_B.z()) + ", dt " + n(dt) + ")");
+      v.reported_non_finite = true;
+    }
+    return;
+  }
+  v.last_out = {{id, k, v.sp.stamp.t}, sp.thrust, out, strength_};
+  out_.actuator(v.last_out, true);
+  stepping_ |= k >= 1;
+  if (!v.done && k >= setup_.last_step) {
+    v.done = true;
+    ++done_;
+  }
+}
+
+void AttitudeService::on_measurement(const MeasurementSample& m, std::int64_t steady_ns) {
+  const unsigned id = m.stamp.vehicle_id;
+  auto it = vehicles_.find(id);
+  if (it == vehicles_.end()) return;
+  Vehicle& v = it->second;
+  const long k = m.stamp.step;
+  if (k <= v.meas_step || k < v.next) return;
+  check_order(id, v, k, "measurement");
+  v.meas = m.x;
+  v.meas_step = k;
+  v.meas_ns = steady_ns;
+  // A setpoint waiting for its first measurement is computed now (real time: the setpoint of
+  // step 0 may come first, and its repeats are ignored as old).
+  if (setup_.lockstep() ? v.sp_step == k : (v.sp_step >= 0 && v.last < v.sp_step))
+    compute(id, v, steady_ns);
+}
+
+void AttitudeService::on_setpoint(const SetpointSample& sp, std::int64_t steady_ns) {
+  const unsigned id = sp.stamp.vehicle_id;
+  auto it = vehicles_.find(id);
+  if (it == vehicles_.end()) return;
+  Vehicle& v = it->second;
+  const long k = sp.stamp.step;
+  if (!setup_.lockstep() && k == v.last) {
+    out_.actuator(v.last_out, false);  // a repeated step 0 while the loop closes
+    return;
+  }
+  if (k <= v.sp_step || k < v.next) return;
+  check_order(id, v, k, "setpoint");
+  v.sp = sp;
+  v.sp_step = k;
+  v.sp_ns = steady_ns;
+  if (setup_.lockstep() ? v.meas_step == k : v.meas_step >= 0) compute(id, v, steady_ns);
+}
+
+}  // namespace quad::roles

@@ -1,0 +1,171 @@
+#include "quad/roles/observer_service.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "quad/failsafe.h"
+#include "text.h"
+
+namespace quad::roles {
+
+ObserverService::ObserverService(const RoleSetup& setup, Outputs out)
+    : setup_(setup), out_(std::move(out)) {
+  for (const VehicleConfig& c : setup_.vehicles) {
+    RigidBodyParams nominal = c.plant;
+    nominal.mass = c.observer.mass;
+    nominal.gravity = c.observer.gravity;
+    vehicles_.emplace(static_cast<unsigned>(c.id), Vehicle(c, nominal));
+  }
+}
+
+long ObserverService::failsafe_entries() const {
+  long n = 0;
+  for (const auto& [id, v] : vehicles_) n += v.failsafe_entries;
+  return n;
+}
+
+void ObserverService::say(Event::Level level, const std::string& text) const {
+  if (out_.event) out_.event({level, text});
+}
+
+// Real time: the thrust the plant applies now, as far as this process can tell: the last
+// command, or, once that is older than the failsafe's timeout, the failsafe's thrust for the
+// estimated state (the failsafe commands an acceleration, m (g + kv (vz_d - vz)) / b3.z with
+// the plant's own mass; the observer knows only its nominal one).
+double ObserverService::thrust_now(unsigned id, Vehicle& v, std::int64_t steady_ns) {
+  if (setup_.lockstep() || !v.commanded) return v.last_thrust;
+  const FailsafeConfig& fs = setup_.realtime.failsafe;
+  const double age = seconds(steady_ns - v.last_actuator_ns);
+  const FailsafePhase p = failsafe_phase(fs, age);
+  if (p != v.failsafe) {
+    if (v.failsafe == FailsafePhase::Off) {
+      ++v.failsafe_entries;
+      say(Event::Level::Warn, "vehicle " + std::to_string(id) + ": no thrust for " + fixed(age, 3) +
+                                  " s: integrating with the plant failsafe's (" + to_string(p) +
+                                  ")");
+    }
+    v.failsafe = p;
+  }
+  if (p == FailsafePhase::Off) return v.last_thrust;
+  RigidBodyState x = v.meas;
+  x.p_W = v.observer.state().p_hat_W;
+  x.v_W = v.observer.state().v_hat_W;
+  return failsafe_command(fs, v.nominal, x, p).thrust;
+}
+
+void ObserverService::advance(Vehicle& v, double thrust) {
+  v.observer.update(v.meas.p_W, rotation(v.meas.Q_WB), thrust, setup_.control_dt);
+  v.pending = false;
+}
+
+void ObserverService::publish(unsigned id, Vehicle& v, long k, const RigidBodyState& x) {
+  v.meas = x;
+  v.meas_step = k;
+  v.pending = true;
+  stepping_ |= k >= 1;
+  v.last_out = {{id, k, static_cast<double>(k) * setup_.control_dt},
+                v.observer.output(x.p_W, rotation(x.Q_WB))};
+  out_.estimate(v.last_out, true);
+}
+
+void ObserverService::mark_done(Vehicle& v, long k) {
+  if (!v.done && k >= setup_.last_step) {
+    v.done = true;
+    ++done_;
+  }
+}
+
+// Lock-step: the inbox in step order: measurement_k, then actuator_k, then k+1.
+void ObserverService::run_inbox(unsigned id, Vehicle& v) {
+  while (true) {
+    if (!v.pending) {
+      auto m = v.early_meas.find(v.next);
+      if (m == v.early_meas.end()) return;
+      publish(id, v, v.next, m->second);
+      v.early_meas.erase(m);
+    }
+    auto a = v.early_thrust.find(v.next);
+    if (a == v.early_thrust.end()) return;
+    advance(v, a->second);
+    v.early_thrust.erase(a);
+    mark_done(v, v.next);
+    ++v.next;
+  }
+}
+
+void ObserverService::check_order(unsigned id, const Vehicle& v, long k, const char* what) const {
+  if (k > v.next + 1)
+    throw std::runtime_error("vehicle " + std::to_string(id) + ": " + what + " step " +
+                             std::to_string(k) + " while at step " + std::to_string(v.next));
+}
+
+void ObserverService::on_measurement(const MeasurementSample& m, std::int64_t steady_ns) {
+  const unsigned id = m.stamp.vehicle_id;
+  auto it = vehicles_.find(id);
+  if (it == vehicles_.end()) return;
+  Vehicle& v = it->second;
+  const long k = m.stamp.step;
+  if (setup_.lockstep()) {
+    if (k < v.next || (k == v.next && v.pending)) return;  // replayed
+    check_order(id, v, k, "measurement");
+    v.early_meas.emplace(k, m.x);
+    run_inbox(id, v);
+    return;
+  }
+  if (k < v.meas_step) return;  // old
+  if (v.meas_step < 0 && k > 0) {
+    // Joined a flight under way (started late, or restarted): start at the measured position,
+    // at rest, rather than at the take-off point of the scenario.
+    v.observer = Observer(v.config.observer, ObserverState{m.x.p_W, Vec3::Zero()});
+    say(Event::Level::Info, "vehicle " + std::to_string(id) + ": joined at step " +
+                                std::to_string(k) +
+                                ": the observer starts at the measured position");
+  }
+  if (k == v.meas_step) {
+    // The plant repeats step 0 until the loop is closed: answer each repeat with the same
+    // estimate (even if this observer already advanced: its actuator sample may have reached
+    // us but not the plant).
+    out_.estimate(v.last_out, false);
+    return;
+  }
+  // The state is at step meas_step + 1 once the held measurement was used (its actuator
+  // came), at meas_step while it is pending: it must reach step k. (Counted from the state's
+  // step: a lost measurement whose actuator had come must not leave the observer a step
+  // behind for good.)
+  if (v.meas_step >= 0) {
+    const long gap = std::min<long>(k - v.meas_step, 100000);
+    const long updates = v.pending ? gap : gap - 1;
+    for (long i = 0; i < updates; ++i)
+      v.observer.update(v.meas.p_W, rotation(v.meas.Q_WB), thrust_now(id, v, steady_ns),
+                        setup_.control_dt);
+    v.pending = false;
+  }
+  publish(id, v, k, m.x);
+}
+
+void ObserverService::on_actuator(const ActuatorSample& a, std::int64_t steady_ns) {
+  const unsigned id = a.stamp.vehicle_id;
+  auto it = vehicles_.find(id);
+  if (it == vehicles_.end()) return;
+  Vehicle& v = it->second;
+  const long k = a.stamp.step;
+  if (setup_.lockstep()) {
+    if (k < v.next) return;  // replayed
+    check_order(id, v, k, "actuator");
+    v.early_thrust.emplace(k, a.thrust);
+    run_inbox(id, v);
+    return;
+  }
+  if (k == v.meas_step && v.pending) advance(v, a.thrust);
+  v.last_thrust = a.thrust;
+  v.last_actuator_ns = steady_ns;
+  v.commanded = true;
+  if (v.failsafe != FailsafePhase::Off) {
+    say(Event::Level::Warn, "vehicle " + std::to_string(id) + ": thrust again at step " +
+                                std::to_string(k) + ": the plant's failsafe is over");
+    v.failsafe = FailsafePhase::Off;
+  }
+  mark_done(v, k);
+}
+
+}  // namespace quad::roles

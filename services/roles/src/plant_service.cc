@@ -1,0 +1,190 @@
+#include "quad/roles/plant_service.h"
+
+#include <cmath>
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+
+#include "quad/crash.h"
+#include "quad/failsafe.h"
+#include "text.h"
+
+namespace quad::roles {
+namespace {
+
+constexpr std::uint64_t kFnvPrime = 1099511628211ULL;
+
+// Folds a state's numbers, bit for bit, into an FNV-1a digest.
+void fold(std::uint64_t& h, const RigidBodyState& x) {
+  const double v[13] = {x.p_W.x(),       x.p_W.y(),       x.p_W.z(),      x.v_W.x(), x.v_W.y(),
+                        x.v_W.z(),       x.Q_WB.eta,      x.Q_WB.eps.x(), x.Q_WB.eps.y(),
+                        x.Q_WB.eps.z(),  x.w_B.x(),       x.w_B.y(),      x.w_B.z()};
+  unsigned char bytes[sizeof v];
+  std::memcpy(bytes, v, sizeof v);
+  for (unsigned char b : bytes) h = (h ^ b) * kFnvPrime;
+}
+
+std::string vehicle(unsigned id) { return "vehicle " + std::to_string(id); }
+
+}  // namespace
+
+long physics_substeps(const RoleSetup& s) {
+  return std::lround(s.control_dt / s.realtime.physics_dt);
+}
+
+PlantService::PlantService(const RoleSetup& setup, long record_window, Outputs out)
+    : setup_(setup), out_(std::move(out)), flow_(record_window, 3.0) {
+  for (const VehicleConfig& c : setup_.vehicles)
+    vehicles_.emplace(static_cast<unsigned>(c.id), Vehicle(c));
+  latency_us_.reserve(static_cast<std::size_t>(setup_.last_step + 1) * vehicles_.size());
+}
+
+void PlantService::say(Event::Level level, const std::string& text) const {
+  if (out_.event) out_.event({level, text});
+}
+
+void PlantService::publish(unsigned id, Vehicle& v, std::int64_t wall_ns) {
+  const Stamp s{id, v.k, static_cast<double>(v.k) * setup_.control_dt};
+  v.sent_ns[static_cast<std::size_t>(v.k % 64)] = wall_ns;
+  out_.publish({s, v.x}, {s, v.x});
+  fold(v.digest, v.x);
+}
+
+void PlantService::publish_all(std::int64_t wall_ns) {
+  for (auto& [id, v] : vehicles_) publish(id, v, wall_ns);
+}
+
+void PlantService::integrate(unsigned id, Vehicle& v, const RigidBodyInput& u, double dt) {
+  if (v.crashed) return;
+  const RigidBodyState next = v.body.step(v.x, u, dt);
+  const std::string why = crash_reason(next);
+  if (why.empty()) {
+    v.x = next;
+    return;
+  }
+  v.crashed = true;
+  ++crashed_;
+  say(Event::Level::Error, vehicle(id) + ": crashed at step " + std::to_string(v.k) + " (" + why +
+                               "): its state is held from now on");
+}
+
+void PlantService::on_actuator(const ActuatorSample& a, std::int64_t steady_ns,
+                               std::int64_t wall_ns) {
+  const unsigned id = a.stamp.vehicle_id;
+  auto it = vehicles_.find(id);
+  if (it == vehicles_.end()) return;
+  Vehicle& v = it->second;
+  const long k = a.stamp.step;
+  if (k <= v.u_step) return;  // replayed or late
+  // Never a NaN in the state: a non-finite command is refused, the last good one held.
+  if (!std::isfinite(a.thrust) || !a.output.tau_B.allFinite()) {
+    if (rejected_++ == 0)
+      say(Event::Level::Error, vehicle(id) + ": non-finite actuator command at step " +
+                                   std::to_string(k) +
+                                   " refused (holding the last good one; counted in "
+                                   "rejected_commands)");
+    return;
+  }
+  if (setup_.lockstep() && k != v.k)
+    throw std::runtime_error(vehicle(id) + ": actuator step " + std::to_string(k) +
+                             " at plant step " + std::to_string(v.k));
+  v.u = {a.thrust, a.output.tau_B};
+  if (v.k - k < 64) {
+    const double us = 1e-3 * static_cast<double>(wall_ns - v.sent_ns[static_cast<std::size_t>(k % 64)]);
+    latency_us_.push_back(us);
+    if (us > 2000.0)
+      say(Event::Level::Debug, vehicle(id) + ": step " + std::to_string(k) + " command after " +
+                                   fixed(us, 0) + " us");
+  }
+  v.u_step = k;
+  v.commanded = true;
+  v.last_command_ns = steady_ns;
+}
+
+void PlantService::on_progress(const std::string& monitor, unsigned vehicle_id, long step,
+                               double flow_s) {
+  flow_.report(monitor, vehicle_id, step, flow_s);
+}
+
+bool PlantService::step(int monitors, double flow_s, std::int64_t wall_ns) {
+  for (auto& [id, v] : vehicles_) {
+    if (v.done || !v.commanded) continue;
+    if (!flow_.may_step(id, v.k, monitors, flow_s)) {
+      ++deferred_;
+      continue;  // let the recorder catch up
+    }
+    v.commanded = false;
+    if (v.k >= setup_.last_step) {  // the command of the last step is in: done
+      v.done = true;
+      ++done_;
+      continue;
+    }
+    integrate(id, v, v.u, setup_.control_dt);
+    ++v.k;
+    publish(id, v, wall_ns);
+  }
+  for (const std::string& e : flow_.take_events())
+    say(Event::Level::Warn, "recording flow control: " + e);
+  return done_ == vehicles_.size();
+}
+
+bool PlantService::loop_closed() const {
+  for (const auto& [id, v] : vehicles_)
+    if (!v.commanded) return false;
+  return true;
+}
+
+void PlantService::physics_tick(std::int64_t steady_ns) {
+  const FailsafeConfig& fs = setup_.realtime.failsafe;
+  for (auto& [id, v] : vehicles_) {
+    if (!v.commanded) continue;
+    const double age = seconds(steady_ns - v.last_command_ns);
+    const FailsafePhase p = failsafe_phase(fs, age);
+    if (p != v.failsafe) {
+      if (v.failsafe == FailsafePhase::Off) {
+        ++v.failsafe_entries;
+        v.failsafe_since_ns = steady_ns;
+        say(Event::Level::Warn, vehicle(id) + ": failsafe: " + to_string(p) +
+                                    " (no fresh actuator command for " + fixed(age, 3) + " s)");
+      } else if (p == FailsafePhase::Off) {
+        say(Event::Level::Warn, vehicle(id) + ": failsafe left after " +
+                                    fixed(seconds(steady_ns - v.failsafe_since_ns), 3) +
+                                    " s: fresh commands again");
+      } else {
+        say(Event::Level::Warn, vehicle(id) + ": failsafe: " + to_string(p));
+      }
+      v.failsafe = p;
+      if (out_.status) out_.status({id, p, v.failsafe_entries, age});
+    }
+    integrate(id, v, p == FailsafePhase::Off ? v.u : failsafe_command(fs, v.body.params(), v.x, p),
+              setup_.realtime.physics_dt);
+  }
+}
+
+void PlantService::publish_step(long k, std::int64_t wall_ns) {
+  for (auto& [id, v] : vehicles_) {
+    v.k = k;
+    publish(id, v, wall_ns);
+  }
+}
+
+std::uint64_t PlantService::digest() const {
+  std::uint64_t d = 1469598103934665603ULL;
+  for (const auto& [id, v] : vehicles_)
+    for (int i = 0; i < 8; ++i) d = (d ^ ((v.digest >> (8 * i)) & 0xff)) * kFnvPrime;
+  return d;
+}
+
+long PlantService::steps() const {
+  long steps = setup_.last_step;
+  for (const auto& [id, v] : vehicles_) steps = std::min(steps, v.k);
+  return steps;
+}
+
+long PlantService::failsafe_entries() const {
+  long n = 0;
+  for (const auto& [id, v] : vehicles_) n += v.failsafe_entries;
+  return n;
+}
+
+}  // namespace quad::roles

@@ -1,0 +1,218 @@
+// The plant role (quad/roles/plant_service.h): lock-step stepping and its flow control,
+// real-time ticks with the command held, the failsafe's transitions, refused commands,
+// crashes and the digest; checked against the RigidBody and failsafe libraries directly.
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <stdexcept>
+
+#include "quad/failsafe.h"
+#include "quad/roles/plant_service.h"
+#include "role_fixture.h"
+
+using namespace quad;
+using namespace quad::roles;
+using namespace quad::roles::testing;
+
+namespace {
+
+struct Harness {
+  explicit Harness(const RoleSetup& s, long window = 96)
+      : setup(s),
+        service(s, window,
+                {[this](const MeasurementSample& m, const TruthSample& t) {
+                   measurements.push_back(m);
+                   truths.push_back(t);
+                 },
+                 [this](const PlantStatusSample& st) { status.push_back(st); }, log.sink()}) {}
+  RoleSetup setup;
+  std::vector<MeasurementSample> measurements;
+  std::vector<TruthSample> truths;
+  std::vector<PlantStatusSample> status;
+  EventLog log;
+  PlantService service;
+};
+
+ActuatorSample act(long k, double thrust, unsigned id = 0) {
+  ActuatorSample a;
+  a.stamp = {id, k, 0.0};
+  a.thrust = thrust;
+  a.output.tau_B = Vec3(0.0, 0.001, 0.0);
+  return a;
+}
+
+}  // namespace
+
+TEST(PlantService, LockstepIntegratesStepKOnItsCommandAndPublishesKPlusOne) {
+  Harness h(paper_setup(Mode::Lockstep, 1, 2));
+  h.service.publish_all(0);
+  ASSERT_EQ(h.measurements.size(), 1u);
+  EXPECT_EQ(h.measurements[0].stamp.step, 0);
+  EXPECT_FALSE(h.service.step(0, 0.0, 0));  // no command yet: nothing moves
+  EXPECT_EQ(h.measurements.size(), 1u);
+
+  h.service.on_actuator(act(0, 12.0), 0, 0);
+  EXPECT_FALSE(h.service.step(0, 0.0, 0));
+  ASSERT_EQ(h.measurements.size(), 2u);
+  const VehicleConfig& c = h.setup.vehicles[0];
+  const RigidBodyState x1 = RigidBody(c.plant).step(c.initial, {12.0, Vec3(0, 0.001, 0)}, 0.001);
+  EXPECT_EQ(h.measurements[1].stamp.step, 1);
+  EXPECT_DOUBLE_EQ(h.measurements[1].stamp.t, 0.001);
+  EXPECT_EQ(h.truths[1].x.p_W, x1.p_W);
+  EXPECT_EQ(h.truths[1].x.v_W, x1.v_W);
+  EXPECT_EQ(h.truths[1].x.w_B, x1.w_B);
+
+  h.service.on_actuator(act(1, 12.0), 0, 0);
+  EXPECT_FALSE(h.service.step(0, 0.0, 0));
+  h.service.on_actuator(act(2, 12.0), 0, 0);  // the last step's command: done, no step 3
+  EXPECT_TRUE(h.service.step(0, 0.0, 0));
+  EXPECT_EQ(h.measurements.size(), 3u);
+  EXPECT_EQ(h.service.steps(), 2);
+}
+
+TEST(PlantService, LockstepRefusesACommandOfAnotherStep) {
+  Harness h(paper_setup(Mode::Lockstep));
+  EXPECT_THROW(h.service.on_actuator(act(1, 9.8), 0, 0), std::runtime_error);
+}
+
+TEST(PlantService, ANonFiniteCommandIsRefusedAndTheLastGoodOneHeld) {
+  Harness h(paper_setup(Mode::Realtime));
+  h.service.on_actuator(act(0, 9.8), 0, 0);
+  h.service.on_actuator(act(1, std::numeric_limits<double>::infinity()), 0, 0);
+  ActuatorSample bad = act(2, 9.8);
+  bad.output.tau_B.x() = std::numeric_limits<double>::quiet_NaN();
+  h.service.on_actuator(bad, 0, 0);
+  EXPECT_EQ(h.service.rejected_commands(), 2);
+  EXPECT_EQ(h.log.count(Event::Level::Error), 1u);  // said once
+  h.service.physics_tick(1 * kMs);
+  const VehicleConfig& c = h.setup.vehicles[0];
+  EXPECT_EQ(h.service.state(0).v_W,
+            RigidBody(c.plant).step(c.initial, {9.8, Vec3(0, 0.001, 0)}, 0.001).v_W);
+}
+
+TEST(PlantService, LockstepFlowControlHoldsAVehicleAWindowAheadOfTheRecorder) {
+  Harness h(paper_setup(Mode::Lockstep, 1, 1000), 4);
+  h.service.on_progress("recorder", 0, -1, 0.0);  // nothing recorded yet
+  h.service.publish_all(0);
+  for (long k = 0; k < 10; ++k) {
+    h.service.on_actuator(act(h.service.step_of(0), 9.8), 0, 0);
+    h.service.step(1, 0.1, 0);
+  }
+  // May step while k - (-1) <= 4: steps 0..3 advance, the vehicle waits at step 4.
+  EXPECT_EQ(h.service.step_of(0), 4);
+  EXPECT_GT(h.service.deferred(), 0);
+  h.service.on_progress("recorder", 0, 3, 0.2);  // recorded up to 3
+  for (int i = 0; i < 10; ++i) {
+    h.service.on_actuator(act(h.service.step_of(0), 9.8), 0, 0);
+    h.service.step(1, 0.2, 0);
+  }
+  EXPECT_EQ(h.service.step_of(0), 8);  // k - 3 <= 4 up to k = 7, which steps to 8
+  // A recorder silent for more than 3 s is no longer waited for.
+  h.service.on_actuator(act(8, 9.8), 0, 0);
+  h.service.step(1, 3.5, 0);
+  EXPECT_EQ(h.service.step_of(0), 9);
+  EXPECT_EQ(h.log.count(Event::Level::Warn), 1u);
+}
+
+TEST(PlantService, RealtimeHoldsTheCommandOverEveryTickUntilTheNextOne) {
+  Harness h(paper_setup(Mode::Realtime));
+  EXPECT_FALSE(h.service.loop_closed());
+  h.service.physics_tick(1 * kMs);  // no command yet: at its initial state
+  const VehicleConfig& c = h.setup.vehicles[0];
+  EXPECT_EQ(h.service.state(0).p_W, c.initial.p_W);
+  EXPECT_EQ(h.service.state(0).v_W, c.initial.v_W);
+
+  h.service.on_actuator(act(0, 11.0), 1 * kMs, 0);
+  EXPECT_TRUE(h.service.loop_closed());
+  h.service.physics_tick(2 * kMs);
+  h.service.physics_tick(3 * kMs);
+  h.service.on_actuator(act(1, 8.0), 3 * kMs, 0);
+  h.service.physics_tick(4 * kMs);
+  const RigidBody body(c.plant);
+  const double h_s = h.setup.realtime.physics_dt;
+  RigidBodyState x = body.step(c.initial, {11.0, Vec3(0, 0.001, 0)}, h_s);
+  x = body.step(x, {11.0, Vec3(0, 0.001, 0)}, h_s);
+  x = body.step(x, {8.0, Vec3(0, 0.001, 0)}, h_s);
+  EXPECT_EQ(h.service.state(0).p_W, x.p_W);
+  EXPECT_EQ(h.service.state(0).v_W, x.v_W);
+
+  h.service.publish_step(1, 0);
+  ASSERT_EQ(h.measurements.size(), 1u);
+  EXPECT_EQ(h.measurements[0].stamp.step, 1);
+  EXPECT_DOUBLE_EQ(h.measurements[0].stamp.t, 0.002);
+  EXPECT_EQ(physics_substeps(h.setup), 2);  // 2 ms control period of 1 ms ticks
+}
+
+TEST(PlantService, RealtimeFailsafeLevelsThenDescendsAndEndsOnAFreshCommand) {
+  Harness h(paper_setup(Mode::Realtime));  // timeout 0.25 s, levelled 1 s
+  h.service.on_actuator(act(0, 9.8), 0, 0);
+  h.service.physics_tick(249 * kMs);  // under the 0.25 s timeout
+  EXPECT_EQ(h.service.failsafe(0), FailsafePhase::Off);
+  const RigidBodyState before = h.service.state(0);
+  h.service.physics_tick(251 * kMs);
+  EXPECT_EQ(h.service.failsafe(0), FailsafePhase::Level);
+  // The step taken is the failsafe law's, on the plant's own state and parameters.
+  const VehicleConfig& c = h.setup.vehicles[0];
+  const RigidBodyInput u =
+      failsafe_command(h.setup.realtime.failsafe, c.plant, before, FailsafePhase::Level);
+  EXPECT_EQ(h.service.state(0).v_W, RigidBody(c.plant).step(before, u, 0.001).v_W);
+  h.service.physics_tick(1300 * kMs);  // 1.3 s > 0.25 + 1 s
+  EXPECT_EQ(h.service.failsafe(0), FailsafePhase::Descend);
+  h.service.on_actuator(act(5, 9.8), 1301 * kMs, 0);
+  h.service.physics_tick(1302 * kMs);
+  EXPECT_EQ(h.service.failsafe(0), FailsafePhase::Off);
+
+  ASSERT_EQ(h.status.size(), 3u);  // each phase change goes out
+  EXPECT_EQ(h.status[0].phase, FailsafePhase::Level);
+  EXPECT_NEAR(h.status[0].command_age_s, 0.251, 1e-12);
+  EXPECT_EQ(h.status[1].phase, FailsafePhase::Descend);
+  EXPECT_EQ(h.status[2].phase, FailsafePhase::Off);
+  EXPECT_EQ(h.service.failsafe_entries(), 1);
+}
+
+TEST(PlantService, ACrashedVehicleIsHeldAtItsLastPlausibleState) {
+  RoleSetup s = paper_setup(Mode::Realtime);
+  s.vehicles[0].initial.w_B = Vec3(999.0, 0.0, 0.0);  // just inside the 1e3 rad/s bound
+  Harness h(s);
+  ActuatorSample a = act(0, 9.8);
+  a.output.tau_B = Vec3(1e5, 0.0, 0.0);  // spins it past the bound in one tick
+  h.service.on_actuator(a, 0, 0);
+  h.service.physics_tick(1 * kMs);
+  h.service.physics_tick(2 * kMs);
+  EXPECT_EQ(h.service.crashed_vehicles(), 1);
+  EXPECT_EQ(h.service.state(0).w_B, s.vehicles[0].initial.w_B);
+  EXPECT_EQ(h.log.count(Event::Level::Error), 1u);
+}
+
+TEST(PlantService, TheDigestTellsTwoFlightsApartBitForBit) {
+  const auto fly = [](double thrust) {
+    Harness h(paper_setup(Mode::Lockstep, 2, 3));
+    h.service.publish_all(0);
+    for (long k = 0; k <= 3; ++k) {
+      h.service.on_actuator(act(k, thrust, 0), 0, 0);
+      h.service.on_actuator(act(k, 9.8, 1), 0, 0);
+      h.service.step(0, 0.0, 0);
+    }
+    return h.service.digest();
+  };
+  EXPECT_EQ(fly(9.8), fly(9.8));
+  EXPECT_NE(fly(9.8), fly(9.8 + 1e-12));
+}
+
+TEST(PlantService, TheLoopLatencyIsFromTheMeasurementSentToItsCommandIn) {
+  Harness h(paper_setup(Mode::Lockstep));
+  h.service.publish_all(1000000);  // sent at 1 ms (wall)
+  h.service.on_actuator(act(0, 9.8), 0, 1250000);
+  ASSERT_EQ(h.service.latencies_us().size(), 1u);
+  EXPECT_DOUBLE_EQ(h.service.latencies_us()[0], 250.0);
+}
+
+TEST(TickClock, CountsATickTakenMoreThanAPeriodLateAsAnOverrun) {
+  TickClock c(0, 1 * kMs);
+  EXPECT_EQ(c.advance(), 1 * kMs);
+  c.taken(1 * kMs + 500000);  // half a period late: no overrun
+  EXPECT_EQ(c.advance(), 2 * kMs);
+  c.taken(4 * kMs);  // two periods late
+  EXPECT_EQ(c.overruns(), 1);
+  EXPECT_EQ(c.worst_ns(), 2 * kMs);
+}
