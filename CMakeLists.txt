@@ -66,6 +66,7 @@ add_subdirectory(services/scenario)  # scenario files (yaml-cpp)
 add_subdirectory(services/roles)     # each role's decisions (pure)
 add_subdirectory(monitor)            # metrics (pure), assembly (pure), recording, figures
 add_subdirectory(services/reference) # the reference runner
+add_subdirectory(monitor/service)    # the recorder's decisions (pure)
 # The distributed system: DDS plumbing, then one thin process per role, and the launcher.
 add_subdirectory(services/dds)
 add_subdirectory(plant/process)

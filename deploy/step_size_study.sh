@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Step-size study of the paper scenario: runs the reference at several dt and prints the final
-# and RMS tracking error, and whether the loop stayed stable. Reproduces the README table.
+# and RMS tracking error, and whether the loop stayed stable. Reproduces the table of docs/math.md, "Step size".
 #   deploy/step_size_study.sh [dt ...]     (default: 0.0001 0.0005 0.001 0.002 0.005 0.007)
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)

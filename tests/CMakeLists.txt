@@ -33,6 +33,8 @@ quad_unit_test(test_plant_service SOURCES unit/test_plant_service.cc LIBS quad_r
 quad_unit_test(test_observer_service SOURCES unit/test_observer_service.cc LIBS quad_roles)
 quad_unit_test(test_position_service SOURCES unit/test_position_service.cc LIBS quad_roles)
 quad_unit_test(test_attitude_service SOURCES unit/test_attitude_service.cc LIBS quad_roles)
+quad_unit_test(test_recorder_service SOURCES unit/test_recorder_service.cc LIBS quad_recorder_service)
+quad_unit_test(test_startup_gate SOURCES unit/test_startup_gate.cc LIBS quad_roles)
 quad_unit_test(test_sample_assembler SOURCES unit/test_sample_assembler.cc LIBS quad_assembly)
 quad_unit_test(test_link_fault SOURCES unit/test_link_fault.cc LIBS quad_faults)
 quad_unit_test(test_failsafe SOURCES unit/test_failsafe.cc LIBS quad_plant)
@@ -42,6 +44,10 @@ quad_unit_test(test_input_guard SOURCES unit/test_input_guard.cc LIBS quad_input
 quad_unit_test(test_sample_content SOURCES unit/test_sample_content.cc LIBS quad_dds)
 quad_unit_test(test_host_links SOURCES unit/test_host_links.cc LIBS quad_aggregation)
 quad_unit_test(test_deployment SOURCES unit/test_deployment.cc LIBS quad_deployment)
+# The launcher: its plan, its options, its supervision (with real /bin/sh children).
+quad_unit_test(test_plan SOURCES unit/test_plan.cc LIBS quad_launcher)
+quad_unit_test(test_launch_options SOURCES unit/test_launch_options.cc LIBS quad_launcher)
+quad_unit_test(test_supervise SOURCES unit/test_supervise.cc LIBS quad_launcher)
 # Through a real participant (UDP on loopback): the loop topics' sample sets.
 quad_unit_test(test_sample_sets SOURCES unit/test_sample_sets.cc LIBS quad_dds)
 

@@ -25,7 +25,7 @@
     for every sample a reader with a finite lease receives (assert_writer_liveliness) and for
     every sample a writer sends with a zero suppression time, and every restart wakes the
     participant's event thread; that doubled the thread wake-ups per step (perf sched_wakeup
-    call graphs, README "Where the time goes"). A lock-step process that dies still ends the
+    call graphs, docs/performance.md). A lock-step process that dies still ends the
     run: its participant's 2 s lease expires and the launcher sees the child exit. The cost of
     the 10 ms: a NACK for a sample less than 10 ms old is ignored (repairs over a lossy UDP link
     wait up to 10 ms; shared memory loses nothing).

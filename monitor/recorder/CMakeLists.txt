@@ -1,1 +1,2 @@
-quad_process(quad_recorder SOURCES recorder_main.cc LIBS quad_recording quad_assembly quad_views quad_web quad_deployment)
+quad_process(quad_recorder SOURCES recorder_main.cc recorder_setup.cc
+  LIBS quad_recorder_service quad_recording quad_assembly quad_views quad_web quad_deployment)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Only the monitor reads `truth`: a probe on the domain lists, through real discovery, every
 # reader of a running lock-step run; the only reader of truth, or of its lock-step recording
-# feed record_truth, belongs to the recorder, while each controller has the readers DESIGN.md
+# feed record_truth, belongs to the recorder, while each controller has the readers docs/design.md
 # gives it (so the probe does see them).
 source "$(dirname "$0")/lib.sh" "$@"
 "$bin/quad_launch" -s "$src/deploy/scenarios/paper.yaml" -o "$work/run" -D "$domain" \

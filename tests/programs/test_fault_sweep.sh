@@ -3,7 +3,7 @@
 # observer link fault-free and with 30 % loss (independent, bursty): a CSV row per flight,
 # the plot written, and every flight tracking (RMS |dp| after 5 s under 5 cm, no failsafe,
 # not diverged). With 30 % loss on this link the observer once fell a step behind for good
-# at every lost sample and the flight diverged. (The full grid, 48 flights, is the README's.)
+# at every lost sample and the flight diverged. (The full grid, 48 flights: docs/operations.md.)
 set -euo pipefail
 bin=$1 src=$2
 out=$(mktemp -d "${TMPDIR:-/tmp}/quad_sweep.XXXXXX")

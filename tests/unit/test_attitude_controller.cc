@@ -26,7 +26,7 @@ TEST(Regressor, IdentityYThetaEqualsJWrDotPlusWrCrossJW) {
     const Vec3 theta(0.01, 0.05, 0.07);
     const Vec3 expected = theta.cwiseProduct(w_r_dot) + w_r.cross(theta.cwiseProduct(w));
     EXPECT_LT((regressor(w, w_r, w_r_dot) * theta - expected).norm(), 1e-14);
-    // It is not the other ordering, w x (J w_r), which MATH.md warns about.
+    // It is not the other ordering, w x (J w_r), which docs/math.md warns about.
     const Vec3 other = theta.cwiseProduct(w_r_dot) + w.cross(theta.cwiseProduct(w_r));
     if ((expected - other).norm() > 1e-3) {
       EXPECT_GT((regressor(w, w_r, w_r_dot) * theta - other).norm(), 1e-6);

@@ -1,5 +1,5 @@
 // The paper's Section 5 scenario, closed loop, from deploy/scenarios/paper.yaml: what the paper
-// reports in Figs. 3-6 and MATH.md's "what a correct run shows".
+// reports in Figs. 3-6 (docs/math.md, "The paper's scenario"; the README lists them).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -29,7 +29,7 @@ const PaperRun& paper_run(FilterReading reading = FilterReading::Cutoff) {
 
 TEST(PaperScenario, TrackingAndObserverErrorsAreSmallAfter20s) {
   // Continuous time they go to 0; sampled at 1 kHz a residual of order dt remains
-  // (|dp| ~ 1e-4 m, falling linearly with dt: README, "Step size").
+  // (|dp| ~ 1e-4 m, falling linearly with dt: docs/math.md, "Step size").
   const auto& run = paper_run();
   ASSERT_EQ(run.samples.size(), 40001u);
   for (const auto& s : run.samples) {
@@ -80,7 +80,7 @@ TEST(PaperScenario, TorqueAfterTheTransientIsWhatTheSlowTiltNeeds) {
   // Tracking, the vehicle tilts by a_h/g toward the centre of the circle, with
   // a_h = 3 (2 pi/40)^2 = 0.074 m/s^2 -> tilt 0.0075 rad, turning at W = 2 pi/40 rad/s (the
   // vertical oscillation needs no tilt). So w_dot ~ tilt W^2 = 1.9e-4 rad/s^2 and
-  // |tau| ~ J_yy w_dot = 9e-6 N m. (The paper says "about +-0.02 N m": see README, notes.)
+  // |tau| ~ J_yy w_dot = 9e-6 N m. (The paper says "about +-0.02 N m": see docs/math.md, "Errata".)
   double hi = 0.0;
   for (const auto& s : paper_run().samples)
     if (s.t >= 20.0) hi = std::max(hi, s.actuator.tau_B.norm());

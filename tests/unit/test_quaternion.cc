@@ -1,4 +1,4 @@
-// Quaternion conventions of MATH.md, and the erratum of eq. (3): with the body-frame rate of
+// Quaternion conventions of docs/math.md, and the erratum of eq. (3): with the body-frame rate of
 // eq. (2), eps_dot = 1/2 (eta I + S(eps)) w keeps R(Q(t)) equal to the integrated R(t); the
 // printed form 1/2 (eta I - S(eps)) w does not.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Lock-step flow control of the recording (quad/dds/record_flow.h): the plant waits for the
+// Lock-step flow control of the recording (quad/roles/record_flow.h): the plant waits for the
 // slowest live monitor, never for a silent one, and runs free without monitors.
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Rigid-body quadrotor plant, eqs. (1)-(2) of the paper:
 //   p_dot = v,  v_dot = (T/m) R z0 - g z0,  R_dot = R S(w_B),  J w_B_dot = tau_B - w_B x (J w_B),
-// with the attitude carried as a unit quaternion (body-frame kinematics, MATH.md erratum of
+// with the attitude carried as a unit quaternion (body-frame kinematics, docs/math.md erratum of
 // eq. 3) and integrated by fixed-step RK4 under a zero-order-hold input; the quaternion is
 // renormalised after every step.
 //

@@ -1,4 +1,4 @@
-// Unit quaternions and rotations with the conventions of MATH.md, stated once here:
+// Unit quaternions and rotations with the conventions of docs/math.md, stated once here:
 //   Q = {eta, eps}, scalar first; Hamilton product
 //   Q1 (x) Q2 = {eta1 eta2 - eps1'eps2, eta1 eps2 + eta2 eps1 + eps1 x eps2},
 //   so R(Q1 (x) Q2) = R(Q1) R(Q2);

@@ -6,7 +6,7 @@
 //
 // Inputs:     ObserverInput {p_W measured [m], R_WB measured, applied thrust T [N]}.
 // Outputs:    ObserverOutput: the estimate used at this step and the parts of its derivative
-//             that the position loop needs for u_dot (see MATH.md, "Desired angular velocity").
+//             that the position loop needs for u_dot (docs/math.md, "Position loop").
 // State:      ObserverState {p_hat_W [m], v_hat_W [m/s]}.
 // Parameters: ObserverParams {L1, L2 SPD, nominal mass m [kg], g [m/s^2]}.
 // Pure math: Eigen and std only.

@@ -1,4 +1,4 @@
-// Position (outer-loop) controller, eqs. (7)-(11) of the paper, with the errata of MATH.md:
+// Position (outer-loop) controller, eqs. (7)-(11) of the paper, with the errata of docs/math.md:
 //   u = a_d + K1 (p_d - p_hat) + K2 (v_d - v_hat)                       (10)
 //   f = u + g z0,  T = m |f|                                             (8)
 //   n = f/|f|,  eta_d = sqrt((1 + n_z)/2),  eps_d = (-n_y, n_x, 0)/(2 eta_d)   (9)
@@ -67,7 +67,7 @@ struct PositionOutput {
 
 // First-order dirty derivative y = s/(tau s + 1) x, discretised exactly for x held over a step:
 //   y_k = (x_k - z_k)/tau,  z_{k+1} = z_k + (1 - exp(-dt/tau)) (x_k - z_k),
-// with z_0 = x_0 so that the first derivative is 0 (MATH.md).
+// with z_0 = x_0 so that the first derivative is 0 (docs/math.md).
 struct DirtyDerivativeState {
   Vec3 z = Vec3::Zero();  // low-pass state (unit of x)
   bool started = false;   // z set to x on the first update
@@ -79,7 +79,7 @@ struct PositionState {
 };
 
 // Desired attitude and its rate from a desired thrust direction: eq. (9) and the derivative
-// chain of MATH.md. Exposed for tests (analytic Q_d(t) checks).
+// chain of docs/math.md. Exposed for tests (analytic Q_d(t) checks).
 struct AttitudeFromDirection {
   Quat Q_d;
   Quat Q_d_dot;

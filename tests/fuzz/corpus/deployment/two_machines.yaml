@@ -4,7 +4,7 @@
 #   build/bin/quad_launch --deploy deploy/deployments/two_machines.yaml --host desk -m realtime
 # and on the second:
 #   build/bin/quad_launch --deploy deploy/deployments/two_machines.yaml --host controllers -m realtime
-# (or only the first with --all, which starts the second over ssh: README "Across machines").
+# (or only the first with --all, which starts the second over ssh: docs/operations.md, "Across machines").
 scenario: ../scenarios/fleet.yaml
 discovery: multicast      # a network without multicast: {server: desk, port: 11811}
 transport: default        # shared memory within a machine, UDP between them

@@ -32,7 +32,7 @@ vehicles:
       k_eps: 2
       Gamma: [0.02, 0.02, 0.01]
       lambda: 5
-      filter: cutoff                 # w_d_dot = lambda s/(s + lambda) w_d (MATH.md)
+      filter: cutoff                 # w_d_dot = lambda s/(s + lambda) w_d (docs/math.md)
     trajectory:
       type: paper                    # eq. (36)
     limits: {}                       # none, as in the paper

@@ -7,7 +7,7 @@
 // Why: a DDS sample costs about 10 us of CPU across the processes on this machine (writer,
 // transport, wake-ups, reader history), 35 times a vehicle's control step; with one sample
 // per vehicle and topic, the fleet's throughput stopped growing beyond a few vehicles
-// (README, "Performance").
+// (docs/performance.md).
 #pragma once
 
 #include <type_traits>

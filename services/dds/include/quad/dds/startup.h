@@ -14,7 +14,7 @@
 // reader of the same writer has matched (observer: its actuator reader, after the plants are
 // up; attitude controller: its measurement reader, after its actuator writer matched). In
 // lock-step this took the measurement -> observer hop from 59 to 28 us (p50), the steps/s by
-// about 15 % (README, "Where the time goes").
+// about 15 % (docs/performance.md).
 #pragma once
 
 #include <unistd.h>
@@ -32,6 +32,7 @@
 #include "quad/dds/node.h"
 #include "quad/dds/service.h"
 #include "quad/dds/topics.h"
+#include "quad/roles/startup_gate.h"
 
 namespace quad::dds {
 
@@ -97,26 +98,27 @@ class Startup {
   template <typename F>
   bool wait(const ServiceSetup& S, F&& missing, const char* what) {
     const auto t0 = std::chrono::steady_clock::now();
-    double next_note = 5.0;  // [s] since t0: say what is still missing, then every 10 s
+    roles::StartupGate gate(S.match_timeout);
     while (true) {
       const std::string m = missing();
+      const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (stop_requested()) {
         if (!m.empty()) spdlog::info("stopped during start-up; still waiting for {}: {}", what, m);
         return false;
       }
-      const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      if (!m.empty() && waited >= next_note) {
-        spdlog::info("start-up: still waiting for {} after {:.0f} s: {}", what, waited, m);
-        next_note += 10.0;
+      switch (gate.check(m, waited)) {
+        case roles::StartupGate::Verdict::Open:
+          spdlog::debug("{} complete after {:.3f} s", what, waited);
+          return true;
+        case roles::StartupGate::Verdict::GiveUp:
+          throw StartupIncomplete("start-up: not all " + std::string(what) + " after " +
+                                  std::to_string(S.match_timeout) + " s (--match-timeout): " + m);
+        case roles::StartupGate::Verdict::Note:
+          spdlog::info("start-up: still waiting for {} after {:.0f} s: {}", what, waited, m);
+          break;
+        case roles::StartupGate::Verdict::Wait:
+          break;
       }
-      if (m.empty()) {
-        spdlog::debug("{} complete after {:.3f} s", what,
-                      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-        return true;
-      }
-      if (std::chrono::steady_clock::now() - t0 > std::chrono::duration<double>(S.match_timeout))
-        throw StartupIncomplete("start-up: not all " + std::string(what) + " after " +
-                                 std::to_string(S.match_timeout) + " s (--match-timeout): " + m);
       node_.wakeup().wait_for(std::chrono::milliseconds(10));
     }
   }

@@ -1,4 +1,5 @@
-// Topic names (DESIGN.md, "Processes and topics"). Every loop topic is keyed by vehicle_id.
+// Topic names (docs/design.md, "Topics, on the wire"). The loop topics carry sample sets keyed by
+// writer and part (sample_set.h); the per-vehicle view is rebuilt by the readers.
 #pragma once
 
 namespace quad::dds::topics {

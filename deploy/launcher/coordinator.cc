@@ -1,0 +1,39 @@
+#include "coordinator.h"
+
+#include "QuadPubSubTypes.h"
+#include "quad/dds/codec.h"
+#include "quad/dds/service.h"
+#include "quad/dds/topics.h"
+
+namespace quad::launch {
+namespace {
+
+dds::NodeOptions coordinator_node(const LaunchOptions& o, const LaunchConfig& c) {
+  dds::NodeOptions n;
+  n.domain = o.domain;
+  n.qos_file = c.qos;
+  n.name = "launcher";
+  n.transport_loss = o.transport_loss;
+  n.transport_delay = o.transport_delay;
+  n.security_dir = c.security;
+  n.security_role = "launcher";
+  if (c.deployment) {
+    n.udp_only = c.deployment->udp_only;
+    if (c.deployment->discovery == Deployment::Discovery::Peers)
+      n.initial_peers = c.deployment->peer_addresses();
+  }
+  return n;
+}
+
+}  // namespace
+
+Coordinator::Coordinator(const LaunchOptions& o, const LaunchConfig& c) : node_(coordinator_node(o, c)) {
+  auto mission = node_.writer<quad_msgs::Mission, quad_msgs::MissionPubSubType>(
+      dds::topics::kMission, dds::profile(c.mode, "config", true));
+  for (const auto& v : c.scenario.vehicles)
+    mission.write(dds::to_mission(static_cast<unsigned>(v.id), v.trajectory,
+                                  c.scenario.control_dt(c.mode), c.scenario.control_steps(c.mode)));
+  faults_.emplace(node_, c.scenario, c.mode);
+}
+
+}  // namespace quad::launch

@@ -1,0 +1,275 @@
+#include "launch_options.h"
+
+#include <unistd.h>
+
+#include "deploy_host.h"
+#include "quad/dds/service.h"
+#include "quad/scenario_loader.h"
+
+namespace quad::launch {
+
+namespace fs = std::filesystem;
+using dds::ConfigError;
+
+void add_launch_options(CLI::App& app, LaunchOptions& o) {
+  app.add_option("-s,--scenario", o.scenario_path, "scenario YAML file (with --deploy: the file's)");
+  app.add_option("--deploy", o.deploy_path,
+                 "deployment file (deploy/deployments/*.yaml): which host runs which processes, "
+                 "discovery, transport, the scenario; with --host");
+  app.add_option("--host", o.host, "with --deploy: start this host's share of the run");
+  app.add_flag("--all", o.all_hosts,
+               "with --deploy and --host: also start every other host's share, through --remote, "
+               "and stop them all when this launcher ends");
+  app.add_option("--remote", o.remote,
+                 "with --all: the command prefix that runs a launcher on another host; {host} "
+                 "and {address} are replaced (e.g. \"ip netns exec ns-{host}\")")
+      ->capture_default_str();
+  app.add_option("--clock-offset", o.clock_offset,
+                 "seconds added to the wall clock of this launcher's processes (a host whose "
+                 "clock is off: the monitor's clock check flags it)")
+      ->check(CLI::Range(-10.0, 10.0));
+  app.add_option("--security", o.security,
+                 "DDS Security for the whole run: the folder deploy/security/make_security.sh "
+                 "made (with --deploy: the file's 'security' key)");
+  app.add_flag("--stop-on-eof", o.stop_on_eof,
+               "stop (as on SIGTERM) when standard input closes: how --all stops the others");
+  app.add_option("-o,--out", o.out_dir, "output folder (default: out/<scenario name>)");
+  app.add_option("-m,--mode", o.mode, "lockstep or realtime")
+      ->check(CLI::IsMember({"lockstep", "realtime"}))
+      ->capture_default_str();
+  app.add_option("-D,--domain", o.domain, "DDS domain id (one per concurrent run)")
+      ->check(CLI::Range(0, 232))
+      ->capture_default_str();
+  app.add_option("-n,--vehicles-per-process", o.per_process,
+                 "vehicles each role process serves (0: all in one process per role)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("-d,--decimate", o.decimate, "keep every N-th step in the CSV")
+      ->check(CLI::Range(1L, 1000000L))
+      ->capture_default_str();
+  app.add_option("-q,--qos", o.qos, "Fast DDS XML QoS profiles (default: beside the executables)");
+  app.add_option("--bin", o.bin_dir, "folder of the quad_* executables (default: this one's)");
+  app.add_option("-l,--log-level", o.log_level, "log level of the launcher and its children")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}))
+      ->capture_default_str();
+  app.add_option("--timeout", o.timeout, "wall seconds before the run is stopped as failed")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--start-delay", o.delays,
+                 "ROLE=SECONDS: start that role's processes late (plant, observer, position, "
+                 "attitude, recorder); repeatable");
+  app.add_flag("--no-figures", o.no_figures, "do not render the figures at the end");
+  app.add_option("--transport-loss", o.transport_loss,
+                 "every process (and the launcher) on UDP only, dropping this fraction of the "
+                 "datagrams it receives: RELIABLE traffic is repaired by retransmission, so a "
+                 "lock-step run gives the same numbers, slower (default: the QoS file's transports)")
+      ->check(CLI::Range(0.0, 0.99));
+  app.add_option("--transport-delay", o.transport_delay,
+                 "every process (and the launcher) on UDP only, handing each datagram it receives "
+                 "on this many seconds late; with --transport-loss, the ones not dropped")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_flag("--standby", o.standby,
+               "real time: a hot-standby attitude controller per group beside the primary "
+               "(quad_attitude --standby, lower ownership strength): the plant follows it when "
+               "the primary dies; both attitude controllers then use UDP only");
+  app.add_option("--respawn", o.respawn,
+                 "restart an observer, position or attitude controller that dies, 0.5 s later, "
+                 "up to N times each (it rejoins: mission and faults by durability); 0: a "
+                 "dying child stops the run")
+      ->check(CLI::Range(0, 100))
+      ->capture_default_str();
+  app.add_option("--match-timeout", o.match_timeout,
+                 "seconds each process waits for its start-up (its matches, the missions, the "
+                 "first commands) before it gives up with exit status 3 (default: 10 with "
+                 "--security, else 60)")
+      ->check(CLI::Range(1.0, 3600.0));
+  app.add_option("--startup-retries", o.startup_retries,
+                 "start a process whose start-up did not complete (exit status 3) again, 0.5 s "
+                 "later, up to N times (default: 3 with --security, where Fast DDS 2.9's "
+                 "authentication between two participants sometimes never completes; else 0)")
+      ->check(CLI::Range(0, 100));
+  app.add_flag("--no-recorder", o.no_recorder,
+               "fly without the recorder (nothing is recorded, no figures; the loop alone, "
+               "e.g. for benchmarks)");
+  app.add_option("--pin", o.pin,
+                 "CPU placement: on puts each group's plant and attitude controller on one CPU "
+                 "and its observer and position controller on the next (hand-offs within a "
+                 "CPU are cheap, and the deliveries off the critical path land on the idle "
+                 "one); off leaves it to the scheduler; auto: on in lock-step, off in real "
+                 "time. The recorder is never pinned")
+      ->check(CLI::IsMember({"auto", "on", "off"}))
+      ->capture_default_str();
+  app.add_option("--view", o.view,
+                 "the monitor's live view: table (refreshing in this terminal), log (lines in "
+                 "logs/recorder.log), none; auto: table when this is a terminal, else log")
+      ->check(CLI::IsMember({"auto", "table", "log", "none"}))
+      ->capture_default_str();
+  app.add_option("--http", o.http_port,
+                 "the monitor serves its web dashboard on this port (0: off)")
+      ->check(CLI::Range(0, 65535))
+      ->capture_default_str();
+  app.add_option("--http-bind", o.http_bind,
+                 "address the dashboard listens on (default localhost only; 0.0.0.0: all)")
+      ->capture_default_str();
+  app.add_option("--rt-priority", o.rt_priority,
+                 "SCHED_FIFO priority of the services (0: normal; default: 20 in real time, "
+                 "0 in lock-step); the plant gets 10 more, the recorder (off the loop) none")
+      ->check(CLI::Range(0, 99));
+}
+
+std::map<std::string, double> parse_start_delays(const std::vector<std::string>& items) {
+  std::map<std::string, double> delay;
+  for (const auto& d : items) {
+    const auto eq = d.find('=');
+    const std::string role = d.substr(0, eq);
+    if (eq == std::string::npos ||
+        !(role == "plant" || role == "observer" || role == "position" || role == "attitude" ||
+          role == "recorder"))
+      throw ConfigError("--start-delay '" + d + "': expected ROLE=SECONDS with ROLE one of "
+                        "plant, observer, position, attitude, recorder");
+    try {
+      delay[role] = std::stod(d.substr(eq + 1));
+    } catch (const std::exception&) {
+      throw ConfigError("--start-delay '" + d + "': SECONDS is not a number");
+    }
+  }
+  return delay;
+}
+
+LaunchConfig resolve(const LaunchOptions& o) {
+  LaunchConfig c;
+  c.scenario_path = o.scenario_path;
+  if (!o.deploy_path.empty()) {
+    try {
+      c.deployment = load_deployment(o.deploy_path);
+    } catch (const DeploymentError& e) {
+      throw ConfigError(e.what());
+    }
+    if (o.host.empty()) throw ConfigError("--deploy needs --host NAME (one of the file's hosts)");
+    if (!c.deployment->host(o.host))
+      throw ConfigError("--host '" + o.host + "': not a host of " + o.deploy_path.string());
+    if (!o.scenario_path.empty() && o.scenario_path != c.deployment->scenario)
+      throw ConfigError("--scenario: the deployment file names its own scenario (" +
+                        c.deployment->scenario.string() + ")");
+    c.scenario_path = c.deployment->scenario;
+  } else if (!o.host.empty() || o.all_hosts) {
+    throw ConfigError("--host and --all need --deploy FILE");
+  } else if (o.scenario_path.empty()) {
+    throw ConfigError("--scenario is required (or --deploy FILE --host NAME)");
+  }
+  if (c.deployment && o.per_process > 0)
+    throw ConfigError("--vehicles-per-process: with --deploy the file says which vehicles run where");
+  c.scenario = load_scenario(c.scenario_path);
+  for (const auto& v : c.scenario.vehicles) c.vehicle_ids.push_back(v.id);
+  if (c.deployment) {
+    try {
+      check_vehicles(*c.deployment, c.vehicle_ids);
+    } catch (const DeploymentError& e) {
+      throw ConfigError(e.what());
+    }
+  }
+  c.coordinator = !c.deployment || c.deployment->coordinator == o.host;
+  c.security = o.security;
+  if (c.deployment && !c.deployment->security.empty()) {
+    if (!o.security.empty() && fs::absolute(o.security) != fs::absolute(c.deployment->security))
+      throw ConfigError("--security: the deployment file names its own (" +
+                        c.deployment->security.string() + ")");
+    c.security = c.deployment->security;
+  }
+  if (!c.security.empty()) {
+    c.security = fs::absolute(c.security);
+    if (!fs::is_regular_file(c.security / "governance.smime"))
+      throw ConfigError("--security " + c.security.string() +
+                        ": no governance.smime there (make it with deploy/security/make_security.sh)");
+  }
+  c.mode = o.mode == "realtime" ? Mode::Realtime : Mode::Lockstep;
+  if (o.standby && c.mode == Mode::Lockstep)
+    throw ConfigError("--standby needs -m realtime (a lock-step loop has no failover to do)");
+  c.rt_priority = o.rt_priority >= 0 ? o.rt_priority : (c.mode == Mode::Realtime ? 20 : 0);
+  c.bin_dir = o.bin_dir.empty() ? dds::default_qos_file().parent_path() : fs::absolute(o.bin_dir);
+  c.qos = o.qos.empty() ? c.bin_dir / "quad_qos.xml" : o.qos;
+  c.out_dir = o.out_dir.empty() ? fs::path("out") / c.scenario.name : o.out_dir;
+  c.start_delay = parse_start_delays(o.delays);
+  for (const char* exe : {"quad_plant", "quad_observer", "quad_position", "quad_attitude",
+                          "quad_recorder"})
+    if (::access((c.bin_dir / exe).c_str(), X_OK) != 0)
+      throw ConfigError((c.bin_dir / exe).string() + ": not found or not executable (--bin)");
+  c.match_timeout = o.match_timeout >= 0.0 ? o.match_timeout : (c.security.empty() ? 60.0 : 10.0);
+  c.startup_retries = o.startup_retries >= 0 ? o.startup_retries : (c.security.empty() ? 0 : 3);
+  return c;
+}
+
+PlanOptions plan_options(const LaunchOptions& o, const LaunchConfig& c, bool tty) {
+  PlanOptions po;
+  po.scenario = c.scenario_path;
+  po.bin_dir = c.bin_dir;
+  po.qos = c.qos;
+  po.out_dir = c.out_dir;
+  po.mode = o.mode;
+  po.log_level = o.log_level;
+  po.domain = o.domain;
+  po.rt_priority = c.rt_priority;
+  po.transport_loss = o.transport_loss;
+  po.transport_delay = o.transport_delay;
+  po.udp_only = c.deployment && c.deployment->udp_only;
+  po.standby = o.standby;
+  po.no_recorder = o.no_recorder;
+  po.per_process = static_cast<std::size_t>(o.per_process);
+  po.decimate = o.decimate;
+  // The monitor's live table goes to this terminal (its fd 3); without one, log lines.
+  const bool table = o.view == "table" || (o.view == "auto" && tty);
+  po.recorder_view = table ? "table" : (o.view == "none" ? "none" : "log");
+  po.view_fd = table ? "3" : "1";
+  po.http_port = o.http_port;
+  po.http_bind = o.http_bind;
+  po.start_delay = c.start_delay;
+  po.deployment = c.deployment ? &*c.deployment : nullptr;
+  return po;
+}
+
+void add_common_arguments(std::vector<Child>& children, const LaunchOptions& o,
+                          const LaunchConfig& c) {
+  for (auto& ch : children) {
+    if (o.clock_offset != 0.0)
+      ch.argv.insert(ch.argv.end(), {"--clock-offset", std::to_string(o.clock_offset)});
+    if (!c.security.empty()) ch.argv.insert(ch.argv.end(), {"--security", c.security.string()});
+    if (ch.role != "discovery")
+      ch.argv.insert(ch.argv.end(), {"--match-timeout", std::to_string(c.match_timeout)});
+  }
+}
+
+std::vector<std::string> forwarded_arguments(const std::vector<std::string>& argv,
+                                             const fs::path& launcher) {
+  std::vector<std::string> args = {launcher.string()};
+  for (std::size_t i = 1; i < argv.size(); ++i) {
+    const std::string& a = argv[i];
+    if (a == "--all" || a == "--stop-on-eof") continue;
+    if (a == "--host" || a == "--remote") {
+      ++i;
+      continue;
+    }
+    if (a.rfind("--host=", 0) == 0 || a.rfind("--remote=", 0) == 0) continue;
+    args.push_back(a);
+    const bool path = a == "--deploy" || a == "-o" || a == "--out" || a == "-q" || a == "--qos" ||
+                      a == "--bin";
+    if (path && i + 1 < argv.size()) args.push_back(fs::absolute(argv[++i]).string());
+  }
+  return args;
+}
+
+std::string pin_children(std::vector<Child>& children, const std::vector<int>& group_of,
+                         const std::vector<int>& cpus) {
+  std::string placement;
+  if (cpus.size() < 2) return placement;
+  for (std::size_t i = 0; i < children.size(); ++i) {
+    Child& c = children[i];
+    if (c.role == "recorder" || c.role == "discovery") continue;
+    const std::size_t g = static_cast<std::size_t>(group_of[i]);
+    const bool first = c.role == "plant" || c.role == "attitude";
+    c.cpu = cpus[(2 * g + (first ? 0 : 1)) % cpus.size()];
+    placement += (placement.empty() ? "" : ", ") + c.name + "@" + std::to_string(c.cpu);
+  }
+  return placement;
+}
+
+}  // namespace quad::launch

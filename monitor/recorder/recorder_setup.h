@@ -1,0 +1,84 @@
+// What the recorder process needs besides its service: its options, the batched feeds it
+// reads, where each role runs (from a deployment file), the dashboard, and the report on the
+// links between hosts at the end.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <utility>
+
+#include <CLI/CLI.hpp>
+
+#include "quad/dashboard_server.h"
+#include "quad/dds/node.h"
+#include "quad/dds/service.h"
+#include "QuadPubSubTypes.h"
+#include "event_log.h"
+#include "live_view.h"
+
+namespace quad {
+
+struct RecorderOptions {
+  std::filesystem::path out_dir;
+  long decimate = 1;
+  long window = 50;
+  std::string view = "auto";
+  int view_fd = 1;
+  double view_period = 0.0;
+  int http_port = 0;
+  std::string http_bind = "127.0.0.1";
+  std::filesystem::path deploy_path;
+  // The live view's refresh period: --view-period, or 0.2 s for the table and 2 s for lines.
+  double period() const;
+};
+void add_recorder_options(CLI::App& app, RecorderOptions& o);
+
+// One recorded topic: its batched feed (record_feed.h), sample by sample.
+template <typename Msg, typename Batch, typename BatchPubSub>
+class Source {
+ public:
+  Source(dds::Node& node, Mode mode, const std::string& feed_topic, const std::string& topic_class)
+      : batches_(node.reader<Batch, BatchPubSub>(feed_topic, dds::profile(mode, topic_class, false))) {}
+  // Calls f on every sample that arrived, in order.
+  template <typename F>
+  void take_each(F&& f) {
+    batches_.take_each([&](const Batch& b) {
+      for (const Msg& m : b.samples()) f(m);
+    });
+  }
+
+ private:
+  dds::Reader<Batch> batches_;
+};
+
+// The run's control topics the monitor shows and logs: who joined (process_ready), the faults
+// in force, the failsafe's phases (plant_status) and the loop's link reports.
+class ControlFeeds {
+ public:
+  ControlFeeds(dds::Node& node, Mode mode);
+  // Takes what arrived into the event log and the live view.
+  void take(EventLog& events, LiveView& live);
+
+ private:
+  dds::Reader<quad_msgs::ProcessReady> joined_;
+  dds::Reader<quad_msgs::FaultTable> faults_;
+  dds::Reader<quad_msgs::PlantStatus> plant_status_;
+  dds::Reader<quad_msgs::LinkReport> link_reports_;
+};
+
+// (role, vehicle) -> host, from the run's deployment file (host_links.h); throws ConfigError.
+std::map<std::pair<std::string, int>, std::string> hosts_of(const std::filesystem::path& deploy,
+                                                            const dds::ServiceSetup& S);
+
+// The web dashboard over the live view, started; nothing when the port is 0. Throws ConfigError.
+std::unique_ptr<DashboardServer> start_dashboard(const RecorderOptions& o, LiveView& live);
+
+// Logs what the loop's links measured between hosts, and the clock check (host_links.h).
+void log_host_links(const Snapshot& last);
+
+// This monitor's name on recorder_progress: unique on a domain (name, host, pid).
+std::string monitor_id(const std::string& name);
+
+}  // namespace quad

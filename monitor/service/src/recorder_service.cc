@@ -1,0 +1,70 @@
+#include "quad/monitor/recorder_service.h"
+
+namespace quad::monitor {
+
+RecorderService::RecorderService(const roles::RoleSetup& setup, long window, long progress_every,
+                                 Outputs out)
+    : setup_(setup), progress_every_(progress_every), out_(std::move(out)) {
+  for (const VehicleConfig& c : setup_.vehicles)
+    vehicles_[static_cast<unsigned>(c.id)].assembler = SampleAssembler(setup_.lockstep() ? 0 : window);
+}
+
+RecorderService::VehicleRecord* RecorderService::find(unsigned id) {
+  auto it = vehicles_.find(id);
+  return it == vehicles_.end() ? nullptr : &it->second;
+}
+
+void RecorderService::start() {
+  if (!setup_.lockstep()) return;
+  for (const auto& [id, v] : vehicles_) out_.progress(id, -1);
+}
+
+void RecorderService::on_truth(const roles::TruthSample& s) {
+  if (VehicleRecord* v = find(s.stamp.vehicle_id)) {
+    started_ = true;
+    v->assembler.add_truth(s.stamp.step, s.stamp.t, s.x);
+  }
+}
+
+void RecorderService::on_estimate(const roles::EstimateSample& s) {
+  if (VehicleRecord* v = find(s.stamp.vehicle_id)) v->assembler.add_estimate(s.stamp.step, s.estimate);
+}
+
+void RecorderService::on_setpoint(const roles::SetpointSample& s) {
+  if (VehicleRecord* v = find(s.stamp.vehicle_id))
+    v->assembler.add_setpoint(s.stamp.step, s.setpoint, s.reference);
+}
+
+void RecorderService::on_actuator(const roles::ActuatorSample& s) {
+  if (VehicleRecord* v = find(s.stamp.vehicle_id)) v->assembler.add_actuator(s.stamp.step, s.output);
+}
+
+bool RecorderService::poll() {
+  const long last = setup_.last_step;
+  for (auto& [id, v] : vehicles_) {
+    for (const VehicleSample& s : v.assembler.pop_complete()) {
+      out_.record(id, s);
+      v.stats.add(s);
+      if (v.first_written < 0) v.first_written = s.step;
+      v.last_written = s.step;
+    }
+    if (setup_.lockstep() && (v.last_written - v.last_reported >= progress_every_ ||
+                              (v.last_written >= last && v.last_reported < last))) {
+      out_.progress(id, v.last_written);
+      v.last_reported = v.last_written;
+    }
+    if (!v.done && v.last_written >= last) {
+      v.done = true;
+      ++done_;
+    }
+  }
+  return done();
+}
+
+long RecorderService::dropped() const {
+  long n = 0;
+  for (const auto& [id, v] : vehicles_) n += v.assembler.dropped();
+  return n;
+}
+
+}  // namespace quad::monitor
