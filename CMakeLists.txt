@@ -53,6 +53,10 @@ function(quad_pure_library name)
   set(QUAD_PURE_DIRS ${QUAD_PURE_DIRS} ${CMAKE_CURRENT_SOURCE_DIR} CACHE INTERNAL "")
 endfunction()
 
+# Layers: a library may depend only on libraries of its own layer or below (docs/design.md,
+# "Layers"); every library declares its layer below, and the configure fails otherwise.
+include(tests/check_layers.cmake)
+
 # A library or program that does I/O (files, DDS, logging).
 function(quad_io_target name)
   target_compile_options(${name} PRIVATE ${QUAD_WARNINGS})
@@ -76,6 +80,17 @@ add_subdirectory(services/attitude_controller/process)
 add_subdirectory(monitor/recorder)
 add_subdirectory(deploy/launcher)
 add_subdirectory(deploy/quadctl)
+
+quad_layer(0 quad_math)
+quad_layer(1 quad_plant quad_trajectory quad_observer quad_position_controller
+  quad_attitude_controller quad_faults quad_input_guard)
+quad_layer(2 quad_loop quad_metrics quad_assembly quad_link_health quad_aggregation)
+quad_layer(3 quad_roles quad_recorder_service)
+quad_layer(4 quad_scenario quad_deployment quad_recording quad_views quad_web quad_msgs)
+quad_layer(5 quad_dds)
+quad_layer(6 quad_launcher)
+quad_check_layers(NAMES math models loop roles files communication processes
+  EXCLUDE_DIRS ${PROJECT_SOURCE_DIR}/tests)
 
 enable_testing()
 add_subdirectory(tests)

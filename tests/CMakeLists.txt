@@ -58,6 +58,17 @@ add_test(NAME pure_libraries_include_only_eigen_and_std
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_pure_includes.cmake)
 set_tests_properties(pure_libraries_include_only_eigen_and_std PROPERTIES LABELS unit)
 
+# The layer check refuses a dependency that points up, and accepts one that points down.
+foreach(upward ON OFF)
+  add_test(NAME layer_check_upward_${upward}
+    COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/layers_fixture
+            -B ${CMAKE_CURRENT_BINARY_DIR}/layers_fixture_${upward} -DUPWARD=${upward})
+endforeach()
+set_tests_properties(layer_check_upward_ON PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "low \\(layer 0, base\\) depends on high \\(layer 1, top\\): a dependency that points up")
+set_tests_properties(layer_check_upward_OFF PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "library layers: 2 libraries, no dependency points up")
+
 # The programs, end to end: reference run, figures, bad input.
 add_subdirectory(programs)
 

@@ -1,7 +1,3 @@
-add_library(quad_deployment STATIC deployment.cc)
-target_include_directories(quad_deployment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(quad_deployment PRIVATE yaml-cpp)
-quad_io_target(quad_deployment)
 # The launcher's pieces (options, plan, children, supervision, hosts, the coordinator), apart
 # from its main so that the tests reach them.
 add_library(quad_launcher STATIC launch_options.cc coordinator.cc children.cc fault_service.cc

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "children.h"
-#include "deployment.h"
+#include "quad/scenario/deployment.h"
 
 namespace quad::launch {
 

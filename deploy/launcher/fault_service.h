@@ -11,8 +11,8 @@
 
 #include "Quad.h"
 #include "quad/dds/node.h"
-#include "quad/link_fault.h"
-#include "quad/scenario.h"
+#include "quad/faults/link_fault.h"
+#include "quad/loop/scenario.h"
 
 namespace quad {
 

@@ -4,7 +4,7 @@
 
 #include "deploy_host.h"
 #include "quad/dds/service.h"
-#include "quad/scenario_loader.h"
+#include "quad/scenario/scenario_loader.h"
 
 namespace quad::launch {
 

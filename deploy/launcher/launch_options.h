@@ -11,9 +11,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "deployment.h"
+#include "quad/scenario/deployment.h"
 #include "plan.h"
-#include "quad/scenario.h"
+#include "quad/loop/scenario.h"
 
 namespace quad::launch {
 

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "children.h"
-#include "deployment.h"
+#include "quad/scenario/deployment.h"
 
 namespace quad::launch {
 

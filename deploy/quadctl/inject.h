@@ -1,4 +1,4 @@
-// quadctl inject: bad loop samples for the input guard (quad/input_guard.h) to refuse. It
+// quadctl inject: bad loop samples for the input guard (quad/inputs/input_guard.h) to refuse. It
 // reads the topic, takes a vehicle's latest real sample as the template, and writes copies
 // with one thing wrong:
 //   nan, inf         the first floating-point field (position, thrust, ...) NaN or +infinity

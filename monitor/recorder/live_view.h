@@ -1,7 +1,7 @@
-// The recorder's live view: feeds the pure aggregation (quad/fleet_monitor.h) with complete
+// The recorder's live view: feeds the pure aggregation (quad/monitor/fleet_monitor.h) with complete
 // samples and with the link reports of the loop's readers (link_report), and prints the
 // terminal view
-// (quad/terminal_view.h) every period: the table (screen cleared each time) on a terminal,
+// (quad/monitor/terminal_view.h) every period: the table (screen cleared each time) on a terminal,
 // a plain log line otherwise. Thread-safe: the web dashboard's threads read it while the DDS
 // thread feeds it.
 #pragma once
@@ -18,8 +18,8 @@
 
 #include "Quad.h"
 #include "quad/dds/node.h"
-#include "quad/fleet_monitor.h"
-#include "quad/terminal_view.h"
+#include "quad/monitor/fleet_monitor.h"
+#include "quad/monitor/terminal_view.h"
 
 namespace quad {
 

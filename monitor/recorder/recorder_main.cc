@@ -18,7 +18,7 @@
 #include "quad/dds/startup.h"
 #include "quad/dds/topics.h"
 #include "quad/monitor/recorder_service.h"
-#include "quad/recording.h"
+#include "quad/monitor/recording.h"
 #include "recorder_setup.h"
 
 using namespace quad;

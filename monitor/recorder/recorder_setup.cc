@@ -4,7 +4,7 @@
 
 #include <spdlog/spdlog.h>
 
-#include "deployment.h"
+#include "quad/scenario/deployment.h"
 #include "quad/dds/fault_codec.h"
 #include "quad/dds/topics.h"
 

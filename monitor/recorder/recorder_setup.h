@@ -11,7 +11,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "quad/dashboard_server.h"
+#include "quad/monitor/dashboard_server.h"
 #include "quad/dds/node.h"
 #include "quad/dds/service.h"
 #include "QuadPubSubTypes.h"

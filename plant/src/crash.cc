@@ -1,4 +1,4 @@
-#include "quad/crash.h"
+#include "quad/plant/crash.h"
 
 #include <cmath>
 #include <cstdio>

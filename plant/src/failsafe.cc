@@ -1,4 +1,4 @@
-#include "quad/failsafe.h"
+#include "quad/plant/failsafe.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "quad/rigid_body.h"
+#include "quad/plant/rigid_body.h"
 
 #include <cmath>
 

@@ -1,5 +1,5 @@
 // quad_reference: the single-process reference run. Composes the same libraries the services
-// wrap, in the order of quad/vehicle_loop.h, for every vehicle of a scenario, and records one
+// wrap, in the order of quad/loop/vehicle_loop.h, for every vehicle of a scenario, and records one
 // CSV per vehicle plus summary.json in the output folder.
 #include <chrono>
 #include <cmath>
@@ -10,9 +10,9 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
-#include "quad/recording.h"
-#include "quad/scenario_loader.h"
-#include "quad/vehicle_loop.h"
+#include "quad/monitor/recording.h"
+#include "quad/scenario/scenario_loader.h"
+#include "quad/loop/vehicle_loop.h"
 
 namespace fs = std::filesystem;
 

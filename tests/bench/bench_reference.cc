@@ -3,8 +3,8 @@
 // per-library costs, to show where a step's time goes.
 #include <benchmark/benchmark.h>
 
-#include "quad/scenario_loader.h"
-#include "quad/vehicle_loop.h"
+#include "quad/scenario/scenario_loader.h"
+#include "quad/loop/vehicle_loop.h"
 
 namespace {
 

@@ -2,7 +2,7 @@
 // DeploymentError; anything else escaping is a bug.
 #include <string>
 
-#include "deployment.h"
+#include "quad/scenario/deployment.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -1,6 +1,6 @@
 // Shared by the message fuzz targets: the bytes are a sample set's CDR payload as it would
 // come off the wire (quad/dds/sample_set.h); each target runs what the receiving process does
-// with each of its samples (decode, the input guard of quad/input_guard.h, the conversion, the
+// with each of its samples (decode, the input guard of quad/inputs/input_guard.h, the conversion, the
 // pure code that consumes it) and aborts when an admitted sample makes that code's output or
 // state non-finite.
 #pragma once
@@ -15,8 +15,8 @@
 #include "quad/dds/safe_type.h"
 #include "quad/dds/sample_content.h"
 #include "quad/dds/sample_set.h"
-#include "quad/input_guard.h"
-#include "quad/vehicle_loop.h"
+#include "quad/inputs/input_guard.h"
+#include "quad/loop/vehicle_loop.h"
 
 namespace quad::fuzz {
 

@@ -10,7 +10,7 @@
 #include "QuadPubSubTypes.h"
 #include "quad/dds/codec.h"
 #include "quad/dds/sample_set.h"
-#include "quad/vehicle_loop.h"
+#include "quad/loop/vehicle_loop.h"
 
 namespace {
 

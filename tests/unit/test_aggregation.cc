@@ -5,7 +5,7 @@
 #include <cmath>
 #include <limits>
 
-#include "quad/fleet_monitor.h"
+#include "quad/monitor/fleet_monitor.h"
 
 namespace quad {
 namespace {

@@ -7,8 +7,8 @@
 
 #include <Eigen/Dense>
 
-#include "quad/attitude_controller.h"
-#include "quad/rigid_body.h"
+#include "quad/attitude_controller/attitude_controller.h"
+#include "quad/plant/rigid_body.h"
 
 namespace quad {
 namespace {

@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "quad/metrics.h"
-#include "quad/scenario_loader.h"
-#include "quad/vehicle_loop.h"
+#include "quad/monitor/metrics.h"
+#include "quad/scenario/scenario_loader.h"
+#include "quad/loop/vehicle_loop.h"
 
 namespace quad {
 namespace {

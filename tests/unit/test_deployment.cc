@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "deployment.h"
+#include "quad/scenario/deployment.h"
 
 using quad::launch::check_vehicles;
 using quad::launch::Deployment;

@@ -1,10 +1,10 @@
-// The plant's failsafe (quad/failsafe.h), flown on the plant itself: it levels a tilted,
+// The plant's failsafe (quad/plant/failsafe.h), flown on the plant itself: it levels a tilted,
 // spinning vehicle and holds its altitude, then descends at the set rate to the ground plane.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "quad/failsafe.h"
+#include "quad/plant/failsafe.h"
 
 namespace quad {
 namespace {

@@ -1,7 +1,7 @@
-// Latency between hosts and the clock check (quad/host_links.h), against hand arithmetic.
+// Latency between hosts and the clock check (quad/monitor/host_links.h), against hand arithmetic.
 #include <gtest/gtest.h>
 
-#include "quad/host_links.h"
+#include "quad/monitor/host_links.h"
 
 using quad::host_links;
 using quad::LinkSample;

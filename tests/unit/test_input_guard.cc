@@ -1,11 +1,11 @@
-// InputGuard (quad/input_guard.h): which loop samples a reader refuses, and how the step
+// InputGuard (quad/inputs/input_guard.h): which loop samples a reader refuses, and how the step
 // anchor follows a real jump but not a single corrupt step.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
-#include "quad/input_guard.h"
+#include "quad/inputs/input_guard.h"
 
 namespace quad {
 namespace {

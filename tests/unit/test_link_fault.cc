@@ -1,11 +1,11 @@
-// Fault injection decisions (quad/link_fault.h): loss rates against their definitions,
+// Fault injection decisions (quad/faults/link_fault.h): loss rates against their definitions,
 // Gilbert-Elliott bursts against the chain's stationary law and mean burst length, latency
 // bounds, reproducibility from the seed, and which rule applies where.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "quad/link_fault.h"
+#include "quad/faults/link_fault.h"
 
 using quad::FaultDecision;
 using quad::FaultInjector;

@@ -8,8 +8,8 @@
 #include <Eigen/Dense>
 #include <unsupported/Eigen/MatrixFunctions>
 
-#include "quad/observer.h"
-#include "quad/rigid_body.h"
+#include "quad/observer/observer.h"
+#include "quad/plant/rigid_body.h"
 
 namespace quad {
 namespace {

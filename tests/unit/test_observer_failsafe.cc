@@ -7,8 +7,8 @@
 
 #include <cmath>
 
-#include "quad/failsafe.h"
-#include "quad/observer.h"
+#include "quad/plant/failsafe.h"
+#include "quad/observer/observer.h"
 
 namespace quad {
 namespace {

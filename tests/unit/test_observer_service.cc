@@ -5,7 +5,7 @@
 
 #include <stdexcept>
 
-#include "quad/failsafe.h"
+#include "quad/plant/failsafe.h"
 #include "quad/roles/observer_service.h"
 #include "role_fixture.h"
 

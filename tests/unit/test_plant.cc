@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "quad/crash.h"
-#include "quad/rigid_body.h"
+#include "quad/plant/crash.h"
+#include "quad/plant/rigid_body.h"
 
 namespace quad {
 namespace {
@@ -82,7 +82,7 @@ TEST(RigidBodyParams, RejectsNonPositiveMassAndInertia) {
 namespace quad {
 namespace {
 
-// quad/crash.h: a state beyond any flight is a crash, with its reason.
+// quad/plant/crash.h: a state beyond any flight is a crash, with its reason.
 TEST(Crash, AStateBeyondAnyFlightIsACrashWithItsReason) {
   RigidBodyState x;
   x.p_W = Vec3(3.0, 0.0, 2.0);

@@ -6,7 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "quad/failsafe.h"
+#include "quad/plant/failsafe.h"
 #include "quad/roles/plant_service.h"
 #include "role_fixture.h"
 

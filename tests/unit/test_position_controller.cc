@@ -6,7 +6,7 @@
 #include <cmath>
 #include <random>
 
-#include "quad/position_controller.h"
+#include "quad/position_controller/position_controller.h"
 
 namespace quad {
 namespace {

@@ -8,7 +8,7 @@
 
 #include <Eigen/Dense>
 
-#include "quad/quaternion.h"
+#include "quad/common/quaternion.h"
 
 namespace quad {
 namespace {

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "quad/recording.h"
+#include "quad/monitor/recording.h"
 
 namespace quad {
 namespace {

@@ -1,10 +1,10 @@
-// The recorder's sample assembly (quad/sample_assembler.h): a step goes out once its four
+// The recorder's sample assembly (quad/monitor/sample_assembler.h): a step goes out once its four
 // parts are in, in step order; lock-step waits for every step, except that a monitor joining
 // late starts at the first complete step; real time gives a step up once a newer one is
 // complete `window` steps later.
 #include <gtest/gtest.h>
 
-#include "quad/sample_assembler.h"
+#include "quad/monitor/sample_assembler.h"
 
 using quad::SampleAssembler;
 

@@ -6,7 +6,7 @@
 #include <regex>
 #include <string>
 
-#include "quad/scenario_loader.h"
+#include "quad/scenario/scenario_loader.h"
 
 namespace quad {
 namespace {

@@ -5,7 +5,7 @@
 #include <limits>
 #include <sstream>
 
-#include "quad/terminal_view.h"
+#include "quad/monitor/terminal_view.h"
 
 namespace quad {
 namespace {

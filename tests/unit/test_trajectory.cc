@@ -6,7 +6,7 @@
 #include <ostream>
 #include <string>
 
-#include "quad/trajectory.h"
+#include "quad/trajectory/trajectory.h"
 
 namespace quad {
 

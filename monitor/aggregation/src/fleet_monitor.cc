@@ -1,4 +1,4 @@
-#include "quad/fleet_monitor.h"
+#include "quad/monitor/fleet_monitor.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "quad/host_links.h"
+#include "quad/monitor/host_links.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "quad/link_health.h"
+#include "quad/monitor/link_health.h"
 
 #include <algorithm>
 

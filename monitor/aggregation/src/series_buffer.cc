@@ -1,4 +1,4 @@
-#include "quad/series_buffer.h"
+#include "quad/monitor/series_buffer.h"
 
 #include <algorithm>
 

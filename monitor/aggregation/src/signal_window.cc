@@ -1,4 +1,4 @@
-#include "quad/signal_window.h"
+#include "quad/monitor/signal_window.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "quad/sample_assembler.h"
+#include "quad/monitor/sample_assembler.h"
 
 namespace quad {
 namespace {

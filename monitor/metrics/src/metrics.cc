@@ -1,4 +1,4 @@
-#include "quad/metrics.h"
+#include "quad/monitor/metrics.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "quad/recording.h"
+#include "quad/monitor/recording.h"
 
 #include <charconv>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "quad/terminal_view.h"
+#include "quad/monitor/terminal_view.h"
 
 #include <algorithm>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "quad/dashboard_json.h"
+#include "quad/monitor/dashboard_json.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "quad/dashboard_server.h"
+#include "quad/monitor/dashboard_server.h"
 
 #include <cerrno>
 #include <chrono>
@@ -11,7 +11,7 @@
 #include <httplib.h>
 #include <spdlog/spdlog.h>
 
-#include "quad/dashboard_json.h"
+#include "quad/monitor/dashboard_json.h"
 
 namespace quad {
 namespace {

@@ -1,4 +1,4 @@
-#include "quad/attitude_controller.h"
+#include "quad/attitude_controller/attitude_controller.h"
 
 namespace quad {
 

@@ -1,4 +1,4 @@
-#include "quad/checks.h"
+#include "quad/common/checks.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "quad/quaternion.h"
+#include "quad/common/quaternion.h"
 
 #include <cmath>
 

@@ -13,7 +13,7 @@
 #include <spdlog/spdlog.h>
 
 #include "quad/dds/node.h"
-#include "quad/scenario_loader.h"
+#include "quad/scenario/scenario_loader.h"
 
 namespace quad::dds {
 namespace {

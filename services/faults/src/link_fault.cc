@@ -1,4 +1,4 @@
-#include "quad/link_fault.h"
+#include "quad/faults/link_fault.h"
 
 #include <cmath>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "quad/input_guard.h"
+#include "quad/inputs/input_guard.h"
 
 #include <cmath>
 

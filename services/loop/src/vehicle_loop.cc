@@ -1,4 +1,4 @@
-#include "quad/vehicle_loop.h"
+#include "quad/loop/vehicle_loop.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "quad/observer.h"
+#include "quad/observer/observer.h"
 
 namespace quad {
 

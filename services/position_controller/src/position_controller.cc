@@ -1,4 +1,4 @@
-#include "quad/position_controller.h"
+#include "quad/position_controller/position_controller.h"
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "quad/failsafe.h"
+#include "quad/plant/failsafe.h"
 #include "text.h"
 
 namespace quad::roles {

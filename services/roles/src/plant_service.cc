@@ -5,8 +5,8 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "quad/crash.h"
-#include "quad/failsafe.h"
+#include "quad/plant/crash.h"
+#include "quad/plant/failsafe.h"
 #include "text.h"
 
 namespace quad::roles {

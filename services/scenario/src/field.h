@@ -9,7 +9,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "quad/scenario_loader.h"
+#include "quad/scenario/scenario_loader.h"
 
 namespace quad::scenario_detail {
 

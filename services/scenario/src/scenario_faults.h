@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "field.h"
-#include "quad/link_fault.h"
+#include "quad/faults/link_fault.h"
 
 namespace quad::scenario_detail {
 

@@ -1,4 +1,4 @@
-#include "quad/scenario_loader.h"
+#include "quad/scenario/scenario_loader.h"
 
 #include <cmath>
 #include <fstream>

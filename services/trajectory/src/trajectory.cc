@@ -1,4 +1,4 @@
-#include "quad/trajectory.h"
+#include "quad/trajectory/trajectory.h"
 
 #include <cmath>
 

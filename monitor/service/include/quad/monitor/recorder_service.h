@@ -1,5 +1,5 @@
 // The recorder role: joins each vehicle's four recorded topics into whole steps, in step
-// order (quad/sample_assembler.h), accumulates their summary (quad/metrics.h), and decides the
+// order (quad/monitor/sample_assembler.h), accumulates their summary (quad/monitor/metrics.h), and decides the
 // lock-step flow control it reports to the plant.
 //
 // @system RecorderService
@@ -18,9 +18,9 @@
 #include <functional>
 #include <map>
 
-#include "quad/metrics.h"
+#include "quad/monitor/metrics.h"
 #include "quad/roles/samples.h"
-#include "quad/sample_assembler.h"
+#include "quad/monitor/sample_assembler.h"
 
 namespace quad::monitor {
 

@@ -7,7 +7,7 @@
 
 #include "Quad.h"
 #include "quad/roles/samples.h"
-#include "quad/vehicle_loop.h"
+#include "quad/loop/vehicle_loop.h"
 
 namespace quad::dds {
 

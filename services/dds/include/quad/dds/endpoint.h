@@ -19,7 +19,7 @@
 
 #include "quad/dds/link_meter.h"
 #include "quad/dds/owner_arbiter.h"
-#include "quad/input_guard.h"
+#include "quad/inputs/input_guard.h"
 
 namespace quad::dds {
 

@@ -1,10 +1,10 @@
-// What a reader sees of its input link, per vehicle (quad/link_health.h): every sample it takes
+// What a reader sees of its input link, per vehicle (quad/monitor/link_health.h): every sample it takes
 // (step gaps, send-to-take latency, rate, age) and its DDS status events, which name an
 // instance or a writer and are mapped to vehicles here (a deadline miss names the instance,
 // a sample set (sample_set.h), and counts on every vehicle seen in it;
 // a liveliness loss names the writer, and counts on every vehicle that writer served last).
 // Fed by Reader::take_each and by the reader's listener, on DDS threads; read by the
-// process's link reports (Node::report_links). With a guard (quad/input_guard.h), samples
+// process's link reports (Node::report_links). With a guard (quad/inputs/input_guard.h), samples
 // are admitted or refused here first, and the refusals are counted per vehicle. Thread-safe.
 #pragma once
 
@@ -17,8 +17,8 @@
 
 #include <fastdds/rtps/common/InstanceHandle.h>
 
-#include "quad/input_guard.h"
-#include "quad/link_health.h"
+#include "quad/inputs/input_guard.h"
+#include "quad/monitor/link_health.h"
 
 namespace quad::dds {
 

@@ -28,7 +28,7 @@
 #include "quad/dds/safe_type.h"
 #include "quad/dds/sample_set.h"
 #include "quad/dds/writer.h"
-#include "quad/input_guard.h"
+#include "quad/inputs/input_guard.h"
 
 namespace quad::dds {
 
@@ -59,7 +59,7 @@ struct NodeOptions {
   // Empty: no security.
   std::filesystem::path security_dir;
   std::string security_role;
-  // Loop samples checked by every reader before the service sees them (quad/input_guard.h):
+  // Loop samples checked by every reader before the service sees them (quad/inputs/input_guard.h):
   // non-finite numbers, quaternion norm, steps, and vehicles not in `known_vehicles` (the
   // scenario's; empty: any). Unset: no checks.
   std::optional<InputGuardParams> input_guard;

@@ -1,4 +1,4 @@
-// What quad/input_guard.h needs to know of a loop sample's numbers: whether every
+// What quad/inputs/input_guard.h needs to know of a loop sample's numbers: whether every
 // floating-point field is finite and within +-kMaxMagnitude, and the norm of its quaternion if it
 // has one (measurement and truth: q_WB; attitude setpoint: q_d). One overload per loop type.
 #pragma once
@@ -8,7 +8,7 @@
 #include <initializer_list>
 
 #include "Quad.h"
-#include "quad/input_guard.h"
+#include "quad/inputs/input_guard.h"
 
 namespace quad::dds {
 

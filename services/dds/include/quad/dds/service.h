@@ -14,7 +14,7 @@
 
 #include "quad/dds/node.h"
 #include "quad/roles/samples.h"
-#include "quad/scenario.h"
+#include "quad/loop/scenario.h"
 
 namespace quad::dds {
 

@@ -1,5 +1,5 @@
 // The attitude-controller role: the adaptive inner loop of eqs. (13)-(19)
-// (quad/attitude_controller.h) for a set of vehicles, and when its process commands.
+// (quad/attitude_controller/attitude_controller.h) for a set of vehicles, and when its process commands.
 //
 // @system AttitudeService
 //   inputs:  measurement (Q, w of step k), setpoint (T, Q_d, w_d, w_d_dot of step k)
@@ -20,7 +20,7 @@
 
 #include <map>
 
-#include "quad/attitude_controller.h"
+#include "quad/attitude_controller/attitude_controller.h"
 #include "quad/roles/samples.h"
 
 namespace quad::roles {

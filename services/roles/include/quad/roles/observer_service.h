@@ -1,4 +1,4 @@
-// The observer role: the Luenberger observer of eq. (4) (quad/observer.h) for a set of
+// The observer role: the Luenberger observer of eq. (4) (quad/observer/observer.h) for a set of
 // vehicles, and every decision its process makes about when to use which sample.
 //
 // @system ObserverService
@@ -14,7 +14,7 @@
 // up one control period at a time with the held measurement and thrust: one Euler step over
 // the whole gap is unstable beyond 2 / 10 s = 0.2 s with the Table 1 gains (error poles at
 // -6 and -10 1/s on z). Once the actuator link has been silent for the failsafe's timeout, the
-// plant flies the vehicle on its failsafe (quad/failsafe.h), and the thrust used is the
+// plant flies the vehicle on its failsafe (quad/plant/failsafe.h), and the thrust used is the
 // failsafe law's on the estimate, with the observer's nominal mass. A vehicle that joins a
 // flight under way (a restart) starts at the measured position, at rest. A repeated
 // measurement (the plant repeats step 0 until the loop is closed) is answered with the same
@@ -24,7 +24,7 @@
 
 #include <map>
 
-#include "quad/observer.h"
+#include "quad/observer/observer.h"
 #include "quad/roles/samples.h"
 
 namespace quad::roles {

@@ -1,4 +1,4 @@
-// The plant role: the rigid bodies of eqs. (1)-(2) (quad/rigid_body.h) of a set of vehicles,
+// The plant role: the rigid bodies of eqs. (1)-(2) (quad/plant/rigid_body.h) of a set of vehicles,
 // and every decision its process makes about stepping them.
 //
 // @system PlantService
@@ -14,10 +14,10 @@
 // integrates with its last command held (zero-order hold: a command acts from the next tick
 // on); every control period the plant publishes. A vehicle stays at its initial state until
 // its first command arrives. A command older than the failsafe's timeout hands the vehicle to
-// the failsafe (quad/failsafe.h: level at hover, then a slow descent) until a fresh one
+// the failsafe (quad/plant/failsafe.h: level at hover, then a slow descent) until a fresh one
 // arrives; each phase change goes out on plant status.
 // Both: a non-finite command is refused (the last good one held); a state beyond any flight's
-// bounds (quad/crash.h) is not taken: the vehicle has crashed and its last plausible state is
+// bounds (quad/plant/crash.h) is not taken: the vehicle has crashed and its last plausible state is
 // held. The digest folds every published state bit for bit (FNV-1a): two lock-step runs flew
 // the same trajectories exactly when their digests agree.
 // Pure: Eigen and std only.
@@ -26,7 +26,7 @@
 #include <array>
 #include <map>
 
-#include "quad/rigid_body.h"
+#include "quad/plant/rigid_body.h"
 #include "quad/roles/record_flow.h"
 #include "quad/roles/samples.h"
 

@@ -1,4 +1,4 @@
-// The position-controller role: the outer loop of eqs. (7)-(11) (quad/position_controller.h)
+// The position-controller role: the outer loop of eqs. (7)-(11) (quad/position_controller/position_controller.h)
 // for a set of vehicles, flying the trajectory each vehicle's mission gives.
 //
 // @system PositionService
@@ -16,7 +16,7 @@
 #include <map>
 #include <optional>
 
-#include "quad/position_controller.h"
+#include "quad/position_controller/position_controller.h"
 #include "quad/roles/samples.h"
 
 namespace quad::roles {

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "quad/scenario.h"
+#include "quad/loop/scenario.h"
 
 namespace quad::roles {
 

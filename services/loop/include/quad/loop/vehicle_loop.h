@@ -11,7 +11,7 @@
 // Pure: Eigen and std only.
 #pragma once
 
-#include "quad/scenario.h"
+#include "quad/loop/scenario.h"
 
 namespace quad {
 

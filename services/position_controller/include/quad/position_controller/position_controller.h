@@ -15,10 +15,10 @@
 // Pure math: Eigen and std only.
 #pragma once
 
-#include "quad/checks.h"
-#include "quad/observer.h"
-#include "quad/quaternion.h"
-#include "quad/trajectory.h"
+#include "quad/common/checks.h"
+#include "quad/observer/observer.h"
+#include "quad/common/quaternion.h"
+#include "quad/trajectory/trajectory.h"
 
 namespace quad {
 

@@ -5,7 +5,7 @@
 
 #include <limits>
 
-#include "quad/vehicle_loop.h"
+#include "quad/loop/vehicle_loop.h"
 
 namespace quad {
 

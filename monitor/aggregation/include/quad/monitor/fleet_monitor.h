@@ -12,12 +12,12 @@
 #include <utility>
 #include <vector>
 
-#include "quad/host_links.h"
-#include "quad/link_health.h"
-#include "quad/metrics.h"
-#include "quad/series_buffer.h"
-#include "quad/signal_window.h"
-#include "quad/vehicle_loop.h"
+#include "quad/monitor/host_links.h"
+#include "quad/monitor/link_health.h"
+#include "quad/monitor/metrics.h"
+#include "quad/monitor/series_buffer.h"
+#include "quad/monitor/signal_window.h"
+#include "quad/loop/vehicle_loop.h"
 
 namespace quad {
 

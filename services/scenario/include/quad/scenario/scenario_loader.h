@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "quad/scenario.h"
+#include "quad/loop/scenario.h"
 
 namespace quad {
 

@@ -9,7 +9,7 @@
 #include <deque>
 #include <vector>
 
-#include "quad/input_guard.h"
+#include "quad/inputs/input_guard.h"
 
 namespace quad {
 

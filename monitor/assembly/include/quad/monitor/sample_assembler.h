@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "quad/vehicle_loop.h"
+#include "quad/loop/vehicle_loop.h"
 
 namespace quad {
 

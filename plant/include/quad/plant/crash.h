@@ -8,7 +8,7 @@
 
 #include <string>
 
-#include "quad/rigid_body.h"
+#include "quad/plant/rigid_body.h"
 
 namespace quad {
 

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "quad/rigid_body.h"
+#include "quad/plant/rigid_body.h"
 
 namespace quad {
 

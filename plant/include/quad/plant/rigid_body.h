@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "quad/quaternion.h"
+#include "quad/common/quaternion.h"
 
 namespace quad {
 

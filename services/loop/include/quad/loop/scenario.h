@@ -1,5 +1,5 @@
 // A scenario as data: the vehicles (plant, initial state, controller gains, trajectory, limits)
-// and the step size. Loaded and validated by quad/scenario_loader.h; defaults below are the
+// and the step size. Loaded and validated by quad/scenario/scenario_loader.h; defaults below are the
 // paper's Section 5 (Table 1). Pure: Eigen and std only.
 #pragma once
 
@@ -7,13 +7,13 @@
 #include <string>
 #include <vector>
 
-#include "quad/attitude_controller.h"
-#include "quad/failsafe.h"
-#include "quad/link_fault.h"
-#include "quad/observer.h"
-#include "quad/position_controller.h"
-#include "quad/rigid_body.h"
-#include "quad/trajectory.h"
+#include "quad/attitude_controller/attitude_controller.h"
+#include "quad/plant/failsafe.h"
+#include "quad/faults/link_fault.h"
+#include "quad/observer/observer.h"
+#include "quad/position_controller/position_controller.h"
+#include "quad/plant/rigid_body.h"
+#include "quad/trajectory/trajectory.h"
 
 namespace quad {
 
@@ -34,7 +34,7 @@ struct RealtimeConfig {
   double physics_dt = 0.001;   // plant integration step on the wall clock [s], > 0
   double control_dt = 0.002;   // sensor/control period [s], a whole multiple of physics_dt
   int deadline_periods = 3;    // DDS deadline of the loop topics, in control periods, >= 1
-  FailsafeConfig failsafe;     // the plant's, on stale actuator commands (quad/failsafe.h)
+  FailsafeConfig failsafe;     // the plant's, on stale actuator commands (quad/plant/failsafe.h)
 };
 
 enum class Mode { Lockstep, Realtime };
@@ -45,7 +45,7 @@ struct Scenario {
   double duration = 40;   // [s], > 0
   RealtimeConfig realtime;
   std::vector<VehicleConfig> vehicles;
-  // Faults injected from the start (quad/link_fault.h; real time only for loss), and their
+  // Faults injected from the start (quad/faults/link_fault.h; real time only for loss), and their
   // seed: the same seed gives the same faults.
   std::vector<FaultRule> faults;
   std::uint64_t fault_seed = 1;

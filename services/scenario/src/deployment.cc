@@ -1,4 +1,4 @@
-#include "deployment.h"
+#include "quad/scenario/deployment.h"
 
 #include <arpa/inet.h>
 

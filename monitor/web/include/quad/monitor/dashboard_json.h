@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "quad/fleet_monitor.h"
+#include "quad/monitor/fleet_monitor.h"
 
 namespace quad {
 

@@ -15,8 +15,8 @@
 // Pure math: Eigen and std only.
 #pragma once
 
-#include "quad/checks.h"
-#include "quad/quaternion.h"
+#include "quad/common/checks.h"
+#include "quad/common/quaternion.h"
 
 namespace quad {
 

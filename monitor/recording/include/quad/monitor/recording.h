@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "quad/metrics.h"
+#include "quad/monitor/metrics.h"
 
 namespace quad {
 

@@ -15,7 +15,7 @@
 #include <thread>
 #include <vector>
 
-#include "quad/fleet_monitor.h"
+#include "quad/monitor/fleet_monitor.h"
 
 namespace httplib {
 class Server;

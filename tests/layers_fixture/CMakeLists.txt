@@ -1,0 +1,17 @@
+# A small project for the layer check's own test: `low` (layer 0) and `high` (layer 1); with
+# -DUPWARD=ON `low` depends on `high`, which quad_check_layers must refuse.
+cmake_minimum_required(VERSION 3.22)
+project(layers_fixture LANGUAGES CXX)
+include(${CMAKE_CURRENT_LIST_DIR}/../check_layers.cmake)
+option(UPWARD "make the low library depend on the high one" OFF)
+file(WRITE ${CMAKE_BINARY_DIR}/empty.cc "")
+add_library(low STATIC ${CMAKE_BINARY_DIR}/empty.cc)
+add_library(high STATIC ${CMAKE_BINARY_DIR}/empty.cc)
+if(UPWARD)
+  target_link_libraries(low PUBLIC high)
+else()
+  target_link_libraries(high PUBLIC low)
+endif()
+quad_layer(0 low)
+quad_layer(1 high)
+quad_check_layers(NAMES base top)
