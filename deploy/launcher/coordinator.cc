@@ -10,18 +10,20 @@ namespace {
 
 dds::NodeOptions coordinator_node(const LaunchOptions& o, const LaunchConfig& c) {
   dds::NodeOptions n;
-  n.domain = o.domain;
-  n.qos_file = c.qos;
-  n.name = "launcher";
-  n.transport_loss = o.transport_loss;
-  n.transport_delay = o.transport_delay;
-  n.security_dir = c.security;
-  n.security_role = "launcher";
+  dds::ParticipantOptions& p = n.participant;
+  p.domain = o.domain;
+  p.qos_file = c.qos;
+  p.name = "launcher";
+  p.transport_loss = o.transport_loss;
+  p.transport_delay = o.transport_delay;
+  p.security_dir = c.security;
+  p.security_role = "launcher";
   if (c.deployment) {
-    n.udp_only = c.deployment->udp_only;
+    p.udp_only = c.deployment->udp_only;
     if (c.deployment->discovery == Deployment::Discovery::Peers)
-      n.initial_peers = c.deployment->peer_addresses();
+      p.initial_peers = c.deployment->peer_addresses();
   }
+  n.clock_offset = o.clock_offset;
   return n;
 }
 
@@ -32,7 +34,8 @@ Coordinator::Coordinator(const LaunchOptions& o, const LaunchConfig& c) : node_(
       dds::topics::kMission, dds::profile(c.mode, "config", true));
   for (const auto& v : c.scenario.vehicles)
     mission.write(dds::to_mission(static_cast<unsigned>(v.id), v.trajectory,
-                                  c.scenario.control_dt(c.mode), c.scenario.control_steps(c.mode)));
+                                  c.scenario.control_dt(c.mode), c.scenario.control_steps(c.mode),
+                                  node_.clock().now_ns()));
   faults_.emplace(node_, c.scenario, c.mode);
 }
 

@@ -48,7 +48,6 @@ void spoil_common(Msg& m, double& first_number, std::array<double, 4>* q, const 
       m.vehicle_id(o.unknown_id);
       break;
   }
-  m.header().send_time_ns(dds::now_ns());
 }
 
 template <typename Msg, typename PubSubType>
@@ -104,6 +103,7 @@ int inject(dds::Node& node, const Options& o, const std::string& topic_class) {
     }
     Msg bad = latest;
     spoil(bad, o);
+    bad.header().send_time_ns(node.clock().now_ns());  // its own: the writer keeps it
     own_stamps.insert(bad.header().send_time_ns());
     writer.write(bad);
     writer.flush();  // one sample set (sample_set.h) per bad sample
@@ -154,11 +154,11 @@ int run(const Options& o, int domain, const std::filesystem::path& qos,
     throw ConfigError("--kind quaternion: topic '" + o.topic +
                       "' has no quaternion (measurement, attitude_setpoint)");
   dds::NodeOptions no;
-  no.domain = domain;
-  no.qos_file = qos.empty() ? dds::default_qos_file() : qos;
-  no.name = "quadctl-inject";
-  no.security_dir = security;
-  no.security_role = "quadctl";
+  no.participant.domain = domain;
+  no.participant.qos_file = qos.empty() ? dds::default_qos_file() : qos;
+  no.participant.name = "quadctl-inject";
+  no.participant.security_dir = security;
+  no.participant.security_role = "quadctl";
   dds::Node node(no);
   namespace t = dds::topics;
   if (o.topic == t::kMeasurement)

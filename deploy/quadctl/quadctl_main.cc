@@ -168,11 +168,11 @@ int main(int argc, char** argv) {
       cmd.rule(to_msg(r));
     }
     NodeOptions no;
-    no.domain = domain;
-    no.qos_file = qos.empty() ? default_qos_file() : qos;
-    no.name = "quadctl";
-    no.security_dir = security;
-    no.security_role = "quadctl";
+    no.participant.domain = domain;
+    no.participant.qos_file = qos.empty() ? default_qos_file() : qos;
+    no.participant.name = "quadctl";
+    no.participant.security_dir = security;
+    no.participant.security_role = "quadctl";
     Node node(no);
     auto tables = node.reader<quad_msgs::FaultTable, quad_msgs::FaultTablePubSubType>(
         topics::kFaults, profile(Mode::Lockstep, "config", false));

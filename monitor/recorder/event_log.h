@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
 
+#include "quad/dds/clock.h"
 #include "quad/dds/node.h"
 #include "quad/dds/service.h"
 
@@ -22,12 +23,14 @@ namespace quad {
 
 class EventLog {
  public:
-  explicit EventLog(const std::filesystem::path& file) : out_(file), path_(file) {
+  // `clock`: the wall clock of the stamps (the process's, clock.h).
+  EventLog(const std::filesystem::path& file, const dds::WallClock& clock)
+      : out_(file), path_(file), clock_(clock) {
     if (!out_) throw dds::ConfigError(file.string() + ": cannot write the event log");
   }
 
   void add(const std::string& topic, const std::string& event) {
-    const long long now = dds::now_ns();
+    const long long now = clock_.now_ns();
     std::lock_guard<std::mutex> lock(mutex_);
     nlohmann::json j = {{"wall_ns", now}, {"topic", topic}, {"event", event}};
     // Kinds that can come at the sample rate are thinned; matches and joins never are.
@@ -63,6 +66,7 @@ class EventLog {
   bool failed_ = false;
   std::ofstream out_;
   std::filesystem::path path_;
+  dds::WallClock clock_;
   std::map<std::string, Burst> bursts_;
 };
 

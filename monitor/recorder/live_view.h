@@ -28,7 +28,9 @@ class LiveView {
   enum class Mode { Table, Log, None };
   // `mode` auto|table|log|none (auto: table when `fd` is a terminal); `fd` is where the table
   // goes (log lines go to the process log).
-  LiveView(const std::string& mode, int fd, double period_s) : fd_(fd), period_(period_s) {
+  // `clock`: the wall clock of the aggregation's times (the process's, clock.h).
+  LiveView(const std::string& mode, int fd, double period_s, const dds::WallClock& clock)
+      : clock_(clock), fd_(fd), period_(period_s) {
     if (mode == "none") mode_ = Mode::None;
     else if (mode == "log") mode_ = Mode::Log;
     else if (mode == "table" || ::isatty(fd)) mode_ = Mode::Table;
@@ -54,7 +56,7 @@ class LiveView {
   }
   Snapshot snapshot() const {
     std::lock_guard<std::mutex> lock(mutex_);
-    return monitor_.snapshot(dds::now_ns(), finished_);
+    return monitor_.snapshot(clock_.now_ns(), finished_);
   }
   std::vector<SeriesPoint> series(int id, double since) const {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -65,7 +67,7 @@ class LiveView {
   // misses, liveliness losses or refused samples rose since its previous report.
   template <typename F>
   void report_links(const quad_msgs::LinkReport& r, F&& event) {
-    const long long now = dds::now_ns();
+    const long long now = clock_.now_ns();
     const std::string reader = r.reader().to_string();
     std::lock_guard<std::mutex> lock(mutex_);
     for (const quad_msgs::LinkEntry& e : r.links()) {
@@ -121,6 +123,7 @@ class LiveView {
   FleetMonitor monitor_;
   bool finished_ = false;
   Mode mode_ = Mode::Log;
+  dds::WallClock clock_;
   int fd_;
   double period_;
   bool colour_ = false;

@@ -39,7 +39,8 @@ int main(int argc, char** argv) {
     std::error_code ec;
     fs::create_directories(ro.out_dir, ec);
     if (ec) throw ConfigError(ro.out_dir.string() + ": cannot create output folder: " + ec.message());
-    EventLog events(ro.out_dir / "events.jsonl");  // outlives the node: DDS threads write to it
+    const WallClock clock(opt.clock_offset);  // the node's too (node_options)
+    EventLog events(ro.out_dir / "events.jsonl", clock);  // outlives the node: DDS threads write to it
     Node node(node_options(opt, S, "recorder"));
     if (!lockstep) node.watch_stalls(stall_threshold_s(S));  // stall_watch.h
     node.set_event_sink([&](const std::string& topic, const std::string& e) { events.add(topic, e); });
@@ -58,7 +59,7 @@ int main(int argc, char** argv) {
     Source<quad_msgs::Truth, quad_msgs::TruthBatch, quad_msgs::TruthBatchPubSubType> truth(
         node, S.mode, topics::kRecordTruth, "record");
 
-    LiveView live(ro.view, ro.view_fd, ro.period());
+    LiveView live(ro.view, ro.view_fd, ro.period(), clock);
     if (!ro.deploy_path.empty()) live.set_hosts(hosts_of(ro.deploy_path, S));
     std::map<unsigned, std::unique_ptr<CsvWriter>> csv;
     for (const auto& v : S.vehicles) {

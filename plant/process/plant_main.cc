@@ -53,7 +53,7 @@ bool run_realtime(Node& node, roles::PlantService& plant, const ServiceSetup& S,
     if (steady_ns() - t_close > static_cast<long long>(S.match_timeout * 1e9))
       throw StartupIncomplete("start-up: no actuator command for step 0 after " +
                               std::to_string(S.match_timeout) + " s");
-    plant.publish_all(now_ns());
+    plant.publish_all(node.clock().now_ns());
     node.flush_sets();
     node.wakeup().wait_for(micros(S.control_dt));
   }
@@ -77,7 +77,7 @@ bool run_realtime(Node& node, roles::PlantService& plant, const ServiceSetup& S,
       }
       plant.physics_tick(steady_ns());
     }
-    plant.publish_step(k, now_ns());
+    plant.publish_step(k, node.clock().now_ns());
     node.flush_sets();
     node.report_links();
   }
@@ -129,10 +129,10 @@ int main(int argc, char** argv) {
            truth.write(tr);
            feed.add(tr);
          },
-         [&](const roles::PlantStatusSample& st) { plant_status.write(to_message(st)); }, log_event});
+         [&](const roles::PlantStatusSample& st) { plant_status.write(to_message(st, node.clock().now_ns())); }, log_event});
     const auto take_commands = [&] {
       actuator.take_each([&](const quad_msgs::Actuator& a) {
-        plant.on_actuator(actuator_sample(a), steady_ns(), now_ns());
+        plant.on_actuator(actuator_sample(a), steady_ns(), node.clock().now_ns());
       });
     };
     spdlog::info("serving {} vehicle(s); waiting for matches and {} ready process(es)",
@@ -144,7 +144,7 @@ int main(int argc, char** argv) {
     bool finished = false;
     if (lockstep) {
       node.set_running(true);
-      plant.publish_all(now_ns());
+      plant.publish_all(node.clock().now_ns());
       node.flush_sets();  // step 0 of every vehicle, in one sample per topic (sample_set.h)
       finished = run_until_done(node, [&] {
         measurement.resend_to_new_readers();  // a reader that matched late gets the latest
@@ -154,7 +154,7 @@ int main(int argc, char** argv) {
         progress.take_each([&](const quad_msgs::RecorderProgress& p) {
           plant.on_progress(p.monitor().to_string(), p.vehicle_id(), static_cast<long>(p.step()), flow_s);
         });
-        return plant.step(feed.matched(), flow_s, now_ns());
+        return plant.step(feed.matched(), flow_s, node.clock().now_ns());
       });
     } else {
       finished = run_realtime(node, plant, S, take_commands);

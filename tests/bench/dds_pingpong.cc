@@ -26,9 +26,9 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   return run_process(role.c_str(), [&] {
     NodeOptions no;
-    no.domain = domain;
-    no.qos_file = default_qos_file();
-    no.name = "bench-" + role;
+    no.participant.domain = domain;
+    no.participant.qos_file = default_qos_file();
+    no.participant.name = "bench-" + role;
     Node node(no);
     const bool ping = role == "ping";
     auto out = node.writer<quad_msgs::Measurement, quad_msgs::MeasurementPubSubType>(
@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
       quad_msgs::Measurement m;
       m.vehicle_id(0);
       m.header().step(static_cast<unsigned long long>(sent++));
-      t_sent = now_ns();
+      t_sent = node.clock().now_ns();
       out.write(m);
     };
     send();
@@ -62,13 +62,13 @@ int main(int argc, char** argv) {
       in.take_each([&](const quad_msgs::Measurement& m) {
         if (static_cast<long>(m.header().step()) != sent - 1) return;
         const long k = sent - 1;
-        if (k == warmup) t_start = now_ns();
-        if (k >= warmup) rtt_us.push_back(1e-3 * static_cast<double>(now_ns() - t_sent));
+        if (k == warmup) t_start = node.clock().now_ns();
+        if (k >= warmup) rtt_us.push_back(1e-3 * static_cast<double>(node.clock().now_ns() - t_sent));
         if (k < warmup + n) send();
       });
       return static_cast<long>(rtt_us.size()) >= n;
     });
-    const double total_s = 1e-9 * static_cast<double>(now_ns() - t_start);
+    const double total_s = 1e-9 * static_cast<double>(node.clock().now_ns() - t_start);
     std::sort(rtt_us.begin(), rtt_us.end());
     const auto q = [&](double f) { return rtt_us[static_cast<std::size_t>(f * (rtt_us.size() - 1))]; };
     std::printf("round_trips=%zu p50_us=%.1f p99_us=%.1f mean_us=%.1f\n", rtt_us.size(), q(0.5),

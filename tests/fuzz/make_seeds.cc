@@ -64,14 +64,14 @@ int main(int argc, char** argv) {
       att.update(AttitudeInput{x.Q_WB, x.w_B, sp.Q_d, sp.w_d_B, sp.w_d_dot_B}, 0.002);
   write_sets(out / "actuator", "paper", dds::to_actuator(stamp, sp.thrust, a));
   write<quad_msgs::MissionPubSubType>(out / "mission", "paper.bin",
-                                      dds::to_mission(2, paper_trajectory(), 0.002, 20000));
+                                      dds::to_mission(2, paper_trajectory(), 0.002, 20000, 1));
   TrajectorySpec eight;
   eight.kind = TrajectoryKind::FigureEight;
   eight.radius_x = 2.0;
   eight.radius_y = 1.0;
   eight.period = 12.0;
   write<quad_msgs::MissionPubSubType>(out / "mission", "figure_eight.bin",
-                                      dds::to_mission(1, eight, 0.002, 20000));
+                                      dds::to_mission(1, eight, 0.002, 20000, 1));
   std::cout << "seeds written to " << out << "\n";
   return 0;
 }

@@ -45,10 +45,10 @@ struct Pair {
   }
   static NodeOptions options(int domain) {
     NodeOptions o;
-    o.domain = domain;
-    o.qos_file = std::string(QUAD_BINARY_DIR) + "/bin/quad_qos.xml";
-    o.name = "test_sample_sets";
-    o.udp_only = true;
+    o.participant.domain = domain;
+    o.participant.qos_file = std::string(QUAD_BINARY_DIR) + "/bin/quad_qos.xml";
+    o.participant.name = "test_sample_sets";
+    o.participant.udp_only = true;
     return o;
   }
   // (vehicle, step) of every sample taken within `wait`, in the order taken.

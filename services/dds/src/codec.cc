@@ -15,7 +15,7 @@ void stamp(Msg& m, const Stamp& s) {
   m.vehicle_id(s.vehicle_id);
   m.header().step(static_cast<unsigned long long>(s.step));
   m.header().t(s.t);
-  m.header().send_time_ns(now_ns());
+  m.header().send_time_ns(0);  // the writer stamps it (writer.h)
 }
 
 }  // namespace
@@ -76,10 +76,10 @@ quad_msgs::Actuator to_actuator(const Stamp& s, double thrust, const AttitudeOut
 }
 
 quad_msgs::Mission to_mission(unsigned vehicle_id, const TrajectorySpec& spec, double dt,
-                              long steps) {
+                              long steps, long long send_ns) {
   quad_msgs::Mission m;
   m.vehicle_id(vehicle_id);
-  m.send_time_ns(now_ns());
+  m.send_time_ns(send_ns);
   m.kind(static_cast<unsigned>(spec.kind));
   m.centre_W(arr(spec.centre_W));
   m.radius_x(spec.radius_x);
@@ -207,10 +207,10 @@ quad_msgs::Actuator to_message(const roles::ActuatorSample& s) {
   return m;
 }
 
-quad_msgs::PlantStatus to_message(const roles::PlantStatusSample& s) {
+quad_msgs::PlantStatus to_message(const roles::PlantStatusSample& s, long long send_ns) {
   quad_msgs::PlantStatus m;
   m.vehicle_id(s.vehicle_id);
-  m.send_time_ns(now_ns());
+  m.send_time_ns(send_ns);
   m.failsafe(static_cast<unsigned>(s.phase));
   m.failsafe_entries(s.failsafe_entries);
   m.command_age_s(s.command_age_s);

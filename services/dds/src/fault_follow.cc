@@ -36,11 +36,8 @@ void Node::follow_faults() {
   auto l = std::make_shared<FaultTableListener>(faults_.get());
   faults_listener_ = l;
   fdds::Topic* t = topic_for<quad_msgs::FaultTablePubSubType>(topics::kFaults);
-  fdds::DataReaderQos qos;
-  if (subscriber_->get_datareader_qos_from_profile("config_reader", qos) != 0)
-    throw DdsError(options_.qos_file.string() + ": no data_reader profile 'config_reader'");
-  faults_reader_ = subscriber_->create_datareader(t, qos, l.get(), fdds::StatusMask::data_available());
-  if (!faults_reader_) throw DdsError("cannot create a reader on 'faults'");
+  faults_reader_ =
+      participant_->reader(t, "config_reader", l.get(), 0.0, fdds::StatusMask::data_available());
 }
 
 }  // namespace quad::dds

@@ -26,14 +26,13 @@ void Node::report_links(bool now, std::chrono::milliseconds period) {
     link_reporter_ = std::make_shared<LinkReporter>();
     auto l = std::make_shared<EndpointListener>(topics::kLinkReport, nullptr, nullptr, &running_);
     listeners_.push_back(l);
-    link_reporter_->writer =
-        make_writer(topic_for<quad_msgs::LinkReportPubSubType>(topics::kLinkReport),
-                    "config_writer", l.get(), 0.0);
+    link_reporter_->writer = participant_->writer(
+        topic_for<quad_msgs::LinkReportPubSubType>(topics::kLinkReport), "config_writer", l.get(), 0.0);
   }
   link_reporter_->last = t;
   quad_msgs::LinkReport r;
-  r.reader(options_.name);
-  const long long stamp = now_ns();
+  r.reader(options_.participant.name);
+  const long long stamp = clock_.now_ns();
   r.send_time_ns(stamp);
   for (const EndpointListener* l : metered) {
     for (const auto& [vehicle, st] : l->meter.stats(stamp)) {

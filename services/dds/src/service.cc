@@ -166,15 +166,16 @@ ServiceSetup load_setup(const ServiceOptions& o) {
 
 NodeOptions node_options(const ServiceOptions& o, const ServiceSetup& S, const char* role) {
   NodeOptions n;
-  n.domain = o.domain;
-  n.qos_file = S.qos_file;
-  n.name = o.name_or(role);
-  n.transport_loss = o.transport_loss;
-  n.transport_delay = o.transport_delay;
-  n.udp_only = o.udp_only;
+  ParticipantOptions& p = n.participant;
+  p.domain = o.domain;
+  p.qos_file = S.qos_file;
+  p.name = o.name_or(role);
+  p.transport_loss = o.transport_loss;
+  p.transport_delay = o.transport_delay;
+  p.udp_only = o.udp_only;
+  p.security_dir = o.security;
+  p.security_role = role;
   n.clock_offset = o.clock_offset;
-  n.security_dir = o.security;
-  n.security_role = role;
   // Lock-step: one step either way (a resend; the next step), never a jump. Real time: a
   // second of steps either way, and a writer back from a freeze or a cut link is followed
   // after 3 agreeing steps.
@@ -193,7 +194,7 @@ NodeOptions node_options(const ServiceOptions& o, const ServiceSetup& S, const c
   for (const auto& v : S.scenario.vehicles) n.known_vehicles.insert(static_cast<unsigned>(v.id));
   for (std::size_t pos = 0; !o.peers.empty() && pos <= o.peers.size();) {
     const std::size_t comma = o.peers.find(',', pos);
-    n.initial_peers.push_back(o.peers.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos));
+    p.initial_peers.push_back(o.peers.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos));
     if (comma == std::string::npos) break;
     pos = comma + 1;
   }

@@ -19,7 +19,9 @@ quad_msgs::Estimate to_estimate(const Stamp& s, const ObserverOutput& e);
 quad_msgs::AttitudeSetpoint to_setpoint(const Stamp& s, const PositionOutput& o,
                                         const TrajectorySample& ref);
 quad_msgs::Actuator to_actuator(const Stamp& s, double thrust, const AttitudeOutput& a);
-quad_msgs::Mission to_mission(unsigned vehicle_id, const TrajectorySpec& spec, double dt, long steps);
+// `send_ns`: the send stamp (Node::clock()).
+quad_msgs::Mission to_mission(unsigned vehicle_id, const TrajectorySpec& spec, double dt, long steps,
+                              long long send_ns);
 
 template <typename Msg>
 Stamp stamp_of(const Msg& m) {
@@ -38,8 +40,8 @@ TrajectorySpec from_mission(const quad_msgs::Mission& m);
 // valid (TrajectorySpec::check); nothing otherwise.
 std::optional<TrajectorySpec> valid_mission(const quad_msgs::Mission& m);
 
-// The role services' samples (quad/roles/samples.h) from and to the messages; a message's
-// send time is stamped when it is made.
+// The role services' samples (quad/roles/samples.h) from and to the messages. A loop message
+// is made without a send time: its writer stamps it (writer.h).
 roles::MeasurementSample measurement_sample(const quad_msgs::Measurement& m);
 roles::EstimateSample estimate_sample(const quad_msgs::Estimate& m);
 roles::SetpointSample setpoint_sample(const quad_msgs::AttitudeSetpoint& m);
@@ -47,6 +49,6 @@ roles::ActuatorSample actuator_sample(const quad_msgs::Actuator& m);
 quad_msgs::Estimate to_message(const roles::EstimateSample& s);
 quad_msgs::AttitudeSetpoint to_message(const roles::SetpointSample& s);
 quad_msgs::Actuator to_message(const roles::ActuatorSample& s);
-quad_msgs::PlantStatus to_message(const roles::PlantStatusSample& s);
+quad_msgs::PlantStatus to_message(const roles::PlantStatusSample& s, long long send_ns);
 
 }  // namespace quad::dds

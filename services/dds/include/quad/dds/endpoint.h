@@ -130,8 +130,6 @@ class EndpointListener : public fdds::DataReaderListener, public fdds::DataWrite
 // counted in the link reports).
 void log_refusal(const std::string& topic, unsigned vehicle, unsigned long long step, Rejection why);
 
-// Wall-clock time [ns] for send timestamps (CLOCK_REALTIME, plus NodeOptions::clock_offset).
-long long now_ns();
 // Steady-clock time [ns] (ages, timeouts: what the role services are given).
 inline long long steady_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(

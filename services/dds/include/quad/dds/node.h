@@ -1,6 +1,7 @@
-// One DDS participant per process, and typed writers and readers on it, with every QoS taken
-// from the named profiles of an XML file (deploy/qos/quad_qos.xml); the code names profiles,
-// never QoS values. A process's state is touched only by its handler, which runs under one
+// A process's node: its participant (participant.h), its wall clock (clock.h), and typed
+// writers and readers on it, with every QoS taken from the named profiles of an XML file
+// (deploy/qos/quad_qos.xml); the code names profiles, never QoS values. Each reader passes its
+// samples through a chain of stages (ReaderChain). A process's state is touched only by its handler, which runs under one
 // mutex: on the DDS thread that delivered the data (no hand-off to another thread, so a hop
 // costs one wake-up), and once from the main loop; readers also wake the main loop.
 #pragma once
@@ -16,14 +17,11 @@
 #include <string>
 #include <vector>
 
-#include <fastdds/dds/domain/DomainParticipant.hpp>
-#include <fastdds/dds/publisher/Publisher.hpp>
-#include <fastdds/dds/subscriber/Subscriber.hpp>
-#include <fastdds/dds/topic/Topic.hpp>
-#include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include "quad/dds/clock.h"
 #include "quad/dds/endpoint.h"
 #include "quad/dds/fault_gate.h"
+#include "quad/dds/participant.h"
 #include "quad/dds/reader.h"
 #include "quad/dds/safe_type.h"
 #include "quad/dds/sample_set.h"
@@ -32,36 +30,24 @@
 
 namespace quad::dds {
 
+// The stages a loop sample passes at a reader before its service sees it, in this order
+// (reader.h). Every loop reader of a service has the whole chain (Node::reader's default); a
+// tool or a test may leave stages out.
+struct ReaderChain {
+  bool faults = true;     // the process's fault injection: dropped, or held (fault_gate.h)
+  bool guard = true;      // the input guard, when the node has one (quad/inputs/input_guard.h)
+  bool ownership = true;  // samples with a writer strength: the strongest writer alive wins
+                          // (owner_arbiter.h)
+  bool meter = true;      // the link meter (link_meter.h): in this process's link reports
+};
+
 struct NodeOptions {
-  int domain = 0;                     // DDS domain id
-  std::filesystem::path qos_file;     // XML profiles
-  std::string participant_profile = "quad_participant";
-  std::string name;                   // participant name (shown in discovery tools)
-  // >= 0: UDP only, through a transport that drops this fraction of the datagrams it
-  // receives (lossy_transport.h); < 0: the profile's transports.
-  double transport_loss = -1.0;
-  // > 0: UDP only too, every received datagram handed on this much later [s].
-  double transport_delay = 0.0;
-  // UDP only, no shared memory: a process whose SIGKILL others must survive (a hot standby's
-  // primary). Killed while it holds a shared-memory port's lock, a process froze the other
-  // writers to that port (its other controller) for about a second.
-  bool udp_only = false;
-  // Discovery by initial peers (IPv4 addresses; each stands for the first 32 participants of
-  // the domain on that host), beside multicast: for networks without it.
-  std::vector<std::string> initial_peers;
-  // [s] added to this process's wall clock (now_ns: send stamps, receive times): a host whose
-  // clock is off, for what the monitor's clock check does with it. Control uses the steady
-  // clock and is not affected.
+  ParticipantOptions participant;  // domain, QoS file, name, transports, discovery, security
+  // [s] added to this process's wall clock (clock.h: send stamps, receive times): a host whose
+  // clock is off, for what the monitor's clock check does with it.
   double clock_offset = 0.0;
-  // DDS Security (deploy/security/make_security.sh): the folder with the CA, the identities,
-  // the governance and the permissions, and the role whose identity and permissions this
-  // participant uses (plant, observer, position, attitude, recorder, launcher, quadctl).
-  // Empty: no security.
-  std::filesystem::path security_dir;
-  std::string security_role;
-  // Loop samples checked by every reader before the service sees them (quad/inputs/input_guard.h):
-  // non-finite numbers, quaternion norm, steps, and vehicles not in `known_vehicles` (the
-  // scenario's; empty: any). Unset: no checks.
+  // Loop samples checked by the readers' input guard: non-finite numbers, quaternion norm,
+  // steps, and vehicles not in `known_vehicles` (the scenario's; empty: any). Unset: no checks.
   std::optional<InputGuardParams> input_guard;
   std::set<unsigned> known_vehicles;
 };
@@ -76,6 +62,7 @@ class Node {
   Node& operator=(const Node&) = delete;
 
   Wakeup& wakeup() { return wakeup_; }
+  const WallClock& clock() const { return clock_; }
   Dispatcher& dispatcher() { return dispatcher_; }
 
   // "deadline_missed=N liveliness_lost=N incompatible_qos=N (outside the run: deadline_missed=N)",
@@ -109,20 +96,20 @@ class Node {
     listeners_.push_back(l);
     if constexpr (has_set<Msg>::value) {
       using Set = typename set_of<Msg>::type;
-      fdds::DataWriter* w =
-          make_writer(topic_for<typename set_of<Msg>::pubsub>(topic), profile, l.get(), deadline_s);
+      fdds::DataWriter* w = participant_->writer(topic_for<typename set_of<Msg>::pubsub>(topic),
+                                                 profile, l.get(), deadline_s);
       auto set = std::make_shared<Set>();
-      set->writer_id(writer_id_);
+      set->writer_id(participant_->writer_id());
       auto parts = std::make_shared<unsigned>(0);  // parts written so far
       Writer<Msg> out(
-          w, l,
+          w, l, &clock_,
           [w, set, parts](const Msg* items, std::size_t n, unsigned part) {
             set->part(part);
             set->items().assign(items, items + n);
             *parts = std::max(*parts, part + 1);
             return static_cast<bool>(w->write(set.get()));
           },
-          [w, id = writer_id_, parts] {
+          [w, id = participant_->writer_id(), parts] {
             Set key;
             key.writer_id(id);
             for (unsigned p = 0; p < *parts; ++p) {
@@ -134,8 +121,9 @@ class Node {
       flushers_.push_back([out]() mutable { out.flush(); });
       return out;
     } else {
-      fdds::DataWriter* w = make_writer(topic_for<PubSubType>(topic), profile, l.get(), deadline_s);
-      return Writer<Msg>(w, l);
+      fdds::DataWriter* w =
+          participant_->writer(topic_for<PubSubType>(topic), profile, l.get(), deadline_s);
+      return Writer<Msg>(w, l, &clock_);
     }
   }
   // Sends what every writer of sample sets gathered (after each run of the handler: main_loop.h).
@@ -143,42 +131,43 @@ class Node {
     for (auto& f : flushers_) f();
   }
 
+  // A reader whose samples pass `chain` (loop samples: fault gate, input guard, ownership,
+  // link meter).
   template <typename Msg, typename PubSubType>
   Reader<Msg> reader(const std::string& topic, const std::string& profile,
-                     double deadline_s = 0.0) {
+                     double deadline_s = 0.0, const ReaderChain& chain = {}) {
     auto l = std::make_shared<EndpointListener>(topic, &wakeup_, &dispatcher_, &running_, &events_);
     listeners_.push_back(l);
-    l->metered = is_stamped<Msg>::value;
-    if (is_stamped<Msg>::value && options_.input_guard)
+    l->metered = is_stamped<Msg>::value && chain.meter;
+    if (is_stamped<Msg>::value && chain.guard && options_.input_guard)
       l->meter.guard(*options_.input_guard, options_.known_vehicles);
     fdds::Topic* t;
     if constexpr (has_set<Msg>::value)
       t = topic_for<typename set_of<Msg>::pubsub>(topic);
     else
       t = topic_for<PubSubType>(topic);
-    fdds::DataReader* r = make_reader(t, profile, l.get(), deadline_s);
+    fdds::DataReader* r = participant_->reader(t, profile, l.get(), deadline_s);
     if constexpr (has_strength<Msg>::value)
-      l->owners = std::make_shared<OwnerArbiter<LinkMeter::Handle>>(lease_ns(r));
+      if (chain.ownership)
+        l->owners = std::make_shared<OwnerArbiter<LinkMeter::Handle>>(Participant::lease_ns(r));
+    FaultGate* faults = nullptr;
     if constexpr (is_stamped<Msg>::value) {
-      follow_faults();
-      return Reader<Msg>(r, l, faults_.get());
+      if (chain.faults) {
+        follow_faults();
+        faults = faults_.get();
+      }
     }
-    return Reader<Msg>(r, l);
+    return Reader<Msg>(r, l, &clock_, faults, l->metered);
   }
 
  private:
   template <typename PubSubType>
   fdds::Topic* topic_for(const std::string& name) {
-    return topic(name, fdds::TypeSupport(new SafeType<PubSubType>()));
+    return participant_->topic(name, fdds::TypeSupport(new SafeType<PubSubType>()));
   }
-  fdds::Topic* topic(const std::string& name, fdds::TypeSupport type);
-  fdds::DataWriter* make_writer(fdds::Topic* t, const std::string& profile, EndpointListener* l,
-                                double deadline_s);
-  fdds::DataReader* make_reader(fdds::Topic* t, const std::string& profile, EndpointListener* l,
-                                double deadline_s);
-  static long long lease_ns(fdds::DataReader* r);  // its liveliness lease; 0: infinite
 
   NodeOptions options_;
+  WallClock clock_;
   Wakeup wakeup_;
   Dispatcher dispatcher_;
   std::atomic<bool> running_{false};
@@ -187,15 +176,12 @@ class Node {
   std::shared_ptr<class LinkReporter> link_reporter_;
   void follow_faults();  // fault_follow.cc
   std::shared_ptr<FaultGate> faults_;
-  std::shared_ptr<struct LossyUdpDescriptor> lossy_;
   std::shared_ptr<fdds::DataReaderListener> faults_listener_;
   fdds::DataReader* faults_reader_ = nullptr;
   std::vector<std::shared_ptr<EndpointListener>> listeners_;
   std::vector<std::function<void()>> flushers_;  // writers of sample sets
-  std::uint32_t writer_id_ = 0;                  // sets' writer_id: the participant's GUID, hashed
-  fdds::DomainParticipant* participant_ = nullptr;
-  fdds::Publisher* publisher_ = nullptr;
-  fdds::Subscriber* subscriber_ = nullptr;
+  // Last: its entities go first (~Node resets it before the listeners they call).
+  std::unique_ptr<Participant> participant_;
 };
 
 }  // namespace quad::dds

@@ -1,6 +1,6 @@
 // Typed readers (Node::reader): every sample (alone, or out of a sample set) through the
-// process's fault injection, the input guard, the ownership arbitration and the link meter,
-// then to the service.
+// stages of its chain (node.h, ReaderChain), in this order: the process's fault injection, the
+// input guard, the ownership arbitration, the link meter; then to the service.
 #pragma once
 
 #include <map>
@@ -10,6 +10,7 @@
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
+#include "quad/dds/clock.h"
 #include "quad/dds/endpoint.h"
 #include "quad/dds/fault_gate.h"
 #include "quad/dds/sample_content.h"
@@ -21,8 +22,16 @@ template <typename Msg>
 class Reader {
  public:
   Reader() = default;
-  Reader(fdds::DataReader* r, std::shared_ptr<EndpointListener> l, FaultGate* faults = nullptr)
-      : r_(r), l_(std::move(l)), faults_(faults), held_(std::make_shared<Held>()) {}
+  // `faults`: the fault injection stage (none: nullptr); `metered`: the link meter stage. The
+  // input guard and the ownership stages are the listener's (set up by Node::reader).
+  Reader(fdds::DataReader* r, std::shared_ptr<EndpointListener> l, const WallClock* clock,
+         FaultGate* faults, bool metered)
+      : r_(r),
+        l_(std::move(l)),
+        clock_(clock),
+        faults_(faults),
+        metered_(metered),
+        held_(std::make_shared<Held>()) {}
   // Takes every sample there is, in one batch (Fast DDS's take_next_sample walks the history
   // each call, which turns quadratic when a reader has a backlog), and calls f on each valid
   // one in order; returns how many. Loop samples first pass the process's fault injection
@@ -104,14 +113,17 @@ class Reader {
                                             FaultGate::steady_ns()))
         return false;
     }
-    l_->meter.on_sample(m.vehicle_id(), static_cast<long>(m.header().step()),
-                        m.header().send_time_ns(), now_ns(), instance, writer);
+    if (metered_)
+      l_->meter.on_sample(m.vehicle_id(), static_cast<long>(m.header().step()),
+                          m.header().send_time_ns(), clock_->now_ns(), instance, writer);
     f(m);
     return true;
   }
   fdds::DataReader* r_ = nullptr;
   std::shared_ptr<EndpointListener> l_;
+  const WallClock* clock_ = nullptr;
   FaultGate* faults_ = nullptr;
+  bool metered_ = false;
   std::shared_ptr<Held> held_;
 };
 

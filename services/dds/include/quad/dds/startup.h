@@ -75,7 +75,7 @@ class Startup {
   void announce() {
     quad_msgs::ProcessReady r;
     r.name(name_);
-    r.send_time_ns(now_ns());
+    r.send_time_ns(node_.clock().now_ns());
     if (!writer_.raw()->write(&r)) throw DdsError("cannot write on '" + std::string(topics::kProcessReady) + "'");
   }
 

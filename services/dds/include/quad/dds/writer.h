@@ -1,5 +1,6 @@
 // Typed writers (Node::writer): the latest sample per vehicle for late readers, and the
-// sample sets of the loop topics (sample_set.h).
+// sample sets of the loop topics (sample_set.h). A loop sample written without a send time
+// (0) gets the node's wall clock's (clock.h) as it is written.
 #pragma once
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 
+#include "quad/dds/clock.h"
 #include "quad/dds/endpoint.h"
 #include "quad/dds/sample_traits.h"
 
@@ -31,20 +33,15 @@ class Writer {
   using SetSender = std::function<bool(const Msg* items, std::size_t n, unsigned part)>;
   Writer() = default;
   // `retire_sets`: disposes and unregisters every set instance written (retire()).
-  Writer(fdds::DataWriter* w, std::shared_ptr<EndpointListener> l, SetSender send_set = nullptr,
-         std::function<void()> retire_sets = nullptr)
-      : w_(w), l_(std::move(l)), gather_(std::make_shared<Gather>()) {
+  Writer(fdds::DataWriter* w, std::shared_ptr<EndpointListener> l, const WallClock* clock,
+         SetSender send_set = nullptr, std::function<void()> retire_sets = nullptr)
+      : w_(w), l_(std::move(l)), clock_(clock), gather_(std::make_shared<Gather>()) {
     gather_->send = std::move(send_set);
     gather_->retire = std::move(retire_sets);
   }
   // Throws DdsError when the sample cannot be written (e.g. a reliable reader stopped
   // acknowledging for longer than the profile's max_blocking_time): never a silent loss.
   void write(const Msg& m) {
-    // Readers matched at the first write get it: only later ones need a resend.
-    if constexpr (has_vehicle_id<Msg>::value) {
-      if (latest_.empty()) matched_seen_ = l_->status.matched;
-      latest_[m.vehicle_id()] = m;
-    }
     if constexpr (has_set<Msg>::value) {
       auto& p = gather_->pending;
       for (const Msg& q : p)
@@ -53,8 +50,13 @@ class Writer {
           break;
         }
       p.push_back(m);
+      Msg& sent = p.back();
+      if constexpr (is_stamped<Msg>::value)
+        if (sent.header().send_time_ns() == 0 && clock_) sent.header().send_time_ns(clock_->now_ns());
+      remember(sent);
       return;
     }
+    remember(m);
     if (!w_->write(const_cast<Msg*>(&m))) fail();
   }
   // Sends what was gathered (sample sets; nothing otherwise).
@@ -107,12 +109,20 @@ class Writer {
     SetSender send;
     std::function<void()> retire;
   };
+  // Readers matched at the first write get it: only later ones need a resend.
+  void remember(const Msg& m) {
+    if constexpr (has_vehicle_id<Msg>::value) {
+      if (latest_.empty()) matched_seen_ = l_->status.matched;
+      latest_[m.vehicle_id()] = m;
+    }
+  }
   [[noreturn]] void fail() const {
     throw DdsError("cannot write on '" + w_->get_topic()->get_name() +
                    "' (a reliable reader stopped acknowledging?)");
   }
   fdds::DataWriter* w_ = nullptr;
   std::shared_ptr<EndpointListener> l_;
+  const WallClock* clock_ = nullptr;
   std::shared_ptr<Gather> gather_;
   std::map<unsigned, Msg> latest_;
   int matched_seen_ = 0;

@@ -1,0 +1,162 @@
+#include "quad/dds/participant.h"
+
+#include <algorithm>
+#include <regex>
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/log/Log.hpp>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
+#include <spdlog/spdlog.h>
+
+#include "quad/dds/endpoint.h"
+#include "quad/dds/lossy_transport.h"
+
+namespace quad::dds {
+
+Participant::Participant(const ParticipantOptions& options) : options_(options) {
+  // Fast DDS's own log goes to stderr at warning level; ours is spdlog. With security, the
+  // crypto plugin warns "No key material yet" for every sample that comes before its keys, by
+  // the hundred at start-up: those are left out, every other message stays.
+  fdds::Log::SetVerbosity(fdds::Log::Warning);
+  if (!options.security_dir.empty()) fdds::Log::SetErrorStringFilter(std::regex("^(?!No key material yet).*"));
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  if (!std::filesystem::is_regular_file(options.qos_file))
+    throw DdsError(options.qos_file.string() + ": QoS profile file not found");
+  if (factory->load_XML_profiles_file(options.qos_file.string()) != 0)
+    throw DdsError(options.qos_file.string() +
+                   ": not a valid Fast DDS XML profile file (see the Fast DDS log above)");
+  fdds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile(options.profile, qos) != 0)
+    throw DdsError(options.qos_file.string() + ": no participant profile '" +
+                   options.profile + "'");
+  qos.name(options.name);
+  if (!options.security_dir.empty()) {
+    // Authentication (PKI-DH), access control (signed governance and permissions), crypto.
+    const auto& d = options.security_dir;
+    const std::string& r = options.security_role;
+    const auto file = [&](const std::string& name) {
+      const auto p = std::filesystem::absolute(d / name);
+      if (!std::filesystem::is_regular_file(p))
+        throw DdsError(p.string() + ": missing (security: make it with deploy/security/make_security.sh)");
+      return "file://" + p.string();
+    };
+    auto& props = qos.properties().properties();
+    props.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
+    props.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_ca", file("ca.cert.pem"));
+    props.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_certificate", file(r + ".cert.pem"));
+    props.emplace_back("dds.sec.auth.builtin.PKI-DH.private_key", file(r + ".key.pem"));
+    props.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
+    props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions_ca", file("ca.cert.pem"));
+    props.emplace_back("dds.sec.access.builtin.Access-Permissions.governance", file("governance.smime"));
+    props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions", file(r + "_permissions.smime"));
+    props.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+    spdlog::info("security: identity and permissions of '{}' from {}", r, d.string());
+  }
+  if (options.transport_loss >= 0.0 || options.transport_delay > 0.0) {
+    // Seeded by the process's name: the same run drops the same datagrams' share.
+    std::uint64_t seed = 1469598103934665603ULL;
+    for (char c : options.name) seed = (seed ^ static_cast<unsigned char>(c)) * 1099511628211ULL;
+    const double loss = std::max(0.0, options.transport_loss);
+    lossy_ = std::make_shared<LossyUdpDescriptor>(loss, options.transport_delay, seed);
+    qos.transport().user_transports.clear();
+    qos.transport().user_transports.push_back(lossy_);
+    qos.transport().use_builtin_transports = false;
+    spdlog::info("transport: UDP only, {:.3g} % of received datagrams dropped, the rest delayed {:.3g} ms",
+                 100.0 * loss, 1e3 * options.transport_delay);
+  } else if (options.udp_only) {
+    qos.transport().user_transports.clear();
+    qos.transport().user_transports.push_back(std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
+    qos.transport().use_builtin_transports = false;
+    spdlog::info("transport: UDP only (no shared memory)");
+  }
+  if (!options.initial_peers.empty()) {
+    // A peer address without a port stands for participants 0 .. maxInitialPeersRange - 1 of
+    // the domain there; Fast DDS's default of 4 is fewer than a host's processes.
+    constexpr std::uint32_t kPeersPerHost = 32;
+    if (qos.transport().user_transports.empty()) {
+      qos.transport().user_transports.push_back(std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
+      qos.transport().user_transports.push_back(std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
+      qos.transport().use_builtin_transports = false;
+    }
+    for (auto& t : qos.transport().user_transports) t->maxInitialPeersRange = kPeersPerHost;
+    for (const auto& a : options.initial_peers) {
+      eprosima::fastrtps::rtps::Locator_t loc;
+      if (!eprosima::fastrtps::rtps::IPLocator::setIPv4(loc, a))
+        throw DdsError("initial peer '" + a + "': not an IPv4 address");
+      loc.port = 0;
+      qos.wire_protocol().builtin.initialPeersList.push_back(loc);
+    }
+  }
+  participant_ = factory->create_participant(options.domain, qos);
+  if (!participant_)
+    throw DdsError("cannot create a DDS participant on domain " + std::to_string(options.domain) +
+                   (options.security_dir.empty() ? std::string()
+                                                 : " (security: identity, permissions or governance refused; "
+                                                   "see the Fast DDS SECURITY errors above)"));
+  // The writer_id of this process's sample sets: FNV-1a of the participant's GUID prefix.
+  std::uint32_t h = 2166136261u;
+  for (const auto b : participant_->guid().guidPrefix.value) h = (h ^ b) * 16777619u;
+  writer_id_ = h;
+  publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  if (!publisher_ || !subscriber_) throw DdsError("cannot create a publisher or subscriber");
+}
+
+Participant::~Participant() {
+  if (lossy_) {
+    // Nothing held back is handed to a receiver after this: the participant goes next.
+    if (lossy_->delay) lossy_->delay->stop();
+    spdlog::info("transport: {} of {} received datagrams dropped{}", lossy_->dropped->load(),
+                 lossy_->received->load(),
+                 lossy_->delay ? ", " + std::to_string(lossy_->delay->delivered()) + " handed on late" : "");
+  }
+  if (participant_) {
+    participant_->delete_contained_entities();
+    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+  }
+}
+
+fdds::Topic* Participant::topic(const std::string& name, fdds::TypeSupport type) {
+  if (auto* d = participant_->lookup_topicdescription(name)) return dynamic_cast<fdds::Topic*>(d);
+  type.register_type(participant_);
+  fdds::Topic* t = participant_->create_topic(name, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+  if (!t) throw DdsError("cannot create topic '" + name + "'");
+  return t;
+}
+
+fdds::DataWriter* Participant::writer(fdds::Topic* t, const std::string& profile,
+                                      fdds::DataWriterListener* l, double deadline_s) {
+  fdds::DataWriterQos qos;
+  if (publisher_->get_datawriter_qos_from_profile(profile, qos) != 0)
+    throw DdsError(options_.qos_file.string() + ": no data_writer profile '" + profile + "'");
+  if (deadline_s > 0.0) qos.deadline().period = eprosima::fastrtps::Duration_t(deadline_s);
+  fdds::DataWriter* w = publisher_->create_datawriter(t, qos, l, fdds::StatusMask::all());
+  if (!w)
+    throw DdsError("cannot create a writer on '" + t->get_name() + "' with profile '" + profile +
+                   "' (inconsistent QoS, or not permitted by the security permissions? see the Fast DDS log above)");
+  return w;
+}
+
+fdds::DataReader* Participant::reader(fdds::Topic* t, const std::string& profile,
+                                      fdds::DataReaderListener* l, double deadline_s,
+                                      const fdds::StatusMask& mask) {
+  fdds::DataReaderQos qos;
+  if (subscriber_->get_datareader_qos_from_profile(profile, qos) != 0)
+    throw DdsError(options_.qos_file.string() + ": no data_reader profile '" + profile + "'");
+  if (deadline_s > 0.0) qos.deadline().period = eprosima::fastrtps::Duration_t(deadline_s);
+  fdds::DataReader* r = subscriber_->create_datareader(t, qos, l, mask);
+  if (!r)
+    throw DdsError("cannot create a reader on '" + t->get_name() + "' with profile '" + profile +
+                   "' (inconsistent QoS, or not permitted by the security permissions? see the Fast DDS log above)");
+  return r;
+}
+
+long long Participant::lease_ns(fdds::DataReader* r) {
+  const eprosima::fastrtps::Duration_t d = r->get_qos().liveliness().lease_duration;
+  if (d == eprosima::fastrtps::c_TimeInfinite) return 0;
+  return static_cast<long long>(d.seconds) * 1000000000LL + static_cast<long long>(d.nanosec);
+}
+
+}  // namespace quad::dds
