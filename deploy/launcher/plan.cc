@@ -113,6 +113,7 @@ std::vector<PlannedChild> plan_run(const PlanOptions& o, const std::vector<int>&
     if (o.udp_only) c.argv.push_back("--udp-only");
     c.argv.insert(c.argv.end(), extra.begin(), extra.end());
     c.log = o.out_dir / "logs" / (c.name + ".log");
+    c.argv.insert(c.argv.end(), {"--status", (o.out_dir / "logs" / (c.name + ".status.json")).string()});
     if (p.role == "recorder" && o.recorder_view == "table") c.fd3 = STDOUT_FILENO;
     c.start_delay_s = o.start_delay.count(p.role) ? o.start_delay.at(p.role) : 0.0;
     out.push_back({c, p.host, p.group});

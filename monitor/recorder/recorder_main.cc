@@ -16,6 +16,7 @@
 #include "quad/dds/main_loop.h"
 #include "quad/dds/record_feed.h"
 #include "quad/dds/startup.h"
+#include "quad/dds/status.h"
 #include "quad/dds/topics.h"
 #include "quad/monitor/recorder_service.h"
 #include "quad/monitor/recording.h"
@@ -125,6 +126,19 @@ int main(int argc, char** argv) {
     spdlog::info("{}: {} vehicle(s) complete, {} incomplete step(s) dropped, {:.2f} s; wrote {}; "
                  "status: {}", finished ? "finished" : "stopped", recorder.vehicles_done(),
                  recorder.dropped(), wall, ro.out_dir.string(), node.status_report());
+    nlohmann::json st = status_of(node, "recorder", opt.name_or("recorder"), finished);
+    st["vehicles_complete"] = recorder.vehicles_done();
+    st["dropped_steps"] = recorder.dropped();
+    st["wall_s"] = wall;
+    st["event_log_complete"] = !events.failed();
+    for (const auto& [id, v] : recorder.vehicles())
+      st["vehicles"].push_back({{"id", id},
+                                {"first_step", v.first_written},
+                                {"last_step", v.last_written},
+                                {"complete", v.done},
+                                {"dropped_steps", v.assembler.dropped()},
+                                {"skipped_at_start", v.assembler.skipped_at_start()}});
+    write_status(opt.status, st);
     if (events.failed()) {
       spdlog::error("the event log could not be written completely");
       return 1;

@@ -16,6 +16,7 @@
 #include "quad/dds/main_loop.h"
 #include "quad/dds/record_feed.h"
 #include "quad/dds/startup.h"
+#include "quad/dds/status.h"
 #include "quad/dds/topics.h"
 #include "quad/roles/plant_service.h"
 
@@ -39,9 +40,14 @@ std::chrono::microseconds micros(double s) {
   return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::duration<double>(s));
 }
 
-// Real time: close the loop, then keep the physics clock; returns false when stopped.
+// Real time: close the loop, then keep the physics clock.
+struct RealtimeRun {
+  bool finished = false;  // false: stopped
+  long late_ticks = 0;    // physics steps started more than a step late
+  double latest_ms = 0;   // the latest start of a physics step [ms late]
+};
 template <typename TakeCommands>
-bool run_realtime(Node& node, roles::PlantService& plant, const ServiceSetup& S,
+RealtimeRun run_realtime(Node& node, roles::PlantService& plant, const ServiceSetup& S,
                   TakeCommands&& take_commands) {
   // Close the loop before the clock starts: step 0 goes out every control period until every
   // vehicle's command for it is in (a reader that matched late gets a repeat), so no
@@ -81,10 +87,11 @@ bool run_realtime(Node& node, roles::PlantService& plant, const ServiceSetup& S,
     node.flush_sets();
     node.report_links();
   }
-  if (ticks.overruns() > 0)
+  const RealtimeRun r{!stop_requested(), ticks.overruns(), 1e-6 * static_cast<double>(ticks.worst_ns())};
+  if (r.late_ticks > 0)
     spdlog::warn("{} physics step(s) started more than a step late (the latest by {:.1f} ms)",
-                 ticks.overruns(), 1e-6 * static_cast<double>(ticks.worst_ns()));
-  return !stop_requested();
+                 r.late_ticks, r.latest_ms);
+  return r;
 }
 
 }  // namespace
@@ -142,6 +149,7 @@ int main(int argc, char** argv) {
                  S.last_step, S.control_dt);
     const long long t_run = steady_ns();
     bool finished = false;
+    RealtimeRun rt;
     if (lockstep) {
       node.set_running(true);
       plant.publish_all(node.clock().now_ns());
@@ -157,7 +165,8 @@ int main(int argc, char** argv) {
         return plant.step(feed.matched(), flow_s, node.clock().now_ns());
       });
     } else {
-      finished = run_realtime(node, plant, S, take_commands);
+      rt = run_realtime(node, plant, S, take_commands);
+      finished = rt.finished;
     }
     node.set_running(false);
     // The loop's own time: from matched to the last step (not the wait for the others below).
@@ -175,6 +184,29 @@ int main(int argc, char** argv) {
     spdlog::info("{} {} steps in {:.3f} s ({:.0f} steps/s); loop latency {}; status: {}",
                  finished ? "finished" : "stopped", plant.steps(), wall,
                  static_cast<double>(plant.steps()) / wall, latency_report(plant.latencies_us()), status);
+    nlohmann::json st = status_of(node, "plant", opt.name_or("plant"), finished);
+    char digest[17];
+    std::snprintf(digest, sizeof digest, "%016llx", static_cast<unsigned long long>(plant.digest()));
+    st["digest"] = digest;
+    st["steps"] = plant.steps();
+    st["wall_s"] = wall;
+    st["steps_per_s"] = static_cast<double>(plant.steps()) / wall;
+    st["loop_latency"] = percentiles(plant.latencies_us());
+    st["rejected_commands"] = plant.rejected_commands();
+    st["failsafe_entries"] = plant.failsafe_entries();
+    st["crashed_vehicles"] = plant.crashed_vehicles();
+    st["recorder_waits"] = plant.deferred();
+    st["recorders_dropped"] = plant.recorders_dropped();
+    if (!lockstep) st["physics_ticks"] = {{"late", rt.late_ticks}, {"latest_ms", rt.latest_ms}};
+    for (const auto& v : plant.vehicle_status())
+      st["vehicles"].push_back({{"id", v.id},
+                                {"step", v.step},
+                                {"failsafe_entries", v.failsafe_entries},
+                                {"failsafe_descents", v.failsafe_descents},
+                                {"failsafe", to_string(v.failsafe)},
+                                {"crashed", v.crashed},
+                                {"done", v.done}});
+    write_status(opt.status, st);
     return 0;
   });
 }

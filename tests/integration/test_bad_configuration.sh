@@ -2,7 +2,7 @@
 # A bad scenario makes every process exit non-zero (2) with one message naming file, line, key
 # and reason, before it joins the domain; so do a bad --vehicles list, a missing QoS file and
 # bad deployment files.
-source "$(dirname "$0")/lib.sh" "$@"
+source "$(dirname "$0")/../lib.sh" "$@"
 sed 's/k_eps: 2/k_eps: -2/' "$src/deploy/scenarios/paper.yaml" > "$work/bad.yaml"
 check() {  # check WHAT PATTERN COMMAND...
   local what=$1 pattern=$2; shift 2

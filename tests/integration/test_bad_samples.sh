@@ -9,7 +9,7 @@
 #   measurement as vehicle 999         -> refused by the observer and the attitude controller
 # Each is counted at its readers and reported to the monitor (/api/fleet links, events.jsonl),
 # nothing else is refused, the flight goes on and converges, and no NaN reaches the recording.
-source "$(dirname "$0")/lib.sh" "$@"
+source "$(dirname "$0")/../lib.sh" "$@"
 port=$((18000 + domain))
 start_fleet4_dashboard 25 "$port"
 sleep 5   # the flight is at step ~2500 (5 s at 500 Hz): "past" has 2000 steps to go back

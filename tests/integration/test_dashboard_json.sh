@@ -5,7 +5,7 @@
 # libjs-chart.js, not a CDN) are served; the link table has every (topic, reader, vehicle) of
 # the loop as the readers measure it, at the control rate. (The page itself in a browser:
 # test_dashboard_browser.)
-source "$(dirname "$0")/lib.sh" "$@"
+source "$(dirname "$0")/../lib.sh" "$@"
 port=$((18000 + domain))
 start_fleet4_dashboard 20 "$port"
 echo "$(date +%T.%N): the loop is closed; checking the dashboard"

@@ -5,7 +5,7 @@
 # more it descends; once the controller runs again the failsafe ends and the flight finishes
 # converged. The monitor shows the failsafe live (/api/fleet) and logs each phase; the
 # observer integrates with the failsafe's thrust, not the stale one, meanwhile.
-source "$(dirname "$0")/lib.sh" "$@"
+source "$(dirname "$0")/../lib.sh" "$@"
 port=$((18000 + domain))
 start_fleet4_dashboard 30 "$port"
 sleep 8
@@ -19,7 +19,7 @@ wait $launcher || fail "the run failed ($(tail -n 2 "$work/launch.log"))"
 plant="$work/rt/logs/plant-0.log"
 for v in 0 1 2 3; do
   assert_failsafe_and_back "$plant" $v
-  grep -q "vehicle $v: failsafe: descend" "$plant" || fail "vehicle $v did not descend"
+  [ "$(status "$work/rt" plant-0 vehicles.id=$v.failsafe_descents)" -ge 1 ] || fail "vehicle $v did not descend"
   grep -q "vehicle $v: failsafe level" "$work/rt/events.jsonl" || fail "events.jsonl: no failsafe of vehicle $v"
   grep -q "vehicle $v: failsafe off" "$work/rt/events.jsonl" || fail "events.jsonl: vehicle $v never left it"
 done
@@ -29,10 +29,11 @@ done
 # stale thrust, but the recording does not always go on after the freeze, see issue notes).
 obs="$work/rt/logs/observer-0.log"
 for v in 0 1 2 3; do
-  grep -q "vehicle $v: no thrust for 0\.2[5-9][0-9]* s: integrating with the plant failsafe's (level)" "$obs" ||
+  [ "$(status "$work/rt" observer-0 vehicles.id=$v.failsafe_thrust_entries)" -ge 1 ] ||
     fail "the observer kept vehicle $v's stale thrust: $(grep "vehicle $v:" "$obs" | head -n 2)"
-  grep -q "vehicle $v: thrust again at step" "$obs" || fail "the observer never saw vehicle $v's thrust again"
 done
+# ... and saw every vehicle's thrust again, to the end of the flight.
+[ "$(status "$work/rt" observer-0 vehicles_done)" = 4 ] || fail "the observer did not finish every vehicle"
 python3 - "$work/during.json" "$work/rt/summary.json" <<'PY' || fail "failsafe not shown live, or the flight did not converge"
 import json, sys
 during = json.load(open(sys.argv[1]))

@@ -10,9 +10,8 @@
 #     --vehicle 2 --delay 20ms --jitter 5ms --loss 0.1` shows in the monitor within seconds
 #     (that link's latency p50 between 20 and 25 ms and losses counted; the other vehicles'
 #     same link untouched), is logged in events.jsonl, and `quadctl fault clear` ends it.
-source "$(dirname "$0")/lib.sh" "$@"
-digest() { grep -o 'state digest [0-9a-f]*' "$1/logs/plant-0.log" | awk '{print $3}'; }
-secs() { grep -o 'finished [0-9]* steps in [0-9.]* s' "$1/logs/plant-0.log" | awk '{print $5}'; }
+source "$(dirname "$0")/../lib.sh" "$@"
+secs() { status "$1" plant-0 wall_s; }  # the plant's loop time, from matched to the last step
 shortened "$src/deploy/scenarios/paper.yaml" 2.0 "$work/paper2.yaml"
 { cat "$work/paper2.yaml"; printf 'faults:\n  - {topic: actuator, reader: plant, delay: 0.001}\n'; } > "$work/delayed.yaml"
 { cat "$work/paper2.yaml"; printf 'faults:\n  - {topic: measurement, loss: 0.1}\n'; } > "$work/lossy.yaml"

@@ -4,7 +4,7 @@
 # (8 x 4 + recorder = 33 processes, slow on 2 cores) flies the first 3 s, which must equal the
 # first 3 s of the one-process run bit for bit (the run is causal: a longer run's first steps
 # are the shorter run's).
-source "$(dirname "$0")/lib.sh" "$@"
+source "$(dirname "$0")/../lib.sh" "$@"
 shortened "$src/deploy/scenarios/fleet.yaml" 10.0 "$work/fleet10.yaml"
 shortened "$src/deploy/scenarios/fleet.yaml" 3.0 "$work/fleet3.yaml"
 "$bin/quad_reference" -s "$work/fleet10.yaml" -o "$work/ref" -d 10 -l warn
@@ -13,7 +13,7 @@ shortened "$src/deploy/scenarios/fleet.yaml" 3.0 "$work/fleet3.yaml"
 "$bin/quad_launch" -s "$work/fleet3.yaml" -o "$work/each" -D "$domain" -d 10 \
   --vehicles-per-process 1 --no-figures --timeout 400 ||
   fail "one process per role per vehicle: quad_launch exited $?"
-[ "$(ls "$work/each/logs" | grep -c '^plant-')" -eq 8 ] || fail "expected 8 plant processes"
+[ "$(ls "$work/each/logs" | grep -c '^plant-[0-9]*\.status\.json$')" -eq 8 ] || fail "expected 8 plant processes"
 n1=$(assert_same_csvs "$work/ref" "$work/one")
 [ "$n1" -eq 8 ] || fail "expected 8 vehicles, got $n1"
 mkdir -p "$work/one3"

@@ -3,7 +3,7 @@
 # host is cut off (its link down) for 1 s: the plant hears no command and every vehicle goes
 # into the failsafe after its timeout (0.25 s); with the link back the commands return, the
 # failsafe ends and the flight finishes converged.
-source "$(dirname "$0")/lib.sh" "$@"
+source "$(dirname "$0")/../lib.sh" "$@"
 source "$(dirname "$0")/netns.sh"
 netns_require
 netns_deployment 20 multicast

@@ -3,14 +3,14 @@
 # joined by veth links to a bridge, UDP only, multicast discovery: the launcher on the plant's
 # host starts the others' launchers (--all), a 4-vehicle real-time flight converges and every
 # host's processes took part (their logs are on their host's launcher's side).
-source "$(dirname "$0")/lib.sh" "$@"
+source "$(dirname "$0")/../lib.sh" "$@"
 source "$(dirname "$0")/netns.sh"
 netns_require
 netns_deployment 12 multicast
 netns_fly
 wait $launcher || fail "the run failed ($(grep -v RTPS_ "$work/launch.log" | tail -n 3))"
 for l in plant-plant-host observer-control-host position-control-host attitude-control-host recorder; do
-  grep -q "finished" "$work/rt/logs/$l.log" || fail "$l did not finish: $(tail -n 2 "$work/rt/logs/$l.log")"
+  [ "$(status "$work/rt" $l finished)" = true ] || fail "$l did not finish: $(tail -n 2 "$work/rt/logs/$l.log")"
 done
 grep -q "transport: UDP only" "$work/rt/logs/plant-plant-host.log" || fail "the plant was not on UDP only"
 netns_assert_converged

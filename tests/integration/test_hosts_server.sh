@@ -4,7 +4,7 @@
 # every participant found the others through the server. Each host's launcher is started on
 # its own host, the control host's with its clock 20 ms off: the monitor estimates the offset
 # from the loop's two directions and flags the pair.
-source "$(dirname "$0")/lib.sh" "$@"
+source "$(dirname "$0")/../lib.sh" "$@"
 source "$(dirname "$0")/netns.sh"
 netns_require
 command -v fastdds > /dev/null || fail "needs fastdds (Debian package fastdds-tools; deploy/setup.sh installs it)"

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # A killed child makes the launcher stop the rest and fail; Ctrl-C (SIGINT) to the launcher
 # stops every child and it exits 130. Nothing is left running either way.
-source "$(dirname "$0")/lib.sh" "$@"
+source "$(dirname "$0")/../lib.sh" "$@"
 # 1. SIGKILL the observer mid-flight.
 "$bin/quad_launch" -s "$src/deploy/scenarios/paper.yaml" -o "$work/kill" -D "$domain" \
   --no-figures --timeout 120 > "$work/launch1.log" 2>&1 &
@@ -27,6 +27,6 @@ set +e; wait $launcher; rc=$?; set -e
 [ $rc -eq 130 ] || fail "launcher exit status $rc after SIGINT (expected 130)"
 assert_none_left
 for c in plant-0 observer-0 position-0 attitude-0 recorder; do
-  grep -qE "stopped|finished" "$work/int/logs/$c.log" || fail "$c did not stop cleanly"
+  status "$work/int" $c finished > /dev/null || fail "$c did not stop cleanly (no status written at its exit)"
 done
 pass "SIGINT: every child stopped cleanly, launcher exited 130"

@@ -8,7 +8,7 @@
 # writer losing liveliness on every vehicle it served; the monitor shows them in its link
 # table (/api/fleet) and writes them in events.jsonl. The plant's measurement links, which
 # the pause does not touch, show none (at most a stray miss from a machine stall).
-source "$(dirname "$0")/lib.sh" "$@"
+source "$(dirname "$0")/../lib.sh" "$@"
 port=$((18000 + domain))
 start_fleet4_dashboard 16 "$port"
 sleep 3

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The paper scenario in lock-step, distributed over four processes (plus recorder), equals the
 # single-process reference run sample for sample, bit for bit (every column of every step).
-source "$(dirname "$0")/lib.sh" "$@"
+source "$(dirname "$0")/../lib.sh" "$@"
 "$bin/quad_reference" -s "$src/deploy/scenarios/paper.yaml" -o "$work/ref" -l warn
 "$bin/quad_launch" -s "$src/deploy/scenarios/paper.yaml" -o "$work/dist" -D "$domain" \
   --no-figures --timeout 240 || fail "quad_launch exited $?"
@@ -10,4 +10,4 @@ rows=$(($(wc -l < "$work/dist/vehicle_0.csv") - 1))
 [ "$rows" -eq 40001 ] || fail "expected 40001 samples, got $rows"
 grep -q '"mode": "lockstep"' "$work/dist/summary.json" || fail "summary.json mode"
 pass "$n vehicle, $rows samples: distributed lock-step == reference, bit for bit"
-grep -h "steps/s" "$work/dist/logs/plant-0.log" | sed 's/.*finished/plant: finished/'
+echo "plant: $(status "$work/dist" plant-0 steps) steps, $(status "$work/dist" plant-0 steps_per_s) steps/s"

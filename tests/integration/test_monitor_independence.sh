@@ -4,9 +4,8 @@
 # one that joins 1 s late, and with one killed (SIGKILL) half-way; the late one records, from
 # the first step it has, the same rows as the full recording. The event log
 # (events.jsonl) names the processes that joined.
-source "$(dirname "$0")/lib.sh" "$@"
+source "$(dirname "$0")/../lib.sh" "$@"
 shortened "$src/deploy/scenarios/paper.yaml" 10.0 "$work/paper10.yaml"
-digest() { grep -o 'state digest [0-9a-f]*' "$1/logs/plant-0.log" | awk '{print $3}'; }
 run() {  # run NAME ARGS...: a lock-step run into $work/NAME; echoes the launcher's exit status
   local name=$1; shift
   "$bin/quad_launch" -s "$work/paper10.yaml" -o "$work/$name" -D "$domain" --no-figures \
@@ -24,7 +23,8 @@ wait_log "matched;" "$work/killed/logs/plant-0.log" 30
 sleep 0.7
 pkill -KILL -f -- "quad_recorder .*--domain $domain( |$)" || fail "no recorder to kill"
 wait $launcher && fail "the launcher did not report the killed monitor" || true
-grep -q "finished 10000 steps" "$work/killed/logs/plant-0.log" || fail "the flight did not finish after the monitor died"
+[ "$(status "$work/killed" plant-0 finished)" = true ] && [ "$(status "$work/killed" plant-0 steps)" = 10000 ] ||
+  fail "the flight did not finish after the monitor died: $(status "$work/killed" plant-0 steps) steps"
 d=$(digest "$work/full")
 [ -n "$d" ] || fail "no state digest in the plant's log"
 for r in alone late killed; do

@@ -3,7 +3,7 @@
 # completes and converges, and no DDS deadline (8 control periods, 16 ms) is missed while it runs,
 # except through stalls of the machine itself (below). Runs alone (RUN_SERIAL): "on an idle
 # machine".
-source "$(dirname "$0")/lib.sh" "$@"
+source "$(dirname "$0")/../lib.sh" "$@"
 "$bin/quad_launch" -s "$src/deploy/scenarios/paper.yaml" -o "$work/rt" -D "$domain" -m realtime \
   --no-figures --timeout 120 || fail "quad_launch exited $?"
 python3 - "$work/rt/summary.json" <<'PY' || fail "the real-time run did not converge"
@@ -19,31 +19,28 @@ print("ok: %d samples, final |dp| %.2e m, settled at %.2f s" % (v["samples"], v[
 PY
 # Deadline misses. A miss the loop did not cause: the machine itself stalled. Every process
 # counts its own (quad/dds/stall_watch.h: a thread at the top SCHED_FIFO priority that sleeps
-# 1 ms and was woken a deadline late; machine_stalls=N in its status line). Each stall can cost each reader at most a
+# 1 ms and was woken a deadline late; machine_stalls in its status file). Each stall can cost each reader at most a
 # miss or two (this VM's stalls last up to ~30 ms, under two deadlines), and a process has at
 # most 4 readers with a deadline: more misses than 2 x 4 x stalls in a process, or any miss
 # without a stall anywhere, fails.
 stalls=0
-for l in "$work"/rt/logs/{plant-0,observer-0,position-0,attitude-0,recorder}.log; do
-  n=$(grep -o 'status: .*' "$l" | grep -o 'machine_stalls=[0-9]*' | tr -dc 0-9)
-  [ -n "$n" ] || fail "$(basename "$l"): no machine_stalls in its status line"
+for p in plant-0 observer-0 position-0 attitude-0 recorder; do
+  n=$(status "$work/rt" $p machine_stalls) || fail "$p: no machine_stalls in its status"
   stalls=$((stalls + n))
 done
 # The plant's physics ticks are its own stall watch too: at the run's top priority, a tick that
-# starts 7 ms or more late (its log's "physics step(s) started more than a step late (the
-# latest by X ms)") is the machine, and half the extra 14 ms a miss needs; a second hop's
+# starts 7 ms or more late (its status's physics_ticks.latest_ms) is the machine, and half the extra 14 ms a miss needs; a second hop's
 # smaller stall then makes up the rest, under every stall watch's 14 ms threshold. (Seen: a
 # tick 12.4 ms late, loop latency max 14.6 ms, one miss at the end of the chain, 0 stalls.)
-late=$(grep -o 'the latest by [0-9.]* ms' "$work/rt/logs/plant-0.log" | grep -o '[0-9.]*' || true)
-if [ -n "$late" ] && python3 -c "import sys; sys.exit(0 if $late >= 7.0 else 1)"; then
+late=$(status "$work/rt" plant-0 physics_ticks.latest_ms)
+if python3 -c "import sys; sys.exit(0 if $late >= 7.0 else 1)"; then
   echo "the plant's physics ticks: the latest started $late ms late (a machine stall)"
   stalls=$((stalls + 1))
 fi
 total=0
-for l in "$work"/rt/logs/{plant-0,observer-0,position-0,attitude-0,recorder}.log; do
-  n=$(grep -o 'status: deadline_missed=[0-9]*' "$l" | tr -dc 0-9)
-  [ -n "$n" ] || fail "$(basename "$l"): no status line"
-  [ "$n" -le $((8 * stalls)) ] || fail "$(basename "$l"): $n deadline(s) missed, $stalls machine stall(s): $(grep -o 'status: .*' "$l")"
+for p in plant-0 observer-0 position-0 attitude-0 recorder; do
+  n=$(status "$work/rt" $p deadline_missed) || fail "$p: no status"
+  [ "$n" -le $((8 * stalls)) ] || fail "$p: $n deadline(s) missed, $stalls machine stall(s): $(cat "$work/rt/logs/$p.status.json")"
   total=$((total + n))
 done
 if [ "$stalls" -gt 0 ]; then
@@ -52,4 +49,4 @@ if [ "$stalls" -gt 0 ]; then
 else
   pass "no deadline missed during the run"
 fi
-grep -h "loop latency" "$work/rt/logs/plant-0.log" | sed 's/.*loop latency/loop latency/'
+echo "loop latency: $(status "$work/rt" plant-0 loop_latency)"

@@ -3,7 +3,7 @@
 # service in turn is killed with SIGKILL mid-flight; the launcher starts it again, it rejoins
 # (mission and faults by durability; a restarted observer starts at the measured position),
 # the plant's failsafe holds the vehicles meanwhile, and the flight finishes converged.
-source "$(dirname "$0")/lib.sh" "$@"
+source "$(dirname "$0")/../lib.sh" "$@"
 fleet4 40 "$work/fleet4.yaml"
 "$bin/quad_launch" -s "$work/fleet4.yaml" -o "$work/rt" -D "$domain" -m realtime --no-figures \
   --respawn 1 --timeout 160 > "$work/launch.log" 2>&1 &
@@ -16,8 +16,8 @@ for role in observer position attitude; do
   wait_log "started $role-0" "$work/launch.log" 10
 done
 wait $launcher || fail "the run failed ($(grep -v RTPS_ "$work/launch.log" | tail -n 3))"
-grep -q "vehicle 0: joined at step" "$work/rt/logs/observer-0.log" ||
-  fail "the restarted observer did not start at the measured position"
+[ "$(status "$work/rt" observer-0 vehicles.id=0.joined_at_step)" -ge 1 ] ||
+  fail "the restarted observer did not start at the measured position (joined at step $(status "$work/rt" observer-0 vehicles.id=0.joined_at_step))"
 python3 - "$work/rt/summary.json" <<'PY' || fail "the flight did not finish converged"
 import json, sys
 s = json.load(open(sys.argv[1]))

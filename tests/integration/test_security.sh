@@ -4,7 +4,7 @@
 # foreign CA are refused, with Fast DDS's reason in the log; an intruder with no identity
 # matches nothing of a secure plant. (The secure flight itself, with an intruder beside it:
 # test_security_flight.sh.)
-source "$(dirname "$0")/lib.sh" "$@"
+source "$(dirname "$0")/../lib.sh" "$@"
 command -v openssl > /dev/null || fail "needs openssl (deploy/setup.sh installs it)"
 sec="$work/sec"
 "$src/deploy/security/make_security.sh" "$sec" > /dev/null || fail "make_security.sh failed"

@@ -5,13 +5,12 @@
 # commands never reach the plant. In about 1 secure start in 5 here two of Fast DDS 2.9's participants never
 # complete their authentication; the launcher then starts them again (--startup-retries, whose
 # mechanism test_startup_retry checks deterministically): the test reports how often.
-source "$(dirname "$0")/lib.sh" "$@"
+source "$(dirname "$0")/../lib.sh" "$@"
 command -v openssl > /dev/null || fail "needs openssl (deploy/setup.sh installs it)"
 sec="$work/sec"
 "$src/deploy/security/make_security.sh" "$sec" > /dev/null || fail "make_security.sh failed"
 # The fleet's first 4 vehicles, 10 s in lock-step.
 fleet4 10.0 "$work/paper2.yaml"
-digest() { grep -o 'state digest [0-9a-f]*' "$1/logs/plant-0.log" | awk '{print $3}'; }
 run() {  # run NAME ARGS...
   local name=$1; shift
   "$bin/quad_launch" -s "$work/paper2.yaml" -o "$work/$name" -D "$domain" --no-figures --timeout 120 "$@" \
@@ -35,7 +34,7 @@ for v in s["vehicles"]:
     # By 10 s every vehicle is within 1 cm of its reference, its observer within 1 mm.
     assert v["err_p"]["final"] < 0.01 and v["err_p_obs"]["final"] < 1e-3, v
 PY
-grep -q "rejected_commands=0" "$work/secure/logs/plant-0.log" || fail "the plant rejected commands: $(grep rejected "$work/secure/logs/plant-0.log")"
+[ "$(status "$work/secure" plant-0 rejected_commands)" = 0 ] || fail "the plant rejected commands: $(status "$work/secure" plant-0 rejected_commands)"
 # The intruder, stopped once the secure run is over, never got past its start-up.
 kill -0 $intruder 2>/dev/null || fail "the intruder ended by itself: $(tail -n 2 "$work/intruder.log")"
 kill -TERM $intruder

@@ -8,7 +8,7 @@
 #   and the authentication handshake (clear by design) protected, and most of them whole
 #   (SRTPS_PREFIX first; the rest is the key exchange, secured submessage by submessage, about
 #   1 150 messages whatever the flight; with rtps_protection_kind NONE none is whole).
-source "$(dirname "$0")/lib.sh" "$@"
+source "$(dirname "$0")/../lib.sh" "$@"
 [ "$(id -u)" = 0 ] || fail "needs root to capture the loopback interface (run the suite as root, as CI does)"
 sec="$work/sec"
 "$src/deploy/security/make_security.sh" "$sec" > /dev/null || fail "make_security.sh failed"

@@ -6,7 +6,7 @@
 # than a deadline) instead of combining fresh setpoints with an old attitude; the plant's
 # failsafe holds vehicle 1 only; once the fault is cleared both resume and the flight
 # converges.
-source "$(dirname "$0")/lib.sh" "$@"
+source "$(dirname "$0")/../lib.sh" "$@"
 port=$((18000 + domain))
 start_fleet4_dashboard 30 "$port"
 sleep 6
@@ -15,24 +15,25 @@ sleep 6
 sleep 1.5
 "$bin/quadctl" -D "$domain" fault clear > /dev/null || fail "quadctl fault clear failed"
 wait $launcher || fail "the run failed ($(grep -v RTPS_ "$work/launch.log" | tail -n 2))"
-att="$work/rt/logs/attitude-0.log" plant="$work/rt/logs/plant-0.log"
-grep -q "vehicle 1: measurement silent for more than a deadline: stale input" "$att" ||
-  fail "the attitude controller acted on a stale measurement: $(grep -i stale "$att" | head -n 2)"
-grep -q "vehicle 1: inputs fresh again" "$att" || fail "vehicle 1's inputs never came back"
-grep -q "vehicle 1: failsafe: level" "$plant" || fail "no failsafe for vehicle 1"
-grep -q "vehicle 1: failsafe left" "$plant" || fail "vehicle 1 never left the failsafe"
+att="$work/rt/logs/attitude-0.log"
+att1() { status "$work/rt" attitude-0 "vehicles.id=1.$1"; }
+plant() { status "$work/rt" plant-0 "vehicles.id=$1.$2"; }
+[ "$(att1 stale_episodes)" -ge 1 ] && [ "$(att1 stale_inputs_skipped)" -ge 100 ] ||
+  fail "the attitude controller acted on a stale measurement: $(att1 stale_inputs_skipped) steps skipped: $(grep -i stale "$att" | head -n 2)"
+[ "$(status "$work/rt" attitude-0 vehicles_done)" = 4 ] || fail "vehicle 1's inputs never came back"
+[ "$(plant 1 failsafe_entries)" -ge 1 ] || fail "no failsafe for vehicle 1"
+[ "$(plant 1 failsafe)" = off ] || fail "vehicle 1 never left the failsafe ($(plant 1 failsafe) at the end)"
 # The other vehicles: no failsafe, and no stale input either, but for what a machine stall
 # explains: one the attitude controller's stall watch counted (machine_stalls > 0), which
 # leaves every vehicle's measurement late by a deadline at once and costs each at most a
 # deadline of steps (8). (Seen: a 15.8 ms stall, every vehicle stale for 1 step.)
-att_stalls=$(grep -o 'status: .*' "$att" | grep -o 'machine_stalls=[0-9]*' | tr -dc 0-9)
+att_stalls=$(status "$work/rt" attitude-0 machine_stalls)
 for v in 0 2 3; do
-  ! grep -q "vehicle $v: failsafe:" "$plant" || fail "vehicle $v went into the failsafe too"
-  if grep -q "vehicle $v: .*stale input" "$att"; then
-    [ "${att_stalls:-0}" -gt 0 ] || fail "vehicle $v had stale inputs too, and the machine did not stall"
-    worst=$(grep -o "vehicle $v: inputs fresh again at step [0-9]* ([0-9]* stale" "$att" | awk '{print $9}' | tr -d '(' | sort -n | tail -n 1)
-    [ -n "$worst" ] && [ "$worst" -le 8 ] ||
-      fail "vehicle $v had stale inputs for ${worst:-?} steps (a machine stall explains at most 8)"
+  [ "$(plant $v failsafe_entries)" = 0 ] || fail "vehicle $v went into the failsafe too"
+  if [ "$(status "$work/rt" attitude-0 vehicles.id=$v.stale_episodes)" -gt 0 ]; then
+    [ "$att_stalls" -gt 0 ] || fail "vehicle $v had stale inputs too, and the machine did not stall"
+    worst=$(status "$work/rt" attitude-0 vehicles.id=$v.stale_longest_steps)
+    [ "$worst" -le 8 ] || fail "vehicle $v had stale inputs for $worst steps (a machine stall explains at most 8)"
     echo "vehicle $v: stale for at most $worst step(s) during a machine stall ($att_stalls counted)"
   fi
 done

@@ -7,7 +7,7 @@
 # the failsafe never starts, the attitude error ‖Δε‖ stays below 0.01 in
 # the 3 s after the kill, and the flight finishes converged (the launcher exits 1: a child
 # died, its standby flew on).
-source "$(dirname "$0")/lib.sh" "$@"
+source "$(dirname "$0")/../lib.sh" "$@"
 port=$((18000 + domain))
 fleet4 25 "$work/fleet4.yaml"
 "$bin/quad_launch" -s "$work/fleet4.yaml" -o "$work/rt" -D "$domain" -m realtime --no-figures \
@@ -23,8 +23,8 @@ fleet_json "$port" > "$work/after.json"
 set +e; wait $launcher; rc=$?; set -e
 [ $rc = 1 ] || fail "launcher exit $rc, expected 1 (a child died, the standby flew on)"
 grep -q "attitude-0 killed by signal 9 .*its hot standby flies on" "$work/launch.log" || fail "no failover in the launcher's log"
-! grep -q "failsafe:" "$work/rt/logs/plant-0.log" || fail "the failsafe started: $(grep "failsafe:" "$work/rt/logs/plant-0.log" | head -n 2)"
-grep -q "failsafe_entries=0" "$work/rt/logs/plant-0.log" || fail "no failsafe count in the plant's log"
+[ "$(status "$work/rt" plant-0 failsafe_entries)" = 0 ] ||
+  fail "the failsafe started: $(grep "failsafe:" "$work/rt/logs/plant-0.log" | head -n 2)"
 # A killed process is noticed within 200 ms: the actuator writers' liveliness lease is 0.1 s,
 # so its readers (plant, observer) report the primary's loss 0.1 s after its last command.
 for r in plant-0 observer-0; do

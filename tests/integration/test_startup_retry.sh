@@ -6,7 +6,7 @@
 # 4 s after the first: the first host's plant, with a 3 s match timeout, gives up at least
 # once. (The same mechanism answers Fast DDS 2.9's authentication that sometimes never
 # completes: test_security_flight.)
-source "$(dirname "$0")/lib.sh" "$@"
+source "$(dirname "$0")/../lib.sh" "$@"
 fleet4 1.0 "$work/s.yaml"
 cat > "$work/two.yaml" <<YAML
 scenario: s.yaml
@@ -52,8 +52,7 @@ starts=$(grep -c 'serving 4 vehicle' "$work/a/logs/plant-a.log")
 # The same flight on one host, undisturbed: the same plant state digest.
 "$bin/quad_launch" -s "$work/s.yaml" --domain "$domain" --no-figures --timeout 60 -o "$work/plain" \
   > "$work/plain.log" 2>&1 || fail "the undisturbed run failed"
-digest() { grep -o 'state digest [0-9a-f]*' "$1" | awk '{print $3}'; }
-d=$(digest "$work/plain/logs/plant-0.log")
-[ -n "$d" ] && [ "$(digest "$work/a/logs/plant-a.log")" = "$d" ] ||
-  fail "digest after retries $(digest "$work/a/logs/plant-a.log") != undisturbed $d"
+d=$(digest "$work/plain")
+[ -n "$d" ] && [ "$(status "$work/a" plant-a digest)" = "$d" ] ||
+  fail "digest after retries $(status "$work/a" plant-a digest) != undisturbed $d"
 pass "no retries: exit $rc, the plant named 'actuator 0/1'; with retries: $starts plant starts, digest $d as undisturbed"

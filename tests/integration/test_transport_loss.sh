@@ -5,9 +5,8 @@
 # recording equals the fault-free run's bit for bit, only slower. For repairs in milliseconds rather than at the 100 ms periodic heartbeat
 # of the lock-step profiles, this run's QoS file has a 5 ms heartbeat and no NACK suppression
 # (a lossy link's setting; the default favours a loss-free one).
-source "$(dirname "$0")/lib.sh" "$@"
-digest() { grep -o 'state digest [0-9a-f]*' "$1/logs/plant-0.log" | awk '{print $3}'; }
-secs() { grep -o 'finished [0-9]* steps in [0-9.]* s' "$1/logs/plant-0.log" | awk '{print $5}'; }
+source "$(dirname "$0")/../lib.sh" "$@"
+secs() { status "$1" plant-0 wall_s; }  # the plant's loop time, from matched to the last step
 shortened "$src/deploy/scenarios/paper.yaml" 2.0 "$work/paper2.yaml"
 sed -e 's|<heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>|<heartbeatPeriod><sec>0</sec><nanosec>5000000</nanosec></heartbeatPeriod>|g' \
     -e 's|<nackSupressionDuration><sec>0</sec><nanosec>10000000</nanosec></nackSupressionDuration>|<nackSupressionDuration><sec>0</sec><nanosec>0</nanosec></nackSupressionDuration>|g' \

@@ -3,7 +3,7 @@
 # reader of a running lock-step run; the only reader of truth, or of its lock-step recording
 # feed record_truth, belongs to the recorder, while each controller has the readers docs/design.md
 # gives it (so the probe does see them).
-source "$(dirname "$0")/lib.sh" "$@"
+source "$(dirname "$0")/../lib.sh" "$@"
 "$bin/quad_launch" -s "$src/deploy/scenarios/paper.yaml" -o "$work/run" -D "$domain" \
   --no-figures --timeout 120 > "$work/launch.log" 2>&1 &
 launcher=$!

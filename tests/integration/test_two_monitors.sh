@@ -5,7 +5,7 @@
 # falls out of the feeds' 512-step history: both recordings are complete and identical. (With
 # progress keyed by vehicle only, the plant followed the faster monitor and the frozen one,
 # ~3 000 steps behind after 1 s, lost steps and failed.)
-source "$(dirname "$0")/lib.sh" "$@"
+source "$(dirname "$0")/../lib.sh" "$@"
 shortened "$src/deploy/scenarios/paper.yaml" 10.0 "$work/paper10.yaml"
 "$bin/quad_recorder" -s "$work/paper10.yaml" -D "$domain" --name monitor-b -o "$work/b" \
   --view none > "$work/b.log" 2>&1 &
@@ -22,8 +22,7 @@ kill -CONT $second
 wait $launcher || fail "the run failed ($(tail -n 2 "$work/a.log"))"
 wait $second || fail "the second monitor failed: $(grep -E 'error|warn' "$work/b.log" | tail -n 3)"
 n=$(assert_same_csvs "$work/a" "$work/b")
-grep -q "vehicles waited [0-9]* time(s) for the recorder" "$work/a/logs/plant-0.log" ||
-  fail "the plant never waited for a monitor"
-! grep -q "recording flow control" "$work/a/logs/plant-0.log" ||
+[ "$(status "$work/a" plant-0 recorder_waits)" -gt 0 ] || fail "the plant never waited for a monitor"
+[ "$(status "$work/a" plant-0 recorders_dropped)" = 0 ] ||
   fail "a monitor was dropped: $(grep 'recording flow control' "$work/a/logs/plant-0.log")"
 pass "two monitors, one frozen for 1 s: both recordings complete and identical ($n CSV)"

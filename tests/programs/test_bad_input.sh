@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Bad files and flags: one clear message naming what and where, a non-zero exit, no output.
 bin=$1 src=$2
-source "$(dirname "$0")/lib.sh"
+source "$(dirname "$0")/../lib.sh"
 
 expect_error() {  # expect_error WHAT PATTERN COMMAND...
   local what=$1 pattern=$2; shift 2

@@ -2,7 +2,7 @@
 # The reference runner records the paper scenario (CSV per vehicle + summary.json) and the
 # figures command renders Figs. 2-6 from it.
 bin=$1 src=$2
-source "$(dirname "$0")/lib.sh"
+source "$(dirname "$0")/../lib.sh"
 
 "$bin/quad_reference" --scenario "$src/deploy/scenarios/paper.yaml" --out "$work/run" \
   --decimate 10 --log-level warn || fail "quad_reference exited $?"

@@ -12,6 +12,7 @@
 #include "quad/dds/main_loop.h"
 #include "quad/dds/record_feed.h"
 #include "quad/dds/startup.h"
+#include "quad/dds/status.h"
 #include "quad/dds/topics.h"
 #include "quad/roles/attitude_service.h"
 
@@ -80,6 +81,17 @@ int main(int argc, char** argv) {
     spdlog::info("{} ({} vehicle(s) done); stale_inputs_skipped={}; status: {}",
                  finished ? "finished" : "stopped", service.vehicles_done(),
                  service.stale_skipped(), node.status_report());
+    nlohmann::json st = status_of(node, "attitude", opt.name_or("attitude"), finished);
+    st["standby"] = standby;
+    st["vehicles_done"] = service.vehicles_done();
+    st["stale_inputs_skipped"] = service.stale_skipped();
+    for (const auto& v : service.vehicle_status())
+      st["vehicles"].push_back({{"id", v.id},
+                                {"stale_inputs_skipped", v.stale_skipped},
+                                {"stale_episodes", v.stale_episodes},
+                                {"stale_longest_steps", v.stale_longest},
+                                {"non_finite_held_back", v.non_finite}});
+    write_status(opt.status, st);
     return 0;
   });
 }

@@ -195,6 +195,22 @@ std::string Node::status_report() const {
          " (outside the run: deadline_missed=" + std::to_string(outside) + ")";
 }
 
+nlohmann::json Node::counters() const {
+  long deadline = 0, outside = 0, lost = 0, incompatible = 0, samples_lost = 0;
+  for (const auto& l : listeners_) {
+    samples_lost += l->status.samples_lost;
+    deadline += l->status.deadline_missed;
+    outside += l->status.deadline_missed_outside;
+    lost += l->status.liveliness_lost;
+    incompatible += l->status.incompatible_qos;
+  }
+  nlohmann::json j = {{"deadline_missed", deadline}, {"deadline_missed_outside", outside},
+                      {"liveliness_lost", lost},     {"incompatible_qos", incompatible},
+                      {"samples_lost", samples_lost}};
+  if (stall_watch_) j["machine_stalls"] = stall_watch_->stalls();
+  return j;
+}
+
 long long WallClock::now_ns() const {
   timespec ts;
   clock_gettime(CLOCK_REALTIME, &ts);

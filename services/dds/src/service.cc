@@ -69,6 +69,9 @@ void add_service_options(CLI::App& app, ServiceOptions& o) {
                  "seconds added to this process's wall clock (send stamps, receive times): "
                  "shows what a host with an offset clock does to the latency figures")
       ->check(CLI::Range(-10.0, 10.0));
+  app.add_option("--status", o.status,
+                 "write the final status (the status line's counters and the role's figures) "
+                 "as JSON to this file at exit (quad_launch gives <out>/logs/<name>.status.json)");
   app.add_option("--security", o.security,
                  "DDS Security: the folder deploy/security/make_security.sh made; this process "
                  "authenticates with its role's identity and may use only its role's topics");

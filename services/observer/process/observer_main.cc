@@ -9,6 +9,7 @@
 #include "quad/dds/main_loop.h"
 #include "quad/dds/record_feed.h"
 #include "quad/dds/startup.h"
+#include "quad/dds/status.h"
 #include "quad/dds/topics.h"
 #include "quad/roles/observer_service.h"
 
@@ -65,6 +66,14 @@ int main(int argc, char** argv) {
     spdlog::info("{} ({} vehicle(s) done); failsafe_thrust_entries={}; status: {}",
                  finished ? "finished" : "stopped", service.vehicles_done(),
                  service.failsafe_entries(), node.status_report());
+    nlohmann::json st = status_of(node, "observer", opt.name_or("observer"), finished);
+    st["vehicles_done"] = service.vehicles_done();
+    st["failsafe_thrust_entries"] = service.failsafe_entries();
+    for (const auto& v : service.vehicle_status())
+      st["vehicles"].push_back({{"id", v.id},
+                                {"failsafe_thrust_entries", v.failsafe_entries},
+                                {"joined_at_step", v.joined_at}});
+    write_status(opt.status, st);
     return 0;
   });
 }

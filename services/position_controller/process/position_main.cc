@@ -9,6 +9,7 @@
 #include "quad/dds/main_loop.h"
 #include "quad/dds/record_feed.h"
 #include "quad/dds/startup.h"
+#include "quad/dds/status.h"
 #include "quad/dds/topics.h"
 #include "quad/roles/position_service.h"
 
@@ -71,6 +72,11 @@ int main(int argc, char** argv) {
     setpoint.wait_for_acks(std::chrono::milliseconds(2000));
     spdlog::info("{} ({} vehicle(s) done); status: {}", finished ? "finished" : "stopped",
                  service.vehicles_done(), node.status_report());
+    nlohmann::json st = status_of(node, "position", opt.name_or("position"), finished);
+    st["vehicles_done"] = service.vehicles_done();
+    for (const auto& v : service.vehicle_status())
+      st["vehicles"].push_back({{"id", v.id}, {"mission", v.mission}, {"last_step", v.last_step}});
+    write_status(opt.status, st);
     return 0;
   });
 }

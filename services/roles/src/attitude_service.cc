@@ -1,5 +1,6 @@
 #include "quad/roles/attitude_service.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -31,13 +32,17 @@ void AttitudeService::compute(unsigned id, Vehicle& v, std::int64_t steady_ns) {
   const bool meas_stale = steady_ns - v.meas_ns > stale_after_ns_;
   const bool sp_stale = steady_ns - v.sp_ns > stale_after_ns_;
   if (!setup_.lockstep() && v.last >= 0 && (meas_stale || sp_stale)) {
-    if (!v.stale)
+    if (!v.stale) {
+      ++v.stale_episodes;
       say(Event::Level::Warn, "vehicle " + std::to_string(id) + ": " +
                                   (meas_stale ? "measurement" : "setpoint") +
                                   " silent for more than a deadline: stale input, no command "
                                   "until it is fresh");
+    }
     v.stale = true;
     ++v.stale_skipped;
+    v.stale_longest = std::max(v.stale_longest, v.stale_skipped);
+    ++v.stale_total;
     ++stale_total_;
     return;
   }
@@ -76,6 +81,13 @@ void AttitudeService::compute(unsigned id, Vehicle& v, std::int64_t steady_ns) {
     v.done = true;
     ++done_;
   }
+}
+
+std::vector<AttitudeService::VehicleStatus> AttitudeService::vehicle_status() const {
+  std::vector<VehicleStatus> out;
+  for (const auto& [id, v] : vehicles_)
+    out.push_back({id, v.stale_total, v.stale_episodes, v.stale_longest, v.reported_non_finite});
+  return out;
 }
 
 void AttitudeService::on_measurement(const MeasurementSample& m, std::int64_t steady_ns) {

@@ -18,6 +18,12 @@ ObserverService::ObserverService(const RoleSetup& setup, Outputs out)
   }
 }
 
+std::vector<ObserverService::VehicleStatus> ObserverService::vehicle_status() const {
+  std::vector<VehicleStatus> out;
+  for (const auto& [id, v] : vehicles_) out.push_back({id, v.failsafe_entries, v.joined_at});
+  return out;
+}
+
 long ObserverService::failsafe_entries() const {
   long n = 0;
   for (const auto& [id, v] : vehicles_) n += v.failsafe_entries;
@@ -117,6 +123,7 @@ void ObserverService::on_measurement(const MeasurementSample& m, std::int64_t st
     // Joined a flight under way (started late, or restarted): start at the measured position,
     // at rest, rather than at the take-off point of the scenario.
     v.observer = Observer(v.config.observer, ObserverState{m.x.p_W, Vec3::Zero()});
+    v.joined_at = k;
     say(Event::Level::Info, "vehicle " + std::to_string(id) + ": joined at step " +
                                 std::to_string(k) +
                                 ": the observer starts at the measured position");

@@ -153,6 +153,7 @@ void PlantService::physics_tick(std::int64_t steady_ns) {
       } else {
         say(Event::Level::Warn, vehicle(id) + ": failsafe: " + to_string(p));
       }
+      if (p == FailsafePhase::Descend) ++v.failsafe_descents;
       v.failsafe = p;
       if (out_.status) out_.status({id, p, v.failsafe_entries, age});
     }
@@ -179,6 +180,12 @@ long PlantService::steps() const {
   long steps = setup_.last_step;
   for (const auto& [id, v] : vehicles_) steps = std::min(steps, v.k);
   return steps;
+}
+
+std::vector<PlantService::VehicleStatus> PlantService::vehicle_status() const {
+  std::vector<VehicleStatus> out;
+  for (const auto& [id, v] : vehicles_) out.push_back({id, v.k, v.failsafe_entries, v.failsafe_descents, v.failsafe, v.crashed, v.done});
+  return out;
 }
 
 long PlantService::failsafe_entries() const {

@@ -14,6 +14,12 @@ void PositionService::say(Event::Level level, const std::string& text) const {
   if (out_.event) out_.event({level, text});
 }
 
+std::vector<PositionService::VehicleStatus> PositionService::vehicle_status() const {
+  std::vector<VehicleStatus> out;
+  for (const auto& [id, v] : vehicles_) out.push_back({id, v.trajectory.has_value(), v.last});
+  return out;
+}
+
 std::string PositionService::missing_missions() const {
   std::string missing;
   for (const auto& [id, v] : vehicles_)

@@ -18,6 +18,8 @@
 #include <vector>
 
 
+#include <nlohmann/json.hpp>
+
 #include "quad/dds/clock.h"
 #include "quad/dds/endpoint.h"
 #include "quad/dds/fault_gate.h"
@@ -68,6 +70,9 @@ class Node {
   // "deadline_missed=N liveliness_lost=N incompatible_qos=N (outside the run: deadline_missed=N)",
   // summed over every endpoint: the line each process logs at exit, which tests read.
   std::string status_report() const;
+  // The same counters as JSON: {"deadline_missed", "deadline_missed_outside", "liveliness_lost",
+  // "incompatible_qos", "samples_lost", "machine_stalls" (real time only)} (status.h).
+  nlohmann::json counters() const;
   // The endpoints of `expect`'s topics that have fewer matches than it asks, as
   // "estimate 0/1, actuator 1/2" ("" when all have them); throws DdsError naming a topic this
   // process has no endpoint on (a wrong --expect).

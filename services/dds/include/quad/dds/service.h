@@ -48,7 +48,8 @@ struct ServiceOptions {
   bool udp_only = false;            // UDP only, no shared memory (NodeOptions::udp_only)
   std::string peers;                // "a.b.c.d,..." discovery by initial peers
   double clock_offset = 0.0;        // [s] NodeOptions::clock_offset
-  std::filesystem::path security;   // DDS Security folder (NodeOptions::security_dir)
+  std::filesystem::path security;   // DDS Security folder (ParticipantOptions::security_dir)
+  std::filesystem::path status;     // the final status as JSON (status.h); empty: none
   // The process name: --name, or `role` without one.
   std::string name_or(const char* role) const { return name.empty() ? role : name; }
 };

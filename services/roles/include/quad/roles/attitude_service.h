@@ -44,6 +44,14 @@ class AttitudeService {
   // Steps not commanded because an input was stale (real time).
   long stale_skipped() const { return stale_total_; }
   bool stale(unsigned id) const { return vehicles_.at(id).stale; }
+  // Per vehicle, for the status file: steps not commanded on a stale input, times an input
+  // went stale, and whether a non-finite command was held back.
+  struct VehicleStatus {
+    unsigned id;
+    long stale_skipped, stale_episodes, stale_longest;  // steps; episodes; steps
+    bool non_finite;
+  };
+  std::vector<VehicleStatus> vehicle_status() const;
 
  private:
   struct Vehicle {
@@ -58,7 +66,10 @@ class AttitudeService {
     bool done = false;
     bool reported_non_finite = false;
     bool stale = false;  // real time: an input silent for more than a deadline
-    long stale_skipped = 0;
+    long stale_skipped = 0;   // in the current stale episode
+    long stale_total = 0;     // over the run
+    long stale_episodes = 0;
+    long stale_longest = 0;   // steps of the longest episode
     std::int64_t meas_ns = 0, sp_ns = 0;  // arrival of the latest ones (steady)
   };
   void compute(unsigned id, Vehicle& v, std::int64_t steady_ns);

@@ -49,6 +49,13 @@ class ObserverService {
   long failsafe_entries() const;
   // The observer state of a vehicle (tests).
   const ObserverState& state(unsigned id) const { return vehicles_.at(id).observer.state(); }
+  // Per vehicle, for the status file: times its thrust switched to the failsafe law's, and
+  // the step at which it joined a flight under way (-1: from the start).
+  struct VehicleStatus {
+    unsigned id;
+    long failsafe_entries, joined_at;
+  };
+  std::vector<VehicleStatus> vehicle_status() const;
 
  private:
   struct Vehicle {
@@ -66,6 +73,7 @@ class ObserverService {
     bool commanded = false;
     FailsafePhase failsafe = FailsafePhase::Off;
     long failsafe_entries = 0;
+    long joined_at = -1;
     bool done = false;
     EstimateSample last_out;                    // repeated for a repeated measurement
     std::map<long, RigidBodyState> early_meas;  // lock-step inbox, by step

@@ -70,10 +70,20 @@ class PlantService {
   long crashed_vehicles() const { return crashed_; }
   long failsafe_entries() const;
   long deferred() const { return deferred_; }  // times a vehicle waited for the recorder
+  long recorders_dropped() const { return flow_.drops(); }  // silent ones no longer waited for
   const std::vector<double>& latencies_us() const { return latency_us_; }
   const RigidBodyState& state(unsigned id) const { return vehicles_.at(id).x; }
   long step_of(unsigned id) const { return vehicles_.at(id).k; }
   FailsafePhase failsafe(unsigned id) const { return vehicles_.at(id).failsafe; }
+  // Per vehicle, for the status file: its step, failsafe entries and descents, crashed, done.
+  struct VehicleStatus {
+    unsigned id;
+    long step;
+    long failsafe_entries, failsafe_descents;
+    FailsafePhase failsafe;  // at the end
+    bool crashed, done;
+  };
+  std::vector<VehicleStatus> vehicle_status() const;
 
  private:
   struct Vehicle {
@@ -91,6 +101,7 @@ class PlantService {
     FailsafePhase failsafe = FailsafePhase::Off;
     std::int64_t failsafe_since_ns = 0;
     long failsafe_entries = 0;
+    long failsafe_descents = 0;
     bool crashed = false;
   };
   void publish(unsigned id, Vehicle& v, std::int64_t wall_ns);

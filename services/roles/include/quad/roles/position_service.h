@@ -37,6 +37,13 @@ class PositionService {
 
   // The vehicles still without a valid mission, as "0,3" ("" when every one has its own).
   std::string missing_missions() const;
+  // Per vehicle, for the status file: whether its mission came, and its last step computed.
+  struct VehicleStatus {
+    unsigned id;
+    bool mission;
+    long last_step;
+  };
+  std::vector<VehicleStatus> vehicle_status() const;
   bool stepping() const { return stepping_; }
   std::size_t vehicles_done() const { return done_; }
   bool done() const { return done_ == vehicles_.size(); }

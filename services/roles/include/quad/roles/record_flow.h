@@ -38,6 +38,7 @@ class RecordFlow {
       if (m.dropped) continue;
       if (now_s - m.heard_s > silent_after_s_) {
         m.dropped = true;
+        ++drops_;
         events_.push_back(name + " silent for more than " + std::to_string(silent_after_s_) +
                           " s: no longer waited for");
         continue;
@@ -48,6 +49,9 @@ class RecordFlow {
     }
     return ok;
   }
+
+  // Times a monitor was no longer waited for.
+  long drops() const { return drops_; }
 
   // What changed since the last call (monitors dropped or back), for the log.
   std::vector<std::string> take_events() {
@@ -66,6 +70,7 @@ class RecordFlow {
   double silent_after_s_;
   std::map<std::string, Monitor> monitors_;
   std::vector<std::string> events_;
+  long drops_ = 0;
 };
 
 }  // namespace quad::roles

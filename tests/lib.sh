@@ -1,23 +1,27 @@
-# Helpers for the multi-process tests. Usage: source lib.sh BIN SRC DOMAIN
-# - every test runs on its own DDS domain id (given by CMake);
-# - on exit, always: every process started with that domain is killed, and the Fast DDS
+# Helpers for the shell tests (tests/programs, tests/integration): fail loudly, clean up always.
+# Usage: source lib.sh [BIN SRC DOMAIN]
+# - with a DOMAIN (the multi-process tests): every test runs on its own DDS domain id (given by
+#   CMake); on exit, always, every process started with that domain is killed, and the Fast DDS
 #   shared-memory files the test left in /dev/shm (created since it started and mapped by no
-#   process: a crashed process's leftovers, including the _sl lock files that
-#   `fastdds shm clean` misses, and the port semaphores) are removed.
+#   process: a crashed process's leftovers, including the _sl lock files that `fastdds shm
+#   clean` misses, and the port semaphores) are removed;
+# - a failed test keeps its work folder and prints the tail of every process log in it.
 set -euo pipefail
-bin=$1 src=$2 domain=$3
-source "$src/deploy/shm_cleanup.sh"
+bin=${1:-} src=${2:-$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)} domain=${3:-}
 fail() { echo "FAIL: $*" >&2; exit 1; }
 pass() { echo "ok: $*"; }
 work=$(mktemp -d "${TMPDIR:-/tmp}/quad_it.XXXXXX")
 marker=$work/.started
 touch "$marker"
+[ -z "$domain" ] || source "$src/deploy/shm_cleanup.sh"
 
 cleanup() {
   local rc=$?
-  pkill -KILL -f -- "--domain $domain( |$)" 2>/dev/null || true
-  sleep 0.2
-  shm_cleanup "$domain" "$marker"
+  if [ -n "$domain" ]; then
+    pkill -KILL -f -- "--domain $domain( |$)" 2>/dev/null || true
+    sleep 0.2
+    shm_cleanup "$domain" "$marker"
+  fi
   if [ $rc -ne 0 ] && [ -d "$work" ]; then
     echo "--- logs of the failed run (kept in $work) ---" >&2
     for l in "$work"/*/logs/*.log; do [ -f "$l" ] || continue; echo "== $l" >&2; grep -v RTPS_ "$l" | tail -n 15 >&2; done
@@ -27,6 +31,17 @@ cleanup() {
   exit $rc
 }
 trap cleanup EXIT
+
+# A field of a process's final status (RUN/logs/NAME.status.json; tests/tools/status.py).
+status() {  # status RUN NAME PATH, e.g. status "$work/rt" plant-0 digest
+  python3 "$src/tests/tools/status.py" "$1/logs/$2.status.json" "$3"
+}
+
+# The plant's state digest of a run (FNV-1a of every state it published: two lock-step runs flew
+# the same trajectories exactly when their digests agree).
+digest() {  # digest RUN
+  status "$1" plant-0 digest
+}
 
 # A copy of a scenario with another duration [s].
 shortened() {  # shortened SCENARIO SECONDS OUT

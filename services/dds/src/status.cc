@@ -1,0 +1,50 @@
+#include "quad/dds/status.h"
+
+#include <algorithm>
+#include <fstream>
+#include <system_error>
+
+#include <spdlog/spdlog.h>
+
+#include "quad/dds/node.h"
+
+namespace quad::dds {
+
+nlohmann::json status_of(const Node& node, const std::string& role, const std::string& name,
+                         bool finished) {
+  nlohmann::json j = node.counters();
+  j["role"] = role;
+  j["name"] = name;
+  j["finished"] = finished;
+  return j;
+}
+
+void write_status(const std::filesystem::path& path, const nlohmann::json& status) {
+  if (path.empty()) return;
+  const std::filesystem::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << status.dump(2) << "\n";
+    if (!out) {
+      spdlog::error("{}: cannot write the status file", tmp.string());
+      return;
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) spdlog::error("{}: cannot write the status file: {}", path.string(), ec.message());
+}
+
+nlohmann::json percentiles(std::vector<double> us) {
+  nlohmann::json j = {{"p50_us", nullptr}, {"p99_us", nullptr}, {"max_us", nullptr},
+                      {"count", us.size()}};
+  if (us.empty()) return j;
+  std::sort(us.begin(), us.end());
+  const auto q = [&](double f) { return us[static_cast<std::size_t>(f * static_cast<double>(us.size() - 1))]; };
+  j["p50_us"] = q(0.5);
+  j["p99_us"] = q(0.99);
+  j["max_us"] = us.back();
+  return j;
+}
+
+}  // namespace quad::dds
