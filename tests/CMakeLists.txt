@@ -51,6 +51,7 @@ quad_unit_test(test_supervise SOURCES unit/test_supervise.cc LIBS quad_launcher)
 # Through a real participant (UDP on loopback): the loop topics' sample sets.
 quad_unit_test(test_sample_sets SOURCES unit/test_sample_sets.cc LIBS quad_dds)
 quad_unit_test(test_status SOURCES unit/test_status.cc LIBS quad_dds)
+quad_unit_test(test_qos_profiles SOURCES unit/test_qos_profiles.cc LIBS fastrtps fastcdr)
 
 # The pure libraries include Eigen, std and each other only.
 string(REPLACE ";" "|" pure_dirs "${QUAD_PURE_DIRS}")

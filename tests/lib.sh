@@ -43,6 +43,13 @@ digest() {  # digest RUN
   status "$1" plant-0 digest
 }
 
+# Fails unless every vehicle of RUN converged (tests/tools/converged.py), printing the errors.
+converged() {  # converged RUN VEHICLES MAX_FINAL_ERR_P [MORE converged.py OPTIONS]
+  local run=$1 n=$2 err=$3; shift 3
+  python3 "$src/tests/tools/converged.py" "$run/summary.json" --vehicles "$n" --err-p "$err" "$@" ||
+    fail "the flight in $run did not converge"
+}
+
 # A copy of a scenario with another duration [s].
 shortened() {  # shortened SCENARIO SECONDS OUT
   sed "s/^duration: .*/duration: $2/" "$1" > "$3"

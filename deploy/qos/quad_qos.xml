@@ -26,7 +26,7 @@
     every sample a writer sends with a zero suppression time, and every restart wakes the
     participant's event thread; that doubled the thread wake-ups per step (perf sched_wakeup
     call graphs, docs/performance.md). A lock-step process that dies still ends the
-    run: its participant's 2 s lease expires and the launcher sees the child exit. The cost of
+    run: the launcher sees the child exit. The cost of
     the 10 ms: a NACK for a sample less than 10 ms old is ignored (repairs over a lossy UDP link
     wait up to 10 ms; shared memory loses nothing).
   Lock-step writers: no piggybacked heartbeats, a periodic one every 100 ms instead. Fast DDS
@@ -73,8 +73,16 @@
         <useBuiltinTransports>false</useBuiltinTransports>
         <builtin>
           <discovery_config>
-            <!-- remote participants are dropped 2 s after their last announcement (default 20 s) -->
-            <leaseDuration><sec>2</sec><nanosec>0</nanosec></leaseDuration>
+            <!-- Infinite: a participant is dropped when it says it leaves, never for silence.
+                 Fast DDS 2.9 checks every remote participant's lease on a timer, and a check
+                 that runs while that participant is being removed (it left) hits an assertion
+                 in Debian's build (PDP.cpp:1140 check_remote_participant_liveliness: seen
+                 when a process of a 33-process run finished beside the others). With an
+                 infinite lease the timer never fires. A process that dies without leaving is
+                 still seen: the launcher reaps it, the loop writers' 0.1 s liveliness
+                 (real time) and the recorder's flow control (a silent monitor is dropped
+                 after 3 s) do not depend on this lease. -->
+            <leaseDuration><sec>DURATION_INFINITY</sec><nanosec>DURATION_INFINITY</nanosec></leaseDuration>
             <leaseAnnouncement><sec>0</sec><nanosec>500000000</nanosec></leaseAnnouncement>
           </discovery_config>
         </builtin>

@@ -92,11 +92,5 @@ netns_fly() {
 
 # Fails unless the recording shows every vehicle converged.
 netns_assert_converged() {
-  python3 - "$work/rt/summary.json" <<'PY' || fail "the flight did not converge ($(grep -v RTPS_ "$work/launch.log" | tail -n 3))"
-import json, sys
-s = json.load(open(sys.argv[1]))
-finals = [v["err_p"]["final"] for v in s["vehicles"]]
-assert len(finals) == 4 and all(f < 0.05 for f in finals), finals
-print("converged: final |dp| %s m" % ["%.1e" % f for f in finals])
-PY
+  converged "$work/rt" 4 0.05
 }

@@ -21,14 +21,6 @@ for f in "$work"/one/vehicle_*.csv; do head -n 302 "$f" > "$work/one3/$(basename
 n2=$(assert_same_csvs "$work/one3" "$work/each")
 [ "$n2" -eq 8 ] || fail "expected 8 vehicles, got $n2"
 [ "$(wc -l < "$work/each/vehicle_7.csv")" -eq 302 ] || fail "the per-vehicle run did not record 3 s"
-python3 - "$work/one/summary.json" <<'PY' || fail "a vehicle did not converge"
-import json, sys
-s = json.load(open(sys.argv[1]))
-assert len(s["vehicles"]) == 8
-for v in s["vehicles"]:
-    # By 10 s every vehicle is within 1 cm of its reference and its observer within 1 mm.
-    assert v["err_p"]["final"] < 0.01 and v["err_p_obs"]["final"] < 1e-3, v
-    assert v["err_p"]["settling_time"] is not None and v["err_p"]["settling_time"] < 8, v
-print("ok: 8 vehicles converged: final |dp| <= %.1e m" % max(v["err_p"]["final"] for v in s["vehicles"]))
-PY
+# By 10 s every vehicle is within 1 cm of its reference and its observer within 1 mm.
+converged "$work/one" 8 0.01 --err-p-obs 1e-3 --settled-by 8
 pass "8 vehicles: per-role == per-vehicle processes == reference, bit for bit"

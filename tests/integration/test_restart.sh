@@ -18,11 +18,5 @@ done
 wait $launcher || fail "the run failed ($(grep -v RTPS_ "$work/launch.log" | tail -n 3))"
 [ "$(status "$work/rt" observer-0 vehicles.id=0.joined_at_step)" -ge 1 ] ||
   fail "the restarted observer did not start at the measured position (joined at step $(status "$work/rt" observer-0 vehicles.id=0.joined_at_step))"
-python3 - "$work/rt/summary.json" <<'PY' || fail "the flight did not finish converged"
-import json, sys
-s = json.load(open(sys.argv[1]))
-finals = [v["err_p"]["final"] for v in s["vehicles"]]
-assert len(finals) == 4 and all(f < 0.05 for f in finals), finals
-print("ok: final |dp| %s m" % ["%.1e" % f for f in finals])
-PY
+converged "$work/rt" 4 0.05
 pass "observer, position and attitude controller each killed and restarted in flight: converged"

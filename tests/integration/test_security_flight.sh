@@ -26,14 +26,8 @@ run secure --security "$sec"
 grep -q "security: identity and permissions of 'plant'" "$work/secure/logs/plant-0.log" || fail "the plant did not run secure"
 d=$(digest "$work/open")
 [ -n "$d" ] && [ "$(digest "$work/secure")" = "$d" ] || fail "secure digest $(digest "$work/secure") != open $d"
-python3 - "$work/secure/summary.json" <<'PY' || fail "a vehicle of the secure run did not converge"
-import json, sys
-s = json.load(open(sys.argv[1]))
-assert len(s["vehicles"]) == 4
-for v in s["vehicles"]:
-    # By 10 s every vehicle is within 1 cm of its reference, its observer within 1 mm.
-    assert v["err_p"]["final"] < 0.01 and v["err_p_obs"]["final"] < 1e-3, v
-PY
+# By 10 s every vehicle is within 1 cm of its reference, its observer within 1 mm.
+converged "$work/secure" 4 0.01 --err-p-obs 1e-3
 [ "$(status "$work/secure" plant-0 rejected_commands)" = 0 ] || fail "the plant rejected commands: $(status "$work/secure" plant-0 rejected_commands)"
 # The intruder, stopped once the secure run is over, never got past its start-up.
 kill -0 $intruder 2>/dev/null || fail "the intruder ended by itself: $(tail -n 2 "$work/intruder.log")"

@@ -37,10 +37,5 @@ for v in 0 2 3; do
     echo "vehicle $v: stale for at most $worst step(s) during a machine stall ($att_stalls counted)"
   fi
 done
-python3 - "$work/rt/summary.json" <<'PY' || fail "the flight did not finish converged"
-import json, sys
-finals = [v["err_p"]["final"] for v in json.load(open(sys.argv[1]))["vehicles"]]
-assert all(f < 0.05 for f in finals), finals
-print("ok: final |dp| %s m" % ["%.1e" % f for f in finals])
-PY
+converged "$work/rt" 4 0.05
 pass "a dead measurement link: no command on stale input, the failsafe for that vehicle only, recovered"

@@ -62,11 +62,14 @@ class RecordFeed {
 
   // End of the run: sends what is pending (a run stopped early), then waits until the
   // monitors acknowledged every batch, so that none is lost when this writer goes away (warns
-  // after 30 s in lock-step when `finished`, 2 s otherwise).
+  // after 5 s in lock-step when `finished`, 2 s otherwise). Lock-step flow control keeps a
+  // live monitor within kRecordWindow steps, so its last batches are acknowledged at once; a
+  // monitor silent for more (3 s) is no longer waited for by the plant either, and a dead one
+  // stays matched (the participant lease is infinite: quad_qos.xml).
   void finish(bool finished) {
     for (auto& [id, b] : pending_)
       if (!b.samples().empty()) flush(b);
-    const auto timeout = lockstep_ && finished ? std::chrono::seconds(30) : std::chrono::seconds(2);
+    const auto timeout = lockstep_ && finished ? std::chrono::seconds(5) : std::chrono::seconds(2);
     if (w_.status().matched > 0 && !w_.wait_for_acks(timeout))
       spdlog::warn("recording feed: the monitor has not acknowledged every batch after {} s",
                    timeout.count());
