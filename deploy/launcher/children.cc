@@ -27,7 +27,8 @@ std::vector<int> allowed_cpus() {
 void start(Child& c) {
   // A restarted child appends to its log (what it said before it died stays).
   const bool again = c.restarts + c.startup_restarts > 0;  // a restart appends to its log
-  const int fd = ::open(c.log.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC | (again ? O_APPEND : O_TRUNC), 0644);
+  const int fd =
+      ::open(c.log.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC | (again ? O_APPEND : O_TRUNC), 0644);
   if (fd < 0) throw std::runtime_error(c.name + ": cannot write log " + c.log.string());
   const pid_t parent = ::getpid();
   std::vector<char*> args;

@@ -13,23 +13,23 @@
 namespace quad::launch {
 
 struct Child {
-  std::string name;                 // e.g. "observer-0"
-  std::string role;                 // plant, observer, position, attitude, recorder
-  std::vector<std::string> argv;    // argv[0] is the executable path
+  std::string name;               // e.g. "observer-0"
+  std::string role;               // plant, observer, position, attitude, recorder
+  std::vector<std::string> argv;  // argv[0] is the executable path
   std::filesystem::path log;
-  double start_delay_s = 0.0;       // start this long after the launch
-  int cpu = -1;                     // run it (every thread) on this CPU only; -1: any
-  int fd3 = -1;                     // a descriptor of the launcher the child gets as fd 3
-  bool stdin_pipe = false;          // stdin: a pipe from the launcher, closed when it exits
-  int stdin_fd = -1;                // its write end (held, never written)
+  double start_delay_s = 0.0;  // start this long after the launch
+  int cpu = -1;                // run it (every thread) on this CPU only; -1: any
+  int fd3 = -1;                // a descriptor of the launcher the child gets as fd 3
+  bool stdin_pipe = false;     // stdin: a pipe from the launcher, closed when it exits
+  int stdin_fd = -1;           // its write end (held, never written)
   pid_t pid = -1;
   bool started = false, exited = false;
-  int status = 0;                   // waitpid status once exited
-  double cpu_s = 0.0;               // once exited: user + system CPU time [s] (wait4)
-  long max_rss_kb = 0;              // once exited: peak resident memory [KiB]
+  int status = 0;       // waitpid status once exited
+  double cpu_s = 0.0;   // once exited: user + system CPU time [s] (wait4)
+  long max_rss_kb = 0;  // once exited: peak resident memory [KiB]
   bool term_sent = false;
-  int restarts = 0;                 // times restarted after dying (--respawn)
-  int startup_restarts = 0;         // times restarted after an incomplete start-up
+  int restarts = 0;          // times restarted after dying (--respawn)
+  int startup_restarts = 0;  // times restarted after an incomplete start-up
   std::chrono::steady_clock::time_point term_time;
 };
 

@@ -29,7 +29,8 @@ dds::NodeOptions coordinator_node(const LaunchOptions& o, const LaunchConfig& c)
 
 }  // namespace
 
-Coordinator::Coordinator(const LaunchOptions& o, const LaunchConfig& c) : node_(coordinator_node(o, c)) {
+Coordinator::Coordinator(const LaunchOptions& o, const LaunchConfig& c)
+    : node_(coordinator_node(o, c)) {
   auto mission = node_.writer<quad_msgs::Mission, quad_msgs::MissionPubSubType>(
       dds::topics::kMission, dds::profile(c.mode, "config", true));
   for (const auto& v : c.scenario.vehicles)

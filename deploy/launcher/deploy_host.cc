@@ -1,9 +1,9 @@
 #include "deploy_host.h"
 
+#include <spdlog/spdlog.h>
+
 #include <cstdlib>
 #include <sstream>
-
-#include <spdlog/spdlog.h>
 
 namespace quad::launch {
 
@@ -40,8 +40,8 @@ void add_discovery_server(const Deployment& d, const std::string& host,
   Child c;
   c.role = "discovery";
   c.name = "discovery";
-  c.argv = {"fastdds", "discovery", "-i", "0", "-l", d.host(host)->address, "-p",
-            std::to_string(d.server_port)};
+  c.argv = {"fastdds", "discovery",           "-i", "0",
+            "-l",      d.host(host)->address, "-p", std::to_string(d.server_port)};
   c.log = out_dir / "logs" / "discovery.log";
   children.insert(children.begin(), c);
   group_of.insert(group_of.begin(), 0);
@@ -54,8 +54,10 @@ std::vector<Child> remote_launchers(const Deployment& d, const std::string& host
   for (const auto& h : d.hosts) {
     if (h.name == host) continue;
     std::string prefix = remote;
-    for (const auto& [key, value] : {std::pair<std::string, std::string>{"{host}", h.name}, {"{address}", h.address}})
-      for (std::size_t at; (at = prefix.find(key)) != std::string::npos;) prefix.replace(at, key.size(), value);
+    for (const auto& [key, value] :
+         {std::pair<std::string, std::string>{"{host}", h.name}, {"{address}", h.address}})
+      for (std::size_t at; (at = prefix.find(key)) != std::string::npos;)
+        prefix.replace(at, key.size(), value);
     Child c;
     c.role = "launcher";
     c.name = "launcher-" + h.name;

@@ -13,7 +13,8 @@ FaultService::FaultService(dds::Node& node, const Scenario& s, Mode mode)
     : lockstep_(mode == Mode::Lockstep) {
   for (const auto& v : s.vehicles) vehicles_.insert(v.id);
   for (std::size_t i = 0; i < s.faults.size(); ++i) {
-    const std::string bad = fault_rule_invalid(s.faults[i], lockstep_, vehicles_.count(s.faults[i].vehicle) > 0);
+    const std::string bad =
+        fault_rule_invalid(s.faults[i], lockstep_, vehicles_.count(s.faults[i].vehicle) > 0);
     if (!bad.empty())
       throw dds::ConfigError("scenario faults[" + std::to_string(i) + "] (" +
                              dds::describe(s.faults[i]) + "): " + bad);
@@ -60,9 +61,9 @@ std::string FaultService::apply(const quad_msgs::FaultCommand& c) {
   if (c.op() == "clear") {
     std::vector<FaultRule> kept;
     for (const FaultRule& o : rules_) {
-      const bool match = r.topic.empty() ||
-                         (o.topic == r.topic && (r.reader.empty() || o.reader == r.reader) &&
-                          (r.vehicle < 0 || o.vehicle == r.vehicle));
+      const bool match =
+          r.topic.empty() || (o.topic == r.topic && (r.reader.empty() || o.reader == r.reader) &&
+                              (r.vehicle < 0 || o.vehicle == r.vehicle));
       if (!match) kept.push_back(o);
     }
     rules_.swap(kept);

@@ -4,6 +4,7 @@
 // (coordinator.h), watches the run to its end (supervise.h), and leaves the recording, the
 // logs and the figures in the output folder. Exit: 0 success, 1 a child failed or the run
 // timed out, 2 bad configuration (launch_options.h), 130 interrupted.
+#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <csignal>
@@ -12,8 +13,6 @@
 #include <limits>
 #include <optional>
 #include <thread>
-
-#include <spdlog/spdlog.h>
 
 #include "coordinator.h"
 #include "deploy_host.h"
@@ -44,9 +43,10 @@ bool render_figures(const fs::path& bin_dir, const fs::path& out_dir) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"quad_launch: flies a scenario with one process per role (plant, observer, "
-               "position and attitude controllers) and a recorder, over Fast DDS on this "
-               "machine; leaves <out>/vehicle_<id>.csv, summary.json, figures/ and logs/."};
+  CLI::App app{
+      "quad_launch: flies a scenario with one process per role (plant, observer, "
+      "position and attitude controllers) and a recorder, over Fast DDS on this "
+      "machine; leaves <out>/vehicle_<id>.csv, summary.json, figures/ and logs/."};
   LaunchOptions o;
   add_launch_options(app, o);
   CLI11_PARSE(app, argc, argv);
@@ -77,9 +77,9 @@ int main(int argc, char** argv) {
       for (auto& ch : children) ch.argv.insert(ch.argv.end(), peers.begin(), peers.end());
       add_discovery_server(*c.deployment, o.host, c.out_dir, children, group_of);
       if (o.all_hosts)  // the repository and files at the same place on every machine
-        for (auto& r : remote_launchers(*c.deployment, o.host, o.remote,
-                                        forwarded_arguments({argv, argv + argc}, c.bin_dir / "quad_launch"),
-                                        c.out_dir)) {
+        for (auto& r : remote_launchers(
+                 *c.deployment, o.host, o.remote,
+                 forwarded_arguments({argv, argv + argc}, c.bin_dir / "quad_launch"), c.out_dir)) {
           children.push_back(r);
           group_of.push_back(0);
         }
@@ -88,20 +88,22 @@ int main(int argc, char** argv) {
       const std::string placement = pin_children(children, group_of, allowed_cpus());
       if (!placement.empty()) spdlog::info("pinned (--pin {}): {}", o.pin, placement);
     }
-    spdlog::info("scenario '{}': {} vehicle(s), {} mode, domain {}; {}{} processes{}", c.scenario.name,
-                 c.vehicle_ids.size(), o.mode, o.domain,
+    spdlog::info("scenario '{}': {} vehicle(s), {} mode, domain {}; {}{} processes{}",
+                 c.scenario.name, c.vehicle_ids.size(), o.mode, o.domain,
                  c.deployment ? "host " + o.host + " of " + c.deployment->file.string() + ": " : "",
-                 children.size(), c.deployment && c.coordinator ? " (and the missions and faults)" : "");
+                 children.size(),
+                 c.deployment && c.coordinator ? " (and the missions and faults)" : "");
 
-    const SuperviseResult run =
-        supervise(children, {o.timeout, o.respawn, c.startup_retries, c.match_timeout, o.standby},
-                  [&] {
-                    if (coordinator) coordinator->poll();
-                  });
+    const SuperviseResult run = supervise(
+        children, {o.timeout, o.respawn, c.startup_retries, c.match_timeout, o.standby}, [&] {
+          if (coordinator) coordinator->poll();
+        });
     if (run.exit_code >= 0) return run.exit_code;
     if (run.monitor_failed) {
-      spdlog::error("run finished in {:.2f} s, but the monitor failed: the recording in {} is "
-                    "incomplete", run.elapsed_s, c.out_dir.string());
+      spdlog::error(
+          "run finished in {:.2f} s, but the monitor failed: the recording in {} is "
+          "incomplete",
+          run.elapsed_s, c.out_dir.string());
       return 1;
     }
     spdlog::info("run finished in {:.2f} s; recording in {}", run.elapsed_s, c.out_dir.string());

@@ -12,7 +12,8 @@ namespace fs = std::filesystem;
 using dds::ConfigError;
 
 void add_launch_options(CLI::App& app, LaunchOptions& o) {
-  app.add_option("-s,--scenario", o.scenario_path, "scenario YAML file (with --deploy: the file's)");
+  app.add_option("-s,--scenario", o.scenario_path,
+                 "scenario YAML file (with --deploy: the file's)");
   app.add_option("--deploy", o.deploy_path,
                  "deployment file (deploy/deployments/*.yaml): which host runs which processes, "
                  "discovery, transport, the scenario; with --host");
@@ -59,10 +60,11 @@ void add_launch_options(CLI::App& app, LaunchOptions& o) {
                  "ROLE=SECONDS: start that role's processes late (plant, observer, position, "
                  "attitude, recorder); repeatable");
   app.add_flag("--no-figures", o.no_figures, "do not render the figures at the end");
-  app.add_option("--transport-loss", o.transport_loss,
-                 "every process (and the launcher) on UDP only, dropping this fraction of the "
-                 "datagrams it receives: RELIABLE traffic is repaired by retransmission, so a "
-                 "lock-step run gives the same numbers, slower (default: the QoS file's transports)")
+  app.add_option(
+         "--transport-loss", o.transport_loss,
+         "every process (and the launcher) on UDP only, dropping this fraction of the "
+         "datagrams it receives: RELIABLE traffic is repaired by retransmission, so a "
+         "lock-step run gives the same numbers, slower (default: the QoS file's transports)")
       ->check(CLI::Range(0.0, 0.99));
   app.add_option("--transport-delay", o.transport_delay,
                  "every process (and the launcher) on UDP only, handing each datagram it receives "
@@ -122,10 +124,10 @@ std::map<std::string, double> parse_start_delays(const std::vector<std::string>&
   for (const auto& d : items) {
     const auto eq = d.find('=');
     const std::string role = d.substr(0, eq);
-    if (eq == std::string::npos ||
-        !(role == "plant" || role == "observer" || role == "position" || role == "attitude" ||
-          role == "recorder"))
-      throw ConfigError("--start-delay '" + d + "': expected ROLE=SECONDS with ROLE one of "
+    if (eq == std::string::npos || !(role == "plant" || role == "observer" || role == "position" ||
+                                     role == "attitude" || role == "recorder"))
+      throw ConfigError("--start-delay '" + d +
+                        "': expected ROLE=SECONDS with ROLE one of "
                         "plant, observer, position, attitude, recorder");
     try {
       delay[role] = std::stod(d.substr(eq + 1));
@@ -158,7 +160,8 @@ LaunchConfig resolve(const LaunchOptions& o) {
     throw ConfigError("--scenario is required (or --deploy FILE --host NAME)");
   }
   if (c.deployment && o.per_process > 0)
-    throw ConfigError("--vehicles-per-process: with --deploy the file says which vehicles run where");
+    throw ConfigError(
+        "--vehicles-per-process: with --deploy the file says which vehicles run where");
   c.scenario = load_scenario(c.scenario_path);
   for (const auto& v : c.scenario.vehicles) c.vehicle_ids.push_back(v.id);
   if (c.deployment) {
@@ -179,8 +182,9 @@ LaunchConfig resolve(const LaunchOptions& o) {
   if (!c.security.empty()) {
     c.security = fs::absolute(c.security);
     if (!fs::is_regular_file(c.security / "governance.smime"))
-      throw ConfigError("--security " + c.security.string() +
-                        ": no governance.smime there (make it with deploy/security/make_security.sh)");
+      throw ConfigError(
+          "--security " + c.security.string() +
+          ": no governance.smime there (make it with deploy/security/make_security.sh)");
   }
   c.mode = o.mode == "realtime" ? Mode::Realtime : Mode::Lockstep;
   if (o.standby && c.mode == Mode::Lockstep)
@@ -190,8 +194,8 @@ LaunchConfig resolve(const LaunchOptions& o) {
   c.qos = o.qos.empty() ? c.bin_dir / "quad_qos.xml" : o.qos;
   c.out_dir = o.out_dir.empty() ? fs::path("out") / c.scenario.name : o.out_dir;
   c.start_delay = parse_start_delays(o.delays);
-  for (const char* exe : {"quad_plant", "quad_observer", "quad_position", "quad_attitude",
-                          "quad_recorder"})
+  for (const char* exe :
+       {"quad_plant", "quad_observer", "quad_position", "quad_attitude", "quad_recorder"})
     if (::access((c.bin_dir / exe).c_str(), X_OK) != 0)
       throw ConfigError((c.bin_dir / exe).string() + ": not found or not executable (--bin)");
   c.match_timeout = o.match_timeout >= 0.0 ? o.match_timeout : (c.security.empty() ? 60.0 : 10.0);
@@ -250,8 +254,8 @@ std::vector<std::string> forwarded_arguments(const std::vector<std::string>& arg
     }
     if (a.rfind("--host=", 0) == 0 || a.rfind("--remote=", 0) == 0) continue;
     args.push_back(a);
-    const bool path = a == "--deploy" || a == "-o" || a == "--out" || a == "-q" || a == "--qos" ||
-                      a == "--bin";
+    const bool path =
+        a == "--deploy" || a == "-o" || a == "--out" || a == "-q" || a == "--qos" || a == "--bin";
     if (path && i + 1 < argv.size()) args.push_back(fs::absolute(argv[++i]).string());
   }
   return args;

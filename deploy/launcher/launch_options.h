@@ -3,17 +3,16 @@
 // the options is here (ConfigError, exit 2), before any process starts.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
-
-#include "quad/scenario/deployment.h"
 #include "plan.h"
 #include "quad/loop/scenario.h"
+#include "quad/scenario/deployment.h"
 
 namespace quad::launch {
 

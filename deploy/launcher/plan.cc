@@ -54,7 +54,9 @@ std::vector<PlannedChild> plan_run(const PlanOptions& o, const std::vector<int>&
   }
   // Start order: recorder, services, plants (the plants start step 0 once all are ready).
   std::stable_sort(procs.begin(), procs.end(), [](const Process& a, const Process& b) {
-    const auto rank = [](const std::string& r) { return r == "recorder" ? 0 : r == "plant" ? 2 : 1; };
+    const auto rank = [](const std::string& r) {
+      return r == "recorder" ? 0 : r == "plant" ? 2 : 1;
+    };
     return rank(a.role) < rank(b.role);
   });
 
@@ -73,16 +75,21 @@ std::vector<PlannedChild> plan_run(const PlanOptions& o, const std::vector<int>&
   // The recorder reads the loop topics' batched feeds (record_feed.h), never the loop topics.
   const int ready = on("observer") + on("position") + on("attitude") * (o.standby ? 2 : 1) + rec;
   std::map<std::string, std::vector<std::string>> expect = {
-      {"recorder", {e("record_truth", on("plant")), e("record_estimate", on("observer")),
-                    e("record_attitude_setpoint", on("position")), e("record_actuator", on("attitude"))}},
-      {"observer", {e("measurement", on("plant")), e("actuator", on("attitude")),
-                    e("estimate", on("position")), e("record_estimate", rec)}},
-      {"position", {e("estimate", on("observer")), e("mission", 1),
-                    e("attitude_setpoint", on("attitude")), e("record_attitude_setpoint", rec)}},
-      {"attitude", {e("measurement", on("plant")), e("attitude_setpoint", on("position")),
-                    e("actuator", on("plant") + on("observer")), e("record_actuator", rec)}},
-      {"plant", {e("measurement", on("observer") + on("attitude")), e("actuator", on("attitude")),
-                 e("record_truth", rec), "--expect-ready", std::to_string(ready)}}};
+      {"recorder",
+       {e("record_truth", on("plant")), e("record_estimate", on("observer")),
+        e("record_attitude_setpoint", on("position")), e("record_actuator", on("attitude"))}},
+      {"observer",
+       {e("measurement", on("plant")), e("actuator", on("attitude")), e("estimate", on("position")),
+        e("record_estimate", rec)}},
+      {"position",
+       {e("estimate", on("observer")), e("mission", 1), e("attitude_setpoint", on("attitude")),
+        e("record_attitude_setpoint", rec)}},
+      {"attitude",
+       {e("measurement", on("plant")), e("attitude_setpoint", on("position")),
+        e("actuator", on("plant") + on("observer")), e("record_actuator", rec)}},
+      {"plant",
+       {e("measurement", on("observer") + on("attitude")), e("actuator", on("attitude")),
+        e("record_truth", rec), "--expect-ready", std::to_string(ready)}}};
   if (o.deployment)
     expect["recorder"].insert(expect["recorder"].end(), {"--deploy", o.deployment->file.string()});
   expect["recorder"].insert(expect["recorder"].begin(),
@@ -98,10 +105,23 @@ std::vector<PlannedChild> plan_run(const PlanOptions& o, const std::vector<int>&
     const int prio = p.role == "recorder" || o.rt_priority == 0
                          ? 0
                          : (p.role == "plant" ? std::min(99, o.rt_priority + 10) : o.rt_priority);
-    c.argv = {(o.bin_dir / ("quad_" + p.role)).string(), "--scenario", o.scenario.string(),
-              "--vehicles", join_ids(p.vehicles), "--name", c.name, "--domain",
-              std::to_string(o.domain), "--mode", o.mode, "--qos", o.qos.string(),
-              "--log-level", o.log_level, "--rt-priority", std::to_string(prio)};
+    c.argv = {(o.bin_dir / ("quad_" + p.role)).string(),
+              "--scenario",
+              o.scenario.string(),
+              "--vehicles",
+              join_ids(p.vehicles),
+              "--name",
+              c.name,
+              "--domain",
+              std::to_string(o.domain),
+              "--mode",
+              o.mode,
+              "--qos",
+              o.qos.string(),
+              "--log-level",
+              o.log_level,
+              "--rt-priority",
+              std::to_string(prio)};
     if (o.transport_loss >= 0.0) {
       c.argv.push_back("--transport-loss");
       c.argv.push_back(std::to_string(o.transport_loss));
@@ -113,7 +133,8 @@ std::vector<PlannedChild> plan_run(const PlanOptions& o, const std::vector<int>&
     if (o.udp_only) c.argv.push_back("--udp-only");
     c.argv.insert(c.argv.end(), extra.begin(), extra.end());
     c.log = o.out_dir / "logs" / (c.name + ".log");
-    c.argv.insert(c.argv.end(), {"--status", (o.out_dir / "logs" / (c.name + ".status.json")).string()});
+    c.argv.insert(c.argv.end(),
+                  {"--status", (o.out_dir / "logs" / (c.name + ".status.json")).string()});
     if (p.role == "recorder" && o.recorder_view == "table") c.fd3 = STDOUT_FILENO;
     c.start_delay_s = o.start_delay.count(p.role) ? o.start_delay.at(p.role) : 0.0;
     out.push_back({c, p.host, p.group});

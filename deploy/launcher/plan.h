@@ -23,12 +23,12 @@ struct PlanOptions {
   std::filesystem::path scenario, bin_dir, qos, out_dir;
   std::string mode = "lockstep", log_level = "info";
   int domain = 0;
-  int rt_priority = 0;               // services; the plant gets 10 more, the recorder none
+  int rt_priority = 0;  // services; the plant gets 10 more, the recorder none
   double transport_loss = -1.0, transport_delay = 0.0;
   bool udp_only = false, standby = false, no_recorder = false;
-  std::size_t per_process = 0;       // vehicles per group (0: all); no deployment only
+  std::size_t per_process = 0;  // vehicles per group (0: all); no deployment only
   long decimate = 1;
-  std::string recorder_view = "log"; // table, log, none
+  std::string recorder_view = "log";  // table, log, none
   std::string view_fd = "1";
   int http_port = 0;
   std::string http_bind = "127.0.0.1";

@@ -74,8 +74,8 @@ SuperviseResult supervise(std::vector<Child>& children, const SupervisePolicy& p
       } else if (c->role == "recorder" && !c->term_sent &&
                  !(WIFEXITED(c->status) && WEXITSTATUS(c->status) == 2)) {
         // The monitor is outside the loop: the flight goes on without it (the plants stop
-        // waiting for it once it has been silent for 3 s: record_flow.h), but the run reports failure.
-        // A monitor that exits 2 (bad configuration, e.g. a --http port in use) fails all.
+        // waiting for it once it has been silent for 3 s: record_flow.h), but the run reports
+        // failure. A monitor that exits 2 (bad configuration, e.g. a --http port in use) fails all.
         spdlog::error("{} {} (log: {}): the flight goes on without a recording", c->name,
                       describe_exit(c->status), c->log.string());
         monitor_failed = true;

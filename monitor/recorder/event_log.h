@@ -6,14 +6,14 @@
 // with the count of those left out.
 #pragma once
 
+#include <spdlog/spdlog.h>
+
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <mutex>
-#include <string>
-
 #include <nlohmann/json.hpp>
-#include <spdlog/spdlog.h>
+#include <string>
 
 #include "quad/dds/clock.h"
 #include "quad/dds/node.h"

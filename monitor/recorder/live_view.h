@@ -6,6 +6,7 @@
 // thread feeds it.
 #pragma once
 
+#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -13,8 +14,6 @@
 #include <mutex>
 #include <string>
 #include <vector>
-
-#include <spdlog/spdlog.h>
 
 #include "Quad.h"
 #include "quad/dds/node.h"
@@ -31,10 +30,14 @@ class LiveView {
   // `clock`: the wall clock of the aggregation's times (the process's, clock.h).
   LiveView(const std::string& mode, int fd, double period_s, const dds::WallClock& clock)
       : clock_(clock), fd_(fd), period_(period_s) {
-    if (mode == "none") mode_ = Mode::None;
-    else if (mode == "log") mode_ = Mode::Log;
-    else if (mode == "table" || ::isatty(fd)) mode_ = Mode::Table;
-    else mode_ = Mode::Log;
+    if (mode == "none")
+      mode_ = Mode::None;
+    else if (mode == "log")
+      mode_ = Mode::Log;
+    else if (mode == "table" || ::isatty(fd))
+      mode_ = Mode::Table;
+    else
+      mode_ = Mode::Log;
     colour_ = ::isatty(fd);
   }
 
@@ -89,9 +92,11 @@ class LiveView {
       const LinkStats before = monitor_.report_link(topic, reader, vehicle, st, now);
       const std::string who = "vehicle " + std::to_string(vehicle) + " at " + reader + ": ";
       if (st.deadline_missed > before.deadline_missed)
-        event(topic, who + "requested deadline missed (total " + std::to_string(st.deadline_missed) + ")");
+        event(topic,
+              who + "requested deadline missed (total " + std::to_string(st.deadline_missed) + ")");
       if (st.liveliness_lost > before.liveliness_lost)
-        event(topic, who + "writer lost liveliness (total " + std::to_string(st.liveliness_lost) + ")");
+        event(topic,
+              who + "writer lost liveliness (total " + std::to_string(st.liveliness_lost) + ")");
       if (st.rejected.total() > before.rejected.total())
         event(topic, who + "refused samples (" + st.rejected.describe() + ")");
     }

@@ -5,11 +5,11 @@
 // per-vehicle CSV and summary JSON (so the two compare with cmp, and quad_figures renders
 // both), and <out>/events.jsonl (event_log.h); lock-step, recorder_progress for the plant's
 // flow control.
+#include <spdlog/spdlog.h>
+
 #include <chrono>
 #include <map>
 #include <memory>
-
-#include <spdlog/spdlog.h>
 
 #include "QuadPubSubTypes.h"
 #include "quad/dds/codec.h"
@@ -27,8 +27,9 @@ using namespace quad::dds;
 namespace fs = std::filesystem;
 
 int main(int argc, char** argv) {
-  CLI::App app{"quad_recorder: records a distributed run (per-vehicle CSV and summary.json, "
-               "the reference runner's format)."};
+  CLI::App app{
+      "quad_recorder: records a distributed run (per-vehicle CSV and summary.json, "
+      "the reference runner's format)."};
   ServiceOptions opt;
   add_service_options(app, opt);
   RecorderOptions ro;
@@ -39,12 +40,15 @@ int main(int argc, char** argv) {
     const bool lockstep = S.mode == Mode::Lockstep;
     std::error_code ec;
     fs::create_directories(ro.out_dir, ec);
-    if (ec) throw ConfigError(ro.out_dir.string() + ": cannot create output folder: " + ec.message());
+    if (ec)
+      throw ConfigError(ro.out_dir.string() + ": cannot create output folder: " + ec.message());
     const WallClock clock(opt.clock_offset);  // the node's too (node_options)
-    EventLog events(ro.out_dir / "events.jsonl", clock);  // outlives the node: DDS threads write to it
+    EventLog events(ro.out_dir / "events.jsonl",
+                    clock);  // outlives the node: DDS threads write to it
     Node node(node_options(opt, S, "recorder"));
     if (!lockstep) node.watch_stalls(stall_threshold_s(S));  // stall_watch.h
-    node.set_event_sink([&](const std::string& topic, const std::string& e) { events.add(topic, e); });
+    node.set_event_sink(
+        [&](const std::string& topic, const std::string& e) { events.add(topic, e); });
     ControlFeeds control(node, S.mode);
     Startup startup(node, Startup::Role::Announces, opt.name_or("recorder"));
     Source<quad_msgs::Estimate, quad_msgs::EstimateBatch, quad_msgs::EstimateBatchPubSubType>
@@ -65,23 +69,22 @@ int main(int argc, char** argv) {
     std::map<unsigned, std::unique_ptr<CsvWriter>> csv;
     for (const auto& v : S.vehicles) {
       live.expect_vehicle(v.id);
-      csv[v.id] = std::make_unique<CsvWriter>(ro.out_dir / ("vehicle_" + std::to_string(v.id) + ".csv"),
-                                              ro.decimate);
+      csv[v.id] = std::make_unique<CsvWriter>(
+          ro.out_dir / ("vehicle_" + std::to_string(v.id) + ".csv"), ro.decimate);
     }
     const std::string me = monitor_id(opt.name_or("recorder"));
-    monitor::RecorderService recorder(
-        role_setup(S), ro.window, kRecordProgressEvery,
-        {[&](unsigned id, const VehicleSample& s) {
-           csv.at(id)->write(s);
-           live.add(static_cast<int>(id), s);
-         },
-         [&](unsigned id, long step) {
-           quad_msgs::RecorderProgress p;
-           p.monitor(me);
-           p.vehicle_id(id);
-           p.step(step);
-           progress.write(p);
-         }});
+    monitor::RecorderService recorder(role_setup(S), ro.window, kRecordProgressEvery,
+                                      {[&](unsigned id, const VehicleSample& s) {
+                                         csv.at(id)->write(s);
+                                         live.add(static_cast<int>(id), s);
+                                       },
+                                       [&](unsigned id, long step) {
+                                         quad_msgs::RecorderProgress p;
+                                         p.monitor(me);
+                                         p.vehicle_id(id);
+                                         p.step(step);
+                                         progress.write(p);
+                                       }});
     const std::unique_ptr<DashboardServer> dashboard = start_dashboard(ro, live);
     spdlog::info("recording {} vehicle(s) into {}", S.vehicles.size(), ro.out_dir.string());
 
@@ -96,10 +99,13 @@ int main(int argc, char** argv) {
         if (!recorder.started()) t_start = steady_ns();
         recorder.on_truth({stamp_of(tr), from_truth(tr)});
       });
-      estimate.take_each([&](const quad_msgs::Estimate& e) { recorder.on_estimate(estimate_sample(e)); });
-      setpoint.take_each(
-          [&](const quad_msgs::AttitudeSetpoint& sp) { recorder.on_setpoint(setpoint_sample(sp)); });
-      actuator.take_each([&](const quad_msgs::Actuator& a) { recorder.on_actuator(actuator_sample(a)); });
+      estimate.take_each(
+          [&](const quad_msgs::Estimate& e) { recorder.on_estimate(estimate_sample(e)); });
+      setpoint.take_each([&](const quad_msgs::AttitudeSetpoint& sp) {
+        recorder.on_setpoint(setpoint_sample(sp));
+      });
+      actuator.take_each(
+          [&](const quad_msgs::Actuator& a) { recorder.on_actuator(actuator_sample(a)); });
       const bool done = recorder.poll();
       live.render();
       return done;
@@ -113,19 +119,23 @@ int main(int argc, char** argv) {
       csv.at(id)->close();
       summaries.push_back({static_cast<int>(id), v.stats.summary()});
       if (v.assembler.skipped_at_start() > 0)
-        spdlog::info("vehicle {}: joined late: recording from step {} ({} older step(s) were no "
-                     "longer in every feed's history)", id, v.first_written,
-                     v.assembler.skipped_at_start());
+        spdlog::info(
+            "vehicle {}: joined late: recording from step {} ({} older step(s) were no "
+            "longer in every feed's history)",
+            id, v.first_written, v.assembler.skipped_at_start());
       if (!v.done)
         spdlog::warn("vehicle {}: recorded up to step {} of {} ({})", id, v.last_written,
                      S.last_step, v.assembler.waiting_for());
     }
-    write_summary(ro.out_dir / "summary.json",
-                  {S.scenario.name, lockstep ? "lockstep" : "realtime", S.control_dt, S.last_step, wall},
-                  summaries);
-    spdlog::info("{}: {} vehicle(s) complete, {} incomplete step(s) dropped, {:.2f} s; wrote {}; "
-                 "status: {}", finished ? "finished" : "stopped", recorder.vehicles_done(),
-                 recorder.dropped(), wall, ro.out_dir.string(), node.status_report());
+    write_summary(
+        ro.out_dir / "summary.json",
+        {S.scenario.name, lockstep ? "lockstep" : "realtime", S.control_dt, S.last_step, wall},
+        summaries);
+    spdlog::info(
+        "{}: {} vehicle(s) complete, {} incomplete step(s) dropped, {:.2f} s; wrote {}; "
+        "status: {}",
+        finished ? "finished" : "stopped", recorder.vehicles_done(), recorder.dropped(), wall,
+        ro.out_dir.string(), node.status_report());
     nlohmann::json st = status_of(node, "recorder", opt.name_or("recorder"), finished);
     st["vehicles_complete"] = recorder.vehicles_done();
     st["dropped_steps"] = recorder.dropped();

@@ -1,12 +1,11 @@
 #include "recorder_setup.h"
 
+#include <spdlog/spdlog.h>
 #include <unistd.h>
 
-#include <spdlog/spdlog.h>
-
-#include "quad/scenario/deployment.h"
 #include "quad/dds/fault_codec.h"
 #include "quad/dds/topics.h"
+#include "quad/scenario/deployment.h"
 
 namespace quad {
 
@@ -65,13 +64,14 @@ void ControlFeeds::take(EventLog& events, LiveView& live) {
   });
   faults_.take_each([&](const quad_msgs::FaultTable& t) {
     events.add(topics::kFaults, "faults in force (version " + std::to_string(t.version()) +
-                                    ", seed " + std::to_string(t.seed()) + "): " +
-                                    describe(from_msg(t)));
+                                    ", seed " + std::to_string(t.seed()) +
+                                    "): " + describe(from_msg(t)));
   });
   plant_status_.take_each([&](const quad_msgs::PlantStatus& p) {
     static const char* phases[] = {"off", "level", "descend"};
     const std::string phase = p.failsafe() < 3 ? phases[p.failsafe()] : "?";
-    live.set_failsafe(static_cast<int>(p.vehicle_id()), phase, static_cast<long>(p.failsafe_entries()));
+    live.set_failsafe(static_cast<int>(p.vehicle_id()), phase,
+                      static_cast<long>(p.failsafe_entries()));
     char age[32];
     std::snprintf(age, sizeof age, "%.3f", p.command_age_s());
     events.add(topics::kPlantStatus, "vehicle " + std::to_string(p.vehicle_id()) + ": failsafe " +
@@ -79,7 +79,8 @@ void ControlFeeds::take(EventLog& events, LiveView& live) {
                                          std::to_string(p.failsafe_entries()) + " so far)");
   });
   link_reports_.take_each([&](const quad_msgs::LinkReport& r) {
-    live.report_links(r, [&](const std::string& topic, const std::string& e) { events.add(topic, e); });
+    live.report_links(
+        r, [&](const std::string& topic, const std::string& e) { events.add(topic, e); });
   });
 }
 
@@ -110,8 +111,9 @@ std::unique_ptr<DashboardServer> start_dashboard(const RecorderOptions& o, LiveV
   std::unique_ptr<DashboardServer> d;
   try {
     d = std::make_unique<DashboardServer>(
-        dc, DashboardServer::Source{[&live] { return live.snapshot(); },
-                                    [&live](int id, double since) { return live.series(id, since); }});
+        dc,
+        DashboardServer::Source{[&live] { return live.snapshot(); },
+                                [&live](int id, double since) { return live.series(id, since); }});
     d->start();
   } catch (const std::runtime_error& e) {
     throw dds::ConfigError(e.what());
@@ -127,12 +129,14 @@ void log_host_links(const Snapshot& last) {
                    h.latency_p50_us, h.links);
   for (const auto& p : last.hosts.pairs) {
     if (p.both_ways)
-      spdlog::log(p.clock_suspect ? spdlog::level::warn : spdlog::level::info,
-                  "hosts: {} <-> {}: round trip {:.0f} us; clock of {} minus {}'s ~ {:.0f} us{}",
-                  p.a, p.b, p.round_trip_us, p.b, p.a, p.offset_us,
-                  p.clock_suspect ? ": clock offset suspected, one-way latencies are not meaningful" : "");
+      spdlog::log(
+          p.clock_suspect ? spdlog::level::warn : spdlog::level::info,
+          "hosts: {} <-> {}: round trip {:.0f} us; clock of {} minus {}'s ~ {:.0f} us{}", p.a, p.b,
+          p.round_trip_us, p.b, p.a, p.offset_us,
+          p.clock_suspect ? ": clock offset suspected, one-way latencies are not meaningful" : "");
     else if (p.clock_suspect)
-      spdlog::warn("hosts: {} <-> {}: a negative one-way latency: clock offset suspected", p.a, p.b);
+      spdlog::warn("hosts: {} <-> {}: a negative one-way latency: clock offset suspected", p.a,
+                   p.b);
   }
 }
 

@@ -3,20 +3,19 @@
 // links between hosts at the end.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <map>
 #include <memory>
 #include <string>
 #include <utility>
 
-#include <CLI/CLI.hpp>
-
-#include "quad/monitor/dashboard_server.h"
-#include "quad/dds/node.h"
-#include "quad/dds/service.h"
 #include "QuadPubSubTypes.h"
 #include "event_log.h"
 #include "live_view.h"
+#include "quad/dds/node.h"
+#include "quad/dds/service.h"
+#include "quad/monitor/dashboard_server.h"
 
 namespace quad {
 
@@ -40,7 +39,8 @@ template <typename Msg, typename Batch, typename BatchPubSub>
 class Source {
  public:
   Source(dds::Node& node, Mode mode, const std::string& feed_topic, const std::string& topic_class)
-      : batches_(node.reader<Batch, BatchPubSub>(feed_topic, dds::profile(mode, topic_class, false))) {}
+      : batches_(
+            node.reader<Batch, BatchPubSub>(feed_topic, dds::profile(mode, topic_class, false))) {}
   // Calls f on every sample that arrived, in order.
   template <typename F>
   void take_each(F&& f) {

@@ -5,11 +5,11 @@
 // waits until its endpoints have matched (--expect) and the other processes are ready
 // (--expect-ready, startup.h), so that every sample of step 0 reaches its readers at once.
 // What it decides lives in PlantService; this file wires it and keeps the clock.
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-
-#include <spdlog/spdlog.h>
 
 #include "QuadPubSubTypes.h"
 #include "quad/dds/codec.h"
@@ -31,8 +31,8 @@ std::string latency_report(std::vector<double> us) {
   std::sort(us.begin(), us.end());
   const auto q = [&](double f) { return us[static_cast<std::size_t>(f * (us.size() - 1))]; };
   char buf[160];
-  std::snprintf(buf, sizeof buf, "p50 %.0f us, p99 %.0f us, max %.0f us over %zu", q(0.5),
-                q(0.99), us.back(), us.size());
+  std::snprintf(buf, sizeof buf, "p50 %.0f us, p99 %.0f us, max %.0f us over %zu", q(0.5), q(0.99),
+                us.back(), us.size());
   return buf;
 }
 
@@ -48,7 +48,7 @@ struct RealtimeRun {
 };
 template <typename TakeCommands>
 RealtimeRun run_realtime(Node& node, roles::PlantService& plant, const ServiceSetup& S,
-                  TakeCommands&& take_commands) {
+                         TakeCommands&& take_commands) {
   // Close the loop before the clock starts: step 0 goes out every control period until every
   // vehicle's command for it is in (a reader that matched late gets a repeat), so no
   // controller runs against a plant that is not yet listening.
@@ -63,7 +63,8 @@ RealtimeRun run_realtime(Node& node, roles::PlantService& plant, const ServiceSe
     node.flush_sets();
     node.wakeup().wait_for(micros(S.control_dt));
   }
-  spdlog::info("loop closed after {:.3f} s; clock started", 1e-9 * static_cast<double>(steady_ns() - t_close));
+  spdlog::info("loop closed after {:.3f} s; clock started",
+               1e-9 * static_cast<double>(steady_ns() - t_close));
   const roles::RoleSetup R = role_setup(S);
   roles::TickClock ticks(steady_ns(), static_cast<long long>(R.realtime.physics_dt * 1e9));
   node.set_running(true);
@@ -87,7 +88,8 @@ RealtimeRun run_realtime(Node& node, roles::PlantService& plant, const ServiceSe
     node.flush_sets();
     node.report_links();
   }
-  const RealtimeRun r{!stop_requested(), ticks.overruns(), 1e-6 * static_cast<double>(ticks.worst_ns())};
+  const RealtimeRun r{!stop_requested(), ticks.overruns(),
+                      1e-6 * static_cast<double>(ticks.worst_ns())};
   if (r.late_ticks > 0)
     spdlog::warn("{} physics step(s) started more than a step late (the latest by {:.1f} ms)",
                  r.late_ticks, r.latest_ms);
@@ -97,8 +99,9 @@ RealtimeRun run_realtime(Node& node, roles::PlantService& plant, const ServiceSe
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"quad_plant: rigid-body quadrotor plant of eqs. (1)-(2) over DDS (measurement "
-               "and truth from actuator)."};
+  CLI::App app{
+      "quad_plant: rigid-body quadrotor plant of eqs. (1)-(2) over DDS (measurement "
+      "and truth from actuator)."};
   ServiceOptions opt;
   add_service_options(app, opt);
   int expect_ready = 0;
@@ -120,23 +123,26 @@ int main(int argc, char** argv) {
         topics::kMeasurement, profile(S.mode, "loop", true), S.deadline_s);
     auto truth = node.writer<quad_msgs::Truth, quad_msgs::TruthPubSubType>(
         topics::kTruth, profile(S.mode, "loop", true), S.deadline_s);
-    auto feed = RecordFeed<quad_msgs::Truth, quad_msgs::TruthBatch>::make<
-        quad_msgs::TruthBatchPubSubType>(node, topics::kRecordTruth, S);
+    auto feed =
+        RecordFeed<quad_msgs::Truth, quad_msgs::TruthBatch>::make<quad_msgs::TruthBatchPubSubType>(
+            node, topics::kRecordTruth, S);
     auto progress = node.reader<quad_msgs::RecorderProgress, quad_msgs::RecorderProgressPubSubType>(
         topics::kRecorderProgress, profile(S.mode, "config", false));
     auto plant_status = node.writer<quad_msgs::PlantStatus, quad_msgs::PlantStatusPubSubType>(
         topics::kPlantStatus, profile(S.mode, "config", true));
 
     // The loop's sample first: truth goes only to the recorder, off the critical path.
-    roles::PlantService plant(
-        role_setup(S), kRecordWindow,
-        {[&](const roles::MeasurementSample& m, const roles::TruthSample& t) {
-           measurement.write(to_measurement(m.stamp, m.x));
-           const quad_msgs::Truth tr = to_truth(t.stamp, t.x);
-           truth.write(tr);
-           feed.add(tr);
-         },
-         [&](const roles::PlantStatusSample& st) { plant_status.write(to_message(st, node.clock().now_ns())); }, log_event});
+    roles::PlantService plant(role_setup(S), kRecordWindow,
+                              {[&](const roles::MeasurementSample& m, const roles::TruthSample& t) {
+                                 measurement.write(to_measurement(m.stamp, m.x));
+                                 const quad_msgs::Truth tr = to_truth(t.stamp, t.x);
+                                 truth.write(tr);
+                                 feed.add(tr);
+                               },
+                               [&](const roles::PlantStatusSample& st) {
+                                 plant_status.write(to_message(st, node.clock().now_ns()));
+                               },
+                               log_event});
     const auto take_commands = [&] {
       actuator.take_each([&](const quad_msgs::Actuator& a) {
         plant.on_actuator(actuator_sample(a), steady_ns(), node.clock().now_ns());
@@ -160,7 +166,8 @@ int main(int argc, char** argv) {
         take_commands();
         const double flow_s = 1e-9 * static_cast<double>(steady_ns() - t_run);
         progress.take_each([&](const quad_msgs::RecorderProgress& p) {
-          plant.on_progress(p.monitor().to_string(), p.vehicle_id(), static_cast<long>(p.step()), flow_s);
+          plant.on_progress(p.monitor().to_string(), p.vehicle_id(), static_cast<long>(p.step()),
+                            flow_s);
         });
         return plant.step(feed.matched(), flow_s, node.clock().now_ns());
       });
@@ -177,16 +184,21 @@ int main(int argc, char** argv) {
       measurement.wait_for_acks(std::chrono::milliseconds(500));
       node.report_links(true);  // the final counts
     }
-    if (plant.deferred() > 0) spdlog::info("vehicles waited {} time(s) for the recorder", plant.deferred());
-    spdlog::info("state digest {:016x} (FNV-1a of every state published); rejected_commands={} "
-                 "failsafe_entries={} crashed_vehicles={}", plant.digest(), plant.rejected_commands(),
-                 plant.failsafe_entries(), plant.crashed_vehicles());
+    if (plant.deferred() > 0)
+      spdlog::info("vehicles waited {} time(s) for the recorder", plant.deferred());
+    spdlog::info(
+        "state digest {:016x} (FNV-1a of every state published); rejected_commands={} "
+        "failsafe_entries={} crashed_vehicles={}",
+        plant.digest(), plant.rejected_commands(), plant.failsafe_entries(),
+        plant.crashed_vehicles());
     spdlog::info("{} {} steps in {:.3f} s ({:.0f} steps/s); loop latency {}; status: {}",
                  finished ? "finished" : "stopped", plant.steps(), wall,
-                 static_cast<double>(plant.steps()) / wall, latency_report(plant.latencies_us()), status);
+                 static_cast<double>(plant.steps()) / wall, latency_report(plant.latencies_us()),
+                 status);
     nlohmann::json st = status_of(node, "plant", opt.name_or("plant"), finished);
     char digest[17];
-    std::snprintf(digest, sizeof digest, "%016llx", static_cast<unsigned long long>(plant.digest()));
+    std::snprintf(digest, sizeof digest, "%016llx",
+                  static_cast<unsigned long long>(plant.digest()));
     st["digest"] = digest;
     st["steps"] = plant.steps();
     st["wall_s"] = wall;

@@ -9,7 +9,8 @@ std::vector<std::string> FailsafeConfig::check() const {
   std::vector<std::string> e;
   const auto pos = [](double x) { return std::isfinite(x) && x > 0.0; };
   if (!pos(timeout_s)) e.push_back("failsafe timeout must be > 0 s");
-  if (!(std::isfinite(level_s) && level_s >= 0.0)) e.push_back("failsafe level time must be >= 0 s");
+  if (!(std::isfinite(level_s) && level_s >= 0.0))
+    e.push_back("failsafe level time must be >= 0 s");
   if (!pos(descent_rate)) e.push_back("failsafe descent rate must be > 0 m/s");
   if (!pos(kp) || !pos(kd) || !pos(kv)) e.push_back("failsafe gains must be > 0");
   return e;
@@ -17,9 +18,12 @@ std::vector<std::string> FailsafeConfig::check() const {
 
 const char* to_string(FailsafePhase p) {
   switch (p) {
-    case FailsafePhase::Off: return "off";
-    case FailsafePhase::Level: return "level";
-    case FailsafePhase::Descend: return "descend";
+    case FailsafePhase::Off:
+      return "off";
+    case FailsafePhase::Level:
+      return "level";
+    case FailsafePhase::Descend:
+      return "descend";
   }
   return "?";
 }

@@ -1,24 +1,25 @@
 // quad_reference: the single-process reference run. Composes the same libraries the services
 // wrap, in the order of quad/loop/vehicle_loop.h, for every vehicle of a scenario, and records one
 // CSV per vehicle plus summary.json in the output folder.
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <memory>
 #include <vector>
 
-#include <CLI/CLI.hpp>
-#include <spdlog/spdlog.h>
-
+#include "quad/loop/vehicle_loop.h"
 #include "quad/monitor/recording.h"
 #include "quad/scenario/scenario_loader.h"
-#include "quad/loop/vehicle_loop.h"
 
 namespace fs = std::filesystem;
 
 int main(int argc, char** argv) {
-  CLI::App app{"Single-process reference run of a scenario (the numbers the distributed run must "
-               "reproduce).\nWrites <out>/vehicle_<id>.csv and <out>/summary.json."};
+  CLI::App app{
+      "Single-process reference run of a scenario (the numbers the distributed run must "
+      "reproduce).\nWrites <out>/vehicle_<id>.csv and <out>/summary.json."};
   fs::path scenario_path, out_dir;
   long decimate = 1;
   std::string log_level = "info";
@@ -84,9 +85,9 @@ int main(int argc, char** argv) {
       csv[i]->close();
       summaries.push_back({scenario.vehicles[i].id, stats[i].summary()});
       const auto& r = summaries.back().run;
-      spdlog::info("vehicle {}: final |dp| {:.2e} m, |p~| {:.2e} m, |d_eps| {:.2e}; peak T {:.1f} N",
-                   summaries.back().id, r.err_p.final, r.err_p_obs.final, r.dq_eps.final,
-                   r.thrust.max);
+      spdlog::info(
+          "vehicle {}: final |dp| {:.2e} m, |p~| {:.2e} m, |d_eps| {:.2e}; peak T {:.1f} N",
+          summaries.back().id, r.err_p.final, r.err_p_obs.final, r.dq_eps.final, r.thrust.max);
     }
     quad::write_summary(out_dir / "summary.json",
                         {scenario.name, "reference", scenario.dt, steps, wall}, summaries);

@@ -3,13 +3,14 @@
 // per-library costs, to show where a step's time goes.
 #include <benchmark/benchmark.h>
 
-#include "quad/scenario/scenario_loader.h"
 #include "quad/loop/vehicle_loop.h"
+#include "quad/scenario/scenario_loader.h"
 
 namespace {
 
 const quad::Scenario& paper() {
-  static const quad::Scenario s = quad::load_scenario(QUAD_SOURCE_DIR "/deploy/scenarios/paper.yaml");
+  static const quad::Scenario s =
+      quad::load_scenario(QUAD_SOURCE_DIR "/deploy/scenarios/paper.yaml");
   return s;
 }
 
@@ -25,7 +26,10 @@ void PaperScenario40s(benchmark::State& state) {
   state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(s.steps() + 1),
                                                      benchmark::Counter::kIsIterationInvariantRate);
 }
-BENCHMARK(PaperScenario40s)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(PaperScenario40s)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 
 void OneStep(benchmark::State& state) {
   quad::VehicleLoop loop(paper().vehicles[0], paper().dt);

@@ -63,14 +63,17 @@ int main(int argc, char** argv) {
         if (static_cast<long>(m.header().step()) != sent - 1) return;
         const long k = sent - 1;
         if (k == warmup) t_start = node.clock().now_ns();
-        if (k >= warmup) rtt_us.push_back(1e-3 * static_cast<double>(node.clock().now_ns() - t_sent));
+        if (k >= warmup)
+          rtt_us.push_back(1e-3 * static_cast<double>(node.clock().now_ns() - t_sent));
         if (k < warmup + n) send();
       });
       return static_cast<long>(rtt_us.size()) >= n;
     });
     const double total_s = 1e-9 * static_cast<double>(node.clock().now_ns() - t_start);
     std::sort(rtt_us.begin(), rtt_us.end());
-    const auto q = [&](double f) { return rtt_us[static_cast<std::size_t>(f * (rtt_us.size() - 1))]; };
+    const auto q = [&](double f) {
+      return rtt_us[static_cast<std::size_t>(f * (rtt_us.size() - 1))];
+    };
     std::printf("round_trips=%zu p50_us=%.1f p99_us=%.1f mean_us=%.1f\n", rtt_us.size(), q(0.5),
                 q(0.99), 1e6 * total_s / static_cast<double>(rtt_us.size()));
     return 0;

@@ -3,8 +3,8 @@
 #include "QuadPubSubTypes.h"
 #include "fuzz_message.h"
 #include "quad/dds/codec.h"
-#include "quad/plant/rigid_body.h"
 #include "quad/loop/vehicle_loop.h"
+#include "quad/plant/rigid_body.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace quad;

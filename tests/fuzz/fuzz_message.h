@@ -1,7 +1,7 @@
 // Shared by the message fuzz targets: the bytes are a sample set's CDR payload as it would
 // come off the wire (quad/dds/sample_set.h); each target runs what the receiving process does
-// with each of its samples (decode, the input guard of quad/inputs/input_guard.h, the conversion, the
-// pure code that consumes it) and aborts when an admitted sample makes that code's output or
+// with each of its samples (decode, the input guard of quad/inputs/input_guard.h, the conversion,
+// the pure code that consumes it) and aborts when an admitted sample makes that code's output or
 // state non-finite.
 #pragma once
 

@@ -122,7 +122,7 @@ VehicleSample sample(long k, double offset_m) {
 }
 
 TEST(FleetMonitor, CountsSettledAndDivergedVehiclesAndTheWorstError) {
-  FleetMonitor m;  // 1 s window, err_p tolerance 5 cm
+  FleetMonitor m;       // 1 s window, err_p tolerance 5 cm
   m.expect_vehicle(3);  // never heard from
   for (long k = 0; k <= 1500; ++k) {
     m.add(0, sample(k, 0.0));  // on its reference for 1.5 s
@@ -173,7 +173,7 @@ TEST(FleetMonitor, LinkTotalsOverEveryReaderReachTheFleetLine) {
   ASSERT_EQ(s.links.size(), 3u);
   EXPECT_EQ(s.links[0].topic, "actuator");  // by topic, then reader, then vehicle
   EXPECT_EQ(s.links[1].reader, "attitude");
-  EXPECT_EQ(s.fleet.lost, 3);               // 2 + 1
+  EXPECT_EQ(s.fleet.lost, 3);  // 2 + 1
   EXPECT_EQ(s.fleet.deadline_missed, 2);
 }
 

@@ -1,11 +1,10 @@
 // The adaptive attitude controller, eqs. (13)-(19) and (35).
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <cstdio>
 #include <random>
-
-#include <Eigen/Dense>
 
 #include "quad/attitude_controller/attitude_controller.h"
 #include "quad/plant/rigid_body.h"
@@ -135,7 +134,8 @@ TEST(AttitudeController, TorqueOfEquation18WithKnownParameters) {
   const AttitudeParams P;
   AttitudeController ctrl(P, AttitudeState{Vec3(0.01, 0.05, 0.05)});
   const Quat Qd = from_axis_angle(Vec3::UnitX(), 0.2);  // d_eps = (sin 0.1, 0, 0)
-  const AttitudeOutput out = ctrl.update({Quat{}, Vec3::Zero(), Qd, Vec3::Zero(), Vec3::Zero()}, 1e-3);
+  const AttitudeOutput out =
+      ctrl.update({Quat{}, Vec3::Zero(), Qd, Vec3::Zero(), Vec3::Zero()}, 1e-3);
   // w = 0, w_d = 0: w_r = k_eps d_eps, xi = w_r, d_eps_dot = 0, w_r_dot = 0, so Y = 0 and
   // tau = 3 * 2 sin(0.1) + 2 sin(0.1) = 8 sin(0.1) about x.
   EXPECT_NEAR(out.tau_B.x(), 8 * std::sin(0.1), 1e-14);

@@ -18,10 +18,12 @@ namespace {
 
 struct Harness {
   explicit Harness(const RoleSetup& s)
-      : setup(s), service(s, 10, {[this](const ActuatorSample& a, bool fresh) {
-                                    (fresh ? commands : repeats).push_back(a);
-                                  },
-                                  log.sink()}) {}
+      : setup(s),
+        service(s, 10,
+                {[this](const ActuatorSample& a, bool fresh) {
+                   (fresh ? commands : repeats).push_back(a);
+                 },
+                 log.sink()}) {}
   RoleSetup setup;
   std::vector<ActuatorSample> commands, repeats;
   EventLog log;
@@ -47,7 +49,8 @@ SetpointSample sp(long k, double dt, double thrust = 9.8) {
 AttitudeOutput reference_step(const VehicleConfig& c, const MeasurementSample& m,
                               const SetpointSample& s, double dt) {
   AttitudeController ref(c.attitude, c.attitude_initial);
-  return ref.update({m.x.Q_WB, m.x.w_B, s.setpoint.Q_d, s.setpoint.w_d_B, s.setpoint.w_d_dot_B}, dt);
+  return ref.update({m.x.Q_WB, m.x.w_B, s.setpoint.Q_d, s.setpoint.w_d_B, s.setpoint.w_d_dot_B},
+                    dt);
 }
 
 }  // namespace
@@ -65,7 +68,8 @@ TEST(AttitudeService, LockstepCommandsOnceBothInputsOfTheStepAreInInEitherOrder)
       h.service.on_setpoint(sp(0, 0.001), 0);
     }
     ASSERT_EQ(h.commands.size(), 1u);
-    const AttitudeOutput ref = reference_step(h.setup.vehicles[0], meas(0, 0.001), sp(0, 0.001), 0.001);
+    const AttitudeOutput ref =
+        reference_step(h.setup.vehicles[0], meas(0, 0.001), sp(0, 0.001), 0.001);
     EXPECT_EQ(h.commands[0].output.tau_B, ref.tau_B);
     EXPECT_EQ(h.commands[0].thrust, 9.8);
     EXPECT_EQ(h.commands[0].strength, 10u);

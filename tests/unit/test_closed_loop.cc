@@ -4,9 +4,9 @@
 
 #include <cmath>
 
+#include "quad/loop/vehicle_loop.h"
 #include "quad/monitor/metrics.h"
 #include "quad/scenario/scenario_loader.h"
-#include "quad/loop/vehicle_loop.h"
 
 namespace quad {
 namespace {
@@ -70,7 +70,8 @@ TEST(PaperScenario, EstimatedInertiaStaysBoundedAndDoesNotConvergeToTheTrueOne) 
   // The trajectory is not persistently exciting (paper, Fig. 5).
   const Vec3 J(0.01, 0.05, 0.05);
   double max_norm = 0.0;
-  for (const auto& s : paper_run().samples) max_norm = std::max(max_norm, s.actuator.theta_hat.norm());
+  for (const auto& s : paper_run().samples)
+    max_norm = std::max(max_norm, s.actuator.theta_hat.norm());
   const Vec3 final = paper_run().samples.back().actuator.theta_hat;
   EXPECT_LT(max_norm, 1.0);
   EXPECT_GT((final - J).norm(), 0.2 * J.norm());

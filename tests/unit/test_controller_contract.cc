@@ -22,9 +22,17 @@ Quat rq(std::mt19937& rng) {
 // Adapters that give each controller the same shape: Output update(const Input&, dt).
 struct ObserverCase {
   using Controller = Observer;
-  struct Input { Vec3 p; Mat3 R; double T; };
-  static Controller make() { return Observer(ObserverParams{}, ObserverState{Vec3(1, 0, 0), Vec3::Zero()}); }
-  static Input input(std::mt19937& rng) { return {rv(rng, 3), rotation(rq(rng)), 9.8 + rv(rng, 2).x()}; }
+  struct Input {
+    Vec3 p;
+    Mat3 R;
+    double T;
+  };
+  static Controller make() {
+    return Observer(ObserverParams{}, ObserverState{Vec3(1, 0, 0), Vec3::Zero()});
+  }
+  static Input input(std::mt19937& rng) {
+    return {rv(rng, 3), rotation(rq(rng)), 9.8 + rv(rng, 2).x()};
+  }
   static Eigen::VectorXd update(Controller& c, const Input& in, double dt) {
     const ObserverOutput o = c.output(in.p, in.R);
     c.update(in.p, in.R, in.T, dt);

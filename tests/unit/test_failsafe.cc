@@ -60,7 +60,7 @@ TEST(Failsafe, DescendsAtTheSetRateAndStopsAtTheGround) {
   RigidBodyState y = fly(x, FailsafePhase::Descend, 3.0);
   EXPECT_NEAR(y.v_W.z(), -0.5, 0.05);  // well above the ground: the set 0.5 m/s
   y = fly(y, FailsafePhase::Descend, 12.0);
-  EXPECT_GT(y.p_W.z(), -0.05);        // never through the ground plane
+  EXPECT_GT(y.p_W.z(), -0.05);  // never through the ground plane
   EXPECT_LT(y.p_W.z(), 0.1);
   EXPECT_LT(std::abs(y.v_W.z()), 0.05);
 }

@@ -32,24 +32,29 @@ TEST(HostLinks, MediansPerDirectionAndTheNtpEstimate) {
   EXPECT_EQ(p.a, "c");
   EXPECT_EQ(p.b, "p");
   EXPECT_TRUE(p.both_ways);
-  EXPECT_DOUBLE_EQ(p.round_trip_us, 200.0);     // -1900 + 2100: the offset cancels
-  EXPECT_DOUBLE_EQ(p.offset_us, -2000.0);       // clock of p minus clock of c: (-1900 - 2100) / 2
+  EXPECT_DOUBLE_EQ(p.round_trip_us, 200.0);  // -1900 + 2100: the offset cancels
+  EXPECT_DOUBLE_EQ(p.offset_us, -2000.0);    // clock of p minus clock of c: (-1900 - 2100) / 2
   EXPECT_TRUE(p.clock_suspect);
 }
 
 TEST(HostLinks, SynchronisedClocksAreNotFlagged) {
   // 120 us one way, 90 us back: offset 15 us, a third of the 210 us round trip is 70 us.
-  const auto h = host_links({{"measurement", "observer-c", 0, 120, 5}, {"actuator", "plant-p", 0, 90, 5}}, kHostOf);
+  const auto h = host_links(
+      {{"measurement", "observer-c", 0, 120, 5}, {"actuator", "plant-p", 0, 90, 5}}, kHostOf);
   ASSERT_EQ(h.pairs.size(), 1u);
   EXPECT_DOUBLE_EQ(h.pairs[0].offset_us, (90.0 - 120.0) / 2);  // clock of p minus c's
   EXPECT_FALSE(h.pairs[0].clock_suspect);
   // 300 us one way, 50 us back: offset 125 us > 350 / 3: flagged.
-  EXPECT_TRUE(host_links({{"measurement", "observer-c", 0, 300, 5}, {"actuator", "plant-p", 0, 50, 5}}, kHostOf)
-                  .pairs[0].clock_suspect);
+  EXPECT_TRUE(
+      host_links({{"measurement", "observer-c", 0, 300, 5}, {"actuator", "plant-p", 0, 50, 5}},
+                 kHostOf)
+          .pairs[0]
+          .clock_suspect);
 }
 
 TEST(HostLinks, OneWayOnlyIsFlaggedWhenNegativeAndUnknownHostsAreLeftOut) {
-  auto h = host_links({{"measurement", "observer-c", 0, -5, 5}, {"measurement", "observer-x", 7, 50, 5}}, kHostOf);
+  auto h = host_links(
+      {{"measurement", "observer-c", 0, -5, 5}, {"measurement", "observer-x", 7, 50, 5}}, kHostOf);
   ASSERT_EQ(h.pairs.size(), 1u);
   EXPECT_FALSE(h.pairs[0].both_ways);
   EXPECT_DOUBLE_EQ(h.pairs[0].b_to_a_us, -5.0);  // p -> c, with a = "c", b = "p"

@@ -95,10 +95,10 @@ TEST(LaunchOptions, PinsPlantAndAttitudeTogetherAndObserverAndPositionBeside) {
 }
 
 TEST(LaunchOptions, TheOtherHostsGetTheseArgumentsWithAbsolutePathsAndWithoutTheirOwn) {
-  const auto args = forwarded_arguments(
-      {"quad_launch", "--deploy", "d.yaml", "--host", "a", "--all", "--remote", "ssh {address}",
-       "--host=b", "-o", "out", "--timeout", "30"},
-      "/opt/bin/quad_launch");
+  const auto args =
+      forwarded_arguments({"quad_launch", "--deploy", "d.yaml", "--host", "a", "--all", "--remote",
+                           "ssh {address}", "--host=b", "-o", "out", "--timeout", "30"},
+                          "/opt/bin/quad_launch");
   const std::vector<std::string> want{"/opt/bin/quad_launch",
                                       "--deploy",
                                       std::filesystem::absolute("d.yaml").string(),

@@ -60,7 +60,7 @@ TEST(LinkFault, LatencyIsTheDelayPlusJitterWithinItsBounds) {
   }
   EXPECT_GE(lo, 0.020);
   EXPECT_LE(hi, 0.025);
-  EXPECT_NEAR(sum / kN, 0.0225, 1e-4);  // uniform on [20, 25] ms: mean 22.5 ms
+  EXPECT_NEAR(sum / kN, 0.0225, 1e-4);   // uniform on [20, 25] ms: mean 22.5 ms
   f.jitter = LinkFault::Jitter::Normal;  // |N(0, 5 ms)|: mean 5 sqrt(2/pi) = 3.99 ms
   LinkFaultState n(f, 1);
   sum = 0;
@@ -108,7 +108,7 @@ TEST(FaultInjector, AVehicleRuleOverridesTheFleetRuleAndOtherReadersAreUntouched
   obs.set_rules({all, two, elsewhere}, 1);
   EXPECT_DOUBLE_EQ(obs.decide("measurement", 0).delay_s, 0.01);
   EXPECT_DOUBLE_EQ(obs.decide("measurement", 2).delay_s, 0.03);
-  EXPECT_FALSE(obs.decide("measurement", 0).drop);       // the attitude rule is not ours
+  EXPECT_FALSE(obs.decide("measurement", 0).drop);           // the attitude rule is not ours
   EXPECT_DOUBLE_EQ(obs.decide("actuator", 0).delay_s, 0.0);  // no rule: untouched
   obs.set_rules({}, 1);
   EXPECT_FALSE(obs.any());

@@ -1,8 +1,7 @@
 // The generated message type serialises to CDR and back through Fast DDS's type support, with
 // vehicle_id as its key.
-#include <gtest/gtest.h>
-
 #include <fastdds/rtps/common/SerializedPayload.h>
+#include <gtest/gtest.h>
 
 #include "Quad.h"
 #include "QuadPubSubTypes.h"

@@ -3,9 +3,8 @@
 // whatever the vehicle does, because the thrust term of (4) cancels the plant's.
 #include <gtest/gtest.h>
 
-#include <cmath>
-
 #include <Eigen/Dense>
+#include <cmath>
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "quad/observer/observer.h"
@@ -97,8 +96,8 @@ TEST(Observer, OutputCarriesTheDerivativeTermsOfEquation4) {
   const Mat3 R = rotation(from_axis_angle(Vec3::UnitY(), 0.3));
   const ObserverOutput o = obs.output(p, R);
   EXPECT_LT((o.p_hat_dot_W - Vec3(0 + 10 * 0.5, 1 + 15 * -1.0, 0 + 16 * 2.0)).norm(), 1e-14);
-  const Vec3 expected_v_dot = (12.0 / 1.0) * R * z0() - 9.8 * z0() +
-                              Vec3(16 * 0.5, 36 * -1.0, 60 * 2.0);
+  const Vec3 expected_v_dot =
+      (12.0 / 1.0) * R * z0() - 9.8 * z0() + Vec3(16 * 0.5, 36 * -1.0, 60 * 2.0);
   EXPECT_LT((o.v_hat_dot_W(12.0, 1.0) - expected_v_dot).norm(), 1e-13);
 }
 

@@ -7,8 +7,8 @@
 
 #include <cmath>
 
-#include "quad/plant/failsafe.h"
 #include "quad/observer/observer.h"
+#include "quad/plant/failsafe.h"
 
 namespace quad {
 namespace {
@@ -52,7 +52,8 @@ TEST(ObserverInTheFailsafe, TheFailsafeThrustKeepsTheEstimateWhereTheStaleOneDri
   // The stale command is 0.3 g too strong along a thrust axis the failsafe levels: the
   // observer's z error settles near 0.3 g / L2_z = 2.94 / 60 = 0.049 m.
   EXPECT_GT(e.stale, 0.03);
-  EXPECT_LT(e.failsafe, 0.2 * e.stale) << "stale " << e.stale << " m, failsafe " << e.failsafe << " m";
+  EXPECT_LT(e.failsafe, 0.2 * e.stale)
+      << "stale " << e.stale << " m, failsafe " << e.failsafe << " m";
   RecordProperty("max_err_stale_m", std::to_string(e.stale));
   RecordProperty("max_err_failsafe_m", std::to_string(e.failsafe));
 }

@@ -17,10 +17,11 @@ namespace {
 
 struct Harness {
   explicit Harness(const RoleSetup& s)
-      : setup(s), service(s, {[this](const EstimateSample& e, bool fresh) {
-                                (fresh ? estimates : repeats).push_back(e);
-                              },
-                              log.sink()}) {}
+      : setup(s),
+        service(s, {[this](const EstimateSample& e, bool fresh) {
+                      (fresh ? estimates : repeats).push_back(e);
+                    },
+                    log.sink()}) {}
   RoleSetup setup;
   std::vector<EstimateSample> estimates, repeats;
   EventLog log;
@@ -154,7 +155,8 @@ TEST(ObserverService, RealtimeUsesTheFailsafeThrustOnceTheActuatorLinkIsSilent) 
   RigidBodyState x = meas(1).x;
   x.p_W = ref.state().p_hat_W;
   x.v_W = ref.state().v_hat_W;
-  const double T = failsafe_command(h.setup.realtime.failsafe, nominal, x, FailsafePhase::Level).thrust;
+  const double T =
+      failsafe_command(h.setup.realtime.failsafe, nominal, x, FailsafePhase::Level).thrust;
   EXPECT_NE(T, 15.0);
   ref.update(meas(1).x.p_W, rotation(meas(1).x.Q_WB), T, 0.002);
   expect_same(h.service.state(0), ref.state());

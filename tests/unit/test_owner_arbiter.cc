@@ -31,7 +31,7 @@ TEST(OwnerArbiter, AStrongerWriterTakesOverAtItsFirstSample) {
 
 TEST(OwnerArbiter, AWeakerWriterTakesOverOnlyAfterTheOwnersLease) {
   OwnerArbiter<int> a(kLease);
-  a.accept(0, kPrimary, 10, 0);  // last heard at 0: alive until 100 ms
+  a.accept(0, kPrimary, 10, 0);                       // last heard at 0: alive until 100 ms
   EXPECT_FALSE(a.accept(0, kStandby, 5, 100 * kMs));  // 100 ms: not beyond the lease
   EXPECT_TRUE(a.accept(0, kStandby, 5, 102 * kMs));   // 102 ms: the primary is not alive
   // The primary back (a respawned one, or a stall over): stronger, so it takes over again.

@@ -47,9 +47,9 @@ PlanOptions options() {
 
 TEST(Plan, StartsTheRecorderThenTheServicesThenThePlants) {
   const auto plan = plan_run(options(), {0, 1, 2, 3});
-  const std::vector<std::string> want{"recorder",   "observer-0", "position-0", "attitude-0",
-                                      "observer-1", "position-1", "attitude-1", "plant-0",
-                                      "plant-1"};
+  const std::vector<std::string> want{"recorder",   "observer-0", "position-0",
+                                      "attitude-0", "observer-1", "position-1",
+                                      "attitude-1", "plant-0",    "plant-1"};
   EXPECT_EQ(names(plan), want);
   EXPECT_EQ(after(child(plan, "plant-1"), "--vehicles"), "2,3");
   EXPECT_EQ(child(plan, "observer-1").argv[0], "/opt/quad/bin/quad_observer");

@@ -108,7 +108,8 @@ TEST(Crash, AStateBeyondAnyFlightIsACrashWithItsReason) {
 // after 1 ms), which the crash check catches at once.
 TEST(Crash, AWildTorqueIsCaughtInTheFirstStep) {
   const RigidBody body{RigidBodyParams{}};
-  const RigidBodyState x = body.step(RigidBodyState{}, RigidBodyInput{9.8, Vec3(1e6, 0.0, 0.0)}, 1e-3);
+  const RigidBodyState x =
+      body.step(RigidBodyState{}, RigidBodyInput{9.8, Vec3(1e6, 0.0, 0.0)}, 1e-3);
   EXPECT_NE(crash_reason(x), "");
 }
 

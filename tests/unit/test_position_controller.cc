@@ -31,7 +31,8 @@ TEST(PositionController, ThrustAndDesiredAttitudeReproduceUPlusG) {
   P.mass = 1.7;
   for (int i = 0; i < 200; ++i) {
     PositionController pc(P);
-    const ObserverOutput est = estimate_at(Vec3(U(rng), U(rng), U(rng)), Vec3(U(rng), U(rng), U(rng)));
+    const ObserverOutput est =
+        estimate_at(Vec3(U(rng), U(rng), U(rng)), Vec3(U(rng), U(rng), U(rng)));
     TrajectorySample ref{Vec3(U(rng), U(rng), U(rng)), Vec3(U(rng), U(rng), U(rng)),
                          Vec3(U(rng), U(rng), U(rng)), Vec3::Zero()};
     const PositionOutput out = pc.update({est, ref}, 1e-3);

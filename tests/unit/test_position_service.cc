@@ -16,10 +16,11 @@ namespace {
 
 struct Harness {
   explicit Harness(const RoleSetup& s)
-      : setup(s), service(s, {[this](const SetpointSample& sp, bool fresh) {
-                                (fresh ? setpoints : repeats).push_back(sp);
-                              },
-                              log.sink()}) {}
+      : setup(s),
+        service(s, {[this](const SetpointSample& sp, bool fresh) {
+                      (fresh ? setpoints : repeats).push_back(sp);
+                    },
+                    log.sink()}) {}
   RoleSetup setup;
   std::vector<SetpointSample> setpoints, repeats;
   EventLog log;

@@ -3,10 +3,9 @@
 // printed form 1/2 (eta I - S(eps)) w does not.
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <random>
-
-#include <Eigen/Dense>
 
 #include "quad/common/quaternion.h"
 

@@ -13,7 +13,7 @@ TEST(RecordFlow, RunsFreeWithoutAMonitorReadingTheFeed) {
 
 TEST(RecordFlow, AVehicleStaysWithinTheWindowOfAMonitor) {
   RecordFlow f(96, 3.0);
-  f.report("a", 0, -1, 0.0);           // started: nothing recorded yet
+  f.report("a", 0, -1, 0.0);                // started: nothing recorded yet
   EXPECT_TRUE(f.may_step(0, 95, 1, 0.1));   // 95 - (-1) = 96: not beyond the window
   EXPECT_FALSE(f.may_step(0, 96, 1, 0.1));  // 97 ahead
   f.report("a", 0, 31, 0.2);

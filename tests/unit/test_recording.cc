@@ -15,9 +15,10 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path temp_dir() {
-  const fs::path d = fs::temp_directory_path() /
-                     ("quad_test_recording_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-                      "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  const fs::path d =
+      fs::temp_directory_path() /
+      ("quad_test_recording_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+       "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
   fs::create_directories(d);
   return d;
 }
@@ -32,9 +33,9 @@ std::vector<std::string> split(const std::string& line) {
 
 TEST(Recording, CsvHasTheRequiredColumns) {
   const auto& cols = csv_columns();
-  for (const char* c : {"t", "p_x", "p_y", "p_z", "pd_x", "pd_y", "pd_z", "err_p", "err_p_obs",
-                        "err_v_obs", "dq_eta", "dq_eps", "theta_hat_1", "theta_hat_2",
-                        "theta_hat_3", "thrust", "tau_norm"})
+  for (const char* c :
+       {"t", "p_x", "p_y", "p_z", "pd_x", "pd_y", "pd_z", "err_p", "err_p_obs", "err_v_obs",
+        "dq_eta", "dq_eps", "theta_hat_1", "theta_hat_2", "theta_hat_3", "thrust", "tau_norm"})
     EXPECT_NE(std::find(cols.begin(), cols.end(), c), cols.end()) << c;
 }
 
@@ -44,10 +45,10 @@ TEST(Recording, DecimationKeepsEveryNthStepAndValuesRoundTrip) {
   VehicleSample s;
   for (long k = 0; k < 10; ++k) {
     s.step = k;
-    s.t = k * 0.1;                      // 0.30000000000000004 etc. must survive
+    s.t = k * 0.1;  // 0.30000000000000004 etc. must survive
     s.truth.p_W = Vec3(1.0 / 3.0, -2e-300, 1e10 + k);
     s.reference.p_W = Vec3(0, 0, 1);
-    s.actuator.tau_B = Vec3(3, 4, 0);   // |tau| = 5
+    s.actuator.tau_B = Vec3(3, 4, 0);  // |tau| = 5
     w.write(s);
   }
   w.close();

@@ -9,7 +9,8 @@
 using quad::SampleAssembler;
 
 namespace {
-void add_parts(SampleAssembler& a, long step, bool truth, bool estimate, bool setpoint, bool actuator) {
+void add_parts(SampleAssembler& a, long step, bool truth, bool estimate, bool setpoint,
+               bool actuator) {
   if (truth) a.add_truth(step, 0.002 * static_cast<double>(step), {});
   if (estimate) a.add_estimate(step, {});
   if (setpoint) a.add_setpoint(step, {}, {});
@@ -33,9 +34,9 @@ TEST(SampleAssembler, LockStepWaitsForAMissingStepOnceRecordingStarted) {
   EXPECT_EQ(a.pop_complete().size(), 1u);
   add_parts(a, 1, true, false, true, true);  // step 1 lacks its estimate
   add_all(a, 2);
-  EXPECT_TRUE(a.pop_complete().empty());     // 2 is held back behind 1
+  EXPECT_TRUE(a.pop_complete().empty());  // 2 is held back behind 1
   a.add_estimate(1, {});
-  EXPECT_EQ(a.pop_complete().size(), 2u);    // 1, then 2
+  EXPECT_EQ(a.pop_complete().size(), 2u);  // 1, then 2
 }
 
 TEST(SampleAssembler, ALateMonitorStartsWhereItsFeedsOverlap) {
@@ -56,8 +57,8 @@ TEST(SampleAssembler, RealTimeGivesUpAStepOnceOneAWindowNewerIsComplete) {
   SampleAssembler a(10);
   add_parts(a, 0, true, false, true, true);  // lost its estimate
   for (long k = 1; k < 10; ++k) add_all(a, k);
-  EXPECT_TRUE(a.pop_complete().empty());     // 9 is not 10 newer
+  EXPECT_TRUE(a.pop_complete().empty());  // 9 is not 10 newer
   add_all(a, 10);
-  EXPECT_EQ(a.pop_complete().size(), 10u);   // 0 dropped; 1..10 out
+  EXPECT_EQ(a.pop_complete().size(), 10u);  // 0 dropped; 1..10 out
   EXPECT_EQ(a.dropped(), 1);
 }

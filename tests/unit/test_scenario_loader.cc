@@ -130,7 +130,8 @@ std::vector<BadCase> bad_cases() {
   return {
       {"gain not positive definite", replace(g, "K1: [4, 3, 15]", "K1: [4, -3, 15]"),
        R"(^bad\.yaml:12: vehicles\[0\]\.gains\.K1: must be symmetric positive definite$)"},
-      {"gain not symmetric", replace(g, "K2: [5, 3.5, 8]", "K2: [[5, 1, 0], [0, 3.5, 0], [0, 0, 8]]"),
+      {"gain not symmetric",
+       replace(g, "K2: [5, 3.5, 8]", "K2: [[5, 1, 0], [0, 3.5, 0], [0, 0, 8]]"),
        R"(^bad\.yaml:13: vehicles\[0\]\.gains\.K2: must be symmetric positive definite$)"},
       {"zero mass", replace(g, "mass: 1.0", "mass: 0"),
        R"(^bad\.yaml:6: vehicles\[0\]\.mass: must be > 0$)"},
@@ -152,7 +153,8 @@ std::vector<BadCase> bad_cases() {
        R"(^bad\.yaml:18: vehicles\[0\]\.gains\.K3: unknown key .*$)"},
       {"missing gain", replace(g, "      lambda: 5\n", ""),
        R"(^bad\.yaml:\d+: vehicles\[0\]\.gains: missing required key 'lambda'$)"},
-      {"missing dt", replace(g, "dt: 0.001\n", ""), R"(^bad\.yaml:\d+: \(top level\): missing required key 'dt'$)"},
+      {"missing dt", replace(g, "dt: 0.001\n", ""),
+       R"(^bad\.yaml:\d+: \(top level\): missing required key 'dt'$)"},
       {"wrong vector length", replace(g, "position: [2.5, 2.5, 0.0]", "position: [2.5, 2.5]"),
        R"(^bad\.yaml:9: vehicles\[0\]\.initial\.position: must be a list of 3 numbers$)"},
       {"non-unit quaternion", replace(g, "attitude: [1, 0, 0, 0]", "attitude: [1, 0.5, 0, 0]"),
@@ -169,24 +171,30 @@ std::vector<BadCase> bad_cases() {
       // Found by fuzz_scenario: a mapping as a key escaped as a yaml-cpp exception.
       {"mapping as a key", replace(g, "    mass: 1.0", "    {a: 1}: 2\n    mass: 1.0"),
        R"(^bad\.yaml:\d+: .*\(a value or key of the wrong kind\)$)"},
-      {"trajectory radius beyond 1e4 m", replace(g, "type: paper", "type: circle\n      centre: [0, 0, 2]\n      radius: 1e300\n      period: 10"),
+      {"trajectory radius beyond 1e4 m",
+       replace(g, "type: paper",
+               "type: circle\n      centre: [0, 0, 2]\n      radius: 1e300\n      period: 10"),
        R"(^bad\.yaml:\d+: vehicles\[0\]\.trajectory.*radius must be finite, >= 0 and <= 1e4 m$)"},
-      {"tilt limit out of range", replace(g, "    trajectory:", "    limits: {tilt_max_deg: 200}\n    trajectory:"),
+      {"tilt limit out of range",
+       replace(g, "    trajectory:", "    limits: {tilt_max_deg: 200}\n    trajectory:"),
        R"(^bad\.yaml:20: vehicles\[0\]\.limits\.tilt_max_deg: must be in \(0, 180\) degrees$)"},
       {"thrust bounds inverted",
        replace(g, "    trajectory:", "    limits: {thrust_min: 5, thrust_max: 4}\n    trajectory:"),
        R"(^bad\.yaml:20: vehicles\[0\]\.limits: thrust_max must be greater than thrust_min$)"},
-      {"not a mapping", "- 1\n- 2\n", R"(^bad\.yaml:1: \(top level\): a scenario must be a mapping.*$)"},
+      {"not a mapping", "- 1\n- 2\n",
+       R"(^bad\.yaml:1: \(top level\): a scenario must be a mapping.*$)"},
       {"fault on an unknown topic", g + "faults:\n  - {topic: truth, delay: 0.01}\n",
        R"(^bad\.yaml:23: faults\[0\]\.topic: 'truth' is not a loop topic with readers .*$)"},
       {"fault at a process that does not read the topic",
        g + "faults:\n  - {topic: estimate, reader: plant, delay: 0.01}\n",
        R"(^bad\.yaml:23: faults\[0\]\.reader: 'plant' does not read estimate$)"},
-      {"fault on an unknown vehicle", g + "faults:\n  - {topic: actuator, vehicle: 7, delay: 0.01}\n",
+      {"fault on an unknown vehicle",
+       g + "faults:\n  - {topic: actuator, vehicle: 7, delay: 0.01}\n",
        R"(^bad\.yaml:23: faults\[0\]\.vehicle: no vehicle 7 in the scenario$)"},
       {"loss beyond 1", g + "faults:\n  - {topic: actuator, loss: 1.5}\n",
        R"(^bad\.yaml:23: faults\[0\]: loss must be in \[0, 1\]$)"},
-      {"burst that never ends", g + "faults:\n  - {topic: actuator, burst: {enter: 0.1, exit: 0}}\n",
+      {"burst that never ends",
+       g + "faults:\n  - {topic: actuator, burst: {enter: 0.1, exit: 0}}\n",
        R"(^bad\.yaml:23: faults\[0\]: burst_exit must be > 0 .*$)"},
       {"two faults on one link",
        g + "faults:\n  - {topic: actuator, delay: 0.01}\n  - {topic: actuator, delay: 0.02}\n",
@@ -205,17 +213,19 @@ TEST_P(BadScenario, GetsOneClearError) {
 INSTANTIATE_TEST_SUITE_P(Kinds, BadScenario, ::testing::ValuesIn(bad_cases()),
                          [](const auto& param_info) {
                            std::string n = param_info.param.what;
-                           for (char& c : n) if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           for (char& c : n)
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                            return n;
                          });
 
 TEST(ScenarioLoader, FaultsAndTheirSeedLoad) {
-  const Scenario s = parse_scenario(
-      std::string(kGood) + "fault_seed: 7\nfaults:\n"
-                           "  - {topic: measurement, reader: observer, vehicle: 3, delay: 0.02,\n"
-                           "     jitter: 0.005, jitter_distribution: normal}\n"
-                           "  - {topic: actuator, burst: {enter: 0.01, exit: 0.25}}\n",
-      "faults.yaml");
+  const Scenario s =
+      parse_scenario(std::string(kGood) +
+                         "fault_seed: 7\nfaults:\n"
+                         "  - {topic: measurement, reader: observer, vehicle: 3, delay: 0.02,\n"
+                         "     jitter: 0.005, jitter_distribution: normal}\n"
+                         "  - {topic: actuator, burst: {enter: 0.01, exit: 0.25}}\n",
+                     "faults.yaml");
   EXPECT_EQ(s.fault_seed, 7u);
   ASSERT_EQ(s.faults.size(), 2u);
   EXPECT_EQ(s.faults[0].reader, "observer");

@@ -1,7 +1,6 @@
 // The status file (quad/dds/status.h): written whole, read back as it was; the latency
 // percentiles it reports, by hand.
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <filesystem>

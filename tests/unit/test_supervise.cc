@@ -2,7 +2,6 @@
 // (/bin/sh): how a run ends on success, on a failure, on a timeout; the restarts the policy
 // allows; the flight going on without its monitor or its primary attitude controller.
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <filesystem>
@@ -17,8 +16,9 @@ namespace {
 class Supervise : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("quad_supervise_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() /
+           ("quad_supervise_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -40,8 +40,8 @@ class Supervise : public ::testing::Test {
 }  // namespace
 
 TEST_F(Supervise, ARunWhoseChildrenAllFinishCompletes) {
-  std::vector<Child> cs{sh("recorder", "recorder", "sleep 0.2"), sh("observer", "observer-0", "exit 0"),
-                        sh("plant", "plant-0", "exit 0")};
+  std::vector<Child> cs{sh("recorder", "recorder", "sleep 0.2"),
+                        sh("observer", "observer-0", "exit 0"), sh("plant", "plant-0", "exit 0")};
   const SuperviseResult r = run(cs);
   EXPECT_EQ(r.exit_code, -1);
   EXPECT_FALSE(r.monitor_failed);
@@ -59,7 +59,8 @@ TEST_F(Supervise, AFailingChildStopsTheOthersAndTheRunFails) {
 TEST_F(Supervise, AnIncompleteStartUpIsStartedAgainUpToTheRetries) {
   const std::string marker = (dir_ / "tried").string();
   // Exit 3 (start-up incomplete) the first time, 0 the second.
-  const std::string script = "if [ -e " + marker + " ]; then exit 0; else touch " + marker + "; exit 3; fi";
+  const std::string script =
+      "if [ -e " + marker + " ]; then exit 0; else touch " + marker + "; exit 3; fi";
   std::vector<Child> cs{sh("plant", "plant-0", script)};
   SupervisePolicy p;
   p.startup_retries = 1;
@@ -73,7 +74,8 @@ TEST_F(Supervise, AnIncompleteStartUpIsStartedAgainUpToTheRetries) {
 
 TEST_F(Supervise, ADyingServiceIsRespawnedButAPlantIsNot) {
   const std::string marker = (dir_ / "died").string();
-  const std::string script = "if [ -e " + marker + " ]; then exit 0; else touch " + marker + "; exit 1; fi";
+  const std::string script =
+      "if [ -e " + marker + " ]; then exit 0; else touch " + marker + "; exit 1; fi";
   std::vector<Child> cs{sh("observer", "observer-0", script), sh("plant", "plant-0", "sleep 1")};
   SupervisePolicy p;
   p.respawn = 2;

@@ -11,9 +11,8 @@ SignalStatus of(const SignalWindow& w) { return {w.current(), w.rms(), w.max()};
 bool finite(const VehicleSample& s) {
   const auto ok = [](const auto& m) { return m.allFinite(); };
   return ok(s.truth.p_W) && ok(s.truth.v_W) && ok(s.truth.w_B) && ok(s.truth.Q_WB.eps) &&
-         std::isfinite(s.truth.Q_WB.eta) &&
-         ok(s.estimate.p_hat_W) && ok(s.estimate.v_hat_W) && ok(s.actuator.tau_B) &&
-         ok(s.actuator.theta_hat) && std::isfinite(s.setpoint.thrust);
+         std::isfinite(s.truth.Q_WB.eta) && ok(s.estimate.p_hat_W) && ok(s.estimate.v_hat_W) &&
+         ok(s.actuator.tau_B) && ok(s.actuator.theta_hat) && std::isfinite(s.setpoint.thrust);
 }
 
 }  // namespace
@@ -44,8 +43,8 @@ void FleetMonitor::add(int id, const VehicleSample& s) {
   v.thrust.add(s.t, e.thrust);
   v.tau_norm.add(s.t, e.tau_norm);
   for (int i = 0; i < 3; ++i) v.theta_hat[static_cast<std::size_t>(i)] = s.actuator.theta_hat(i);
-  v.series.add({s.t, e.err_p, e.err_p_obs, e.err_v_obs, e.dq_eps, s.truth.p_W.x(),
-                s.truth.p_W.y(), s.reference.p_W.x(), s.reference.p_W.y()});
+  v.series.add({s.t, e.err_p, e.err_p_obs, e.err_v_obs, e.dq_eps, s.truth.p_W.x(), s.truth.p_W.y(),
+                s.reference.p_W.x(), s.reference.p_W.y()});
 }
 
 std::vector<SeriesPoint> FleetMonitor::series(int id, double since) const {
@@ -84,11 +83,10 @@ VehicleStatus FleetMonitor::status(int id, const Vehicle& v) const {
   s.failsafe = v.failsafe;
   s.failsafe_entries = v.failsafe_entries;
   // Settled: a whole window of samples, every one within its tolerance.
-  s.settled = !s.diverged && v.step >= 0 && v.t - v.t_first >= cfg_.window_s &&
-              v.err_p.window_max() <= cfg_.tol_err_p &&
-              v.err_p_obs.window_max() <= cfg_.tol_err_p_obs &&
-              v.err_v_obs.window_max() <= cfg_.tol_err_v_obs &&
-              v.dq_eps.window_max() <= cfg_.tol_dq_eps;
+  s.settled =
+      !s.diverged && v.step >= 0 && v.t - v.t_first >= cfg_.window_s &&
+      v.err_p.window_max() <= cfg_.tol_err_p && v.err_p_obs.window_max() <= cfg_.tol_err_p_obs &&
+      v.err_v_obs.window_max() <= cfg_.tol_err_v_obs && v.dq_eps.window_max() <= cfg_.tol_dq_eps;
   return s;
 }
 

@@ -50,8 +50,8 @@ HostLinks host_links(const std::vector<LinkSample>& links,
       p.both_ways = true;
       p.round_trip_us = p.a_to_b_us + p.b_to_a_us;
       p.offset_us = 0.5 * (p.a_to_b_us - p.b_to_a_us);
-      p.clock_suspect = p.a_to_b_us < 0 || p.b_to_a_us < 0 ||
-                        std::abs(p.offset_us) > p.round_trip_us / 3.0;
+      p.clock_suspect =
+          p.a_to_b_us < 0 || p.b_to_a_us < 0 || std::abs(p.offset_us) > p.round_trip_us / 3.0;
     }
     out.pairs.push_back(p);
   }

@@ -26,7 +26,8 @@ void SampleAssembler::add_estimate(long step, const ObserverOutput& e) {
   p.have |= kEstimate;
 }
 
-void SampleAssembler::add_setpoint(long step, const PositionOutput& sp, const TrajectorySample& ref) {
+void SampleAssembler::add_setpoint(long step, const PositionOutput& sp,
+                                   const TrajectorySample& ref) {
   if (step < next_) return;
   Parts& p = at(step);
   p.s.setpoint = sp;

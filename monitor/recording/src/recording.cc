@@ -3,9 +3,8 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
-#include <stdexcept>
-
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 namespace quad {
 namespace {
@@ -28,8 +27,8 @@ void append(std::string& line, const Quat& q) {
 
 nlohmann::json to_json(const SignalStats& s) {
   nlohmann::json j = {{"final", s.final}, {"rms", s.rms}, {"max", s.max}};
-  j["settling_time"] = std::isnan(s.settling_time) ? nlohmann::json(nullptr)
-                                                   : nlohmann::json(s.settling_time);
+  j["settling_time"] =
+      std::isnan(s.settling_time) ? nlohmann::json(nullptr) : nlohmann::json(s.settling_time);
   return j;
 }
 
@@ -37,13 +36,12 @@ nlohmann::json to_json(const SignalStats& s) {
 
 const std::vector<std::string>& csv_columns() {
   static const std::vector<std::string> columns = {
-      "step",        "t",           "p_x",         "p_y",       "p_z",       "v_x",
-      "v_y",         "v_z",         "pd_x",        "pd_y",      "pd_z",      "p_hat_x",
-      "p_hat_y",     "p_hat_z",     "v_hat_x",     "v_hat_y",   "v_hat_z",   "q_eta",
-      "q_x",         "q_y",         "q_z",         "qd_eta",    "qd_x",      "qd_y",
-      "qd_z",        "w_x",         "w_y",         "w_z",       "err_p",     "err_p_obs",
-      "err_v_obs",   "dq_eta",      "dq_eps",      "theta_hat_1", "theta_hat_2", "theta_hat_3",
-      "thrust",      "tau_x",       "tau_y",       "tau_z",     "tau_norm"};
+      "step",        "t",         "p_x",       "p_y",    "p_z",     "v_x",         "v_y",
+      "v_z",         "pd_x",      "pd_y",      "pd_z",   "p_hat_x", "p_hat_y",     "p_hat_z",
+      "v_hat_x",     "v_hat_y",   "v_hat_z",   "q_eta",  "q_x",     "q_y",         "q_z",
+      "qd_eta",      "qd_x",      "qd_y",      "qd_z",   "w_x",     "w_y",         "w_z",
+      "err_p",       "err_p_obs", "err_v_obs", "dq_eta", "dq_eps",  "theta_hat_1", "theta_hat_2",
+      "theta_hat_3", "thrust",    "tau_x",     "tau_y",  "tau_z",   "tau_norm"};
   return columns;
 }
 
@@ -106,18 +104,18 @@ void write_summary(const std::filesystem::path& path, const RunInfo& info,
   j["vehicles"] = nlohmann::json::array();
   for (const auto& v : vehicles) {
     const RunSummary& r = v.run;
-    j["vehicles"].push_back({{"id", v.id},
-                             {"samples", r.samples},
-                             {"t_end", r.t_end},
-                             {"err_p", to_json(r.err_p)},
-                             {"err_p_obs", to_json(r.err_p_obs)},
-                             {"err_v_obs", to_json(r.err_v_obs)},
-                             {"dq_eps", to_json(r.dq_eps)},
-                             {"thrust_peak", r.thrust.max},
-                             {"tau_norm_peak", r.tau_norm.max},
-                             {"theta_hat_final",
-                              {r.theta_hat_final.x(), r.theta_hat_final.y(),
-                               r.theta_hat_final.z()}}});
+    j["vehicles"].push_back(
+        {{"id", v.id},
+         {"samples", r.samples},
+         {"t_end", r.t_end},
+         {"err_p", to_json(r.err_p)},
+         {"err_p_obs", to_json(r.err_p_obs)},
+         {"err_v_obs", to_json(r.err_v_obs)},
+         {"dq_eps", to_json(r.dq_eps)},
+         {"thrust_peak", r.thrust.max},
+         {"tau_norm_peak", r.tau_norm.max},
+         {"theta_hat_final",
+          {r.theta_hat_final.x(), r.theta_hat_final.y(), r.theta_hat_final.z()}}});
   }
   std::ofstream out(path);
   out << j.dump(2) << '\n';

@@ -6,7 +6,8 @@ RecorderService::RecorderService(const roles::RoleSetup& setup, long window, lon
                                  Outputs out)
     : setup_(setup), progress_every_(progress_every), out_(std::move(out)) {
   for (const VehicleConfig& c : setup_.vehicles)
-    vehicles_[static_cast<unsigned>(c.id)].assembler = SampleAssembler(setup_.lockstep() ? 0 : window);
+    vehicles_[static_cast<unsigned>(c.id)].assembler =
+        SampleAssembler(setup_.lockstep() ? 0 : window);
 }
 
 RecorderService::VehicleRecord* RecorderService::find(unsigned id) {
@@ -27,7 +28,8 @@ void RecorderService::on_truth(const roles::TruthSample& s) {
 }
 
 void RecorderService::on_estimate(const roles::EstimateSample& s) {
-  if (VehicleRecord* v = find(s.stamp.vehicle_id)) v->assembler.add_estimate(s.stamp.step, s.estimate);
+  if (VehicleRecord* v = find(s.stamp.vehicle_id))
+    v->assembler.add_estimate(s.stamp.step, s.estimate);
 }
 
 void RecorderService::on_setpoint(const roles::SetpointSample& s) {
@@ -36,7 +38,8 @@ void RecorderService::on_setpoint(const roles::SetpointSample& s) {
 }
 
 void RecorderService::on_actuator(const roles::ActuatorSample& s) {
-  if (VehicleRecord* v = find(s.stamp.vehicle_id)) v->assembler.add_actuator(s.stamp.step, s.output);
+  if (VehicleRecord* v = find(s.stamp.vehicle_id))
+    v->assembler.add_actuator(s.stamp.step, s.output);
 }
 
 bool RecorderService::poll() {

@@ -35,7 +35,9 @@ std::string render_table(const Snapshot& s, const TerminalViewOptions& o) {
   };
   std::string out;
   // 3 + 7 + 6 x 9 + 6 + 9 = 79 columns.
-  out += paint(kBold, "veh   t[s]  |dp|[m] rms|dp|  |p~|[m] |v~|m/s     |de|  T[N]  |tau|Nm state") + "\n";
+  out +=
+      paint(kBold, "veh   t[s]  |dp|[m] rms|dp|  |p~|[m] |v~|m/s     |de|  T[N]  |tau|Nm state") +
+      "\n";
   const std::set<int> stale = stale_vehicles(s);
   int shown = 0;
   for (const auto& v : s.vehicles) {
@@ -62,9 +64,9 @@ std::string render_table(const Snapshot& s, const TerminalViewOptions& o) {
     char row[160];
     std::snprintf(row, sizeof row, "%3d %6.2f %s %s %s %s %s %5.2f %s ", v.id, v.t,
                   fmt("%8.1e", v.err_p.current).c_str(), fmt("%8.1e", v.err_p.rms).c_str(),
-                  fmt("%8.1e", v.err_p_obs.current).c_str(), fmt("%8.1e", v.err_v_obs.current).c_str(),
-                  fmt("%8.1e", v.dq_eps.current).c_str(), v.thrust.current,
-                  fmt("%8.1e", v.tau_norm.current).c_str());
+                  fmt("%8.1e", v.err_p_obs.current).c_str(),
+                  fmt("%8.1e", v.err_v_obs.current).c_str(), fmt("%8.1e", v.dq_eps.current).c_str(),
+                  v.thrust.current, fmt("%8.1e", v.tau_norm.current).c_str());
     out += row + paint(c, state) + "\n";
   }
   if (static_cast<int>(s.vehicles.size()) > o.max_vehicles)
@@ -72,9 +74,11 @@ std::string render_table(const Snapshot& s, const TerminalViewOptions& o) {
            " more vehicle(s)\n";
   const FleetStatus& f = s.fleet;
   char line[200];
-  std::snprintf(line, sizeof line, "fleet: %d/%d settled, %d diverged | worst |dp| %.1e m, rms %.1e m",
-                f.settled, f.vehicles, f.diverged, f.err_p.current, f.err_p.rms);
-  const char* fc = f.diverged > 0 ? kRed : (f.settled == f.vehicles && f.vehicles > 0 ? kGreen : kYellow);
+  std::snprintf(line, sizeof line,
+                "fleet: %d/%d settled, %d diverged | worst |dp| %.1e m, rms %.1e m", f.settled,
+                f.vehicles, f.diverged, f.err_p.current, f.err_p.rms);
+  const char* fc =
+      f.diverged > 0 ? kRed : (f.settled == f.vehicles && f.vehicles > 0 ? kGreen : kYellow);
   out += paint(fc, line) + "\n";
   std::snprintf(line, sizeof line,
                 "links: %zu, %d stale | lost %ld | deadline misses %ld | liveliness lost %ld",
@@ -94,13 +98,14 @@ std::string render_log_line(const Snapshot& s) {
   for (const auto& v : s.vehicles) t = std::max(t, v.t);
   const FleetStatus& f = s.fleet;
   char line[320];
-  std::snprintf(line, sizeof line,
-                "t=%.2f s settled %d/%d diverged %d |dp| max %.2e m rms %.2e m |p~| max %.2e m "
-                "|de| max %.2e | links %zu stale %d lost %ld deadline_missed %ld liveliness_lost %ld "
-                "refused %ld",
-                t, f.settled, f.vehicles, f.diverged, f.err_p.current, f.err_p.rms,
-                f.err_p_obs.current, f.dq_eps.current, s.links.size(), f.stale_links, f.lost,
-                f.deadline_missed, f.liveliness_lost, f.rejected.total());
+  std::snprintf(
+      line, sizeof line,
+      "t=%.2f s settled %d/%d diverged %d |dp| max %.2e m rms %.2e m |p~| max %.2e m "
+      "|de| max %.2e | links %zu stale %d lost %ld deadline_missed %ld liveliness_lost %ld "
+      "refused %ld",
+      t, f.settled, f.vehicles, f.diverged, f.err_p.current, f.err_p.rms, f.err_p_obs.current,
+      f.dq_eps.current, s.links.size(), f.stale_links, f.lost, f.deadline_missed, f.liveliness_lost,
+      f.rejected.total());
   return line;
 }
 

@@ -24,21 +24,22 @@ nlohmann::json signal(const SignalStatus& s) {
 nlohmann::json fleet_json(const Snapshot& s) {
   nlohmann::json vehicles = nlohmann::json::array();
   for (const auto& v : s.vehicles)
-    vehicles.push_back({{"id", v.id},
-                        {"step", v.step},
-                        {"t", num(v.t)},
-                        {"err_p", signal(v.err_p)},
-                        {"err_p_obs", signal(v.err_p_obs)},
-                        {"err_v_obs", signal(v.err_v_obs)},
-                        {"dq_eta", signal(v.dq_eta)},
-                        {"dq_eps", signal(v.dq_eps)},
-                        {"thrust", signal(v.thrust)},
-                        {"tau_norm", signal(v.tau_norm)},
-                        {"theta_hat", {num(v.theta_hat[0]), num(v.theta_hat[1]), num(v.theta_hat[2])}},
-                        {"settled", v.settled},
-                        {"diverged", v.diverged},
-                        {"failsafe", v.failsafe},
-                        {"failsafe_entries", v.failsafe_entries}});
+    vehicles.push_back(
+        {{"id", v.id},
+         {"step", v.step},
+         {"t", num(v.t)},
+         {"err_p", signal(v.err_p)},
+         {"err_p_obs", signal(v.err_p_obs)},
+         {"err_v_obs", signal(v.err_v_obs)},
+         {"dq_eta", signal(v.dq_eta)},
+         {"dq_eps", signal(v.dq_eps)},
+         {"thrust", signal(v.thrust)},
+         {"tau_norm", signal(v.tau_norm)},
+         {"theta_hat", {num(v.theta_hat[0]), num(v.theta_hat[1]), num(v.theta_hat[2])}},
+         {"settled", v.settled},
+         {"diverged", v.diverged},
+         {"failsafe", v.failsafe},
+         {"failsafe_entries", v.failsafe_entries}});
   nlohmann::json links = nlohmann::json::array();
   for (const auto& l : s.links)
     links.push_back({{"topic", l.topic},
@@ -60,11 +61,16 @@ nlohmann::json fleet_json(const Snapshot& s) {
   // Between hosts (a deployment's run): latency per direction, and per pair the clock check.
   nlohmann::json latencies = nlohmann::json::array(), pairs = nlohmann::json::array();
   for (const auto& h : s.hosts.latencies)
-    latencies.push_back({{"from", h.from}, {"to", h.to}, {"links", h.links},
+    latencies.push_back({{"from", h.from},
+                         {"to", h.to},
+                         {"links", h.links},
                          {"latency_p50_us", num(h.latency_p50_us)}});
   for (const auto& p : s.hosts.pairs)
-    pairs.push_back({{"a", p.a}, {"b", p.b}, {"a_to_b_us", num(p.a_to_b_us)},
-                     {"b_to_a_us", num(p.b_to_a_us)}, {"both_ways", p.both_ways},
+    pairs.push_back({{"a", p.a},
+                     {"b", p.b},
+                     {"a_to_b_us", num(p.a_to_b_us)},
+                     {"b_to_a_us", num(p.b_to_a_us)},
+                     {"both_ways", p.both_ways},
                      {"round_trip_us", p.both_ways ? num(p.round_trip_us) : nlohmann::json()},
                      {"clock_offset_us", p.both_ways ? num(p.offset_us) : nlohmann::json()},
                      {"clock_suspect", p.clock_suspect}});

@@ -1,5 +1,8 @@
 #include "quad/monitor/dashboard_server.h"
 
+#include <httplib.h>
+#include <spdlog/spdlog.h>
+
 #include <cerrno>
 #include <chrono>
 #include <cstring>
@@ -7,9 +10,6 @@
 #include <memory>
 #include <sstream>
 #include <stdexcept>
-
-#include <httplib.h>
-#include <spdlog/spdlog.h>
 
 #include "quad/monitor/dashboard_json.h"
 
@@ -50,9 +50,13 @@ void DashboardServer::start() {
     return httplib::Server::HandlerResponse::Unhandled;
   });
   svr.set_logger([](const httplib::Request& req, const httplib::Response& res) {
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_request).count();
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_request)
+            .count();
     spdlog::debug("http {} {} {} from {}:{}: {} ({} bytes, {:.1f} ms)", req.method, req.path,
-                  req.params.empty() ? "" : "?" + req.params.begin()->first + "=" + req.params.begin()->second,
+                  req.params.empty()
+                      ? ""
+                      : "?" + req.params.begin()->first + "=" + req.params.begin()->second,
                   req.remote_addr, req.remote_port, res.status, res.body.size(), ms);
   });
   const auto text = [](const std::string& body, const char* type) {
@@ -66,33 +70,36 @@ void DashboardServer::start() {
   svr.Get("/api/fleet", [this](const httplib::Request&, httplib::Response& res) {
     res.set_content(fleet_json(src_.snapshot()).dump(), "application/json");
   });
-  svr.Get(R"(/api/vehicles/(\d+)/series)", [this](const httplib::Request& req, httplib::Response& res) {
-    int id = 0;
-    double since = -1.0;
-    try {
-      id = std::stoi(req.matches[1].str());
-      if (req.has_param("since")) since = std::stod(req.get_param_value("since"));
-    } catch (const std::exception&) {
-      res.status = 400;
-      res.set_content(R"({"error": "bad vehicle id or since"})", "application/json");
-      return;
-    }
-    res.set_content(series_json(id, src_.series(id, since)).dump(), "application/json");
-  });
+  svr.Get(R"(/api/vehicles/(\d+)/series)",
+          [this](const httplib::Request& req, httplib::Response& res) {
+            int id = 0;
+            double since = -1.0;
+            try {
+              id = std::stoi(req.matches[1].str());
+              if (req.has_param("since")) since = std::stod(req.get_param_value("since"));
+            } catch (const std::exception&) {
+              res.status = 400;
+              res.set_content(R"({"error": "bad vehicle id or since"})", "application/json");
+              return;
+            }
+            res.set_content(series_json(id, src_.series(id, since)).dump(), "application/json");
+          });
   svr.Get("/events", [this](const httplib::Request&, httplib::Response& res) {
     res.set_header("Cache-Control", "no-cache");
     // On a fixed schedule (not a sleep after each event), so the rate holds under load.
-    auto next = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
-    res.set_chunked_content_provider("text/event-stream", [this, next](std::size_t, httplib::DataSink& sink) {
-      const std::string msg = "data: " + fleet_json(src_.snapshot()).dump() + "\n\n";
-      if (!sink.write(msg.data(), msg.size())) return false;
-      *next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-          std::chrono::duration<double>(cfg_.event_period_s));
-      const auto now = std::chrono::steady_clock::now();
-      if (*next < now) *next = now;  // late: do not burst to catch up
-      std::this_thread::sleep_until(*next);
-      return server_ && server_->is_running();
-    });
+    auto next =
+        std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
+    res.set_chunked_content_provider(
+        "text/event-stream", [this, next](std::size_t, httplib::DataSink& sink) {
+          const std::string msg = "data: " + fleet_json(src_.snapshot()).dump() + "\n\n";
+          if (!sink.write(msg.data(), msg.size())) return false;
+          *next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+              std::chrono::duration<double>(cfg_.event_period_s));
+          const auto now = std::chrono::steady_clock::now();
+          if (*next < now) *next = now;  // late: do not burst to catch up
+          std::this_thread::sleep_until(*next);
+          return server_ && server_->is_running();
+        });
   });
   if (!svr.bind_to_port(cfg_.bind.c_str(), cfg_.port))
     throw std::runtime_error("dashboard: cannot listen on " + cfg_.bind + ":" +
@@ -101,8 +108,8 @@ void DashboardServer::start() {
     // Returns at stop(), or early if accept() failed: then the port no longer answers.
     const bool stopped_cleanly = server_->listen_after_bind();
     if (!stopped_cleanly)
-      spdlog::error("dashboard: stopped listening on {}:{} (accept failed: {})", cfg_.bind, cfg_.port,
-                    std::strerror(errno));
+      spdlog::error("dashboard: stopped listening on {}:{} (accept failed: {})", cfg_.bind,
+                    cfg_.port, std::strerror(errno));
   });
 }
 

@@ -3,9 +3,9 @@
 // (with this writer's ownership strength: 10, or 5 with --standby, a hot standby;
 // owner_arbiter.h) and its recording feed (record_actuator), and reports its links. What it
 // decides lives in AttitudeService; this file only wires it to the node.
-#include <cstdint>
-
 #include <spdlog/spdlog.h>
+
+#include <cstdint>
 
 #include "QuadPubSubTypes.h"
 #include "quad/dds/codec.h"
@@ -20,8 +20,9 @@ using namespace quad;
 using namespace quad::dds;
 
 int main(int argc, char** argv) {
-  CLI::App app{"quad_attitude: adaptive attitude (inner-loop) controller of eqs. (13)-(19) "
-               "over DDS (actuator from measurement and attitude setpoint)."};
+  CLI::App app{
+      "quad_attitude: adaptive attitude (inner-loop) controller of eqs. (13)-(19) "
+      "over DDS (actuator from measurement and attitude setpoint)."};
   ServiceOptions opt;
   add_service_options(app, opt);
   bool standby = false;
@@ -43,10 +44,16 @@ int main(int argc, char** argv) {
     auto actuator = node.writer<quad_msgs::Actuator, quad_msgs::ActuatorPubSubType>(
         topics::kActuator, profile(S.mode, "actuator" + role, true), S.deadline_s);
     auto feed = RecordFeed<quad_msgs::Actuator, quad_msgs::ActuatorBatch>::make<
-        quad_msgs::ActuatorBatchPubSubType>(node, topics::kRecordActuator, S, "record_actuator" + role);
+        quad_msgs::ActuatorBatchPubSubType>(node, topics::kRecordActuator, S,
+                                            "record_actuator" + role);
     // Readers follow the strongest writer alive: the strength is the profile's.
-    const auto strength = static_cast<std::uint32_t>(actuator.raw()->get_qos().ownership_strength().value);
-    if (standby) spdlog::info("hot standby (strength {}): the plant follows this controller while the primary is not alive", strength);
+    const auto strength =
+        static_cast<std::uint32_t>(actuator.raw()->get_qos().ownership_strength().value);
+    if (standby)
+      spdlog::info(
+          "hot standby (strength {}): the plant follows this controller while the primary is not "
+          "alive",
+          strength);
     // Fan-out order (startup.h): the measurement goes to the observers first, so this reader
     // is created once the actuator writer has matched every reader.
     if (!startup.wait_matched(S, {topics::kActuator})) return 0;

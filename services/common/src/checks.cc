@@ -1,8 +1,7 @@
 #include "quad/common/checks.h"
 
-#include <cmath>
-
 #include <Eigen/Cholesky>
+#include <cmath>
 
 namespace quad {
 

@@ -26,8 +26,9 @@ void Node::report_links(bool now, std::chrono::milliseconds period) {
     link_reporter_ = std::make_shared<LinkReporter>();
     auto l = std::make_shared<EndpointListener>(topics::kLinkReport, nullptr, nullptr, &running_);
     listeners_.push_back(l);
-    link_reporter_->writer = participant_->writer(
-        topic_for<quad_msgs::LinkReportPubSubType>(topics::kLinkReport), "config_writer", l.get(), 0.0);
+    link_reporter_->writer =
+        participant_->writer(topic_for<quad_msgs::LinkReportPubSubType>(topics::kLinkReport),
+                             "config_writer", l.get(), 0.0);
   }
   link_reporter_->last = t;
   quad_msgs::LinkReport r;

@@ -1,9 +1,9 @@
 #include "quad/dds/lossy_transport.h"
 
-#include <chrono>
-
 #include <fastdds/rtps/transport/TransportReceiverInterface.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+
+#include <chrono>
 
 namespace quad::dds {
 namespace {
@@ -26,7 +26,8 @@ void DatagramDelay::hold(frtps::TransportReceiverInterface* receiver,
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (stop_) return;
-    queue_.push_back(Datagram{steady_ns() + delay_ns_, receiver, {data, data + size}, local, remote});
+    queue_.push_back(
+        Datagram{steady_ns() + delay_ns_, receiver, {data, data + size}, local, remote});
   }
   cv_.notify_one();
 }
@@ -48,7 +49,8 @@ void DatagramDelay::run() {
       cv_.wait(lock);
       continue;
     }
-    const auto due = std::chrono::steady_clock::time_point(std::chrono::nanoseconds(queue_.front().due_ns));
+    const auto due =
+        std::chrono::steady_clock::time_point(std::chrono::nanoseconds(queue_.front().due_ns));
     if (std::chrono::steady_clock::now() < due) {
       cv_.wait_until(lock, due);
       continue;
@@ -56,13 +58,15 @@ void DatagramDelay::run() {
     Datagram d = std::move(queue_.front());
     queue_.pop_front();
     lock.unlock();  // stop() waits for this hand-over (join), never for the lock
-    d.receiver->OnDataReceived(d.bytes.data(), static_cast<uint32_t>(d.bytes.size()), d.local, d.remote);
+    d.receiver->OnDataReceived(d.bytes.data(), static_cast<uint32_t>(d.bytes.size()), d.local,
+                               d.remote);
     ++delivered_;
     lock.lock();
   }
 }
 
-LossyUdpDescriptor::LossyUdpDescriptor(double loss_probability, double delay_seconds, std::uint64_t s)
+LossyUdpDescriptor::LossyUdpDescriptor(double loss_probability, double delay_seconds,
+                                       std::uint64_t s)
     : frtps::ChainingTransportDescriptor(std::make_shared<frtps::UDPv4TransportDescriptor>()),
       loss(loss_probability),
       delay_s(delay_seconds),
@@ -103,7 +107,8 @@ void LossyUdpTransport::receive(frtps::TransportReceiverInterface* next_receiver
     return;
   }
   if (descriptor_.delay) {
-    descriptor_.delay->hold(next_receiver, receive_buffer, receive_buffer_size, local_locator, remote_locator);
+    descriptor_.delay->hold(next_receiver, receive_buffer, receive_buffer_size, local_locator,
+                            remote_locator);
     return;
   }
   next_receiver->OnDataReceived(receive_buffer, receive_buffer_size, local_locator, remote_locator);

@@ -1,16 +1,13 @@
 #include "quad/dds/node.h"
 
+#include <spdlog/spdlog.h>
 #include <time.h>
 
 #include <algorithm>
 
-#include <spdlog/spdlog.h>
-
 #include "quad/dds/stall_watch.h"
 
 namespace quad::dds {
-
-
 
 void Wakeup::notify() {
   {
@@ -58,10 +55,12 @@ std::exception_ptr Dispatcher::error() const {
   return error_;
 }
 
-void log_refusal(const std::string& topic, unsigned vehicle, unsigned long long step, Rejection why) {
-  spdlog::warn("{}: vehicle {}: refused a sample of step {}: {} (the last good value is kept; "
-               "further refusals of this kind are counted in the link reports)",
-               topic, vehicle, step, to_string(why));
+void log_refusal(const std::string& topic, unsigned vehicle, unsigned long long step,
+                 Rejection why) {
+  spdlog::warn(
+      "{}: vehicle {}: refused a sample of step {}: {} (the last good value is kept; "
+      "further refusals of this kind are counted in the link reports)",
+      topic, vehicle, step, to_string(why));
 }
 
 void EndpointListener::poke() {
@@ -107,8 +106,8 @@ void EndpointListener::on_liveliness_changed(fdds::DataReader*,
   poke();
 }
 
-void EndpointListener::on_requested_incompatible_qos(fdds::DataReader*,
-                                                     const fdds::RequestedIncompatibleQosStatus& s) {
+void EndpointListener::on_requested_incompatible_qos(
+    fdds::DataReader*, const fdds::RequestedIncompatibleQosStatus& s) {
   ++status.incompatible_qos;
   spdlog::error("{}: a writer offers incompatible QoS (policy id {})", topic_, s.last_policy_id);
   event("incompatible QoS offered (policy id " + std::to_string(s.last_policy_id) + ")");
@@ -151,8 +150,10 @@ Node::Node(const NodeOptions& options)
           [this] { wakeup_.notify(); })),
       participant_(std::make_unique<Participant>(options.participant)) {
   if (options.clock_offset != 0.0)
-    spdlog::warn("clock: this process's send and receive stamps are {:+.3f} ms off the host's clock "
-                 "(--clock-offset: a host whose clock is off)", 1e3 * options.clock_offset);
+    spdlog::warn(
+        "clock: this process's send and receive stamps are {:+.3f} ms off the host's clock "
+        "(--clock-offset: a host whose clock is off)",
+        1e3 * options.clock_offset);
 }
 
 Node::~Node() {
@@ -177,7 +178,9 @@ std::string Node::unmatched(const std::map<std::string, int>& expect) const {
   return missing;
 }
 
-void Node::watch_stalls(double threshold_s) { stall_watch_ = std::make_shared<StallWatch>(threshold_s); }
+void Node::watch_stalls(double threshold_s) {
+  stall_watch_ = std::make_shared<StallWatch>(threshold_s);
+}
 
 std::string Node::status_report() const {
   long deadline = 0, outside = 0, lost = 0, incompatible = 0, samples_lost = 0;
@@ -188,10 +191,12 @@ std::string Node::status_report() const {
     lost += l->status.liveliness_lost;
     incompatible += l->status.incompatible_qos;
   }
-  return "deadline_missed=" + std::to_string(deadline) + " liveliness_lost=" +
-         std::to_string(lost) + " incompatible_qos=" + std::to_string(incompatible) +
+  return "deadline_missed=" + std::to_string(deadline) +
+         " liveliness_lost=" + std::to_string(lost) +
+         " incompatible_qos=" + std::to_string(incompatible) +
          " samples_lost=" + std::to_string(samples_lost) +
-         (stall_watch_ ? " machine_stalls=" + std::to_string(stall_watch_->stalls()) : std::string()) +
+         (stall_watch_ ? " machine_stalls=" + std::to_string(stall_watch_->stalls())
+                       : std::string()) +
          " (outside the run: deadline_missed=" + std::to_string(outside) + ")";
 }
 
@@ -204,8 +209,10 @@ nlohmann::json Node::counters() const {
     lost += l->status.liveliness_lost;
     incompatible += l->status.incompatible_qos;
   }
-  nlohmann::json j = {{"deadline_missed", deadline}, {"deadline_missed_outside", outside},
-                      {"liveliness_lost", lost},     {"incompatible_qos", incompatible},
+  nlohmann::json j = {{"deadline_missed", deadline},
+                      {"deadline_missed_outside", outside},
+                      {"liveliness_lost", lost},
+                      {"incompatible_qos", incompatible},
                       {"samples_lost", samples_lost}};
   if (stall_watch_) j["machine_stalls"] = stall_watch_->stalls();
   return j;

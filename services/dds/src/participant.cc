@@ -1,14 +1,14 @@
 #include "quad/dds/participant.h"
 
-#include <algorithm>
-#include <regex>
-
-#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
-#include <fastdds/dds/log/Log.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 #include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/log/Log.hpp>
+#include <regex>
 
 #include "quad/dds/endpoint.h"
 #include "quad/dds/lossy_transport.h"
@@ -20,7 +20,8 @@ Participant::Participant(const ParticipantOptions& options) : options_(options) 
   // crypto plugin warns "No key material yet" for every sample that comes before its keys, by
   // the hundred at start-up: those are left out, every other message stays.
   fdds::Log::SetVerbosity(fdds::Log::Warning);
-  if (!options.security_dir.empty()) fdds::Log::SetErrorStringFilter(std::regex("^(?!No key material yet).*"));
+  if (!options.security_dir.empty())
+    fdds::Log::SetErrorStringFilter(std::regex("^(?!No key material yet).*"));
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   if (!std::filesystem::is_regular_file(options.qos_file))
     throw DdsError(options.qos_file.string() + ": QoS profile file not found");
@@ -29,8 +30,8 @@ Participant::Participant(const ParticipantOptions& options) : options_(options) 
                    ": not a valid Fast DDS XML profile file (see the Fast DDS log above)");
   fdds::DomainParticipantQos qos;
   if (factory->get_participant_qos_from_profile(options.profile, qos) != 0)
-    throw DdsError(options.qos_file.string() + ": no participant profile '" +
-                   options.profile + "'");
+    throw DdsError(options.qos_file.string() + ": no participant profile '" + options.profile +
+                   "'");
   qos.name(options.name);
   if (!options.security_dir.empty()) {
     // Authentication (PKI-DH), access control (signed governance and permissions), crypto.
@@ -39,7 +40,8 @@ Participant::Participant(const ParticipantOptions& options) : options_(options) 
     const auto file = [&](const std::string& name) {
       const auto p = std::filesystem::absolute(d / name);
       if (!std::filesystem::is_regular_file(p))
-        throw DdsError(p.string() + ": missing (security: make it with deploy/security/make_security.sh)");
+        throw DdsError(p.string() +
+                       ": missing (security: make it with deploy/security/make_security.sh)");
       return "file://" + p.string();
     };
     auto& props = qos.properties().properties();
@@ -48,9 +50,12 @@ Participant::Participant(const ParticipantOptions& options) : options_(options) 
     props.emplace_back("dds.sec.auth.builtin.PKI-DH.identity_certificate", file(r + ".cert.pem"));
     props.emplace_back("dds.sec.auth.builtin.PKI-DH.private_key", file(r + ".key.pem"));
     props.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
-    props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions_ca", file("ca.cert.pem"));
-    props.emplace_back("dds.sec.access.builtin.Access-Permissions.governance", file("governance.smime"));
-    props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions", file(r + "_permissions.smime"));
+    props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions_ca",
+                       file("ca.cert.pem"));
+    props.emplace_back("dds.sec.access.builtin.Access-Permissions.governance",
+                       file("governance.smime"));
+    props.emplace_back("dds.sec.access.builtin.Access-Permissions.permissions",
+                       file(r + "_permissions.smime"));
     props.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
     spdlog::info("security: identity and permissions of '{}' from {}", r, d.string());
   }
@@ -63,11 +68,13 @@ Participant::Participant(const ParticipantOptions& options) : options_(options) 
     qos.transport().user_transports.clear();
     qos.transport().user_transports.push_back(lossy_);
     qos.transport().use_builtin_transports = false;
-    spdlog::info("transport: UDP only, {:.3g} % of received datagrams dropped, the rest delayed {:.3g} ms",
-                 100.0 * loss, 1e3 * options.transport_delay);
+    spdlog::info(
+        "transport: UDP only, {:.3g} % of received datagrams dropped, the rest delayed {:.3g} ms",
+        100.0 * loss, 1e3 * options.transport_delay);
   } else if (options.udp_only) {
     qos.transport().user_transports.clear();
-    qos.transport().user_transports.push_back(std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
+    qos.transport().user_transports.push_back(
+        std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
     qos.transport().use_builtin_transports = false;
     spdlog::info("transport: UDP only (no shared memory)");
   }
@@ -76,8 +83,10 @@ Participant::Participant(const ParticipantOptions& options) : options_(options) 
     // the domain there; Fast DDS's default of 4 is fewer than a host's processes.
     constexpr std::uint32_t kPeersPerHost = 32;
     if (qos.transport().user_transports.empty()) {
-      qos.transport().user_transports.push_back(std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
-      qos.transport().user_transports.push_back(std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
+      qos.transport().user_transports.push_back(
+          std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
+      qos.transport().user_transports.push_back(
+          std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
       qos.transport().use_builtin_transports = false;
     }
     for (auto& t : qos.transport().user_transports) t->maxInitialPeersRange = kPeersPerHost;
@@ -92,9 +101,10 @@ Participant::Participant(const ParticipantOptions& options) : options_(options) 
   participant_ = factory->create_participant(options.domain, qos);
   if (!participant_)
     throw DdsError("cannot create a DDS participant on domain " + std::to_string(options.domain) +
-                   (options.security_dir.empty() ? std::string()
-                                                 : " (security: identity, permissions or governance refused; "
-                                                   "see the Fast DDS SECURITY errors above)"));
+                   (options.security_dir.empty()
+                        ? std::string()
+                        : " (security: identity, permissions or governance refused; "
+                          "see the Fast DDS SECURITY errors above)"));
   // The writer_id of this process's sample sets: FNV-1a of the participant's GUID prefix.
   std::uint32_t h = 2166136261u;
   for (const auto b : participant_->guid().guidPrefix.value) h = (h ^ b) * 16777619u;
@@ -108,9 +118,10 @@ Participant::~Participant() {
   if (lossy_) {
     // Nothing held back is handed to a receiver after this: the participant goes next.
     if (lossy_->delay) lossy_->delay->stop();
-    spdlog::info("transport: {} of {} received datagrams dropped{}", lossy_->dropped->load(),
-                 lossy_->received->load(),
-                 lossy_->delay ? ", " + std::to_string(lossy_->delay->delivered()) + " handed on late" : "");
+    spdlog::info(
+        "transport: {} of {} received datagrams dropped{}", lossy_->dropped->load(),
+        lossy_->received->load(),
+        lossy_->delay ? ", " + std::to_string(lossy_->delay->delivered()) + " handed on late" : "");
   }
   if (participant_) {
     participant_->delete_contained_entities();
@@ -135,7 +146,8 @@ fdds::DataWriter* Participant::writer(fdds::Topic* t, const std::string& profile
   fdds::DataWriter* w = publisher_->create_datawriter(t, qos, l, fdds::StatusMask::all());
   if (!w)
     throw DdsError("cannot create a writer on '" + t->get_name() + "' with profile '" + profile +
-                   "' (inconsistent QoS, or not permitted by the security permissions? see the Fast DDS log above)");
+                   "' (inconsistent QoS, or not permitted by the security permissions? see the "
+                   "Fast DDS log above)");
   return w;
 }
 
@@ -149,7 +161,8 @@ fdds::DataReader* Participant::reader(fdds::Topic* t, const std::string& profile
   fdds::DataReader* r = subscriber_->create_datareader(t, qos, l, mask);
   if (!r)
     throw DdsError("cannot create a reader on '" + t->get_name() + "' with profile '" + profile +
-                   "' (inconsistent QoS, or not permitted by the security permissions? see the Fast DDS log above)");
+                   "' (inconsistent QoS, or not permitted by the security permissions? see the "
+                   "Fast DDS log above)");
   return r;
 }
 

@@ -1,16 +1,14 @@
 #include "quad/dds/service.h"
 
 #include <sched.h>
+#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <cmath>
-#include <cstring>
-
 #include <atomic>
+#include <cmath>
 #include <csignal>
-
-#include <spdlog/spdlog.h>
+#include <cstring>
 
 #include "quad/dds/node.h"
 #include "quad/scenario/scenario_loader.h"
@@ -31,8 +29,9 @@ void add_service_options(CLI::App& app, ServiceOptions& o) {
   app.add_option("-D,--domain", o.domain, "DDS domain id")
       ->check(CLI::Range(0, 232))
       ->capture_default_str();
-  app.add_option("-q,--qos", o.qos, "Fast DDS XML QoS profiles (default: quad_qos.xml beside "
-                                    "the executable)");
+  app.add_option("-q,--qos", o.qos,
+                 "Fast DDS XML QoS profiles (default: quad_qos.xml beside "
+                 "the executable)");
   app.add_option("-m,--mode", o.mode, "lockstep or realtime")
       ->check(CLI::IsMember({"lockstep", "realtime"}))
       ->capture_default_str();
@@ -75,7 +74,8 @@ void add_service_options(CLI::App& app, ServiceOptions& o) {
   app.add_option("--security", o.security,
                  "DDS Security: the folder deploy/security/make_security.sh made; this process "
                  "authenticates with its role's identity and may use only its role's topics");
-  app.add_option("--match-timeout", o.match_timeout, "seconds to wait for those matches, a mission or a first command (then exit 3)")
+  app.add_option("--match-timeout", o.match_timeout,
+                 "seconds to wait for those matches, a mission or a first command (then exit 3)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
 }
@@ -197,7 +197,8 @@ NodeOptions node_options(const ServiceOptions& o, const ServiceSetup& S, const c
   for (const auto& v : S.scenario.vehicles) n.known_vehicles.insert(static_cast<unsigned>(v.id));
   for (std::size_t pos = 0; !o.peers.empty() && pos <= o.peers.size();) {
     const std::size_t comma = o.peers.find(',', pos);
-    p.initial_peers.push_back(o.peers.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos));
+    p.initial_peers.push_back(
+        o.peers.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos));
     if (comma == std::string::npos) break;
     pos = comma + 1;
   }
@@ -255,10 +256,18 @@ roles::RoleSetup role_setup(const ServiceSetup& S) {
 void log_event(const roles::Event& e) {
   using L = roles::Event::Level;
   switch (e.level) {
-    case L::Debug: spdlog::debug("{}", e.text); break;
-    case L::Info: spdlog::info("{}", e.text); break;
-    case L::Warn: spdlog::warn("{}", e.text); break;
-    case L::Error: spdlog::error("{}", e.text); break;
+    case L::Debug:
+      spdlog::debug("{}", e.text);
+      break;
+    case L::Info:
+      spdlog::info("{}", e.text);
+      break;
+    case L::Warn:
+      spdlog::warn("{}", e.text);
+      break;
+    case L::Error:
+      spdlog::error("{}", e.text);
+      break;
   }
 }
 

@@ -1,10 +1,10 @@
 #include "quad/dds/status.h"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <fstream>
 #include <system_error>
-
-#include <spdlog/spdlog.h>
 
 #include "quad/dds/node.h"
 
@@ -36,11 +36,13 @@ void write_status(const std::filesystem::path& path, const nlohmann::json& statu
 }
 
 nlohmann::json percentiles(std::vector<double> us) {
-  nlohmann::json j = {{"p50_us", nullptr}, {"p99_us", nullptr}, {"max_us", nullptr},
-                      {"count", us.size()}};
+  nlohmann::json j = {
+      {"p50_us", nullptr}, {"p99_us", nullptr}, {"max_us", nullptr}, {"count", us.size()}};
   if (us.empty()) return j;
   std::sort(us.begin(), us.end());
-  const auto q = [&](double f) { return us[static_cast<std::size_t>(f * static_cast<double>(us.size() - 1))]; };
+  const auto q = [&](double f) {
+    return us[static_cast<std::size_t>(f * static_cast<double>(us.size() - 1))];
+  };
   j["p50_us"] = q(0.5);
   j["p99_us"] = q(0.99);
   j["max_us"] = us.back();

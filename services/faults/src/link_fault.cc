@@ -14,8 +14,10 @@ double LinkFault::mean_loss() const {
 
 std::string LinkFault::invalid() const {
   const auto prob = [](double p) { return std::isfinite(p) && p >= 0.0 && p <= 1.0; };
-  if (!std::isfinite(delay_s) || delay_s < 0.0 || delay_s > 10.0) return "delay must be in [0, 10] s";
-  if (!std::isfinite(jitter_s) || jitter_s < 0.0 || jitter_s > 10.0) return "jitter must be in [0, 10] s";
+  if (!std::isfinite(delay_s) || delay_s < 0.0 || delay_s > 10.0)
+    return "delay must be in [0, 10] s";
+  if (!std::isfinite(jitter_s) || jitter_s < 0.0 || jitter_s > 10.0)
+    return "jitter must be in [0, 10] s";
   if (!prob(loss)) return "loss must be in [0, 1]";
   if (!prob(burst_enter) || !prob(burst_exit) || !prob(loss_good) || !prob(loss_bad))
     return "burst probabilities must be in [0, 1]";
@@ -59,10 +61,12 @@ bool fault_topic_read_by(const std::string& topic, const std::string& reader) {
 
 std::string fault_rule_invalid(const FaultRule& r, bool lockstep, bool vehicle_known) {
   if (!fault_topic_read_by(r.topic, ""))
-    return "'" + r.topic + "' is not a loop topic with readers (measurement, estimate, "
+    return "'" + r.topic +
+           "' is not a loop topic with readers (measurement, estimate, "
            "attitude_setpoint, actuator)";
   if (!fault_topic_read_by(r.topic, r.reader)) return "'" + r.reader + "' does not read " + r.topic;
-  if (r.vehicle >= 0 && !vehicle_known) return "no vehicle " + std::to_string(r.vehicle) + " in the run";
+  if (r.vehicle >= 0 && !vehicle_known)
+    return "no vehicle " + std::to_string(r.vehicle) + " in the run";
   const std::string bad = r.fault.invalid();
   if (!bad.empty()) return bad;
   if (lockstep && (r.fault.loss > 0.0 || r.fault.bursty()))
@@ -98,7 +102,8 @@ std::uint64_t link_seed(std::uint64_t seed, const std::string& topic, const std:
   mix(0);
   for (char c : reader) mix(static_cast<unsigned char>(c));
   mix(0);
-  for (int i = 0; i < 4; ++i) mix(static_cast<unsigned char>((static_cast<unsigned>(vehicle) >> (8 * i)) & 0xff));
+  for (int i = 0; i < 4; ++i)
+    mix(static_cast<unsigned char>((static_cast<unsigned>(vehicle) >> (8 * i)) & 0xff));
   return h;
 }
 
@@ -117,8 +122,8 @@ void FaultInjector::set_rules(const std::vector<FaultRule>& rules, std::uint64_t
   seed_ = seed;
 }
 
-const LinkFault* FaultInjector::find_rule(const std::vector<FaultRule>& rules, const std::string& topic,
-                                          int vehicle) {
+const LinkFault* FaultInjector::find_rule(const std::vector<FaultRule>& rules,
+                                          const std::string& topic, int vehicle) {
   const LinkFault* all = nullptr;
   for (const FaultRule& r : rules) {
     if (r.topic != topic) continue;
@@ -139,7 +144,8 @@ FaultDecision FaultInjector::decide(const std::string& topic, int vehicle) {
       delayed_ += !d.drop && d.delay_s > 0.0;
       return d;
     }
-  links_.push_back({{topic, vehicle}, Link{*f, LinkFaultState(*f, link_seed(seed_, topic, reader_, vehicle))}});
+  links_.push_back(
+      {{topic, vehicle}, Link{*f, LinkFaultState(*f, link_seed(seed_, topic, reader_, vehicle))}});
   const FaultDecision d = links_.back().second.state.next();
   dropped_ += d.drop;
   delayed_ += !d.drop && d.delay_s > 0.0;

@@ -17,8 +17,9 @@ using namespace quad;
 using namespace quad::dds;
 
 int main(int argc, char** argv) {
-  CLI::App app{"quad_observer: Luenberger observer of eq. (4) over DDS (estimate from "
-               "measurement and actuator)."};
+  CLI::App app{
+      "quad_observer: Luenberger observer of eq. (4) over DDS (estimate from "
+      "measurement and actuator)."};
   ServiceOptions opt;
   add_service_options(app, opt);
   CLI11_PARSE(app, argc, argv);
@@ -40,11 +41,11 @@ int main(int argc, char** argv) {
         quad_msgs::EstimateBatchPubSubType>(node, topics::kRecordEstimate, S);
 
     roles::ObserverService service(role_setup(S), {[&](const roles::EstimateSample& e, bool fresh) {
-                                                      const quad_msgs::Estimate m = to_message(e);
-                                                      estimate.write(m);
-                                                      if (fresh) feed.add(m);
-                                                    },
-                                                    log_event});
+                                                     const quad_msgs::Estimate m = to_message(e);
+                                                     estimate.write(m);
+                                                     if (fresh) feed.add(m);
+                                                   },
+                                                   log_event});
     spdlog::info("serving {} vehicle(s), {} mode, dt {} s", S.vehicles.size(),
                  S.mode == Mode::Lockstep ? "lock-step" : "real-time", S.control_dt);
     if (!startup.wait_matched(S)) return 0;

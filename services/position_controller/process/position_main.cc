@@ -17,8 +17,9 @@ using namespace quad;
 using namespace quad::dds;
 
 int main(int argc, char** argv) {
-  CLI::App app{"quad_position: position (outer-loop) controller of eqs. (7)-(11) over DDS "
-               "(attitude setpoint from estimate and mission)."};
+  CLI::App app{
+      "quad_position: position (outer-loop) controller of eqs. (7)-(11) over DDS "
+      "(attitude setpoint from estimate and mission)."};
   ServiceOptions opt;
   add_service_options(app, opt);
   CLI11_PARSE(app, argc, argv);
@@ -36,12 +37,13 @@ int main(int argc, char** argv) {
     auto feed = RecordFeed<quad_msgs::AttitudeSetpoint, quad_msgs::AttitudeSetpointBatch>::make<
         quad_msgs::AttitudeSetpointBatchPubSubType>(node, topics::kRecordAttitudeSetpoint, S);
 
-    roles::PositionService service(role_setup(S), {[&](const roles::SetpointSample& sp, bool fresh) {
-                                                      const quad_msgs::AttitudeSetpoint m = to_message(sp);
-                                                      setpoint.write(m);
-                                                      if (fresh) feed.add(m);
-                                                    },
-                                                    log_event});
+    roles::PositionService service(role_setup(S),
+                                   {[&](const roles::SetpointSample& sp, bool fresh) {
+                                      const quad_msgs::AttitudeSetpoint m = to_message(sp);
+                                      setpoint.write(m);
+                                      if (fresh) feed.add(m);
+                                    },
+                                    log_event});
     const auto take_missions = [&] {
       mission.take_each([&](const quad_msgs::Mission& m) {
         service.on_mission(m.vehicle_id(), valid_mission(m), m.kind());

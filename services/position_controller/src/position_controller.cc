@@ -105,11 +105,12 @@ PositionOutput PositionController::update(const PositionInput& in, double dt) {
 
   // Thrust first (it does not depend on u_dot), so that v_hat_dot uses the applied thrust.
   Direction dir_thrust = direction(f, Vec3::Zero(), P.limits.tilt_max);
-  double thrust = dir_thrust.tilt_limited ? P.mass * std::max(f.dot(dir_thrust.n), 0.0)
-                                          : P.mass * f.norm();
+  double thrust =
+      dir_thrust.tilt_limited ? P.mass * std::max(f.dot(dir_thrust.n), 0.0) : P.mass * f.norm();
   if (P.limits.thrust_max > 0.0 || P.limits.thrust_min > 0.0) {
     const double hi = P.limits.thrust_max > 0.0 ? P.limits.thrust_max : thrust;
-    const double clamped = std::clamp(thrust, P.limits.thrust_min, std::max(hi, P.limits.thrust_min));
+    const double clamped =
+        std::clamp(thrust, P.limits.thrust_min, std::max(hi, P.limits.thrust_min));
     out.thrust_limited = clamped != thrust;
     thrust = clamped;
   }

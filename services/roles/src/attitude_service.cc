@@ -68,8 +68,8 @@ void AttitudeService::compute(unsigned id, Vehicle& v, std::int64_t steady_ns) {
               ": non-finite command not sent (thrust " + n(sp.thrust) + ", tau " +
               n(out.tau_B.x()) + " " + n(out.tau_B.y()) + " " + n(out.tau_B.z()) + "; q_d eta " +
               n(sp.Q_d.eta) + ", w_d " + n(sp.w_d_B.x()) + " " + n(sp.w_d_B.y()) + " " +
-              n(sp.w_d_B.z()) + ", q eta " + n(v.meas.Q_WB.eta) + ", w " + n(v.meas.w_B.x()) +
-              " " + n(v.meas.w_B.y()) + " " + n(v.meas.w_B.z()) + ", dt " + n(dt) + ")");
+              n(sp.w_d_B.z()) + ", q eta " + n(v.meas.Q_WB.eta) + ", w " + n(v.meas.w_B.x()) + " " +
+              n(v.meas.w_B.y()) + " " + n(v.meas.w_B.z()) + ", dt " + n(dt) + ")");
       v.reported_non_finite = true;
     }
     return;

@@ -1,7 +1,7 @@
 #include "quad/roles/plant_service.h"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 
@@ -16,9 +16,9 @@ constexpr std::uint64_t kFnvPrime = 1099511628211ULL;
 
 // Folds a state's numbers, bit for bit, into an FNV-1a digest.
 void fold(std::uint64_t& h, const RigidBodyState& x) {
-  const double v[13] = {x.p_W.x(),       x.p_W.y(),       x.p_W.z(),      x.v_W.x(), x.v_W.y(),
-                        x.v_W.z(),       x.Q_WB.eta,      x.Q_WB.eps.x(), x.Q_WB.eps.y(),
-                        x.Q_WB.eps.z(),  x.w_B.x(),       x.w_B.y(),      x.w_B.z()};
+  const double v[13] = {x.p_W.x(), x.p_W.y(),  x.p_W.z(),      x.v_W.x(),      x.v_W.y(),
+                        x.v_W.z(), x.Q_WB.eta, x.Q_WB.eps.x(), x.Q_WB.eps.y(), x.Q_WB.eps.z(),
+                        x.w_B.x(), x.w_B.y(),  x.w_B.z()};
   unsigned char bytes[sizeof v];
   std::memcpy(bytes, v, sizeof v);
   for (unsigned char b : bytes) h = (h ^ b) * kFnvPrime;
@@ -90,11 +90,12 @@ void PlantService::on_actuator(const ActuatorSample& a, std::int64_t steady_ns,
                              " at plant step " + std::to_string(v.k));
   v.u = {a.thrust, a.output.tau_B};
   if (v.k - k < 64) {
-    const double us = 1e-3 * static_cast<double>(wall_ns - v.sent_ns[static_cast<std::size_t>(k % 64)]);
+    const double us =
+        1e-3 * static_cast<double>(wall_ns - v.sent_ns[static_cast<std::size_t>(k % 64)]);
     latency_us_.push_back(us);
     if (us > 2000.0)
-      say(Event::Level::Debug, vehicle(id) + ": step " + std::to_string(k) + " command after " +
-                                   fixed(us, 0) + " us");
+      say(Event::Level::Debug,
+          vehicle(id) + ": step " + std::to_string(k) + " command after " + fixed(us, 0) + " us");
   }
   v.u_step = k;
   v.commanded = true;
@@ -184,7 +185,9 @@ long PlantService::steps() const {
 
 std::vector<PlantService::VehicleStatus> PlantService::vehicle_status() const {
   std::vector<VehicleStatus> out;
-  for (const auto& [id, v] : vehicles_) out.push_back({id, v.k, v.failsafe_entries, v.failsafe_descents, v.failsafe, v.crashed, v.done});
+  for (const auto& [id, v] : vehicles_)
+    out.push_back(
+        {id, v.k, v.failsafe_entries, v.failsafe_descents, v.failsafe, v.crashed, v.done});
   return out;
 }
 

@@ -54,7 +54,8 @@ void PositionService::on_mission(unsigned id, const std::optional<TrajectorySpec
                                  std::to_string(kind) + " or invalid numbers)");
     return;
   }
-  if (!v.trajectory) say(Event::Level::Info, "vehicle " + std::to_string(id) + ": mission received");
+  if (!v.trajectory)
+    say(Event::Level::Info, "vehicle " + std::to_string(id) + ": mission received");
   v.trajectory = spec;
   if (v.held) {
     const EstimateSample e = *v.held;

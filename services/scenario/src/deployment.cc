@@ -1,16 +1,15 @@
 #include "quad/scenario/deployment.h"
 
 #include <arpa/inet.h>
+#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cstdio>
-#include <map>
 #include <fstream>
+#include <map>
 #include <regex>
-#include <sstream>
 #include <set>
-
-#include <yaml-cpp/yaml.h>
+#include <sstream>
 
 namespace quad::launch {
 namespace {
@@ -20,19 +19,22 @@ const std::set<std::string> kRoles = {"plant", "observer", "position", "attitude
 class Loader {
  public:
   explicit Loader(std::filesystem::path f) : file_(std::move(f)) {}
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& key, const std::string& why) const {
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& key,
+                         const std::string& why) const {
     std::string where = file_.string();
     if (n && n.Mark().line >= 0) where += ":" + std::to_string(n.Mark().line + 1);
     throw DeploymentError(where + ": " + key + ": " + why);
   }
-  void only(const YAML::Node& n, const std::string& key, const std::set<std::string>& allowed) const {
+  void only(const YAML::Node& n, const std::string& key,
+            const std::set<std::string>& allowed) const {
     if (!n.IsMap()) fail(n, key, "must be a mapping");
     for (const auto& kv : n) {
       const auto k = kv.first.as<std::string>();
       if (!allowed.count(k)) {
         std::string list;
         for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        fail(kv.first, key.empty() ? k : key + "." + k, "unknown key (expected one of " + list + ")");
+        fail(kv.first, key.empty() ? k : key + "." + k,
+             "unknown key (expected one of " + list + ")");
       }
     }
   }
@@ -71,7 +73,8 @@ std::vector<int> vehicle_ids(const std::string& list, const std::vector<int>& kn
   std::size_t pos = 0;
   while (true) {
     const std::size_t comma = list.find(',', pos);
-    const std::string item = list.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
+    const std::string item =
+        list.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
     int a = -1, b = -1;
     char extra = 0;
     const int n = std::sscanf(item.c_str(), "%d-%d%c", &a, &b, &extra);
@@ -92,7 +95,8 @@ std::vector<int> vehicle_ids(const std::string& list, const std::vector<int>& kn
 Deployment load_deployment(const std::filesystem::path& file) {
   std::ifstream in(file);
   std::ostringstream text;
-  if (!in || !(text << in.rdbuf())) throw DeploymentError(file.string() + ": cannot read the deployment file");
+  if (!in || !(text << in.rdbuf()))
+    throw DeploymentError(file.string() + ": cannot read the deployment file");
   return parse_deployment(text.str(), file);
 }
 
@@ -119,7 +123,8 @@ Deployment parse_checked(const std::string& text, const std::filesystem::path& f
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw DeploymentError(file.string() + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+    throw DeploymentError(file.string() + ":" + std::to_string(e.mark.line + 1) +
+                          ": not valid YAML: " + e.msg);
   }
   L.only(root, "", {"scenario", "discovery", "transport", "security", "coordinator", "hosts"});
   Deployment d;
@@ -148,7 +153,8 @@ Deployment parse_checked(const std::string& text, const std::filesystem::path& f
     if (::inet_pton(AF_INET, s.address.c_str(), &a) != 1)
       L.fail(h["address"], key + ".address", "'" + s.address + "' is not an IPv4 address");
     if (!h["run"] || !h["run"].IsSequence())
-      L.fail(h["run"] ? h["run"] : h, key + ".run", "must be a list of roles (plant, observer, position, attitude, recorder)");
+      L.fail(h["run"] ? h["run"] : h, key + ".run",
+             "must be a list of roles (plant, observer, position, attitude, recorder)");
     for (std::size_t r = 0; r < h["run"].size(); ++r) {
       const std::string role = L.text(h["run"][r], key + ".run[" + std::to_string(r) + "]");
       if (!kRoles.count(role))
@@ -165,7 +171,9 @@ Deployment parse_checked(const std::string& text, const std::filesystem::path& f
   const YAML::Node disc = root["discovery"];
   if (disc && disc.IsScalar()) {
     if (disc.as<std::string>() != "multicast")
-      L.fail(disc, "discovery", "'" + disc.as<std::string>() + "': multicast, {server: HOST, port: N} or {peers: [HOST, ...]}");
+      L.fail(disc, "discovery",
+             "'" + disc.as<std::string>() +
+                 "': multicast, {server: HOST, port: N} or {peers: [HOST, ...]}");
   } else if (disc) {
     L.only(disc, "discovery", {"server", "port", "peers"});
     if (disc["server"] && disc["peers"]) L.fail(disc, "discovery", "a server or peers, not both");
@@ -180,27 +188,33 @@ Deployment parse_checked(const std::string& text, const std::filesystem::path& f
         } catch (const YAML::Exception&) {
           L.fail(disc["port"], "discovery.port", "must be a whole number");
         }
-        if (d.server_port < 1 || d.server_port > 65535) L.fail(disc["port"], "discovery.port", "must be in [1, 65535]");
+        if (d.server_port < 1 || d.server_port > 65535)
+          L.fail(disc["port"], "discovery.port", "must be in [1, 65535]");
       }
     } else if (disc["peers"]) {
       d.discovery = Deployment::Discovery::Peers;
       if (!disc["peers"].IsSequence() || disc["peers"].size() == 0)
         L.fail(disc["peers"], "discovery.peers", "must be a list of host names");
       for (std::size_t i = 0; i < disc["peers"].size(); ++i) {
-        const std::string p = L.text(disc["peers"][i], "discovery.peers[" + std::to_string(i) + "]");
-        if (!d.host(p)) L.fail(disc["peers"][i], "discovery.peers[" + std::to_string(i) + "]", "unknown host '" + p + "'");
+        const std::string p =
+            L.text(disc["peers"][i], "discovery.peers[" + std::to_string(i) + "]");
+        if (!d.host(p))
+          L.fail(disc["peers"][i], "discovery.peers[" + std::to_string(i) + "]",
+                 "unknown host '" + p + "'");
         d.peers.push_back(p);
       }
     } else {
       L.fail(disc, "discovery", "needs 'server' or 'peers'");
     }
-    if (disc["port"] && !disc["server"]) L.fail(disc["port"], "discovery.port", "only with 'server'");
+    if (disc["port"] && !disc["server"])
+      L.fail(disc["port"], "discovery.port", "only with 'server'");
   }
 
   if (root["transport"]) {
     const std::string t = L.text(root["transport"], "transport");
     if (t != "udp" && t != "default")
-      L.fail(root["transport"], "transport", "'" + t + "': udp (UDP only) or default (shared memory within a host)");
+      L.fail(root["transport"], "transport",
+             "'" + t + "': udp (UDP only) or default (shared memory within a host)");
     d.udp_only = t == "udp";
   }
 
@@ -209,16 +223,19 @@ Deployment parse_checked(const std::string& text, const std::filesystem::path& f
     for (const auto& r : h.roles) ++role_count[r];
   for (const char* r : {"plant", "observer", "position", "attitude"})
     if (!role_count[r]) L.fail(hosts, "hosts", std::string("no host runs the ") + r);
-  if (role_count["recorder"] > 1) L.fail(hosts, "hosts", "one recorder at most (more monitors: start quad_recorder by hand)");
+  if (role_count["recorder"] > 1)
+    L.fail(hosts, "hosts", "one recorder at most (more monitors: start quad_recorder by hand)");
   for (const auto& h : d.hosts)
     if (h.vehicles != "all" && h.roles.size() == 1 && h.roles[0] == "recorder")
-      throw DeploymentError(file.string() + ":" + std::to_string(h.line) + ": hosts: " + h.name +
-                            ": the recorder records every vehicle ('vehicles' is for the loop's roles)");
+      throw DeploymentError(
+          file.string() + ":" + std::to_string(h.line) + ": hosts: " + h.name +
+          ": the recorder records every vehicle ('vehicles' is for the loop's roles)");
 
   if (root["security"]) d.security = file.parent_path() / L.text(root["security"], "security");
   if (root["coordinator"]) {
     d.coordinator = L.text(root["coordinator"], "coordinator");
-    if (!d.host(d.coordinator)) L.fail(root["coordinator"], "coordinator", "unknown host '" + d.coordinator + "'");
+    if (!d.host(d.coordinator))
+      L.fail(root["coordinator"], "coordinator", "unknown host '" + d.coordinator + "'");
   } else {
     for (const auto& h : d.hosts)
       if (std::find(h.roles.begin(), h.roles.end(), "plant") != h.roles.end()) {
@@ -235,7 +252,8 @@ void check_vehicles(const Deployment& d, const std::vector<int>& scenario_ids) {
     std::map<int, std::string> served_by;
     for (const auto& h : d.hosts) {
       if (std::find(h.roles.begin(), h.roles.end(), role) == h.roles.end()) continue;
-      const std::string what = d.file.string() + ":" + std::to_string(h.line) + ": hosts: " + h.name + ": vehicles";
+      const std::string what =
+          d.file.string() + ":" + std::to_string(h.line) + ": hosts: " + h.name + ": vehicles";
       for (int id : vehicle_ids(h.vehicles, scenario_ids, what)) {
         auto [it, fresh] = served_by.emplace(id, h.name);
         if (!fresh)
@@ -245,8 +263,8 @@ void check_vehicles(const Deployment& d, const std::vector<int>& scenario_ids) {
     }
     for (int id : scenario_ids)
       if (!served_by.count(id))
-        throw DeploymentError(d.file.string() + ": hosts: no host runs vehicle " + std::to_string(id) +
-                              "'s " + role);
+        throw DeploymentError(d.file.string() + ": hosts: no host runs vehicle " +
+                              std::to_string(id) + "'s " + role);
   }
 }
 

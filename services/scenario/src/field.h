@@ -2,12 +2,12 @@
 // (the scenario loader's internals, shared by its files).
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
 #include <cmath>
 #include <set>
 #include <sstream>
 #include <string>
-
-#include <yaml-cpp/yaml.h>
 
 #include "quad/scenario/scenario_loader.h"
 

@@ -7,16 +7,16 @@ std::vector<FaultRule> parse_faults(const Field& list, const std::set<int>& vehi
   std::vector<FaultRule> out;
   for (std::size_t i = 0; i < list.size(); ++i) {
     const Field f = list.at(i);
-    f.require_map({"topic", "reader", "vehicle", "delay", "jitter", "jitter_distribution", "loss",
-                   "burst"});
+    f.require_map(
+        {"topic", "reader", "vehicle", "delay", "jitter", "jitter_distribution", "loss", "burst"});
     FaultRule r;
     r.topic = f["topic"].text();
     if (f.has("reader")) r.reader = f.child("reader").text();
-    if (!fault_topic_read_by(r.topic, ""))
-      f["topic"].fail(fault_rule_invalid(r, false, true));
-    if (!fault_topic_read_by(r.topic, r.reader)) f.child("reader").fail(fault_rule_invalid(r, false, true));
-    if (f.has("vehicle") && !(f.child("vehicle").node().IsScalar() &&
-                              f.child("vehicle").node().Scalar() == "all")) {
+    if (!fault_topic_read_by(r.topic, "")) f["topic"].fail(fault_rule_invalid(r, false, true));
+    if (!fault_topic_read_by(r.topic, r.reader))
+      f.child("reader").fail(fault_rule_invalid(r, false, true));
+    if (f.has("vehicle") &&
+        !(f.child("vehicle").node().IsScalar() && f.child("vehicle").node().Scalar() == "all")) {
       r.vehicle = f.child("vehicle").integer();
       if (!vehicles.count(r.vehicle))
         f.child("vehicle").fail("no vehicle " + std::to_string(r.vehicle) + " in the scenario");
@@ -25,8 +25,10 @@ std::vector<FaultRule> parse_faults(const Field& list, const std::set<int>& vehi
     if (f.has("jitter")) r.fault.jitter_s = f.child("jitter").number();
     if (f.has("jitter_distribution")) {
       const std::string d = f.child("jitter_distribution").text();
-      if (d == "normal") r.fault.jitter = LinkFault::Jitter::Normal;
-      else if (d != "uniform") f.child("jitter_distribution").fail("must be uniform or normal");
+      if (d == "normal")
+        r.fault.jitter = LinkFault::Jitter::Normal;
+      else if (d != "uniform")
+        f.child("jitter_distribution").fail("must be uniform or normal");
     }
     if (f.has("loss")) r.fault.loss = f.child("loss").number();
     if (f.has("burst")) {

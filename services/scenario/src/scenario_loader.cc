@@ -1,11 +1,11 @@
 #include "quad/scenario/scenario_loader.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
-
-#include <yaml-cpp/yaml.h>
 
 #include "field.h"
 #include "scenario_faults.h"
@@ -16,7 +16,6 @@ namespace {
 using scenario_detail::Field;
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
-
 
 // Overlays `over` onto `base` without changing either: maps merge key by key, anything else is
 // replaced. The result shares the original nodes, so messages keep their line numbers.
@@ -128,8 +127,8 @@ VehicleConfig parse_vehicle(const Field& f, double gravity) {
   if (f.has("theta_hat_initial"))
     v.attitude_initial.theta_hat = f.child("theta_hat_initial").vec3();
 
-  const double m_nominal = f.has("controller_mass") ? f.child("controller_mass").positive()
-                                                    : v.plant.mass;
+  const double m_nominal =
+      f.has("controller_mass") ? f.child("controller_mass").positive() : v.plant.mass;
   const Field g = f["gains"];
   g.require_map({"K1", "K2", "L1", "L2", "K_xi", "k_eps", "Gamma", "lambda", "filter"});
   v.position.K1 = g["K1"].gain();
@@ -201,15 +200,16 @@ Scenario parse_checked(const std::string& text, const std::string& origin) {
   try {
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw ScenarioError(origin + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " +
-                        e.msg);
+    throw ScenarioError(origin + ":" + std::to_string(e.mark.line + 1) +
+                        ": YAML syntax error: " + e.msg);
   }
   const Field top(root, "", &origin);
   if (!root.IsMap()) top.fail("a scenario must be a mapping with keys dt, duration, vehicles");
   top.require_map({"name", "dt", "duration", "gravity", "realtime", "vehicle_defaults", "vehicles",
                    "faults", "fault_seed"});
   Scenario s;
-  s.name = top.has("name") ? top.child("name").text() : std::filesystem::path(origin).stem().string();
+  s.name =
+      top.has("name") ? top.child("name").text() : std::filesystem::path(origin).stem().string();
   s.dt = top["dt"].positive();
   s.duration = top["duration"].positive();
   if (s.duration < s.dt) top["duration"].fail("must be at least one step (dt)");

@@ -37,7 +37,9 @@ Errors TrajectorySpec::check() const {
   // 1e6 m, radii and amplitude within 1e4 m, periods at least 0.01 s (jerk <= 1e4 (2 pi /
   // 0.01)^3 ~ 2.5e12 m/s^3), phases within 1e6 rad.
   Errors e;
-  const auto within = [](double x, double lo, double hi) { return std::isfinite(x) && x >= lo && x <= hi; };
+  const auto within = [](double x, double lo, double hi) {
+    return std::isfinite(x) && x >= lo && x <= hi;
+  };
   if (!(centre_W.allFinite() && centre_W.cwiseAbs().maxCoeff() <= 1e6))
     e.push_back("centre must be 3 finite numbers within 1e6 m");
   if (!(within(radius_x, 0.0, 1e4) && within(radius_y, 0.0, 1e4)))
@@ -45,7 +47,8 @@ Errors TrajectorySpec::check() const {
   if (!within(period, 0.01, 1e9)) e.push_back("period must be in [0.01, 1e9] s");
   if (!within(z_period, 0.01, 1e9)) e.push_back("z_period must be in [0.01, 1e9] s");
   if (!within(z_amplitude, 0.0, 1e4)) e.push_back("z_amplitude must be finite, >= 0 and <= 1e4 m");
-  if (!within(phase, -1e6, 1e6) || !within(z_phase, -1e6, 1e6)) e.push_back("phase must be finite, within 1e6 rad");
+  if (!within(phase, -1e6, 1e6) || !within(z_phase, -1e6, 1e6))
+    e.push_back("phase must be finite, within 1e6 rad");
   return e;
 }
 
@@ -77,9 +80,12 @@ TrajectorySample evaluate(const TrajectorySpec& s, double t) {
 
 const char* to_string(TrajectoryKind kind) {
   switch (kind) {
-    case TrajectoryKind::Hover: return "hover";
-    case TrajectoryKind::Circle: return "circle";
-    case TrajectoryKind::FigureEight: return "figure_eight";
+    case TrajectoryKind::Hover:
+      return "hover";
+    case TrajectoryKind::Circle:
+      return "circle";
+    case TrajectoryKind::FigureEight:
+      return "figure_eight";
   }
   return "?";
 }

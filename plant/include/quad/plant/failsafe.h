@@ -23,11 +23,11 @@ struct FailsafeConfig {
   // Command age that starts it [s], > 0: longer than the loop writers' liveliness lease
   // (0.1 s) plus a period, so that a hot standby takes over before the failsafe does.
   double timeout_s = 0.25;
-  double level_s = 1.0;        // levelled at hover before descending [s], >= 0
-  double descent_rate = 0.5;   // [m/s], > 0
-  double kp = 16.0;            // attitude stiffness [1/s^2] (4 rad/s, critically damped)
-  double kd = 8.0;             // attitude damping [1/s]
-  double kv = 2.0;             // vertical-speed gain [1/s]
+  double level_s = 1.0;       // levelled at hover before descending [s], >= 0
+  double descent_rate = 0.5;  // [m/s], > 0
+  double kp = 16.0;           // attitude stiffness [1/s^2] (4 rad/s, critically damped)
+  double kd = 8.0;            // attitude damping [1/s]
+  double kv = 2.0;            // vertical-speed gain [1/s]
   std::vector<std::string> check() const;
 };
 

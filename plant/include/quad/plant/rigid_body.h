@@ -18,24 +18,24 @@
 namespace quad {
 
 struct RigidBodyParams {
-  double mass = 1.0;                      // [kg], > 0
-  Vec3 inertia{0.01, 0.05, 0.05};         // diag(J) [kg m^2], each > 0
-  double gravity = 9.8;                   // [m/s^2], >= 0
+  double mass = 1.0;               // [kg], > 0
+  Vec3 inertia{0.01, 0.05, 0.05};  // diag(J) [kg m^2], each > 0
+  double gravity = 9.8;            // [m/s^2], >= 0
 
   // Violations of the bounds above, one message each (empty when valid).
   std::vector<std::string> check() const;
 };
 
 struct RigidBodyState {
-  Vec3 p_W = Vec3::Zero();   // position of the centre of mass, world frame [m]
-  Vec3 v_W = Vec3::Zero();   // velocity, world frame [m/s]
-  Quat Q_WB;                 // attitude, body to world
-  Vec3 w_B = Vec3::Zero();   // angular velocity, body frame [rad/s]
+  Vec3 p_W = Vec3::Zero();  // position of the centre of mass, world frame [m]
+  Vec3 v_W = Vec3::Zero();  // velocity, world frame [m/s]
+  Quat Q_WB;                // attitude, body to world
+  Vec3 w_B = Vec3::Zero();  // angular velocity, body frame [rad/s]
 };
 
 struct RigidBodyInput {
-  double thrust = 0.0;         // total thrust T along body z [N]
-  Vec3 tau_B = Vec3::Zero();   // torque, body frame [N m]
+  double thrust = 0.0;        // total thrust T along body z [N]
+  Vec3 tau_B = Vec3::Zero();  // torque, body frame [N m]
 };
 
 // Time derivative of the state (quaternion derivative in place of Q).

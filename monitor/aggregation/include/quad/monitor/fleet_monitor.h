@@ -12,12 +12,12 @@
 #include <utility>
 #include <vector>
 
+#include "quad/loop/vehicle_loop.h"
 #include "quad/monitor/host_links.h"
 #include "quad/monitor/link_health.h"
 #include "quad/monitor/metrics.h"
 #include "quad/monitor/series_buffer.h"
 #include "quad/monitor/signal_window.h"
-#include "quad/loop/vehicle_loop.h"
 
 namespace quad {
 
@@ -27,13 +27,13 @@ struct SignalStatus {
 
 struct VehicleStatus {
   int id = 0;
-  long step = -1;          // latest complete step
-  double t = 0.0;          // its time [s]
+  long step = -1;  // latest complete step
+  double t = 0.0;  // its time [s]
   SignalStatus err_p, err_p_obs, err_v_obs, dq_eta, dq_eps, thrust, tau_norm;
   std::array<double, 3> theta_hat{};  // [kg m^2]
-  bool settled = false;    // every error within its tolerance over the whole window
-  bool diverged = false;   // a non-finite value, or err_p beyond the divergence bound
-  std::string failsafe = "off";  // the plant's failsafe phase: off, level, descend
+  bool settled = false;               // every error within its tolerance over the whole window
+  bool diverged = false;              // a non-finite value, or err_p beyond the divergence bound
+  std::string failsafe = "off";       // the plant's failsafe phase: off, level, descend
   long failsafe_entries = 0;
 };
 
@@ -48,29 +48,29 @@ struct FleetStatus {
 
 struct LinkStatus {
   std::string topic;
-  std::string reader;      // the process that reads it ("observer", ...)
+  std::string reader;  // the process that reads it ("observer", ...)
   int vehicle = 0;
-  LinkStats stats;         // age_s: as of the snapshot (the report's age plus its own)
+  LinkStats stats;  // age_s: as of the snapshot (the report's age plus its own)
 };
 
 struct Snapshot {
   bool finished = false;                // the run is over: silence is not staleness
   std::vector<VehicleStatus> vehicles;  // by id
   FleetStatus fleet;
-  std::vector<LinkStatus> links;        // by topic, then reader, then vehicle
-  HostLinks hosts;                      // latency between hosts (with set_hosts only)
+  std::vector<LinkStatus> links;  // by topic, then reader, then vehicle
+  HostLinks hosts;                // latency between hosts (with set_hosts only)
 };
 
 class FleetMonitor {
  public:
   struct Config {
-    double window_s = 1.0;            // RMS and settling window [s of simulation time]
-    double tol_err_p = 0.05;          // [m]  (the tolerances of summary.json's settling times)
-    double tol_err_p_obs = 0.01;      // [m]
-    double tol_err_v_obs = 0.05;      // [m/s]
-    double tol_dq_eps = 0.01;         // [-]
-    double diverged_err_p = 50.0;     // [m]
-    double stale_after_s = 0.5;       // [s] a link (or its reader's reports) silent this long
+    double window_s = 1.0;         // RMS and settling window [s of simulation time]
+    double tol_err_p = 0.05;       // [m]  (the tolerances of summary.json's settling times)
+    double tol_err_p_obs = 0.01;   // [m]
+    double tol_err_v_obs = 0.05;   // [m/s]
+    double tol_dq_eps = 0.01;      // [-]
+    double diverged_err_p = 50.0;  // [m]
+    double stale_after_s = 0.5;    // [s] a link (or its reader's reports) silent this long
   };
   FleetMonitor() : FleetMonitor(Config{}) {}
   explicit FleetMonitor(const Config& c) : cfg_(c) {}
@@ -81,13 +81,15 @@ class FleetMonitor {
   void set_failsafe(int id, const std::string& phase, long entries);
   // Where each (role, vehicle) runs (a deployment file's hosts): the snapshot then has the
   // latency between hosts and the clock check (host_links.h).
-  void set_hosts(std::map<std::pair<std::string, int>, std::string> host_of) { host_of_ = std::move(host_of); }
+  void set_hosts(std::map<std::pair<std::string, int>, std::string> host_of) {
+    host_of_ = std::move(host_of);
+  }
   // A complete sample of a vehicle (steps in increasing order).
   void add(int id, const VehicleSample& s);
   // What `reader` reported of its link `topic` for `vehicle`, received at `received_ns`
   // (replaces its previous report, which it returns: default counts for a new link).
   LinkStats report_link(const std::string& topic, const std::string& reader, int vehicle,
-                   const LinkStats& stats, long long received_ns);
+                        const LinkStats& stats, long long received_ns);
 
   // `finished`: the run is over (links are then not stale).
   Snapshot snapshot(long long now_ns, bool finished = false) const;

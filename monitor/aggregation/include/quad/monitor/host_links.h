@@ -30,11 +30,11 @@ struct HostLatency {
 };
 
 struct HostPair {
-  std::string a, b;           // a < b
+  std::string a, b;  // a < b
   double a_to_b_us = 0, b_to_a_us = 0;
   bool both_ways = false;
-  double round_trip_us = 0;   // both ways only
-  double offset_us = 0;       // clock of b minus clock of a, estimated; both ways only
+  double round_trip_us = 0;  // both ways only
+  double offset_us = 0;      // clock of b minus clock of a, estimated; both ways only
   bool clock_suspect = false;
 };
 

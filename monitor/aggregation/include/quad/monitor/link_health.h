@@ -14,27 +14,27 @@
 namespace quad {
 
 struct LinkStats {
-  long samples = 0;           // received
-  double rate_hz = 0.0;       // arrivals in the last window / window
-  double age_s = -1.0;        // since the last arrival [s]; -1: none yet
+  long samples = 0;                                   // received
+  double rate_hz = 0.0;                               // arrivals in the last window / window
+  double age_s = -1.0;                                // since the last arrival [s]; -1: none yet
   double latency_p50_us = 0.0, latency_p99_us = 0.0;  // over the last latency_window samples
-  long lost = 0;              // steps that never came (a gap of g steps counts g - 1, less
-                              // those of its steps that came late)
-  long out_of_order = 0;      // a step not after the last one (repeats, reordering)
+  long lost = 0;          // steps that never came (a gap of g steps counts g - 1, less
+                          // those of its steps that came late)
+  long out_of_order = 0;  // a step not after the last one (repeats, reordering)
   long deadline_missed = 0;
-  long liveliness_lost = 0;   // alive -> not alive transitions of its writers
-  long writer_changes = 0;    // samples from another writer than the last (a failover)
-  double gap_max_s = 0.0;     // the longest time between two arrivals [s]
-  RejectCounts rejected;      // samples refused before the service saw them (input_guard.h)
-  bool stale = false;         // no sample for longer than the stale threshold
+  long liveliness_lost = 0;  // alive -> not alive transitions of its writers
+  long writer_changes = 0;   // samples from another writer than the last (a failover)
+  double gap_max_s = 0.0;    // the longest time between two arrivals [s]
+  RejectCounts rejected;     // samples refused before the service saw them (input_guard.h)
+  bool stale = false;        // no sample for longer than the stale threshold
 };
 
 class LinkHealth {
  public:
   struct Config {
-    double rate_window_s = 1.0;      // [s]
+    double rate_window_s = 1.0;        // [s]
     std::size_t latency_window = 512;  // samples
-    double stale_after_s = 0.5;      // [s]
+    double stale_after_s = 0.5;        // [s]
   };
   LinkHealth() : LinkHealth(Config{}) {}
   explicit LinkHealth(const Config& c) : cfg_(c) {}
@@ -56,7 +56,7 @@ class LinkHealth {
   std::deque<long long> arrivals_ns_;  // within the rate window
   std::deque<double> latencies_us_;    // the last latency_window
   static constexpr std::size_t kMissingKept = 256;
-  std::deque<long> missing_;           // the latest steps of gaps (late arrivals are found here)
+  std::deque<long> missing_;  // the latest steps of gaps (late arrivals are found here)
 };
 
 }  // namespace quad

@@ -10,7 +10,7 @@
 namespace quad {
 
 struct SeriesPoint {
-  double t = 0.0;                           // [s]
+  double t = 0.0;  // [s]
   double err_p = 0.0, err_p_obs = 0.0, err_v_obs = 0.0, dq_eps = 0.0;
   double x = 0.0, y = 0.0, x_d = 0.0, y_d = 0.0;  // p_W and p_d_W, horizontal [m]
 };

@@ -18,9 +18,9 @@ class SignalWindow {
 
   bool empty() const { return samples_.empty(); }
   double current() const { return samples_.empty() ? 0.0 : samples_.back().second; }
-  double rms() const;  // over the window; 0 when empty
+  double rms() const;                  // over the window; 0 when empty
   double max() const { return max_; }  // over the run
-  double window_max() const;  // over the window
+  double window_max() const;           // over the window
   long non_finite() const { return non_finite_; }
 
  private:

@@ -27,10 +27,10 @@ class SampleAssembler {
   // The complete samples, oldest first (each once).
   std::vector<VehicleSample> pop_complete();
 
-  long dropped() const { return dropped_; }   // incomplete steps given up (real time)
+  long dropped() const { return dropped_; }  // incomplete steps given up (real time)
   long skipped_at_start() const { return skipped_at_start_; }  // lock-step, joined late
   long pending() const { return static_cast<long>(parts_.size()); }
-  long next_step() const { return next_; }    // lock-step: the step it waits for
+  long next_step() const { return next_; }  // lock-step: the step it waits for
   // Which parts the oldest pending step lacks, e.g. "step 12 lacks estimate, actuator".
   std::string waiting_for() const;
 
@@ -41,7 +41,7 @@ class SampleAssembler {
   };
   Parts& at(long step);
   long window_;
-  long next_ = 0;        // no step below this is handed out again
+  long next_ = 0;  // no step below this is handed out again
   long dropped_ = 0;
   long skipped_at_start_ = 0;
   bool handed_out_ = false;

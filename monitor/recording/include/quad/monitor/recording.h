@@ -41,11 +41,11 @@ struct VehicleSummary {
 };
 
 struct RunInfo {
-  std::string scenario;   // scenario name
-  std::string mode;       // "reference", "lockstep", "realtime"
-  double dt = 0.0;        // [s]
-  long steps = 0;         // steps simulated
-  double wall_time = 0;   // [s]
+  std::string scenario;  // scenario name
+  std::string mode;      // "reference", "lockstep", "realtime"
+  double dt = 0.0;       // [s]
+  long steps = 0;        // steps simulated
+  double wall_time = 0;  // [s]
 };
 
 // Writes the summary JSON; throws std::runtime_error naming the path on failure.

@@ -1,6 +1,6 @@
 // The recorder role: joins each vehicle's four recorded topics into whole steps, in step
-// order (quad/monitor/sample_assembler.h), accumulates their summary (quad/monitor/metrics.h), and decides the
-// lock-step flow control it reports to the plant.
+// order (quad/monitor/sample_assembler.h), accumulates their summary (quad/monitor/metrics.h), and
+// decides the lock-step flow control it reports to the plant.
 //
 // @system RecorderService
 //   inputs:  truth, estimate, setpoint, actuator samples (out of their record_<topic> batches)
@@ -19,8 +19,8 @@
 #include <map>
 
 #include "quad/monitor/metrics.h"
-#include "quad/roles/samples.h"
 #include "quad/monitor/sample_assembler.h"
+#include "quad/roles/samples.h"
 
 namespace quad::monitor {
 

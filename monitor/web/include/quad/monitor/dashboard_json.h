@@ -2,9 +2,8 @@
 // and a vehicle's chart series (GET /api/vehicles/<id>/series?since=T).
 #pragma once
 
-#include <vector>
-
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "quad/monitor/fleet_monitor.h"
 

@@ -28,9 +28,9 @@ class DashboardServer {
   struct Config {
     std::string bind = "127.0.0.1";  // localhost unless told otherwise
     int port = 0;
-    std::filesystem::path web_dir;   // index.html, app.js
+    std::filesystem::path web_dir;  // index.html, app.js
     std::filesystem::path chart_js = "/usr/share/javascript/chart.js/chart.min.js";
-    double event_period_s = 0.1;     // [s]: 10 Hz
+    double event_period_s = 0.1;  // [s]: 10 Hz
   };
   struct Source {
     std::function<Snapshot()> snapshot;

@@ -21,7 +21,7 @@
 namespace quad {
 
 struct AttitudeParams {
-  Mat3 K_xi = Vec3(3, 3, 3).asDiagonal();           // SPD
+  Mat3 K_xi = Vec3(3, 3, 3).asDiagonal();            // SPD
   double k_eps = 2.0;                                // > 0
   Mat3 Gamma = Vec3(0.02, 0.02, 0.01).asDiagonal();  // adaptation gain, SPD
 
@@ -33,11 +33,11 @@ struct AttitudeState {
 };
 
 struct AttitudeInput {
-  Quat Q_WB;                        // measured attitude
-  Vec3 w_B = Vec3::Zero();          // measured body rate [rad/s]
-  Quat Q_d;                         // desired attitude
-  Vec3 w_d_B = Vec3::Zero();        // desired rate, desired body frame [rad/s]
-  Vec3 w_d_dot_B = Vec3::Zero();    // its derivative [rad/s^2]
+  Quat Q_WB;                      // measured attitude
+  Vec3 w_B = Vec3::Zero();        // measured body rate [rad/s]
+  Quat Q_d;                       // desired attitude
+  Vec3 w_d_B = Vec3::Zero();      // desired rate, desired body frame [rad/s]
+  Vec3 w_d_dot_B = Vec3::Zero();  // its derivative [rad/s^2]
 };
 
 struct AttitudeOutput {
@@ -49,13 +49,13 @@ struct AttitudeOutput {
 
 // The error signals of eqs. (13)-(16) and the reference acceleration, for one input.
 struct AttitudeErrors {
-  Quat dQ;        // Q^-1 (x) Q_d
-  Mat3 dR;        // R' R_d = R(dQ)
-  Vec3 w_bar_d;   // dR w_d [rad/s]
-  Vec3 dw;        // w_bar_d - w [rad/s]
-  Vec3 w_r;       // w_bar_d + k_eps d_eps [rad/s]
-  Vec3 xi;        // w_r - w [rad/s]
-  Vec3 w_r_dot;   // -w x w_bar_d + dR w_d_dot + k_eps d_eps_dot [rad/s^2]
+  Quat dQ;       // Q^-1 (x) Q_d
+  Mat3 dR;       // R' R_d = R(dQ)
+  Vec3 w_bar_d;  // dR w_d [rad/s]
+  Vec3 dw;       // w_bar_d - w [rad/s]
+  Vec3 w_r;      // w_bar_d + k_eps d_eps [rad/s]
+  Vec3 xi;       // w_r - w [rad/s]
+  Vec3 w_r_dot;  // -w x w_bar_d + dR w_d_dot + k_eps d_eps_dot [rad/s^2]
 };
 AttitudeErrors attitude_errors(const AttitudeInput& in, double k_eps);
 

@@ -2,10 +2,9 @@
 // Pure: Eigen and std only.
 #pragma once
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace quad {
 

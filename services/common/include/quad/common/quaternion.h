@@ -21,8 +21,8 @@ using Mat3 = Eigen::Matrix3d;
 inline Vec3 z0() { return Vec3::UnitZ(); }
 
 struct Quat {
-  double eta = 1.0;          // scalar part
-  Vec3 eps = Vec3::Zero();   // vector part
+  double eta = 1.0;         // scalar part
+  Vec3 eps = Vec3::Zero();  // vector part
 
   static Quat identity() { return {}; }
   double norm() const;

@@ -6,8 +6,8 @@
 #include <optional>
 
 #include "Quad.h"
-#include "quad/roles/samples.h"
 #include "quad/loop/vehicle_loop.h"
+#include "quad/roles/samples.h"
 
 namespace quad::dds {
 
@@ -20,8 +20,8 @@ quad_msgs::AttitudeSetpoint to_setpoint(const Stamp& s, const PositionOutput& o,
                                         const TrajectorySample& ref);
 quad_msgs::Actuator to_actuator(const Stamp& s, double thrust, const AttitudeOutput& a);
 // `send_ns`: the send stamp (Node::clock()).
-quad_msgs::Mission to_mission(unsigned vehicle_id, const TrajectorySpec& spec, double dt, long steps,
-                              long long send_ns);
+quad_msgs::Mission to_mission(unsigned vehicle_id, const TrajectorySpec& spec, double dt,
+                              long steps, long long send_ns);
 
 template <typename Msg>
 Stamp stamp_of(const Msg& m) {

@@ -8,14 +8,13 @@
 #include <chrono>
 #include <condition_variable>
 #include <exception>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <functional>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
 #include <string>
-
-#include <fastdds/dds/publisher/DataWriterListener.hpp>
-#include <fastdds/dds/subscriber/DataReaderListener.hpp>
 
 #include "quad/dds/link_meter.h"
 #include "quad/dds/owner_arbiter.h"
@@ -48,10 +47,10 @@ struct EndpointStatus {
   std::atomic<int> matched{0};
   std::atomic<long> deadline_missed{0};          // while the run is on (Node::set_running)
   std::atomic<long> deadline_missed_outside{0};  // while the loop closes, or after the end
-  std::atomic<int> alive_writers{0};       // readers: writers currently alive
-  std::atomic<long> liveliness_lost{0};    // readers: alive -> not alive transitions seen
+  std::atomic<int> alive_writers{0};             // readers: writers currently alive
+  std::atomic<long> liveliness_lost{0};          // readers: alive -> not alive transitions seen
   std::atomic<long> incompatible_qos{0};
-  std::atomic<long> samples_lost{0};       // readers: samples the writer gave up on (RELIABLE)
+  std::atomic<long> samples_lost{0};  // readers: samples the writer gave up on (RELIABLE)
 };
 
 // The process's data handler, run by whichever thread has new data, one at a time. A DDS
@@ -110,7 +109,8 @@ class EndpointListener : public fdds::DataReaderListener, public fdds::DataWrite
                                      const fdds::RequestedIncompatibleQosStatus&) override;
   void on_sample_lost(fdds::DataReader*, const fdds::SampleLostStatus&) override;
   void on_publication_matched(fdds::DataWriter*, const fdds::PublicationMatchedStatus&) override;
-  void on_offered_deadline_missed(fdds::DataWriter*, const fdds::OfferedDeadlineMissedStatus&) override;
+  void on_offered_deadline_missed(fdds::DataWriter*,
+                                  const fdds::OfferedDeadlineMissedStatus&) override;
   void on_offered_incompatible_qos(fdds::DataWriter*,
                                    const fdds::OfferedIncompatibleQosStatus&) override;
 
@@ -128,7 +128,8 @@ class EndpointListener : public fdds::DataReaderListener, public fdds::DataWrite
 
 // Logs a refused loop sample (the first of each kind per vehicle and topic; the rest are
 // counted in the link reports).
-void log_refusal(const std::string& topic, unsigned vehicle, unsigned long long step, Rejection why);
+void log_refusal(const std::string& topic, unsigned vehicle, unsigned long long step,
+                 Rejection why);
 
 // Steady-clock time [ns] (ages, timeouts: what the role services are given).
 inline long long steady_ns() {

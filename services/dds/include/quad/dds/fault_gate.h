@@ -1,5 +1,5 @@
-// A process's fault injection on its inputs (quad/faults/link_fault.h): the rules in force (from the
-// launcher's `faults` table) and the decisions, shared by every reader of loop samples
+// A process's fault injection on its inputs (quad/faults/link_fault.h): the rules in force (from
+// the launcher's `faults` table) and the decisions, shared by every reader of loop samples
 // (Reader::take_each drops or holds a sample as told; held samples are released by the next
 // take_each after their time). The main loop asks when a held sample falls due, to wake
 // then. Thread-safe.

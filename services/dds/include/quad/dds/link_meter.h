@@ -1,5 +1,5 @@
-// What a reader sees of its input link, per vehicle (quad/monitor/link_health.h): every sample it takes
-// (step gaps, send-to-take latency, rate, age) and its DDS status events, which name an
+// What a reader sees of its input link, per vehicle (quad/monitor/link_health.h): every sample it
+// takes (step gaps, send-to-take latency, rate, age) and its DDS status events, which name an
 // instance or a writer and are mapped to vehicles here (a deadline miss names the instance,
 // a sample set (sample_set.h), and counts on every vehicle seen in it;
 // a liveliness loss names the writer, and counts on every vehicle that writer served last).
@@ -8,14 +8,14 @@
 // are admitted or refused here first, and the refusals are counted per vehicle. Thread-safe.
 #pragma once
 
+#include <fastdds/rtps/common/InstanceHandle.h>
+
 #include <map>
 #include <memory>
 #include <mutex>
 #include <set>
 #include <utility>
 #include <vector>
-
-#include <fastdds/rtps/common/InstanceHandle.h>
 
 #include "quad/inputs/input_guard.h"
 #include "quad/monitor/link_health.h"
@@ -90,7 +90,7 @@ class LinkMeter {
   mutable std::mutex mutex_;
   std::map<unsigned, LinkHealth> links_;
   std::map<Handle, std::set<unsigned>> vehicles_of_;  // instance -> its vehicles (a sample set's)
-  std::map<unsigned, Handle> writer_of_;   // vehicle -> the writer of its latest sample
+  std::map<unsigned, Handle> writer_of_;              // vehicle -> the writer of its latest sample
   std::unique_ptr<InputGuard> guard_;
 };
 

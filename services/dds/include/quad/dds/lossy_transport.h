@@ -10,6 +10,9 @@
 // (fault_gate.h).
 #pragma once
 
+#include <fastdds/rtps/transport/ChainingTransport.h>
+#include <fastdds/rtps/transport/ChainingTransportDescriptor.h>
+
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
@@ -19,9 +22,6 @@
 #include <random>
 #include <thread>
 #include <vector>
-
-#include <fastdds/rtps/transport/ChainingTransport.h>
-#include <fastdds/rtps/transport/ChainingTransportDescriptor.h>
 
 namespace quad::dds {
 
@@ -34,8 +34,9 @@ class DatagramDelay {
   ~DatagramDelay();
   DatagramDelay(const DatagramDelay&) = delete;
   DatagramDelay& operator=(const DatagramDelay&) = delete;
-  void hold(frtps::TransportReceiverInterface* receiver, const eprosima::fastrtps::rtps::octet* data,
-            uint32_t size, const eprosima::fastrtps::rtps::Locator_t& local,
+  void hold(frtps::TransportReceiverInterface* receiver,
+            const eprosima::fastrtps::rtps::octet* data, uint32_t size,
+            const eprosima::fastrtps::rtps::Locator_t& local,
             const eprosima::fastrtps::rtps::Locator_t& remote);
   // Hands on nothing more (what is held is dropped) and returns once no hand-over runs.
   void stop();

@@ -1,9 +1,10 @@
 // A process's node: its participant (participant.h), its wall clock (clock.h), and typed
 // writers and readers on it, with every QoS taken from the named profiles of an XML file
 // (deploy/qos/quad_qos.xml); the code names profiles, never QoS values. Each reader passes its
-// samples through a chain of stages (ReaderChain). A process's state is touched only by its handler, which runs under one
-// mutex: on the DDS thread that delivered the data (no hand-off to another thread, so a hop
-// costs one wake-up), and once from the main loop; readers also wake the main loop.
+// samples through a chain of stages (ReaderChain). A process's state is touched only by its
+// handler, which runs under one mutex: on the DDS thread that delivered the data (no hand-off to
+// another thread, so a hop costs one wake-up), and once from the main loop; readers also wake the
+// main loop.
 #pragma once
 
 #include <atomic>
@@ -12,13 +13,11 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
 #include <string>
 #include <vector>
-
-
-#include <nlohmann/json.hpp>
 
 #include "quad/dds/clock.h"
 #include "quad/dds/endpoint.h"
@@ -85,7 +84,8 @@ class Node {
   // Publishes what every reader of loop samples saw of its link, per vehicle (link_meter.h),
   // on link_report for the monitor, if `period` passed since the last time (or `now`); does
   // nothing in a process without such readers.
-  void report_links(bool now = false, std::chrono::milliseconds period = std::chrono::milliseconds(200));
+  void report_links(bool now = false,
+                    std::chrono::milliseconds period = std::chrono::milliseconds(200));
   // The fault injection on this process's inputs (fault_gate.h), following the launcher's
   // `faults` table once a reader of loop samples exists.
   FaultGate& faults() { return *faults_; }
@@ -139,8 +139,8 @@ class Node {
   // A reader whose samples pass `chain` (loop samples: fault gate, input guard, ownership,
   // link meter).
   template <typename Msg, typename PubSubType>
-  Reader<Msg> reader(const std::string& topic, const std::string& profile,
-                     double deadline_s = 0.0, const ReaderChain& chain = {}) {
+  Reader<Msg> reader(const std::string& topic, const std::string& profile, double deadline_s = 0.0,
+                     const ReaderChain& chain = {}) {
     auto l = std::make_shared<EndpointListener>(topic, &wakeup_, &dispatcher_, &running_, &events_);
     listeners_.push_back(l);
     l->metered = is_stamped<Msg>::value && chain.meter;

@@ -5,11 +5,6 @@
 #pragma once
 
 #include <cstdint>
-#include <filesystem>
-#include <memory>
-#include <string>
-#include <vector>
-
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -17,16 +12,20 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
 
 namespace quad::dds {
 
 namespace fdds = eprosima::fastdds::dds;
 
 struct ParticipantOptions {
-  int domain = 0;                     // DDS domain id
-  std::filesystem::path qos_file;     // XML profiles
+  int domain = 0;                  // DDS domain id
+  std::filesystem::path qos_file;  // XML profiles
   std::string profile = "quad_participant";
-  std::string name;                   // participant name (shown in discovery tools)
+  std::string name;  // participant name (shown in discovery tools)
   // >= 0: UDP only, through a transport that drops this fraction of the datagrams it
   // receives (lossy_transport.h); < 0: the profile's transports.
   double transport_loss = -1.0;
@@ -58,10 +57,10 @@ class Participant {
   // The topic `name` of `type` (made once, then looked up).
   fdds::Topic* topic(const std::string& name, fdds::TypeSupport type);
   // Endpoints from a profile; `deadline_s` > 0 replaces the profile's deadline period [s].
-  fdds::DataWriter* writer(fdds::Topic* t, const std::string& profile,
-                           fdds::DataWriterListener* l, double deadline_s);
-  fdds::DataReader* reader(fdds::Topic* t, const std::string& profile,
-                           fdds::DataReaderListener* l, double deadline_s,
+  fdds::DataWriter* writer(fdds::Topic* t, const std::string& profile, fdds::DataWriterListener* l,
+                           double deadline_s);
+  fdds::DataReader* reader(fdds::Topic* t, const std::string& profile, fdds::DataReaderListener* l,
+                           double deadline_s,
                            const fdds::StatusMask& mask = fdds::StatusMask::all());
   // A reader's liveliness lease [ns]; 0: infinite.
   static long long lease_ns(fdds::DataReader* r);

@@ -3,12 +3,11 @@
 // input guard, the ownership arbitration, the link meter; then to the service.
 #pragma once
 
-#include <map>
-#include <memory>
-
 #include <fastdds/dds/core/LoanableSequence.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <map>
+#include <memory>
 
 #include "quad/dds/clock.h"
 #include "quad/dds/endpoint.h"

@@ -16,11 +16,11 @@
 // batches, which it counts as incomplete steps).
 #pragma once
 
+#include <spdlog/spdlog.h>
+
 #include <chrono>
 #include <map>
 #include <string>
-
-#include <spdlog/spdlog.h>
 
 #include "Quad.h"
 #include "quad/dds/node.h"
@@ -32,7 +32,7 @@ namespace quad::dds {
 // recorder's progress interval (kRecordProgressEvery), or the plant would wait for a batch
 // that only its own next steps can fill; and stay well inside the feeds' history (16 batches).
 inline constexpr long kRecordProgressEvery = 32;  // steps between recorder_progress reports
-inline constexpr long kRecordWindow = 96;          // steps the plant may run ahead of the recorder
+inline constexpr long kRecordWindow = 96;         // steps the plant may run ahead of the recorder
 inline constexpr unsigned kRecordBatch = 32;
 static_assert(kRecordBatch <= quad_msgs::kRecordBatchMax, "IDL bound of the batch sequences");
 static_assert(kRecordWindow > kRecordBatch + kRecordProgressEvery, "the plant would wait forever");

@@ -3,6 +3,7 @@
 // 0 done, 1 failed while running, 2 bad configuration (one message, before anything starts).
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -10,11 +11,9 @@
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
-
 #include "quad/dds/node.h"
-#include "quad/roles/samples.h"
 #include "quad/loop/scenario.h"
+#include "quad/roles/samples.h"
 
 namespace quad::dds {
 
@@ -36,10 +35,10 @@ struct ServiceOptions {
   std::filesystem::path scenario;
   std::string vehicles = "all";  // "all", or ids and ranges: "0,2,4-7"
   int domain = 0;
-  std::filesystem::path qos;     // default: quad_qos.xml beside the executable
+  std::filesystem::path qos;  // default: quad_qos.xml beside the executable
   std::string mode = "lockstep";
   std::string log_level = "info";
-  int rt_priority = 0;           // SCHED_FIFO priority of the whole process (0: normal)
+  int rt_priority = 0;              // SCHED_FIFO priority of the whole process (0: normal)
   std::vector<std::string> expect;  // "TOPIC=N": wait for N matches on TOPIC before starting
   double match_timeout = 60.0;      // [s] for those matches (then fail)
   std::string name;                 // process name ("observer-1"); default: the role
@@ -64,8 +63,8 @@ struct ServiceSetup {
   long last_step = 0;                   // control steps 0 .. last_step
   double deadline_s = 0.0;              // loop-topic deadline [s]: real time only, else 0
   std::filesystem::path qos_file;
-  std::map<std::string, int> expect;    // topic -> matches each of its endpoints here needs
-  double match_timeout = 60.0;          // [s]
+  std::map<std::string, int> expect;  // topic -> matches each of its endpoints here needs
+  double match_timeout = 60.0;        // [s]
 };
 
 // What a role service (quad/roles/) needs of the setup.

@@ -20,7 +20,8 @@ namespace quad::dds {
 
 class StallWatch {
  public:
-  explicit StallWatch(double threshold_s) : threshold_ns_(static_cast<long long>(threshold_s * 1e9)) {
+  explicit StallWatch(double threshold_s)
+      : threshold_ns_(static_cast<long long>(threshold_s * 1e9)) {
     cpu_set_t allowed;
     CPU_ZERO(&allowed);
     if (sched_getaffinity(0, sizeof allowed, &allowed) != 0) CPU_SET(0, &allowed);

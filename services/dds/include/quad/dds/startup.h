@@ -17,6 +17,7 @@
 // about 15 % (docs/performance.md).
 #pragma once
 
+#include <spdlog/spdlog.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -25,8 +26,6 @@
 #include <set>
 #include <stdexcept>
 #include <string>
-
-#include <spdlog/spdlog.h>
 
 #include "QuadPubSubTypes.h"
 #include "quad/dds/node.h"
@@ -55,14 +54,16 @@ class Startup {
   // Waits until every --expect is met; throws std::runtime_error naming what is missing after
   // the match timeout (StartupIncomplete); returns false when a stop was requested.
   bool wait_matched(const ServiceSetup& S) {
-    return wait(S, [&] { return node_.unmatched(S.expect); }, "matches");
+    return wait(
+        S, [&] { return node_.unmatched(S.expect); }, "matches");
   }
   // The same for some topics only (those of S.expect among `topics`).
   bool wait_matched(const ServiceSetup& S, std::initializer_list<const char*> topics) {
     std::map<std::string, int> some;
     for (const char* t : topics)
       if (S.expect.count(t)) some[t] = S.expect.at(t);
-    return wait(S, [&] { return node_.unmatched(some); }, "matches");
+    return wait(
+        S, [&] { return node_.unmatched(some); }, "matches");
   }
 
   // Waits until `missing()` returns "" (it says what is still missing); like wait_matched.
@@ -76,16 +77,21 @@ class Startup {
     quad_msgs::ProcessReady r;
     r.name(name_);
     r.send_time_ns(node_.clock().now_ns());
-    if (!writer_.raw()->write(&r)) throw DdsError("cannot write on '" + std::string(topics::kProcessReady) + "'");
+    if (!writer_.raw()->write(&r))
+      throw DdsError("cannot write on '" + std::string(topics::kProcessReady) + "'");
   }
 
   // Waits until `n` distinct processes have announced (Role::Waits); like wait_matched.
   bool wait_ready(int n, const ServiceSetup& S) {
-    return wait(S, [&]() -> std::string {
-      reader_.take_each([&](const quad_msgs::ProcessReady& r) { ready_.insert(r.name().to_string()); });
-      if (static_cast<int>(ready_.size()) >= n) return "";
-      return std::to_string(ready_.size()) + "/" + std::to_string(n) + " processes ready";
-    }, "ready processes");
+    return wait(
+        S,
+        [&]() -> std::string {
+          reader_.take_each(
+              [&](const quad_msgs::ProcessReady& r) { ready_.insert(r.name().to_string()); });
+          if (static_cast<int>(ready_.size()) >= n) return "";
+          return std::to_string(ready_.size()) + "/" + std::to_string(n) + " processes ready";
+        },
+        "ready processes");
   }
 
  private:
@@ -101,7 +107,8 @@ class Startup {
     roles::StartupGate gate(S.match_timeout);
     while (true) {
       const std::string m = missing();
-      const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double waited =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (stop_requested()) {
         if (!m.empty()) spdlog::info("stopped during start-up; still waiting for {}: {}", what, m);
         return false;

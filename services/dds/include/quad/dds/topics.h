@@ -4,22 +4,25 @@
 
 namespace quad::dds::topics {
 
-inline constexpr const char* kMeasurement = "measurement";            // plant -> observer, attitude, monitor
-inline constexpr const char* kTruth = "truth";                        // plant -> monitor only
-inline constexpr const char* kEstimate = "estimate";                  // observer -> position, monitor
-inline constexpr const char* kAttitudeSetpoint = "attitude_setpoint"; // position -> attitude, monitor
-inline constexpr const char* kActuator = "actuator";                  // attitude -> plant, observer, monitor
-inline constexpr const char* kMission = "mission";                    // launcher -> position, monitor
+inline constexpr const char* kMeasurement = "measurement";  // plant -> observer, attitude, monitor
+inline constexpr const char* kTruth = "truth";              // plant -> monitor only
+inline constexpr const char* kEstimate = "estimate";        // observer -> position, monitor
+inline constexpr const char* kAttitudeSetpoint =
+    "attitude_setpoint";                              // position -> attitude, monitor
+inline constexpr const char* kActuator = "actuator";  // attitude -> plant, observer, monitor
+inline constexpr const char* kMission = "mission";    // launcher -> position, monitor
 // Lock-step recording feeds (quad/dds/record_feed.h): batches of the loop topics above.
-inline constexpr const char* kRecordTruth = "record_truth";                // plant -> monitor only
-inline constexpr const char* kRecordEstimate = "record_estimate";          // observer -> monitor
-inline constexpr const char* kRecordAttitudeSetpoint = "record_attitude_setpoint";  // position -> monitor
-inline constexpr const char* kRecordActuator = "record_actuator";          // attitude -> monitor
-inline constexpr const char* kProcessReady = "process_ready";        // every process -> plants (start-up)
-inline constexpr const char* kLinkReport = "link_report";            // every reading process -> monitor
-inline constexpr const char* kFaults = "faults";                      // launcher -> every process
-inline constexpr const char* kFaultCommand = "fault_command";         // quadctl -> launcher
-inline constexpr const char* kPlantStatus = "plant_status";          // plant -> monitor (failsafe)
-inline constexpr const char* kRecorderProgress = "recorder_progress"; // recorder -> plant (lock-step)
+inline constexpr const char* kRecordTruth = "record_truth";        // plant -> monitor only
+inline constexpr const char* kRecordEstimate = "record_estimate";  // observer -> monitor
+inline constexpr const char* kRecordAttitudeSetpoint =
+    "record_attitude_setpoint";                                    // position -> monitor
+inline constexpr const char* kRecordActuator = "record_actuator";  // attitude -> monitor
+inline constexpr const char* kProcessReady = "process_ready";  // every process -> plants (start-up)
+inline constexpr const char* kLinkReport = "link_report";      // every reading process -> monitor
+inline constexpr const char* kFaults = "faults";               // launcher -> every process
+inline constexpr const char* kFaultCommand = "fault_command";  // quadctl -> launcher
+inline constexpr const char* kPlantStatus = "plant_status";    // plant -> monitor (failsafe)
+inline constexpr const char* kRecorderProgress =
+    "recorder_progress";  // recorder -> plant (lock-step)
 
 }  // namespace quad::dds::topics

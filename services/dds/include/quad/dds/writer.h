@@ -5,14 +5,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
 #include <functional>
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <fastdds/dds/publisher/DataWriter.hpp>
-#include <fastdds/dds/topic/Topic.hpp>
 
 #include "quad/dds/clock.h"
 #include "quad/dds/endpoint.h"
@@ -52,7 +51,8 @@ class Writer {
       p.push_back(m);
       Msg& sent = p.back();
       if constexpr (is_stamped<Msg>::value)
-        if (sent.header().send_time_ns() == 0 && clock_) sent.header().send_time_ns(clock_->now_ns());
+        if (sent.header().send_time_ns() == 0 && clock_)
+          sent.header().send_time_ns(clock_->now_ns());
       remember(sent);
       return;
     }

@@ -14,10 +14,10 @@ namespace quad {
 
 struct LinkFault {
   enum class Jitter { Uniform, Normal };
-  double delay_s = 0.0;      // fixed latency added [s], >= 0
-  double jitter_s = 0.0;     // random latency added on top [s], >= 0
+  double delay_s = 0.0;   // fixed latency added [s], >= 0
+  double jitter_s = 0.0;  // random latency added on top [s], >= 0
   Jitter jitter = Jitter::Uniform;
-  double loss = 0.0;         // independent loss probability, in [0, 1]
+  double loss = 0.0;  // independent loss probability, in [0, 1]
   // Bursty loss (Gilbert-Elliott), used when burst_enter > 0: per sample, good -> bad with
   // probability burst_enter and bad -> good with burst_exit; a sample is lost with
   // probability loss_good in the good state (0) and loss_bad in the bad one (1).
@@ -83,8 +83,11 @@ class FaultInjector {
   // Replaces the rules; links whose rule changed start a new decision sequence.
   void set_rules(const std::vector<FaultRule>& rules, std::uint64_t seed);
   // The rule in force for `topic` and `vehicle` here (nullptr: none).
-  const LinkFault* rule(const std::string& topic, int vehicle) const { return find_rule(rules_, topic, vehicle); }
-  static const LinkFault* find_rule(const std::vector<FaultRule>& rules, const std::string& topic, int vehicle);
+  const LinkFault* rule(const std::string& topic, int vehicle) const {
+    return find_rule(rules_, topic, vehicle);
+  }
+  static const LinkFault* find_rule(const std::vector<FaultRule>& rules, const std::string& topic,
+                                    int vehicle);
   FaultDecision decide(const std::string& topic, int vehicle);
   bool any() const { return !rules_.empty(); }
   long dropped() const { return dropped_; }

@@ -1,6 +1,6 @@
 // A scenario as data: the vehicles (plant, initial state, controller gains, trajectory, limits)
-// and the step size. Loaded and validated by quad/scenario/scenario_loader.h; defaults below are the
-// paper's Section 5 (Table 1). Pure: Eigen and std only.
+// and the step size. Loaded and validated by quad/scenario/scenario_loader.h; defaults below are
+// the paper's Section 5 (Table 1). Pure: Eigen and std only.
 #pragma once
 
 #include <cstdint>
@@ -8,11 +8,11 @@
 #include <vector>
 
 #include "quad/attitude_controller/attitude_controller.h"
-#include "quad/plant/failsafe.h"
 #include "quad/faults/link_fault.h"
 #include "quad/observer/observer.h"
-#include "quad/position_controller/position_controller.h"
+#include "quad/plant/failsafe.h"
 #include "quad/plant/rigid_body.h"
+#include "quad/position_controller/position_controller.h"
 #include "quad/trajectory/trajectory.h"
 
 namespace quad {
@@ -31,18 +31,18 @@ struct VehicleConfig {
 
 // Rates of the real-time mode (the lock-step mode and the reference use `dt` for everything).
 struct RealtimeConfig {
-  double physics_dt = 0.001;   // plant integration step on the wall clock [s], > 0
-  double control_dt = 0.002;   // sensor/control period [s], a whole multiple of physics_dt
-  int deadline_periods = 3;    // DDS deadline of the loop topics, in control periods, >= 1
-  FailsafeConfig failsafe;     // the plant's, on stale actuator commands (quad/plant/failsafe.h)
+  double physics_dt = 0.001;  // plant integration step on the wall clock [s], > 0
+  double control_dt = 0.002;  // sensor/control period [s], a whole multiple of physics_dt
+  int deadline_periods = 3;   // DDS deadline of the loop topics, in control periods, >= 1
+  FailsafeConfig failsafe;    // the plant's, on stale actuator commands (quad/plant/failsafe.h)
 };
 
 enum class Mode { Lockstep, Realtime };
 
 struct Scenario {
   std::string name;
-  double dt = 0.001;      // step of plant and controllers [s], > 0
-  double duration = 40;   // [s], > 0
+  double dt = 0.001;     // step of plant and controllers [s], > 0
+  double duration = 40;  // [s], > 0
   RealtimeConfig realtime;
   std::vector<VehicleConfig> vehicles;
   // Faults injected from the start (quad/faults/link_fault.h; real time only for loss), and their

@@ -18,12 +18,12 @@ namespace quad {
 // Everything that crosses a topic in step k, as a recorder sees it.
 struct VehicleSample {
   long step = 0;
-  double t = 0.0;                // [s]
-  RigidBodyState truth;          // plant state x_k
-  ObserverOutput estimate;       // estimate_k
-  TrajectorySample reference;    // p_d(t_k) and derivatives
-  PositionOutput setpoint;       // setpoint_k
-  AttitudeOutput actuator;       // actuator_k (tau_k, theta_hat_k)
+  double t = 0.0;              // [s]
+  RigidBodyState truth;        // plant state x_k
+  ObserverOutput estimate;     // estimate_k
+  TrajectorySample reference;  // p_d(t_k) and derivatives
+  PositionOutput setpoint;     // setpoint_k
+  AttitudeOutput actuator;     // actuator_k (tau_k, theta_hat_k)
 };
 
 class VehicleLoop {

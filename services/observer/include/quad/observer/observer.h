@@ -18,17 +18,17 @@
 namespace quad {
 
 struct ObserverParams {
-  Mat3 L1 = Vec3(10, 15, 16).asDiagonal();   // [1/s], SPD
-  Mat3 L2 = Vec3(16, 36, 60).asDiagonal();   // [1/s^2], SPD
-  double mass = 1.0;                          // nominal mass [kg], > 0
-  double gravity = 9.8;                       // [m/s^2]
+  Mat3 L1 = Vec3(10, 15, 16).asDiagonal();  // [1/s], SPD
+  Mat3 L2 = Vec3(16, 36, 60).asDiagonal();  // [1/s^2], SPD
+  double mass = 1.0;                        // nominal mass [kg], > 0
+  double gravity = 9.8;                     // [m/s^2]
 
   Errors check() const;
 };
 
 struct ObserverState {
-  Vec3 p_hat_W = Vec3::Zero();   // [m]
-  Vec3 v_hat_W = Vec3::Zero();   // [m/s]
+  Vec3 p_hat_W = Vec3::Zero();  // [m]
+  Vec3 v_hat_W = Vec3::Zero();  // [m/s]
 };
 
 // What the observer knows at step k before the thrust of step k is chosen.

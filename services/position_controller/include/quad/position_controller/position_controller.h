@@ -16,8 +16,8 @@
 #pragma once
 
 #include "quad/common/checks.h"
-#include "quad/observer/observer.h"
 #include "quad/common/quaternion.h"
+#include "quad/observer/observer.h"
 #include "quad/trajectory/trajectory.h"
 
 namespace quad {
@@ -34,11 +34,11 @@ struct PositionLimits {
 };
 
 struct PositionParams {
-  Mat3 K1 = Vec3(4, 3, 15).asDiagonal();    // [1/s^2], SPD
-  Mat3 K2 = Vec3(5, 3.5, 8).asDiagonal();   // [1/s], SPD
-  double mass = 1.0;                        // nominal mass [kg], > 0
-  double gravity = 9.8;                     // [m/s^2]
-  double lambda = 5.0;                      // filter parameter, > 0 (unit by reading)
+  Mat3 K1 = Vec3(4, 3, 15).asDiagonal();   // [1/s^2], SPD
+  Mat3 K2 = Vec3(5, 3.5, 8).asDiagonal();  // [1/s], SPD
+  double mass = 1.0;                       // nominal mass [kg], > 0
+  double gravity = 9.8;                    // [m/s^2]
+  double lambda = 5.0;                     // filter parameter, > 0 (unit by reading)
   FilterReading reading = FilterReading::Cutoff;
   PositionLimits limits;
 
@@ -55,14 +55,14 @@ struct PositionInput {
 };
 
 struct PositionOutput {
-  double thrust = 0.0;           // T [N], as applied (after the thrust bounds)
-  Quat Q_d;                      // desired attitude, body to world
-  Vec3 w_d_B = Vec3::Zero();     // desired angular velocity, desired body frame [rad/s]
-  Vec3 w_d_dot_B = Vec3::Zero(); // its filtered derivative [rad/s^2]
-  Vec3 u_W = Vec3::Zero();       // auxiliary input of eq. (10) [m/s^2]
-  bool tilt_limited = false;     // the tilt limit cut n
-  bool thrust_limited = false;   // a thrust bound cut T
-  bool singular = false;         // |f| ~ 0 or n_z ~ -1 with no tilt limit: Q_d chosen, w_d = 0
+  double thrust = 0.0;            // T [N], as applied (after the thrust bounds)
+  Quat Q_d;                       // desired attitude, body to world
+  Vec3 w_d_B = Vec3::Zero();      // desired angular velocity, desired body frame [rad/s]
+  Vec3 w_d_dot_B = Vec3::Zero();  // its filtered derivative [rad/s^2]
+  Vec3 u_W = Vec3::Zero();        // auxiliary input of eq. (10) [m/s^2]
+  bool tilt_limited = false;      // the tilt limit cut n
+  bool thrust_limited = false;    // a thrust bound cut T
+  bool singular = false;          // |f| ~ 0 or n_z ~ -1 with no tilt limit: Q_d chosen, w_d = 0
 };
 
 // First-order dirty derivative y = s/(tau s + 1) x, discretised exactly for x held over a step:

@@ -1,5 +1,6 @@
 // The attitude-controller role: the adaptive inner loop of eqs. (13)-(19)
-// (quad/attitude_controller/attitude_controller.h) for a set of vehicles, and when its process commands.
+// (quad/attitude_controller/attitude_controller.h) for a set of vehicles, and when its process
+// commands.
 //
 // @system AttitudeService
 //   inputs:  measurement (Q, w of step k), setpoint (T, Q_d, w_d, w_d_dot of step k)
@@ -60,16 +61,16 @@ class AttitudeService {
     long meas_step = -1, sp_step = -1;
     RigidBodyState meas;
     SetpointSample sp;
-    long next = 0;   // lock-step: step expected next
-    long last = -1;  // last step computed
+    long next = 0;            // lock-step: step expected next
+    long last = -1;           // last step computed
     ActuatorSample last_out;  // repeated for a repeated setpoint
     bool done = false;
     bool reported_non_finite = false;
-    bool stale = false;  // real time: an input silent for more than a deadline
-    long stale_skipped = 0;   // in the current stale episode
-    long stale_total = 0;     // over the run
+    bool stale = false;      // real time: an input silent for more than a deadline
+    long stale_skipped = 0;  // in the current stale episode
+    long stale_total = 0;    // over the run
     long stale_episodes = 0;
-    long stale_longest = 0;   // steps of the longest episode
+    long stale_longest = 0;               // steps of the longest episode
     std::int64_t meas_ns = 0, sp_ns = 0;  // arrival of the latest ones (steady)
   };
   void compute(unsigned id, Vehicle& v, std::int64_t steady_ns);

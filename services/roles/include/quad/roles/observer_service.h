@@ -64,11 +64,11 @@ class ObserverService {
     VehicleConfig config;
     RigidBodyParams nominal;  // the plant's parameters with the observer's mass and gravity
     Observer observer;
-    long next = 0;        // lock-step: the step expected next
-    long meas_step = -1;  // step of the held measurement (-1: none)
+    long next = 0;         // lock-step: the step expected next
+    long meas_step = -1;   // step of the held measurement (-1: none)
     bool pending = false;  // held measurement not yet used to advance the state
     RigidBodyState meas;
-    double last_thrust = 0.0;  // [N]
+    double last_thrust = 0.0;           // [N]
     std::int64_t last_actuator_ns = 0;  // real time: when the last thrust came
     bool commanded = false;
     FailsafePhase failsafe = FailsafePhase::Off;

@@ -1,5 +1,6 @@
-// The position-controller role: the outer loop of eqs. (7)-(11) (quad/position_controller/position_controller.h)
-// for a set of vehicles, flying the trajectory each vehicle's mission gives.
+// The position-controller role: the outer loop of eqs. (7)-(11)
+// (quad/position_controller/position_controller.h) for a set of vehicles, flying the trajectory
+// each vehicle's mission gives.
 //
 // @system PositionService
 //   inputs:  estimate (step k), mission (a vehicle's trajectory, or a refused one)

@@ -16,7 +16,8 @@ namespace quad::roles {
 
 class RecordFlow {
  public:
-  RecordFlow(long window, double silent_after_s) : window_(window), silent_after_s_(silent_after_s) {}
+  RecordFlow(long window, double silent_after_s)
+      : window_(window), silent_after_s_(silent_after_s) {}
 
   // `monitor` has recorded `vehicle` up to `step` (-1: nothing yet), heard at `now_s`.
   void report(const std::string& monitor, unsigned vehicle, long step, double now_s) {

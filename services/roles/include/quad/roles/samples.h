@@ -47,8 +47,8 @@ struct SetpointSample {  // position controller -> attitude controller
 
 struct ActuatorSample {  // attitude controller -> plant, observer
   Stamp stamp;
-  double thrust = 0.0;  // [N]
-  AttitudeOutput output;  // tau_B, theta_hat
+  double thrust = 0.0;         // [N]
+  AttitudeOutput output;       // tau_B, theta_hat
   std::uint32_t strength = 0;  // the writer's ownership strength
 };
 

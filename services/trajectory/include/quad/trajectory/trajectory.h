@@ -4,7 +4,8 @@
 // Kinds (all in the world frame, t in [s]):
 //   hover:        p_d = centre
 //   circle:       p_d = centre + (rx cos(w t + phase), ry sin(w t + phase), az cos(wz t + z_phase))
-//   figure_eight: p_d = centre + (rx sin(w t + phase), ry sin(2 (w t + phase)), az cos(wz t + z_phase))
+//   figure_eight: p_d = centre + (rx sin(w t + phase), ry sin(2 (w t + phase)), az cos(wz t +
+//   z_phase))
 // with w = 2 pi / period, wz = 2 pi / z_period. The paper's eq. (36) is the circle with
 // centre (0, 0, 2), rx = ry = 3, period 40, az = 0.5, z_period 10 (see paper_trajectory()).
 // The centre and phase are the per-vehicle offsets that let a fleet fly side by side.
