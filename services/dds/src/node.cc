@@ -183,21 +183,12 @@ void Node::watch_stalls(double threshold_s) {
 }
 
 std::string Node::status_report() const {
-  long deadline = 0, outside = 0, lost = 0, incompatible = 0, samples_lost = 0;
-  for (const auto& l : listeners_) {
-    samples_lost += l->status.samples_lost;
-    deadline += l->status.deadline_missed;
-    outside += l->status.deadline_missed_outside;
-    lost += l->status.liveliness_lost;
-    incompatible += l->status.incompatible_qos;
-  }
-  return "deadline_missed=" + std::to_string(deadline) +
-         " liveliness_lost=" + std::to_string(lost) +
-         " incompatible_qos=" + std::to_string(incompatible) +
-         " samples_lost=" + std::to_string(samples_lost) +
-         (stall_watch_ ? " machine_stalls=" + std::to_string(stall_watch_->stalls())
-                       : std::string()) +
-         " (outside the run: deadline_missed=" + std::to_string(outside) + ")";
+  const nlohmann::json c = counters();
+  const auto n = [&](const char* key) { return std::to_string(c[key].get<long>()); };
+  return "deadline_missed=" + n("deadline_missed") + " liveliness_lost=" + n("liveliness_lost") +
+         " incompatible_qos=" + n("incompatible_qos") + " samples_lost=" + n("samples_lost") +
+         (c.contains("machine_stalls") ? " machine_stalls=" + n("machine_stalls") : std::string()) +
+         " (outside the run: deadline_missed=" + n("deadline_missed_outside") + ")";
 }
 
 nlohmann::json Node::counters() const {
