@@ -1,4 +1,4 @@
-# Sourced by scripts that run flights on one DDS domain (tests/integration/lib.sh,
+# Sourced by scripts that run flights on one DDS domain (tests/lib.sh,
 # deploy/fault_sweep.sh). shm_cleanup DOMAIN MARKER removes the Fast DDS shared-memory files
 # in /dev/shm that are surely that run's and dead: created since MARKER (a file touched when
 # the run started) and either a port file of DOMAIN's port range (7400 + 250 DOMAIN ...

@@ -26,6 +26,54 @@ using namespace quad;
 using namespace quad::dds;
 namespace fs = std::filesystem;
 
+namespace {
+
+// Closes the CSVs, writes summary.json (the reference runner's format) and the status file
+// (status.h), and logs what was recorded.
+void write_outputs(const monitor::RecorderService& recorder, const Node& node,
+                   const ServiceSetup& S, const ServiceOptions& opt, const RecorderOptions& ro,
+                   std::map<unsigned, std::unique_ptr<CsvWriter>>& csv, bool finished, double wall,
+                   bool event_log_complete) {
+  const bool lockstep = S.mode == Mode::Lockstep;
+  std::vector<VehicleSummary> summaries;
+  for (const auto& [id, v] : recorder.vehicles()) {
+    csv.at(id)->close();
+    summaries.push_back({static_cast<int>(id), v.stats.summary()});
+    if (v.assembler.skipped_at_start() > 0)
+      spdlog::info(
+          "vehicle {}: joined late: recording from step {} ({} older step(s) were no "
+          "longer in every feed's history)",
+          id, v.first_written, v.assembler.skipped_at_start());
+    if (!v.done)
+      spdlog::warn("vehicle {}: recorded up to step {} of {} ({})", id, v.last_written, S.last_step,
+                   v.assembler.waiting_for());
+  }
+  write_summary(
+      ro.out_dir / "summary.json",
+      {S.scenario.name, lockstep ? "lockstep" : "realtime", S.control_dt, S.last_step, wall},
+      summaries);
+  spdlog::info(
+      "{}: {} vehicle(s) complete, {} incomplete step(s) dropped, {:.2f} s; wrote {}; "
+      "status: {}",
+      finished ? "finished" : "stopped", recorder.vehicles_done(), recorder.dropped(), wall,
+      ro.out_dir.string(), node.status_report());
+  nlohmann::json st = status_of(node, "recorder", opt.name_or("recorder"), finished);
+  st["vehicles_complete"] = recorder.vehicles_done();
+  st["dropped_steps"] = recorder.dropped();
+  st["wall_s"] = wall;
+  st["event_log_complete"] = event_log_complete;
+  for (const auto& [id, v] : recorder.vehicles())
+    st["vehicles"].push_back({{"id", id},
+                              {"first_step", v.first_written},
+                              {"last_step", v.last_written},
+                              {"complete", v.done},
+                              {"dropped_steps", v.assembler.dropped()},
+                              {"skipped_at_start", v.assembler.skipped_at_start()}});
+  write_status(opt.status, st);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{
       "quad_recorder: records a distributed run (per-vehicle CSV and summary.json, "
@@ -114,41 +162,7 @@ int main(int argc, char** argv) {
     log_host_links(live.snapshot());
     progress.wait_for_acks(std::chrono::milliseconds(2000));
     const double wall = 1e-9 * static_cast<double>(steady_ns() - t_start);
-    std::vector<VehicleSummary> summaries;
-    for (const auto& [id, v] : recorder.vehicles()) {
-      csv.at(id)->close();
-      summaries.push_back({static_cast<int>(id), v.stats.summary()});
-      if (v.assembler.skipped_at_start() > 0)
-        spdlog::info(
-            "vehicle {}: joined late: recording from step {} ({} older step(s) were no "
-            "longer in every feed's history)",
-            id, v.first_written, v.assembler.skipped_at_start());
-      if (!v.done)
-        spdlog::warn("vehicle {}: recorded up to step {} of {} ({})", id, v.last_written,
-                     S.last_step, v.assembler.waiting_for());
-    }
-    write_summary(
-        ro.out_dir / "summary.json",
-        {S.scenario.name, lockstep ? "lockstep" : "realtime", S.control_dt, S.last_step, wall},
-        summaries);
-    spdlog::info(
-        "{}: {} vehicle(s) complete, {} incomplete step(s) dropped, {:.2f} s; wrote {}; "
-        "status: {}",
-        finished ? "finished" : "stopped", recorder.vehicles_done(), recorder.dropped(), wall,
-        ro.out_dir.string(), node.status_report());
-    nlohmann::json st = status_of(node, "recorder", opt.name_or("recorder"), finished);
-    st["vehicles_complete"] = recorder.vehicles_done();
-    st["dropped_steps"] = recorder.dropped();
-    st["wall_s"] = wall;
-    st["event_log_complete"] = !events.failed();
-    for (const auto& [id, v] : recorder.vehicles())
-      st["vehicles"].push_back({{"id", id},
-                                {"first_step", v.first_written},
-                                {"last_step", v.last_written},
-                                {"complete", v.done},
-                                {"dropped_steps", v.assembler.dropped()},
-                                {"skipped_at_start", v.assembler.skipped_at_start()}});
-    write_status(opt.status, st);
+    write_outputs(recorder, node, S, opt, ro, csv, finished, wall, !events.failed());
     if (events.failed()) {
       spdlog::error("the event log could not be written completely");
       return 1;

@@ -96,6 +96,46 @@ RealtimeRun run_realtime(Node& node, roles::PlantService& plant, const ServiceSe
   return r;
 }
 
+// The final log lines and the status file (status.h).
+void report(const roles::PlantService& plant, const Node& node, const ServiceOptions& opt,
+            bool finished, bool lockstep, double wall, const std::string& status,
+            const RealtimeRun& rt) {
+  if (plant.deferred() > 0)
+    spdlog::info("vehicles waited {} time(s) for the recorder", plant.deferred());
+  spdlog::info(
+      "state digest {:016x} (FNV-1a of every state published); rejected_commands={} "
+      "failsafe_entries={} crashed_vehicles={}",
+      plant.digest(), plant.rejected_commands(), plant.failsafe_entries(),
+      plant.crashed_vehicles());
+  spdlog::info("{} {} steps in {:.3f} s ({:.0f} steps/s); loop latency {}; status: {}",
+               finished ? "finished" : "stopped", plant.steps(), wall,
+               static_cast<double>(plant.steps()) / wall, latency_report(plant.latencies_us()),
+               status);
+  nlohmann::json st = status_of(node, "plant", opt.name_or("plant"), finished);
+  char digest[17];
+  std::snprintf(digest, sizeof digest, "%016llx", static_cast<unsigned long long>(plant.digest()));
+  st["digest"] = digest;
+  st["steps"] = plant.steps();
+  st["wall_s"] = wall;
+  st["steps_per_s"] = static_cast<double>(plant.steps()) / wall;
+  st["loop_latency"] = percentiles(plant.latencies_us());
+  st["rejected_commands"] = plant.rejected_commands();
+  st["failsafe_entries"] = plant.failsafe_entries();
+  st["crashed_vehicles"] = plant.crashed_vehicles();
+  st["recorder_waits"] = plant.deferred();
+  st["recorders_dropped"] = plant.recorders_dropped();
+  if (!lockstep) st["physics_ticks"] = {{"late", rt.late_ticks}, {"latest_ms", rt.latest_ms}};
+  for (const auto& v : plant.vehicle_status())
+    st["vehicles"].push_back({{"id", v.id},
+                              {"step", v.step},
+                              {"failsafe_entries", v.failsafe_entries},
+                              {"failsafe_descents", v.failsafe_descents},
+                              {"failsafe", to_string(v.failsafe)},
+                              {"crashed", v.crashed},
+                              {"done", v.done}});
+  write_status(opt.status, st);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -184,41 +224,7 @@ int main(int argc, char** argv) {
       measurement.wait_for_acks(std::chrono::milliseconds(500));
       node.report_links(true);  // the final counts
     }
-    if (plant.deferred() > 0)
-      spdlog::info("vehicles waited {} time(s) for the recorder", plant.deferred());
-    spdlog::info(
-        "state digest {:016x} (FNV-1a of every state published); rejected_commands={} "
-        "failsafe_entries={} crashed_vehicles={}",
-        plant.digest(), plant.rejected_commands(), plant.failsafe_entries(),
-        plant.crashed_vehicles());
-    spdlog::info("{} {} steps in {:.3f} s ({:.0f} steps/s); loop latency {}; status: {}",
-                 finished ? "finished" : "stopped", plant.steps(), wall,
-                 static_cast<double>(plant.steps()) / wall, latency_report(plant.latencies_us()),
-                 status);
-    nlohmann::json st = status_of(node, "plant", opt.name_or("plant"), finished);
-    char digest[17];
-    std::snprintf(digest, sizeof digest, "%016llx",
-                  static_cast<unsigned long long>(plant.digest()));
-    st["digest"] = digest;
-    st["steps"] = plant.steps();
-    st["wall_s"] = wall;
-    st["steps_per_s"] = static_cast<double>(plant.steps()) / wall;
-    st["loop_latency"] = percentiles(plant.latencies_us());
-    st["rejected_commands"] = plant.rejected_commands();
-    st["failsafe_entries"] = plant.failsafe_entries();
-    st["crashed_vehicles"] = plant.crashed_vehicles();
-    st["recorder_waits"] = plant.deferred();
-    st["recorders_dropped"] = plant.recorders_dropped();
-    if (!lockstep) st["physics_ticks"] = {{"late", rt.late_ticks}, {"latest_ms", rt.latest_ms}};
-    for (const auto& v : plant.vehicle_status())
-      st["vehicles"].push_back({{"id", v.id},
-                                {"step", v.step},
-                                {"failsafe_entries", v.failsafe_entries},
-                                {"failsafe_descents", v.failsafe_descents},
-                                {"failsafe", to_string(v.failsafe)},
-                                {"crashed", v.crashed},
-                                {"done", v.done}});
-    write_status(opt.status, st);
+    report(plant, node, opt, finished, lockstep, wall, status, rt);
     return 0;
   });
 }

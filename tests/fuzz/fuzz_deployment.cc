@@ -1,4 +1,4 @@
-// Deployment files (deploy/launcher/deployment.h): any text gives a Deployment or one
+// Deployment files (quad/scenario/deployment.h): any text gives a Deployment or one
 // DeploymentError; anything else escaping is a bug.
 #include <string>
 

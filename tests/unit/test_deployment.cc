@@ -1,4 +1,4 @@
-// Deployment files (deploy/launcher/deployment.h): a valid file as written, and each kind of
+// Deployment files (quad/scenario/deployment.h): a valid file as written, and each kind of
 // mistake with one message naming the file, the line and the key.
 #include <gtest/gtest.h>
 
