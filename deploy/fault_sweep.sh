@@ -146,5 +146,10 @@ n=$(wc -l < "$work/links.txt"); n=$((n + 1))
   echo "unset multiplot"
 } > "$work/plot.gp"
 gnuplot "$work/plot.gp" || { echo "fault_sweep.sh: gnuplot failed" >&2; exit 1; }
-column -s, -t < "$csv"
+# The table, aligned (awk: no tool beyond what every Debian has).
+awk -F, '{ for (i = 1; i <= NF; i++) { cell[NR, i] = $i; if (length($i) > w[i]) w[i] = length($i) }
+           if (NF > cols) cols = NF }
+         END { for (r = 1; r <= NR; r++) { line = ""
+                 for (i = 1; i <= cols; i++) line = line sprintf("%-" w[i] "s", cell[r, i]) (i < cols ? "  " : "")
+                 print line } }' "$csv"
 echo "wrote $csv and $out/sweep.png"

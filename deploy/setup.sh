@@ -31,7 +31,8 @@ esac
 
 # Debian packages the project needs: build tools, libraries, code generator, plotting, browser,
 # network namespaces for the multi-host tests (iproute2), ssh for quad_launch --all, openssl
-# for deploy/security, clang and its libFuzzer runtime for the fuzz targets (deploy/fuzz.sh).
+# for deploy/security, procps (pgrep, pkill) for the tests, clang and its libFuzzer runtime for
+# the fuzz targets (deploy/fuzz.sh).
 packages=(
   build-essential cmake pkg-config git python3
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
@@ -40,7 +41,7 @@ packages=(
   gnuplot-nox
   libcpp-httplib-dev libjs-chart.js
   chromium python3-websocket
-  iproute2 openssh-client openssl
+  iproute2 openssh-client openssl procps
   clang libclang-rt-14-dev
 )
 

@@ -50,6 +50,11 @@ converged() {  # converged RUN VEHICLES MAX_FINAL_ERR_P [MORE converged.py OPTIO
     fail "the flight in $run did not converge"
 }
 
+# Succeeds when the number A is at least B (decimals).
+at_least() {  # at_least A B
+  awk -v a="$1" -v b="$2" 'BEGIN {exit !(a + 0 >= b + 0)}'
+}
+
 # A copy of a scenario with another duration [s].
 shortened() {  # shortened SCENARIO SECONDS OUT
   sed "s/^duration: .*/duration: $2/" "$1" > "$3"
@@ -72,12 +77,16 @@ try: print(urllib.request.urlopen('http://127.0.0.1:%s/api/fleet' % sys.argv[1],
 except OSError as e: sys.exit('%s GET /api/fleet: %s' % (time.strftime('%H:%M:%S'), e))" "$1"
 }
 
-# Fails unless the plant's log shows vehicle V entering the failsafe after its 0.25 s timeout
-# and leaving it when commands came back.
-assert_failsafe_and_back() {  # assert_failsafe_and_back PLANT_LOG VEHICLE
-  grep -qE "vehicle $2: failsafe: level \(no fresh actuator command for 0\.2[5-9][0-9]* s\)" "$1" ||
-    fail "vehicle $2 did not enter the failsafe after 0.25 s: $(grep failsafe "$1" | head -n 3)"
-  grep -qE "vehicle $2: failsafe left after [0-9.]+ s: fresh commands again" "$1" || fail "vehicle $2 did not leave the failsafe"
+# Fails unless the plant of RUN (status NAME) took vehicle V into the failsafe once its last
+# command was 0.25 s old (before 0.3 s: a physics tick or two later) and out of it again when
+# commands came back.
+assert_failsafe_and_back() {  # assert_failsafe_and_back RUN PLANT VEHICLE
+  local age
+  age=$(status "$1" "$2" "vehicles.id=$3.first_failsafe_age_s")
+  at_least "$age" 0.25 && ! at_least "$age" 0.3 ||
+    fail "vehicle $3 did not enter the failsafe after 0.25 s (command age at entry: $age s)"
+  [ "$(status "$1" "$2" "vehicles.id=$3.failsafe_exits")" -ge 1 ] &&
+    [ "$(status "$1" "$2" "vehicles.id=$3.failsafe")" = off ] || fail "vehicle $3 did not leave the failsafe"
 }
 
 # Fails unless no process of this test's domain is left.

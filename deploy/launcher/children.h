@@ -30,6 +30,7 @@ struct Child {
   bool term_sent = false;
   int restarts = 0;          // times restarted after dying (--respawn)
   int startup_restarts = 0;  // times restarted after an incomplete start-up
+  double started_s = -1.0;   // when it was (last) started, since the launch [s]
   std::chrono::steady_clock::time_point term_time;
 };
 

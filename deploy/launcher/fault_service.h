@@ -1,8 +1,8 @@
-// The launcher's fault table (issue "faults"): the faults in force for the run, from the
-// scenario's `faults:` at start, changed by quadctl's commands (fault_command), published on
-// `faults` (RELIABLE, TRANSIENT_LOCAL: the launcher lives as long as the run, so every process
-// that joins or restarts gets the table in force). Each change is validated (a lock-step run
-// refuses loss) and logged; a refused command is answered in the table's last_error.
+// The launcher's fault table (docs/operations.md, "Faults on the links"): the faults in force for
+// the run, from the scenario's `faults:` at start, changed by quadctl's commands (fault_command),
+// published on `faults` (RELIABLE, TRANSIENT_LOCAL: the launcher lives as long as the run, so every
+// process that joins or restarts gets the table in force). Each change is validated (a lock-step
+// run refuses loss) and logged; a refused command is answered in the table's last_error.
 #pragma once
 
 #include <set>

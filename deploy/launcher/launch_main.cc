@@ -19,6 +19,7 @@
 #include "launch_options.h"
 #include "plan.h"
 #include "quad/dds/service.h"
+#include "quad/dds/status.h"
 #include "supervise.h"
 
 using namespace quad;
@@ -38,6 +39,26 @@ bool render_figures(const fs::path& bin_dir, const fs::path& out_dir) {
   }
   spdlog::info("figures in {}", (out_dir / "figures").string());
   return true;
+}
+
+// The run's end: what it says, the figures; the launcher's exit status.
+int finish(const SuperviseResult& run, const std::vector<Child>& children, const LaunchOptions& o,
+           const LaunchConfig& c) {
+  if (run.exit_code >= 0) return run.exit_code;
+  if (run.monitor_failed) {
+    spdlog::error(
+        "run finished in {:.2f} s, but the monitor failed: the recording in {} is "
+        "incomplete",
+        run.elapsed_s, c.out_dir.string());
+    return 1;
+  }
+  spdlog::info("run finished in {:.2f} s; recording in {}", run.elapsed_s, c.out_dir.string());
+  if (!run.failed_over.empty())
+    spdlog::error("{} died during the run; the hot standby flew on (exit 1)", run.failed_over);
+  bool recorded_here = false;
+  for (const auto& ch : children) recorded_here |= ch.role == "recorder";
+  if (!o.no_figures && recorded_here && !render_figures(c.bin_dir, c.out_dir)) return 1;
+  return run.failed_over.empty() ? 0 : 1;
 }
 
 }  // namespace
@@ -98,20 +119,13 @@ int main(int argc, char** argv) {
         children, {o.timeout, o.respawn, c.startup_retries, c.match_timeout, o.standby}, [&] {
           if (coordinator) coordinator->poll();
         });
-    if (run.exit_code >= 0) return run.exit_code;
-    if (run.monitor_failed) {
-      spdlog::error(
-          "run finished in {:.2f} s, but the monitor failed: the recording in {} is "
-          "incomplete",
-          run.elapsed_s, c.out_dir.string());
-      return 1;
-    }
-    spdlog::info("run finished in {:.2f} s; recording in {}", run.elapsed_s, c.out_dir.string());
-    if (!run.failed_over.empty())
-      spdlog::error("{} died during the run; the hot standby flew on (exit 1)", run.failed_over);
-    bool recorded_here = false;
-    for (const auto& ch : children) recorded_here |= ch.role == "recorder";
-    if (!o.no_figures && recorded_here && !render_figures(c.bin_dir, c.out_dir)) return 1;
-    return run.failed_over.empty() ? 0 : 1;
+    const int rc = finish(run, children, o, c);
+    const std::string me = c.deployment ? "launch-" + o.host : "launch";
+    nlohmann::json st = launch_status(children, run, rc);
+    // The discovery server every child was told of (deploy_host.h), if any.
+    const char* server = std::getenv("ROS_DISCOVERY_SERVER");
+    st["discovery_server"] = server ? nlohmann::json(server) : nlohmann::json();
+    quad::dds::write_status(c.out_dir / "logs" / (me + ".status.json"), st);
+    return rc;
   });
 }

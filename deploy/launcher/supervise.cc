@@ -39,6 +39,7 @@ SuperviseResult supervise(std::vector<Child>& children, const SupervisePolicy& p
     for (auto& c : children)
       if (!c.started && elapsed() >= c.start_delay_s) {
         start(c);
+        c.started_s = elapsed();
         spdlog::info("started {} (pid {})", c.name, c.pid);
         std::string cmd;
         for (const auto& arg : c.argv) cmd += (cmd.empty() ? "" : " ") + arg;
@@ -128,6 +129,34 @@ SuperviseResult supervise(std::vector<Child>& children, const SupervisePolicy& p
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   return {-1, monitor_failed, failed_over, elapsed()};
+}
+
+nlohmann::json launch_status(const std::vector<Child>& children, const SuperviseResult& run,
+                             int exit_code) {
+  nlohmann::json cs = nlohmann::json::array();
+  int startup_restarts = 0;
+  for (const Child& c : children) {
+    startup_restarts += c.startup_restarts;
+    const bool code = c.exited && WIFEXITED(c.status);
+    const bool killed = c.exited && WIFSIGNALED(c.status);
+    cs.push_back({{"name", c.name},
+                  {"role", c.role},
+                  {"started", c.started},
+                  {"exited", c.exited},
+                  {"exit_code", code ? nlohmann::json(WEXITSTATUS(c.status)) : nlohmann::json()},
+                  {"signal", killed ? nlohmann::json(WTERMSIG(c.status)) : nlohmann::json()},
+                  {"restarts", c.restarts},
+                  {"startup_restarts", c.startup_restarts},
+                  {"started_s", c.started_s},
+                  {"cpu_s", c.cpu_s},
+                  {"max_rss_kb", c.max_rss_kb}});
+  }
+  return {{"exit_code", exit_code},
+          {"elapsed_s", run.elapsed_s},
+          {"monitor_failed", run.monitor_failed},
+          {"failed_over", run.failed_over},
+          {"startup_restarts", startup_restarts},
+          {"children", cs}};
 }
 
 }  // namespace quad::launch

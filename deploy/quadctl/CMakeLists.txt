@@ -1,1 +1,1 @@
-quad_process(quadctl SOURCES quadctl_main.cc inject.cc)
+quad_process(quadctl SOURCES quadctl_main.cc fault_command.cc inject.cc)

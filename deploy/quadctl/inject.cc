@@ -174,4 +174,37 @@ int run(const Options& o, int domain, const std::filesystem::path& qos,
                     "': one of measurement, estimate, attitude_setpoint, actuator");
 }
 
+void add_options(CLI::App* inj, Options& o) {
+  inj->add_option("--topic", o.topic, "measurement, estimate, attitude_setpoint or actuator")
+      ->required()
+      ->check(CLI::IsMember({"measurement", "estimate", "attitude_setpoint", "actuator"}));
+  inj->add_option("--kind", o.kind_name,
+                  "nan, inf (first number of the sample), quaternion (norm 1.5), past, future "
+                  "(step moved by --steps), unknown-vehicle (id --as-vehicle)")
+      ->check(CLI::IsMember({"nan", "inf", "quaternion", "past", "future", "unknown-vehicle"}))
+      ->capture_default_str();
+  inj->add_option("--vehicle", o.vehicle, "the vehicle whose samples are copied")
+      ->capture_default_str();
+  inj->add_option("--as-vehicle", o.unknown_id, "unknown-vehicle: the id written instead")
+      ->capture_default_str();
+  inj->add_option("--steps", o.steps, "past, future: steps the step number moves")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  inj->add_option("--count", o.count, "samples written")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  inj->add_option("--period", o.period_s, "seconds between two")
+      ->check(CLI::Range(0.0, 10.0))
+      ->capture_default_str();
+  inj->add_option("--mode", o.mode_name, "the run's mode (its QoS profiles): realtime or lockstep")
+      ->check(CLI::IsMember({"realtime", "lockstep"}))
+      ->capture_default_str();
+}
+
+void resolve(Options& o, double timeout_s) {
+  o.kind = kind_of(o.kind_name);
+  o.lockstep = o.mode_name == "lockstep";
+  o.timeout_s = timeout_s;
+}
+
 }  // namespace quad::inject

@@ -8,6 +8,7 @@
 // Exit: 0 every sample written, 1 no template arrived in time, 2 bad input.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <string>
 
@@ -21,6 +22,7 @@ Kind kind_of(const std::string& name);
 
 struct Options {
   std::string topic;  // measurement, estimate, attitude_setpoint, actuator
+  std::string kind_name = "nan", mode_name = "realtime";  // as given (add_options)
   Kind kind = Kind::Nan;
   unsigned vehicle = 0;       // whose samples serve as templates
   unsigned unknown_id = 999;  // unknown-vehicle: the id written instead
@@ -30,6 +32,11 @@ struct Options {
   bool lockstep = false;      // the run's mode (its QoS profiles)
   double timeout_s = 10.0;    // for the first template [s]
 };
+
+// The options of `quadctl inject`; `resolve` turns the names into kind and mode (throws
+// ConfigError naming an unknown one).
+void add_options(CLI::App* inj, Options& o);
+void resolve(Options& o, double timeout_s);
 
 // Makes `m` bad in the way `kind` says; throws ConfigError when the topic's type cannot be
 // (no quaternion; a step not above `steps` for past).

@@ -18,6 +18,7 @@
 #include "quad/dds/startup.h"
 #include "quad/dds/status.h"
 #include "quad/dds/topics.h"
+#include "quad/monitor/dashboard_json.h"
 #include "quad/monitor/recorder_service.h"
 #include "quad/monitor/recording.h"
 #include "recorder_setup.h"
@@ -33,7 +34,7 @@ namespace {
 void write_outputs(const monitor::RecorderService& recorder, const Node& node,
                    const ServiceSetup& S, const ServiceOptions& opt, const RecorderOptions& ro,
                    std::map<unsigned, std::unique_ptr<CsvWriter>>& csv, bool finished, double wall,
-                   bool event_log_complete) {
+                   bool event_log_complete, const Snapshot& last) {
   const bool lockstep = S.mode == Mode::Lockstep;
   std::vector<VehicleSummary> summaries;
   for (const auto& [id, v] : recorder.vehicles()) {
@@ -62,6 +63,7 @@ void write_outputs(const monitor::RecorderService& recorder, const Node& node,
   st["dropped_steps"] = recorder.dropped();
   st["wall_s"] = wall;
   st["event_log_complete"] = event_log_complete;
+  st["fleet"] = fleet_json(last);  // what /api/fleet said last: errors, links, hosts
   for (const auto& [id, v] : recorder.vehicles())
     st["vehicles"].push_back({{"id", id},
                               {"first_step", v.first_written},
@@ -98,7 +100,7 @@ int main(int argc, char** argv) {
     node.set_event_sink(
         [&](const std::string& topic, const std::string& e) { events.add(topic, e); });
     ControlFeeds control(node, S.mode);
-    Startup startup(node, Startup::Role::Announces, opt.name_or("recorder"));
+    Startup startup(node, Startup::Role::Announces, opt.name_or("recorder"), opt.status);
     Source<quad_msgs::Estimate, quad_msgs::EstimateBatch, quad_msgs::EstimateBatchPubSubType>
         estimate(node, S.mode, topics::kRecordEstimate, "record");
     Source<quad_msgs::AttitudeSetpoint, quad_msgs::AttitudeSetpointBatch,
@@ -162,7 +164,8 @@ int main(int argc, char** argv) {
     log_host_links(live.snapshot());
     progress.wait_for_acks(std::chrono::milliseconds(2000));
     const double wall = 1e-9 * static_cast<double>(steady_ns() - t_start);
-    write_outputs(recorder, node, S, opt, ro, csv, finished, wall, !events.failed());
+    write_outputs(recorder, node, S, opt, ro, csv, finished, wall, !events.failed(),
+                  live.snapshot());
     if (events.failed()) {
       spdlog::error("the event log could not be written completely");
       return 1;

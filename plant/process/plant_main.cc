@@ -130,6 +130,8 @@ void report(const roles::PlantService& plant, const Node& node, const ServiceOpt
                               {"step", v.step},
                               {"failsafe_entries", v.failsafe_entries},
                               {"failsafe_descents", v.failsafe_descents},
+                              {"failsafe_exits", v.failsafe_exits},
+                              {"first_failsafe_age_s", v.first_failsafe_age_s},
                               {"failsafe", to_string(v.failsafe)},
                               {"crashed", v.crashed},
                               {"done", v.done}});
@@ -156,7 +158,7 @@ int main(int argc, char** argv) {
     const bool lockstep = S.mode == Mode::Lockstep;
     Node node(node_options(opt, S, "plant"));
     if (!lockstep) node.watch_stalls(stall_threshold_s(S));  // stall_watch.h
-    Startup startup(node, Startup::Role::Waits, opt.name_or("plant"));
+    Startup startup(node, Startup::Role::Waits, opt.name_or("plant"), opt.status);
     auto actuator = node.reader<quad_msgs::Actuator, quad_msgs::ActuatorPubSubType>(
         topics::kActuator, profile(S.mode, "actuator", false), S.deadline_s);
     auto measurement = node.writer<quad_msgs::Measurement, quad_msgs::MeasurementPubSubType>(

@@ -16,9 +16,8 @@ fleet_json "$port" > "$work/during.json" || true
 sleep 1.1
 kill -CONT $attitude
 wait $launcher || fail "the run failed ($(tail -n 2 "$work/launch.log"))"
-plant="$work/rt/logs/plant-0.log"
 for v in 0 1 2 3; do
-  assert_failsafe_and_back "$plant" $v
+  assert_failsafe_and_back "$work/rt" plant-0 $v
   [ "$(status "$work/rt" plant-0 vehicles.id=$v.failsafe_descents)" -ge 1 ] || fail "vehicle $v did not descend"
   grep -q "vehicle $v: failsafe level" "$work/rt/events.jsonl" || fail "events.jsonl: no failsafe of vehicle $v"
   grep -q "vehicle $v: failsafe off" "$work/rt/events.jsonl" || fail "events.jsonl: vehicle $v never left it"
@@ -34,15 +33,5 @@ for v in 0 1 2 3; do
 done
 # ... and saw every vehicle's thrust again, to the end of the flight.
 [ "$(status "$work/rt" observer-0 vehicles_done)" = 4 ] || fail "the observer did not finish every vehicle"
-python3 - "$work/during.json" "$work/rt/summary.json" <<'PY' || fail "failsafe not shown live, or the flight did not converge"
-import json, sys
-during = json.load(open(sys.argv[1]))
-assert during["fleet"]["failsafe"] == 4, during["fleet"]
-assert all(v["failsafe"] in ("level", "descend") for v in during["vehicles"]), [v["failsafe"] for v in during["vehicles"]]
-s = json.load(open(sys.argv[2]))
-finals = [v["err_p"]["final"] for v in s["vehicles"]]
-assert all(f < 0.05 for f in finals), finals
-print("ok: 4 vehicles in failsafe (%s) while frozen; final |dp| %s m"
-      % ([v["failsafe"] for v in during["vehicles"]], ["%.1e" % f for f in finals]))
-PY
+python3 "$src/tests/tools/check_failsafe.py" "$work/during.json" "$work/rt/summary.json" || fail "failsafe not shown live, or the flight did not converge"
 pass "stale commands: level, descend, recovered; shown live and logged"

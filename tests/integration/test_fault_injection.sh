@@ -21,11 +21,11 @@ shortened "$src/deploy/scenarios/paper.yaml" 2.0 "$work/paper2.yaml"
   > "$work/delayed.log" 2>&1 || fail "delayed run failed ($(tail -n 2 "$work/delayed.log"))"
 [ -n "$(digest "$work/clean")" ] && [ "$(digest "$work/clean")" = "$(digest "$work/delayed")" ] ||
   fail "(a) a delay changed the lock-step numbers: digest $(digest "$work/delayed") != $(digest "$work/clean")"
-python3 -c "import sys; c, d = float(sys.argv[1]), float(sys.argv[2]); sys.exit(0 if d - c > 1.5 else 1)" \
-  "$(secs "$work/clean")" "$(secs "$work/delayed")" ||
+at_least "$(secs "$work/delayed")" "$(awk -v c="$(secs "$work/clean")" 'BEGIN {print c + 1.5}')" ||
   fail "(a) 2000 steps with 1 ms added each took $(secs "$work/delayed") s, fault-free $(secs "$work/clean") s"
-grep -q "faults (version 1, seed 1): actuator -> plant, every vehicle: delay 1 ms" "$work/delayed/logs/plant-0.log" ||
-  fail "(a) the plant did not log the fault in force"
+[ "$(status "$work/delayed" plant-0 faults.rules.0)" = "actuator -> plant, every vehicle: delay 1 ms" ] &&
+  [ "$(status "$work/delayed" plant-0 faults.version)" = 1 ] ||
+  fail "(a) the plant did not have the fault in force: $(status "$work/delayed" plant-0 faults)"
 echo "(a) ok: same digest, $(secs "$work/clean") s -> $(secs "$work/delayed") s"
 set +e
 "$bin/quad_launch" -s "$work/lossy.yaml" -o "$work/lossy" -D "$domain" --no-figures --timeout 60 > "$work/lossy.log" 2>&1
@@ -49,26 +49,7 @@ fleet_json "$port" > "$work/during.json"
 grep -q "faults in force (version 3, seed 1): none" "$work/clear.txt" || fail "(c) clear printed: $(cat "$work/clear.txt")"
 sleep 2.5
 fleet_json "$port" > "$work/after.json"
-python3 - "$work/before.json" "$work/during.json" "$work/after.json" <<'PY' || fail "(c) the injected fault does not show in the monitor as set"
-import json, sys
-before, during, after = (json.load(open(f)) for f in sys.argv[1:4])
-def link(j, v):
-    return next(l for l in j["links"] if l["topic"] == "measurement" and l["reader"] == "observer-0" and l["vehicle"] == v)
-b2, d2, d0, a2 = link(before, 2), link(during, 2), link(during, 0), link(after, 2)
-# 20 ms + uniform [0, 5] ms on top of the ~0.2 ms the hop takes: p50 ~22.7 ms, p99 ~25.2 ms.
-assert 20000 < d2["latency_p50_us"] < 25500 and d2["latency_p99_us"] < 27000, d2
-# 10 % of the samples sent between the two reads lost (steps that never came; those the
-# jitter reorders count as out of order instead): n = delivered + lost, ~1 500; sd of the
-# rate ~0.8 %, so [5 %, 15 %] is 6 sd wide.
-lost = d2["lost"] - b2["lost"]
-n = d2["samples"] - b2["samples"] + lost
-assert n > 500 and 0.05 < lost / n < 0.15 and d2["out_of_order"] > 10, (lost, n, d2)
-assert d0["latency_p50_us"] < 5000, d0
-assert a2["latency_p50_us"] < 5000, a2
-print("(c) ok: vehicle 2 latency p50 %.1f ms p99 %.1f ms, %d of %d lost, %d out of order; vehicle 0 p50 %.2f ms; after clear %.2f ms"
-      % (d2["latency_p50_us"] / 1e3, d2["latency_p99_us"] / 1e3, lost, n, d2["out_of_order"],
-         d0["latency_p50_us"] / 1e3, a2["latency_p50_us"] / 1e3))
-PY
+python3 "$src/tests/tools/check_fault_injection.py" "$work/before.json" "$work/during.json" "$work/after.json" || fail "(c) the injected fault does not show in the monitor as set"
 grep -q "measurement -> observer, vehicle 2: delay 20 ms" "$work/rt/events.jsonl" || fail "(c) events.jsonl has no fault"
 kill -INT $launcher; wait $launcher || true
 pass "faults from the scenario and from quadctl: lock-step numbers unchanged by delay, loss refused there, live faults in the monitor"

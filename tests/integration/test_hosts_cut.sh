@@ -14,7 +14,6 @@ netns_link 2 down
 sleep 1
 netns_link 2 up
 wait $launcher || fail "the run failed ($(grep -v RTPS_ "$work/launch.log" | tail -n 3))"
-plant="$work/rt/logs/plant-plant-host.log"
-for v in 0 1 2 3; do assert_failsafe_and_back "$plant" $v; done
+for v in 0 1 2 3; do assert_failsafe_and_back "$work/rt" plant-plant-host $v; done
 netns_assert_converged
 pass "controllers' host cut off 1 s: failsafe after 0.25 s, recovered, converged"

@@ -12,15 +12,15 @@ wait $launcher || fail "the run failed ($(grep -v RTPS_ "$work/launch.log" | tai
 for l in plant-plant-host observer-control-host position-control-host attitude-control-host recorder; do
   [ "$(status "$work/rt" $l finished)" = true ] || fail "$l did not finish: $(tail -n 2 "$work/rt/logs/$l.log")"
 done
-grep -q "transport: UDP only" "$work/rt/logs/plant-plant-host.log" || fail "the plant was not on UDP only"
+[ "$(status "$work/rt" plant-plant-host udp_only)" = true ] || fail "the plant was not on UDP only"
 netns_assert_converged
 # The monitor measured the latency between the hosts both ways; same machine, same clock:
 # no offset flagged.
-rec="$work/rt/logs/recorder.log"
-grep -q "hosts: plant-host -> control-host: latency p50" "$rec" || fail "no host latency in the monitor's log"
-line=$(grep "hosts: control-host <-> plant-host: round trip" "$rec") || fail "no clock check in the monitor's log"
-echo "$line"
-! echo "$line" | grep -q "suspected" || fail "synchronised clocks flagged: $line"
+hosts() { status "$work/rt" recorder "fleet.hosts.$1"; }
+[ "$(hosts latencies.from=plant-host.latency_p50_us)" != null ] || fail "no host latency in the monitor's status: $(hosts latencies)"
+pair=$(hosts pairs.a=control-host) || fail "no clock check in the monitor's status: $(hosts pairs)"
+echo "hosts: $pair"
+[ "$(hosts pairs.a=control-host.clock_suspect)" = false ] || fail "synchronised clocks flagged: $pair"
 # Interrupted on the plant's host, the launcher stops the other hosts' launchers (their
 # standard input closes) and they stop their processes: nothing of the run is left anywhere.
 mv "$work/rt" "$work/first"

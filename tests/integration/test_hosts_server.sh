@@ -19,17 +19,17 @@ for h in control-host monitor-host plant-host; do
   pids+=($!)
 done
 for i in 0 1 2; do wait ${pids[$i]} || fail "launcher $i failed ($(grep -hv RTPS_ "$work"/launch-*.log | tail -n 4))"; done
-grep -q "discovery: server at $(netns_addr control-host 2):11811" "$work/launch-plant-host.log" || fail "the launcher did not use the server"
+[ "$(status "$work/rt" launch-plant-host discovery_server)" = "$(netns_addr control-host 2):11811" ] ||
+  fail "the launcher did not use the server: $(status "$work/rt" launch-plant-host discovery_server)"
 [ -s "$work/rt/logs/discovery.log" ] && grep -qi "server" "$work/rt/logs/discovery.log" || fail "no discovery server log"
 cp "$work/launch-plant-host.log" "$work/launch.log"
 netns_assert_converged
 # The monitor's clock check: the loop's links both ways between the plant's host and the
 # controllers' give the round trip and the offset, (L_cp - L_pc) / 2 = -20 ms for the clock
 # of plant-host minus control-host's, within 2 ms; the pair is flagged.
-rec="$work/rt/logs/recorder.log"
-line=$(grep "hosts: control-host <-> plant-host: round trip" "$rec") || fail "no clock check in the monitor's log: $(grep hosts: "$rec")"
-echo "$line"
-echo "$line" | grep -q "clock offset suspected" || fail "the 20 ms offset was not flagged"
-off=$(echo "$line" | sed -E "s/.*minus control-host's ~ (-?[0-9]+) us.*/\1/")
+pair() { status "$work/rt" recorder "fleet.hosts.pairs.a=control-host$1"; }
+echo "hosts: $(pair)"
+[ "$(pair .clock_suspect)" = true ] || fail "the 20 ms offset was not flagged: $(pair)"
+off=$(pair .clock_offset_us | cut -d. -f1)
 [ -n "$off" ] && [ "$off" -gt -22000 ] && [ "$off" -lt -18000 ] || fail "estimated offset '$off' us, expected -20000 +- 2000"
 pass "three namespace hosts, no multicast, discovery server: converged; a 20 ms clock offset estimated ($off us) and flagged"

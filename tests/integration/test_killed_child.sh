@@ -11,8 +11,12 @@ sleep 0.5
 pkill -KILL -f -- "quad_observer .*--domain $domain( |$)" || fail "no observer to kill"
 set +e; wait $launcher; rc=$?; set -e
 [ $rc -eq 1 ] || fail "launcher exit status $rc after a child was killed (expected 1)"
-grep -q "observer-0 killed by signal 9" "$work/launch1.log" || fail "launcher did not report the killed child"
-grep -q "stopping the other processes" "$work/launch1.log" || fail "launcher did not stop the others"
+[ "$(status "$work/kill" launch children.name=observer-0.signal)" = 9 ] ||
+  fail "launcher did not report the killed child: $(grep observer-0 "$work/launch1.log" | tail -n 1)"
+for c in plant-0 position-0 attitude-0 recorder; do
+  [ "$(status "$work/kill" launch children.name=$c.exited)" = true ] || fail "launcher did not stop $c"
+done
+[ "$(status "$work/kill" launch exit_code)" = 1 ] || fail "the launcher's status says exit $(status "$work/kill" launch exit_code)"
 assert_none_left
 pass "killed observer: launcher stopped the rest and exited 1"
 

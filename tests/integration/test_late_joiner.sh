@@ -10,10 +10,12 @@ start=$SECONDS
   --start-delay position=3 --timeout 120 || fail "quad_launch exited $?"
 [ $((SECONDS - start)) -ge 3 ] || fail "the run finished before the late service started"
 [ "$(status "$work/dist" position-0 vehicles.id=0.mission)" = true ] || fail "no mission at the late position controller"
-# The position controller really started late: its first log line comes well after the plant's
-# (3 s later less the plant's own start-up, a few tenths of a second; without the delay, ~0 s).
-first() { grep -v RTPS_ "$1" | head -n 1 | sed 's/^\[\([0-9:.]*\)\].*/\1/' | awk -F: '{print $1*3600+$2*60+$3}'; }
-late=$(python3 -c "print($(first "$work/dist/logs/position-0.log") - $(first "$work/dist/logs/plant-0.log"))")
-python3 -c "import sys; sys.exit(0 if $late >= 2.0 else 1)" || fail "position controller started only $late s after the plant"
+# The position controller really started late: the launcher started it 3 s after the plant
+# (its status: each child's start time since the launch), and it still flew every step.
+started() { status "$work/dist" launch "children.name=$1.started_s"; }
+late=$(awk -v p="$(started position-0)" -v q="$(started plant-0)" 'BEGIN {print p - q}')
+at_least "$late" 2.9 || fail "position controller started only $late s after the plant"
+[ "$(status "$work/dist" position-0 vehicles.id=0.last_step)" = "$(status "$work/dist" plant-0 steps)" ] ||
+  fail "the late position controller did not fly to the last step"
 assert_same_csvs "$work/ref" "$work/dist" >/dev/null
 pass "position controller joined 3 s late; run completed; numbers == reference"

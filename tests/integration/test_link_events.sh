@@ -17,21 +17,7 @@ kill -STOP $observer
 sleep 0.8
 kill -CONT $observer
 sleep 1.5
-python3 - "$port" <<'PY' || fail "the monitor does not show the frozen observer's events per vehicle"
-import json, sys, urllib.request
-j = json.loads(urllib.request.urlopen("http://127.0.0.1:%s/api/fleet" % sys.argv[1], timeout=5).read())
-est = {l["vehicle"]: l for l in j["links"] if l["topic"] == "estimate"}
-assert sorted(est) == [0, 1, 2, 3], sorted(est)
-# 0.8 s of silence at a 16 ms deadline: about 50 misses per vehicle (at least 20 counted here,
-# whatever the timer's granularity); one liveliness loss per vehicle (its writer's).
-for v, l in est.items():
-    assert l["deadline_missed"] >= 20 and l["liveliness_lost"] >= 1, l
-# The plant's measurement links, untouched: at most a stray miss from a machine stall.
-others = [l for l in j["links"] if l["topic"] == "measurement" and l["reader"].startswith("attitude")]
-assert len(others) == 4 and all(l["deadline_missed"] <= 2 and l["liveliness_lost"] == 0 for l in others), others
-print("ok: estimate at position: deadline misses %s, liveliness lost %s (vehicles 0-3)"
-      % ([est[v]["deadline_missed"] for v in range(4)], [est[v]["liveliness_lost"] for v in range(4)]))
-PY
+python3 "$src/tests/tools/check_link_events.py" "$port" || fail "the monitor does not show the frozen observer's events per vehicle"
 kill -INT $launcher; wait $launcher || true
 events="$work/rt/events.jsonl"
 for v in 0 1 2 3; do

@@ -31,15 +31,7 @@ for r in alone late killed; do
   [ "$(digest "$work/$r")" = "$d" ] || fail "$r: digest $(digest "$work/$r") != $d with the monitor"
 done
 # The late monitor's rows equal the full recording's rows of the same steps.
-python3 - "$work/full/vehicle_0.csv" "$work/late/vehicle_0.csv" <<'PY' || fail "late monitor's rows differ"
-import sys
-full = {l.split(",", 1)[0]: l for l in open(sys.argv[1]).read().splitlines()[1:]}
-late = open(sys.argv[2]).read().splitlines()[1:]
-assert len(late) > 1000, len(late)
-bad = [l for l in late if full.get(l.split(",", 1)[0]) != l]
-assert not bad, bad[:2]
-print("late monitor: %d rows from step %s, all equal to the full recording's" % (len(late), late[0].split(",")[0]))
-PY
+python3 "$src/tests/tools/check_monitor_independence.py" "$work/full/vehicle_0.csv" "$work/late/vehicle_0.csv" || fail "late monitor's rows differ"
 # The event log names every process that joined and the writers the monitor matched.
 ev="$work/full/events.jsonl"
 [ "$(grep -c '"process ready: ' "$ev")" = 4 ] || fail "events.jsonl: expected 4 processes ready: $(cat "$ev")"

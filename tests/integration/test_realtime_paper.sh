@@ -6,17 +6,7 @@
 source "$(dirname "$0")/../lib.sh" "$@"
 "$bin/quad_launch" -s "$src/deploy/scenarios/paper.yaml" -o "$work/rt" -D "$domain" -m realtime \
   --no-figures --timeout 120 || fail "quad_launch exited $?"
-python3 - "$work/rt/summary.json" <<'PY' || fail "the real-time run did not converge"
-import json, sys
-s = json.load(open(sys.argv[1]))
-v = s["vehicles"][0]
-assert s["mode"] == "realtime" and s["steps"] == 20000, s
-assert v["samples"] >= 0.99 * 20001, v["samples"]
-# At 500 Hz the sampled loop's residual is about 2e-4 m (the reference at dt = 2 ms: 1.7e-4).
-assert v["err_p"]["final"] < 1e-3 and v["err_p_obs"]["final"] < 1e-4 and v["dq_eps"]["final"] < 1e-3, v
-assert v["err_p"]["settling_time"] is not None and v["err_p"]["settling_time"] < 10, v
-print("ok: %d samples, final |dp| %.2e m, settled at %.2f s" % (v["samples"], v["err_p"]["final"], v["err_p"]["settling_time"]))
-PY
+python3 "$src/tests/tools/check_realtime_paper.py" "$work/rt/summary.json" || fail "the real-time run did not converge"
 # Deadline misses. A miss the loop did not cause: the machine itself stalled. Every process
 # counts its own (quad/dds/stall_watch.h: a thread at the top SCHED_FIFO priority that sleeps
 # 1 ms and was woken a deadline late; machine_stalls in its status file). Each stall can cost each reader at most a
@@ -33,7 +23,7 @@ done
 # smaller stall then makes up the rest, under every stall watch's 14 ms threshold. (Seen: a
 # tick 12.4 ms late, loop latency max 14.6 ms, one miss at the end of the chain, 0 stalls.)
 late=$(status "$work/rt" plant-0 physics_ticks.latest_ms)
-if python3 -c "import sys; sys.exit(0 if $late >= 7.0 else 1)"; then
+if at_least "$late" 7.0; then
   echo "the plant's physics ticks: the latest started $late ms late (a machine stall)"
   stalls=$((stalls + 1))
 fi

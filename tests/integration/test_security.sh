@@ -56,15 +56,18 @@ echo "ok: a foreign CA's participant is refused (plant exit $rc, observer exit $
 # plant's measurements). One secure participant only, so no secure handshake is involved
 # (test_security_flight.sh flies the whole secure run beside such an intruder).
 "$bin/quad_plant" --scenario "$work/paper2.yaml" --domain "$domain" --security "$sec" \
-  --expect actuator=1 --match-timeout 6 > "$work/secure_plant.log" 2>&1 &
+  --expect actuator=1 --match-timeout 6 --status "$work/secure_plant.status.json" > "$work/secure_plant.log" 2>&1 &
 plant=$!
 set +e
 "$bin/quad_attitude" --scenario "$work/paper2.yaml" --domain "$domain" --name intruder \
-  --expect actuator=1 --expect measurement=1 --match-timeout 6 > "$work/intruder.log" 2>&1
+  --expect actuator=1 --expect measurement=1 --match-timeout 6 --status "$work/intruder.status.json" \
+  > "$work/intruder.log" 2>&1
 rc=$?; wait $plant; rcp=$?; set -e
 [ $rc != 0 ] && [ $rcp != 0 ] || fail "the intruder and the secure plant matched (exit $rc, $rcp)"
-grep -q "actuator 0/1" "$work/intruder.log" || fail "the intruder's actuator writer matched someone: $(grep -v RTPS_ "$work/intruder.log" | tail -n 2)"
-grep -q "actuator 0/1" "$work/secure_plant.log" || fail "the secure plant's actuator reader matched someone: $(grep -v RTPS_ "$work/secure_plant.log" | tail -n 2)"
-grep -q "rejected_commands\|loop closed" "$work/secure_plant.log" && fail "the secure plant got commands"
+missing() { python3 "$src/tests/tools/status.py" "$work/$1.status.json" startup_missing; }
+missing intruder | grep -q "actuator 0/1" || fail "the intruder's actuator writer matched someone: $(missing intruder)"
+missing secure_plant | grep -q "actuator 0/1" || fail "the secure plant's actuator reader matched someone: $(missing secure_plant)"
+[ "$(python3 "$src/tests/tools/status.py" "$work/secure_plant.status.json" startup_complete)" = false ] ||
+  fail "the secure plant got past its start-up"
 echo "ok: an intruder without an identity matches nothing (its actuator writer 0/1, the plant's reader 0/1)"
 pass "monitor identity on actuator, expired and foreign certificates refused, intruder unmatched"

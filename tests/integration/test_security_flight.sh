@@ -20,10 +20,10 @@ run open
 # The secure run, with an intruder beside it: an attitude controller of the same scenario
 # with no identity (plain DDS) on the same domain, which would write actuator commands.
 "$bin/quad_attitude" --scenario "$work/paper2.yaml" --domain "$domain" --name intruder \
-  --expect actuator=1 --match-timeout 280 > "$work/intruder.log" 2>&1 &
+  --expect actuator=1 --match-timeout 280 --status "$work/intruder.status.json" > "$work/intruder.log" 2>&1 &
 intruder=$!
 run secure --security "$sec"
-grep -q "security: identity and permissions of 'plant'" "$work/secure/logs/plant-0.log" || fail "the plant did not run secure"
+[ "$(status "$work/secure" plant-0 security_role)" = plant ] || fail "the plant did not run secure"
 d=$(digest "$work/open")
 [ -n "$d" ] && [ "$(digest "$work/secure")" = "$d" ] || fail "secure digest $(digest "$work/secure") != open $d"
 # By 10 s every vehicle is within 1 cm of its reference, its observer within 1 mm.
@@ -34,7 +34,7 @@ kill -0 $intruder 2>/dev/null || fail "the intruder ended by itself: $(tail -n 2
 kill -TERM $intruder
 set +e; wait $intruder; rc=$?; set -e
 [ $rc = 0 ] || fail "the intruder exited with status $rc on SIGTERM"
-grep -q "stopped during start-up; still waiting for matches: actuator 0/1" "$work/intruder.log" ||
+python3 "$src/tests/tools/status.py" "$work/intruder.status.json" startup_missing | grep -q "actuator 0/1" ||
   fail "the intruder's actuator writer matched someone: $(grep -v RTPS_ "$work/intruder.log" | tail -n 2)"
-retries=$(grep -c "starting it again" "$work/secure.log" || true)
+retries=$(status "$work/secure" launch startup_restarts)
 pass "secure run, digest $d as the open run (start-up retries: $retries); the intruder matched nobody"

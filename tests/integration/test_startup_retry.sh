@@ -32,10 +32,10 @@ launch a none --match-timeout 2 --startup-retries 0 > "$work/none.log" 2>&1
 rc=$?
 set -e
 [ $rc != 0 ] || fail "host a without its peers and without retries succeeded"
-grep -q "plant-a exited with status 3" "$work/none.log" ||
+[ "$(status "$work/none" launch-a children.name=plant-a.exit_code)" = 3 ] ||
   fail "the plant did not exit with status 3: $(grep -E 'exited|killed' "$work/none.log" | head -n 3)"
-grep -qE "start-up: not all matches after 2\.0+ s \(--match-timeout\): .*actuator 0/1" "$work/none/logs/plant-a.log" ||
-  fail "the plant did not name the missing actuator match: $(grep start-up "$work/none/logs/plant-a.log")"
+status "$work/none" plant-a startup_missing | grep -q "actuator 0/1" ||
+  fail "the plant did not name the missing actuator match: $(status "$work/none" plant-a startup_missing)"
 assert_none_left
 
 # With retries: host b comes 4 s after host a; a's plant is started again until b is there.
@@ -44,10 +44,11 @@ a=$!
 sleep 4
 launch b b > "$work/b.log" 2>&1 || fail "host b failed: $(grep -v RTPS_ "$work/b.log" | tail -n 3)"
 wait $a || fail "host a failed: $(grep -v RTPS_ "$work/a.log" | tail -n 3)"
-grep -qE "plant-a: its start-up did not complete in 3 s .*starting it again in 0\.5 s \(1 of 5" "$work/a.log" ||
-  fail "the launcher did not start the plant again: $(grep -iE 'start|exit' "$work/a.log" | head -n 5)"
-starts=$(grep -c 'serving 4 vehicle' "$work/a/logs/plant-a.log")
-[ "$starts" -ge 2 ] || fail "the plant's log shows $starts start(s), not every one (it is appended to)"
+restarts=$(status "$work/a" launch-a children.name=plant-a.startup_restarts)
+[ "$restarts" -ge 1 ] || fail "the launcher did not start the plant again: $(grep -iE 'start|exit' "$work/a.log" | head -n 5)"
+starts=$((restarts + 1))
+[ "$(grep -c 'serving 4 vehicle' "$work/a/logs/plant-a.log")" -ge "$starts" ] ||
+  fail "the plant's log does not show its $starts starts (it is appended to)"
 
 # The same flight on one host, undisturbed: the same plant state digest.
 "$bin/quad_launch" -s "$work/s.yaml" --domain "$domain" --no-figures --timeout 60 -o "$work/plain" \

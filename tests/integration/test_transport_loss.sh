@@ -26,28 +26,10 @@ d=$(digest "$work/shm")
 for r in udp lossy delayed; do [ "$(digest "$work/$r")" = "$d" ] || fail "$r: digest $(digest "$work/$r") != $d"; done
 n=$(assert_same_csvs "$work/shm" "$work/lossy")
 assert_same_csvs "$work/shm" "$work/delayed" > /dev/null
-python3 - "$work/lossy/logs" <<'PY' || fail "the transport did not drop about 20 % of the datagrams"
-import glob, re, sys
-dropped = received = 0
-for f in glob.glob(sys.argv[1] + "/*.log"):
-    for m in re.finditer(r"transport: (\d+) of (\d+) received datagrams dropped", open(f).read()):
-        dropped += int(m.group(1)); received += int(m.group(2))
-assert received > 10000 and 0.18 < dropped / received < 0.22, (dropped, received)
-print("dropped %d of %d datagrams (%.1f %%)" % (dropped, received, 100.0 * dropped / received))
-PY
+python3 "$src/tests/tools/check_transport_loss_1.py" "$work/lossy/logs" || fail "the transport did not drop about 20 % of the datagrams"
 # Every datagram 1 ms late: a lock-step step crosses four hops one after the other
 # (measurement -> observer -> position -> attitude -> plant), so 2000 steps take at least
 # 2000 x 4 x 1 ms = 8 s; the delay really was applied, to every process's input.
-python3 - "$work/delayed/logs" "$(secs "$work/delayed")" <<'PY' || fail "the datagrams were not delayed"
-import glob, re, sys
-late = {}
-for f in glob.glob(sys.argv[1] + "/*.log"):
-    m = re.search(r"transport: \d+ of (\d+) received datagrams dropped, (\d+) handed on late", open(f).read())
-    assert m, "no transport line in " + f
-    late[f.split("/")[-1]] = int(m.group(2))
-assert len(late) >= 5 and all(n > 1000 for n in late.values()), late
-assert float(sys.argv[2]) >= 8.0, ("2000 steps in %s s: faster than four 1 ms hops a step" % sys.argv[2])
-print("delayed: %d datagrams handed on 1 ms late over %d processes" % (sum(late.values()), len(late)))
-PY
+python3 "$src/tests/tools/check_transport_loss_2.py" "$work/delayed/logs" "$(secs "$work/delayed")" || fail "the datagrams were not delayed"
 echo "2000 lock-step steps: shared memory $(secs "$work/shm") s, UDP $(secs "$work/udp") s, UDP with 20 % dropped $(secs "$work/lossy") s, UDP with every datagram 1 ms late $(secs "$work/delayed") s"
 pass "20 % of datagrams dropped, or every datagram 1 ms late: the same numbers bit for bit ($n CSV), only slower"

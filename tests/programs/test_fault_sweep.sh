@@ -12,13 +12,5 @@ BUILD_DIR=$(cd "$bin/.." && pwd) "$src/deploy/fault_sweep.sh" --out "$out" --dur
   --links measurement:observer --delays 0 --losses 0.3 --domain 39 > "$out/sweep.log" 2>&1 ||
   { cat "$out/sweep.log" >&2; echo "FAIL: the sweep failed" >&2; exit 1; }
 [ -s "$out/sweep.png" ] || { echo "FAIL: no plot" >&2; exit 1; }
-python3 - "$out/sweep.csv" <<'PY'
-import csv, math, sys
-rows = list(csv.DictReader(open(sys.argv[1])))
-assert [(r["kind"], r["loss"]) for r in rows] == [("delay", "0"), ("independent", "0.3"), ("bursty", "0.3")], rows
-# The paper flight settles to 5 cm at ~4.8 s: over 5-8 s its RMS error is ~2 cm.
-for r in rows:
-    assert float(r["rms_err_p_after_5s_m"]) < 0.05 and r["diverged"] == "0" and r["failsafe_entries"] == "0", r
-print("ok: %s" % [(r["kind"], r["loss"], r["rms_err_p_after_5s_m"], r["failsafe_entries"]) for r in rows])
-PY
+python3 "$src/tests/tools/check_fault_sweep.py" "$out/sweep.csv"
 echo "ok: fault sweep on a small grid"

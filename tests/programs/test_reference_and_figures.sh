@@ -18,19 +18,7 @@ for c in t p_x p_y p_z pd_x pd_y pd_z err_p err_p_obs err_v_obs dq_eta dq_eps \
 done
 pass "CSV has $rows rows and the required columns"
 
-python3 - "$work/run/summary.json" <<'PY' || fail "summary.json check"
-import json, sys
-s = json.load(open(sys.argv[1]))
-assert s["mode"] == "reference" and s["steps"] == 40000, s
-v = s["vehicles"][0]
-assert v["id"] == 0
-assert v["err_p"]["final"] < 0.01, v["err_p"]
-assert v["err_p_obs"]["final"] < 1e-3, v["err_p_obs"]
-assert v["err_p"]["settling_time"] is not None and v["err_p"]["settling_time"] < 20, v["err_p"]
-assert v["thrust_peak"] > 20 and v["tau_norm_peak"] > 0
-assert s["wall_time_s"] > 0
-print("ok: summary.json: final |dp| %.2e m, settled at %.2f s" % (v["err_p"]["final"], v["err_p"]["settling_time"]))
-PY
+python3 "$src/tests/tools/check_reference_and_figures.py" "$work/run/summary.json" || fail "summary.json check"
 
 "$bin/quad_figures" "$work/run" --out "$work/fig" || fail "quad_figures exited $?"
 for f in fig2_trajectory fig3_errors fig4_attitude fig5_theta fig6_inputs; do

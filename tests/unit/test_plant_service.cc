@@ -168,6 +168,12 @@ TEST(PlantService, RealtimeFailsafeLevelsThenDescendsAndEndsOnAFreshCommand) {
   EXPECT_EQ(h.status[1].phase, FailsafePhase::Descend);
   EXPECT_EQ(h.status[2].phase, FailsafePhase::Off);
   EXPECT_EQ(h.service.failsafe_entries(), 1);
+  const PlantService::VehicleStatus st = h.service.vehicle_status().at(0);
+  EXPECT_EQ(st.failsafe_entries, 1);
+  EXPECT_EQ(st.failsafe_descents, 1);
+  EXPECT_EQ(st.failsafe_exits, 1);
+  EXPECT_NEAR(st.first_failsafe_age_s, 0.251, 1e-12);
+  EXPECT_EQ(st.failsafe, FailsafePhase::Off);
 }
 
 TEST(PlantService, ACrashedVehicleIsHeldAtItsLastPlausibleState) {

@@ -123,3 +123,22 @@ TEST_F(Supervise, AChildStartsAtItsDelay) {
   EXPECT_EQ(r.exit_code, -1);
   EXPECT_GE(r.elapsed_s, 0.3);
 }
+
+TEST_F(Supervise, TheStatusSaysHowEachChildEnded) {
+  std::vector<Child> cs{sh("attitude", "attitude-0", "kill -9 $$"),
+                        sh("attitude", "attitude-standby-0", "sleep 0.3"),
+                        sh("plant", "plant-0", "exit 0")};
+  SupervisePolicy p;
+  p.standby = true;
+  const SuperviseResult r = run(cs, p);
+  const nlohmann::json st = launch_status(cs, r, 1);
+  EXPECT_EQ(st["exit_code"], 1);
+  EXPECT_EQ(st["failed_over"], "attitude-0");
+  ASSERT_EQ(st["children"].size(), 3u);
+  EXPECT_EQ(st["children"][0]["signal"], 9);  // killed: a signal, no exit code
+  EXPECT_TRUE(st["children"][0]["exit_code"].is_null());
+  EXPECT_EQ(st["children"][2]["exit_code"], 0);
+  EXPECT_TRUE(st["children"][2]["signal"].is_null());
+  EXPECT_EQ(st["children"][2]["role"], "plant");
+}
+

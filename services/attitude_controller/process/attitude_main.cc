@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
       throw ConfigError("--standby needs real time (a lock-step loop has no failover to do)");
     Node node(node_options(opt, S, "attitude"));
     if (S.mode == Mode::Realtime) node.watch_stalls(stall_threshold_s(S));  // stall_watch.h
-    Startup startup(node, Startup::Role::Announces, opt.name_or("attitude"));
+    Startup startup(node, Startup::Role::Announces, opt.name_or("attitude"), opt.status);
     auto setpoint = node.reader<quad_msgs::AttitudeSetpoint, quad_msgs::AttitudeSetpointPubSubType>(
         topics::kAttitudeSetpoint, profile(S.mode, "loop", false), S.deadline_s);
     const std::string role = standby ? "_standby" : "";

@@ -20,7 +20,7 @@ class FaultTableListener : public fdds::DataReaderListener {
     while (r->take_next_sample(&t, &info) == 0) {
       if (!info.valid_data) continue;
       const std::vector<FaultRule> rules = from_msg(t);
-      gate_->set_rules(rules, t.seed());
+      gate_->set_rules(rules, t.seed(), t.version());
       spdlog::info("faults (version {}, seed {}): {}", t.version(), t.seed(), describe(rules));
     }
   }

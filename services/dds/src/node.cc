@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "quad/dds/fault_codec.h"
 #include "quad/dds/stall_watch.h"
 
 namespace quad::dds {
@@ -99,6 +100,8 @@ void EndpointListener::on_liveliness_changed(fdds::DataReader*,
         std::to_string(s.not_alive_count) + " not alive");
   if (s.not_alive_count_change > 0 && running_->load()) {
     status.liveliness_lost += s.not_alive_count_change;
+    long long never = 0;
+    if (clock_) status.first_liveliness_lost_ns.compare_exchange_strong(never, clock_->now_ns());
     meter.on_liveliness_lost(s.last_publication_handle, s.not_alive_count_change);
     spdlog::warn("{}: {} writer(s) lost liveliness ({} alive)", topic_, s.not_alive_count_change,
                  s.alive_count);
@@ -206,6 +209,33 @@ nlohmann::json Node::counters() const {
                       {"incompatible_qos", incompatible},
                       {"samples_lost", samples_lost}};
   if (stall_watch_) j["machine_stalls"] = stall_watch_->stalls();
+  nlohmann::json readers = nlohmann::json::array();
+  for (const auto& l : listeners_) {
+    if (!l->reads) continue;
+    const long long lost_at = l->status.first_liveliness_lost_ns;
+    readers.push_back(
+        {{"topic", l->topic()},
+         {"matched", l->status.matched.load()},
+         {"deadline_missed", l->status.deadline_missed.load()},
+         {"liveliness_lost", l->status.liveliness_lost.load()},
+         {"first_liveliness_lost_ns", lost_at ? nlohmann::json(lost_at) : nlohmann::json()}});
+  }
+  j["readers"] = readers;
+  const ParticipantOptions& p = options_.participant;
+  j["udp_only"] = p.udp_only || p.transport_loss >= 0.0 || p.transport_delay > 0.0;
+  j["security_role"] = p.security_dir.empty() ? nlohmann::json() : nlohmann::json(p.security_role);
+  if (faults_reader_) {  // this process follows the fault table (it reads loop samples)
+    const FaultGate::Table t = faults_->table();
+    nlohmann::json rules = nlohmann::json::array();
+    for (const FaultRule& r : t.rules) rules.push_back(describe(r));
+    j["faults"] = {{"version", t.version},
+                   {"seed", t.seed},
+                   {"rules", rules},
+                   {"dropped", faults_->dropped()},
+                   {"delayed", faults_->delayed()}};
+  }
+  if (const auto t = participant_->transport_counts())
+    j["transport"] = {{"received", t->received}, {"dropped", t->dropped}, {"delayed", t->delayed}};
   return j;
 }
 

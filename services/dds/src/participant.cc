@@ -114,6 +114,12 @@ Participant::Participant(const ParticipantOptions& options) : options_(options) 
   if (!publisher_ || !subscriber_) throw DdsError("cannot create a publisher or subscriber");
 }
 
+std::optional<Participant::TransportCounts> Participant::transport_counts() const {
+  if (!lossy_) return std::nullopt;
+  return TransportCounts{lossy_->received->load(), lossy_->dropped->load(),
+                         lossy_->delay ? lossy_->delay->delivered() : 0};
+}
+
 Participant::~Participant() {
   if (lossy_) {
     // Nothing held back is handed to a receiver after this: the participant goes next.

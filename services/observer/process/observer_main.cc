@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
     const ServiceSetup S = load_setup(opt);
     Node node(node_options(opt, S, "observer"));
     if (S.mode == Mode::Realtime) node.watch_stalls(stall_threshold_s(S));  // stall_watch.h
-    Startup startup(node, Startup::Role::Announces, opt.name_or("observer"));
+    Startup startup(node, Startup::Role::Announces, opt.name_or("observer"), opt.status);
     auto measurement = node.reader<quad_msgs::Measurement, quad_msgs::MeasurementPubSubType>(
         topics::kMeasurement, profile(S.mode, "loop", false), S.deadline_s);
     // Fan-out order (startup.h): the actuator goes to the plants first, so this reader is

@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
     const ServiceSetup S = load_setup(opt);
     Node node(node_options(opt, S, "position"));
     if (S.mode == Mode::Realtime) node.watch_stalls(stall_threshold_s(S));  // stall_watch.h
-    Startup startup(node, Startup::Role::Announces, opt.name_or("position"));
+    Startup startup(node, Startup::Role::Announces, opt.name_or("position"), opt.status);
     auto estimate = node.reader<quad_msgs::Estimate, quad_msgs::EstimatePubSubType>(
         topics::kEstimate, profile(S.mode, "loop", false), S.deadline_s);
     auto mission = node.reader<quad_msgs::Mission, quad_msgs::MissionPubSubType>(

@@ -144,10 +144,12 @@ void PlantService::physics_tick(std::int64_t steady_ns) {
     if (p != v.failsafe) {
       if (v.failsafe == FailsafePhase::Off) {
         ++v.failsafe_entries;
+        if (v.first_failsafe_age_s < 0) v.first_failsafe_age_s = age;
         v.failsafe_since_ns = steady_ns;
         say(Event::Level::Warn, vehicle(id) + ": failsafe: " + to_string(p) +
                                     " (no fresh actuator command for " + fixed(age, 3) + " s)");
       } else if (p == FailsafePhase::Off) {
+        ++v.failsafe_exits;
         say(Event::Level::Warn, vehicle(id) + ": failsafe left after " +
                                     fixed(seconds(steady_ns - v.failsafe_since_ns), 3) +
                                     " s: fresh commands again");
@@ -186,8 +188,8 @@ long PlantService::steps() const {
 std::vector<PlantService::VehicleStatus> PlantService::vehicle_status() const {
   std::vector<VehicleStatus> out;
   for (const auto& [id, v] : vehicles_)
-    out.push_back(
-        {id, v.k, v.failsafe_entries, v.failsafe_descents, v.failsafe, v.crashed, v.done});
+    out.push_back({id, v.k, v.failsafe_entries, v.failsafe_descents, v.failsafe_exits,
+                   v.first_failsafe_age_s, v.failsafe, v.crashed, v.done});
   return out;
 }
 

@@ -16,6 +16,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "quad/dds/clock.h"
 #include "quad/dds/link_meter.h"
 #include "quad/dds/owner_arbiter.h"
 #include "quad/inputs/input_guard.h"
@@ -51,6 +52,7 @@ struct EndpointStatus {
   std::atomic<long> liveliness_lost{0};          // readers: alive -> not alive transitions seen
   std::atomic<long> incompatible_qos{0};
   std::atomic<long> samples_lost{0};  // readers: samples the writer gave up on (RELIABLE)
+  std::atomic<long long> first_liveliness_lost_ns{0};  // readers: wall clock [ns]; 0: never
 };
 
 // The process's data handler, run by whichever thread has new data, one at a time. A DDS
@@ -83,17 +85,21 @@ using EventSink = std::function<void(const std::string& topic, const std::string
 
 class EndpointListener : public fdds::DataReaderListener, public fdds::DataWriterListener {
  public:
+  // `clock`: the node's wall clock, for the time of the first liveliness loss.
   EndpointListener(std::string topic, Wakeup* wakeup, Dispatcher* dispatcher,
-                   const std::atomic<bool>* running, const EventSink* events = nullptr)
+                   const std::atomic<bool>* running, const EventSink* events = nullptr,
+                   const WallClock* clock = nullptr)
       : topic_(std::move(topic)),
         wakeup_(wakeup),
         dispatcher_(dispatcher),
         running_(running),
-        events_(events) {}
+        events_(events),
+        clock_(clock) {}
   EndpointStatus status;
   // Readers of stamped loop samples: their link, per vehicle (reported by Node::report_links).
   LinkMeter meter;
   std::atomic<bool> metered{false};
+  bool reads = false;  // a reader's (Node::reader), not a writer's
   // Readers of samples that carry their writer's ownership strength (actuator): which writer
   // each vehicle follows (owner_arbiter.h); an unmatched writer is forgotten here.
   std::shared_ptr<OwnerArbiter<LinkMeter::Handle>> owners;
@@ -124,6 +130,7 @@ class EndpointListener : public fdds::DataReaderListener, public fdds::DataWrite
   Dispatcher* dispatcher_;
   const std::atomic<bool>* running_;
   const EventSink* events_;
+  const WallClock* clock_;
 };
 
 // Logs a refused loop sample (the first of each kind per vehicle and topic; the rest are

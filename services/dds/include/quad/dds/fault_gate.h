@@ -23,10 +23,23 @@ class FaultGate {
   FaultGate(std::string reader_role, std::function<void()> wake)
       : injector_(std::move(reader_role)), wake_(std::move(wake)) {}
 
-  void set_rules(const std::vector<FaultRule>& rules, std::uint64_t seed) {
+  // The launcher's table `version` (0: none yet).
+  void set_rules(const std::vector<FaultRule>& rules, std::uint64_t seed,
+                 unsigned long long version = 0) {
     std::lock_guard<std::mutex> lock(mutex_);
     injector_.set_rules(rules, seed);
     active_ = injector_.any();
+    table_ = {version, seed, rules};
+  }
+  // The table in force (for the status file).
+  struct Table {
+    unsigned long long version = 0;
+    std::uint64_t seed = 0;
+    std::vector<FaultRule> rules;
+  };
+  Table table() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return table_;
   }
   bool active() const { return active_; }
   FaultDecision decide(const std::string& topic, int vehicle) {
@@ -80,6 +93,7 @@ class FaultGate {
   std::function<void()> wake_;
   std::atomic<long long> next_due_ns_{LLONG_MAX};
   std::atomic<long long> planned_ns_{LLONG_MAX};  // when the main loop plans to wake
+  Table table_;
 };
 
 }  // namespace quad::dds

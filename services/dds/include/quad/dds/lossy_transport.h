@@ -1,13 +1,12 @@
-// Transport-level faults (issue "faults", item 2): a Fast DDS ChainingTransport around UDPv4
-// that drops each received datagram with probability `loss` and delays the rest by a fixed
-// `delay_s` (data, heartbeats, acknacks and discovery alike), seeded. A process that uses it
-// has UDP only (no shared memory), so every sample crosses it; RELIABLE traffic is then
-// repaired by retransmission, which is what the test shows: a lock-step run with 20 % of
-// datagrams dropped, or delayed, gives the fault-free numbers, only slower.
-// Delayed datagrams are copied and handed on in arrival order by one thread per process
-// (DatagramDelay); Node stops it before it deletes the participant, so nothing is handed to
-// a receiver that is gone. Per-topic latency with jitter is injected at the readers instead
-// (fault_gate.h).
+// Transport-level faults (docs/operations.md, "Loss and delay in the transport"): a Fast DDS
+// ChainingTransport around UDPv4 that drops each received datagram with probability `loss` and
+// delays the rest by a fixed `delay_s` (data, heartbeats, acknacks and discovery alike), seeded. A
+// process that uses it has UDP only (no shared memory), so every sample crosses it; RELIABLE
+// traffic is then repaired by retransmission, which is what the test shows: a lock-step run with 20
+// % of datagrams dropped, or delayed, gives the fault-free numbers, only slower. Delayed datagrams
+// are copied and handed on in arrival order by one thread per process (DatagramDelay); Node stops
+// it before it deletes the participant, so nothing is handed to a receiver that is gone. Per-topic
+// latency with jitter is injected at the readers instead (fault_gate.h).
 #pragma once
 
 #include <fastdds/rtps/transport/ChainingTransport.h>

@@ -70,7 +70,13 @@ class Node {
   // summed over every endpoint: the line each process logs at exit, which tests read.
   std::string status_report() const;
   // The same counters as JSON: {"deadline_missed", "deadline_missed_outside", "liveliness_lost",
-  // "incompatible_qos", "samples_lost", "machine_stalls" (real time only)} (status.h).
+  // "incompatible_qos", "samples_lost", "machine_stalls" (real time only), "transport":
+  // {"received", "dropped", "delayed"} (a lossy or delayed transport only), "readers": per
+  // topic read {"topic", "matched", "deadline_missed", "liveliness_lost",
+  // "first_liveliness_lost_ns" (wall clock; null: never)}, "udp_only" (no shared memory),
+  // "security_role" (the identity it runs with; null: no security), "faults": the table in force
+  // {"version", "seed", "rules" (as quadctl prints them), "dropped", "delayed"} (a process
+  // that reads loop samples)} (status.h).
   nlohmann::json counters() const;
   // The endpoints of `expect`'s topics that have fewer matches than it asks, as
   // "estimate 0/1, actuator 1/2" ("" when all have them); throws DdsError naming a topic this
@@ -97,7 +103,8 @@ class Node {
   template <typename Msg, typename PubSubType>
   Writer<Msg> writer(const std::string& topic, const std::string& profile,
                      double deadline_s = 0.0) {
-    auto l = std::make_shared<EndpointListener>(topic, &wakeup_, &dispatcher_, &running_, &events_);
+    auto l = std::make_shared<EndpointListener>(topic, &wakeup_, &dispatcher_, &running_, &events_,
+                                                &clock_);
     listeners_.push_back(l);
     if constexpr (has_set<Msg>::value) {
       using Set = typename set_of<Msg>::type;
@@ -141,8 +148,10 @@ class Node {
   template <typename Msg, typename PubSubType>
   Reader<Msg> reader(const std::string& topic, const std::string& profile, double deadline_s = 0.0,
                      const ReaderChain& chain = {}) {
-    auto l = std::make_shared<EndpointListener>(topic, &wakeup_, &dispatcher_, &running_, &events_);
+    auto l = std::make_shared<EndpointListener>(topic, &wakeup_, &dispatcher_, &running_, &events_,
+                                                &clock_);
     listeners_.push_back(l);
+    l->reads = true;
     l->metered = is_stamped<Msg>::value && chain.meter;
     if (is_stamped<Msg>::value && chain.guard && options_.input_guard)
       l->meter.guard(*options_.input_guard, options_.known_vehicles);

@@ -14,6 +14,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,12 @@ class Participant {
                            const fdds::StatusMask& mask = fdds::StatusMask::all());
   // A reader's liveliness lease [ns]; 0: infinite.
   static long long lease_ns(fdds::DataReader* r);
+  // With a lossy or delayed UDP transport: datagrams received, dropped and handed on late so
+  // far; nothing otherwise.
+  struct TransportCounts {
+    long received = 0, dropped = 0, delayed = 0;
+  };
+  std::optional<TransportCounts> transport_counts() const;
   // The writer_id of this process's sample sets: FNV-1a of the participant's GUID prefix.
   std::uint32_t writer_id() const { return writer_id_; }
   fdds::DomainParticipant* raw() const { return participant_; }

@@ -75,8 +75,7 @@ void log_event(const roles::Event& e);
 
 // Real time: the shortest machine stall that can make a loop topic miss its deadline. A
 // writer's samples are a control period apart, so a stall of (deadline - control period)
-// already opens a gap of a deadline (seen: a 14.9 ms stall, three deadlines of 16 ms missed
-// and no stall counted while the threshold was the deadline itself).
+// already opens a gap of a deadline; a threshold of the deadline itself would miss such stalls.
 inline double stall_threshold_s(const ServiceSetup& S) { return S.deadline_s - S.control_dt; }
 
 // The participant of a process in `role`: domain, QoS file, name and transport faults.

@@ -12,9 +12,8 @@
 // order they matched, and each send wakes a process: on two cores the second reader also
 // waits for a free core. So a reader off the critical path is created once the critical
 // reader of the same writer has matched (observer: its actuator reader, after the plants are
-// up; attitude controller: its measurement reader, after its actuator writer matched). In
-// lock-step this took the measurement -> observer hop from 59 to 28 us (p50), the steps/s by
-// about 15 % (docs/performance.md).
+// up; attitude controller: its measurement reader, after its actuator writer matched). What
+// it gains: docs/performance.md.
 #pragma once
 
 #include <spdlog/spdlog.h>
@@ -30,6 +29,7 @@
 #include "QuadPubSubTypes.h"
 #include "quad/dds/node.h"
 #include "quad/dds/service.h"
+#include "quad/dds/status.h"
 #include "quad/dds/topics.h"
 #include "quad/roles/startup_gate.h"
 
@@ -39,9 +39,12 @@ class Startup {
  public:
   enum class Role { Announces, Waits };  // services and monitors announce; plants wait
   // `role_name`: plant, observer, ...; the process is named on process_ready by it, the host
-  // and the pid (unique on a domain).
-  Startup(Node& node, Role role, const std::string& role_name)
-      : node_(node), name_(process_name(role_name)) {
+  // and the pid (unique on a domain). `status`: the process's status file (status.h), written
+  // when its start-up ends without completing (timed out, or stopped):
+  // {"role", "finished": false, "startup_complete": false, "startup_waiting_for",
+  // "startup_missing"}.
+  Startup(Node& node, Role role, const std::string& role_name, std::filesystem::path status = {})
+      : node_(node), role_(role_name), name_(process_name(role_name)), status_(std::move(status)) {
     const std::string p = profile(Mode::Lockstep, "config", role == Role::Announces);
     if (role == Role::Announces)
       writer_ = node.writer<quad_msgs::ProcessReady, quad_msgs::ProcessReadyPubSubType>(
@@ -111,6 +114,7 @@ class Startup {
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (stop_requested()) {
         if (!m.empty()) spdlog::info("stopped during start-up; still waiting for {}: {}", what, m);
+        incomplete(what, m);
         return false;
       }
       switch (gate.check(m, waited)) {
@@ -118,6 +122,7 @@ class Startup {
           spdlog::debug("{} complete after {:.3f} s", what, waited);
           return true;
         case roles::StartupGate::Verdict::GiveUp:
+          incomplete(what, m);
           throw StartupIncomplete("start-up: not all " + std::string(what) + " after " +
                                   std::to_string(S.match_timeout) + " s (--match-timeout): " + m);
         case roles::StartupGate::Verdict::Note:
@@ -130,8 +135,18 @@ class Startup {
     }
   }
 
+  void incomplete(const char* what, const std::string& missing) const {
+    nlohmann::json st = status_of(node_, role_.substr(0, role_.find('-')), role_, false);
+    st["startup_complete"] = false;
+    st["startup_waiting_for"] = what;
+    st["startup_missing"] = missing;
+    write_status(status_, st);
+  }
+
   Node& node_;
+  std::string role_;
   std::string name_;
+  std::filesystem::path status_;
   Writer<quad_msgs::ProcessReady> writer_;
   Reader<quad_msgs::ProcessReady> reader_;
   std::set<std::string> ready_;

@@ -75,12 +75,14 @@ class PlantService {
   const RigidBodyState& state(unsigned id) const { return vehicles_.at(id).x; }
   long step_of(unsigned id) const { return vehicles_.at(id).k; }
   FailsafePhase failsafe(unsigned id) const { return vehicles_.at(id).failsafe; }
-  // Per vehicle, for the status file: its step, failsafe entries and descents, crashed, done.
+  // Per vehicle, for the status file: its step, failsafe entries, descents and exits, the
+  // command's age when it first entered it (-1: never), its phase now, crashed, done.
   struct VehicleStatus {
     unsigned id;
     long step;
-    long failsafe_entries, failsafe_descents;
-    FailsafePhase failsafe;  // at the end
+    long failsafe_entries, failsafe_descents, failsafe_exits;
+    double first_failsafe_age_s;
+    FailsafePhase failsafe;
     bool crashed, done;
   };
   std::vector<VehicleStatus> vehicle_status() const;
@@ -102,6 +104,8 @@ class PlantService {
     std::int64_t failsafe_since_ns = 0;
     long failsafe_entries = 0;
     long failsafe_descents = 0;
+    long failsafe_exits = 0;
+    double first_failsafe_age_s = -1.0;
     bool crashed = false;
   };
   void publish(unsigned id, Vehicle& v, std::int64_t wall_ns);

@@ -1,0 +1,186 @@
+#include "fault_command.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <thread>
+
+#include "QuadPubSubTypes.h"
+#include "quad/dds/fault_codec.h"
+#include "quad/dds/node.h"
+#include "quad/dds/service.h"
+#include "quad/dds/topics.h"
+
+namespace quad::faultctl {
+
+using namespace quad::dds;
+
+namespace {
+
+int vehicle_of(const std::string& v) {
+  if (v == "all") return -1;
+  try {
+    std::size_t used = 0;
+    const int id = std::stoi(v, &used);
+    if (used == v.size() && id >= 0) return id;
+  } catch (const std::exception&) {
+  }
+  throw ConfigError("--vehicle '" + v + "': a vehicle id (>= 0) or all");
+}
+
+void print(const quad_msgs::FaultTable& t) {
+  const std::vector<FaultRule> rules = from_msg(t);
+  std::cout << "faults in force (version " << t.version() << ", seed " << t.seed()
+            << "): " << (rules.empty() ? "none" : "") << "\n";
+  for (const FaultRule& r : rules) std::cout << "  " << describe(r) << "\n";
+}
+
+}  // namespace
+
+double parse_duration(const std::string& text, const char* option) {
+  std::size_t used = 0;
+  double x = 0.0;
+  try {
+    x = std::stod(text, &used);
+  } catch (const std::exception&) {
+    throw ConfigError(std::string(option) + " '" + text + "': not a duration (e.g. 20ms, 0.5s)");
+  }
+  std::string unit = text.substr(used);
+  unit.erase(0, unit.find_first_not_of(' '));
+  double scale = 1.0;
+  if (unit == "ms")
+    scale = 1e-3;
+  else if (unit == "us")
+    scale = 1e-6;
+  else if (unit != "s" && !unit.empty())
+    throw ConfigError(std::string(option) + " '" + text + "': unknown unit '" + unit +
+                      "' (s, ms, us)");
+  if (!std::isfinite(x) || x < 0)
+    throw ConfigError(std::string(option) + " '" + text + "': must be >= 0");
+  return x * scale;
+}
+
+void add_set_options(CLI::App* set, Options& o) {
+  set->add_option("--topic", o.topic, "measurement, estimate, attitude_setpoint or actuator")
+      ->required();
+  set->add_option(
+      "--reader", o.reader,
+      "only at this reader (observer, position, attitude, plant); default every reader");
+  set->add_option("--vehicle", o.vehicle, "a vehicle id, or all")->capture_default_str();
+  set->add_option("--delay", o.delay, "latency added (20ms, 0.02s, ...)")->capture_default_str();
+  set->add_option("--jitter", o.jitter, "random latency added on top")->capture_default_str();
+  set->add_option("--jitter-dist", o.jitter_dist,
+                  "uniform on [0, jitter], or normal: |N(0, jitter)|")
+      ->check(CLI::IsMember({"uniform", "normal"}))
+      ->capture_default_str();
+  set->add_option("--loss", o.loss, "independent loss probability (real time only)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  set->add_option("--burst-enter", o.burst_enter,
+                  "bursty loss (Gilbert-Elliott): P(good -> bad) per sample; 0 off")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  set->add_option("--burst-exit", o.burst_exit, "P(bad -> good) per sample")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  set->add_option("--loss-good", o.loss_good, "loss probability in the good state")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  set->add_option("--loss-bad", o.loss_bad, "loss probability in the bad state")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+}
+
+void add_clear_options(CLI::App* clear, Options& o) {
+  clear->add_option("--topic", o.topic, "only this topic's");
+  clear->add_option("--reader", o.reader, "only at this reader");
+  clear->add_option("--vehicle", o.vehicle, "only this vehicle's (or all)")->capture_default_str();
+}
+
+FaultRule rule_of(const Options& o, bool set) {
+  FaultRule r;
+  r.topic = o.topic;
+  r.reader = o.reader;
+  r.vehicle = vehicle_of(o.vehicle);
+  if (set) {
+    r.fault.delay_s = parse_duration(o.delay, "--delay");
+    r.fault.jitter_s = parse_duration(o.jitter, "--jitter");
+    r.fault.jitter =
+        o.jitter_dist == "normal" ? LinkFault::Jitter::Normal : LinkFault::Jitter::Uniform;
+    r.fault.loss = o.loss;
+    r.fault.burst_enter = o.burst_enter;
+    r.fault.burst_exit = o.burst_exit;
+    r.fault.loss_good = o.loss_good;
+    r.fault.loss_bad = o.loss_bad;
+    if (const std::string bad = fault_rule_invalid(r, false, true); !bad.empty())
+      throw ConfigError(bad);
+  } else if (o.topic.empty() && (!o.reader.empty() || r.vehicle >= 0)) {
+    throw ConfigError("clear: --reader and --vehicle need --topic");
+  }
+  return r;
+}
+
+int send(Op op, const FaultRule& rule, const Run& run) {
+  const bool listing = op == Op::List;
+  quad_msgs::FaultCommand cmd;
+  char host[32] = {};
+  ::gethostname(host, sizeof host - 1);
+  cmd.from(("quadctl@" + std::string(host)).substr(0, 48) + ":" + std::to_string(::getpid()));
+  cmd.id(1);
+  if (!listing) {
+    cmd.op(op == Op::Set ? "set" : "clear");
+    cmd.rule(to_msg(rule));
+  }
+  NodeOptions no;
+  no.participant.domain = run.domain;
+  no.participant.qos_file = run.qos.empty() ? default_qos_file() : run.qos;
+  no.participant.name = "quadctl";
+  no.participant.security_dir = run.security;
+  no.participant.security_role = "quadctl";
+  Node node(no);
+  auto tables = node.reader<quad_msgs::FaultTable, quad_msgs::FaultTablePubSubType>(
+      topics::kFaults, profile(Mode::Lockstep, "config", false));
+  Writer<quad_msgs::FaultCommand> commands;
+  if (!listing)
+    commands = node.writer<quad_msgs::FaultCommand, quad_msgs::FaultCommandPubSubType>(
+        topics::kFaultCommand, profile(Mode::Lockstep, "config", true));
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto late = [&] {
+    return std::chrono::steady_clock::now() - t0 > std::chrono::duration<double>(run.timeout_s);
+  };
+  bool sent = false;
+  while (!late()) {
+    quad_msgs::FaultTable latest;
+    bool got = false;
+    tables.take_each([&](const quad_msgs::FaultTable& t) {
+      latest = t;
+      got = true;
+    });
+    if (got && listing) {
+      print(latest);
+      return 0;
+    }
+    if (got && sent && latest.last_from() == cmd.from() && latest.last_id() == cmd.id()) {
+      if (latest.last_error().size() > 0) {
+        std::cerr << "quadctl: refused by the launcher: " << latest.last_error().to_string()
+                  << "\n";
+        return 2;
+      }
+      print(latest);
+      return 0;
+    }
+    if (!listing && !sent && commands.status().matched > 0) {
+      commands.write(cmd);
+      sent = true;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  std::cerr << "quadctl: no answer from a launcher on domain " << run.domain << " after "
+            << run.timeout_s
+            << " s (the run's quad_launch holds the faults; is it running, on this domain?)\n";
+  return 1;
+}
+
+}  // namespace quad::faultctl
