@@ -3,10 +3,10 @@
 //
 // Why: the monitor is outside the loop, yet a sample it reads per topic per step costs the
 // loop a shared-memory push and a wake-up of the monitor's receive thread, on the same two
-// cores the loop runs on (10 deliveries a step instead of 6 in lock-step; in real time with
-// 4 vehicles the monitor took a third of a core and, at normal priority beside the
-// SCHED_FIFO loop, starved: its dashboard answered in seconds). Batched, it costs one
-// delivery per kRecordBatch steps per topic. The link timing the monitor shows is measured
+// cores the loop runs on (10 deliveries a step instead of 6 in lock-step; in real time the
+// monitor, at normal priority beside the SCHED_FIFO loop, starved: docs/design.md,
+// "Recording and flow control"). Batched, it costs one delivery per kRecordBatch steps per
+// topic. The link timing the monitor shows is measured
 // where it matters, by the loop's readers (link_meter.h, Node::report_links).
 //
 // A batch goes out when it holds kRecordBatch samples, at the vehicle's last step, and at

@@ -2,8 +2,8 @@
 // pinned there at the highest SCHED_FIFO priority sleeps 1 ms at a time and counts the
 // wake-ups that came `threshold` or more late. Nothing of the project runs above it, so such a
 // wake-up means that CPU was taken away (the hypervisor, the kernel), not that the loop was
-// slow. One per CPU because a stall can hit one vCPU only: seen, the plant 13 ms late on one
-// while a single watcher on the other saw nothing. Real time only; the real-time test
+// slow. One per CPU because a stall can hit one vCPU only, which a watcher on another CPU does
+// not see. Real time only; the real-time test
 // excuses deadline misses only within what these stalls explain.
 #pragma once
 
