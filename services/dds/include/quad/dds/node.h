@@ -171,7 +171,7 @@ class Node {
         faults = faults_.get();
       }
     }
-    return Reader<Msg>(r, l, &clock_, faults, l->metered);
+    return Reader<Msg>(r, l, &clock_, faults);
   }
 
  private:

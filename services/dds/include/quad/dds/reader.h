@@ -21,16 +21,11 @@ template <typename Msg>
 class Reader {
  public:
   Reader() = default;
-  // `faults`: the fault injection stage (none: nullptr); `metered`: the link meter stage. The
-  // input guard and the ownership stages are the listener's (set up by Node::reader).
+  // `faults`: the fault injection stage (none: nullptr). The input guard, ownership and link
+  // meter stages are the listener's (set up by Node::reader: guard, owners, metered).
   Reader(fdds::DataReader* r, std::shared_ptr<EndpointListener> l, const WallClock* clock,
-         FaultGate* faults, bool metered)
-      : r_(r),
-        l_(std::move(l)),
-        clock_(clock),
-        faults_(faults),
-        metered_(metered),
-        held_(std::make_shared<Held>()) {}
+         FaultGate* faults)
+      : r_(r), l_(std::move(l)), clock_(clock), faults_(faults), held_(std::make_shared<Held>()) {}
   // Takes every sample there is, in one batch (Fast DDS's take_next_sample walks the history
   // each call, which turns quadratic when a reader has a backlog), and calls f on each valid
   // one in order; returns how many. Loop samples first pass the process's fault injection
@@ -112,7 +107,7 @@ class Reader {
                                             FaultGate::steady_ns()))
         return false;
     }
-    if (metered_)
+    if (l_->metered)
       l_->meter.on_sample(m.vehicle_id(), static_cast<long>(m.header().step()),
                           m.header().send_time_ns(), clock_->now_ns(), instance, writer);
     f(m);
@@ -122,7 +117,6 @@ class Reader {
   std::shared_ptr<EndpointListener> l_;
   const WallClock* clock_ = nullptr;
   FaultGate* faults_ = nullptr;
-  bool metered_ = false;
   std::shared_ptr<Held> held_;
 };
 
