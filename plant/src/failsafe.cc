@@ -39,11 +39,15 @@ RigidBodyInput failsafe_command(const FailsafeConfig& c, const RigidBodyParams& 
   const Vec3 b3_W = R_WB * z0();
   // Turn b3 onto z0: about b3 x z0, by the angle between them (atan2 of the cross product's
   // norm, the sine, and the dot product: linear for small tilts, and it still turns beyond
-  // 90 deg).
+  // 90 deg). Exactly upside down the cross product vanishes: turn about the body x axis.
   const Vec3 axis_W = b3_W.cross(z0());
   const double s = axis_W.norm();
   const double angle = std::atan2(s, b3_W.dot(z0()));
-  const Vec3 a_B = s > 1e-12 ? Vec3(R_WB.transpose() * axis_W * (angle / s)) : Vec3::Zero();
+  Vec3 a_B = Vec3::Zero();
+  if (s > 1e-9)
+    a_B = R_WB.transpose() * axis_W * (angle / s);
+  else if (b3_W.z() < 0.0)
+    a_B = Vec3(angle, 0.0, 0.0);
   RigidBodyInput u;
   u.tau_B = body.inertia.cwiseProduct(c.kp * a_B - c.kd * x.w_B);
   double vz_d = 0.0;
@@ -52,8 +56,13 @@ RigidBodyInput failsafe_command(const FailsafeConfig& c, const RigidBodyParams& 
     // damped, so it settles onto z = 0 without passing through.
     vz_d = -std::min(c.descent_rate, 0.25 * c.kv * x.p_W.z());
   const double az = c.kv * (vz_d - x.v_W.z());
-  u.thrust = std::max(0.0, body.mass * (body.gravity + az) / std::max(b3_W.z(), 0.5));
+  u.thrust = std::max(0.0, body.mass * (body.gravity + az)) * thrust_scale(b3_W.z());
   return u;
+}
+
+double thrust_scale(double b3_z) {
+  if (b3_z >= 0.5) return 1.0 / b3_z;
+  return b3_z > 0.0 ? 4.0 * b3_z : 0.0;
 }
 
 }  // namespace quad

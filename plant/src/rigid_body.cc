@@ -21,7 +21,10 @@ RigidBodyRate RigidBody::rate(const RigidBodyState& x, const RigidBodyInput& u) 
   const Vec3 Jw = J.cwiseProduct(x.w_B);
   RigidBodyRate r;
   r.p_dot = x.v_W;
-  r.v_dot = (u.thrust / params_.mass) * (rotation(x.Q_WB) * z0()) - params_.gravity * z0();
+  // The stages of step() carry a quaternion off the unit sphere by O(dt^2); the thrust
+  // direction is taken from its normalised value (a rotation), not from the raw one.
+  const Vec3 b3_W = rotation(x.Q_WB.normalized()) * z0();
+  r.v_dot = (u.thrust / params_.mass) * b3_W - params_.gravity * z0();
   r.Q_dot = derivative_body_rate(x.Q_WB, x.w_B);
   r.w_dot = (u.tau_B - x.w_B.cross(Jw)).cwiseQuotient(J);
   return r;

@@ -66,6 +66,29 @@ TEST(RigidBody, ConstantTorqueSpinsUpLinearly) {
   EXPECT_NEAR(x.w_B.z(), 0.01 * 0.1 / 0.05, 1e-12);
 }
 
+// RK4 is fourth order: the global error at a fixed time falls 2^4 = 16 times when dt halves.
+// A body that spins about all three axes while thrusting, so that the translation depends on
+// the attitude in every stage; the reference is the same integrator at dt / 64.
+TEST(RigidBody, FourthOrderConvergenceForARotatingThrustingBody) {
+  const RigidBody body(RigidBodyParams{});
+  RigidBodyState x0;
+  x0.w_B = Vec3(3.0, -2.0, 1.5);
+  const RigidBodyInput u{12.0, Vec3(0.02, -0.01, 0.03)};
+  const auto fly = [&](double dt) {
+    RigidBodyState x = x0;
+    for (int k = 0; k < static_cast<int>(std::lround(1.0 / dt)); ++k) x = body.step(x, u, dt);
+    return x;
+  };
+  const RigidBodyState ref = fly(0.04 / 64);
+  const auto error = [&](double dt) {
+    const RigidBodyState x = fly(dt);
+    return (x.p_W - ref.p_W).norm() + (x.v_W - ref.v_W).norm();
+  };
+  const double e1 = error(0.04), e2 = error(0.02), e3 = error(0.01);
+  EXPECT_NEAR(e1 / e2, 16.0, 3.0) << e1 << " " << e2;
+  EXPECT_NEAR(e2 / e3, 16.0, 3.0) << e2 << " " << e3;
+}
+
 TEST(RigidBodyParams, RejectsNonPositiveMassAndInertia) {
   RigidBodyParams P;
   EXPECT_TRUE(P.check().empty());

@@ -4,7 +4,10 @@
 // ground plane z = 0 and holds there (the plant has no ground contact). A fresh command ends
 // it at once. The law uses the plant's own state (as an onboard autopilot would use its IMU
 // and altimeter): torque J (kp a_B - kd w_B) with a_B the body-frame axis that turns the
-// thrust axis b3 onto z0; thrust m (g + kv (vz_d - vz)) / b3.z (b3.z at least 0.5).
+// thrust axis b3 onto z0 (about the body x axis when exactly upside down); thrust
+// m (g + kv (vz_d - vz)) times thrust_scale(b3.z): 1 / b3.z while b3 is within 60 deg of
+// z0, then falling linearly to 0 at the horizon, and 0 below it (thrust there would push the
+// vehicle down or sideways; it levels on torque alone and the thrust returns on the way).
 //
 // Inputs:     the state, the age of the last fresh command [s].
 // Outputs:    FailsafeOutput {phase, command}.
@@ -44,5 +47,9 @@ FailsafePhase failsafe_phase(const FailsafeConfig& c, double age_s);
 // The failsafe's command for state x in phase p (p != Off).
 RigidBodyInput failsafe_command(const FailsafeConfig& c, const RigidBodyParams& body,
                                 const RigidBodyState& x, FailsafePhase p);
+// The thrust's factor for a thrust axis whose vertical component is b3_z: 1 / b3_z for
+// b3_z >= 0.5 (the tilt compensated), 4 b3_z below (continuous at 0.5, 0 at the horizon),
+// 0 for b3_z <= 0.
+double thrust_scale(double b3_z);
 
 }  // namespace quad
