@@ -64,6 +64,7 @@ endfunction()
 
 add_subdirectory(idl)
 add_subdirectory(services)           # pure control and estimation libraries
+add_subdirectory(services/cli)       # command-line conventions (header only)
 add_subdirectory(plant)              # rigid-body plant (pure)
 add_subdirectory(services/loop)      # one vehicle's loop in one process (pure)
 add_subdirectory(services/scenario)  # scenario files (yaml-cpp)
@@ -86,7 +87,7 @@ quad_layer(1 quad_plant quad_trajectory quad_observer quad_position_controller
   quad_attitude_controller quad_faults quad_input_guard)
 quad_layer(2 quad_loop quad_metrics quad_assembly quad_link_health quad_aggregation)
 quad_layer(3 quad_roles quad_recorder_service)
-quad_layer(4 quad_scenario quad_deployment quad_recording quad_views quad_web quad_msgs)
+quad_layer(4 quad_cli quad_yaml_field quad_scenario quad_deployment quad_recording quad_views quad_web quad_msgs)
 quad_layer(5 quad_dds)
 quad_layer(6 quad_launcher)
 quad_check_layers(NAMES math models loop roles files communication processes

@@ -18,8 +18,10 @@
 #include "deploy_host.h"
 #include "launch_options.h"
 #include "plan.h"
+#include "quad/cli/cli.h"
 #include "quad/dds/service.h"
 #include "quad/dds/status.h"
+#include "quad/monitor/dashboard_server.h"
 #include "supervise.h"
 
 using namespace quad;
@@ -68,12 +70,16 @@ int main(int argc, char** argv) {
       "quad_launch: flies a scenario with one process per role (plant, observer, "
       "position and attitude controllers) and a recorder, over Fast DDS on this "
       "machine; leaves <out>/vehicle_<id>.csv, summary.json, figures/ and logs/."};
+  quad::cli::add_version(app);
   LaunchOptions o;
   add_launch_options(app, o);
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = quad::cli::parse(app, argc, argv)) return *rc;
   return quad::dds::run_process("launch", [&]() -> int {
     spdlog::set_level(spdlog::level::from_str(o.log_level));
     const LaunchConfig c = resolve(o);
+    if (o.http_port > 0)
+      if (const std::string w = dashboard_exposure(o.http_bind, o.http_port); !w.empty())
+        spdlog::warn("{}", w);
     if (o.stop_on_eof)  // the parent launcher (--all) is gone when its pipe closes
       std::thread([] {
         std::cin.ignore(std::numeric_limits<std::streamsize>::max());

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include "deploy_host.h"
+#include "quad/cli/cli.h"
 #include "quad/dds/service.h"
 #include "quad/scenario/scenario_loader.h"
 
@@ -28,7 +29,7 @@ void add_launch_options(CLI::App& app, LaunchOptions& o) {
   app.add_option("--clock-offset", o.clock_offset,
                  "seconds added to the wall clock of this launcher's processes (a host whose "
                  "clock is off: the monitor's clock check flags it)")
-      ->check(CLI::Range(-10.0, 10.0));
+      ->check(quad::cli::range(-10.0, 10.0));
   app.add_option("--security", o.security,
                  "DDS Security for the whole run: the folder deploy/security/make_security.sh "
                  "made (with --deploy: the file's 'security' key)");
@@ -54,7 +55,7 @@ void add_launch_options(CLI::App& app, LaunchOptions& o) {
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}))
       ->capture_default_str();
   app.add_option("--timeout", o.timeout, "wall seconds before the run is stopped as failed")
-      ->check(CLI::PositiveNumber)
+      ->check(quad::cli::positive())
       ->capture_default_str();
   app.add_option("--start-delay", o.delays,
                  "ROLE=SECONDS: start that role's processes late (plant, observer, position, "
@@ -65,11 +66,11 @@ void add_launch_options(CLI::App& app, LaunchOptions& o) {
          "every process (and the launcher) on UDP only, dropping this fraction of the "
          "datagrams it receives: RELIABLE traffic is repaired by retransmission, so a "
          "lock-step run gives the same numbers, slower (default: the QoS file's transports)")
-      ->check(CLI::Range(0.0, 0.99));
+      ->check(quad::cli::range(0.0, 0.99));
   app.add_option("--transport-delay", o.transport_delay,
                  "every process (and the launcher) on UDP only, handing each datagram it receives "
                  "on this many seconds late; with --transport-loss, the ones not dropped")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(quad::cli::range(0.0, 1.0));
   app.add_flag("--standby", o.standby,
                "real time: a hot-standby attitude controller per group beside the primary "
                "(quad_attitude --standby, lower ownership strength): the plant follows it when "
@@ -84,7 +85,7 @@ void add_launch_options(CLI::App& app, LaunchOptions& o) {
                  "seconds each process waits for its start-up (its matches, the missions, the "
                  "first commands) before it gives up with exit status 3 (default: 10 with "
                  "--security, else 60)")
-      ->check(CLI::Range(1.0, 3600.0));
+      ->check(quad::cli::range(1.0, 3600.0));
   app.add_option("--startup-retries", o.startup_retries,
                  "start a process whose start-up did not complete (exit status 3) again, 0.5 s "
                  "later, up to N times (default: 3 with --security, where Fast DDS 2.9's "

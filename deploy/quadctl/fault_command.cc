@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "QuadPubSubTypes.h"
+#include "quad/cli/cli.h"
 #include "quad/dds/fault_codec.h"
 #include "quad/dds/node.h"
 #include "quad/dds/service.h"
@@ -76,20 +77,20 @@ void add_set_options(CLI::App* set, Options& o) {
       ->check(CLI::IsMember({"uniform", "normal"}))
       ->capture_default_str();
   set->add_option("--loss", o.loss, "independent loss probability (real time only)")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(quad::cli::range(0.0, 1.0))
       ->capture_default_str();
   set->add_option("--burst-enter", o.burst_enter,
                   "bursty loss (Gilbert-Elliott): P(good -> bad) per sample; 0 off")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(quad::cli::range(0.0, 1.0))
       ->capture_default_str();
   set->add_option("--burst-exit", o.burst_exit, "P(bad -> good) per sample")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(quad::cli::range(0.0, 1.0))
       ->capture_default_str();
   set->add_option("--loss-good", o.loss_good, "loss probability in the good state")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(quad::cli::range(0.0, 1.0))
       ->capture_default_str();
   set->add_option("--loss-bad", o.loss_bad, "loss probability in the bad state")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(quad::cli::range(0.0, 1.0))
       ->capture_default_str();
 }
 

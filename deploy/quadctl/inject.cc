@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "QuadPubSubTypes.h"
+#include "quad/cli/cli.h"
 #include "quad/dds/node.h"
 #include "quad/dds/service.h"
 #include "quad/dds/topics.h"
@@ -194,7 +195,7 @@ void add_options(CLI::App* inj, Options& o) {
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
   inj->add_option("--period", o.period_s, "seconds between two")
-      ->check(CLI::Range(0.0, 10.0))
+      ->check(quad::cli::range(0.0, 10.0))
       ->capture_default_str();
   inj->add_option("--mode", o.mode_name, "the run's mode (its QoS profiles): realtime or lockstep")
       ->check(CLI::IsMember({"realtime", "lockstep"}))

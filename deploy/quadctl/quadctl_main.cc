@@ -8,11 +8,11 @@
 // refused.
 #include <spdlog/spdlog.h>
 
-#include <CLI/CLI.hpp>
 #include <iostream>
 
 #include "fault_command.h"
 #include "inject.h"
+#include "quad/cli/cli.h"
 
 using namespace quad;
 
@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   CLI::App app{
       "quadctl: changes a flying fleet: its faults (through the run's launcher), and "
       "bad samples injected into its loop topics."};
+  quad::cli::add_version(app);
   app.require_subcommand(1);
   faultctl::Run run;
   std::string log_level = "warn";
@@ -32,7 +33,7 @@ int main(int argc, char** argv) {
   app.add_option("-q,--qos", run.qos,
                  "Fast DDS XML QoS profiles (default: quad_qos.xml beside the executable)");
   app.add_option("--timeout", run.timeout_s, "seconds to wait for the launcher's answer")
-      ->check(CLI::PositiveNumber)
+      ->check(quad::cli::positive())
       ->capture_default_str();
   app.add_option("-l,--log-level", log_level, "trace, debug, info, warn, error, off")
       ->capture_default_str();
@@ -51,7 +52,7 @@ int main(int argc, char** argv) {
       "readers' input guards refuse, count and report them); exit 1 if no sample came");
   inject::Options io;
   inject::add_options(inj, io);
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = quad::cli::parse(app, argc, argv)) return *rc;
   spdlog::set_level(spdlog::level::from_str(log_level));
   try {
     if (inj->parsed()) {

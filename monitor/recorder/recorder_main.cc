@@ -12,6 +12,7 @@
 #include <memory>
 
 #include "QuadPubSubTypes.h"
+#include "quad/cli/cli.h"
 #include "quad/dds/codec.h"
 #include "quad/dds/main_loop.h"
 #include "quad/dds/record_feed.h"
@@ -80,11 +81,12 @@ int main(int argc, char** argv) {
   CLI::App app{
       "quad_recorder: records a distributed run (per-vehicle CSV and summary.json, "
       "the reference runner's format)."};
+  quad::cli::add_version(app);
   ServiceOptions opt;
   add_service_options(app, opt);
   RecorderOptions ro;
   add_recorder_options(app, ro);
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = quad::cli::parse(app, argc, argv)) return *rc;
   return run_process("recorder", [&] {
     const ServiceSetup S = load_setup(opt);
     const bool lockstep = S.mode == Mode::Lockstep;

@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include "quad/cli/cli.h"
 #include "quad/dds/fault_codec.h"
 #include "quad/dds/topics.h"
 #include "quad/scenario/deployment.h"
@@ -33,7 +34,7 @@ void add_recorder_options(CLI::App& app, RecorderOptions& o) {
       ->capture_default_str();
   app.add_option("--view-period", o.view_period,
                  "seconds between refreshes (default 0.2 for the table, 2 for log lines)")
-      ->check(CLI::PositiveNumber);
+      ->check(quad::cli::positive());
   app.add_option("--http", o.http_port,
                  "serve the web dashboard on this TCP port (0: off); page, JSON endpoints "
                  "/api/fleet and /api/vehicles/<id>/series, server-sent events /events")
@@ -119,6 +120,8 @@ std::unique_ptr<DashboardServer> start_dashboard(const RecorderOptions& o, LiveV
     throw dds::ConfigError(e.what());
   }
   spdlog::info("dashboard on http://{}:{}/", o.http_bind, o.http_port);
+  if (const std::string w = dashboard_exposure(o.http_bind, o.http_port); !w.empty())
+    spdlog::warn("{}", w);
   return d;
 }
 

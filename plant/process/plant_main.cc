@@ -12,6 +12,7 @@
 #include <cstdio>
 
 #include "QuadPubSubTypes.h"
+#include "quad/cli/cli.h"
 #include "quad/dds/codec.h"
 #include "quad/dds/main_loop.h"
 #include "quad/dds/record_feed.h"
@@ -144,6 +145,7 @@ int main(int argc, char** argv) {
   CLI::App app{
       "quad_plant: rigid-body quadrotor plant of eqs. (1)-(2) over DDS (measurement "
       "and truth from actuator)."};
+  quad::cli::add_version(app);
   ServiceOptions opt;
   add_service_options(app, opt);
   int expect_ready = 0;
@@ -152,7 +154,7 @@ int main(int argc, char** argv) {
                  "announced on process_ready that all their endpoints matched")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = quad::cli::parse(app, argc, argv)) return *rc;
   return run_process("plant", [&] {
     const ServiceSetup S = load_setup(opt);
     const bool lockstep = S.mode == Mode::Lockstep;

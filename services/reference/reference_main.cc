@@ -3,13 +3,13 @@
 // CSV per vehicle plus summary.json in the output folder.
 #include <spdlog/spdlog.h>
 
-#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <memory>
 #include <vector>
 
+#include "quad/cli/cli.h"
 #include "quad/loop/vehicle_loop.h"
 #include "quad/monitor/recording.h"
 #include "quad/scenario/scenario_loader.h"
@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   CLI::App app{
       "Single-process reference run of a scenario (the numbers the distributed run must "
       "reproduce).\nWrites <out>/vehicle_<id>.csv and <out>/summary.json."};
+  quad::cli::add_version(app);
   fs::path scenario_path, out_dir;
   long decimate = 1;
   std::string log_level = "info";
@@ -29,7 +30,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1L, 1000000L));
   app.add_option("-l,--log-level", log_level, "trace, debug, info, warn, error, off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = quad::cli::parse(app, argc, argv)) return *rc;
   spdlog::set_level(spdlog::level::from_str(log_level));
 
   quad::Scenario scenario;

@@ -35,6 +35,32 @@ check "quad_launch, a mapping as a deployment key" "bad_node.yaml:2: .*a value o
 echo '<dds><profiles><oops' > "$work/broken.xml"
 check "quad_plant, broken QoS XML" "broken.xml: not a valid Fast DDS XML profile file" \
   "$bin/quad_plant" --scenario "$src/deploy/scenarios/paper.yaml" --qos "$work/broken.xml" --domain "$domain"
+# A usage error exits 2 (CLI11's own codes are 105, 109, ...); --version exits 0.
+usage() {  # usage WHAT PATTERN COMMAND...
+  local what=$1 pattern=$2; shift 2
+  set +e; "$@" > "$work/out.txt" 2>&1; local rc=$?; set -e
+  [ $rc -eq 2 ] || { cat "$work/out.txt" >&2; fail "$what: exit status $rc (expected 2)"; }
+  grep -qE -- "$pattern" "$work/out.txt" || { cat "$work/out.txt" >&2; fail "$what: no '$pattern'"; }
+}
+for exe in quad_plant quad_observer quad_position quad_attitude quad_recorder quad_launch \
+           quad_reference quadctl; do
+  args=(--scenario "$work/bad.yaml" --bogus)
+  [ "$exe" != quad_recorder ] && [ "$exe" != quad_reference ] || args+=(--out "$work/rec")
+  [ "$exe" != quadctl ] || args=(fault clear --bogus)
+  usage "$exe, unknown option" "not expected: --bogus" "$bin/$exe" "${args[@]}"
+  "$bin/$exe" --version > "$work/version.txt" || fail "$exe --version: exit status $?"
+  grep -qE '^quad_dds [0-9]+\.[0-9]+\.[0-9]+ \(' "$work/version.txt" || fail "$exe --version: $(cat "$work/version.txt")"
+done
+usage "quad_launch --timeout nan" "--timeout: must be a finite number > 0, got 'nan'" \
+  "$bin/quad_launch" --scenario "$src/deploy/scenarios/paper.yaml" --timeout nan --domain "$domain"
+usage "quad_launch --timeout abc" "--timeout" \
+  "$bin/quad_launch" --scenario "$src/deploy/scenarios/paper.yaml" --timeout abc --domain "$domain"
+usage "quad_plant --transport-loss inf" "--transport-loss: must be a finite number, got 'inf'" \
+  "$bin/quad_plant" --scenario "$src/deploy/scenarios/paper.yaml" --transport-loss inf --domain "$domain"
+usage "quad_launch -D 999" "--domain" "$bin/quad_launch" --scenario "$src/deploy/scenarios/paper.yaml" -D 999
+sed 's/^duration: \(.*\)$/duration: \1\nduration: 1/' "$src/deploy/scenarios/paper.yaml" > "$work/twice.yaml"
+check "quad_launch, a key given twice" "twice.yaml:[0-9]+: key 'duration' given twice \(lines [0-9]+ and [0-9]+\)" \
+  "$bin/quad_launch" --scenario "$work/twice.yaml" --out "$work/l" --domain "$domain"
 [ ! -e "$work/l/vehicle_0.csv" ] || fail "the launcher started a run with a bad scenario"
 assert_none_left
-pass "every process rejects a bad scenario, vehicle list and QoS file with exit 2 and one message"
+pass "every process rejects a bad scenario, vehicle list, QoS file, option or value with exit 2 and one message"

@@ -116,6 +116,9 @@ TEST(Deployment, EachMistakeGetsOneMessageWithLineAndKey) {
   EXPECT_NE(error_of("bad_transport", "scenario: s.yaml\ntransport: tcp\n" + kHosts)
                 .find(":2: transport: 'tcp'"),
             std::string::npos);
+  EXPECT_NE(error_of("twice_key", "scenario: s.yaml\nscenario: t.yaml\n" + kHosts)
+                .find("twice_key.yaml:2: key 'scenario' given twice (lines 1 and 2)"),
+            std::string::npos);
   EXPECT_NE(error_of("bad_port", "scenario: s.yaml\ndiscovery: {server: b, port: 70000}\n" + kHosts)
                 .find("discovery.port: must be in [1, 65535]"),
             std::string::npos);

@@ -119,6 +119,21 @@ vehicles:
   EXPECT_EQ(s.vehicles[1].trajectory.centre_W, Vec3(1, 2, 3));
 }
 
+TEST(ScenarioLoader, AKeyInVehicleDefaultsIsCheckedAtItsOwnLine) {
+  const char* text = R"(dt: 0.001
+duration: 1.0
+vehicle_defaults:
+  mass: 1.0
+  inertia: [0.01, 0.05, 0.05]
+  initial: {position: [0, 0, 0], attitude: [1, 0, 0, 0], spin: 3}
+vehicles:
+  - id: 0
+)";
+  EXPECT_EQ(error_of(text),
+            "bad.yaml:6: vehicles[0].initial.spin: unknown key (allowed: "
+            "angular_velocity, attitude, position, velocity)");
+}
+
 struct BadCase {
   const char* what;
   std::string text;
@@ -164,6 +179,13 @@ std::vector<BadCase> bad_cases() {
       {"unknown filter reading", replace(g, "lambda: 5", "lambda: 5\n      filter: bandpass"),
        R"(^bad\.yaml:20: vehicles\[0\]\.gains\.filter: must be 'cutoff' or 'time_constant', got 'bandpass'$)"},
       {"duplicate id", g + "  - id: 3\n", R"(^bad\.yaml:\d+: vehicles\[1\].*)"},
+      // yaml-cpp keeps both entries of a repeated key and reads the first.
+      {"duplicate top-level key", replace(g, "duration: 1.0", "duration: 1.0\nduration: 2.0"),
+       R"(^bad\.yaml:4: key 'duration' given twice \(lines 3 and 4\)$)"},
+      {"duplicate gain", replace(g, "k_eps: 2", "k_eps: 2\n      k_eps: 3"),
+       R"(^bad\.yaml:18: key 'k_eps' given twice \(lines 17 and 18\)$)"},
+      {"id beyond its bound", replace(g, "id: 3", "id: 2000000000"),
+       R"(^bad\.yaml:5: vehicles\[0\]\.id: must be a whole number in \[0, 1e9\]$)"},
       {"empty vehicle list", replace(g, g.substr(g.find("  - id")), "[]\n"),
        R"(^bad\.yaml:5: vehicles: must be a non-empty list of vehicles$)"},
       {"YAML syntax", replace(g, "K2: [5, 3.5, 8]", "K2: [5, 3.5, 8"),

@@ -26,6 +26,15 @@ std::string read_file(const std::filesystem::path& p, const char* what) {
 
 }  // namespace
 
+std::string dashboard_exposure(const std::string& bind, int port) {
+  if (bind == "localhost" || bind == "::1" || bind.rfind("127.", 0) == 0) return "";
+  const std::string where = bind == "0.0.0.0" || bind == "::" ? "every network of this machine"
+                                                              : "the network of " + bind;
+  return "the dashboard listens on " + bind + ":" + std::to_string(port) + ", open to " + where +
+         ": anyone who reaches it sees every vehicle's state, errors and the run's hosts, "
+         "without a password (the default, 127.0.0.1, keeps it on this machine)";
+}
+
 DashboardServer::DashboardServer(Config c, Source s) : cfg_(std::move(c)), src_(std::move(s)) {
   index_html_ = read_file(cfg_.web_dir / "index.html", "page");
   app_js_ = read_file(cfg_.web_dir / "app.js", "script");

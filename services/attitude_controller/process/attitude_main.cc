@@ -8,6 +8,7 @@
 #include <cstdint>
 
 #include "QuadPubSubTypes.h"
+#include "quad/cli/cli.h"
 #include "quad/dds/codec.h"
 #include "quad/dds/main_loop.h"
 #include "quad/dds/record_feed.h"
@@ -23,6 +24,7 @@ int main(int argc, char** argv) {
   CLI::App app{
       "quad_attitude: adaptive attitude (inner-loop) controller of eqs. (13)-(19) "
       "over DDS (actuator from measurement and attitude setpoint)."};
+  quad::cli::add_version(app);
   ServiceOptions opt;
   add_service_options(app, opt);
   bool standby = false;
@@ -30,7 +32,7 @@ int main(int argc, char** argv) {
                "hot standby (real time): write actuator with the lower ownership strength of the "
                "*_standby profiles, so the plant follows this controller only while the primary "
                "is not alive; it runs its own adaptation on the same inputs meanwhile");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = quad::cli::parse(app, argc, argv)) return *rc;
   return run_process("attitude", [&] {
     const ServiceSetup S = load_setup(opt);
     if (standby && S.mode == Mode::Lockstep)

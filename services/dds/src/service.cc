@@ -10,6 +10,7 @@
 #include <csignal>
 #include <cstring>
 
+#include "quad/cli/cli.h"
 #include "quad/dds/node.h"
 #include "quad/scenario/scenario_loader.h"
 
@@ -53,11 +54,11 @@ void add_service_options(CLI::App& app, ServiceOptions& o) {
                  "UDP only (no shared memory), dropping this fraction of the received datagrams "
                  "(a fault for RELIABLE traffic, which retransmission repairs); default: the "
                  "QoS file's transports")
-      ->check(CLI::Range(0.0, 0.99));
+      ->check(quad::cli::range(0.0, 0.99));
   app.add_option("--transport-delay", o.transport_delay,
                  "UDP only (no shared memory), handing every received datagram on this many "
                  "seconds late (with --transport-loss: the ones not dropped)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(quad::cli::range(0.0, 1.0));
   app.add_flag("--udp-only", o.udp_only,
                "UDP only, no shared memory: the others survive this process's SIGKILL without "
                "a freeze (quad_launch --standby sets it on both attitude controllers)");
@@ -67,7 +68,7 @@ void add_service_options(CLI::App& app, ServiceOptions& o) {
   app.add_option("--clock-offset", o.clock_offset,
                  "seconds added to this process's wall clock (send stamps, receive times): "
                  "shows what a host with an offset clock does to the latency figures")
-      ->check(CLI::Range(-10.0, 10.0));
+      ->check(quad::cli::range(-10.0, 10.0));
   app.add_option("--status", o.status,
                  "write the final status (the status line's counters and the role's figures) "
                  "as JSON to this file at exit (quad_launch gives <out>/logs/<name>.status.json)");
@@ -76,7 +77,7 @@ void add_service_options(CLI::App& app, ServiceOptions& o) {
                  "authenticates with its role's identity and may use only its role's topics");
   app.add_option("--match-timeout", o.match_timeout,
                  "seconds to wait for those matches, a mission or a first command (then exit 3)")
-      ->check(CLI::PositiveNumber)
+      ->check(quad::cli::positive())
       ->capture_default_str();
 }
 

@@ -5,6 +5,7 @@
 #include <spdlog/spdlog.h>
 
 #include "QuadPubSubTypes.h"
+#include "quad/cli/cli.h"
 #include "quad/dds/codec.h"
 #include "quad/dds/main_loop.h"
 #include "quad/dds/record_feed.h"
@@ -20,9 +21,10 @@ int main(int argc, char** argv) {
   CLI::App app{
       "quad_observer: Luenberger observer of eq. (4) over DDS (estimate from "
       "measurement and actuator)."};
+  quad::cli::add_version(app);
   ServiceOptions opt;
   add_service_options(app, opt);
-  CLI11_PARSE(app, argc, argv);
+  if (const auto rc = quad::cli::parse(app, argc, argv)) return *rc;
   return run_process("observer", [&] {
     const ServiceSetup S = load_setup(opt);
     Node node(node_options(opt, S, "observer"));

@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -13,13 +14,29 @@
 
 namespace quad::scenario_detail {
 
-// A YAML node with the key path that led to it, for messages.
+// The first mapping anywhere in `root` that gives one key twice (yaml-cpp keeps both and
+// reads the first): the second one's line (1-based) and a message naming both lines.
+struct DuplicateKey {
+  int line;
+  std::string message;
+};
+std::optional<DuplicateKey> find_duplicate_key(const YAML::Node& root);
+
+// A YAML node with the key path that led to it, for messages; optionally laid over a mapping
+// of defaults (a vehicle over vehicle_defaults): a key the node lacks is read from the
+// defaults, mappings present in both are overlaid key by key, anything else is the node's.
+// Nothing is copied or merged (merging yaml-cpp nodes of one document costs time in the size
+// of the document, for each vehicle).
 class Field {
  public:
-  // `fallback_line` (0-based) is reported for nodes that have no position of their own (the
-  // maps that merging vehicle_defaults creates).
-  Field(const YAML::Node& node, std::string path, const std::string* origin, int fallback_line = -1)
-      : node_(node), path_(std::move(path)), origin_(origin), line_(fallback_line) {
+  // `fallback_line` (0-based) is reported for nodes that have no position of their own.
+  Field(const YAML::Node& node, std::string path, const std::string* origin, int fallback_line = -1,
+        const YAML::Node& defaults = YAML::Node())
+      : node_(node),
+        defaults_(defaults),
+        path_(std::move(path)),
+        origin_(origin),
+        line_(fallback_line) {
     if (node_ && node_.Mark().line >= 0) line_ = node_.Mark().line;
   }
 
@@ -33,7 +50,7 @@ class Field {
     throw ScenarioError(msg.str());
   }
 
-  bool has(const std::string& key) const { return node_.IsMap() && node_[key]; }
+  bool has(const std::string& key) const { return own(key) || inherited(key); }
 
   Field operator[](const std::string& key) const {
     if (!has(key)) fail("missing required key '" + key + "'");
@@ -41,7 +58,15 @@ class Field {
   }
 
   Field child(const std::string& key) const {
-    return Field(node_[key], path_.empty() ? key : path_ + "." + key, origin_, line_);
+    const std::string path = path_.empty() ? key : path_ + "." + key;
+    if (!own(key)) return Field(defaults()[key], path, origin_, line_);
+    const YAML::Node mine = node()[key];
+    const YAML::Node base = inherited(key) ? defaults()[key] : YAML::Node();
+    // A trajectory of another type replaces the default trajectory whole.
+    const bool other_type = key == "trajectory" && base.IsMap() && mine.IsMap() && base["type"] &&
+                            mine["type"] && base["type"].Scalar() != mine["type"].Scalar();
+    const bool overlay = base.IsMap() && mine.IsMap() && !other_type;
+    return Field(mine, path, origin_, line_, overlay ? base : YAML::Node());
   }
 
   Field at(std::size_t i) const {
@@ -54,13 +79,16 @@ class Field {
 
   void require_map(const std::set<std::string>& allowed) const {
     if (!node_.IsMap()) fail("must be a mapping");
-    for (const auto& kv : node_) {
-      const std::string key = kv.first.as<std::string>();
-      if (!allowed.count(key)) {
-        std::string list;
-        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        Field(kv.first, path_.empty() ? key : path_ + "." + key, origin_, line_)
-            .fail("unknown key (allowed: " + list + ")");
+    for (const YAML::Node* map : {&node_, &defaults_}) {
+      if (!map->IsMap()) continue;
+      for (const auto& kv : *map) {
+        const std::string key = kv.first.as<std::string>();
+        if (!allowed.count(key)) {
+          std::string list;
+          for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+          Field(kv.first, path_.empty() ? key : path_ + "." + key, origin_, line_)
+              .fail("unknown key (allowed: " + list + ")");
+        }
       }
     }
   }
@@ -90,7 +118,7 @@ class Field {
 
   int integer() const {
     const double x = number();
-    if (x != std::floor(x) || x < 0 || x > 1e9) fail("must be a whole number >= 0");
+    if (x != std::floor(x) || x < 0 || x > 1e9) fail("must be a whole number in [0, 1e9]");
     return static_cast<int>(x);
   }
 
@@ -114,7 +142,13 @@ class Field {
   }
 
  private:
+  // Read through const nodes: yaml-cpp's non-const operator[] adds the key it looks up.
+  const YAML::Node& defaults() const { return defaults_; }
+  bool own(const std::string& key) const { return node_.IsMap() && node()[key]; }
+  bool inherited(const std::string& key) const { return defaults_.IsMap() && defaults()[key]; }
+
   YAML::Node node_;
+  YAML::Node defaults_;
   std::string path_;
   const std::string* origin_;
   int line_ = -1;

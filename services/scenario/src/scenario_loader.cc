@@ -14,29 +14,9 @@ namespace quad {
 namespace {
 
 using scenario_detail::Field;
+using scenario_detail::find_duplicate_key;
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
-
-// Overlays `over` onto `base` without changing either: maps merge key by key, anything else is
-// replaced. The result shares the original nodes, so messages keep their line numbers.
-YAML::Node merge(const YAML::Node& base, const YAML::Node& over) {
-  if (!base.IsMap() || !over.IsMap()) return over;
-  YAML::Node out(YAML::NodeType::Map);
-  for (const auto& kv : base) {
-    const std::string key = kv.first.as<std::string>();
-    if (!over[key]) out[key] = kv.second;
-  }
-  for (const auto& kv : over) {
-    const std::string key = kv.first.as<std::string>();
-    const YAML::Node b = base[key];
-    // A trajectory of another type replaces the default trajectory whole.
-    const bool other_type = key == "trajectory" && b && b.IsMap() && kv.second.IsMap() &&
-                            b["type"] && kv.second["type"] &&
-                            b["type"].Scalar() != kv.second["type"].Scalar();
-    out[key] = (b && !other_type) ? merge(b, kv.second) : kv.second;
-  }
-  return out;
-}
 
 void apply_errors(const Field& f, const Errors& errors) {
   if (!errors.empty()) f.fail(errors.front());
@@ -203,6 +183,8 @@ Scenario parse_checked(const std::string& text, const std::string& origin) {
     throw ScenarioError(origin + ":" + std::to_string(e.mark.line + 1) +
                         ": YAML syntax error: " + e.msg);
   }
+  if (const auto d = find_duplicate_key(root))
+    throw ScenarioError(origin + ":" + std::to_string(d->line) + ": " + d->message);
   const Field top(root, "", &origin);
   if (!root.IsMap()) top.fail("a scenario must be a mapping with keys dt, duration, vehicles");
   top.require_map({"name", "dt", "duration", "gravity", "realtime", "vehicle_defaults", "vehicles",
@@ -255,9 +237,10 @@ Scenario parse_checked(const std::string& text, const std::string& origin) {
   for (std::size_t i = 0; i < vehicles.size(); ++i) {
     const Field raw = vehicles.at(i);
     if (!raw.node().IsMap()) raw.fail("must be a mapping");
-    const Field merged(merge(defaults, raw.node()), raw.path(), &origin, raw.line());
-    VehicleConfig v = parse_vehicle(merged, gravity);
-    if (!ids.insert(v.id).second) merged["id"].fail("duplicate vehicle id " + std::to_string(v.id));
+    const Field vehicle(raw.node(), raw.path(), &origin, raw.line(), defaults);
+    VehicleConfig v = parse_vehicle(vehicle, gravity);
+    if (!ids.insert(v.id).second)
+      vehicle["id"].fail("duplicate vehicle id " + std::to_string(v.id));
     s.vehicles.push_back(v);
   }
   if (top.has("fault_seed")) {

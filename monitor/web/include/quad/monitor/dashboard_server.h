@@ -23,6 +23,11 @@ class Server;
 
 namespace quad {
 
+// What serving the dashboard on `bind` exposes: "" for a loopback address (127.0.0.0/8,
+// localhost, ::1), else a warning to print naming the address, the port and what anyone who
+// reaches it sees (the page has no authentication).
+std::string dashboard_exposure(const std::string& bind, int port);
+
 class DashboardServer {
  public:
   struct Config {
