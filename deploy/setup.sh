@@ -73,8 +73,9 @@ case "$action" in
     http=${HTTP_PORT:-8080}
     [[ "$http" =~ ^[0-9]+$ ]] || { echo "setup.sh: HTTP_PORT '$http': not a port number" >&2; exit 2; }
     [ "$http" = 0 ] || echo "setup.sh: the live dashboard is on http://localhost:$http/ while the fleet flies"
+    # --force: the main job replaces its own folder's earlier run (never one in use).
     "$build_dir/bin/quad_launch" --scenario "$here/deploy/scenarios/fleet.yaml" --out "$out" \
-      --decimate 10 --http "$http"
+      --force --decimate 10 --http "$http"
     echo "setup.sh: recording (vehicle_<id>.csv, summary.json), figures/ and logs/ in $out"
     ;;
   test)

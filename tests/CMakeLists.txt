@@ -49,6 +49,7 @@ quad_unit_test(test_deployment SOURCES unit/test_deployment.cc LIBS quad_deploym
 quad_unit_test(test_plan SOURCES unit/test_plan.cc LIBS quad_launcher)
 quad_unit_test(test_launch_options SOURCES unit/test_launch_options.cc LIBS quad_launcher)
 quad_unit_test(test_supervise SOURCES unit/test_supervise.cc LIBS quad_launcher)
+quad_unit_test(test_run_folder SOURCES unit/test_run_folder.cc LIBS quad_launcher)
 # Through a real participant (UDP on loopback): the loop topics' sample sets.
 quad_unit_test(test_sample_sets SOURCES unit/test_sample_sets.cc LIBS quad_dds)
 quad_unit_test(test_status SOURCES unit/test_status.cc LIBS quad_dds)

@@ -32,6 +32,21 @@ cleanup() {
 }
 trap cleanup EXIT
 
+# Runs quad_launch and fails unless it exits with CODE (deploy/launcher/verdict.h: 0 flown whole
+# and converged, 1 failed, 4 flown whole but not converged, 5 gaps in the recording), naming
+# the launcher's last lines. Its output goes to LOG.
+launch_expect() {  # launch_expect CODE LOG QUAD_LAUNCH_ARGS...
+  local want=$1 log=$2; shift 2
+  set +e; "$bin/quad_launch" "$@" > "$log" 2>&1; local rc=$?; set -e
+  [ "$rc" = "$want" ] || fail "quad_launch $*: exit $rc, expected $want: $(grep -v RTPS_ "$log" | tail -n 5)"
+}
+
+# Waits for a launcher started in the background and fails unless it exits with CODE.
+wait_expect() {  # wait_expect CODE PID LOG
+  set +e; wait "$2"; local rc=$?; set -e
+  [ "$rc" = "$1" ] || fail "the launcher exited $rc, expected $1: $(grep -v RTPS_ "$3" | tail -n 5)"
+}
+
 # A field of a process's final status (RUN/logs/NAME.status.json; tests/tools/status.py).
 status() {  # status RUN NAME PATH, e.g. status "$work/rt" plant-0 digest
   python3 "$src/tests/tools/status.py" "$1/logs/$2.status.json" "$3"

@@ -99,7 +99,10 @@ std::string describe_exit(int status) {
 }
 
 bool exited_ok(const Child& c) {
-  return c.exited && WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0;
+  if (!c.exited || !WIFEXITED(c.status)) return false;
+  const int code = WEXITSTATUS(c.status);
+  // Another host's launcher that flew its share whole reports its verdict (verdict.h).
+  return code == 0 || (c.role == "launcher" && (code == 4 || code == 5));
 }
 
 void send_term(Child& c) {

@@ -46,6 +46,7 @@ std::vector<Child*> reap(std::vector<Child>& children);
 
 // "exited with status 3", "killed by signal 9".
 std::string describe_exit(int status);
+// Exited 0; for another host's launcher also 4 or 5, a verdict on a run flown to the end.
 bool exited_ok(const Child& c);
 
 void send_term(Child& c);

@@ -2,9 +2,12 @@
 // recorder, then per group of vehicles an observer, a position and an attitude controller,
 // then the plants), publishes every vehicle's mission and the faults in force
 // (coordinator.h), watches the run to its end (supervise.h), and leaves the recording, the
-// logs and the figures in the output folder. Exit: 0 success, 1 a child failed or the run
-// timed out, 2 bad configuration (launch_options.h), 130 interrupted.
+// logs and the figures in the output folder (run_folder.h: one it owns). Exit (verdict.h): 0
+// every vehicle flew to the end, recorded whole, converged; 1 a failure (a child failed, a
+// crash, a stall, an incomplete recording, a time-out); 2 bad configuration
+// (launch_options.h); 4 not converged; 5 the recording has gaps; 130 interrupted.
 #include <spdlog/spdlog.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <csignal>
@@ -22,7 +25,10 @@
 #include "quad/dds/service.h"
 #include "quad/dds/status.h"
 #include "quad/monitor/dashboard_server.h"
+#include "quad/monitor/recording.h"
+#include "run_folder.h"
 #include "supervise.h"
+#include "verdict.h"
 
 using namespace quad;
 using namespace quad::launch;
@@ -43,24 +49,70 @@ bool render_figures(const fs::path& bin_dir, const fs::path& out_dir) {
   return true;
 }
 
-// The run's end: what it says, the figures; the launcher's exit status.
-int finish(const SuperviseResult& run, const std::vector<Child>& children, const LaunchOptions& o,
-           const LaunchConfig& c) {
-  if (run.exit_code >= 0) return run.exit_code;
-  if (run.monitor_failed) {
-    spdlog::error(
-        "run finished in {:.2f} s, but the monitor failed: the recording in {} is "
-        "incomplete",
-        run.elapsed_s, c.out_dir.string());
-    return 1;
+// A recorder killed by a signal may have died inside a write: its CSVs are cut back to their
+// last whole line (quad/monitor/recording.h).
+void repair_recording(const std::vector<Child>& children, const fs::path& out_dir) {
+  bool killed = false;
+  for (const auto& ch : children)
+    killed |= ch.role == "recorder" && ch.exited && WIFSIGNALED(ch.status);
+  if (!killed) return;
+  for (const auto& e : fs::directory_iterator(out_dir)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("vehicle_", 0) != 0 || e.path().extension() != ".csv" || e.is_symlink())
+      continue;
+    if (const long cut = trim_torn_line(e.path()); cut > 0)
+      spdlog::warn("{}: the killed recorder left a part line: {} byte(s) cut", e.path().string(),
+                   cut);
   }
-  spdlog::info("run finished in {:.2f} s; recording in {}", run.elapsed_s, c.out_dir.string());
-  if (!run.failed_over.empty())
-    spdlog::error("{} died during the run; the hot standby flew on (exit 1)", run.failed_over);
+}
+
+// The run's end: what it says, the figures, the verdict (verdict.h); the exit status.
+Verdict finish(const SuperviseResult& run, const std::vector<Child>& children,
+               const LaunchOptions& o, const LaunchConfig& c) {
+  repair_recording(children, c.out_dir);
   bool recorded_here = false;
-  for (const auto& ch : children) recorded_here |= ch.role == "recorder";
-  if (!o.no_figures && recorded_here && !render_figures(c.bin_dir, c.out_dir)) return 1;
-  return run.failed_over.empty() ? 0 : 1;
+  std::vector<fs::path> plants;
+  for (const auto& ch : children) {
+    recorded_here |= ch.role == "recorder";
+    if (ch.role == "plant") plants.push_back(c.out_dir / "logs" / (ch.name + ".status.json"));
+  }
+  int code = run.exit_code >= 0 ? run.exit_code : 0;
+  if (run.exit_code < 0) {
+    if (run.monitor_failed) {
+      spdlog::error(
+          "run finished in {:.2f} s, but the monitor failed: the recording in {} is "
+          "incomplete",
+          run.elapsed_s, c.out_dir.string());
+      code = 1;
+    } else {
+      spdlog::info("run finished in {:.2f} s; recording in {}", run.elapsed_s, c.out_dir.string());
+    }
+    if (!run.failed_over.empty()) {
+      spdlog::error("{} died during the run; the hot standby flew on (exit 1)", run.failed_over);
+      code = 1;
+    }
+  }
+  const bool summary_here = recorded_here && !o.no_recorder && !run.monitor_failed;
+  Verdict v = judge(code, plants, summary_here ? c.out_dir / "summary.json" : fs::path());
+  // The other hosts' launchers (--all) judged their shares: the worst verdict is the run's.
+  for (const auto& ch : children)
+    if (ch.role == "launcher" && ch.exited && WIFEXITED(ch.status))
+      v.merge_remote(ch.name, WEXITSTATUS(ch.status));
+  for (const auto& f : v.failures) spdlog::error("{}", f);
+  for (const auto& g : v.gaps) spdlog::error("{}", g);
+  for (const auto& u : v.unsettled) spdlog::warn("{}", u);
+  if (v.exit_code == kExitRecordingGaps)
+    spdlog::error("flown to the end, but the recording of {} vehicle(s) has gaps (exit {})",
+                  v.gaps.size(), kExitRecordingGaps);
+  if (v.exit_code == kExitNotConverged)
+    spdlog::warn("flown and recorded whole, but {} vehicle(s) did not converge (exit {})",
+                 v.unsettled.size(), kExitNotConverged);
+  if (run.exit_code < 0 && !o.no_figures && recorded_here && !run.monitor_failed &&
+      !render_figures(c.bin_dir, c.out_dir) && v.exit_code != 1) {
+    v.failures.push_back("the figures failed");
+    v.exit_code = 1;
+  }
+  return v;
 }
 
 }  // namespace
@@ -86,6 +138,9 @@ int main(int argc, char** argv) {
         std::raise(SIGTERM);
       }).detach();
     if (c.deployment) set_discovery_environment(*c.deployment);
+    const RunFolder folder(c.out_dir, c.run_id, o.force);  // run_folder.h: empty, locked
+    if (folder.cleared() > 0)
+      spdlog::info("--force: cleared {} entries of {}", folder.cleared(), c.out_dir.string());
     fs::create_directories(c.out_dir / "logs");
     std::optional<Coordinator> coordinator;
     if (c.coordinator) coordinator.emplace(o, c);
@@ -125,9 +180,12 @@ int main(int argc, char** argv) {
         children, {o.timeout, o.respawn, c.startup_retries, c.match_timeout, o.standby}, [&] {
           if (coordinator) coordinator->poll();
         });
-    const int rc = finish(run, children, o, c);
+    const Verdict verdict = finish(run, children, o, c);
+    const int rc = verdict.exit_code;
     const std::string me = c.deployment ? "launch-" + o.host : "launch";
     nlohmann::json st = launch_status(children, run, rc);
+    st["run_id"] = c.run_id;
+    st["verdict"] = verdict.json();
     // The discovery server every child was told of (deploy_host.h), if any.
     const char* server = std::getenv("ROS_DISCOVERY_SERVER");
     st["discovery_server"] = server ? nlohmann::json(server) : nlohmann::json();

@@ -2,10 +2,14 @@
 
 #include <unistd.h>
 
+#include <fstream>
+#include <sstream>
+
 #include "deploy_host.h"
 #include "quad/cli/cli.h"
 #include "quad/dds/service.h"
 #include "quad/scenario/scenario_loader.h"
+#include "run_folder.h"
 
 namespace quad::launch {
 
@@ -35,7 +39,15 @@ void add_launch_options(CLI::App& app, LaunchOptions& o) {
                  "made (with --deploy: the file's 'security' key)");
   app.add_flag("--stop-on-eof", o.stop_on_eof,
                "stop (as on SIGTERM) when standard input closes: how --all stops the others");
-  app.add_option("-o,--out", o.out_dir, "output folder (default: out/<scenario name>)");
+  app.add_option("-o,--out", o.out_dir,
+                 "output folder (default: out/<scenario name>); it must be empty or new, and no "
+                 "other run may be using it");
+  app.add_flag("--force", o.force,
+               "clear a non-empty output folder first (never one another run is using)");
+  app.add_option("--run-id", o.run_id,
+                 "the run's identity (1 to 32 of A-Z a-z 0-9 _ -): processes of other runs on "
+                 "the same domain are ignored (default: a fresh one; with --deploy, one derived "
+                 "from the deployment file, so that its hosts' launchers agree)");
   app.add_option("-m,--mode", o.mode, "lockstep or realtime")
       ->check(CLI::IsMember({"lockstep", "realtime"}))
       ->capture_default_str();
@@ -194,6 +206,18 @@ LaunchConfig resolve(const LaunchOptions& o) {
   c.bin_dir = o.bin_dir.empty() ? dds::default_qos_file().parent_path() : fs::absolute(o.bin_dir);
   c.qos = o.qos.empty() ? c.bin_dir / "quad_qos.xml" : o.qos;
   c.out_dir = o.out_dir.empty() ? fs::path("out") / c.scenario.name : o.out_dir;
+  if (!o.run_id.empty()) {
+    if (const std::string why = run_id_problem(o.run_id); !why.empty())
+      throw ConfigError("--run-id '" + o.run_id + "': " + why);
+    c.run_id = o.run_id;
+  } else if (c.deployment) {
+    std::ifstream in(c.deployment->file);
+    std::stringstream text;
+    text << in.rdbuf();
+    c.run_id = derived_run_id(text.str());
+  } else {
+    c.run_id = fresh_run_id();
+  }
   c.start_delay = parse_start_delays(o.delays);
   for (const char* exe :
        {"quad_plant", "quad_observer", "quad_position", "quad_attitude", "quad_recorder"})

@@ -40,6 +40,8 @@ struct LaunchOptions {
   bool all_hosts = false, stop_on_eof = false;
   double clock_offset = 0.0;
   std::filesystem::path security;
+  bool force = false;  // clear a non-empty output folder first
+  std::string run_id;  // "": a fresh one (a deployment's: derived from its file)
 };
 void add_launch_options(CLI::App& app, LaunchOptions& o);
 
@@ -55,6 +57,7 @@ struct LaunchConfig {
   int startup_retries = 0;
   int rt_priority = 0;
   std::vector<int> vehicle_ids;
+  std::string run_id;  // the run's identity (run_folder.h): its DDS partition, its folder's lock
 };
 
 // Reads and checks what the options name; throws dds::ConfigError naming the first problem.

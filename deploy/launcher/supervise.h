@@ -34,9 +34,9 @@ SuperviseResult supervise(std::vector<Child>& children, const SupervisePolicy& p
                           const std::function<void()>& poll);
 
 // The launcher's status file (quad/dds/status.h): {"exit_code", "elapsed_s", "monitor_failed",
-// "failed_over", "startup_restarts" (all children's), "children": [{"name", "role", "started", "exited", "exit_code" (null when
-// killed), "signal" (null when it exited), "restarts", "startup_restarts", "started_s" (since
-// the launch), "cpu_s", "max_rss_kb"}]}.
+// "failed_over", "startup_restarts" (all children's), "children": [{"name", "role", "started",
+// "exited", "exit_code" (null when killed), "signal" (null when it exited), "restarts",
+// "startup_restarts", "started_s" (since the launch), "cpu_s", "max_rss_kb"}]}.
 nlohmann::json launch_status(const std::vector<Child>& children, const SuperviseResult& run,
                              int exit_code);
 

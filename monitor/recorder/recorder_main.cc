@@ -40,7 +40,8 @@ void write_outputs(const monitor::RecorderService& recorder, const Node& node,
   std::vector<VehicleSummary> summaries;
   for (const auto& [id, v] : recorder.vehicles()) {
     csv.at(id)->close();
-    summaries.push_back({static_cast<int>(id), v.stats.summary()});
+    summaries.push_back({static_cast<int>(id), v.stats.summary(), v.first_written, v.last_written,
+                         v.assembler.dropped(), v.done});
     if (v.assembler.skipped_at_start() > 0)
       spdlog::info(
           "vehicle {}: joined late: recording from step {} ({} older step(s) were no "
@@ -52,7 +53,8 @@ void write_outputs(const monitor::RecorderService& recorder, const Node& node,
   }
   write_summary(
       ro.out_dir / "summary.json",
-      {S.scenario.name, lockstep ? "lockstep" : "realtime", S.control_dt, S.last_step, wall},
+      {S.scenario.name, lockstep ? "lockstep" : "realtime", S.control_dt, S.last_step, wall,
+       S.scenario.converge_within},
       summaries);
   spdlog::info(
       "{}: {} vehicle(s) complete, {} incomplete step(s) dropped, {:.2f} s; wrote {}; "
@@ -145,6 +147,7 @@ int main(int argc, char** argv) {
     recorder.start();
     startup.announce();
     long long t_start = steady_ns();
+    long long next_flush = 0;
     const bool finished = run_until_done(node, [&] {
       control.take(events, live);
       truth.take_each([&](const quad_msgs::Truth& tr) {
@@ -159,6 +162,10 @@ int main(int argc, char** argv) {
       actuator.take_each(
           [&](const quad_msgs::Actuator& a) { recorder.on_actuator(actuator_sample(a)); });
       const bool done = recorder.poll();
+      if (steady_ns() >= next_flush) {  // lines out within CsvWriter::kFlushSeconds
+        for (auto& [id, w] : csv) w->flush_if_due();
+        next_flush = steady_ns() + 100'000'000;
+      }
       live.render();
       return done;
     });

@@ -37,6 +37,12 @@ std::string latency_report(std::vector<double> us) {
   return buf;
 }
 
+std::string fixed_s(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", s);
+  return buf;
+}
+
 std::chrono::microseconds micros(double s) {
   return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::duration<double>(s));
 }
@@ -100,7 +106,7 @@ RealtimeRun run_realtime(Node& node, roles::PlantService& plant, const ServiceSe
 // The final log lines and the status file (status.h).
 void report(const roles::PlantService& plant, const Node& node, const ServiceOptions& opt,
             bool finished, bool lockstep, double wall, const std::string& status,
-            const RealtimeRun& rt) {
+            const RealtimeRun& rt, const std::string& stall) {
   if (plant.deferred() > 0)
     spdlog::info("vehicles waited {} time(s) for the recorder", plant.deferred());
   spdlog::info(
@@ -123,6 +129,8 @@ void report(const roles::PlantService& plant, const Node& node, const ServiceOpt
   st["rejected_commands"] = plant.rejected_commands();
   st["failsafe_entries"] = plant.failsafe_entries();
   st["crashed_vehicles"] = plant.crashed_vehicles();
+  st["crashes"] = plant.crashes();
+  st["stall"] = stall.empty() ? nlohmann::json() : nlohmann::json(stall);
   st["recorder_waits"] = plant.deferred();
   st["recorders_dropped"] = plant.recorders_dropped();
   if (!lockstep) st["physics_ticks"] = {{"late", rt.late_ticks}, {"latest_ms", rt.latest_ms}};
@@ -199,11 +207,15 @@ int main(int argc, char** argv) {
                  S.last_step, S.control_dt);
     const long long t_run = steady_ns();
     bool finished = false;
+    std::string stall;  // lock-step: why the loop stalled
     RealtimeRun rt;
     if (lockstep) {
       node.set_running(true);
       plant.publish_all(node.clock().now_ns());
       node.flush_sets();  // step 0 of every vehicle, in one sample per topic (sample_set.h)
+      // A stall: no vehicle stepped for the scenario's stall_timeout.
+      long last_steps = -1;
+      long long last_progress = steady_ns();
       finished = run_until_done(node, [&] {
         measurement.resend_to_new_readers();  // a reader that matched late gets the latest
         truth.resend_to_new_readers();
@@ -213,7 +225,19 @@ int main(int argc, char** argv) {
           plant.on_progress(p.monitor().to_string(), p.vehicle_id(), static_cast<long>(p.step()),
                             flow_s);
         });
-        return plant.step(feed.matched(), flow_s, node.clock().now_ns());
+        const bool done = plant.step(feed.matched(), flow_s, node.clock().now_ns());
+        const long steps = plant.total_steps();
+        const long long now = steady_ns();
+        if (steps != last_steps) {
+          last_steps = steps;
+          last_progress = now;
+        } else if (!done &&
+                   now - last_progress > static_cast<long long>(S.scenario.stall_timeout * 1e9)) {
+          stall = "the loop stalled: no step for " + fixed_s(S.scenario.stall_timeout) +
+                  " s (stall_timeout): " + plant.waiting_for();
+          return true;
+        }
+        return done;
       });
     } else {
       rt = run_realtime(node, plant, S, take_commands);
@@ -228,7 +252,15 @@ int main(int argc, char** argv) {
       measurement.wait_for_acks(std::chrono::milliseconds(500));
       node.report_links(true);  // the final counts
     }
-    report(plant, node, opt, finished, lockstep, wall, status, rt);
-    return 0;
+    if (!stall.empty()) finished = false;
+    report(plant, node, opt, finished, lockstep, wall, status, rt, stall);
+    if (!stall.empty()) {
+      spdlog::error("{}", stall);
+      return 1;
+    }
+    // A crashed vehicle fails the run, as a diverged one fails the reference runner's.
+    const auto crashes = plant.crashes();
+    for (const auto& c : crashes) spdlog::error("{} (the run failed)", c);
+    return crashes.empty() ? 0 : 1;
   });
 }

@@ -84,14 +84,16 @@ int main(int argc, char** argv) {
     std::vector<quad::VehicleSummary> summaries;
     for (std::size_t i = 0; i < loops.size(); ++i) {
       csv[i]->close();
-      summaries.push_back({scenario.vehicles[i].id, stats[i].summary()});
+      summaries.push_back({scenario.vehicles[i].id, stats[i].summary(), 0, steps, 0, true});
       const auto& r = summaries.back().run;
       spdlog::info(
           "vehicle {}: final |dp| {:.2e} m, |p~| {:.2e} m, |d_eps| {:.2e}; peak T {:.1f} N",
           summaries.back().id, r.err_p.final, r.err_p_obs.final, r.dq_eps.final, r.thrust.max);
     }
     quad::write_summary(out_dir / "summary.json",
-                        {scenario.name, "reference", scenario.dt, steps, wall}, summaries);
+                        {scenario.name, "reference", scenario.dt, steps, wall,
+                         scenario.converge_within},
+                        summaries);
     spdlog::info("done in {:.3f} s wall; wrote {}", wall, out_dir.string());
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());

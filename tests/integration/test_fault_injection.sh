@@ -15,10 +15,9 @@ secs() { status "$1" plant-0 wall_s; }  # the plant's loop time, from matched to
 shortened "$src/deploy/scenarios/paper.yaml" 2.0 "$work/paper2.yaml"
 { cat "$work/paper2.yaml"; printf 'faults:\n  - {topic: actuator, reader: plant, delay: 0.001}\n'; } > "$work/delayed.yaml"
 { cat "$work/paper2.yaml"; printf 'faults:\n  - {topic: measurement, loss: 0.1}\n'; } > "$work/lossy.yaml"
-"$bin/quad_launch" -s "$work/paper2.yaml" -o "$work/clean" -D "$domain" --no-figures --timeout 60 \
-  > "$work/clean.log" 2>&1 || fail "fault-free run failed"
-"$bin/quad_launch" -s "$work/delayed.yaml" -o "$work/delayed" -D "$domain" --no-figures --timeout 60 \
-  > "$work/delayed.log" 2>&1 || fail "delayed run failed ($(tail -n 2 "$work/delayed.log"))"
+# 2 s of the paper's flight: flown and recorded whole, still converging (exit 4).
+launch_expect 4 "$work/clean.log" -s "$work/paper2.yaml" -o "$work/clean" -D "$domain" --no-figures --timeout 60
+launch_expect 4 "$work/delayed.log" -s "$work/delayed.yaml" -o "$work/delayed" -D "$domain" --no-figures --timeout 60
 [ -n "$(digest "$work/clean")" ] && [ "$(digest "$work/clean")" = "$(digest "$work/delayed")" ] ||
   fail "(a) a delay changed the lock-step numbers: digest $(digest "$work/delayed") != $(digest "$work/clean")"
 at_least "$(secs "$work/delayed")" "$(awk -v c="$(secs "$work/clean")" 'BEGIN {print c + 1.5}')" ||

@@ -14,7 +14,8 @@ sleep 6
   fail "quadctl fault set failed"
 sleep 1.5
 "$bin/quadctl" -D "$domain" fault clear > /dev/null || fail "quadctl fault clear failed"
-wait $launcher || fail "the run failed ($(grep -v RTPS_ "$work/launch.log" | tail -n 2))"
+# The steps the frozen link left incomplete are gaps in the recording (exit 5).
+wait_expect 5 $launcher "$work/launch.log"
 att="$work/rt/logs/attitude-0.log"
 att1() { status "$work/rt" attitude-0 "vehicles.id=1.$1"; }
 plant() { status "$work/rt" plant-0 "vehicles.id=$1.$2"; }

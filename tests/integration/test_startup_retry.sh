@@ -42,7 +42,10 @@ assert_none_left
 launch a a --match-timeout 3 --startup-retries 5 > "$work/a.log" 2>&1 &
 a=$!
 sleep 4
-launch b b > "$work/b.log" 2>&1 || fail "host b failed: $(grep -v RTPS_ "$work/b.log" | tail -n 3)"
+# Host b records the 1 s flight: whole, not converged yet (exit 4); host a has no verdict to
+# draw but its plant's (0).
+set +e; launch b b > "$work/b.log" 2>&1; rc_b=$?; set -e
+[ $rc_b = 4 ] || fail "host b exited $rc_b, expected 4: $(grep -v RTPS_ "$work/b.log" | tail -n 3)"
 wait $a || fail "host a failed: $(grep -v RTPS_ "$work/a.log" | tail -n 3)"
 restarts=$(status "$work/a" launch-a children.name=plant-a.startup_restarts)
 [ "$restarts" -ge 1 ] || fail "the launcher did not start the plant again: $(grep -iE 'start|exit' "$work/a.log" | head -n 5)"
@@ -51,8 +54,8 @@ starts=$((restarts + 1))
   fail "the plant's log does not show its $starts starts (it is appended to)"
 
 # The same flight on one host, undisturbed: the same plant state digest.
-"$bin/quad_launch" -s "$work/s.yaml" --domain "$domain" --no-figures --timeout 60 -o "$work/plain" \
-  > "$work/plain.log" 2>&1 || fail "the undisturbed run failed"
+launch_expect 4 "$work/plain.log" -s "$work/s.yaml" --domain "$domain" --no-figures --timeout 60 \
+  -o "$work/plain"
 d=$(digest "$work/plain")
 [ -n "$d" ] && [ "$(status "$work/a" plant-a digest)" = "$d" ] ||
   fail "digest after retries $(status "$work/a" plant-a digest) != undisturbed $d"

@@ -12,10 +12,10 @@ sed -e 's|<heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPe
     -e 's|<nackSupressionDuration><sec>0</sec><nanosec>10000000</nanosec></nackSupressionDuration>|<nackSupressionDuration><sec>0</sec><nanosec>0</nanosec></nackSupressionDuration>|g' \
     "$bin/quad_qos.xml" > "$work/lossy_qos.xml"
 grep -q "<nanosec>5000000</nanosec></heartbeatPeriod>" "$work/lossy_qos.xml" || fail "the QoS file changed: no lock-step heartbeat to shorten"
-run() {  # run NAME ARGS...
+run() {  # run NAME ARGS...: 2 s of the paper's flight, flown whole, not converged yet (exit 4)
   local name=$1; shift
-  "$bin/quad_launch" -s "$work/paper2.yaml" -o "$work/$name" -D "$domain" --no-figures --timeout 200 "$@" \
-    > "$work/$name.log" 2>&1 || fail "$name failed ($(grep -v RTPS_ "$work/$name.log" | tail -n 2))"
+  launch_expect 4 "$work/$name.log" -s "$work/paper2.yaml" -o "$work/$name" -D "$domain" \
+    --no-figures --timeout 200 "$@"
 }
 run shm
 run udp -q "$work/lossy_qos.xml" --transport-loss 0

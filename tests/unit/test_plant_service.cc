@@ -188,6 +188,31 @@ TEST(PlantService, ACrashedVehicleIsHeldAtItsLastPlausibleState) {
   EXPECT_EQ(h.service.crashed_vehicles(), 1);
   EXPECT_EQ(h.service.state(0).w_B, s.vehicles[0].initial.w_B);
   EXPECT_EQ(h.log.count(Event::Level::Error), 1u);
+  ASSERT_EQ(h.service.crashes().size(), 1u);
+  EXPECT_EQ(h.service.crashes()[0].rfind("vehicle 0 at step 0: body rate", 0), 0u)
+      << h.service.crashes()[0];
+}
+
+TEST(PlantService, LockstepSaysWhatEachVehicleWaitsFor) {
+  Harness h(paper_setup(Mode::Lockstep, 3, 1000), 2);
+  h.service.on_progress("recorder", 0, -1, 0.0);
+  h.service.on_progress("recorder", 1, 100, 0.0);
+  h.service.on_progress("recorder", 2, 100, 0.0);
+  h.service.publish_all(0);
+  // Vehicle 0 is held by the recorder once 2 steps ahead; vehicle 1 gets commands; vehicle 2
+  // none.
+  for (int i = 0; i < 5; ++i) {
+    for (unsigned id : {0u, 1u}) h.service.on_actuator(act(h.service.step_of(id), 9.8, id), 0, 0);
+    h.service.step(1, 0.1, 0);
+  }
+  EXPECT_EQ(h.service.step_of(0), 2);
+  EXPECT_EQ(h.service.step_of(1), 5);
+  EXPECT_EQ(h.service.step_of(2), 0);
+  EXPECT_EQ(h.service.total_steps(), 7);
+  EXPECT_EQ(h.service.waiting_for(),
+            "vehicle(s) 1 (step 5), 2 (step 0) wait for their actuator command (from the "
+            "attitude controller); vehicle(s) 0 (step 2) wait for the recorders' progress "
+            "(flow control)");
 }
 
 TEST(PlantService, TheDigestTellsTwoFlightsApartBitForBit) {

@@ -1,6 +1,10 @@
 // Recording: the CSV has the columns, keeps every N-th step, and its numbers read back
 // bit for bit; the summary statistics are right for a known signal.
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -79,8 +83,132 @@ TEST(Recording, UnwritablePathIsNamedInTheError) {
     CsvWriter w("/nonexistent/dir/v.csv", 1);
     FAIL();
   } catch (const std::runtime_error& e) {
-    EXPECT_STREQ(e.what(), "cannot write /nonexistent/dir/v.csv");
+    EXPECT_STREQ(e.what(), "cannot write /nonexistent/dir/v.csv: No such file or directory");
   }
+}
+
+// Every line of `path` has the header's number of cells and the file ends with a newline;
+// returns the number of data lines.
+long whole_lines(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  EXPECT_FALSE(text.empty());
+  EXPECT_EQ(text.back(), '\n') << path;
+  std::stringstream lines(text);
+  std::string line;
+  std::getline(lines, line);
+  const std::size_t cells = split(line).size();
+  EXPECT_EQ(cells, csv_columns().size());
+  long n = 0;
+  while (std::getline(lines, line)) {
+    EXPECT_EQ(split(line).size(), cells) << "line " << n + 2 << ": " << line;
+    ++n;
+  }
+  return n;
+}
+
+VehicleSample sample(long k) {
+  VehicleSample s;
+  s.step = k;
+  s.t = 0.001 * static_cast<double>(k);
+  s.truth.p_W = Vec3(1.0 / 3.0, 2.0 / 3.0, 1e-7 * static_cast<double>(k));
+  return s;
+}
+
+TEST(Recording, APlantedSymlinkIsRefusedNotWrittenThrough) {
+  const fs::path dir = temp_dir();
+  { std::ofstream(dir / "precious.txt") << "keep me\n"; }
+  fs::create_symlink(dir / "precious.txt", dir / "vehicle_0.csv");
+  try {
+    CsvWriter w(dir / "vehicle_0.csv", 1);
+    ADD_FAILURE() << "the symlink was followed";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("vehicle_0.csv: it is a symbolic link"), std::string::npos)
+        << e.what();
+  }
+  std::ifstream in(dir / "precious.txt");
+  std::string content;
+  std::getline(in, content);
+  EXPECT_EQ(content, "keep me");
+  fs::remove_all(dir);
+}
+
+// A full disk, as RLIMIT_FSIZE makes it (a write past the limit fails with EFBIG after a
+// partial write): reported by the write that meets it, and the file cut back to whole lines.
+TEST(Recording, AFullDiskIsReportedAtOnceAndLeavesWholeLines) {
+  const fs::path dir = temp_dir();
+  rlimit old{};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &old), 0);
+  const auto old_handler = ::signal(SIGXFSZ, SIG_IGN);
+  const rlim_t limit = 3 * CsvWriter::kFlushBytes + 1000;  // not on a line boundary
+  rlimit small = old;
+  small.rlim_cur = limit;
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+  long written = 0;
+  std::string error;
+  {
+    CsvWriter w(dir / "v.csv", 1);
+    try {
+      for (long k = 0; k < 100000; ++k, ++written) w.write(sample(k));
+      w.close();
+    } catch (const std::runtime_error& e) {
+      error = e.what();
+    }
+  }
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &old), 0);
+  ::signal(SIGXFSZ, old_handler);
+  EXPECT_NE(error.find("error writing " + (dir / "v.csv").string() + ": File too large"),
+            std::string::npos)
+      << error;
+  // Found within one buffer of the limit: some 300-byte lines past 3 x 64 KiB, not the end.
+  EXPECT_LT(written, 100000);
+  const long lines = whole_lines(dir / "v.csv");
+  EXPECT_GT(lines, 0);
+  EXPECT_LE(fs::file_size(dir / "v.csv"), limit);
+  EXPECT_GT(fs::file_size(dir / "v.csv"), limit - CsvWriter::kFlushBytes - 1000);
+  fs::remove_all(dir);
+}
+
+// A writer killed (SIGKILL) while it writes leaves whole lines, but for a part line when the
+// kill lands inside a write(2) (Linux may cut one at a page); trim_torn_line() removes it.
+TEST(Recording, AKilledWriterLeavesWholeLinesOnceTrimmed) {
+  const fs::path dir = temp_dir();
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    CsvWriter w(dir / "v.csv", 1);
+    for (long k = 0;; ++k) w.write(sample(k));
+  }
+  // Until a few buffers are out, then kill it in the middle of its writing.
+  for (int i = 0; i < 500 && (!fs::exists(dir / "v.csv") ||
+                              fs::file_size(dir / "v.csv") < 4 * CsvWriter::kFlushBytes);
+       ++i)
+    ::usleep(2000);
+  ::kill(child, SIGKILL);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status));
+  const auto size = static_cast<long>(fs::file_size(dir / "v.csv"));
+  const long cut = trim_torn_line(dir / "v.csv");
+  EXPECT_GE(cut, 0);
+  EXPECT_LT(cut, 1000);  // less than a line (about 400 bytes)
+  EXPECT_EQ(static_cast<long>(fs::file_size(dir / "v.csv")), size - cut);
+  EXPECT_GE(whole_lines(dir / "v.csv"), 4 * static_cast<long>(CsvWriter::kFlushBytes) / 1000);
+  EXPECT_EQ(trim_torn_line(dir / "v.csv"), 0);  // nothing more to cut
+  fs::remove_all(dir);
+}
+
+TEST(Recording, TrimTornLineCutsBackToTheLastNewline) {
+  const fs::path dir = temp_dir();
+  { std::ofstream(dir / "a.csv") << "x,y\n1,2\n3,"; }
+  EXPECT_EQ(trim_torn_line(dir / "a.csv"), 2);
+  EXPECT_EQ(fs::file_size(dir / "a.csv"), 8u);
+  { std::ofstream(dir / "b.csv") << "no newline at all"; }
+  EXPECT_EQ(trim_torn_line(dir / "b.csv"), 17);
+  EXPECT_EQ(fs::file_size(dir / "b.csv"), 0u);
+  fs::remove_all(dir);
 }
 
 TEST(Metrics, SignalStatisticsOfAKnownSignal) {
@@ -107,7 +235,8 @@ TEST(Recording, SummaryJsonIsWritten) {
   VehicleSample s;
   s.reference.p_W = Vec3(0, 0, 0.5);
   acc.add(s);
-  write_summary(dir / "summary.json", {"t", "reference", 0.001, 1, 0.5}, {{7, acc.summary()}});
+  write_summary(dir / "summary.json", {"t", "reference", 0.001, 1, 0.5},
+                {{7, acc.summary(), 0, 1, 0, true}});
   std::ifstream in(dir / "summary.json");
   std::stringstream ss;
   ss << in.rdbuf();
@@ -115,7 +244,37 @@ TEST(Recording, SummaryJsonIsWritten) {
   EXPECT_NE(text.find("\"id\": 7"), std::string::npos);
   EXPECT_NE(text.find("\"settling_time\": null"), std::string::npos);  // 0.5 m > 0.05 m
   EXPECT_NE(text.find("\"mode\": \"reference\""), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "summary.json.tmp"));  // renamed into place
   fs::remove_all(dir);
+}
+
+// What summary.json says of a run: steps flown between the first and last recorded, the
+// real-time factor from them, and whether it is complete and converged.
+TEST(Recording, SummarySaysWhatWasFlownAndWhetherItIsCompleteAndConverged) {
+  RunAccumulator settled, off;
+  VehicleSample s;  // p = p_d: |dp| = 0
+  settled.add(s);
+  s.reference.p_W = Vec3(0, 0, 0.6);  // 0.6 m off: not within the default 0.5 m
+  off.add(s);
+  // Stopped at step 3500 of 10000 after 3.5 s of wall time, from step 0.
+  const RunInfo info{"t", "realtime", 0.001, 10000, 3.5};
+  nlohmann::json j = summary_json(info, {{0, settled.summary(), 0, 3500, 0, false}});
+  EXPECT_EQ(j["steps"], 10000);
+  EXPECT_EQ(j["steps_flown"], 3500);
+  EXPECT_DOUBLE_EQ(j["real_time_factor"].get<double>(), 3500 * 0.001 / 3.5);
+  EXPECT_EQ(j["complete"], false);
+  EXPECT_EQ(j["converged"], true);
+  EXPECT_EQ(j["vehicles"][0]["last_step"], 3500);
+  // Recorded to the end, but with 12 steps given up: not complete.
+  j = summary_json(info, {{0, settled.summary(), 0, 10000, 12, true}});
+  EXPECT_EQ(j["complete"], false);
+  EXPECT_EQ(j["vehicles"][0]["steps_dropped"], 12);
+  // Whole, and one vehicle of two not settled.
+  j = summary_json(
+      info, {{0, settled.summary(), 0, 10000, 0, true}, {1, off.summary(), 0, 10000, 0, true}});
+  EXPECT_EQ(j["complete"], true);
+  EXPECT_EQ(j["converged"], false);
+  EXPECT_EQ(j["vehicles"][1]["converged"], false);
 }
 
 }  // namespace

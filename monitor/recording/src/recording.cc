@@ -1,8 +1,13 @@
 #include "quad/monitor/recording.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <charconv>
+#include <chrono>
 #include <cmath>
-#include <fstream>
+#include <cstring>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
@@ -23,6 +28,12 @@ void append(std::string& line, const Vec3& v) {
 void append(std::string& line, const Quat& q) {
   append(line, q.eta);
   append(line, q.eps);
+}
+
+long long steady_now_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
 }
 
 nlohmann::json to_json(const SignalStats& s) {
@@ -47,16 +58,28 @@ const std::vector<std::string>& csv_columns() {
 
 CsvWriter::CsvWriter(const std::filesystem::path& path, long decimation)
     : path_(path), decimation_(decimation < 1 ? 1 : decimation) {
-  file_ = std::fopen(path.c_str(), "w");
-  if (!file_) throw std::runtime_error("cannot write " + path.string());
-  std::string header;
-  for (const auto& c : csv_columns()) header += c + ",";
-  header.back() = '\n';
-  std::fputs(header.c_str(), file_);
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_CLOEXEC, 0644);
+  if (fd_ < 0) {
+    const int err = errno;
+    throw std::runtime_error("cannot write " + path.string() + ": " +
+                             (err == ELOOP
+                                  ? std::string("it is a symbolic link (refused: not followed)")
+                                  : std::string(std::strerror(err))));
+  }
+  for (const auto& c : csv_columns()) buffer_ += c + ",";
+  buffer_.back() = '\n';
+  write_out();
 }
 
 CsvWriter::~CsvWriter() {
-  if (file_) std::fclose(file_);
+  if (fd_ >= 0) {
+    try {
+      write_out();
+    } catch (const std::exception&) {
+      // Already reported by the writer's owner, or the process is ending on an error.
+    }
+    ::close(fd_);
+  }
 }
 
 void CsvWriter::write(const VehicleSample& s) {
@@ -80,32 +103,124 @@ void CsvWriter::write(const VehicleSample& s) {
   append(line_, s.actuator.tau_B);
   append(line_, e.tau_norm);
   line_.back() = '\n';
-  std::fwrite(line_.data(), 1, line_.size(), file_);
+  if (buffer_.empty()) oldest_ns_ = steady_now_ns();
+  buffer_ += line_;
+  if (buffer_.size() >= kFlushBytes)
+    write_out();
+  else
+    flush_if_due();
+}
+
+void CsvWriter::flush_if_due() {
+  if (!buffer_.empty() &&
+      steady_now_ns() - oldest_ns_ >= static_cast<long long>(kFlushSeconds * 1e9))
+    write_out();
+}
+
+void CsvWriter::flush() { write_out(); }
+
+void CsvWriter::write_out() {
+  if (fd_ < 0 || buffer_.empty()) return;
+  std::size_t done = 0;
+  while (done < buffer_.size()) {
+    const ssize_t n = ::write(fd_, buffer_.data() + done, buffer_.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int err = n < 0 ? errno : ENOSPC;
+      // Back to the last whole line: a reader never sees half of one.
+      if (::ftruncate(fd_, written_) != 0) {
+      }
+      ::lseek(fd_, written_, SEEK_SET);
+      buffer_.clear();
+      throw std::runtime_error("error writing " + path_.string() + ": " + std::strerror(err) +
+                               " (kept its first " + std::to_string(written_) +
+                               " bytes, whole lines)");
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  written_ += static_cast<long long>(buffer_.size());
+  buffer_.clear();
 }
 
 void CsvWriter::close() {
-  if (!file_) return;
-  const bool failed = std::ferror(file_) != 0;
-  const bool close_failed = std::fclose(file_) != 0;
-  file_ = nullptr;
-  if (failed || close_failed) throw std::runtime_error("error writing " + path_.string());
+  if (fd_ < 0) return;
+  const int fd = fd_;
+  try {
+    write_out();
+  } catch (...) {
+    fd_ = -1;
+    ::close(fd);
+    throw;
+  }
+  fd_ = -1;
+  const bool sync_failed = ::fsync(fd) != 0 && errno != EINVAL;
+  const int sync_errno = errno;
+  if (::close(fd) != 0 || sync_failed)
+    throw std::runtime_error("error writing " + path_.string() + ": " +
+                             std::strerror(sync_failed ? sync_errno : errno));
 }
 
-void write_summary(const std::filesystem::path& path, const RunInfo& info,
-                   const std::vector<VehicleSummary>& vehicles) {
+long trim_torn_line(const std::filesystem::path& path) {
+  const int fd = ::open(path.c_str(), O_RDWR | O_NOFOLLOW | O_CLOEXEC);
+  if (fd < 0)
+    throw std::runtime_error("cannot open " + path.string() + ": " + std::strerror(errno));
+  const off_t size = ::lseek(fd, 0, SEEK_END);
+  off_t end = size;
+  char buf[4096];
+  bool found = false;
+  while (end > 0 && !found) {
+    const off_t from =
+        end > static_cast<off_t>(sizeof buf) ? end - static_cast<off_t>(sizeof buf) : 0;
+    const ssize_t n = ::pread(fd, buf, static_cast<std::size_t>(end - from), from);
+    if (n <= 0) break;
+    for (ssize_t i = n - 1; i >= 0; --i)
+      if (buf[i] == '\n') {
+        end = from + i + 1;
+        found = true;
+        break;
+      }
+    if (!found) end = from;
+  }
+  const bool ok = end == size || ::ftruncate(fd, end) == 0;
+  const int err = errno;
+  ::close(fd);
+  if (!ok) throw std::runtime_error("cannot trim " + path.string() + ": " + std::strerror(err));
+  return static_cast<long>(size - end);
+}
+
+nlohmann::json summary_json(const RunInfo& info, const std::vector<VehicleSummary>& vehicles) {
   nlohmann::json j;
   j["scenario"] = info.scenario;
   j["mode"] = info.mode;
   j["dt"] = info.dt;
-  j["steps"] = info.steps;
+  j["steps"] = info.last_step;
+  long first = -1, last = -1;
+  bool complete = !vehicles.empty(), converged = !vehicles.empty();
+  for (const auto& v : vehicles) {
+    if (v.last_step < 0) continue;
+    if (first < 0 || v.first_step < first) first = v.first_step;
+    if (v.last_step > last) last = v.last_step;
+  }
+  const long flown = last >= 0 ? last - first : 0;
+  j["steps_flown"] = flown;
   j["wall_time_s"] = info.wall_time;
-  const double sim_time = static_cast<double>(info.steps) * info.dt;
+  const double sim_time = static_cast<double>(flown) * info.dt;
   j["real_time_factor"] = info.wall_time > 0 ? sim_time / info.wall_time : 0.0;
   j["vehicles"] = nlohmann::json::array();
   for (const auto& v : vehicles) {
     const RunSummary& r = v.run;
+    const bool settled = r.samples > 0 && r.err_p.final <= info.converge_within;
+    const bool whole = v.complete && v.dropped == 0;
+    complete = complete && whole;
+    converged = converged && settled;
     j["vehicles"].push_back(
         {{"id", v.id},
+         {"complete", whole},
+         {"converged", settled},
+         {"first_step", v.first_step},
+         {"last_step", v.last_step},
+         {"steps_recorded", r.samples},
+         {"steps_dropped", v.dropped},
          {"samples", r.samples},
          {"t_end", r.t_end},
          {"err_p", to_json(r.err_p)},
@@ -117,10 +232,40 @@ void write_summary(const std::filesystem::path& path, const RunInfo& info,
          {"theta_hat_final",
           {r.theta_hat_final.x(), r.theta_hat_final.y(), r.theta_hat_final.z()}}});
   }
-  std::ofstream out(path);
-  out << j.dump(2) << '\n';
-  out.close();
-  if (!out) throw std::runtime_error("cannot write " + path.string());
+  j["converge_within"] = info.converge_within;
+  j["complete"] = complete;
+  j["converged"] = converged;
+  return j;
+}
+
+void write_summary(const std::filesystem::path& path, const RunInfo& info,
+                   const std::vector<VehicleSummary>& vehicles) {
+  write_file_atomically(path, summary_json(info, vehicles).dump(2) + "\n");
+}
+
+void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
+  const std::filesystem::path tmp = path.string() + ".tmp";
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_CLOEXEC, 0644);
+  if (fd < 0)
+    throw std::runtime_error("cannot write " + tmp.string() + ": " + std::strerror(errno));
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int err = n < 0 ? errno : ENOSPC;
+      ::close(fd);
+      ::unlink(tmp.c_str());
+      throw std::runtime_error("cannot write " + path.string() + ": " + std::strerror(err));
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  const bool ok = ::fsync(fd) == 0 || errno == EINVAL;
+  if (::close(fd) != 0 || !ok || ::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int err = errno;
+    ::unlink(tmp.c_str());
+    throw std::runtime_error("cannot write " + path.string() + ": " + std::strerror(err));
+  }
 }
 
 }  // namespace quad

@@ -63,6 +63,7 @@ void PlantService::integrate(unsigned id, Vehicle& v, const RigidBodyInput& u, d
     return;
   }
   v.crashed = true;
+  v.crash = "at step " + std::to_string(v.k) + ": " + why;
   ++crashed_;
   say(Event::Level::Error, vehicle(id) + ": crashed at step " + std::to_string(v.k) + " (" + why +
                                "): its state is held from now on");
@@ -197,6 +198,41 @@ long PlantService::failsafe_entries() const {
   long n = 0;
   for (const auto& [id, v] : vehicles_) n += v.failsafe_entries;
   return n;
+}
+
+long PlantService::total_steps() const {
+  long n = 0;
+  for (const auto& [id, v] : vehicles_) n += v.k + (v.done ? 1 : 0);
+  return n;
+}
+
+std::string PlantService::waiting_for() const {
+  std::string commands, recorders;
+  int n_commands = 0, n_recorders = 0;
+  for (const auto& [id, v] : vehicles_) {
+    if (v.done) continue;
+    std::string& list = v.commanded ? recorders : commands;
+    int& n = v.commanded ? n_recorders : n_commands;
+    if (++n <= 8)
+      list +=
+          (list.empty() ? "" : ", ") + std::to_string(id) + " (step " + std::to_string(v.k) + ")";
+  }
+  std::string out;
+  const auto more = [](int n) { return n > 8 ? " and " + std::to_string(n - 8) + " more" : ""; };
+  if (n_commands > 0)
+    out += "vehicle(s) " + commands + more(n_commands) +
+           " wait for their actuator command (from the attitude controller)";
+  if (n_recorders > 0)
+    out += std::string(out.empty() ? "" : "; ") + "vehicle(s) " + recorders + more(n_recorders) +
+           " wait for the recorders' progress (flow control)";
+  return out.empty() ? "nothing (every vehicle is done)" : out;
+}
+
+std::vector<std::string> PlantService::crashes() const {
+  std::vector<std::string> out;
+  for (const auto& [id, v] : vehicles_)
+    if (v.crashed) out.push_back("vehicle " + std::to_string(id) + " " + v.crash);
+  return out;
 }
 
 }  // namespace quad::roles

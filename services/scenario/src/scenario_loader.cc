@@ -188,7 +188,8 @@ Scenario parse_checked(const std::string& text, const std::string& origin) {
   const Field top(root, "", &origin);
   if (!root.IsMap()) top.fail("a scenario must be a mapping with keys dt, duration, vehicles");
   top.require_map({"name", "dt", "duration", "gravity", "realtime", "vehicle_defaults", "vehicles",
-                   "faults", "fault_seed"});
+                   "faults", "fault_seed", "stall_timeout",
+                   "converge_within"});
   Scenario s;
   s.name =
       top.has("name") ? top.child("name").text() : std::filesystem::path(origin).stem().string();
@@ -243,6 +244,9 @@ Scenario parse_checked(const std::string& text, const std::string& origin) {
       vehicle["id"].fail("duplicate vehicle id " + std::to_string(v.id));
     s.vehicles.push_back(v);
   }
+  if (top.has("stall_timeout")) s.stall_timeout = top.child("stall_timeout").positive();
+  if (top.has("converge_within"))
+    s.converge_within = top.child("converge_within").positive();
   if (top.has("fault_seed")) {
     const long seed = top.child("fault_seed").integer();
     if (seed < 0) top.child("fault_seed").fail("must be >= 0");

@@ -49,6 +49,11 @@ struct Scenario {
   // seed: the same seed gives the same faults.
   std::vector<FaultRule> faults;
   std::uint64_t fault_seed = 1;
+  // Lock-step: wall seconds without a step of any vehicle after which the plant ends the run
+  // as stalled, naming what each vehicle waits for [s], > 0.
+  double stall_timeout = 10.0;
+  // The verdict: a vehicle converged when its final |p_d - p| is at most this [m], > 0.
+  double converge_within = 0.5;
 
   // Number of steps after t = 0; samples are recorded at k = 0 .. steps().
   long steps() const;

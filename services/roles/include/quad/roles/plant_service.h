@@ -65,7 +65,8 @@ class PlantService {
 
   // The digest of every vehicle's digest, in id order.
   std::uint64_t digest() const;
-  long steps() const;  // steps integrated by the slowest vehicle
+  long steps() const;        // steps integrated by the slowest vehicle
+  long total_steps() const;  // steps integrated, all vehicles (lock-step: moves while any does)
   long rejected_commands() const { return rejected_; }
   long crashed_vehicles() const { return crashed_; }
   long failsafe_entries() const;
@@ -86,6 +87,12 @@ class PlantService {
     bool crashed, done;
   };
   std::vector<VehicleStatus> vehicle_status() const;
+  // Lock-step: what the vehicles not yet done wait for ("vehicle 3 waits for its actuator
+  // command of step 120; vehicle 5 for the recorders (step 80 ...)"), for a stall's message.
+  std::string waiting_for() const;
+  // The crashed vehicles, each with the step and the reason ("vehicle 0 at step 0: a state
+  // that is not finite"), in id order.
+  std::vector<std::string> crashes() const;
 
  private:
   struct Vehicle {
@@ -107,6 +114,7 @@ class PlantService {
     long failsafe_exits = 0;
     double first_failsafe_age_s = -1.0;
     bool crashed = false;
+    std::string crash;  // "at step K: why"
   };
   void publish(unsigned id, Vehicle& v, std::int64_t wall_ns);
   void integrate(unsigned id, Vehicle& v, const RigidBodyInput& u, double dt);

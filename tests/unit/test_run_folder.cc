@@ -1,0 +1,179 @@
+// The output folder a run owns (deploy/launcher/run_folder.h) and the verdict the launcher
+// draws from what the run left there (verdict.h), on real files.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "quad/dds/service.h"
+#include "run_folder.h"
+#include "verdict.h"
+
+namespace quad::launch {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path fresh_dir() {
+  const fs::path d =
+      fs::temp_directory_path() / ("quad_test_run_folder_" + std::to_string(::getpid()) + "_" +
+                                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  fs::remove_all(d);
+  return d;
+}
+
+std::string error_of(const fs::path& dir, const std::string& id, bool force) {
+  try {
+    RunFolder f(dir, id, force);
+  } catch (const dds::ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(RunFolder, ANewFolderIsCreatedAndLockedWithTheRunId) {
+  const fs::path d = fresh_dir();
+  {
+    RunFolder f(d, "run1", false);
+    EXPECT_FALSE(f.joined());
+    std::ifstream in(d / ".quad.lock");
+    std::string id;
+    in >> id;
+    EXPECT_EQ(id, "run1");
+  }
+  // Over: its lock file alone does not make the folder non-empty.
+  EXPECT_EQ(error_of(d, "run2", false), "");
+  fs::remove_all(d);
+}
+
+TEST(RunFolder, ANonEmptyFolderIsRefusedUnlessForcedWhichClearsIt) {
+  const fs::path d = fresh_dir();
+  fs::create_directories(d / "logs");
+  std::ofstream(d / "vehicle_7.csv") << "old\n";
+  EXPECT_NE(error_of(d, "run1", false).find("is not empty (2 entries"), std::string::npos)
+      << error_of(d, "run1", false);
+  EXPECT_TRUE(fs::exists(d / "vehicle_7.csv"));
+  {
+    RunFolder f(d, "run1", true);
+    EXPECT_EQ(f.cleared(), 2);
+  }
+  EXPECT_FALSE(fs::exists(d / "vehicle_7.csv"));
+  EXPECT_FALSE(fs::exists(d / "logs"));
+  fs::remove_all(d);
+}
+
+TEST(RunFolder, ForceRemovesASymlinkWithoutFollowingIt) {
+  const fs::path d = fresh_dir(), target = d.string() + "_target";
+  fs::create_directories(d);
+  fs::create_directories(target);
+  std::ofstream(target / "precious.txt") << "keep\n";
+  fs::create_directory_symlink(target, d / "logs");
+  { RunFolder f(d, "run1", true); }
+  EXPECT_FALSE(fs::exists(d / "logs"));
+  EXPECT_TRUE(fs::exists(target / "precious.txt"));
+  fs::remove_all(d);
+  fs::remove_all(target);
+}
+
+TEST(RunFolder, ALockFileThatIsASymlinkIsRefused) {
+  const fs::path d = fresh_dir();
+  fs::create_directories(d);
+  fs::create_symlink("/etc/hostname", d / ".quad.lock");
+  EXPECT_NE(error_of(d, "run1", false).find("a symbolic link (refused)"), std::string::npos);
+  fs::remove_all(d);
+}
+
+// A second run while a launcher of the first holds the folder (another process: flock is per
+// open file) is refused naming the run in it; a launcher of the same run joins it.
+TEST(RunFolder, AnotherRunIsRefusedWhileTheFirstRunsAndTheSameRunJoins) {
+  const fs::path d = fresh_dir();
+  int ready[2], done[2];
+  ASSERT_EQ(::pipe(ready), 0);
+  ASSERT_EQ(::pipe(done), 0);
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    RunFolder f(d, "first", false);
+    char c = 1;
+    (void)!::write(ready[1], &c, 1);
+    (void)!::read(done[0], &c, 1);
+    ::_exit(0);
+  }
+  char c;
+  ASSERT_EQ(::read(ready[0], &c, 1), 1);
+  EXPECT_EQ(error_of(d, "second", true),
+            "output folder " + d.string() +
+                " is in use by run 'first' (a launcher of it still runs): wait for it to end, or "
+                "give another --out");
+  {
+    RunFolder same(d, "first", false);
+    EXPECT_TRUE(same.joined());
+  }
+  (void)!::write(done[1], &c, 1);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  EXPECT_EQ(error_of(d, "second", true), "");  // the first is over
+  fs::remove_all(d);
+}
+
+TEST(RunId, FreshOnesDifferAndDerivedOnesAgree) {
+  EXPECT_NE(fresh_run_id(), fresh_run_id());
+  EXPECT_EQ(fresh_run_id().size(), 12u);
+  EXPECT_EQ(derived_run_id("hosts: [a]"), derived_run_id("hosts: [a]"));
+  EXPECT_NE(derived_run_id("hosts: [a]"), derived_run_id("hosts: [b]"));
+  EXPECT_EQ(run_id_problem("lab-3_a"), "");
+  EXPECT_NE(run_id_problem(""), "");
+  EXPECT_NE(run_id_problem("a/b"), "");
+  EXPECT_NE(run_id_problem(std::string(33, 'a')), "");
+}
+
+void write(const fs::path& p, const std::string& text) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p) << text;
+}
+
+TEST(Verdict, AWholeConvergedRunIsZeroAndEachFailureIsNamed) {
+  const fs::path d = fresh_dir();
+  write(d / "plant.json", R"({"crashes": [], "stall": null})");
+  const std::string good = R"({"steps": 100, "converge_within": 0.005, "vehicles": [
+      {"id": 0, "complete": true, "converged": true, "first_step": 0, "last_step": 100,
+       "steps_dropped": 0, "err_p": {"final": 0.01}}]})";
+  write(d / "summary.json", good);
+  EXPECT_EQ(judge(0, {d / "plant.json"}, d / "summary.json").exit_code, 0);
+  // Not settled: 4, naming the vehicle and its final error.
+  std::string text = good;
+  text.replace(text.find("\"converged\": true"), 17, "\"converged\": false");
+  write(d / "summary.json", text);
+  Verdict v = judge(0, {d / "plant.json"}, d / "summary.json");
+  EXPECT_EQ(v.exit_code, kExitNotConverged);
+  ASSERT_EQ(v.unsettled.size(), 1u);
+  EXPECT_EQ(v.unsettled[0],
+            "vehicle 0: ended 0.01 m from its reference, more than converge_within 0.005 m");
+  // Gaps in the recording: 5.
+  text = good;
+  text.replace(text.find("\"complete\": true"), 16, "\"complete\": false");
+  text.replace(text.find("\"steps_dropped\": 0"), 18, "\"steps_dropped\": 12");
+  write(d / "summary.json", text);
+  v = judge(0, {d / "plant.json"}, d / "summary.json");
+  EXPECT_EQ(v.exit_code, kExitRecordingGaps);
+  ASSERT_EQ(v.gaps.size(), 1u);
+  EXPECT_EQ(v.gaps[0], "vehicle 0: recorded steps 0 to 100 of 0 to 100, 12 dropped");
+  // A crash and a stall in a plant's status: 1, both named.
+  write(d / "summary.json", good);
+  write(d / "plant.json", R"({"crashes": ["vehicle 3 at step 0: a state that is not finite"],
+                              "stall": "the loop stalled: no step for 10.0 s"})");
+  v = judge(0, {d / "plant.json"}, d / "summary.json");
+  EXPECT_EQ(v.exit_code, 1);
+  EXPECT_EQ(v.failures.size(), 2u);
+  // A missing summary is a failure; an interrupted run keeps its 130.
+  v = judge(0, {}, d / "nope.json");
+  EXPECT_EQ(v.exit_code, 1);
+  EXPECT_NE(v.failures[0].find("nope.json: missing"), std::string::npos);
+  EXPECT_EQ(judge(130, {d / "plant.json"}, d / "summary.json").exit_code, 130);
+  fs::remove_all(d);
+}
+
+}  // namespace
+}  // namespace quad::launch
