@@ -18,6 +18,8 @@ dds::NodeOptions coordinator_node(const LaunchOptions& o, const LaunchConfig& c)
   p.transport_delay = o.transport_delay;
   p.security_dir = c.security;
   p.security_role = "launcher";
+  p.run_id = c.run_id;
+  p.localhost_only = c.localhost_only;
   if (c.deployment) {
     p.udp_only = c.deployment->udp_only;
     if (c.deployment->discovery == Deployment::Discovery::Peers)

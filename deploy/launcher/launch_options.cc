@@ -44,6 +44,12 @@ void add_launch_options(CLI::App& app, LaunchOptions& o) {
                  "other run may be using it");
   app.add_flag("--force", o.force,
                "clear a non-empty output folder first (never one another run is using)");
+  app.add_option("--discovery", o.discovery,
+                 "localhost: the run's processes find each other on this machine only (a "
+                 "laptop on a lab network does not meet strangers' runs); network: on every "
+                 "network of the machine (with --deploy: the deployment file decides)")
+      ->check(CLI::IsMember({"localhost", "network"}))
+      ->capture_default_str();
   app.add_option("--run-id", o.run_id,
                  "the run's identity (1 to 32 of A-Z a-z 0-9 _ -): processes of other runs on "
                  "the same domain are ignored (default: a fresh one; with --deploy, one derived "
@@ -218,6 +224,7 @@ LaunchConfig resolve(const LaunchOptions& o) {
   } else {
     c.run_id = fresh_run_id();
   }
+  c.localhost_only = !c.deployment && o.discovery == "localhost";
   c.start_delay = parse_start_delays(o.delays);
   for (const char* exe :
        {"quad_plant", "quad_observer", "quad_position", "quad_attitude", "quad_recorder"})
@@ -264,6 +271,9 @@ void add_common_arguments(std::vector<Child>& children, const LaunchOptions& o,
     if (!c.security.empty()) ch.argv.insert(ch.argv.end(), {"--security", c.security.string()});
     if (ch.role != "discovery")
       ch.argv.insert(ch.argv.end(), {"--match-timeout", std::to_string(c.match_timeout)});
+    if (ch.role != "discovery") ch.argv.insert(ch.argv.end(), {"--run-id", c.run_id});
+    if (c.localhost_only && ch.role != "discovery" && ch.role != "launcher")
+      ch.argv.push_back("--localhost-only");
   }
 }
 

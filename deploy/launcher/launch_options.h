@@ -40,8 +40,9 @@ struct LaunchOptions {
   bool all_hosts = false, stop_on_eof = false;
   double clock_offset = 0.0;
   std::filesystem::path security;
-  bool force = false;  // clear a non-empty output folder first
-  std::string run_id;  // "": a fresh one (a deployment's: derived from its file)
+  bool force = false;                   // clear a non-empty output folder first
+  std::string run_id;                   // "": a fresh one (a deployment's: derived from its file)
+  std::string discovery = "localhost";  // or "network" (a deployment: its file's)
 };
 void add_launch_options(CLI::App& app, LaunchOptions& o);
 
@@ -58,6 +59,7 @@ struct LaunchConfig {
   int rt_priority = 0;
   std::vector<int> vehicle_ids;
   std::string run_id;  // the run's identity (run_folder.h): its DDS partition, its folder's lock
+  bool localhost_only = false;  // discovery on this machine only
 };
 
 // Reads and checks what the options name; throws dds::ConfigError naming the first problem.

@@ -25,10 +25,8 @@ nlohmann::json read_json(const std::filesystem::path& path, std::string& why) {
 }  // namespace
 
 nlohmann::json Verdict::json() const {
-  return {{"exit_code", exit_code},
-          {"failures", failures},
-          {"gaps", gaps},
-          {"unsettled", unsettled}};
+  return {
+      {"exit_code", exit_code}, {"failures", failures}, {"gaps", gaps}, {"unsettled", unsettled}};
 }
 
 void Verdict::merge_remote(const std::string& name, int code) {
@@ -72,9 +70,10 @@ Verdict judge(int exit_code, const std::vector<std::filesystem::path>& plants,
       for (const auto& veh : s.value("vehicles", nlohmann::json::array())) {
         const std::string name = "vehicle " + std::to_string(veh.value("id", -1));
         if (!veh.value("complete", false)) {
-          v.gaps.push_back(name + ": recorded steps " + std::to_string(veh.value("first_step", -1L)) + " to " +
-               std::to_string(veh.value("last_step", -1L)) + " of 0 to " + std::to_string(last) +
-               ", " + std::to_string(veh.value("steps_dropped", 0L)) + " dropped");
+          v.gaps.push_back(
+              name + ": recorded steps " + std::to_string(veh.value("first_step", -1L)) + " to " +
+              std::to_string(veh.value("last_step", -1L)) + " of 0 to " + std::to_string(last) +
+              ", " + std::to_string(veh.value("steps_dropped", 0L)) + " dropped");
         } else if (!veh.value("converged", false)) {
           const auto& e = veh["err_p"];
           const auto num = [](const nlohmann::json& x) {

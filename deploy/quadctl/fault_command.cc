@@ -140,6 +140,7 @@ int send(Op op, const FaultRule& rule, const Run& run) {
   no.participant.name = "quadctl";
   no.participant.security_dir = run.security;
   no.participant.security_role = "quadctl";
+  no.participant.run_id = run.run_id;
   Node node(no);
   auto tables = node.reader<quad_msgs::FaultTable, quad_msgs::FaultTablePubSubType>(
       topics::kFaults, profile(Mode::Lockstep, "config", false));

@@ -29,6 +29,7 @@ double parse_duration(const std::string& text, const char* option);
 // Where the run is and how long to wait for its launcher's answer.
 struct Run {
   int domain = 0;
+  std::string run_id = "*";  // the run addressed; "*": every run on the domain
   std::filesystem::path qos, security;
   double timeout_s = 10.0;
 };

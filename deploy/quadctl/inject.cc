@@ -149,7 +149,7 @@ void spoil(quad_msgs::Actuator& m, const Options& o) {
 }
 
 int run(const Options& o, int domain, const std::filesystem::path& qos,
-        const std::filesystem::path& security) {
+        const std::filesystem::path& security, const std::string& run_id) {
   if (o.kind == Kind::Quaternion && o.topic != dds::topics::kMeasurement &&
       o.topic != dds::topics::kAttitudeSetpoint)
     throw ConfigError("--kind quaternion: topic '" + o.topic +
@@ -160,6 +160,7 @@ int run(const Options& o, int domain, const std::filesystem::path& qos,
   no.participant.name = "quadctl-inject";
   no.participant.security_dir = security;
   no.participant.security_role = "quadctl";
+  no.participant.run_id = run_id;
   dds::Node node(no);
   namespace t = dds::topics;
   if (o.topic == t::kMeasurement)

@@ -45,8 +45,9 @@ void spoil(quad_msgs::Estimate& m, const Options& o);
 void spoil(quad_msgs::AttitudeSetpoint& m, const Options& o);
 void spoil(quad_msgs::Actuator& m, const Options& o);
 
-// Runs the injection on a participant of `domain`; returns the exit code.
+// Runs the injection on a participant of `domain` in run `run_id`'s partition ("*": every
+// run's); returns the exit code.
 int run(const Options& o, int domain, const std::filesystem::path& qos,
-        const std::filesystem::path& security);
+        const std::filesystem::path& security, const std::string& run_id);
 
 }  // namespace quad::inject

@@ -30,6 +30,10 @@ int main(int argc, char** argv) {
   app.add_option("-D,--domain", run.domain, "DDS domain id of the run")
       ->check(CLI::Range(0, 232))
       ->capture_default_str();
+  app.add_option("--run-id", run.run_id,
+                 "the run addressed (quad_launch prints it; logs/launch.status.json run_id); "
+                 "*: every run on the domain")
+      ->capture_default_str();
   app.add_option("-q,--qos", run.qos,
                  "Fast DDS XML QoS profiles (default: quad_qos.xml beside the executable)");
   app.add_option("--timeout", run.timeout_s, "seconds to wait for the launcher's answer")
@@ -57,7 +61,7 @@ int main(int argc, char** argv) {
   try {
     if (inj->parsed()) {
       inject::resolve(io, run.timeout_s);
-      return inject::run(io, run.domain, run.qos, run.security);
+      return inject::run(io, run.domain, run.qos, run.security, run.run_id);
     }
     if (fault->got_subcommand("list")) return faultctl::send(faultctl::Op::List, {}, run);
     const bool setting = set->parsed();

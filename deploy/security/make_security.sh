@@ -60,11 +60,13 @@ while read -r role pub sub; do
           <topics>
 $(topics "${pub//,/ }")
           </topics>
+          <partitions><partition>quad.*</partition></partitions>
         </publish>
         <subscribe>
           <topics>
 $(topics "${sub//,/ }")
           </topics>
+          <partitions><partition>quad.*</partition></partitions>
         </subscribe>
       </allow_rule>
       <default>DENY</default>

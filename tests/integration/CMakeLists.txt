@@ -48,3 +48,5 @@ quad_integration_test(test_security_flight 44 300)
 quad_integration_test(test_security_wire 47 300)
 # Start-up retries made deterministic (a late attitude controller, a short match timeout).
 quad_integration_test(test_startup_retry 46 200)
+# Two runs at once on one domain (partitions by run id).
+quad_integration_test(test_two_runs 48 400 RUN_SERIAL TRUE)

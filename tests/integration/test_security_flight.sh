@@ -18,11 +18,12 @@ run() {  # run NAME ARGS...
 }
 run open
 # The secure run, with an intruder beside it: an attitude controller of the same scenario
-# with no identity (plain DDS) on the same domain, which would write actuator commands.
-"$bin/quad_attitude" --scenario "$work/paper2.yaml" --domain "$domain" --name intruder \
+# with no identity (plain DDS) on the same domain, in the run's partition (its run id), which
+# would write actuator commands.
+"$bin/quad_attitude" --scenario "$work/paper2.yaml" --domain "$domain" --run-id secure --name intruder \
   --expect actuator=1 --match-timeout 280 --status "$work/intruder.status.json" > "$work/intruder.log" 2>&1 &
 intruder=$!
-run secure --security "$sec"
+run secure --security "$sec" --run-id secure
 [ "$(status "$work/secure" plant-0 security_role)" = plant ] || fail "the plant did not run secure"
 d=$(digest "$work/open")
 [ -n "$d" ] && [ "$(digest "$work/secure")" = "$d" ] || fail "secure digest $(digest "$work/secure") != open $d"

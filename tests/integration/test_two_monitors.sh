@@ -7,11 +7,12 @@
 # ~3 000 steps behind after 1 s, lost steps and failed.)
 source "$(dirname "$0")/../lib.sh" "$@"
 shortened "$src/deploy/scenarios/paper.yaml" 10.0 "$work/paper10.yaml"
-"$bin/quad_recorder" -s "$work/paper10.yaml" -D "$domain" --name monitor-b -o "$work/b" \
+# A process started by hand joins a run by its run id (the launcher's --run-id).
+"$bin/quad_recorder" -s "$work/paper10.yaml" -D "$domain" --run-id two --name monitor-b -o "$work/b" \
   --view none > "$work/b.log" 2>&1 &
 second=$!
 wait_log "recording 1 vehicle" "$work/b.log" 30
-"$bin/quad_launch" -s "$work/paper10.yaml" -o "$work/a" -D "$domain" --no-figures \
+"$bin/quad_launch" -s "$work/paper10.yaml" -o "$work/a" -D "$domain" --run-id two --no-figures \
   --timeout 120 > "$work/a.log" 2>&1 &
 launcher=$!
 wait_log "matched;" "$work/a/logs/plant-0.log" 30

@@ -224,6 +224,10 @@ nlohmann::json Node::counters() const {
   const ParticipantOptions& p = options_.participant;
   j["udp_only"] = p.udp_only || p.transport_loss >= 0.0 || p.transport_delay > 0.0;
   j["security_role"] = p.security_dir.empty() ? nlohmann::json() : nlohmann::json(p.security_role);
+  j["run_id"] = p.run_id;
+  j["localhost_only"] = p.localhost_only;
+  j["other_runs"] = participant_->other_runs();
+  j["other_run_participants"] = participant_->other_run_participants();
   if (faults_reader_) {  // this process follows the fault table (it reads loop samples)
     const FaultGate::Table t = faults_->table();
     nlohmann::json rules = nlohmann::json::array();

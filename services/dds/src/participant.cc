@@ -7,13 +7,62 @@
 
 #include <algorithm>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/log/Log.hpp>
+#include <mutex>
 #include <regex>
 
 #include "quad/dds/endpoint.h"
 #include "quad/dds/lossy_transport.h"
 
 namespace quad::dds {
+
+std::string run_partition(const std::string& run_id) { return "quad." + run_id; }
+
+// Hears the participants of the domain; one that announces another run's id is logged once
+// per run and counted (its endpoints are in another partition: nothing of it is matched).
+class OtherRunsListener : public fdds::DomainParticipantListener {
+ public:
+  OtherRunsListener(std::string run_id, int domain) : run_id_(std::move(run_id)), domain_(domain) {}
+  void on_participant_discovery(
+      fdds::DomainParticipant*,
+      eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    using Status = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo::DISCOVERY_STATUS;
+    if (info.status != Status::DISCOVERED_PARTICIPANT || run_id_ == "*") return;
+    for (auto it = info.info.m_properties.begin(); it != info.info.m_properties.end(); ++it) {
+      if (it->first() != "quad.run_id" || it->second() == run_id_) continue;
+      const std::string other = it->second();
+      std::lock_guard<std::mutex> lock(mutex_);
+      ++participants_;
+      if (std::find(runs_.begin(), runs_.end(), other) == runs_.end()) {
+        runs_.push_back(other);
+        spdlog::warn(
+            "another run, '{}', is on domain {} (participant '{}'): its samples are in "
+            "partition {} and never reach this run ({})",
+            other, domain_, info.info.m_participantName.to_string(), run_partition(other),
+            run_partition(run_id_));
+      }
+    }
+  }
+  std::vector<std::string> runs() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return runs_;
+  }
+  long participants() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return participants_;
+  }
+
+ private:
+  const std::string run_id_;
+  const int domain_;
+  mutable std::mutex mutex_;
+  std::vector<std::string> runs_;
+  long participants_ = 0;
+};
+
+std::vector<std::string> Participant::other_runs() const { return other_runs_->runs(); }
+long Participant::other_run_participants() const { return other_runs_->participants(); }
 
 Participant::Participant(const ParticipantOptions& options) : options_(options) {
   // Fast DDS's own log goes to stderr at warning level; ours is spdlog. With security, the
@@ -98,7 +147,23 @@ Participant::Participant(const ParticipantOptions& options) : options_(options) 
       qos.wire_protocol().builtin.initialPeersList.push_back(loc);
     }
   }
-  participant_ = factory->create_participant(options.domain, qos);
+  if (options.localhost_only) {
+    // The loopback interface only: shared memory, and UDP (discovery included) on 127.0.0.1.
+    if (qos.transport().user_transports.empty()) {
+      qos.transport().user_transports.push_back(
+          std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
+      qos.transport().user_transports.push_back(
+          std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
+      qos.transport().use_builtin_transports = false;
+    }
+    for (auto& t : qos.transport().user_transports)
+      if (auto* udp = dynamic_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor*>(t.get()))
+        udp->interfaceWhiteList = {"127.0.0.1"};
+  }
+  qos.properties().properties().emplace_back("quad.run_id", options.run_id, true);
+  other_runs_ = std::make_unique<OtherRunsListener>(options.run_id, options.domain);
+  participant_ =
+      factory->create_participant(options.domain, qos, other_runs_.get(), fdds::StatusMask::none());
   if (!participant_)
     throw DdsError("cannot create a DDS participant on domain " + std::to_string(options.domain) +
                    (options.security_dir.empty()
@@ -109,8 +174,12 @@ Participant::Participant(const ParticipantOptions& options) : options_(options) 
   std::uint32_t h = 2166136261u;
   for (const auto b : participant_->guid().guidPrefix.value) h = (h ^ b) * 16777619u;
   writer_id_ = h;
-  publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
-  subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  fdds::PublisherQos pq = fdds::PUBLISHER_QOS_DEFAULT;
+  pq.partition().push_back(run_partition(options.run_id).c_str());
+  fdds::SubscriberQos sq = fdds::SUBSCRIBER_QOS_DEFAULT;
+  sq.partition().push_back(run_partition(options.run_id).c_str());
+  publisher_ = participant_->create_publisher(pq);
+  subscriber_ = participant_->create_subscriber(sq);
   if (!publisher_ || !subscriber_) throw DdsError("cannot create a publisher or subscriber");
 }
 
@@ -130,6 +199,7 @@ Participant::~Participant() {
         lossy_->delay ? ", " + std::to_string(lossy_->delay->delivered()) + " handed on late" : "");
   }
   if (participant_) {
+    participant_->set_listener(nullptr);
     participant_->delete_contained_entities();
     fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
   }

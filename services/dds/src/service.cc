@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <cmath>
 #include <csignal>
 #include <cstring>
@@ -75,6 +76,21 @@ void add_service_options(CLI::App& app, ServiceOptions& o) {
   app.add_option("--security", o.security,
                  "DDS Security: the folder deploy/security/make_security.sh made; this process "
                  "authenticates with its role's identity and may use only its role's topics");
+  app.add_option("--run-id", o.run_id,
+                 "the run this process belongs to: its endpoints are in the DDS partition "
+                 "quad.<run-id> and never match another run's (quad_launch gives each run its "
+                 "own)")
+      ->check([](const std::string& id) {
+        for (char c : id)
+          if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'))
+            return std::string("a run id has A-Z a-z 0-9 _ - only");
+        return id.empty() || id.size() > 32 ? std::string("1 to 32 characters") : std::string();
+      })
+      ->capture_default_str();
+  app.add_flag("--localhost-only", o.localhost_only,
+               "discovery and UDP on the loopback interface only (and shared memory): nothing "
+               "on other machines is found (quad_launch sets it unless a deployment spans "
+               "machines)");
   app.add_option("--match-timeout", o.match_timeout,
                  "seconds to wait for those matches, a mission or a first command (then exit 3)")
       ->check(quad::cli::positive())
@@ -179,6 +195,8 @@ NodeOptions node_options(const ServiceOptions& o, const ServiceSetup& S, const c
   p.udp_only = o.udp_only;
   p.security_dir = o.security;
   p.security_role = role;
+  p.run_id = o.run_id;
+  p.localhost_only = o.localhost_only;
   n.clock_offset = o.clock_offset;
   // Lock-step: one step either way (a resend; the next step), never a jump. Real time: a
   // second of steps either way, and a writer back from a freeze or a cut link is followed

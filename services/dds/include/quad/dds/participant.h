@@ -44,7 +44,18 @@ struct ParticipantOptions {
   // participant uses. Empty: no security.
   std::filesystem::path security_dir;
   std::string security_role;
+  // The run this participant belongs to: every publisher and subscriber is in the DDS
+  // partition "quad.<run_id>", so it never matches another run's endpoints on the domain; the
+  // id is also announced (participant property quad.run_id), and a participant of another run
+  // is logged once per run and counted. "*" (quadctl): every run's partition.
+  std::string run_id = "default";
+  // Discovery and UDP on the loopback interface only (and shared memory): participants on
+  // other machines are neither found nor reached. Off for a deployment across machines.
+  bool localhost_only = false;
 };
+
+// "quad.<run_id>": the partition of a run's endpoints.
+std::string run_partition(const std::string& run_id);
 
 class Participant {
  public:
@@ -74,10 +85,14 @@ class Participant {
   // The writer_id of this process's sample sets: FNV-1a of the participant's GUID prefix.
   std::uint32_t writer_id() const { return writer_id_; }
   fdds::DomainParticipant* raw() const { return participant_; }
+  // The other runs heard on the domain (their ids, in the order heard) and their participants.
+  std::vector<std::string> other_runs() const;
+  long other_run_participants() const;
 
  private:
   ParticipantOptions options_;
   std::shared_ptr<struct LossyUdpDescriptor> lossy_;
+  std::unique_ptr<class OtherRunsListener> other_runs_;
   fdds::DomainParticipant* participant_ = nullptr;
   fdds::Publisher* publisher_ = nullptr;
   fdds::Subscriber* subscriber_ = nullptr;

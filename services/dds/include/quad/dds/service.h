@@ -49,6 +49,8 @@ struct ServiceOptions {
   double clock_offset = 0.0;        // [s] NodeOptions::clock_offset
   std::filesystem::path security;   // DDS Security folder (ParticipantOptions::security_dir)
   std::filesystem::path status;     // the final status as JSON (status.h); empty: none
+  std::string run_id = "default";   // the run's identity (ParticipantOptions::run_id)
+  bool localhost_only = false;      // discovery on this host only (ParticipantOptions)
   // The process name: --name, or `role` without one.
   std::string name_or(const char* role) const { return name.empty() ? role : name; }
 };
