@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-project(quad_dds VERSION 0.1.0 LANGUAGES CXX)
+project(quad_dds VERSION 0.1.0 LANGUAGES C CXX)
 
 # Release by default (the compute-floor figures assume it).
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

@@ -32,7 +32,8 @@ esac
 # Debian packages the project needs: build tools, libraries, code generator, plotting, browser,
 # network namespaces for the multi-host tests (iproute2), ssh for quad_launch --all, openssl
 # for deploy/security, procps (pgrep, pkill) for the tests, clang and its libFuzzer runtime for
-# the fuzz targets (deploy/fuzz.sh).
+# the fuzz targets (deploy/fuzz.sh), Eclipse Cyclone DDS and its idlc for the interoperability
+# test (a reader of another DDS implementation).
 packages=(
   build-essential cmake pkg-config git python3
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
@@ -43,6 +44,7 @@ packages=(
   chromium python3-websocket
   iproute2 openssh-client openssl procps
   clang libclang-rt-14-dev
+  cyclonedds-dev cyclonedds-tools
 )
 
 missing=()

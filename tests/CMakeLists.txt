@@ -95,3 +95,10 @@ foreach(t scenario deployment measurement estimate setpoint actuator mission)
   set_tests_properties(fuzz_${t} PROPERTIES LABELS fuzz TIMEOUT 120
                        ENVIRONMENT "FUZZ_BUILD_DIR=${PROJECT_BINARY_DIR}-fuzz")
 endforeach()
+
+# Interoperability: a reader written with Eclipse Cyclone DDS (Debian's cyclonedds-dev, types
+# by its idlc from idl/Quad.idl) joins a run by its partition (test_cyclone_reader).
+find_package(CycloneDDS REQUIRED)
+idlc_generate(TARGET quad_cyclone_types FILES ${PROJECT_SOURCE_DIR}/idl/Quad.idl)
+add_executable(cyclone_truth interop/cyclone_truth.c)
+target_link_libraries(cyclone_truth PRIVATE quad_cyclone_types CycloneDDS::ddsc)

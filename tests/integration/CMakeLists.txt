@@ -50,3 +50,5 @@ quad_integration_test(test_security_wire 47 300)
 quad_integration_test(test_startup_retry 46 200)
 # Two runs at once on one domain (partitions by run id).
 quad_integration_test(test_two_runs 48 400 RUN_SERIAL TRUE)
+# A reader written with Eclipse Cyclone DDS joins a run by its partition.
+quad_integration_test(test_cyclone_reader 49 200 RUN_SERIAL TRUE)
