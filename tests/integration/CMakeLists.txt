@@ -52,3 +52,5 @@ quad_integration_test(test_startup_retry 46 200)
 quad_integration_test(test_two_runs 48 400 RUN_SERIAL TRUE)
 # A reader written with Eclipse Cyclone DDS joins a run by its partition.
 quad_integration_test(test_cyclone_reader 49 200 RUN_SERIAL TRUE)
+# The dashboard under 100 event clients and 300 half-open sockets during a flight.
+quad_integration_test(test_dashboard_load 50 200 RUN_SERIAL TRUE)

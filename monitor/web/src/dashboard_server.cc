@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "growing_pool.h"
 #include "quad/monitor/dashboard_json.h"
 
 namespace quad {
@@ -43,14 +44,34 @@ DashboardServer::DashboardServer(Config c, Source s) : cfg_(std::move(c)), src_(
 
 DashboardServer::~DashboardServer() { stop(); }
 
+std::string DashboardServer::fleet_text() {
+  std::lock_guard<std::mutex> lock(fleet_mutex_);
+  const auto now = std::chrono::steady_clock::now();
+  if (fleet_cache_.empty() ||
+      now - fleet_made_ >= std::chrono::duration<double>(0.5 * cfg_.event_period_s)) {
+    fleet_cache_ = fleet_json(src_.snapshot()).dump();
+    fleet_made_ = now;
+  }
+  return fleet_cache_;
+}
+
 void DashboardServer::start() {
   server_ = std::make_unique<httplib::Server>();
   httplib::Server& svr = *server_;
+  const std::size_t max_threads = static_cast<std::size_t>(std::max(cfg_.max_threads, 4));
+  svr.new_task_queue = [max_threads] { return new web_detail::GrowingPool(max_threads, 30.0); };
+  const auto io = std::chrono::duration_cast<std::chrono::microseconds>(
+      std::chrono::duration<double>(cfg_.io_timeout_s));
+  svr.set_read_timeout(io);
+  svr.set_write_timeout(io);
+  svr.set_keep_alive_timeout(static_cast<time_t>(std::max(1.0, cfg_.io_timeout_s)));
   // SO_REUSEADDR only: cpp-httplib also sets SO_REUSEPORT, with which a second dashboard on
   // the same port binds too and the kernel splits the connections between the two.
-  svr.set_socket_options([](socket_t sock) {
+  auto listener = std::make_shared<socket_t>(INVALID_SOCKET);
+  svr.set_socket_options([listener](socket_t sock) {
     int yes = 1;
     ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+    *listener = sock;
   });
   // Every request in the log at debug level (`-l debug`), with the time it took to serve.
   static thread_local std::chrono::steady_clock::time_point t_request;
@@ -77,7 +98,7 @@ void DashboardServer::start() {
   svr.Get("/app.js", text(app_js_, "text/javascript"));
   svr.Get("/chart.js", text(chart_js_, "text/javascript"));
   svr.Get("/api/fleet", [this](const httplib::Request&, httplib::Response& res) {
-    res.set_content(fleet_json(src_.snapshot()).dump(), "application/json");
+    res.set_content(fleet_text(), "application/json");
   });
   svr.Get(R"(/api/vehicles/(\d+)/series)",
           [this](const httplib::Request& req, httplib::Response& res) {
@@ -94,13 +115,25 @@ void DashboardServer::start() {
             res.set_content(series_json(id, src_.series(id, since)).dump(), "application/json");
           });
   svr.Get("/events", [this](const httplib::Request&, httplib::Response& res) {
+    if (++event_clients_ > cfg_.max_event_clients) {
+      --event_clients_;
+      ++events_refused_;
+      res.status = 503;
+      res.set_header("Retry-After", "5");
+      res.set_content("too many live views open (" + std::to_string(cfg_.max_event_clients) +
+                          "): try again later\n",
+                      "text/plain");
+      return;
+    }
+    // Counted until the stream ends (the provider's releaser runs then, however it ends).
+    auto slot = std::shared_ptr<void>(nullptr, [this](void*) { --event_clients_; });
     res.set_header("Cache-Control", "no-cache");
     // On a fixed schedule (not a sleep after each event), so the rate holds under load.
     auto next =
         std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
     res.set_chunked_content_provider(
-        "text/event-stream", [this, next](std::size_t, httplib::DataSink& sink) {
-          const std::string msg = "data: " + fleet_json(src_.snapshot()).dump() + "\n\n";
+        "text/event-stream", [this, next, slot](std::size_t, httplib::DataSink& sink) {
+          const std::string msg = "data: " + fleet_text() + "\n\n";
           if (!sink.write(msg.data(), msg.size())) return false;
           *next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(
               std::chrono::duration<double>(cfg_.event_period_s));
@@ -113,6 +146,10 @@ void DashboardServer::start() {
   if (!svr.bind_to_port(cfg_.bind.c_str(), cfg_.port))
     throw std::runtime_error("dashboard: cannot listen on " + cfg_.bind + ":" +
                              std::to_string(cfg_.port) + " (in use, or not an address here?)");
+  // cpp-httplib listens with a backlog of 5: a burst of connections (a page's reloads, many
+  // clients at once) overflowed it and clients waited a second for a SYN retry. Linux takes
+  // a second listen() as a new backlog.
+  if (*listener != INVALID_SOCKET) ::listen(*listener, SOMAXCONN);
   thread_ = std::thread([this] {
     // Returns at stop(), or early if accept() failed: then the port no longer answers.
     const bool stopped_cleanly = server_->listen_after_bind();

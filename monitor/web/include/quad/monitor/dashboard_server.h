@@ -6,11 +6,20 @@
 //   GET /api/fleet                    fleet summary (dashboard_json.h)
 //   GET /api/vehicles/<id>/series     a vehicle's chart points; ?since=T for those after T [s]
 //   GET /events                       text/event-stream: the fleet summary every 100 ms
+// No client can starve another or the flight: each connection is served by a thread of its
+// own (up to max_threads; more wait their turn), at most max_event_clients event streams are
+// open at once (one more is refused with 503 and Retry-After), a client that sends nothing
+// or reads nothing is dropped after io_timeout_s, and the fleet summary is made at most once
+// per event period for every client together (the monitor's view is locked that often, not
+// once per client).
 #pragma once
 
+#include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -36,6 +45,9 @@ class DashboardServer {
     std::filesystem::path web_dir;  // index.html, app.js
     std::filesystem::path chart_js = "/usr/share/javascript/chart.js/chart.min.js";
     double event_period_s = 0.1;  // [s]: 10 Hz
+    int max_event_clients = 64;   // open event streams at once
+    int max_threads = 512;        // connections served at once
+    double io_timeout_s = 2.0;    // [s] a read or write that waits longer drops the client
   };
   struct Source {
     std::function<Snapshot()> snapshot;
@@ -47,11 +59,21 @@ class DashboardServer {
   // Binds and serves in a thread; throws std::runtime_error when the address cannot be bound.
   void start();
   void stop();
+  // Event streams open now, and refused since the start.
+  int event_clients() const { return event_clients_; }
+  long events_refused() const { return events_refused_; }
 
  private:
   Config cfg_;
   Source src_;
   std::string index_html_, app_js_, chart_js_;
+  // The fleet summary as JSON text, made at most once per event period.
+  std::string fleet_text();
+  std::mutex fleet_mutex_;
+  std::string fleet_cache_;
+  std::chrono::steady_clock::time_point fleet_made_{};
+  std::atomic<int> event_clients_{0};
+  std::atomic<long> events_refused_{0};
   std::unique_ptr<httplib::Server> server_;
   std::thread thread_;
 };
