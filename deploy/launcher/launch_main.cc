@@ -129,6 +129,10 @@ int main(int argc, char** argv) {
   return quad::dds::run_process("launch", [&]() -> int {
     spdlog::set_level(spdlog::level::from_str(o.log_level));
     const LaunchConfig c = resolve(o);
+    if (quad::dds::stop_requested()) {  // a signal while the files were read: nothing started
+      spdlog::info("stopped before the run started");
+      return 130;
+    }
     if (o.http_port > 0)
       if (const std::string w = dashboard_exposure(o.http_bind, o.http_port); !w.empty())
         spdlog::warn("{}", w);

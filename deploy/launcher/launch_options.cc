@@ -182,6 +182,7 @@ LaunchConfig resolve(const LaunchOptions& o) {
     throw ConfigError(
         "--vehicles-per-process: with --deploy the file says which vehicles run where");
   c.scenario = load_scenario(c.scenario_path);
+  dds::check_fleet_size(c.scenario, c.scenario_path);
   for (const auto& v : c.scenario.vehicles) c.vehicle_ids.push_back(v.id);
   if (c.deployment) {
     try {

@@ -163,10 +163,21 @@ std::filesystem::path default_qos_file() {
   return std::filesystem::path(buf).parent_path() / "quad_qos.xml";
 }
 
+void check_fleet_size(const Scenario& s, const std::filesystem::path& file) {
+  if (s.vehicles.size() <= kMaxVehiclesPerRun) return;
+  throw ConfigError(file.string() + ": " + std::to_string(s.vehicles.size()) +
+                    " vehicles; a run takes at most " + std::to_string(kMaxVehiclesPerRun) +
+                    " (the QoS profiles' max_instances in quad_qos.xml: each vehicle is an "
+                    "instance of every loop topic): split the fleet into runs of " +
+                    std::to_string(kMaxVehiclesPerRun) +
+                    " or fewer, each with its own --run-id (they may share the domain)");
+}
+
 ServiceSetup load_setup(const ServiceOptions& o) {
   spdlog::set_level(spdlog::level::from_str(o.log_level));
   ServiceSetup s;
   s.scenario = load_scenario(o.scenario);
+  check_fleet_size(s.scenario, o.scenario);
   s.mode = o.mode == "realtime" ? Mode::Realtime : Mode::Lockstep;
   for (int id : parse_vehicle_list(o.vehicles, s.scenario))
     for (const auto& v : s.scenario.vehicles)

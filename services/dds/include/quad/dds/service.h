@@ -57,6 +57,12 @@ struct ServiceOptions {
 
 void add_service_options(CLI::App& app, ServiceOptions& o);
 
+// The most vehicles a run takes: every vehicle is an instance of each keyed topic, and the
+// QoS profiles (quad_qos.xml) reserve max_instances 512.
+inline constexpr std::size_t kMaxVehiclesPerRun = 512;
+// Throws ConfigError when `s` has more vehicles than a run takes, saying what to do instead.
+void check_fleet_size(const Scenario& s, const std::filesystem::path& file);
+
 struct ServiceSetup {
   Scenario scenario;
   Mode mode = Mode::Lockstep;
