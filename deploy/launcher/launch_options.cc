@@ -57,7 +57,8 @@ void add_launch_options(CLI::App& app, LaunchOptions& o) {
   app.add_option("-m,--mode", o.mode, "lockstep or realtime")
       ->check(CLI::IsMember({"lockstep", "realtime"}))
       ->capture_default_str();
-  app.add_option("-D,--domain", o.domain, "DDS domain id (one per concurrent run)")
+  app.add_option("-D,--domain", o.domain,
+                 "DDS domain id (runs may share one: each is in the partition of its --run-id)")
       ->check(CLI::Range(0, 232))
       ->capture_default_str();
   app.add_option("-n,--vehicles-per-process", o.per_process,

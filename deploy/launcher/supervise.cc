@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "quad/dds/service.h"
+#include "quad/monitor/recording.h"
 
 namespace quad::launch {
 
@@ -73,10 +74,12 @@ SuperviseResult supervise(std::vector<Child>& children, const SupervisePolicy& p
                       describe_exit(c->status), c->log.string());
         failed_over += (failed_over.empty() ? "" : ", ") + c->name;
       } else if (c->role == "recorder" && !c->term_sent &&
-                 !(WIFEXITED(c->status) && WEXITSTATUS(c->status) == 2)) {
+                 !(WIFEXITED(c->status) && (WEXITSTATUS(c->status) == 2 ||
+                                            WEXITSTATUS(c->status) == kExitRecordingFailed))) {
         // The monitor is outside the loop: the flight goes on without it (the plants stop
         // waiting for it once it has been silent for 3 s: record_flow.h), but the run reports
-        // failure. A monitor that exits 2 (bad configuration, e.g. a --http port in use) fails all.
+        // failure. A monitor that exits 2 (bad configuration, e.g. a --http port in use) or 6
+        // (it could not write the recording: a full disk) fails all.
         spdlog::error("{} {} (log: {}): the flight goes on without a recording", c->name,
                       describe_exit(c->status), c->log.string());
         monitor_failed = true;

@@ -8,6 +8,7 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <csignal>
 #include <map>
 #include <memory>
 
@@ -51,11 +52,10 @@ void write_outputs(const monitor::RecorderService& recorder, const Node& node,
       spdlog::warn("vehicle {}: recorded up to step {} of {} ({})", id, v.last_written, S.last_step,
                    v.assembler.waiting_for());
   }
-  write_summary(
-      ro.out_dir / "summary.json",
-      {S.scenario.name, lockstep ? "lockstep" : "realtime", S.control_dt, S.last_step, wall,
-       S.scenario.converge_within},
-      summaries);
+  write_summary(ro.out_dir / "summary.json",
+                {S.scenario.name, lockstep ? "lockstep" : "realtime", S.control_dt, S.last_step,
+                 wall, S.scenario.converge_within},
+                summaries);
   spdlog::info(
       "{}: {} vehicle(s) complete, {} incomplete step(s) dropped, {:.2f} s; wrote {}; "
       "status: {}",
@@ -89,6 +89,9 @@ int main(int argc, char** argv) {
   RecorderOptions ro;
   add_recorder_options(app, ro);
   if (const auto rc = quad::cli::parse(app, argc, argv)) return *rc;
+  // A file-size limit (RLIMIT_FSIZE) then shows as a failed write, as a full disk does,
+  // instead of ending the process.
+  std::signal(SIGXFSZ, SIG_IGN);
   return run_process("recorder", [&] {
     const ServiceSetup S = load_setup(opt);
     const bool lockstep = S.mode == Mode::Lockstep;
@@ -148,27 +151,35 @@ int main(int argc, char** argv) {
     startup.announce();
     long long t_start = steady_ns();
     long long next_flush = 0;
-    const bool finished = run_until_done(node, [&] {
-      control.take(events, live);
-      truth.take_each([&](const quad_msgs::Truth& tr) {
-        if (!recorder.started()) t_start = steady_ns();
-        recorder.on_truth({stamp_of(tr), from_truth(tr)});
+    bool finished = false;
+    try {
+      finished = run_until_done(node, [&] {
+        control.take(events, live);
+        truth.take_each([&](const quad_msgs::Truth& tr) {
+          if (!recorder.started()) t_start = steady_ns();
+          recorder.on_truth({stamp_of(tr), from_truth(tr)});
+        });
+        estimate.take_each(
+            [&](const quad_msgs::Estimate& e) { recorder.on_estimate(estimate_sample(e)); });
+        setpoint.take_each([&](const quad_msgs::AttitudeSetpoint& sp) {
+          recorder.on_setpoint(setpoint_sample(sp));
+        });
+        actuator.take_each(
+            [&](const quad_msgs::Actuator& a) { recorder.on_actuator(actuator_sample(a)); });
+        const bool done = recorder.poll();
+        if (steady_ns() >= next_flush) {  // lines out within CsvWriter::kFlushSeconds
+          for (auto& [id, w] : csv) w->flush_if_due();
+          next_flush = steady_ns() + 100'000'000;
+        }
+        live.render();
+        return done;
       });
-      estimate.take_each(
-          [&](const quad_msgs::Estimate& e) { recorder.on_estimate(estimate_sample(e)); });
-      setpoint.take_each([&](const quad_msgs::AttitudeSetpoint& sp) {
-        recorder.on_setpoint(setpoint_sample(sp));
-      });
-      actuator.take_each(
-          [&](const quad_msgs::Actuator& a) { recorder.on_actuator(actuator_sample(a)); });
-      const bool done = recorder.poll();
-      if (steady_ns() >= next_flush) {  // lines out within CsvWriter::kFlushSeconds
-        for (auto& [id, w] : csv) w->flush_if_due();
-        next_flush = steady_ns() + 100'000'000;
-      }
-      live.render();
-      return done;
-    });
+    } catch (const RecordingWriteError& e) {
+      // A full disk: reported now, and the run ended (the launcher stops it on this status);
+      // what was written is whole lines (recording.h).
+      spdlog::error("{}: the recording stops here", e.what());
+      return kExitRecordingFailed;
+    }
     live.render(true);
     log_host_links(live.snapshot());
     progress.wait_for_acks(std::chrono::milliseconds(2000));

@@ -27,13 +27,11 @@ using namespace quad::dds;
 namespace {
 
 // p50, p99 and max of the loop latencies [us], as a log line.
-std::string latency_report(std::vector<double> us) {
-  if (us.empty()) return "no samples";
-  std::sort(us.begin(), us.end());
-  const auto q = [&](double f) { return us[static_cast<std::size_t>(f * (us.size() - 1))]; };
+std::string latency_report(const roles::LatencyHistogram& h) {
+  if (h.count() == 0) return "no samples";
   char buf[160];
-  std::snprintf(buf, sizeof buf, "p50 %.0f us, p99 %.0f us, max %.0f us over %zu", q(0.5), q(0.99),
-                us.back(), us.size());
+  std::snprintf(buf, sizeof buf, "p50 %.0f us, p99 %.0f us, max %.0f us over %ld", h.quantile(0.5),
+                h.quantile(0.99), h.max(), h.count());
   return buf;
 }
 

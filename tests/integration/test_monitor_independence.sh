@@ -2,7 +2,9 @@
 # The monitor is outside the loop: a lock-step run flies exactly the same trajectory (the
 # plant's digest of every state it published, bit for bit) with the monitor, without it, with
 # one that joins 1 s late, and with one killed (SIGKILL) half-way; the late one records, from
-# the first step it has, the same rows as the full recording. The event log
+# the first step it has, the same rows as the full recording; the killed one's CSV holds whole
+# lines only (written in whole lines; a part line from a kill inside a write cut back by the
+# launcher), of consecutive steps from 0. The event log
 # (events.jsonl) names the processes that joined.
 source "$(dirname "$0")/../lib.sh" "$@"
 shortened "$src/deploy/scenarios/paper.yaml" 10.0 "$work/paper10.yaml"
@@ -22,7 +24,9 @@ launcher=$!
 wait_log "matched;" "$work/killed/logs/plant-0.log" 30
 sleep 0.7
 pkill -KILL -f -- "quad_recorder .*--domain $domain( |$)" || fail "no recorder to kill"
-wait $launcher && fail "the launcher did not report the killed monitor" || true
+wait_expect 1 $launcher "$work/killed.log"
+python3 "$src/tests/tools/check_whole_lines.py" "$work/killed/vehicle_0.csv" ||
+  fail "the killed monitor left a torn CSV"
 [ "$(status "$work/killed" plant-0 finished)" = true ] && [ "$(status "$work/killed" plant-0 steps)" = 10000 ] ||
   fail "the flight did not finish after the monitor died: $(status "$work/killed" plant-0 steps) steps"
 d=$(digest "$work/full")

@@ -234,8 +234,25 @@ TEST(PlantService, TheLoopLatencyIsFromTheMeasurementSentToItsCommandIn) {
   Harness h(paper_setup(Mode::Lockstep));
   h.service.publish_all(1000000);  // sent at 1 ms (wall)
   h.service.on_actuator(act(0, 9.8), 0, 1250000);
-  ASSERT_EQ(h.service.latencies_us().size(), 1u);
-  EXPECT_DOUBLE_EQ(h.service.latencies_us()[0], 250.0);
+  ASSERT_EQ(h.service.latencies_us().count(), 1);
+  EXPECT_DOUBLE_EQ(h.service.latencies_us().max(), 250.0);
+  EXPECT_DOUBLE_EQ(h.service.latencies_us().quantile(0.5), 250.0);  // min(bin centre, max)
+}
+
+TEST(LatencyHistogram, QuantilesToTheMicrosecondInConstantMemory) {
+  LatencyHistogram h;
+  for (int i = 1; i <= 1000; ++i) h.add(i + 0.25);  // 1.25 .. 1000.25 us
+  h.add(250'000.0);                                 // beyond the bins: the last, and the max
+  EXPECT_EQ(h.count(), 1001);
+  // Rank floor(0.5 x 1000) = 500: the 501st smallest, 501.25, in bin [501, 502): 501.5.
+  EXPECT_DOUBLE_EQ(h.quantile(0.5), 501.5);
+  // Rank floor(0.99 x 1000) = 990: 991.25 -> 991.5.
+  EXPECT_DOUBLE_EQ(h.quantile(0.99), 991.5);
+  EXPECT_DOUBLE_EQ(h.quantile(1.0), 250'000.0);
+  EXPECT_DOUBLE_EQ(h.max(), 250'000.0);
+  h.add(std::numeric_limits<double>::quiet_NaN());  // ignored
+  EXPECT_EQ(h.count(), 1001);
+  EXPECT_EQ(LatencyHistogram().quantile(0.5), 0.0);
 }
 
 TEST(TickClock, CountsATickTakenMoreThanAPeriodLateAsAnOverrun) {

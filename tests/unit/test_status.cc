@@ -36,7 +36,7 @@ TEST(Status, PercentilesAreTheSortedSamplesAtP50AndP99) {
   EXPECT_EQ(p["p99_us"], 99.0);
   EXPECT_EQ(p["max_us"], 100.0);
   EXPECT_EQ(p["count"], 100);
-  const nlohmann::json none = percentiles({});
+  const nlohmann::json none = percentiles(std::vector<double>{});
   EXPECT_TRUE(none["p50_us"].is_null());
   EXPECT_EQ(none["count"], 0);
 }

@@ -141,4 +141,3 @@ TEST_F(Supervise, TheStatusSaysHowEachChildEnded) {
   EXPECT_TRUE(st["children"][2]["signal"].is_null());
   EXPECT_EQ(st["children"][2]["role"], "plant");
 }
-

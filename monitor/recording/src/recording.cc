@@ -30,6 +30,19 @@ void append(std::string& line, const Quat& q) {
   append(line, q.eps);
 }
 
+// Writes all of `data` to `fd`; 0, or the errno of the write that failed (ENOSPC for one that
+// wrote nothing).
+int write_all(int fd, const std::string& data) {
+  std::size_t done = 0;
+  while (done < data.size()) {
+    const ssize_t n = ::write(fd, data.data() + done, data.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return n < 0 ? errno : ENOSPC;
+    done += static_cast<std::size_t>(n);
+  }
+  return 0;
+}
+
 long long steady_now_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
              std::chrono::steady_clock::now().time_since_epoch())
@@ -61,10 +74,10 @@ CsvWriter::CsvWriter(const std::filesystem::path& path, long decimation)
   fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_CLOEXEC, 0644);
   if (fd_ < 0) {
     const int err = errno;
-    throw std::runtime_error("cannot write " + path.string() + ": " +
-                             (err == ELOOP
-                                  ? std::string("it is a symbolic link (refused: not followed)")
-                                  : std::string(std::strerror(err))));
+    throw RecordingWriteError("cannot write " + path.string() + ": " +
+                              (err == ELOOP
+                                   ? std::string("it is a symbolic link (refused: not followed)")
+                                   : std::string(std::strerror(err))));
   }
   for (const auto& c : csv_columns()) buffer_ += c + ",";
   buffer_.back() = '\n';
@@ -121,22 +134,16 @@ void CsvWriter::flush() { write_out(); }
 
 void CsvWriter::write_out() {
   if (fd_ < 0 || buffer_.empty()) return;
-  std::size_t done = 0;
-  while (done < buffer_.size()) {
-    const ssize_t n = ::write(fd_, buffer_.data() + done, buffer_.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const int err = n < 0 ? errno : ENOSPC;
-      // Back to the last whole line: a reader never sees half of one.
-      if (::ftruncate(fd_, written_) != 0) {
-      }
-      ::lseek(fd_, written_, SEEK_SET);
-      buffer_.clear();
-      throw std::runtime_error("error writing " + path_.string() + ": " + std::strerror(err) +
-                               " (kept its first " + std::to_string(written_) +
-                               " bytes, whole lines)");
-    }
-    done += static_cast<std::size_t>(n);
+  if (const int err = write_all(fd_, buffer_)) {
+    // Back to the last whole line: a reader never sees half of one. (Should this fail too,
+    // the write's error is still the one to report.)
+    const bool trimmed = ::ftruncate(fd_, written_) == 0;
+    ::lseek(fd_, written_, SEEK_SET);
+    buffer_.clear();
+    throw RecordingWriteError(
+        "error writing " + path_.string() + ": " + std::strerror(err) +
+        (trimmed ? " (kept its first " + std::to_string(written_) + " bytes, whole lines)"
+                 : std::string(" (could not cut it back)")));
   }
   written_ += static_cast<long long>(buffer_.size());
   buffer_.clear();
@@ -156,8 +163,8 @@ void CsvWriter::close() {
   const bool sync_failed = ::fsync(fd) != 0 && errno != EINVAL;
   const int sync_errno = errno;
   if (::close(fd) != 0 || sync_failed)
-    throw std::runtime_error("error writing " + path_.string() + ": " +
-                             std::strerror(sync_failed ? sync_errno : errno));
+    throw RecordingWriteError("error writing " + path_.string() + ": " +
+                              std::strerror(sync_failed ? sync_errno : errno));
 }
 
 long trim_torn_line(const std::filesystem::path& path) {
@@ -247,24 +254,17 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
   const std::filesystem::path tmp = path.string() + ".tmp";
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_CLOEXEC, 0644);
   if (fd < 0)
-    throw std::runtime_error("cannot write " + tmp.string() + ": " + std::strerror(errno));
-  std::size_t done = 0;
-  while (done < text.size()) {
-    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const int err = n < 0 ? errno : ENOSPC;
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      throw std::runtime_error("cannot write " + path.string() + ": " + std::strerror(err));
-    }
-    done += static_cast<std::size_t>(n);
+    throw RecordingWriteError("cannot write " + tmp.string() + ": " + std::strerror(errno));
+  if (const int err = write_all(fd, text)) {
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    throw RecordingWriteError("cannot write " + path.string() + ": " + std::strerror(err));
   }
   const bool ok = ::fsync(fd) == 0 || errno == EINVAL;
   if (::close(fd) != 0 || !ok || ::rename(tmp.c_str(), path.c_str()) != 0) {
     const int err = errno;
     ::unlink(tmp.c_str());
-    throw std::runtime_error("cannot write " + path.string() + ": " + std::strerror(err));
+    throw RecordingWriteError("cannot write " + path.string() + ": " + std::strerror(err));
   }
 }
 

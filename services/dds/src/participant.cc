@@ -19,6 +19,18 @@ namespace quad::dds {
 
 std::string run_partition(const std::string& run_id) { return "quad." + run_id; }
 
+namespace {
+// The built-in transports (shared memory, UDPv4) as descriptors of our own, to set up.
+void explicit_transports(fdds::DomainParticipantQos& qos) {
+  if (!qos.transport().user_transports.empty()) return;
+  qos.transport().user_transports.push_back(
+      std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
+  qos.transport().user_transports.push_back(
+      std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
+  qos.transport().use_builtin_transports = false;
+}
+}  // namespace
+
 // Hears the participants of the domain; one that announces another run's id is logged once
 // per run and counted (its endpoints are in another partition: nothing of it is matched).
 class OtherRunsListener : public fdds::DomainParticipantListener {
@@ -131,13 +143,7 @@ Participant::Participant(const ParticipantOptions& options) : options_(options) 
     // A peer address without a port stands for participants 0 .. maxInitialPeersRange - 1 of
     // the domain there; Fast DDS's default of 4 is fewer than a host's processes.
     constexpr std::uint32_t kPeersPerHost = 32;
-    if (qos.transport().user_transports.empty()) {
-      qos.transport().user_transports.push_back(
-          std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
-      qos.transport().user_transports.push_back(
-          std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
-      qos.transport().use_builtin_transports = false;
-    }
+    explicit_transports(qos);
     for (auto& t : qos.transport().user_transports) t->maxInitialPeersRange = kPeersPerHost;
     for (const auto& a : options.initial_peers) {
       eprosima::fastrtps::rtps::Locator_t loc;
@@ -149,13 +155,7 @@ Participant::Participant(const ParticipantOptions& options) : options_(options) 
   }
   if (options.localhost_only) {
     // The loopback interface only: shared memory, and UDP (discovery included) on 127.0.0.1.
-    if (qos.transport().user_transports.empty()) {
-      qos.transport().user_transports.push_back(
-          std::make_shared<eprosima::fastdds::rtps::SharedMemTransportDescriptor>());
-      qos.transport().user_transports.push_back(
-          std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
-      qos.transport().use_builtin_transports = false;
-    }
+    explicit_transports(qos);
     for (auto& t : qos.transport().user_transports)
       if (auto* udp = dynamic_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor*>(t.get()))
         udp->interfaceWhiteList = {"127.0.0.1"};

@@ -49,4 +49,14 @@ nlohmann::json percentiles(std::vector<double> us) {
   return j;
 }
 
+nlohmann::json percentiles(const roles::LatencyHistogram& h) {
+  nlohmann::json j = {
+      {"p50_us", nullptr}, {"p99_us", nullptr}, {"max_us", nullptr}, {"count", h.count()}};
+  if (h.count() == 0) return j;
+  j["p50_us"] = h.quantile(0.5);
+  j["p99_us"] = h.quantile(0.99);
+  j["max_us"] = h.max();
+  return j;
+}
+
 }  // namespace quad::dds

@@ -36,7 +36,6 @@ PlantService::PlantService(const RoleSetup& setup, long record_window, Outputs o
     : setup_(setup), out_(std::move(out)), flow_(record_window, 3.0) {
   for (const VehicleConfig& c : setup_.vehicles)
     vehicles_.emplace(static_cast<unsigned>(c.id), Vehicle(c));
-  latency_us_.reserve(static_cast<std::size_t>(setup_.last_step + 1) * vehicles_.size());
 }
 
 void PlantService::say(Event::Level level, const std::string& text) const {
@@ -93,7 +92,7 @@ void PlantService::on_actuator(const ActuatorSample& a, std::int64_t steady_ns,
   if (v.k - k < 64) {
     const double us =
         1e-3 * static_cast<double>(wall_ns - v.sent_ns[static_cast<std::size_t>(k % 64)]);
-    latency_us_.push_back(us);
+    latency_us_.add(us);
     if (us > 2000.0)
       say(Event::Level::Debug,
           vehicle(id) + ": step " + std::to_string(k) + " command after " + fixed(us, 0) + " us");

@@ -6,12 +6,21 @@
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "quad/monitor/metrics.h"
 
 namespace quad {
+
+// A recording file could not be written (a full disk, an I/O error, a symlink in the way).
+class RecordingWriteError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+// The recorder's exit status when it stopped on one: its launcher ends the run (exit 1).
+inline constexpr int kExitRecordingFailed = 6;
 
 // Header of the per-vehicle CSV, in column order.
 const std::vector<std::string>& csv_columns();
@@ -71,19 +80,20 @@ struct VehicleSummary {
 };
 
 struct RunInfo {
-  std::string scenario;  // scenario name
-  std::string mode;      // "reference", "lockstep", "realtime"
-  double dt = 0.0;       // [s]
-  long last_step = 0;    // the scenario's last step
-  double wall_time = 0;  // [s] from the first step recorded to the last
+  std::string scenario;          // scenario name
+  std::string mode;              // "reference", "lockstep", "realtime"
+  double dt = 0.0;               // [s]
+  long last_step = 0;            // the scenario's last step
+  double wall_time = 0;          // [s] from the first step recorded to the last
   double converge_within = 0.5;  // [m] a vehicle converged when its final |p_d - p| is within
 };
 
 // The summary JSON: the run (scenario, mode, dt, steps = the last step the scenario has,
 // steps_flown = the steps between the first and the last recorded, wall time, real-time
 // factor = steps_flown dt / wall time, complete: every vehicle recorded to the last step with
-// nothing dropped, converged: every vehicle's final |p_d - p| within converge_within) and per vehicle its statistics, first_step, last_step, steps_recorded,
-// steps_dropped, complete, converged.
+// nothing dropped, converged: every vehicle's final |p_d - p| within converge_within) and per
+// vehicle its statistics, first_step, last_step, steps_recorded, steps_dropped, complete,
+// converged.
 nlohmann::json summary_json(const RunInfo& info, const std::vector<VehicleSummary>& vehicles);
 
 // Writes summary_json() to `path` atomically (a temporary file beside it, flushed, renamed):

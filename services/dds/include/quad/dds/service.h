@@ -57,9 +57,11 @@ struct ServiceOptions {
 
 void add_service_options(CLI::App& app, ServiceOptions& o);
 
-// The most vehicles a run takes: every vehicle is an instance of each keyed topic, and the
-// QoS profiles (quad_qos.xml) reserve max_instances 512.
-inline constexpr std::size_t kMaxVehiclesPerRun = 512;
+// The most vehicles a run takes: the largest fleet seen to fly here (256 in lock-step). The
+// QoS profiles would take 512 (max_instances), but a 512-vehicle lock-step run stalls at step
+// 157 (every vehicle outside one sample-set part waits for its estimate; the plant's stall
+// check names it); until that is found, a larger fleet is refused.
+inline constexpr std::size_t kMaxVehiclesPerRun = 256;
 // Throws ConfigError when `s` has more vehicles than a run takes, saying what to do instead.
 void check_fleet_size(const Scenario& s, const std::filesystem::path& file);
 

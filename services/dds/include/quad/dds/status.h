@@ -9,6 +9,9 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
+
+#include "quad/roles/latency_histogram.h"
 
 namespace quad::dds {
 
@@ -26,5 +29,7 @@ void write_status(const std::filesystem::path& path, const nlohmann::json& statu
 // p50, p99 and max of `us` (microseconds), and their count: {"p50_us", "p99_us", "max_us",
 // "count"} (nulls when empty).
 nlohmann::json percentiles(std::vector<double> us);
+// The same of a histogram of latencies (quad/roles/latency_histogram.h).
+nlohmann::json percentiles(const roles::LatencyHistogram& h);
 
 }  // namespace quad::dds

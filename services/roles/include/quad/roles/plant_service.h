@@ -27,6 +27,7 @@
 #include <map>
 
 #include "quad/plant/rigid_body.h"
+#include "quad/roles/latency_histogram.h"
 #include "quad/roles/record_flow.h"
 #include "quad/roles/samples.h"
 
@@ -72,7 +73,8 @@ class PlantService {
   long failsafe_entries() const;
   long deferred() const { return deferred_; }  // times a vehicle waited for the recorder
   long recorders_dropped() const { return flow_.drops(); }  // silent ones no longer waited for
-  const std::vector<double>& latencies_us() const { return latency_us_; }
+  // Loop latencies [us]: measurement sent -> its command in.
+  const LatencyHistogram& latencies_us() const { return latency_us_; }
   const RigidBodyState& state(unsigned id) const { return vehicles_.at(id).x; }
   long step_of(unsigned id) const { return vehicles_.at(id).k; }
   FailsafePhase failsafe(unsigned id) const { return vehicles_.at(id).failsafe; }
@@ -128,7 +130,7 @@ class PlantService {
   long rejected_ = 0;
   long crashed_ = 0;
   long deferred_ = 0;
-  std::vector<double> latency_us_;  // measurement sent -> its command in
+  LatencyHistogram latency_us_;
 };
 
 // Real time: the physics ticks of the plant's clock, period `period_ns` from `start_ns`, and
