@@ -9,6 +9,7 @@ OUT/chaos.png (the largest |p_d - p| of the fleet over time, the events marked).
   gaps:     every step missing from the recording lies within 1 s before to GAP_S after an
             event
   torn:     every CSV line whole (the header's number of cells, ending in a newline)
+  recorded: every vehicle recorded to the scenario's last step (summary.json last_step)
   launcher: it exited 0, or 5 (gaps in the recording, expected: killed services)
 Exit 0 when every check passes, 1 otherwise.
 
@@ -66,6 +67,10 @@ def main():
         if dt is None and len(rows) > 1:
             dt = float(rows[1]["t"]) - float(rows[0]["t"])
     checks["torn"] = all(n == 0 for n in torn.values())
+    summary = json.load(open(os.path.join(run, "summary.json")))
+    short = [v["id"] for v in summary["vehicles"] if v["last_step"] != summary["steps"]]
+    checks["recorded"] = not short
+    details["recorded_short"] = short
     details["torn_lines"] = sum(torn.values())
 
     # Settle: after each event the fleet's worst error is back below settle_m for good (until

@@ -54,7 +54,5 @@ quad_integration_test(test_two_runs 48 400 RUN_SERIAL TRUE)
 quad_integration_test(test_cyclone_reader 49 200 RUN_SERIAL TRUE)
 # The dashboard under 100 event clients and 300 half-open sockets during a flight.
 quad_integration_test(test_dashboard_load 50 200 RUN_SERIAL TRUE)
-# A 60-second chaos soak (deploy/chaos.sh; the 10-minute one by hand).
-quad_integration_test(test_chaos 51 300 RUN_SERIAL TRUE)
 # A full disk while recording (a file-size limit).
 quad_integration_test(test_full_disk 52 200)

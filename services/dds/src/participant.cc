@@ -159,6 +159,21 @@ Participant::Participant(const ParticipantOptions& options) : options_(options) 
     for (auto& t : qos.transport().user_transports)
       if (auto* udp = dynamic_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor*>(t.get()))
         udp->interfaceWhiteList = {"127.0.0.1"};
+    // The loopback interface has no multicast: without a unicast path discovery hangs on the
+    // shared-memory discovery port alone, which a process SIGKILLed while holding its lock
+    // leaves blocked (a restarted observer then never found the plant). So also unicast to
+    // 127.0.0.1, for the first 32 participants (Fast DDS's default range is 4), besides the
+    // default multicast address (the shared-memory transport's discovery port).
+    if (options.initial_peers.empty()) {
+      eprosima::fastrtps::rtps::Locator_t local, multicast;
+      eprosima::fastrtps::rtps::IPLocator::setIPv4(local, 127, 0, 0, 1);
+      local.port = 0;
+      eprosima::fastrtps::rtps::IPLocator::setIPv4(multicast, 239, 255, 0, 1);
+      multicast.port = 7400 + 250 * static_cast<std::uint32_t>(options.domain);
+      qos.wire_protocol().builtin.initialPeersList.push_back(local);
+      qos.wire_protocol().builtin.initialPeersList.push_back(multicast);
+      for (auto& t : qos.transport().user_transports) t->maxInitialPeersRange = 32;
+    }
   }
   qos.properties().properties().emplace_back("quad.run_id", options.run_id, true);
   other_runs_ = std::make_unique<OtherRunsListener>(options.run_id, options.domain);
