@@ -43,6 +43,9 @@ for exe in quad_launch quad_recorder quadctl; do
 done
 rm -rf "$out"
 mkdir -p "$out"
+source "$here/deploy/shm_cleanup.sh"
+marker=$out/.started
+touch "$marker"
 events=$out/events.csv mem=$out/memory.csv
 echo "t,kind,detail" > "$events"
 echo "t,name,pid,rss_kb" > "$mem"
@@ -59,6 +62,8 @@ procs="quad_[a-z]+ .*--domain $domain( |$)"  # the run's processes (not this scr
 cleanup() {
   kill "${hogs[@]}" 2>/dev/null || true
   pkill -TERM -f -- "$procs" 2>/dev/null || true
+  sleep 0.5
+  shm_cleanup "$domain" "$marker"  # what the SIGKILLed processes left in /dev/shm
 }
 trap cleanup EXIT
 t0=$(date +%s.%N)
