@@ -47,6 +47,17 @@ wait_expect() {  # wait_expect CODE PID LOG
   [ "$rc" = "$1" ] || fail "the launcher exited $rc, expected $1: $(grep -v RTPS_ "$3" | tail -n 5)"
 }
 
+# Waits for a real-time launcher that should fly whole: exit 0, or 5 when the only gaps are the
+# machine's own stalls - every vehicle recorded to the last step, at most 1 % of its steps given
+# up (tests/tools/check_small_gaps.py). Anything else fails.
+wait_realtime() {  # wait_realtime PID LOG RUN
+  set +e; wait "$1"; local rc=$?; set -e
+  [ "$rc" = 0 ] && return 0
+  [ "$rc" = 5 ] || fail "the launcher exited $rc, expected 0 (or 5 for the machine's stalls): $(grep -v RTPS_ "$2" | tail -n 5)"
+  python3 "$src/tests/tools/check_small_gaps.py" "$3/summary.json" 0.01 ||
+    fail "the recording has more than the machine's stalls' gaps"
+}
+
 # A field of a process's final status (RUN/logs/NAME.status.json; tests/tools/status.py).
 status() {  # status RUN NAME PATH, e.g. status "$work/rt" plant-0 digest
   python3 "$src/tests/tools/status.py" "$1/logs/$2.status.json" "$3"

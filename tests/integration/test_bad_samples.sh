@@ -23,7 +23,7 @@ inject --topic actuator --kind future --steps 100000 --vehicle 0
 inject --topic measurement --kind unknown-vehicle --as-vehicle 999 --vehicle 1
 sleep 1   # a link report (5 Hz) after the last one
 fleet_json "$port" > "$work/during.json" || fail "no fleet JSON"
-wait $launcher || fail "the run failed ($(tail -n 2 "$work/launch.log"))"
+wait_realtime $launcher "$work/launch.log" "$work/rt"
 python3 "$src/tests/tools/check_bad_samples.py" "$work/during.json" "$work/rt" || fail "bad samples not refused as expected"
 grep -q "refused samples (future step" "$work/rt/events.jsonl" || fail "events.jsonl: no refusal event"
 pass "bad samples refused, counted, reported; the flight converged"

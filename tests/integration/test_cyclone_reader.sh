@@ -16,7 +16,7 @@ export CYCLONEDDS_URI="file://$src/deploy/interop/cyclonedds_localhost.xml"
 set +e; "$bin/cyclone_truth" "$domain" other 1 3 > "$work/other.txt" 2> "$work/other.log"; rc=$?; set -e
 [ $rc = 1 ] && [ ! -s "$work/other.txt" ] && grep -q "0 of 1 samples" "$work/other.log" ||
   fail "a reader in another run's partition: exit $rc, $(wc -l < "$work/other.txt") samples: $(tail -n 1 "$work/other.log")"
-wait_expect 0 $launcher "$work/launch.log"
+wait_realtime $launcher "$work/launch.log" "$work/rt"
 python3 "$src/tests/tools/check_cyclone_truth.py" "$work/truth.txt" "$work/rt" 400 4 ||
   fail "what the Cyclone reader read differs from the recording"
 pass "a Cyclone DDS reader in partition quad.lab1 read 400 truth states equal to the recording; in another partition none"

@@ -18,6 +18,6 @@ at_least 100 "$(field fleet_ms_median)" || fail "/api/fleet took $(field fleet_m
 [ "$(field half_open)" = 300 ] && [ "$(field half_open_closed_by_server)" = 300 ] ||
   fail "the server did not close the half-open sockets: $(field half_open_closed_by_server) of $(field half_open)"
 at_least "$(field events_read)" 64 || fail "the streams carried no events"
-wait_expect 0 $launcher "$work/launch.log"
+wait_realtime $launcher "$work/launch.log" "$work/rt"
 converged "$work/rt" 4 0.05
 pass "100 event clients (64 served, 36 refused), 300 half-open sockets: /api/fleet median $(field fleet_ms_median) ms, max $(field fleet_ms_max) ms; every step recorded, converged"

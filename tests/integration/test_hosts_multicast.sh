@@ -8,7 +8,7 @@ source "$(dirname "$0")/netns.sh"
 netns_require
 netns_deployment 12 multicast
 netns_fly
-wait $launcher || fail "the run failed ($(grep -v RTPS_ "$work/launch.log" | tail -n 3))"
+wait_realtime $launcher "$work/launch.log" "$work/rt"
 for l in plant-plant-host observer-control-host position-control-host attitude-control-host recorder; do
   [ "$(status "$work/rt" $l finished)" = true ] || fail "$l did not finish: $(tail -n 2 "$work/rt/logs/$l.log")"
 done

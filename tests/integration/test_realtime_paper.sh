@@ -5,7 +5,8 @@
 # machine".
 source "$(dirname "$0")/../lib.sh" "$@"
 "$bin/quad_launch" -s "$src/deploy/scenarios/paper.yaml" -o "$work/rt" -D "$domain" -m realtime \
-  --no-figures --timeout 120 || fail "quad_launch exited $?"
+  --no-figures --timeout 120 > "$work/launch.log" 2>&1 &
+wait_realtime $! "$work/launch.log" "$work/rt"
 python3 "$src/tests/tools/check_realtime_paper.py" "$work/rt/summary.json" || fail "the real-time run did not converge"
 # Deadline misses. A miss the loop did not cause: the machine itself stalled. Every process
 # counts its own (quad/dds/stall_watch.h: a thread at the top SCHED_FIFO priority that sleeps

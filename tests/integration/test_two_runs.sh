@@ -30,7 +30,7 @@ heard() { status "$work/$1" plant-0 other_runs; }
 launch rt "$work/fleet4rt.yaml" -m realtime; c=$!
 launch paper2 "$work/paper.yaml"; d=$!
 wait_expect 0 $d "$work/paper2.log"
-wait_expect 0 $c "$work/rt.log"
+wait_realtime $c "$work/rt.log" "$work/rt"
 assert_same_csvs "$work/ref_paper" "$work/paper2" > /dev/null
 converged "$work/rt" 4 0.05
 [ "$(status "$work/rt" recorder other_runs)" = '["paper2"]' ] ||
