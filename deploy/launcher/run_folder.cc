@@ -104,12 +104,4 @@ std::string derived_run_id(const std::string& text) {
   return buf;
 }
 
-std::string run_id_problem(const std::string& id) {
-  if (id.empty() || id.size() > 32) return "must be 1 to 32 characters";
-  for (char c : id)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'))
-      return std::string("'") + c + "' is not allowed (A-Z, a-z, 0-9, _ and - are)";
-  return "";
-}
-
 }  // namespace quad::launch

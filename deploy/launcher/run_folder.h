@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <string>
 
+#include "quad/dds/service.h"
+
 namespace quad::launch {
 
 class RunFolder {
@@ -37,7 +39,6 @@ std::string fresh_run_id();
 // The run id launchers started apart agree on: "d" and 12 hexadecimal digits of a hash of
 // `text` (a deployment file's contents).
 std::string derived_run_id(const std::string& text);
-// "" when `id` is a valid run id (1 to 32 of A-Z a-z 0-9 _ -), else why not.
-std::string run_id_problem(const std::string& id);
+using dds::run_id_problem;  // quad/dds/service.h
 
 }  // namespace quad::launch

@@ -80,12 +80,7 @@ void add_service_options(CLI::App& app, ServiceOptions& o) {
                  "the run this process belongs to: its endpoints are in the DDS partition "
                  "quad.<run-id> and never match another run's (quad_launch gives each run its "
                  "own)")
-      ->check([](const std::string& id) {
-        for (char c : id)
-          if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'))
-            return std::string("a run id has A-Z a-z 0-9 _ - only");
-        return id.empty() || id.size() > 32 ? std::string("1 to 32 characters") : std::string();
-      })
+      ->check([](const std::string& id) { return run_id_problem(id); })
       ->capture_default_str();
   app.add_flag("--localhost-only", o.localhost_only,
                "discovery and UDP on the loopback interface only (and shared memory): nothing "
@@ -161,6 +156,14 @@ std::filesystem::path default_qos_file() {
   if (n <= 0) return "quad_qos.xml";
   buf[n] = '\0';
   return std::filesystem::path(buf).parent_path() / "quad_qos.xml";
+}
+
+std::string run_id_problem(const std::string& id) {
+  if (id.empty() || id.size() > 32) return "must be 1 to 32 characters";
+  for (char c : id)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'))
+      return std::string("'") + c + "' is not allowed (A-Z, a-z, 0-9, _ and - are)";
+  return "";
 }
 
 void check_fleet_size(const Scenario& s, const std::filesystem::path& file) {

@@ -57,6 +57,9 @@ struct ServiceOptions {
 
 void add_service_options(CLI::App& app, ServiceOptions& o);
 
+// "" when `id` is a valid run id (1 to 32 of A-Z a-z 0-9 _ -), else why not.
+std::string run_id_problem(const std::string& id);
+
 // The most vehicles a run takes: the largest fleet seen to fly here (256 in lock-step). The
 // QoS profiles would take 512 (max_instances), but a 512-vehicle lock-step run stalls at step
 // 157 (every vehicle outside one sample-set part waits for its estimate; the plant's stall
