@@ -74,8 +74,9 @@ t0=$(date +%s.%N)  # times from the loop's start (the recording's t, within the 
 monitor_n=0
 start_monitor() {
   monitor_n=$((monitor_n + 1))
-  "$bin/quad_recorder" -s "$out/fleet16.yaml" -D "$domain" -m realtime --run-id "$run_id" \
-    --name "monitor-b" -o "$out/monitor-b-$monitor_n" --view none > "$out/monitor-b-$monitor_n.log" 2>&1 &
+  "$bin/quad_recorder" -s "$out/fleet16.yaml" --domain "$domain" -m realtime --run-id "$run_id" \
+    --name "monitor-b" -o "$out/monitor-b-$monitor_n" --view none --udp-only \
+    > "$out/monitor-b-$monitor_n.log" 2>&1 &  # UDP only: it is SIGKILLed (docs/operations.md)
   monitor=$!
 }
 start_monitor
@@ -86,7 +87,7 @@ sample_memory() {
     { name=$(tr '\0' ' ' < /proc/$pid/cmdline | grep -o -- '--name [^ ]*' | cut -d' ' -f2) || true; } 2>/dev/null
     [ -n "$name" ] || name=$({ basename "$(readlink /proc/$pid/exe)"; } 2>/dev/null || echo unknown)
     { rss=$(awk '/VmRSS/ {print $2}' /proc/$pid/status) || continue; } 2>/dev/null
-    [ -n "$rss" ] && echo "$t,$name,$pid,$rss" >> "$mem"
+    if [ -n "$rss" ]; then echo "$t,$name,$pid,$rss" >> "$mem"; fi
   done
 }
 event() { echo "$(now),$1,$2" >> "$events"; echo "chaos.sh: t=$(now) s: $1 $2"; }

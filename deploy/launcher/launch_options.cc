@@ -96,8 +96,8 @@ void add_launch_options(CLI::App& app, LaunchOptions& o) {
                "the primary dies; both attitude controllers then use UDP only");
   app.add_option("--respawn", o.respawn,
                  "restart an observer, position or attitude controller that dies, 0.5 s later, "
-                 "up to N times each (it rejoins: mission and faults by durability); 0: a "
-                 "dying child stops the run")
+                 "up to N times each (it rejoins: mission and faults by durability; these "
+                 "processes then use UDP only); 0: a dying child stops the run")
       ->check(CLI::Range(0, 100))
       ->capture_default_str();
   app.add_option("--match-timeout", o.match_timeout,
@@ -251,6 +251,7 @@ PlanOptions plan_options(const LaunchOptions& o, const LaunchConfig& c, bool tty
   po.transport_delay = o.transport_delay;
   po.udp_only = c.deployment && c.deployment->udp_only;
   po.standby = o.standby;
+  po.respawn = o.respawn > 0;
   po.no_recorder = o.no_recorder;
   po.per_process = static_cast<std::size_t>(o.per_process);
   po.decimate = o.decimate;

@@ -145,6 +145,14 @@ std::vector<PlannedChild> plan_run(const PlanOptions& o, const std::vector<int>&
     // With a standby, both attitude controllers on UDP only: a primary SIGKILLed while it
     // held the lock of the plant's shared-memory port froze the standby's writes for ~1 s.
     if (p.role == "attitude" && o.standby && !o.udp_only) extra.push_back("--udp-only");
+    // With --respawn, the processes it restarts on UDP only too. A process SIGKILLed while it
+    // held shared-memory ports leaves them behind; its successor took the same port numbers
+    // (the lowest free UDP ports), reset them as dead, and the other processes, still writing
+    // into the old ports, never reached it: in the chaos soak a restarted observer or position
+    // controller was never matched again.
+    else if (o.respawn && !o.udp_only &&
+             (p.role == "observer" || p.role == "position" || p.role == "attitude"))
+      extra.push_back("--udp-only");
     add(p, name, extra);
     if (p.role == "attitude" && o.standby) {
       extra.push_back("--standby");

@@ -91,6 +91,19 @@ TEST(Plan, AHotStandbyIsASecondAttitudeControllerOnUdpBothCounted) {
   EXPECT_EQ(after(child(plan, "plant-0"), "--expect-ready"), "5");  // 1 + 1 + 2 + the recorder
 }
 
+TEST(Plan, WithRespawnTheRestartableProcessesRunOnUdpOnlyThePlantAndRecorderNot) {
+  PlanOptions o = options();
+  o.respawn = true;
+  o.mode = "realtime";
+  const auto plan = plan_run(o, {0, 1});
+  for (const char* name : {"observer-0", "position-0", "attitude-0"})
+    EXPECT_TRUE(has(child(plan, name), "--udp-only")) << name;
+  EXPECT_FALSE(has(child(plan, "plant-0"), "--udp-only"));
+  EXPECT_FALSE(has(child(plan, "recorder"), "--udp-only"));
+  const auto plain = plan_run(options(), {0, 1});  // without --respawn: shared memory
+  EXPECT_FALSE(has(child(plain, "observer-0"), "--udp-only"));
+}
+
 TEST(Plan, ThePlantRunsTenPrioritiesAboveTheServicesAndTheRecorderAtNone) {
   PlanOptions o = options();
   o.rt_priority = 20;
