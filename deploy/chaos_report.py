@@ -7,14 +7,17 @@ OUT/chaos.png (the largest |p_d - p| of the fleet over time, the events marked).
   memory:   each process's resident memory grew by at most MEMORY_MIB (the last incarnation of
             each name, from its first sample 20 s or more after it started to its last)
   gaps:     every step missing from the recording lies within 1 s before to GAP_S after an
-            event
+            event, but for the machine's own stalls: gaps of at most STALL_STEPS steps away from
+            the events, together at most 0.1 % of each vehicle's steps (a 2-core machine with
+            a fleet of 16 and CPU hogs loses a step now and then: the 10-minute soak lost 2
+            steps once, as the real-time tests' wait_realtime allows)
   torn:     every CSV line whole (the header's number of cells, ending in a newline)
   recorded: every vehicle recorded to the scenario's last step (summary.json last_step)
   launcher: it exited 0, or 5 (gaps in the recording, expected: killed services)
 Exit 0 when every check passes, 1 otherwise.
 
   chaos_report.py OUT --launcher-exit RC --left "PROCESSES" [--settle-m 0.1] [--settle-s 15]
-                  [--memory-mib 16] [--gap-s 5]"""
+                  [--memory-mib 16] [--gap-s 5] [--stall-steps 3]"""
 import argparse
 import csv
 import json
@@ -46,6 +49,7 @@ def main():
     ap.add_argument("--settle-s", type=float, default=15.0)
     ap.add_argument("--memory-mib", type=float, default=16.0)
     ap.add_argument("--gap-s", type=float, default=5.0)
+    ap.add_argument("--stall-steps", type=int, default=3)
     a = ap.parse_args()
     run = os.path.join(a.out, "run")
     events = read_csv(os.path.join(a.out, "events.csv"))
@@ -89,21 +93,30 @@ def main():
     details["settle"] = settle
     details["worst_settle_s"] = max((s["back_after_s"] or 0.0) for s in settle) if settle else 0.0
 
-    # Gaps: missing steps, each near an event.
-    gaps_outside = []
+    # Gaps: missing steps, each near an event, or a short stall of the machine.
+    gaps_outside, stalls = [], []
     n_missing = 0
+    stalled = {v: 0 for v in vehicles}
     for v in vehicles:
         seen = steps_seen[v]
         for prev, cur in zip(seen, seen[1:]):
             if cur - prev > 1:
-                for k in range(prev + 1, cur):
-                    n_missing += 1
+                n_missing += cur - prev - 1
                 t = (prev + 1) * (dt or 0.0)
-                if not any(e - 1.0 <= t <= e + a.gap_s for e in ev_t):
-                    gaps_outside.append({"vehicle": v, "from_step": prev + 1, "to_step": cur - 1, "t": t})
-    checks["gaps"] = not gaps_outside
+                if any(e - 1.0 <= t <= e + a.gap_s for e in ev_t):
+                    continue
+                gap = {"vehicle": v, "from_step": prev + 1, "to_step": cur - 1, "t": t}
+                if cur - prev - 1 <= a.stall_steps:
+                    stalls.append(gap)
+                    stalled[v] += cur - prev - 1
+                else:
+                    gaps_outside.append(gap)
+    too_many_stalls = [v for v in vehicles if stalled[v] > 0.001 * max(1, len(steps_seen[v]))]
+    checks["gaps"] = not gaps_outside and not too_many_stalls
     details["missing_steps"] = n_missing
     details["gaps_outside_events"] = gaps_outside[:20]
+    details["stalls_outside_events"] = {"gaps": len(stalls), "steps": sum(stalled.values()),
+                                        "first": stalls[:5]}
 
     # Memory: per name, the last incarnation's growth after its first 20 s.
     samples = {}
@@ -148,7 +161,9 @@ plot '{data}' using 1:2 with lines lw 1 lc rgb '#1f77b4' title 'max over {len(ve
     for name, ok in checks.items():
         print(f"chaos report: {name}: {'ok' if ok else 'FAILED'}")
     print(f"chaos report: {len(events)} events, worst time back within {a.settle_m} m: "
-          f"{details['worst_settle_s']:.2f} s; {n_missing} missing steps; memory growth (MiB): {growth}")
+          f"{details['worst_settle_s']:.2f} s; {n_missing} missing steps "
+          f"({details['stalls_outside_events']['steps']} in the machine's stalls away from the "
+          f"events); memory growth (MiB): {growth}")
     print(f"chaos report: {os.path.join(a.out, 'report.json')}, {os.path.join(a.out, 'chaos.png')}")
     return 0 if report["clean"] else 1
 
