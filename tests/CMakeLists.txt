@@ -13,6 +13,7 @@ endfunction()
 
 quad_unit_test(test_quaternion SOURCES unit/test_quaternion.cc LIBS quad_math quad_plant)
 quad_unit_test(test_plant SOURCES unit/test_plant.cc LIBS quad_plant)
+quad_unit_test(test_rotors SOURCES unit/test_rotors.cc LIBS quad_plant)
 quad_unit_test(test_trajectory SOURCES unit/test_trajectory.cc LIBS quad_trajectory)
 quad_unit_test(test_observer SOURCES unit/test_observer.cc LIBS quad_observer quad_plant)
 quad_unit_test(test_position_controller SOURCES unit/test_position_controller.cc

@@ -26,7 +26,7 @@ struct PlanOptions {
   int rt_priority = 0;  // services; the plant gets 10 more, the recorder none
   double transport_loss = -1.0, transport_delay = 0.0;
   bool udp_only = false, standby = false, no_recorder = false;
-  bool respawn = false;  // dying observers and controllers are restarted (--respawn)
+  bool respawn = false;         // dying observers and controllers are restarted (--respawn)
   std::size_t per_process = 0;  // vehicles per group (0: all); no deployment only
   long decimate = 1;
   std::string recorder_view = "log";  // table, log, none

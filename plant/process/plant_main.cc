@@ -141,7 +141,9 @@ void report(const roles::PlantService& plant, const Node& node, const ServiceOpt
                               {"first_failsafe_age_s", v.first_failsafe_age_s},
                               {"failsafe", to_string(v.failsafe)},
                               {"crashed", v.crashed},
-                              {"done", v.done}});
+                              {"done", v.done},
+                              {"rotors", v.rotors},
+                              {"saturated_steps", v.saturated_steps}});
   write_status(opt.status, st);
 }
 

@@ -30,9 +30,7 @@ RigidBodyRate RigidBody::rate(const RigidBodyState& x, const RigidBodyInput& u) 
   return r;
 }
 
-namespace {
-
-RigidBodyState advance(const RigidBodyState& x, const RigidBodyRate& r, double h) {
+RigidBodyState advanced(const RigidBodyState& x, const RigidBodyRate& r, double h) {
   RigidBodyState y;
   y.p_W = x.p_W + h * r.p_dot;
   y.v_W = x.v_W + h * r.v_dot;
@@ -41,20 +39,23 @@ RigidBodyState advance(const RigidBodyState& x, const RigidBodyRate& r, double h
   return y;
 }
 
-}  // namespace
-
-RigidBodyState RigidBody::step(const RigidBodyState& x, const RigidBodyInput& u, double dt) const {
-  const RigidBodyRate k1 = rate(x, u);
-  const RigidBodyRate k2 = rate(advance(x, k1, 0.5 * dt), u);
-  const RigidBodyRate k3 = rate(advance(x, k2, 0.5 * dt), u);
-  const RigidBodyRate k4 = rate(advance(x, k3, dt), u);
+RigidBodyRate rk4_sum(const RigidBodyRate& k1, const RigidBodyRate& k2, const RigidBodyRate& k3,
+                      const RigidBodyRate& k4) {
   RigidBodyRate sum;
   sum.p_dot = k1.p_dot + 2.0 * k2.p_dot + 2.0 * k3.p_dot + k4.p_dot;
   sum.v_dot = k1.v_dot + 2.0 * k2.v_dot + 2.0 * k3.v_dot + k4.v_dot;
   sum.Q_dot = {k1.Q_dot.eta + 2.0 * k2.Q_dot.eta + 2.0 * k3.Q_dot.eta + k4.Q_dot.eta,
                k1.Q_dot.eps + 2.0 * k2.Q_dot.eps + 2.0 * k3.Q_dot.eps + k4.Q_dot.eps};
   sum.w_dot = k1.w_dot + 2.0 * k2.w_dot + 2.0 * k3.w_dot + k4.w_dot;
-  RigidBodyState y = advance(x, sum, dt / 6.0);
+  return sum;
+}
+
+RigidBodyState RigidBody::step(const RigidBodyState& x, const RigidBodyInput& u, double dt) const {
+  const RigidBodyRate k1 = rate(x, u);
+  const RigidBodyRate k2 = rate(advanced(x, k1, 0.5 * dt), u);
+  const RigidBodyRate k3 = rate(advanced(x, k2, 0.5 * dt), u);
+  const RigidBodyRate k4 = rate(advanced(x, k3, dt), u);
+  RigidBodyState y = advanced(x, rk4_sum(k1, k2, k3, k4), dt / 6.0);
   y.Q_WB = y.Q_WB.normalized();
   return y;
 }

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The paper scenario in lock-step, distributed over four processes (plus recorder), equals the
-# single-process reference run sample for sample, bit for bit (every column of every step).
+# single-process reference run sample for sample, bit for bit (every column of every step); so
+# does a vehicle with rotors (deploy/scenarios/rotors.yaml, 10 s), which also converges.
 source "$(dirname "$0")/../lib.sh" "$@"
 "$bin/quad_reference" -s "$src/deploy/scenarios/paper.yaml" -o "$work/ref" -l warn
 "$bin/quad_launch" -s "$src/deploy/scenarios/paper.yaml" -o "$work/dist" -D "$domain" \
@@ -11,3 +12,13 @@ rows=$(($(wc -l < "$work/dist/vehicle_0.csv") - 1))
 grep -q '"mode": "lockstep"' "$work/dist/summary.json" || fail "summary.json mode"
 pass "$n vehicle, $rows samples: distributed lock-step == reference, bit for bit"
 echo "plant: $(status "$work/dist" plant-0 steps) steps, $(status "$work/dist" plant-0 steps_per_s) steps/s"
+
+shortened "$src/deploy/scenarios/rotors.yaml" 10.0 "$work/rotors10.yaml"
+"$bin/quad_reference" -s "$work/rotors10.yaml" -o "$work/rotors_ref" -l warn
+launch_expect 0 "$work/rotors.log" -s "$work/rotors10.yaml" -o "$work/rotors" -D "$domain" \
+  --no-figures --timeout 240
+n=$(assert_same_csvs "$work/rotors_ref" "$work/rotors")
+[ "$(status "$work/rotors" plant-0 vehicles.id=0.rotors)" = true ] || fail "the plant flew no rotors"
+converged "$work/rotors" 1 0.05
+pass "$n vehicle with rotors, 10 s: distributed lock-step == reference, bit for bit; converged"
+echo "rotors: $(status "$work/rotors" plant-0 vehicles.id=0.saturated_steps) steps saturated"

@@ -82,6 +82,19 @@ TEST(ScenarioLoader, PaperFileIsTheSection5Scenario) {
   EXPECT_EQ(v.trajectory.z_amplitude, 0.5);
 }
 
+TEST(ScenarioLoader, RotorsLoadOnlyWhereAsked) {
+  EXPECT_FALSE(load_scenario(QUAD_SOURCE_DIR "/deploy/scenarios/paper.yaml").vehicles[0].rotors);
+  const Scenario s = load_scenario(QUAD_SOURCE_DIR "/deploy/scenarios/rotors.yaml");
+  ASSERT_TRUE(s.vehicles[0].rotors);
+  const RotorParams& r = *s.vehicles[0].rotors;
+  EXPECT_EQ(r.arm_length, 0.2);
+  EXPECT_EQ(r.thrust_coefficient, 1e-5);
+  EXPECT_EQ(r.torque_coefficient, 2e-7);
+  EXPECT_EQ(r.time_constant, 0.03);
+  EXPECT_EQ(r.speed_min, 100.0);
+  EXPECT_EQ(r.speed_max, 700.0);
+}
+
 TEST(ScenarioLoader, MinimalFileLoadsWithDocumentedDefaults) {
   const Scenario s = parse_scenario(kGood, "good.yaml");
   EXPECT_EQ(s.vehicles[0].id, 3);
@@ -203,6 +216,17 @@ std::vector<BadCase> bad_cases() {
       {"thrust bounds inverted",
        replace(g, "    trajectory:", "    limits: {thrust_min: 5, thrust_max: 4}\n    trajectory:"),
        R"(^bad\.yaml:20: vehicles\[0\]\.limits: thrust_max must be greater than thrust_min$)"},
+      {"rotors that cannot lift the vehicle",
+       replace(g, "    trajectory:",
+               "    rotors: {arm_length: 0.2, thrust_coefficient: 1e-5, torque_coefficient: 2e-7,"
+               " time_constant: 0.03, speed_max: 400}\n    trajectory:"),
+       R"(^bad\.yaml:20: vehicles\[0\]\.rotors: cannot lift the vehicle: 4 thrust_coefficient )"
+       R"(speed_max\^2 = 6\.4\d* N is not above m g = 9\.8\d* N$)"},
+      {"rotors without their time constant",
+       replace(g, "    trajectory:",
+               "    rotors: {arm_length: 0.2, thrust_coefficient: 1e-5, torque_coefficient: 2e-7,"
+               " speed_max: 700}\n    trajectory:"),
+       R"(^bad\.yaml:20: vehicles\[0\]\.rotors.*time_constant.*$)"},
       {"not a mapping", "- 1\n- 2\n",
        R"(^bad\.yaml:1: \(top level\): a scenario must be a mapping.*$)"},
       {"fault on an unknown topic", g + "faults:\n  - {topic: truth, delay: 0.01}\n",

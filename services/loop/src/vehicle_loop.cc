@@ -11,8 +11,8 @@ long Scenario::control_steps(Mode mode) const { return std::lround(duration / co
 VehicleLoop::VehicleLoop(const VehicleConfig& config, double dt)
     : config_(config),
       dt_(dt),
-      plant_(config.plant),
-      x_(config.initial),
+      plant_(config.plant, config.rotors),
+      x_{config.initial},
       observer_(config.observer, config.observer_initial),
       position_(config.position),
       attitude_(config.attitude, config.attitude_initial) {}
@@ -21,15 +21,18 @@ VehicleSample VehicleLoop::step() {
   VehicleSample s;
   s.step = k_;
   s.t = static_cast<double>(k_) * dt_;
-  s.truth = x_;
-  const Mat3 R_WB = rotation(x_.Q_WB);
-  s.estimate = observer_.output(x_.p_W, R_WB);
+  const RigidBodyState& x = x_.body;
+  s.truth = x;
+  const Mat3 R_WB = rotation(x.Q_WB);
+  s.estimate = observer_.output(x.p_W, R_WB);
   s.reference = evaluate(config_.trajectory, s.t);
   s.setpoint = position_.update({s.estimate, s.reference}, dt_);
   s.actuator = attitude_.update(
-      {x_.Q_WB, x_.w_B, s.setpoint.Q_d, s.setpoint.w_d_B, s.setpoint.w_d_dot_B}, dt_);
-  observer_.update(x_.p_W, R_WB, s.setpoint.thrust, dt_);
-  x_ = plant_.step(x_, {s.setpoint.thrust, s.actuator.tau_B}, dt_);
+      {x.Q_WB, x.w_B, s.setpoint.Q_d, s.setpoint.w_d_B, s.setpoint.w_d_dot_B}, dt_);
+  observer_.update(x.p_W, R_WB, s.setpoint.thrust, dt_);
+  const PlantStep next = plant_.step(x_, {s.setpoint.thrust, s.actuator.tau_B}, dt_);
+  x_ = next.next;
+  saturated_ += next.saturated ? 1 : 0;
   ++k_;
   return s;
 }

@@ -55,10 +55,14 @@ void PlantService::publish_all(std::int64_t wall_ns) {
 
 void PlantService::integrate(unsigned id, Vehicle& v, const RigidBodyInput& u, double dt) {
   if (v.crashed) return;
-  const RigidBodyState next = v.body.step(v.x, u, dt);
-  const std::string why = crash_reason(next);
+  const PlantStep step =
+      v.model.step({v.x, v.rotor_speeds, v.rotors_started}, {u.thrust, u.tau_B}, dt);
+  const std::string why = crash_reason(step.next.body);
   if (why.empty()) {
-    v.x = next;
+    v.x = step.next.body;
+    v.rotor_speeds = step.next.rotor_speeds;
+    v.rotors_started = step.next.rotors_started;
+    v.saturated_steps += step.saturated ? 1 : 0;
     return;
   }
   v.crashed = true;
@@ -189,7 +193,8 @@ std::vector<PlantService::VehicleStatus> PlantService::vehicle_status() const {
   std::vector<VehicleStatus> out;
   for (const auto& [id, v] : vehicles_)
     out.push_back({id, v.k, v.failsafe_entries, v.failsafe_descents, v.failsafe_exits,
-                   v.first_failsafe_age_s, v.failsafe, v.crashed, v.done});
+                   v.first_failsafe_age_s, v.failsafe, v.crashed, v.done, v.model.has_rotors(),
+                   v.saturated_steps});
   return out;
 }
 

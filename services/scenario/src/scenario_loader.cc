@@ -80,9 +80,28 @@ Quat parse_attitude(const Field& f) {
   return q.normalized();
 }
 
+// rotors: the X-configuration rotors and motors (quad/plant/rotors.h); they must lift the body.
+RotorParams parse_rotors(const Field& f, const RigidBodyParams& body) {
+  f.require_map({"arm_length", "thrust_coefficient", "torque_coefficient", "time_constant",
+                 "speed_min", "speed_max"});
+  RotorParams r;
+  r.arm_length = f["arm_length"].positive();
+  r.thrust_coefficient = f["thrust_coefficient"].positive();
+  r.torque_coefficient = f["torque_coefficient"].positive();
+  r.time_constant = f["time_constant"].positive();
+  r.speed_min = f.has("speed_min") ? f.child("speed_min").number() : 0.0;
+  r.speed_max = f["speed_max"].positive();
+  apply_errors(f, r.check());
+  if (!(4.0 * r.force_max() > body.mass * body.gravity))
+    f.fail("cannot lift the vehicle: 4 thrust_coefficient speed_max^2 = " +
+           std::to_string(4.0 * r.force_max()) +
+           " N is not above m g = " + std::to_string(body.mass * body.gravity) + " N");
+  return r;
+}
+
 VehicleConfig parse_vehicle(const Field& f, double gravity) {
   f.require_map({"id", "mass", "inertia", "controller_mass", "initial", "observer_initial",
-                 "theta_hat_initial", "gains", "trajectory", "limits"});
+                 "theta_hat_initial", "gains", "trajectory", "limits", "rotors"});
   VehicleConfig v;
   v.id = f["id"].integer();
   v.plant.mass = f["mass"].positive();
@@ -149,6 +168,7 @@ VehicleConfig parse_vehicle(const Field& f, double gravity) {
     apply_errors(l, v.position.check());
   }
   v.trajectory = parse_trajectory(f["trajectory"]);
+  if (f.has("rotors")) v.rotors = parse_rotors(f.child("rotors"), v.plant);
 
   apply_errors(f, v.plant.check());
   apply_errors(g, v.observer.check());
@@ -188,8 +208,7 @@ Scenario parse_checked(const std::string& text, const std::string& origin) {
   const Field top(root, "", &origin);
   if (!root.IsMap()) top.fail("a scenario must be a mapping with keys dt, duration, vehicles");
   top.require_map({"name", "dt", "duration", "gravity", "realtime", "vehicle_defaults", "vehicles",
-                   "faults", "fault_seed", "stall_timeout",
-                   "converge_within"});
+                   "faults", "fault_seed", "stall_timeout", "converge_within"});
   Scenario s;
   s.name =
       top.has("name") ? top.child("name").text() : std::filesystem::path(origin).stem().string();
@@ -245,8 +264,7 @@ Scenario parse_checked(const std::string& text, const std::string& origin) {
     s.vehicles.push_back(v);
   }
   if (top.has("stall_timeout")) s.stall_timeout = top.child("stall_timeout").positive();
-  if (top.has("converge_within"))
-    s.converge_within = top.child("converge_within").positive();
+  if (top.has("converge_within")) s.converge_within = top.child("converge_within").positive();
   if (top.has("fault_seed")) {
     const long seed = top.child("fault_seed").integer();
     if (seed < 0) top.child("fault_seed").fail("must be >= 0");

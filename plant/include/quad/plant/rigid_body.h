@@ -45,6 +45,13 @@ struct RigidBodyRate {
   Vec3 w_dot;
 };
 
+// x + h r (the quaternion not renormalised): an RK4 stage, or the step with h = dt / 6 and the
+// weighted sum of the stages.
+RigidBodyState advanced(const RigidBodyState& x, const RigidBodyRate& r, double h);
+// k1 + 2 k2 + 2 k3 + k4.
+RigidBodyRate rk4_sum(const RigidBodyRate& k1, const RigidBodyRate& k2, const RigidBodyRate& k3,
+                      const RigidBodyRate& k4);
+
 class RigidBody {
  public:
   explicit RigidBody(const RigidBodyParams& params) : params_(params) {}

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "quad/faults/link_fault.h"
 #include "quad/observer/observer.h"
 #include "quad/plant/failsafe.h"
+#include "quad/plant/plant_model.h"
 #include "quad/plant/rigid_body.h"
 #include "quad/position_controller/position_controller.h"
 #include "quad/trajectory/trajectory.h"
@@ -18,14 +20,15 @@
 namespace quad {
 
 struct VehicleConfig {
-  int id = 0;                      // vehicle_id, >= 0, unique in a scenario
-  RigidBodyParams plant;           // the true vehicle
-  RigidBodyState initial;          // plant state at t = 0
-  ObserverParams observer;         // L1, L2 and the controller's nominal mass
-  ObserverState observer_initial;  // p_hat(0), v_hat(0)
-  PositionParams position;         // K1, K2, filter, limits
-  AttitudeParams attitude;         // K_xi, k_eps, Gamma
-  AttitudeState attitude_initial;  // theta_hat(0)
+  int id = 0;                         // vehicle_id, >= 0, unique in a scenario
+  RigidBodyParams plant;              // the true vehicle
+  std::optional<RotorParams> rotors;  // its rotors; none: the ideal actuator (the paper)
+  RigidBodyState initial;             // plant state at t = 0
+  ObserverParams observer;            // L1, L2 and the controller's nominal mass
+  ObserverState observer_initial;     // p_hat(0), v_hat(0)
+  PositionParams position;            // K1, K2, filter, limits
+  AttitudeParams attitude;            // K_xi, k_eps, Gamma
+  AttitudeState attitude_initial;     // theta_hat(0)
   TrajectorySpec trajectory;
 };
 

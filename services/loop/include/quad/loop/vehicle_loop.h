@@ -12,6 +12,7 @@
 #pragma once
 
 #include "quad/loop/scenario.h"
+#include "quad/plant/plant_model.h"
 
 namespace quad {
 
@@ -34,14 +35,17 @@ class VehicleLoop {
   VehicleSample step();
 
   long step_index() const { return k_; }
-  const RigidBodyState& plant_state() const { return x_; }
+  const RigidBodyState& plant_state() const { return x_.body; }
+  // Steps whose command did not fit the rotor bounds (0 without rotors).
+  long saturated_steps() const { return saturated_; }
 
  private:
   VehicleConfig config_;
   double dt_;
   long k_ = 0;
-  RigidBody plant_;
-  RigidBodyState x_;
+  PlantModel plant_;
+  PlantModelState x_;
+  long saturated_ = 0;
   Observer observer_;
   PositionController position_;
   AttitudeController attitude_;

@@ -87,6 +87,8 @@ class PlantService {
     double first_failsafe_age_s;
     FailsafePhase failsafe;
     bool crashed, done;
+    bool rotors;           // flown with rotors (quad/plant/rotors.h)
+    long saturated_steps;  // integrations whose command did not fit the rotor bounds
   };
   std::vector<VehicleStatus> vehicle_status() const;
   // Lock-step: what the vehicles not yet done wait for ("vehicle 3 waits for its actuator
@@ -98,12 +100,16 @@ class PlantService {
 
  private:
   struct Vehicle {
-    Vehicle(const VehicleConfig& c) : body(c.plant), x(c.initial) {}
+    Vehicle(const VehicleConfig& c) : body(c.plant), model(c.plant, c.rotors), x(c.initial) {}
     RigidBody body;
+    PlantModel model;  // the body alone, or with rotors (quad/plant/plant_model.h)
     RigidBodyState x;
-    long k = 0;              // step of x
-    bool commanded = false;  // a command for step k arrived (lock-step) / ever (real time)
-    RigidBodyInput u;        // held command
+    Vec4 rotor_speeds = Vec4::Zero();
+    bool rotors_started = false;
+    long saturated_steps = 0;  // integrations whose command did not fit the rotor bounds
+    long k = 0;                // step of x
+    bool commanded = false;    // a command for step k arrived (lock-step) / ever (real time)
+    RigidBodyInput u;          // held command
     long u_step = -1;
     bool done = false;
     std::array<std::int64_t, 64> sent_ns{};  // send time of the measurement of step k, at k % 64
