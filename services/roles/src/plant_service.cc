@@ -164,7 +164,8 @@ void PlantService::physics_tick(std::int64_t steady_ns) {
       v.failsafe = p;
       if (out_.status) out_.status({id, p, v.failsafe_entries, age});
     }
-    integrate(id, v, p == FailsafePhase::Off ? v.u : failsafe_command(fs, v.body.params(), v.x, p),
+    integrate(id, v,
+              p == FailsafePhase::Off ? v.u : failsafe_command(fs, v.model.body_params(), v.x, p),
               setup_.realtime.physics_dt);
   }
 }

@@ -26,7 +26,7 @@
 #include <array>
 #include <map>
 
-#include "quad/plant/rigid_body.h"
+#include "quad/plant/plant_model.h"
 #include "quad/roles/latency_histogram.h"
 #include "quad/roles/record_flow.h"
 #include "quad/roles/samples.h"
@@ -100,8 +100,7 @@ class PlantService {
 
  private:
   struct Vehicle {
-    Vehicle(const VehicleConfig& c) : body(c.plant), model(c.plant, c.rotors), x(c.initial) {}
-    RigidBody body;
+    Vehicle(const VehicleConfig& c) : model(c.plant, c.rotors), x(c.initial) {}
     PlantModel model;  // the body alone, or with rotors (quad/plant/plant_model.h)
     RigidBodyState x;
     Vec4 rotor_speeds = Vec4::Zero();
