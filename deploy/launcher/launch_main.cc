@@ -131,7 +131,7 @@ int main(int argc, char** argv) {
     const LaunchConfig c = resolve(o);
     if (quad::dds::stop_requested()) {  // a signal while the files were read: nothing started
       spdlog::info("stopped before the run started");
-      return 130;
+      return quad::dds::declare_exit(130);
     }
     if (o.http_port > 0)
       if (const std::string w = dashboard_exposure(o.http_bind, o.http_port); !w.empty())
@@ -194,6 +194,6 @@ int main(int argc, char** argv) {
     const char* server = std::getenv("ROS_DISCOVERY_SERVER");
     st["discovery_server"] = server ? nlohmann::json(server) : nlohmann::json();
     quad::dds::write_status(c.out_dir / "logs" / (me + ".status.json"), st);
-    return rc;
+    return quad::dds::declare_exit(rc);
   });
 }

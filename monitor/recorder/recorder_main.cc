@@ -146,7 +146,7 @@ int main(int argc, char** argv) {
     spdlog::info("recording {} vehicle(s) into {}", S.vehicles.size(), ro.out_dir.string());
 
     // Every writer it records matched (startup.h): the plant may start, and waits for it.
-    if (!startup.wait_matched(S)) return 0;
+    if (!startup.wait_matched(S)) return declare_exit(0);
     recorder.start();
     startup.announce();
     long long t_start = steady_ns();
@@ -178,7 +178,7 @@ int main(int argc, char** argv) {
       // A full disk: reported now, and the run ended (the launcher stops it on this status);
       // what was written is whole lines (recording.h).
       spdlog::error("{}: the recording stops here", e.what());
-      return kExitRecordingFailed;
+      return declare_exit(kExitRecordingFailed);
     }
     live.render(true);
     log_host_links(live.snapshot());
@@ -188,13 +188,13 @@ int main(int argc, char** argv) {
                   live.snapshot());
     if (events.failed()) {
       spdlog::error("the event log could not be written completely");
-      return 1;
+      return declare_exit(1);
     }
     if (lockstep && !recorder.done()) {
       spdlog::error("lock-step recording incomplete: {} of {} vehicle(s) recorded to the end",
                     recorder.vehicles_done(), S.vehicles.size());
-      return 1;
+      return declare_exit(1);
     }
-    return 0;
+    return declare_exit(0);
   });
 }

@@ -202,7 +202,7 @@ int main(int argc, char** argv) {
     };
     spdlog::info("serving {} vehicle(s); waiting for matches and {} ready process(es)",
                  S.vehicles.size(), expect_ready);
-    if (!startup.wait_matched(S) || !startup.wait_ready(expect_ready, S)) return 0;
+    if (!startup.wait_matched(S) || !startup.wait_ready(expect_ready, S)) return declare_exit(0);
     spdlog::info("matched; {} mode, {} steps of {} s", lockstep ? "lock-step" : "real-time",
                  S.last_step, S.control_dt);
     const long long t_run = steady_ns();
@@ -256,11 +256,11 @@ int main(int argc, char** argv) {
     report(plant, node, opt, finished, lockstep, wall, status, rt, stall);
     if (!stall.empty()) {
       spdlog::error("{}", stall);
-      return 1;
+      return declare_exit(1);
     }
     // A crashed vehicle fails the run, as a diverged one fails the reference runner's.
     const auto crashes = plant.crashes();
     for (const auto& c : crashes) spdlog::error("{} (the run failed)", c);
-    return crashes.empty() ? 0 : 1;
+    return declare_exit(crashes.empty() ? 0 : 1);
   });
 }

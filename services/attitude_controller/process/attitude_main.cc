@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
           strength);
     // Fan-out order (startup.h): the measurement goes to the observers first, so this reader
     // is created once the actuator writer has matched every reader.
-    if (!startup.wait_matched(S, {topics::kActuator})) return 0;
+    if (!startup.wait_matched(S, {topics::kActuator})) return declare_exit(0);
     auto measurement = node.reader<quad_msgs::Measurement, quad_msgs::MeasurementPubSubType>(
         topics::kMeasurement, profile(S.mode, "loop", false), S.deadline_s);
 
@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
                                     log_event});
     spdlog::info("serving {} vehicle(s), {} mode, dt {} s", S.vehicles.size(),
                  S.mode == Mode::Lockstep ? "lock-step" : "real-time", S.control_dt);
-    if (!startup.wait_matched(S)) return 0;
+    if (!startup.wait_matched(S)) return declare_exit(0);
     startup.announce();
     const bool finished = run_until_done(node, [&] {
       actuator.resend_to_new_readers();  // a reader that matched late gets the latest
@@ -101,6 +101,6 @@ int main(int argc, char** argv) {
                                 {"stale_longest_steps", v.stale_longest},
                                 {"non_finite_held_back", v.non_finite}});
     write_status(opt.status, st);
-    return 0;
+    return declare_exit(0);
   });
 }

@@ -1,5 +1,7 @@
 #include "quad/dds/participant.h"
 
+#include "quad/dds/teardown.h"
+
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
@@ -205,6 +207,7 @@ std::optional<Participant::TransportCounts> Participant::transport_counts() cons
 }
 
 Participant::~Participant() {
+  const TeardownWatch watch("deleting the DDS participant");  // teardown.h
   if (lossy_) {
     // Nothing held back is handed to a receiver after this: the participant goes next.
     if (lossy_->delay) lossy_->delay->stop();

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "quad/dds/node.h"
+#include "quad/dds/teardown.h"
 #include "quad/loop/scenario.h"
 #include "quad/roles/samples.h"
 
@@ -120,7 +121,8 @@ void install_stop_handlers();
 bool stop_requested();
 
 // Runs body() with the exit convention above: logs the one message of a ConfigError,
-// ScenarioError or DdsError and returns 2; any other exception, 1.
+// ScenarioError or DdsError and returns 2; any other exception, 1. The body ends with
+// `return declare_exit(code);` so that a hung DDS teardown still exits with it (teardown.h).
 int run_process(const char* name, const std::function<int()>& body);
 
 }  // namespace quad::dds

@@ -1,0 +1,48 @@
+#pragma once
+// The end of a process whose DDS teardown may hang.
+//
+// Fast DDS 2.9 sometimes never returns from deleting a participant or its entities (seen: a
+// lock-step plant, its 6000 steps flown and its status written, stuck in the deletion beside
+// another run's fleet on the same domain until the launcher's timeout killed it). Everything a
+// process reports is written before its participant goes, so such a hang must not turn a
+// finished run into a hang or a kill: ~Participant arms a TeardownWatch, and if the teardown
+// takes longer than its limit the watch logs it and ends the process at once (_exit) with the
+// code the process declared with declare_exit, or kExitUndeclared when it declared none (an
+// exception, or a path that forgot: never reported as success).
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+
+namespace quad::dds {
+
+// Returned by a hung teardown when the process declared no exit code.
+inline constexpr int kExitUndeclared = 1;
+
+// How long a participant's deletion may take before the process ends without it.
+inline constexpr std::chrono::milliseconds kTeardownLimit{10000};
+
+// Records the code the process will exit with and returns it: `return declare_exit(rc);` at the
+// end of run_process's body, before its locals (and so its DDS entities) are destroyed.
+int declare_exit(int code);
+
+// The code declared last, or kExitUndeclared.
+int declared_exit();
+
+// While alive, a thread waits `limit`; if the watch is still alive then, it logs `what` and
+// _exits with declared_exit(). The destructor stops the thread.
+class TeardownWatch {
+ public:
+  TeardownWatch(const char* what, std::chrono::milliseconds limit = kTeardownLimit);
+  ~TeardownWatch();
+  TeardownWatch(const TeardownWatch&) = delete;
+  TeardownWatch& operator=(const TeardownWatch&) = delete;
+
+ private:
+  std::mutex m_;
+  std::condition_variable cv_;
+  bool done_ = false;
+  std::thread thread_;
+};
+
+}  // namespace quad::dds
