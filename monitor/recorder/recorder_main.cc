@@ -157,7 +157,7 @@ int main(int argc, char** argv) {
         control.take(events, live);
         truth.take_each([&](const quad_msgs::Truth& tr) {
           if (!recorder.started()) t_start = steady_ns();
-          recorder.on_truth({stamp_of(tr), from_truth(tr)});
+          recorder.on_truth({stamp_of(tr), from_truth(tr), plant_truth_of(tr)});
         });
         estimate.take_each(
             [&](const quad_msgs::Estimate& e) { recorder.on_estimate(estimate_sample(e)); });

@@ -187,7 +187,7 @@ int main(int argc, char** argv) {
     roles::PlantService plant(role_setup(S), kRecordWindow,
                               {[&](const roles::MeasurementSample& m, const roles::TruthSample& t) {
                                  measurement.write(to_measurement(m.stamp, m.x));
-                                 const quad_msgs::Truth tr = to_truth(t.stamp, t.x);
+                                 const quad_msgs::Truth tr = to_truth(t.stamp, t.x, t.plant);
                                  truth.write(tr);
                                  feed.add(tr);
                                },

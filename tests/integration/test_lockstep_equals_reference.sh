@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The paper scenario in lock-step, distributed over four processes (plus recorder), equals the
 # single-process reference run sample for sample, bit for bit (every column of every step); so
-# does a vehicle with rotors (deploy/scenarios/rotors.yaml, 10 s), which also converges.
+# does a vehicle with rotors (deploy/scenarios/rotors.yaml, 10 s), which also converges, and
+# one in wind with every surroundings model on (wind.yaml, 16 s: turbulence, the gust at 12 s,
+# drag, a force step at 15 s, a sine torque), the wind's columns included.
 source "$(dirname "$0")/../lib.sh" "$@"
 "$bin/quad_reference" -s "$src/deploy/scenarios/paper.yaml" -o "$work/ref" -l warn
 "$bin/quad_launch" -s "$src/deploy/scenarios/paper.yaml" -o "$work/dist" -D "$domain" \
@@ -10,6 +12,8 @@ n=$(assert_same_csvs "$work/ref" "$work/dist")
 rows=$(($(wc -l < "$work/dist/vehicle_0.csv") - 1))
 [ "$rows" -eq 40001 ] || fail "expected 40001 samples, got $rows"
 grep -q '"mode": "lockstep"' "$work/dist/summary.json" || fail "summary.json mode"
+python3 "$src/tests/tools/check_plant_truth.py" "$work/dist/vehicle_0.csv" ||
+  fail "the paper's vehicle has rotor or wind columns that are not 0"
 pass "$n vehicle, $rows samples: distributed lock-step == reference, bit for bit"
 echo "plant: $(status "$work/dist" plant-0 steps) steps, $(status "$work/dist" plant-0 steps_per_s) steps/s"
 
@@ -22,3 +26,15 @@ n=$(assert_same_csvs "$work/rotors_ref" "$work/rotors")
 converged "$work/rotors" 1 0.05
 pass "$n vehicle with rotors, 10 s: distributed lock-step == reference, bit for bit; converged"
 echo "rotors: $(status "$work/rotors" plant-0 vehicles.id=0.saturated_steps) steps saturated"
+python3 "$src/tests/tools/check_plant_truth.py" "$work/rotors/vehicle_0.csv" --rotors 100 700 ||
+  fail "the rotors' columns"
+
+shortened "$src/deploy/scenarios/wind.yaml" 16.0 "$work/wind16.yaml"
+"$bin/quad_reference" -s "$work/wind16.yaml" -o "$work/wind_ref" -l warn
+launch_expect 0 "$work/wind.log" -s "$work/wind16.yaml" -o "$work/wind" -D "$domain" \
+  --no-figures --timeout 240
+n=$(assert_same_csvs "$work/wind_ref" "$work/wind")
+python3 "$src/tests/tools/check_plant_truth.py" "$work/wind/vehicle_0.csv" --rotors 100 700 --wind ||
+  fail "the wind's columns"
+converged "$work/wind" 1 1.5
+pass "$n vehicle in wind, 16 s: distributed lock-step == reference, bit for bit; within 1.5 m"

@@ -1,12 +1,14 @@
 // The attitude-controller role (quad/roles/attitude_service.h): when it commands, the
 // stale-input rule, the step after a gap, and the commands it never sends; checked against
-// the AttitudeController library called directly.
+// the attitude law (the paper's AttitudeController, or the one the scenario chose) called
+// directly.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
+#include "quad/attitude_controller/geometric_attitude.h"
 #include "quad/roles/attitude_service.h"
 #include "role_fixture.h"
 
@@ -146,4 +148,22 @@ TEST(AttitudeService, NeverSendsANonFiniteCommandAndSaysSoOnce) {
   }
   EXPECT_TRUE(h.commands.empty());
   EXPECT_EQ(h.log.count(Event::Level::Error), 1u);
+}
+
+TEST(AttitudeService, AVehicleFliesTheAttitudeLawItsScenarioChose) {
+  RoleSetup s = paper_setup(Mode::Lockstep);
+  s.vehicles[0].attitude_law = {"geometric", {{{"k_R", {1.0, 1.0, 0.5}}}}};
+  Harness h(s);
+  h.service.on_measurement(meas(0, 0.001), 0);
+  h.service.on_setpoint(sp(0, 0.001), 0);
+  ASSERT_EQ(h.commands.size(), 1u);
+  GeometricAttitudeParams p;
+  p.k_R = Vec3(1.0, 1.0, 0.5).asDiagonal();
+  const MeasurementSample m = meas(0, 0.001);
+  const SetpointSample c = sp(0, 0.001);
+  const AttitudeOutput ref = GeometricAttitude(p).update(
+      {m.x.Q_WB, m.x.w_B, c.setpoint.Q_d, c.setpoint.w_d_B, c.setpoint.w_d_dot_B}, 0.001);
+  EXPECT_EQ(h.commands[0].output.tau_B, ref.tau_B);
+  // Not the paper's law: its torque for the same inputs differs.
+  EXPECT_NE(reference_step(paper_setup(Mode::Lockstep).vehicles[0], m, c, 0.001).tau_B, ref.tau_B);
 }

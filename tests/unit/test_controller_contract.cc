@@ -1,10 +1,12 @@
-// One contract for every controller (observer, position loop, attitude loop): state is explicit
-// and the only memory (same state + same input -> same output, bit for bit), outputs are finite
-// for valid inputs, and a copy advanced in lock-step stays identical to the original.
+// One contract for every controller (observer, position loop, every attitude law of the table):
+// state is explicit and the only memory (same state + same input -> same output, bit for bit),
+// outputs are finite for valid inputs, and a copy advanced in lock-step stays identical to the
+// original.
 #include <gtest/gtest.h>
 
 #include <random>
 
+#include "quad/attitude_controller/attitude_law.h"
 #include "quad/loop/vehicle_loop.h"
 
 namespace quad {
@@ -64,24 +66,59 @@ struct PositionCase {
   }
 };
 
-struct AttitudeCase {
-  using Controller = AttitudeController;
+// Every attitude law of the table (attitude_law.h), through its contract: a copy is a clone.
+template <const char* Name>
+struct LawCase {
+  struct Controller {
+    std::unique_ptr<AttitudeLaw> law;
+    explicit Controller(std::unique_ptr<AttitudeLaw> l) : law(std::move(l)) {}
+    Controller(const Controller& o) : law(o.law->clone()) {}
+    Controller& operator=(const Controller& o) {
+      law = o.law->clone();
+      return *this;
+    }
+  };
   using Input = AttitudeInput;
-  static Controller make() { return AttitudeController(AttitudeParams{}); }
+  static Controller make() {
+    return Controller(make_attitude_law({Name, {}}, AttitudeParams{}, AttitudeState{}));
+  }
   static Input input(std::mt19937& rng) {
     return {rq(rng), rv(rng, 2), rq(rng), rv(rng, 2), rv(rng, 2)};
   }
   static Eigen::VectorXd update(Controller& c, const Input& in, double dt) {
-    const AttitudeOutput o = c.update(in, dt);
+    const AttitudeOutput o = c.law->update(in, dt);
     Eigen::VectorXd v(6);
     v << o.tau_B, o.theta_hat;
     return v;
   }
 };
+constexpr char kAdaptive[] = "adaptive";
+constexpr char kGeometric[] = "geometric";
+
+TEST(AttitudeLaws, EveryLawInTheTableHasItsContractCase) {
+  // A law added to attitude_laws() must be added to Cases below too.
+  ASSERT_EQ(attitude_laws().size(), 2u);
+  EXPECT_STREQ(attitude_laws()[0].name, kAdaptive);
+  EXPECT_STREQ(attitude_laws()[1].name, kGeometric);
+}
+
+TEST(AttitudeLaws, TheAdaptiveLawIsThePapersControllerBitForBit) {
+  std::mt19937 rng(9);
+  AttitudeParams p;
+  const AttitudeState s0{Vec3(0.01, 0.02, 0.03)};
+  AttitudeController direct(p, s0);
+  auto law = make_attitude_law({}, p, s0);  // the default: adaptive
+  for (int k = 0; k < 100; ++k) {
+    const AttitudeInput in = LawCase<kAdaptive>::input(rng);
+    const AttitudeOutput a = direct.update(in, 1e-3), b = law->update(in, 1e-3);
+    ASSERT_EQ(a.tau_B, b.tau_B);
+    ASSERT_EQ(a.theta_hat, b.theta_hat);
+  }
+}
 
 template <typename Case>
 class ControllerContract : public ::testing::Test {};
-using Cases = ::testing::Types<ObserverCase, PositionCase, AttitudeCase>;
+using Cases = ::testing::Types<ObserverCase, PositionCase, LawCase<kAdaptive>, LawCase<kGeometric>>;
 TYPED_TEST_SUITE(ControllerContract, Cases);
 
 TYPED_TEST(ControllerContract, SameStateAndInputGiveTheSameOutputBitForBit) {

@@ -26,7 +26,7 @@ struct Harness {
 // All four parts of step k of vehicle `id`; `skip` leaves one out (0 truth .. 3 actuator).
 void feed(RecorderService& r, unsigned id, long k, int skip = -1) {
   const Stamp s{id, k, 0.001 * static_cast<double>(k)};
-  if (skip != 0) r.on_truth({s, RigidBodyState{}});
+  if (skip != 0) r.on_truth({s, RigidBodyState{}, {}});
   if (skip != 1) r.on_estimate({s, ObserverOutput{}});
   if (skip != 2) r.on_setpoint({s, PositionOutput{}, TrajectorySample{}});
   if (skip != 3) r.on_actuator({s, 9.8, AttitudeOutput{}, 10});

@@ -78,6 +78,40 @@ TEST(Recording, DecimationKeepsEveryNthStepAndValuesRoundTrip) {
   fs::remove_all(dir);
 }
 
+TEST(Recording, ThePlantsRotorSpeedsAppliedWrenchAndWindAreColumns) {
+  const fs::path dir = temp_dir();
+  CsvWriter w(dir / "v.csv", 1);
+  VehicleSample s;
+  s.plant.rotor_speeds = Vec4(101.5, 202.25, 303.125, 1.0 / 7.0);
+  s.plant.applied = {9.81, Vec3(0.1, -0.2, 0.3)};
+  s.plant.wind_W = Vec3(2.0, -1e-17, 0.5);
+  w.write(s);
+  w.close();
+  std::ifstream in(dir / "v.csv");
+  std::string head, line;
+  std::getline(in, head);
+  std::getline(in, line);
+  const auto header = split(head), cells = split(line);
+  ASSERT_EQ(cells.size(), header.size());
+  const auto at = [&](const char* name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    EXPECT_NE(it, header.end()) << name;
+    return std::stod(cells[static_cast<std::size_t>(it - header.begin())]);
+  };
+  EXPECT_EQ(at("omega_1"), 101.5);
+  EXPECT_EQ(at("omega_2"), 202.25);
+  EXPECT_EQ(at("omega_3"), 303.125);
+  EXPECT_EQ(at("omega_4"), 1.0 / 7.0);  // round trip, bit for bit
+  EXPECT_EQ(at("applied_thrust"), 9.81);
+  EXPECT_EQ(at("applied_tau_x"), 0.1);
+  EXPECT_EQ(at("applied_tau_y"), -0.2);
+  EXPECT_EQ(at("applied_tau_z"), 0.3);
+  EXPECT_EQ(at("wind_x"), 2.0);
+  EXPECT_EQ(at("wind_y"), -1e-17);
+  EXPECT_EQ(at("wind_z"), 0.5);
+  fs::remove_all(dir);
+}
+
 TEST(Recording, UnwritablePathIsNamedInTheError) {
   try {
     CsvWriter w("/nonexistent/dir/v.csv", 1);

@@ -11,11 +11,13 @@ SampleAssembler::Parts& SampleAssembler::at(long step) {
   return p;
 }
 
-void SampleAssembler::add_truth(long step, double t, const RigidBodyState& x) {
+void SampleAssembler::add_truth(long step, double t, const RigidBodyState& x,
+                                const PlantTruth& plant) {
   if (step < next_) return;
   Parts& p = at(step);
   p.s.t = t;
   p.s.truth = x;
+  p.s.plant = plant;
   p.have |= kTruth;
 }
 

@@ -60,12 +60,14 @@ nlohmann::json to_json(const SignalStats& s) {
 
 const std::vector<std::string>& csv_columns() {
   static const std::vector<std::string> columns = {
-      "step",        "t",         "p_x",       "p_y",    "p_z",     "v_x",         "v_y",
-      "v_z",         "pd_x",      "pd_y",      "pd_z",   "p_hat_x", "p_hat_y",     "p_hat_z",
-      "v_hat_x",     "v_hat_y",   "v_hat_z",   "q_eta",  "q_x",     "q_y",         "q_z",
-      "qd_eta",      "qd_x",      "qd_y",      "qd_z",   "w_x",     "w_y",         "w_z",
-      "err_p",       "err_p_obs", "err_v_obs", "dq_eta", "dq_eps",  "theta_hat_1", "theta_hat_2",
-      "theta_hat_3", "thrust",    "tau_x",     "tau_y",  "tau_z",   "tau_norm"};
+      "step", "t", "p_x", "p_y", "p_z", "v_x", "v_y", "v_z", "pd_x", "pd_y", "pd_z", "p_hat_x",
+      "p_hat_y", "p_hat_z", "v_hat_x", "v_hat_y", "v_hat_z", "q_eta", "q_x", "q_y", "q_z", "qd_eta",
+      "qd_x", "qd_y", "qd_z", "w_x", "w_y", "w_z", "err_p", "err_p_obs", "err_v_obs", "dq_eta",
+      "dq_eps", "theta_hat_1", "theta_hat_2", "theta_hat_3", "thrust", "tau_x", "tau_y", "tau_z",
+      "tau_norm",
+      // PlantTruth (plant_model.h): rotor speeds, the wrench acting on the body, the wind.
+      "omega_1", "omega_2", "omega_3", "omega_4", "applied_thrust", "applied_tau_x",
+      "applied_tau_y", "applied_tau_z", "wind_x", "wind_y", "wind_z"};
   return columns;
 }
 
@@ -115,6 +117,10 @@ void CsvWriter::write(const VehicleSample& s) {
   append(line_, e.thrust);
   append(line_, s.actuator.tau_B);
   append(line_, e.tau_norm);
+  for (int i = 0; i < 4; ++i) append(line_, s.plant.rotor_speeds[i]);
+  append(line_, s.plant.applied.thrust);
+  append(line_, s.plant.applied.tau_B);
+  append(line_, s.plant.wind_W);
   line_.back() = '\n';
   if (buffer_.empty()) oldest_ns_ = steady_now_ns();
   buffer_ += line_;

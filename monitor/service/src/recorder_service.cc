@@ -23,7 +23,7 @@ void RecorderService::start() {
 void RecorderService::on_truth(const roles::TruthSample& s) {
   if (VehicleRecord* v = find(s.stamp.vehicle_id)) {
     started_ = true;
-    v->assembler.add_truth(s.stamp.step, s.stamp.t, s.x);
+    v->assembler.add_truth(s.stamp.step, s.stamp.t, s.x, s.plant);
   }
 }
 

@@ -29,13 +29,18 @@ quad_msgs::Measurement to_measurement(const Stamp& s, const RigidBodyState& x) {
   return m;
 }
 
-quad_msgs::Truth to_truth(const Stamp& s, const RigidBodyState& x) {
+quad_msgs::Truth to_truth(const Stamp& s, const RigidBodyState& x, const PlantTruth& p) {
   quad_msgs::Truth m;
   stamp(m, s);
   m.p_W(arr(x.p_W));
   m.v_W(arr(x.v_W));
   m.q_WB(arr(x.Q_WB));
   m.w_B(arr(x.w_B));
+  m.rotor_speeds(std::array<double, 4>{p.rotor_speeds[0], p.rotor_speeds[1], p.rotor_speeds[2],
+                                       p.rotor_speeds[3]});
+  m.applied_wrench(std::array<double, 4>{p.applied.thrust, p.applied.tau_B.x(), p.applied.tau_B.y(),
+                                         p.applied.tau_B.z()});
+  m.wind_W(arr(p.wind_W));
   return m;
 }
 
@@ -109,6 +114,16 @@ RigidBodyState from_truth(const quad_msgs::Truth& m) {
   x.Q_WB = quat(m.q_WB());
   x.w_B = vec(m.w_B());
   return x;
+}
+
+PlantTruth plant_truth_of(const quad_msgs::Truth& m) {
+  PlantTruth p;
+  const auto& w = m.rotor_speeds();
+  p.rotor_speeds = Vec4(w[0], w[1], w[2], w[3]);
+  const auto& a = m.applied_wrench();
+  p.applied = {a[0], Vec3(a[1], a[2], a[3])};
+  p.wind_W = vec(m.wind_W());
+  return p;
 }
 
 ObserverOutput from_estimate(const quad_msgs::Estimate& m) {

@@ -4,6 +4,10 @@
 
 namespace quad {
 
+bool has_surroundings(const VehicleConfig& v) {
+  return v.environment.any() || !v.plant.drag.isZero(0.0);
+}
+
 long Scenario::steps() const { return std::lround(duration / dt); }
 
 long Scenario::control_steps(Mode mode) const { return std::lround(duration / control_dt(mode)); }
@@ -15,7 +19,9 @@ VehicleLoop::VehicleLoop(const VehicleConfig& config, double dt)
       x_{config.initial},
       observer_(config.observer, config.observer_initial),
       position_(config.position),
-      attitude_(config.attitude, config.attitude_initial) {}
+      attitude_(make_attitude_law(config.attitude_law, config.attitude, config.attitude_initial)) {
+  if (has_surroundings(config)) environment_.emplace(config.environment, dt, config.id);
+}
 
 VehicleSample VehicleLoop::step() {
   VehicleSample s;
@@ -23,15 +29,19 @@ VehicleSample VehicleLoop::step() {
   s.t = static_cast<double>(k_) * dt_;
   const RigidBodyState& x = x_.body;
   s.truth = x;
+  if (environment_) env_ = environment_->next();
+  s.plant = {x_.rotor_speeds, applied_, env_.wind_W};
   const Mat3 R_WB = rotation(x.Q_WB);
   s.estimate = observer_.output(x.p_W, R_WB);
   s.reference = evaluate(config_.trajectory, s.t);
   s.setpoint = position_.update({s.estimate, s.reference}, dt_);
-  s.actuator = attitude_.update(
+  s.actuator = attitude_->update(
       {x.Q_WB, x.w_B, s.setpoint.Q_d, s.setpoint.w_d_B, s.setpoint.w_d_dot_B}, dt_);
   observer_.update(x.p_W, R_WB, s.setpoint.thrust, dt_);
-  const PlantStep next = plant_.step(x_, {s.setpoint.thrust, s.actuator.tau_B}, dt_);
+  const PlantStep next =
+      plant_.step(x_, {s.setpoint.thrust, s.actuator.tau_B}, dt_, environment_ ? &env_ : nullptr);
   x_ = next.next;
+  applied_ = next.applied;
   saturated_ += next.saturated ? 1 : 0;
   ++k_;
   return s;

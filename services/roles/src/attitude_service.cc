@@ -56,7 +56,7 @@ void AttitudeService::compute(unsigned id, Vehicle& v, std::int64_t steady_ns) {
   const double dt = control_step(setup_, k, v.last);
   const PositionOutput& sp = v.sp.setpoint;
   const AttitudeOutput out =
-      v.controller.update({v.meas.Q_WB, v.meas.w_B, sp.Q_d, sp.w_d_B, sp.w_d_dot_B}, dt);
+      v.controller->update({v.meas.Q_WB, v.meas.w_B, sp.Q_d, sp.w_d_B, sp.w_d_dot_B}, dt);
   v.last = k;
   v.next = k + 1;
   if (!out.tau_B.allFinite() || !std::isfinite(sp.thrust)) {

@@ -34,8 +34,9 @@ long physics_substeps(const RoleSetup& s) {
 
 PlantService::PlantService(const RoleSetup& setup, long record_window, Outputs out)
     : setup_(setup), out_(std::move(out)), flow_(record_window, 3.0) {
+  const double dt = setup_.mode == Mode::Lockstep ? setup_.control_dt : setup_.realtime.physics_dt;
   for (const VehicleConfig& c : setup_.vehicles)
-    vehicles_.emplace(static_cast<unsigned>(c.id), Vehicle(c));
+    vehicles_.emplace(static_cast<unsigned>(c.id), Vehicle(c, dt));
 }
 
 void PlantService::say(Event::Level level, const std::string& text) const {
@@ -45,7 +46,7 @@ void PlantService::say(Event::Level level, const std::string& text) const {
 void PlantService::publish(unsigned id, Vehicle& v, std::int64_t wall_ns) {
   const Stamp s{id, v.k, static_cast<double>(v.k) * setup_.control_dt};
   v.sent_ns[static_cast<std::size_t>(v.k % 64)] = wall_ns;
-  out_.publish({s, v.x}, {s, v.x});
+  out_.publish({s, v.x}, {s, v.x, {v.rotor_speeds, v.applied, v.env.wind_W}});
   fold(v.digest, v.x);
 }
 
@@ -55,13 +56,15 @@ void PlantService::publish_all(std::int64_t wall_ns) {
 
 void PlantService::integrate(unsigned id, Vehicle& v, const RigidBodyInput& u, double dt) {
   if (v.crashed) return;
-  const PlantStep step =
-      v.model.step({v.x, v.rotor_speeds, v.rotors_started}, {u.thrust, u.tau_B}, dt);
+  const PlantStep step = v.model.step({v.x, v.rotor_speeds, v.rotors_started}, {u.thrust, u.tau_B},
+                                      dt, v.environment ? &v.env : nullptr);
+  if (v.environment) v.env = v.environment->next();
   const std::string why = crash_reason(step.next.body);
   if (why.empty()) {
     v.x = step.next.body;
     v.rotor_speeds = step.next.rotor_speeds;
     v.rotors_started = step.next.rotors_started;
+    v.applied = step.applied;
     v.saturated_steps += step.saturated ? 1 : 0;
     return;
   }

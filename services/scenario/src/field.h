@@ -62,9 +62,10 @@ class Field {
     if (!own(key)) return Field(defaults()[key], path, origin_, line_);
     const YAML::Node mine = node()[key];
     const YAML::Node base = inherited(key) ? defaults()[key] : YAML::Node();
-    // A trajectory of another type replaces the default trajectory whole.
-    const bool other_type = key == "trajectory" && base.IsMap() && mine.IsMap() && base["type"] &&
-                            mine["type"] && base["type"].Scalar() != mine["type"].Scalar();
+    // A trajectory or attitude law of another type replaces the default one whole.
+    const bool typed = key == "trajectory" || key == "attitude_law";
+    const bool other_type = typed && base.IsMap() && mine.IsMap() && base["type"] && mine["type"] &&
+                            base["type"].Scalar() != mine["type"].Scalar();
     const bool overlay = base.IsMap() && mine.IsMap() && !other_type;
     return Field(mine, path, origin_, line_, overlay ? base : YAML::Node());
   }
@@ -74,6 +75,15 @@ class Field {
   }
 
   std::size_t size() const { return node_.size(); }
+
+  // The keys of a mapping: its own and those it inherits from the defaults, each once.
+  std::set<std::string> keys() const {
+    std::set<std::string> out;
+    for (const YAML::Node* map : {&node_, &defaults_})
+      if (map->IsMap())
+        for (const auto& kv : *map) out.insert(kv.first.as<std::string>());
+    return out;
+  }
   const YAML::Node& node() const { return node_; }
   const std::string& path() const { return path_; }
 

@@ -8,7 +8,9 @@
 #include <sstream>
 
 #include "field.h"
+#include "scenario_environment.h"
 #include "scenario_faults.h"
+#include "scenario_laws.h"
 
 namespace quad {
 namespace {
@@ -99,9 +101,11 @@ RotorParams parse_rotors(const Field& f, const RigidBodyParams& body) {
   return r;
 }
 
-VehicleConfig parse_vehicle(const Field& f, double gravity) {
+// `wind`: the scenario's (top level), which a vehicle's own `wind` replaces whole.
+VehicleConfig parse_vehicle(const Field& f, double gravity, const EnvironmentParams& scenario) {
   f.require_map({"id", "mass", "inertia", "controller_mass", "initial", "observer_initial",
-                 "theta_hat_initial", "gains", "trajectory", "limits", "rotors"});
+                 "theta_hat_initial", "gains", "trajectory", "limits", "rotors", "drag", "wind",
+                 "disturbances", "attitude_law"});
   VehicleConfig v;
   v.id = f["id"].integer();
   v.plant.mass = f["mass"].positive();
@@ -169,11 +173,23 @@ VehicleConfig parse_vehicle(const Field& f, double gravity) {
   }
   v.trajectory = parse_trajectory(f["trajectory"]);
   if (f.has("rotors")) v.rotors = parse_rotors(f.child("rotors"), v.plant);
+  if (f.has("drag")) {
+    v.plant.drag = f.child("drag").vec3();
+    if (!(v.plant.drag.minCoeff() >= 0.0))
+      f.child("drag").fail("must be 3 numbers >= 0 (diag D in the body frame [N s/m])");
+  }
+  v.environment = scenario;
+  if (f.has("wind")) v.environment.wind = scenario_detail::parse_wind(f.child("wind"));
+  if (f.has("disturbances"))
+    v.environment.disturbances = scenario_detail::parse_disturbances(f.child("disturbances"));
+  apply_errors(f, v.environment.check());
 
   apply_errors(f, v.plant.check());
   apply_errors(g, v.observer.check());
   apply_errors(g, v.position.check());
   apply_errors(g, v.attitude.check());
+  if (f.has("attitude_law"))
+    v.attitude_law = scenario_detail::parse_attitude_law(f.child("attitude_law"), v);
   return v;
 }
 
@@ -208,7 +224,7 @@ Scenario parse_checked(const std::string& text, const std::string& origin) {
   const Field top(root, "", &origin);
   if (!root.IsMap()) top.fail("a scenario must be a mapping with keys dt, duration, vehicles");
   top.require_map({"name", "dt", "duration", "gravity", "realtime", "vehicle_defaults", "vehicles",
-                   "faults", "fault_seed", "stall_timeout", "converge_within"});
+                   "faults", "fault_seed", "stall_timeout", "converge_within", "seed", "wind"});
   Scenario s;
   s.name =
       top.has("name") ? top.child("name").text() : std::filesystem::path(origin).stem().string();
@@ -250,6 +266,14 @@ Scenario parse_checked(const std::string& text, const std::string& origin) {
       top.child("vehicle_defaults").fail("must be a mapping");
     defaults = root["vehicle_defaults"];
   }
+  EnvironmentParams environment;  // what a vehicle without its own wind gets
+  if (top.has("seed")) {
+    const long seed = top.child("seed").integer();
+    if (seed < 0) top.child("seed").fail("must be >= 0");
+    s.seed = static_cast<std::uint64_t>(seed);
+  }
+  environment.seed = s.seed;
+  if (top.has("wind")) environment.wind = scenario_detail::parse_wind(top.child("wind"));
   const Field vehicles = top["vehicles"];
   if (!vehicles.node().IsSequence() || vehicles.size() == 0)
     vehicles.fail("must be a non-empty list of vehicles");
@@ -258,7 +282,7 @@ Scenario parse_checked(const std::string& text, const std::string& origin) {
     const Field raw = vehicles.at(i);
     if (!raw.node().IsMap()) raw.fail("must be a mapping");
     const Field vehicle(raw.node(), raw.path(), &origin, raw.line(), defaults);
-    VehicleConfig v = parse_vehicle(vehicle, gravity);
+    VehicleConfig v = parse_vehicle(vehicle, gravity, environment);
     if (!ids.insert(v.id).second)
       vehicle["id"].fail("duplicate vehicle id " + std::to_string(v.id));
     s.vehicles.push_back(v);

@@ -3,10 +3,17 @@
 // with the attitude carried as a unit quaternion (body-frame kinematics, docs/math.md erratum of
 // eq. 3) and integrated by fixed-step RK4 under a zero-order-hold input; the quaternion is
 // renormalised after every step.
+// With surroundings (environment.h), held over the step like the input, the translational and
+// rotational accelerations gain
+//   v_dot += (-R D R' (v - v_wind) + F_W) / m,   w_dot += J^-1 tau_ext_B,
+// with D = diag(drag) the linear drag in the body frame; without them the equations are the
+// paper's, computed exactly as before.
 //
-// Inputs:     Input {thrust T [N], torque tau_B [N m]} held over one step.
+// Inputs:     Input {thrust T [N], torque tau_B [N m]} held over one step; optionally the
+//             Environment {v_wind_W [m/s], F_W [N], tau_ext_B [N m]}.
 // State:      State {p_W [m], v_W [m/s], Q_WB, w_B [rad/s]}.
-// Parameters: RigidBodyParams {mass [kg], inertia diag [kg m^2], gravity [m/s^2]}.
+// Parameters: RigidBodyParams {mass [kg], inertia diag [kg m^2], gravity [m/s^2],
+//             drag diag D [N s/m]}.
 // Pure math: Eigen and std only.
 #pragma once
 
@@ -14,6 +21,7 @@
 #include <vector>
 
 #include "quad/common/quaternion.h"
+#include "quad/plant/environment.h"
 
 namespace quad {
 
@@ -21,6 +29,7 @@ struct RigidBodyParams {
   double mass = 1.0;               // [kg], > 0
   Vec3 inertia{0.01, 0.05, 0.05};  // diag(J) [kg m^2], each > 0
   double gravity = 9.8;            // [m/s^2], >= 0
+  Vec3 drag = Vec3::Zero();        // diag(D) in the body frame [N s/m], each >= 0
 
   // Violations of the bounds above, one message each (empty when valid).
   std::vector<std::string> check() const;
@@ -58,11 +67,14 @@ class RigidBody {
 
   const RigidBodyParams& params() const { return params_; }
 
-  // Right-hand side of eqs. (1)-(2) for the body-frame quaternion kinematics.
-  RigidBodyRate rate(const RigidBodyState& x, const RigidBodyInput& u) const;
+  // Right-hand side of eqs. (1)-(2) for the body-frame quaternion kinematics, with the
+  // surroundings' terms of the header when `env` is given.
+  RigidBodyRate rate(const RigidBodyState& x, const RigidBodyInput& u,
+                     const Environment* env = nullptr) const;
 
-  // One RK4 step of length dt [s] with u held; Q renormalised at the end.
-  RigidBodyState step(const RigidBodyState& x, const RigidBodyInput& u, double dt) const;
+  // One RK4 step of length dt [s] with u (and env) held; Q renormalised at the end.
+  RigidBodyState step(const RigidBodyState& x, const RigidBodyInput& u, double dt,
+                      const Environment* env = nullptr) const;
 
  private:
   RigidBodyParams params_;

@@ -31,8 +31,10 @@ class RotorBody {
     return wrench_of_forces(rotors_, forces_of_speeds(rotors_, speeds));
   }
 
-  // One RK4 step of length dt [s] with the speed commands held; Q renormalised at the end.
-  RotorBodyState step(const RotorBodyState& x, const Vec4& speeds_cmd, double dt) const;
+  // One RK4 step of length dt [s] with the speed commands (and the surroundings, if given)
+  // held; Q renormalised at the end.
+  RotorBodyState step(const RotorBodyState& x, const Vec4& speeds_cmd, double dt,
+                      const Environment* env = nullptr) const;
 
  private:
   RigidBody body_;

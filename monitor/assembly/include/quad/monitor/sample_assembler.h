@@ -19,7 +19,7 @@ class SampleAssembler {
  public:
   explicit SampleAssembler(long window = 0) : window_(window) {}
 
-  void add_truth(long step, double t, const RigidBodyState& x);
+  void add_truth(long step, double t, const RigidBodyState& x, const PlantTruth& plant = {});
   void add_estimate(long step, const ObserverOutput& e);
   void add_setpoint(long step, const PositionOutput& sp, const TrajectorySample& ref);
   void add_actuator(long step, const AttitudeOutput& a);

@@ -14,7 +14,7 @@ namespace quad::dds {
 using roles::Stamp;
 
 quad_msgs::Measurement to_measurement(const Stamp& s, const RigidBodyState& x);
-quad_msgs::Truth to_truth(const Stamp& s, const RigidBodyState& x);
+quad_msgs::Truth to_truth(const Stamp& s, const RigidBodyState& x, const PlantTruth& p = {});
 quad_msgs::Estimate to_estimate(const Stamp& s, const ObserverOutput& e);
 quad_msgs::AttitudeSetpoint to_setpoint(const Stamp& s, const PositionOutput& o,
                                         const TrajectorySample& ref);
@@ -31,6 +31,8 @@ Stamp stamp_of(const Msg& m) {
 // Measured quantities: p_W, Q_WB, w_B (v stays zero: it is not measured).
 RigidBodyState from_measurement(const quad_msgs::Measurement& m);
 RigidBodyState from_truth(const quad_msgs::Truth& m);
+// Rotor speeds, applied wrench and wind of a truth sample.
+PlantTruth plant_truth_of(const quad_msgs::Truth& m);
 ObserverOutput from_estimate(const quad_msgs::Estimate& m);
 // Setpoint and the reference it was computed for (p_d, v_d; a_d, j_d are not carried).
 PositionOutput from_setpoint(const quad_msgs::AttitudeSetpoint& m, TrajectorySample* ref = nullptr);

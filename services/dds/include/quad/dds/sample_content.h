@@ -47,7 +47,9 @@ inline SampleContent content_of(const quad_msgs::Measurement& m) {
 }
 inline SampleContent content_of(const quad_msgs::Truth& m) {
   using namespace content_detail;
-  return with_quaternion(all_finite(m.header().t(), m.p_W(), m.v_W(), m.q_WB(), m.w_B()), m.q_WB());
+  return with_quaternion(all_finite(m.header().t(), m.p_W(), m.v_W(), m.q_WB(), m.w_B(),
+                                    m.rotor_speeds(), m.applied_wrench(), m.wind_W()),
+                         m.q_WB());
 }
 inline SampleContent content_of(const quad_msgs::Estimate& m) {
   using namespace content_detail;

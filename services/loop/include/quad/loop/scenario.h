@@ -9,8 +9,10 @@
 #include <vector>
 
 #include "quad/attitude_controller/attitude_controller.h"
+#include "quad/attitude_controller/attitude_law.h"
 #include "quad/faults/link_fault.h"
 #include "quad/observer/observer.h"
+#include "quad/plant/environment.h"
 #include "quad/plant/failsafe.h"
 #include "quad/plant/plant_model.h"
 #include "quad/plant/rigid_body.h"
@@ -23,14 +25,20 @@ struct VehicleConfig {
   int id = 0;                         // vehicle_id, >= 0, unique in a scenario
   RigidBodyParams plant;              // the true vehicle
   std::optional<RotorParams> rotors;  // its rotors; none: the ideal actuator (the paper)
+  EnvironmentParams environment;      // wind and disturbances; none: still air (the paper)
   RigidBodyState initial;             // plant state at t = 0
   ObserverParams observer;            // L1, L2 and the controller's nominal mass
   ObserverState observer_initial;     // p_hat(0), v_hat(0)
   PositionParams position;            // K1, K2, filter, limits
   AttitudeParams attitude;            // K_xi, k_eps, Gamma
   AttitudeState attitude_initial;     // theta_hat(0)
+  AttitudeLawChoice attitude_law;     // the inner loop; default the paper's adaptive law
   TrajectorySpec trajectory;
 };
+
+// Whether the vehicle's plant integrates with surroundings (environment.h): wind, drag or
+// disturbances; without them it integrates exactly the paper's equations.
+bool has_surroundings(const VehicleConfig& v);
 
 // Rates of the real-time mode (the lock-step mode and the reference use `dt` for everything).
 struct RealtimeConfig {
@@ -52,6 +60,8 @@ struct Scenario {
   // seed: the same seed gives the same faults.
   std::vector<FaultRule> faults;
   std::uint64_t fault_seed = 1;
+  // The seed of the vehicles' random models (turbulence; each vehicle's environment carries it).
+  std::uint64_t seed = 1;
   // Lock-step: wall seconds without a step of any vehicle after which the plant ends the run
   // as stalled, naming what each vehicle waits for [s], > 0.
   double stall_timeout = 10.0;

@@ -7,9 +7,13 @@
 //   3. position    -> setpoint_k = update(estimate_k, p_d(t_k))  (T_k, Q_d, w_d, w_d_dot)
 //   4. attitude    -> actuator_k = update(Q_k, w_k, setpoint_k)  (tau_k, theta_hat_k)
 //   5. observer    <- update(p_k, R_k, T_k)                  (advance to k+1)
-//   6. plant       <- x_{k+1} = RK4(x_k, T_k, tau_k, dt)     (zero-order hold)
+//   6. plant       <- x_{k+1} = RK4(x_k, T_k, tau_k, dt)     (zero-order hold; with the
+//                     surroundings of step k, environment.h, drawn when truth_k is published)
 // Pure: Eigen and std only.
 #pragma once
+
+#include <memory>
+#include <optional>
 
 #include "quad/loop/scenario.h"
 #include "quad/plant/plant_model.h"
@@ -21,6 +25,7 @@ struct VehicleSample {
   long step = 0;
   double t = 0.0;              // [s]
   RigidBodyState truth;        // plant state x_k
+  PlantTruth plant;            // rotor speeds, applied wrench, wind at t_k
   ObserverOutput estimate;     // estimate_k
   TrajectorySample reference;  // p_d(t_k) and derivatives
   PositionOutput setpoint;     // setpoint_k
@@ -46,9 +51,12 @@ class VehicleLoop {
   PlantModel plant_;
   PlantModelState x_;
   long saturated_ = 0;
+  std::optional<EnvironmentModel> environment_;  // wind, drag or disturbances
+  Environment env_;                              // the surroundings of step k
+  Wrench applied_;                               // acting on the body at t_k
   Observer observer_;
   PositionController position_;
-  AttitudeController attitude_;
+  std::unique_ptr<AttitudeLaw> attitude_;  // config.attitude_law (attitude_law.h)
 };
 
 }  // namespace quad

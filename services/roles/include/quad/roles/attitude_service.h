@@ -1,6 +1,6 @@
-// The attitude-controller role: the adaptive inner loop of eqs. (13)-(19)
-// (quad/attitude_controller/attitude_controller.h) for a set of vehicles, and when its process
-// commands.
+// The attitude-controller role: each vehicle's inner loop (its attitude_law: the paper's adaptive
+// law of eqs. (13)-(19) by default, or another of quad/attitude_controller/attitude_law.h) for a
+// set of vehicles, and when its process commands.
 //
 // @system AttitudeService
 //   inputs:  measurement (Q, w of step k), setpoint (T, Q_d, w_d, w_d_dot of step k)
@@ -20,8 +20,9 @@
 #pragma once
 
 #include <map>
+#include <memory>
 
-#include "quad/attitude_controller/attitude_controller.h"
+#include "quad/attitude_controller/attitude_law.h"
 #include "quad/roles/samples.h"
 
 namespace quad::roles {
@@ -56,8 +57,9 @@ class AttitudeService {
 
  private:
   struct Vehicle {
-    explicit Vehicle(const VehicleConfig& c) : controller(c.attitude, c.attitude_initial) {}
-    AttitudeController controller;
+    explicit Vehicle(const VehicleConfig& c)
+        : controller(make_attitude_law(c.attitude_law, c.attitude, c.attitude_initial)) {}
+    std::unique_ptr<AttitudeLaw> controller;  // c.attitude_law (attitude_law.h)
     long meas_step = -1, sp_step = -1;
     RigidBodyState meas;
     SetpointSample sp;

@@ -25,6 +25,7 @@
 
 #include <array>
 #include <map>
+#include <optional>
 
 #include "quad/plant/plant_model.h"
 #include "quad/roles/latency_histogram.h"
@@ -100,11 +101,20 @@ class PlantService {
 
  private:
   struct Vehicle {
-    Vehicle(const VehicleConfig& c) : model(c.plant, c.rotors), x(c.initial) {}
+    // `dt`: the integration step (lock-step: control_dt; real time: physics_dt).
+    Vehicle(const VehicleConfig& c, double dt) : model(c.plant, c.rotors), x(c.initial) {
+      if (has_surroundings(c)) {
+        environment.emplace(c.environment, dt, c.id);
+        env = environment->next();
+      }
+    }
     PlantModel model;  // the body alone, or with rotors (quad/plant/plant_model.h)
     RigidBodyState x;
     Vec4 rotor_speeds = Vec4::Zero();
     bool rotors_started = false;
+    std::optional<EnvironmentModel> environment;  // wind, drag or disturbances
+    Environment env;                              // the surroundings of the next integration
+    Wrench applied;                               // acting on the body now (PlantTruth)
     long saturated_steps = 0;  // integrations whose command did not fit the rotor bounds
     long k = 0;                // step of x
     bool commanded = false;    // a command for step k arrived (lock-step) / ever (real time)

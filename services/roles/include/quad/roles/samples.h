@@ -32,6 +32,7 @@ struct MeasurementSample {  // plant -> observer, attitude controller (p, Q, w; 
 struct TruthSample {  // plant -> recorder (the whole state)
   Stamp stamp;
   RigidBodyState x;
+  PlantTruth plant;  // rotor speeds, applied wrench, wind (quad/plant/plant_model.h)
 };
 
 struct EstimateSample {  // observer -> position controller
