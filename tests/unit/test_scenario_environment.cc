@@ -8,34 +8,21 @@
 #include <string>
 
 #include "quad/scenario/scenario_loader.h"
+#include "scenario_text.h"
 
 namespace quad {
 namespace {
 
 // Two vehicles; `top` goes before `vehicles:`, `own` into vehicle 1.
 std::string scenario(const std::string& top, const std::string& own = "") {
-  return "dt: 0.001\nduration: 1.0\n" + top +
-         "vehicle_defaults:\n"
-         "  mass: 1.0\n"
-         "  inertia: [0.01, 0.05, 0.05]\n"
-         "  initial: {position: [0, 0, 0], attitude: [1, 0, 0, 0]}\n"
-         "  gains: {K1: [4, 3, 15], K2: [5, 3.5, 8], L1: [10, 15, 16], L2: [16, 36, 60],\n"
-         "          K_xi: [3, 3, 3], k_eps: 2, Gamma: [0.02, 0.02, 0.01], lambda: 5}\n"
-         "  trajectory: {type: paper}\n"
+  return "dt: 0.001\nduration: 1.0\n" + top + testing::kPaperVehicleDefaults +
          "vehicles:\n"
          "  - id: 0\n"
          "  - id: 1\n" +
          own;
 }
 
-std::string error_of(const std::string& text) {
-  try {
-    parse_scenario(text, "env.yaml");
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string error_of(const std::string& text) { return testing::scenario_error(text, "env.yaml"); }
 
 TEST(ScenarioEnvironment, WithoutAnyKeyTheAirIsStillAndTheSeedOne) {
   const Scenario s = parse_scenario(scenario(""), "env.yaml");

@@ -7,34 +7,20 @@
 #include <string>
 
 #include "quad/scenario/scenario_loader.h"
+#include "scenario_text.h"
 
 namespace quad {
 namespace {
 
 // One vehicle; `law` goes into it (lines from 12 on).
 std::string scenario(const std::string& law, const std::string& defaults = "") {
-  return "dt: 0.001\nduration: 1.0\n"
-         "vehicle_defaults:\n"
-         "  mass: 1.0\n"
-         "  inertia: [0.01, 0.05, 0.05]\n"
-         "  initial: {position: [0, 0, 0], attitude: [1, 0, 0, 0]}\n"
-         "  gains: {K1: [4, 3, 15], K2: [5, 3.5, 8], L1: [10, 15, 16], L2: [16, 36, 60],\n"
-         "          K_xi: [3, 3, 3], k_eps: 2, Gamma: [0.02, 0.02, 0.01], lambda: 5}\n"
-         "  trajectory: {type: paper}\n" +
-         defaults +
+  return std::string("dt: 0.001\nduration: 1.0\n") + testing::kPaperVehicleDefaults + defaults +
          "vehicles:\n"
          "  - id: 0\n" +
          law;
 }
 
-std::string error_of(const std::string& text) {
-  try {
-    parse_scenario(text, "law.yaml");
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string error_of(const std::string& text) { return testing::scenario_error(text, "law.yaml"); }
 
 TEST(ScenarioLaws, TheDefaultIsThePapersAdaptiveLaw) {
   const Scenario s = parse_scenario(scenario(""), "law.yaml");
