@@ -97,7 +97,9 @@ for n in $lockstep_fleets; do
   cpu=$(cpu_of "$work/ls$n.$r"); mem=$(mem_of "$work/ls$n.$r")
   rows+=("lockstep,$n,$d,$wall,$sps,$((sps * n)),$(python3 -c "print(round($sps * 0.001, 2))"),$cpu,$(python3 -c "print(round($cpu / $wall / $n, 4))"),$mem,,,")
   echo "[d] reference runner, $n vehicle(s), $d s simulated"
-  "$bin/quad_reference" -s "$work/ls$n.yaml" -o "$work/ref$n" -d 1000 -l warn > /dev/null
+  # Timed for its speed: a fleet flown for a few seconds may not have converged yet (exit 4).
+  "$bin/quad_reference" -s "$work/ls$n.yaml" -o "$work/ref$n" -d 1000 -l warn > /dev/null ||
+    [ $? = 4 ]
   rw=$(python3 -c "import json; print(json.load(open('$work/ref$n/summary.json'))['wall_time_s'])")
   rows+=("reference,$n,$d,$rw,$(python3 -c "print(round($d * 1000 / $rw))"),$(python3 -c "print(round($d * 1000 * $n / $rw))"),$(python3 -c "print(round($d / $rw, 1))"),,,,,,")
 done

@@ -12,7 +12,9 @@ dts=("$@"); [ ${#dts[@]} -gt 0 ] || dts=(0.0001 0.0005 0.001 0.002 0.005 0.007)
 printf '| dt [s] | final ‖Δp‖ [m] | final ‖p̃‖ [m] | RMS ‖Δp‖ over 40 s [m] | stable |\n|---|---|---|---|---|\n'
 for dt in "${dts[@]}"; do
   sed "s/^dt: 0.001 /dt: $dt /" "$here/deploy/scenarios/paper.yaml" > "$work/p.yaml"
-  if "$bin/quad_reference" -s "$work/p.yaml" -o "$work/r" -d 1000000 -l off; then
+  # quad_reference: 0 converged, 4 flown but not within converge_within, 1 diverged.
+  rc=0; "$bin/quad_reference" -s "$work/p.yaml" -o "$work/r" -d 1000000 -l off || rc=$?
+  if [ "$rc" = 0 ] || [ "$rc" = 4 ]; then
     python3 - "$work/r/summary.json" "$dt" <<'PY'
 import json, sys
 v = json.load(open(sys.argv[1]))["vehicles"][0]

@@ -16,10 +16,17 @@
 
 namespace fs = std::filesystem;
 
+// Exit statuses: 0 every vehicle converged; 1 a vehicle diverged (a state that is not finite) or
+// a file could not be written; 2 a bad scenario or option; 4 flown to the end, but a vehicle
+// ended farther from its reference than the scenario's converge_within (as quad_launch).
+constexpr int kExitNotConverged = 4;
+
 int main(int argc, char** argv) {
   CLI::App app{
       "Single-process reference run of a scenario (the numbers the distributed run must "
-      "reproduce).\nWrites <out>/vehicle_<id>.csv and <out>/summary.json."};
+      "reproduce).\nWrites <out>/vehicle_<id>.csv and <out>/summary.json. Exit 0: every vehicle "
+      "converged; 1: one diverged or a file failed; 2: bad input; 4: a vehicle ended farther "
+      "than the scenario's converge_within from its reference."};
   quad::cli::add_version(app);
   fs::path scenario_path, out_dir;
   long decimate = 1;
@@ -95,6 +102,17 @@ int main(int argc, char** argv) {
                          scenario.converge_within},
                         summaries);
     spdlog::info("done in {:.3f} s wall; wrote {}", wall, out_dir.string());
+    // The verdict of quad_launch (docs/operations.md, "Exit status"): a flight that ended
+    // farther from its reference than converge_within did not succeed.
+    std::string unsettled;
+    for (const auto& v : summaries)
+      if (!(v.run.err_p.final <= scenario.converge_within))
+        unsettled += (unsettled.empty() ? "" : ", ") + std::to_string(v.id);
+    if (!unsettled.empty()) {
+      spdlog::error("vehicle(s) {} ended farther than converge_within = {} m from the reference",
+                    unsettled, scenario.converge_within);
+      return kExitNotConverged;
+    }
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 1;

@@ -35,6 +35,18 @@ expect_error "figures of a folder without recordings" "no vehicle_\*.csv recordi
 echo "not,a,recording" > "$work/vehicle_9.csv"
 expect_error "figures of a file that is not a recording" "not a recording" \
   "$bin/quad_figures" "$work"
+# A flight that ends off its reference is not a success: 1 s of the paper's flight ends about
+# 2 m off, beyond converge_within (0.5 m): exit 4, as quad_launch, with the summary saying so.
+sed 's/^duration: .*/duration: 1.0/' "$src/deploy/scenarios/paper.yaml" > "$work/short.yaml"
+set +e
+"$bin/quad_reference" --scenario "$work/short.yaml" --out "$work/short" -l error > "$work/short.txt" 2>&1
+rc=$?
+set -e
+[ $rc = 4 ] || fail "a flight that did not converge: exit $rc, not 4"
+grep -q "vehicle(s) 0 ended farther than converge_within" "$work/short.txt" || fail "no message naming the vehicle"
+python3 -c "import json, sys; sys.exit(json.load(open('$work/short/summary.json'))['converged'] is not False)" ||
+  fail "summary.json does not say converged: false"
+pass "a flight that did not converge exits 4"
 "$bin/quad_reference" --help | grep -q -- "--decimate" || fail "--help does not document --decimate"
 "$bin/quad_figures" --help | grep -q -- "--out" || fail "quad_figures --help does not document --out"
 pass "help texts"
