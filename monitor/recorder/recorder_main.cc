@@ -36,7 +36,7 @@ namespace {
 void write_outputs(const monitor::RecorderService& recorder, const Node& node,
                    const ServiceSetup& S, const ServiceOptions& opt, const RecorderOptions& ro,
                    std::map<unsigned, std::unique_ptr<CsvWriter>>& csv, bool finished, double wall,
-                   bool event_log_complete, const Snapshot& last) {
+                   bool event_log_complete, const Snapshot& last, long feeds_renewed) {
   const bool lockstep = S.mode == Mode::Lockstep;
   std::vector<VehicleSummary> summaries;
   for (const auto& [id, v] : recorder.vehicles()) {
@@ -66,7 +66,8 @@ void write_outputs(const monitor::RecorderService& recorder, const Node& node,
   st["dropped_steps"] = recorder.dropped();
   st["wall_s"] = wall;
   st["event_log_complete"] = event_log_complete;
-  st["fleet"] = fleet_json(last);  // what /api/fleet said last: errors, links, hosts
+  st["feeds_renewed"] = feeds_renewed;  // readers re-created on a stalled feed (lock-step)
+  st["fleet"] = fleet_json(last);       // what /api/fleet said last: errors, links, hosts
   for (const auto& [id, v] : recorder.vehicles())
     st["vehicles"].push_back({{"id", id},
                               {"first_step", v.first_written},
@@ -151,6 +152,26 @@ int main(int argc, char** argv) {
     startup.announce();
     long long t_start = steady_ns();
     long long next_flush = 0;
+    // Lock-step: a feed that holds a vehicle at one step for 1 s while newer steps come gets a
+    // new reader (RecorderService::stalled_feeds); well within the plant's 3 s patience.
+    long feeds_renewed = 0;
+    const auto renew_stalled = [&] {
+      const unsigned stalled = recorder.stalled_feeds(steady_ns(), 1'000'000'000LL);
+      const auto renew = [&](auto& source, unsigned bit) {
+        if (!(stalled & bit)) return;
+        spdlog::warn(
+            "{}: no sample for a step held up 1 s while newer steps came: its reader "
+            "renewed",
+            source.topic());
+        source.renew(node);
+        ++feeds_renewed;
+      };
+      using A = SampleAssembler;
+      renew(truth, A::kTruth);
+      renew(estimate, A::kEstimate);
+      renew(setpoint, A::kSetpoint);
+      renew(actuator, A::kActuator);
+    };
     bool finished = false;
     try {
       finished = run_until_done(node, [&] {
@@ -169,6 +190,7 @@ int main(int argc, char** argv) {
         const bool done = recorder.poll();
         if (steady_ns() >= next_flush) {  // lines out within CsvWriter::kFlushSeconds
           for (auto& [id, w] : csv) w->flush_if_due();
+          renew_stalled();
           next_flush = steady_ns() + 100'000'000;
         }
         live.render();
@@ -185,7 +207,7 @@ int main(int argc, char** argv) {
     progress.wait_for_acks(std::chrono::milliseconds(2000));
     const double wall = 1e-9 * static_cast<double>(steady_ns() - t_start);
     write_outputs(recorder, node, S, opt, ro, csv, finished, wall, !events.failed(),
-                  live.snapshot());
+                  live.snapshot(), feeds_renewed);
     if (events.failed()) {
       spdlog::error("the event log could not be written completely");
       return declare_exit(1);

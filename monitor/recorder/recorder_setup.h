@@ -39,8 +39,12 @@ template <typename Msg, typename Batch, typename BatchPubSub>
 class Source {
  public:
   Source(dds::Node& node, Mode mode, const std::string& feed_topic, const std::string& topic_class)
-      : batches_(
+      : topic_(feed_topic),
+        batches_(
             node.reader<Batch, BatchPubSub>(feed_topic, dds::profile(mode, topic_class, false))) {}
+  const std::string& topic() const { return topic_; }
+  // A new DDS reader in place of this one (Node::renew): for a feed that stopped delivering.
+  void renew(dds::Node& node) { node.renew(batches_); }
   // Calls f on every sample that arrived, in order.
   template <typename F>
   void take_each(F&& f) {
@@ -50,6 +54,7 @@ class Source {
   }
 
  private:
+  std::string topic_;
   dds::Reader<Batch> batches_;
 };
 

@@ -101,3 +101,36 @@ TEST(RecorderService, IgnoresVehiclesOutsideTheScenario) {
   EXPECT_TRUE(h.recorded.empty());
   EXPECT_FALSE(h.service.started());
 }
+
+TEST(RecorderService, LockstepAFeedThatHoldsAStepWhileNewerStepsComeIsReportedAfterItsTime) {
+  Harness h(paper_setup(Mode::Lockstep, 1, 100), 0, 4);
+  h.service.start();
+  const std::int64_t s = 1'000'000'000;  // 1 s [ns]
+  feed(h.service, 0, 0);
+  feed(h.service, 0, 1, 0);  // step 1 without its truth
+  h.service.poll();
+  // Nothing newer behind step 1 yet: a step merely on its way is no stall.
+  EXPECT_EQ(h.service.stalled_feeds(0, s), 0u);
+  EXPECT_EQ(h.service.stalled_feeds(5 * s, s), 0u);
+  feed(h.service, 0, 2);  // step 2 whole: the other feeds flow, truth holds step 1
+  h.service.poll();
+  EXPECT_EQ(h.service.stalled_feeds(6 * s, s), 0u);  // the watch starts
+  EXPECT_EQ(h.service.stalled_feeds(6 * s + s / 2, s), 0u);
+  EXPECT_EQ(h.service.stalled_feeds(7 * s, s), SampleAssembler::kTruth);  // 1 s later
+  EXPECT_EQ(h.service.stalled_feeds(7 * s + s / 2, s), 0u);               // not again at once
+  EXPECT_EQ(h.service.stalled_feeds(8 * s, s), SampleAssembler::kTruth);
+  // The truth comes (a renewed reader replays the history): steps 1 and 2 go out, no stall.
+  feed(h.service, 0, 1);
+  h.service.poll();
+  EXPECT_EQ(h.service.stalled_feeds(20 * s, s), 0u);
+  EXPECT_EQ(h.recorded.back(), std::make_pair(0u, 2L));
+}
+
+TEST(RecorderService, RealtimeNeverReportsAStalledFeed) {
+  Harness h(paper_setup(Mode::Realtime, 1, 100), 10, 4);
+  feed(h.service, 0, 0, 1);
+  feed(h.service, 0, 1);
+  h.service.poll();
+  EXPECT_EQ(h.service.stalled_feeds(0, 1), 0u);
+  EXPECT_EQ(h.service.stalled_feeds(100, 1), 0u);
+}

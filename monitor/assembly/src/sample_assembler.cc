@@ -2,7 +2,9 @@
 
 namespace quad {
 namespace {
-constexpr unsigned kTruth = 1, kEstimate = 2, kSetpoint = 4, kActuator = 8, kAll = 15;
+constexpr unsigned kTruth = SampleAssembler::kTruth, kEstimate = SampleAssembler::kEstimate,
+                   kSetpoint = SampleAssembler::kSetpoint, kActuator = SampleAssembler::kActuator,
+                   kAll = 15;
 }
 
 SampleAssembler::Parts& SampleAssembler::at(long step) {
@@ -53,6 +55,11 @@ std::string SampleAssembler::waiting_for() const {
   for (unsigned i = 0; i < 4; ++i)
     if (!(p.have & (1u << i))) lacks += (lacks.empty() ? "" : ", ") + std::string(names[i]);
   return "step " + std::to_string(step) + " lacks " + lacks;
+}
+
+unsigned SampleAssembler::stalling_parts() const {
+  if (parts_.size() < 2) return 0;
+  return kAll & ~parts_.begin()->second.have;
 }
 
 std::vector<VehicleSample> SampleAssembler::pop_complete() {

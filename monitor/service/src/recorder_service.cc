@@ -64,6 +64,25 @@ bool RecorderService::poll() {
   return done();
 }
 
+unsigned RecorderService::stalled_feeds(std::int64_t steady_ns, std::int64_t after_ns) {
+  if (!setup_.lockstep()) return 0;
+  unsigned stalled = 0;
+  for (auto& [id, v] : vehicles_) {
+    const unsigned lacking = v.assembler.stalling_parts();
+    const long step = v.assembler.oldest_pending();
+    if (lacking == 0) {
+      v.watched_step = -1;
+    } else if (step != v.watched_step) {
+      v.watched_step = step;
+      v.watched_since = steady_ns;
+    } else if (steady_ns - v.watched_since >= after_ns) {
+      stalled |= lacking;
+      v.watched_since = steady_ns;
+    }
+  }
+  return stalled;
+}
+
 long RecorderService::dropped() const {
   long n = 0;
   for (const auto& [id, v] : vehicles_) n += v.assembler.dropped();

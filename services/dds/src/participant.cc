@@ -1,7 +1,5 @@
 #include "quad/dds/participant.h"
 
-#include "quad/dds/teardown.h"
-
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
@@ -16,6 +14,7 @@
 
 #include "quad/dds/endpoint.h"
 #include "quad/dds/lossy_transport.h"
+#include "quad/dds/teardown.h"
 
 namespace quad::dds {
 
@@ -257,6 +256,19 @@ fdds::DataReader* Participant::reader(fdds::Topic* t, const std::string& profile
     throw DdsError("cannot create a reader on '" + t->get_name() + "' with profile '" + profile +
                    "' (inconsistent QoS, or not permitted by the security permissions? see the "
                    "Fast DDS log above)");
+  return r;
+}
+
+fdds::DataReader* Participant::renew_reader(fdds::DataReader* old,
+                                            fdds::DataReaderListener* listener) {
+  const std::string name = old->get_topicdescription()->get_name();
+  fdds::TopicDescription* topic = participant_->lookup_topicdescription(name);
+  const fdds::DataReaderQos qos = old->get_qos();
+  const fdds::StatusMask mask = old->get_status_mask();
+  if (subscriber_->delete_datareader(old) != 0)
+    throw DdsError("cannot delete the reader on '" + name + "' to renew it");
+  fdds::DataReader* r = subscriber_->create_datareader(topic, qos, listener, mask);
+  if (!r) throw DdsError("cannot create the reader on '" + name + "' again");
   return r;
 }
 

@@ -34,6 +34,14 @@ class SampleAssembler {
   // Which parts the oldest pending step lacks, e.g. "step 12 lacks estimate, actuator".
   std::string waiting_for() const;
 
+  // The parts of a step, as bits.
+  static constexpr unsigned kTruth = 1, kEstimate = 2, kSetpoint = 4, kActuator = 8;
+  // The parts the oldest pending step lacks while a newer step has already come (so its
+  // feeds are flowing for the others): the feeds that hold the recording up; 0 otherwise.
+  unsigned stalling_parts() const;
+  // The oldest step pending (-1: none).
+  long oldest_pending() const { return parts_.empty() ? -1 : parts_.begin()->first; }
+
  private:
   struct Parts {
     VehicleSample s;

@@ -15,6 +15,7 @@
 // Pure: Eigen and std only.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <map>
 
@@ -49,6 +50,14 @@ class RecorderService {
   std::size_t vehicles_done() const { return done_; }
   long dropped() const;  // incomplete steps given up, all vehicles
 
+  // Lock-step: the feeds (SampleAssembler part bits, over every vehicle) that have held a
+  // vehicle's recording at one step for `after_ns` while newer steps came (Fast DDS 2.9
+  // sometimes stops delivering to a reliable reader that joined late: the recorder then renews
+  // that feed's reader, and the writer's history, which the plant's flow control keeps within
+  // reach, comes again). A vehicle is reported again only after another `after_ns`. Real
+  // time: always 0 (a step is given up after the window instead).
+  unsigned stalled_feeds(std::int64_t steady_ns, std::int64_t after_ns);
+
   struct VehicleRecord {
     SampleAssembler assembler;
     RunAccumulator stats;
@@ -56,6 +65,8 @@ class RecorderService {
     long last_written = -1;
     long last_reported = -1;
     bool done = false;
+    long watched_step = -1;          // stalled_feeds: the step held up
+    std::int64_t watched_since = 0;  // since when [steady ns]
   };
   const std::map<unsigned, VehicleRecord>& vehicles() const { return vehicles_; }
 

@@ -174,6 +174,14 @@ class Node {
     return Reader<Msg>(r, l, &clock_, faults);
   }
 
+  // Replaces the reader's DDS reader by a new one of the same topic, QoS and listener
+  // (Participant::renew_reader): what it had not taken is gone, a TRANSIENT_LOCAL writer's
+  // history comes again.
+  template <typename Msg>
+  void renew(Reader<Msg>& reader) {
+    reader.rebind(participant_->renew_reader(reader.raw(), reader.listener()));
+  }
+
  private:
   template <typename PubSubType>
   fdds::Topic* topic_for(const std::string& name) {

@@ -74,6 +74,12 @@ class Participant {
   fdds::DataReader* reader(fdds::Topic* t, const std::string& profile, fdds::DataReaderListener* l,
                            double deadline_s,
                            const fdds::StatusMask& mask = fdds::StatusMask::all());
+  // Deletes `old` and creates a reader like it (topic, QoS, status mask; `listener`, its own) in
+  // its place;
+  // the new one matches the writers afresh, and a TRANSIENT_LOCAL writer sends it its history
+  // again. For a reader that a writer stopped serving (Fast DDS 2.9 sometimes stops delivering
+  // to a reliable late joiner). Throws DdsError when it cannot.
+  fdds::DataReader* renew_reader(fdds::DataReader* old, fdds::DataReaderListener* listener);
   // A reader's liveliness lease [ns]; 0: infinite.
   static long long lease_ns(fdds::DataReader* r);
   // With a lossy or delayed UDP transport: datagrams received, dropped and handed on late so

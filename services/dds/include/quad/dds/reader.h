@@ -67,6 +67,9 @@ class Reader {
   }
   const EndpointStatus& status() const { return l_->status; }
   fdds::DataReader* raw() const { return r_; }
+  // The DDS reader this takes from, after Node::renew replaced it, and the listener both have.
+  void rebind(fdds::DataReader* r) { r_ = r; }
+  fdds::DataReaderListener* listener() const { return l_.get(); }
 
  private:
   struct HeldSample {
