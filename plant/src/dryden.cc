@@ -19,8 +19,7 @@ std::vector<std::string> DrydenParams::check() const {
 }
 
 DrydenTurbulence::DrydenTurbulence(const DrydenParams& p, double dt, std::uint64_t seed,
-                                   std::uint32_t stream)
-    : p_(p) {
+                                   std::uint32_t stream) {
   std::seed_seq seq{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
                     stream};
   rng_.seed(seq);

@@ -5,8 +5,6 @@
 namespace quad {
 namespace {
 constexpr double kTwoPi = 6.28318530717958647692;
-
-bool finite(const Vec3& v) { return v.allFinite(); }
 }  // namespace
 
 Vec3 Disturbance::at_time(double t) const {
@@ -23,7 +21,7 @@ Vec3 Disturbance::at_time(double t) const {
 
 std::vector<std::string> EnvironmentParams::check() const {
   std::vector<std::string> errors;
-  if (!finite(wind.mean_W)) errors.push_back("wind mean must be 3 finite numbers");
+  if (!wind.mean_W.allFinite()) errors.push_back("wind mean must be 3 finite numbers");
   if (wind.turbulence)
     for (const auto& e : wind.turbulence->check()) errors.push_back("turbulence " + e);
   for (const Gust& g : wind.gusts) {
@@ -31,10 +29,10 @@ std::vector<std::string> EnvironmentParams::check() const {
       errors.push_back("a gust's start must be a finite time >= 0");
     if (!(std::isfinite(g.duration) && g.duration > 0.0))
       errors.push_back("a gust's duration must be a finite time > 0");
-    if (!finite(g.amplitude_W)) errors.push_back("a gust's amplitude must be 3 finite numbers");
+    if (!g.amplitude_W.allFinite()) errors.push_back("a gust's amplitude must be 3 finite numbers");
   }
   for (const Disturbance& d : disturbances) {
-    if (!finite(d.value)) errors.push_back("a disturbance's value must be 3 finite numbers");
+    if (!d.value.allFinite()) errors.push_back("a disturbance's value must be 3 finite numbers");
     if (d.shape == Disturbance::Shape::Step && !(std::isfinite(d.at) && d.at >= 0.0))
       errors.push_back("a step disturbance's time must be finite and >= 0");
     if (d.shape == Disturbance::Shape::Sine &&

@@ -34,8 +34,7 @@ AttitudeLawChoice parse_attitude_law(const Field& f, const VehicleConfig& v) {
   try {
     make_attitude_law(c, v.attitude, v.attitude_initial);
   } catch (const LawParamError& e) {
-    if (e.key == "type" && f.node().IsScalar()) f.fail(e.what());
-    if (!e.key.empty() && !f.node().IsScalar()) f.child(e.key).fail(e.what());
+    if (!e.key.empty() && f.node().IsMap()) f.child(e.key).fail(e.what());
     f.fail(e.what());
   }
   return c;

@@ -55,7 +55,6 @@ class DrydenTurbulence {
   using Mat2 = Eigen::Matrix2d;
   double normal() { return gauss_(rng_); }
 
-  DrydenParams p_;
   std::mt19937_64 rng_;
   std::normal_distribution<double> gauss_{0.0, 1.0};
   // u: x_{n+1} = a x_n + s e_n, the output x itself.
