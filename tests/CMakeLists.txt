@@ -17,6 +17,9 @@ quad_unit_test(test_rotors SOURCES unit/test_rotors.cc LIBS quad_plant)
 quad_unit_test(test_environment SOURCES unit/test_environment.cc LIBS quad_plant)
 quad_unit_test(test_trajectory SOURCES unit/test_trajectory.cc LIBS quad_trajectory)
 quad_unit_test(test_observer SOURCES unit/test_observer.cc LIBS quad_observer quad_plant)
+quad_unit_test(test_sensors SOURCES unit/test_sensors.cc LIBS quad_plant)
+quad_unit_test(test_velocity_estimator SOURCES unit/test_velocity_estimator.cc
+  LIBS quad_observer quad_plant)
 quad_unit_test(test_position_controller SOURCES unit/test_position_controller.cc
   LIBS quad_position_controller)
 quad_unit_test(test_attitude_controller SOURCES unit/test_attitude_controller.cc
@@ -26,9 +29,11 @@ quad_unit_test(test_geometric_attitude SOURCES unit/test_geometric_attitude.cc
 quad_unit_test(test_controller_contract SOURCES unit/test_controller_contract.cc
   LIBS quad_loop)
 quad_unit_test(test_closed_loop SOURCES unit/test_closed_loop.cc LIBS quad_metrics quad_scenario)
+quad_unit_test(test_sensor_loop SOURCES unit/test_sensor_loop.cc LIBS quad_metrics quad_scenario)
 quad_unit_test(test_scenario_loader SOURCES unit/test_scenario_loader.cc LIBS quad_scenario)
 quad_unit_test(test_scenario_environment SOURCES unit/test_scenario_environment.cc LIBS quad_scenario)
 quad_unit_test(test_scenario_laws SOURCES unit/test_scenario_laws.cc LIBS quad_scenario)
+quad_unit_test(test_scenario_sensors SOURCES unit/test_scenario_sensors.cc LIBS quad_scenario)
 quad_unit_test(test_recording SOURCES unit/test_recording.cc LIBS quad_recording)
 quad_unit_test(test_messages SOURCES unit/test_messages.cc LIBS quad_msgs quad_dds)
 quad_unit_test(test_aggregation SOURCES unit/test_aggregation.cc LIBS quad_aggregation)

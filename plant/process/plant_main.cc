@@ -186,7 +186,7 @@ int main(int argc, char** argv) {
     // The loop's sample first: truth goes only to the recorder, off the critical path.
     roles::PlantService plant(role_setup(S), kRecordWindow,
                               {[&](const roles::MeasurementSample& m, const roles::TruthSample& t) {
-                                 measurement.write(to_measurement(m.stamp, m.x));
+                                 measurement.write(to_measurement(m.stamp, m.x, m.fresh));
                                  const quad_msgs::Truth tr = to_truth(t.stamp, t.x, t.plant);
                                  truth.write(tr);
                                  feed.add(tr);

@@ -1,6 +1,8 @@
 // Compute floor of the paper scenario: one vehicle, 40 s at 1 kHz (40 001 steps), through the
-// same VehicleLoop the reference runner uses, without file output. Also one step alone and the
-// per-library costs, to show where a step's time goes.
+// same VehicleLoop the reference runner uses, without file output; the same for the vehicle
+// with every model beyond the paper on (tests/bench/every_model.yaml: rotors, wind, drag, a
+// disturbance, sensors, the geometric law), whose per-step cost must stay within 2x. Also
+// one step alone and the per-library costs, to show where a step's time goes.
 #include <benchmark/benchmark.h>
 
 #include "quad/loop/vehicle_loop.h"
@@ -14,8 +16,13 @@ const quad::Scenario& paper() {
   return s;
 }
 
-void PaperScenario40s(benchmark::State& state) {
-  const quad::Scenario& s = paper();
+const quad::Scenario& every_model() {
+  static const quad::Scenario s =
+      quad::load_scenario(QUAD_SOURCE_DIR "/tests/bench/every_model.yaml");
+  return s;
+}
+
+void Flight40s(benchmark::State& state, const quad::Scenario& s) {
   for (auto _ : state) {
     quad::VehicleLoop loop(s.vehicles[0], s.dt);
     quad::VehicleSample last;
@@ -26,10 +33,13 @@ void PaperScenario40s(benchmark::State& state) {
   state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(s.steps() + 1),
                                                      benchmark::Counter::kIsIterationInvariantRate);
 }
+void PaperScenario40s(benchmark::State& state) { Flight40s(state, paper()); }
+void EveryModel40s(benchmark::State& state) { Flight40s(state, every_model()); }
 BENCHMARK(PaperScenario40s)
     ->Unit(benchmark::kMillisecond)
     ->Repetitions(5)
     ->ReportAggregatesOnly(true);
+BENCHMARK(EveryModel40s)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 void OneStep(benchmark::State& state) {
   quad::VehicleLoop loop(paper().vehicles[0], paper().dt);

@@ -3,7 +3,10 @@
 # single-process reference run sample for sample, bit for bit (every column of every step); so
 # does a vehicle with rotors (deploy/scenarios/rotors.yaml, 10 s), which also converges, and
 # one in wind with every surroundings model on (wind.yaml, 16 s: turbulence, the gust at 12 s,
-# drag, a force step at 15 s, a sine torque), the wind's columns included.
+# drag, a force step at 15 s, a sine torque), the wind's columns included; and sensors.yaml
+# (20 s at 500 Hz, four vehicles: noisy, delayed 100 Hz positions, attitude and gyro noise, a
+# drifting gyro bias; the observer, the finite difference and a velocity sensor as velocity
+# sources; one vehicle with rotors, wind, drag, a disturbance and the geometric law as well).
 source "$(dirname "$0")/../lib.sh" "$@"
 "$bin/quad_reference" -s "$src/deploy/scenarios/paper.yaml" -o "$work/ref" -l warn
 "$bin/quad_launch" -s "$src/deploy/scenarios/paper.yaml" -o "$work/dist" -D "$domain" \
@@ -38,3 +41,11 @@ python3 "$src/tests/tools/check_plant_truth.py" "$work/wind/vehicle_0.csv" --rot
   fail "the wind's columns"
 converged "$work/wind" 1 1.5
 pass "$n vehicle in wind, 16 s: distributed lock-step == reference, bit for bit; within 1.5 m"
+
+"$bin/quad_reference" -s "$src/deploy/scenarios/sensors.yaml" -o "$work/sensors_ref" -l warn
+launch_expect 0 "$work/sensors.log" -s "$src/deploy/scenarios/sensors.yaml" -o "$work/sensors" \
+  -D "$domain" --no-figures --timeout 240
+n=$(assert_same_csvs "$work/sensors_ref" "$work/sensors")
+[ "$n" -eq 4 ] || fail "sensors.yaml: expected 4 vehicles, compared $n"
+converged "$work/sensors" 4 0.5
+pass "$n vehicles with sensors, every velocity source, every model on, 20 s: distributed lock-step == reference, bit for bit; within 0.5 m"

@@ -16,6 +16,8 @@ TEST(Messages, MeasurementRoundTripsThroughCdr) {
   m.p_W({1.0 / 3.0, -2.0, 3.5});
   m.q_WB({0.8924, 0.0, 0.2588, 0.3696});
   m.w_B({0.1, 0.2, -0.3});
+  m.v_W({0.5, 0.0, -0.25});  // a velocity sensor's
+  m.fresh(0b1011);           // position, attitude, velocity new; the rate held
 
   quad_msgs::MeasurementPubSubType type;
   EXPECT_TRUE(type.m_isGetKeyDefined);
@@ -25,6 +27,8 @@ TEST(Messages, MeasurementRoundTripsThroughCdr) {
   ASSERT_TRUE(type.deserialize(&payload, &back));
   EXPECT_EQ(back, m);
   EXPECT_EQ(back.p_W()[0], 1.0 / 3.0);
+  EXPECT_EQ(back.fresh(), 0b1011u);
+  EXPECT_EQ(back.v_W()[2], -0.25);
 
   // The key is the vehicle id: equal ids give equal instance handles, different ids differ.
   eprosima::fastrtps::rtps::InstanceHandle_t h1, h2, h3;

@@ -77,6 +77,40 @@ TEST(ObserverService, LockstepUsesTheInboxInStepOrderWhateverTheArrivalOrder) {
   expect_same(h.service.state(0), ref.state());
 }
 
+TEST(ObserverService, AVehiclesVelocitySourceAndPositionPeriodComeFromItsScenario) {
+  // A 250 Hz position (every 4 steps of 1 ms): the measurement of step 1 is not fresh, so the
+  // service predicts (the sampled form of VelocityEstimator, period 4), as the loop does.
+  RoleSetup s = paper_setup(Mode::Lockstep);
+  s.vehicles[0].sensors.position.rate_hz = 250.0;
+  Harness h(s);
+  MeasurementSample m0 = meas(0), m1 = meas(1);
+  m0.fresh = kFreshIdeal;
+  m1.fresh = kFreshAttitude | kFreshRate;
+  h.service.on_measurement(m0, 0);
+  h.service.on_actuator(act(0, 9.0), 0);
+  h.service.on_measurement(m1, 0);
+  h.service.on_actuator(act(1, 11.0), 0);
+
+  const VehicleConfig& c = h.setup.vehicles[0];
+  VelocityEstimator ref(c.velocity, c.observer, c.observer_initial, 4);
+  const EstimatorInput in0 = estimator_input({m0.x, m0.fresh});
+  const EstimatorInput in1 = estimator_input({m1.x, m1.fresh});
+  ref.update(in0, 9.0, 0.001);
+  const ObserverOutput e1 = ref.output(in1);
+  ref.update(in1, 11.0, 0.001);
+  ASSERT_EQ(h.estimates.size(), 2u);
+  EXPECT_EQ(h.estimates[1].estimate.p_tilde_W, Vec3::Zero());  // a prediction
+  EXPECT_EQ(h.estimates[1].estimate.p_hat_dot_W, e1.p_hat_dot_W);
+  expect_same(h.service.state(0), ref.state());
+
+  // A finite-difference vehicle: p_hat is the measured position.
+  RoleSetup fd = paper_setup(Mode::Lockstep);
+  fd.vehicles[0].velocity.source = VelocitySource::FiniteDifference;
+  Harness g(fd);
+  g.service.on_measurement(meas(0), 0);
+  EXPECT_EQ(g.estimates[0].estimate.p_hat_W, meas(0).x.p_W);
+}
+
 TEST(ObserverService, LockstepIgnoresReplaysAndRefusesASampleTwoStepsAhead) {
   Harness h(paper_setup(Mode::Lockstep));
   h.service.on_measurement(meas(0), 0);

@@ -70,6 +70,34 @@ TEST(PlantService, LockstepIntegratesStepKOnItsCommandAndPublishesKPlusOne) {
   EXPECT_EQ(h.service.steps(), 2);
 }
 
+TEST(PlantService, TheMeasurementIsTheSensorsReadingAndTruthTheState) {
+  // Ideal sensors: the state (without v), every channel fresh. A 250 Hz position (every 4
+  // steps of 1 ms) with noise: the reading of SensorModel itself, held in between, fresh at
+  // steps 0 and 4 only; truth stays the state.
+  Harness ideal(paper_setup(Mode::Lockstep, 1, 10));
+  ideal.service.publish_all(0);
+  EXPECT_EQ(ideal.measurements[0].x.p_W, ideal.truths[0].x.p_W);
+  EXPECT_EQ(ideal.measurements[0].x.v_W, Vec3::Zero());
+  EXPECT_EQ(ideal.measurements[0].fresh, kFreshIdeal);
+
+  RoleSetup s = paper_setup(Mode::Lockstep, 1, 10);
+  s.vehicles[0].sensors.position.rate_hz = 250.0;
+  s.vehicles[0].sensors.position.sigma = Vec3::Constant(0.01);
+  Harness h(s);
+  SensorModel reference(s.vehicles[0].sensors, 0.001, 0);
+  h.service.publish_all(0);
+  for (long k = 0; k < 6; ++k) {
+    const SensorReading r = reference.sample(h.truths[static_cast<std::size_t>(k)].x);
+    const MeasurementSample& m = h.measurements[static_cast<std::size_t>(k)];
+    EXPECT_EQ(m.x.p_W, r.x.p_W) << "step " << k;
+    EXPECT_EQ(m.fresh, r.fresh) << "step " << k;
+    EXPECT_EQ((m.fresh & kFreshPosition) != 0, k % 4 == 0) << "step " << k;
+    EXPECT_NE(m.x.p_W, h.truths[static_cast<std::size_t>(k)].x.p_W);  // noisy
+    h.service.on_actuator(act(k, 9.8), 0, 0);
+    h.service.step(0, 0.0, 0);
+  }
+}
+
 TEST(PlantService, LockstepRefusesACommandOfAnotherStep) {
   Harness h(paper_setup(Mode::Lockstep));
   EXPECT_THROW(h.service.on_actuator(act(1, 9.8), 0, 0), std::runtime_error);

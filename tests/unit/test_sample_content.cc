@@ -28,6 +28,9 @@ TEST(SampleContent, ANumberIsBadWhenNotFiniteOrBeyondAMillion) {
   m.w_B()[2] = std::numeric_limits<double>::quiet_NaN();
   EXPECT_FALSE(content_of(m).finite);
   m = measurement();
+  m.v_W()[0] = std::numeric_limits<double>::infinity();  // the velocity sensor's too
+  EXPECT_FALSE(content_of(m).finite);
+  m = measurement();
   m.header().t(-std::numeric_limits<double>::infinity());
   EXPECT_FALSE(content_of(m).finite);
   m = measurement();

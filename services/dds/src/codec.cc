@@ -20,12 +20,15 @@ void stamp(Msg& m, const Stamp& s) {
 
 }  // namespace
 
-quad_msgs::Measurement to_measurement(const Stamp& s, const RigidBodyState& x) {
+quad_msgs::Measurement to_measurement(const Stamp& s, const RigidBodyState& x,
+                                      std::uint32_t fresh) {
   quad_msgs::Measurement m;
   stamp(m, s);
   m.p_W(arr(x.p_W));
   m.q_WB(arr(x.Q_WB));
   m.w_B(arr(x.w_B));
+  m.v_W(arr(x.v_W));
+  m.fresh(fresh);
   return m;
 }
 
@@ -104,6 +107,7 @@ RigidBodyState from_measurement(const quad_msgs::Measurement& m) {
   x.p_W = vec(m.p_W());
   x.Q_WB = quat(m.q_WB());
   x.w_B = vec(m.w_B());
+  x.v_W = vec(m.v_W());
   return x;
 }
 
@@ -186,7 +190,7 @@ std::optional<TrajectorySpec> valid_mission(const quad_msgs::Mission& m) {
 }
 
 roles::MeasurementSample measurement_sample(const quad_msgs::Measurement& m) {
-  return {stamp_of(m), from_measurement(m)};
+  return {stamp_of(m), from_measurement(m), m.fresh()};
 }
 
 roles::EstimateSample estimate_sample(const quad_msgs::Estimate& m) {

@@ -8,6 +8,11 @@ bool has_surroundings(const VehicleConfig& v) {
   return v.environment.any() || !v.plant.drag.isZero(0.0);
 }
 
+EstimatorInput estimator_input(const SensorReading& m) {
+  return {m.x.p_W, rotation(m.x.Q_WB), m.x.v_W, (m.fresh & kFreshPosition) != 0,
+          (m.fresh & kFreshVelocity) != 0};
+}
+
 long Scenario::steps() const { return std::lround(duration / dt); }
 
 long Scenario::control_steps(Mode mode) const { return std::lround(duration / control_dt(mode)); }
@@ -17,10 +22,12 @@ VehicleLoop::VehicleLoop(const VehicleConfig& config, double dt)
       dt_(dt),
       plant_(config.plant, config.rotors),
       x_{config.initial},
-      observer_(config.observer, config.observer_initial),
+      estimator_(config.velocity, config.observer, config.observer_initial,
+                 period_steps(config.sensors.position, dt)),
       position_(config.position),
       attitude_(make_attitude_law(config.attitude_law, config.attitude, config.attitude_initial)) {
   if (has_surroundings(config)) environment_.emplace(config.environment, dt, config.id);
+  if (!config.sensors.ideal()) sensors_.emplace(config.sensors, dt, config.id);
 }
 
 VehicleSample VehicleLoop::step() {
@@ -31,13 +38,14 @@ VehicleSample VehicleLoop::step() {
   s.truth = x;
   if (environment_) env_ = environment_->next();
   s.plant = {x_.rotor_speeds, applied_, env_.wind_W};
-  const Mat3 R_WB = rotation(x.Q_WB);
-  s.estimate = observer_.output(x.p_W, R_WB);
+  const SensorReading m = sensors_ ? sensors_->sample(x) : ideal_reading(x);
+  const EstimatorInput in = estimator_input(m);
+  s.estimate = estimator_.output(in);
   s.reference = evaluate(config_.trajectory, s.t);
   s.setpoint = position_.update({s.estimate, s.reference}, dt_);
   s.actuator = attitude_->update(
-      {x.Q_WB, x.w_B, s.setpoint.Q_d, s.setpoint.w_d_B, s.setpoint.w_d_dot_B}, dt_);
-  observer_.update(x.p_W, R_WB, s.setpoint.thrust, dt_);
+      {m.x.Q_WB, m.x.w_B, s.setpoint.Q_d, s.setpoint.w_d_B, s.setpoint.w_d_dot_B}, dt_);
+  estimator_.update(in, s.setpoint.thrust, dt_);
   const PlantStep next =
       plant_.step(x_, {s.setpoint.thrust, s.actuator.tau_B}, dt_, environment_ ? &env_ : nullptr);
   x_ = next.next;

@@ -14,7 +14,7 @@ ObserverService::ObserverService(const RoleSetup& setup, Outputs out)
     RigidBodyParams nominal = c.plant;
     nominal.mass = c.observer.mass;
     nominal.gravity = c.observer.gravity;
-    vehicles_.emplace(static_cast<unsigned>(c.id), Vehicle(c, nominal));
+    vehicles_.emplace(static_cast<unsigned>(c.id), Vehicle(c, nominal, setup_.control_dt));
   }
 }
 
@@ -53,24 +53,25 @@ double ObserverService::thrust_now(unsigned id, Vehicle& v, std::int64_t steady_
     v.failsafe = p;
   }
   if (p == FailsafePhase::Off) return v.last_thrust;
-  RigidBodyState x = v.meas;
-  x.p_W = v.observer.state().p_hat_W;
-  x.v_W = v.observer.state().v_hat_W;
+  RigidBodyState x = v.meas.x;
+  const ObserverState e = v.estimator.state();
+  x.p_W = e.p_hat_W;
+  x.v_W = e.v_hat_W;
   return failsafe_command(fs, v.nominal, x, p).thrust;
 }
 
 void ObserverService::advance(Vehicle& v, double thrust) {
-  v.observer.update(v.meas.p_W, rotation(v.meas.Q_WB), thrust, setup_.control_dt);
+  v.estimator.update(estimator_input(v.meas), thrust, setup_.control_dt);
   v.pending = false;
 }
 
-void ObserverService::publish(unsigned id, Vehicle& v, long k, const RigidBodyState& x) {
-  v.meas = x;
+void ObserverService::publish(unsigned id, Vehicle& v, long k, const SensorReading& m) {
+  v.meas = m;
   v.meas_step = k;
   v.pending = true;
   stepping_ |= k >= 1;
   v.last_out = {{id, k, static_cast<double>(k) * setup_.control_dt},
-                v.observer.output(x.p_W, rotation(x.Q_WB))};
+                v.estimator.output(estimator_input(m))};
   out_.estimate(v.last_out, true);
 }
 
@@ -114,7 +115,7 @@ void ObserverService::on_measurement(const MeasurementSample& m, std::int64_t st
   if (setup_.lockstep()) {
     if (k < v.next || (k == v.next && v.pending)) return;  // replayed
     check_order(id, v, k, "measurement");
-    v.early_meas.emplace(k, m.x);
+    v.early_meas.emplace(k, SensorReading{m.x, m.fresh});
     run_inbox(id, v);
     return;
   }
@@ -122,7 +123,7 @@ void ObserverService::on_measurement(const MeasurementSample& m, std::int64_t st
   if (v.meas_step < 0 && k > 0) {
     // Joined a flight under way (started late, or restarted): start at the measured position,
     // at rest, rather than at the take-off point of the scenario.
-    v.observer = Observer(v.config.observer, ObserverState{m.x.p_W, Vec3::Zero()});
+    v.estimator.reset(ObserverState{m.x.p_W, Vec3::Zero()});
     v.joined_at = k;
     say(Event::Level::Info, "vehicle " + std::to_string(id) + ": joined at step " +
                                 std::to_string(k) +
@@ -143,11 +144,10 @@ void ObserverService::on_measurement(const MeasurementSample& m, std::int64_t st
     const long gap = std::min<long>(k - v.meas_step, 100000);
     const long updates = v.pending ? gap : gap - 1;
     for (long i = 0; i < updates; ++i)
-      v.observer.update(v.meas.p_W, rotation(v.meas.Q_WB), thrust_now(id, v, steady_ns),
-                        setup_.control_dt);
+      v.estimator.update(estimator_input(v.meas), thrust_now(id, v, steady_ns), setup_.control_dt);
     v.pending = false;
   }
-  publish(id, v, k, m.x);
+  publish(id, v, k, SensorReading{m.x, m.fresh});
 }
 
 void ObserverService::on_actuator(const ActuatorSample& a, std::int64_t steady_ns) {

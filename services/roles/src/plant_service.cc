@@ -36,7 +36,7 @@ PlantService::PlantService(const RoleSetup& setup, long record_window, Outputs o
     : setup_(setup), out_(std::move(out)), flow_(record_window, 3.0) {
   const double dt = setup_.mode == Mode::Lockstep ? setup_.control_dt : setup_.realtime.physics_dt;
   for (const VehicleConfig& c : setup_.vehicles)
-    vehicles_.emplace(static_cast<unsigned>(c.id), Vehicle(c, dt));
+    vehicles_.emplace(static_cast<unsigned>(c.id), Vehicle(c, dt, setup_.control_dt));
 }
 
 void PlantService::say(Event::Level level, const std::string& text) const {
@@ -46,7 +46,8 @@ void PlantService::say(Event::Level level, const std::string& text) const {
 void PlantService::publish(unsigned id, Vehicle& v, std::int64_t wall_ns) {
   const Stamp s{id, v.k, static_cast<double>(v.k) * setup_.control_dt};
   v.sent_ns[static_cast<std::size_t>(v.k % 64)] = wall_ns;
-  out_.publish({s, v.x}, {s, v.x, {v.rotor_speeds, v.applied, v.env.wind_W}});
+  out_.publish({s, v.reading.x, v.reading.fresh},
+               {s, v.x, {v.rotor_speeds, v.applied, v.env.wind_W}});
   fold(v.digest, v.x);
 }
 
@@ -129,6 +130,7 @@ bool PlantService::step(int monitors, double flow_s, std::int64_t wall_ns) {
     }
     integrate(id, v, v.u, setup_.control_dt);
     ++v.k;
+    v.read();
     publish(id, v, wall_ns);
   }
   for (const std::string& e : flow_.take_events())
@@ -175,7 +177,10 @@ void PlantService::physics_tick(std::int64_t steady_ns) {
 
 void PlantService::publish_step(long k, std::int64_t wall_ns) {
   for (auto& [id, v] : vehicles_) {
-    v.k = k;
+    if (k != v.k) {
+      v.k = k;
+      v.read();
+    }
     publish(id, v, wall_ns);
   }
 }

@@ -11,6 +11,7 @@
 #include "scenario_environment.h"
 #include "scenario_faults.h"
 #include "scenario_laws.h"
+#include "scenario_sensors.h"
 
 namespace quad {
 namespace {
@@ -105,7 +106,7 @@ RotorParams parse_rotors(const Field& f, const RigidBodyParams& body) {
 VehicleConfig parse_vehicle(const Field& f, double gravity, const EnvironmentParams& scenario) {
   f.require_map({"id", "mass", "inertia", "controller_mass", "initial", "observer_initial",
                  "theta_hat_initial", "gains", "trajectory", "limits", "rotors", "drag", "wind",
-                 "disturbances", "attitude_law"});
+                 "disturbances", "attitude_law", "sensors", "velocity_source"});
   VehicleConfig v;
   v.id = f["id"].integer();
   v.plant.mass = f["mass"].positive();
@@ -183,6 +184,10 @@ VehicleConfig parse_vehicle(const Field& f, double gravity, const EnvironmentPar
   if (f.has("disturbances"))
     v.environment.disturbances = scenario_detail::parse_disturbances(f.child("disturbances"));
   apply_errors(f, v.environment.check());
+  if (f.has("sensors"))
+    v.sensors = scenario_detail::parse_sensors(f.child("sensors"), scenario.seed);
+  if (f.has("velocity_source"))
+    v.velocity = scenario_detail::parse_velocity_source(f.child("velocity_source"), v.sensors);
 
   apply_errors(f, v.plant.check());
   apply_errors(g, v.observer.check());
@@ -283,6 +288,12 @@ Scenario parse_checked(const std::string& text, const std::string& origin) {
     if (!raw.node().IsMap()) raw.fail("must be a mapping");
     const Field vehicle(raw.node(), raw.path(), &origin, raw.line(), defaults);
     VehicleConfig v = parse_vehicle(vehicle, gravity, environment);
+    if (vehicle.has("sensors")) {
+      scenario_detail::check_sensor_timing(vehicle.child("sensors"), v.sensors, s.dt,
+                                           "lock-step: dt");
+      scenario_detail::check_sensor_timing(vehicle.child("sensors"), v.sensors,
+                                           s.realtime.control_dt, "real time: control_dt");
+    }
     if (!ids.insert(v.id).second)
       vehicle["id"].fail("duplicate vehicle id " + std::to_string(v.id));
     s.vehicles.push_back(v);

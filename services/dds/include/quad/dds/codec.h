@@ -13,7 +13,8 @@ namespace quad::dds {
 
 using roles::Stamp;
 
-quad_msgs::Measurement to_measurement(const Stamp& s, const RigidBodyState& x);
+quad_msgs::Measurement to_measurement(const Stamp& s, const RigidBodyState& x,
+                                      std::uint32_t fresh = kFreshIdeal);
 quad_msgs::Truth to_truth(const Stamp& s, const RigidBodyState& x, const PlantTruth& p = {});
 quad_msgs::Estimate to_estimate(const Stamp& s, const ObserverOutput& e);
 quad_msgs::AttitudeSetpoint to_setpoint(const Stamp& s, const PositionOutput& o,

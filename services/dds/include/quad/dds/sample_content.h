@@ -43,7 +43,7 @@ inline SampleContent plain(bool finite) {
 
 inline SampleContent content_of(const quad_msgs::Measurement& m) {
   using namespace content_detail;
-  return with_quaternion(all_finite(m.header().t(), m.p_W(), m.q_WB(), m.w_B()), m.q_WB());
+  return with_quaternion(all_finite(m.header().t(), m.p_W(), m.q_WB(), m.w_B(), m.v_W()), m.q_WB());
 }
 inline SampleContent content_of(const quad_msgs::Truth& m) {
   using namespace content_detail;

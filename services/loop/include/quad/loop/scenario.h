@@ -12,10 +12,12 @@
 #include "quad/attitude_controller/attitude_law.h"
 #include "quad/faults/link_fault.h"
 #include "quad/observer/observer.h"
+#include "quad/observer/velocity_estimator.h"
 #include "quad/plant/environment.h"
 #include "quad/plant/failsafe.h"
 #include "quad/plant/plant_model.h"
 #include "quad/plant/rigid_body.h"
+#include "quad/plant/sensors.h"
 #include "quad/position_controller/position_controller.h"
 #include "quad/trajectory/trajectory.h"
 
@@ -26,9 +28,11 @@ struct VehicleConfig {
   RigidBodyParams plant;              // the true vehicle
   std::optional<RotorParams> rotors;  // its rotors; none: the ideal actuator (the paper)
   EnvironmentParams environment;      // wind and disturbances; none: still air (the paper)
+  SensorParams sensors;               // rates, latencies, noise; default ideal (the paper)
   RigidBodyState initial;             // plant state at t = 0
   ObserverParams observer;            // L1, L2 and the controller's nominal mass
   ObserverState observer_initial;     // p_hat(0), v_hat(0)
+  VelocitySourceChoice velocity;      // the position loop's velocity; default the observer
   PositionParams position;            // K1, K2, filter, limits
   AttitudeParams attitude;            // K_xi, k_eps, Gamma
   AttitudeState attitude_initial;     // theta_hat(0)
@@ -39,6 +43,9 @@ struct VehicleConfig {
 // Whether the vehicle's plant integrates with surroundings (environment.h): wind, drag or
 // disturbances; without them it integrates exactly the paper's equations.
 bool has_surroundings(const VehicleConfig& v);
+
+// A sensor reading as the velocity estimator takes it (R_WB from the measured attitude).
+EstimatorInput estimator_input(const SensorReading& m);
 
 // Rates of the real-time mode (the lock-step mode and the reference use `dt` for everything).
 struct RealtimeConfig {

@@ -2,11 +2,13 @@
 // down once. The distributed processes run the same sequence, message by message.
 //
 // Step k (t_k = k dt), with plant state x_k:
-//   1. plant       -> measurement (p_k, Q_k, w_k) and truth (also v_k)
-//   2. observer    -> estimate_k = output(p_k, R_k)          (state from step k-1)
+//   1. plant       -> measurement m_k = the sensors' reading of x_k (p, Q, w; sensors.h:
+//                     the state itself with ideal sensors) and truth (x_k, also v_k)
+//   2. observer    -> estimate_k = output(m_k)               (state from step k-1; the
+//                     velocity source, velocity_estimator.h)
 //   3. position    -> setpoint_k = update(estimate_k, p_d(t_k))  (T_k, Q_d, w_d, w_d_dot)
-//   4. attitude    -> actuator_k = update(Q_k, w_k, setpoint_k)  (tau_k, theta_hat_k)
-//   5. observer    <- update(p_k, R_k, T_k)                  (advance to k+1)
+//   4. attitude    -> actuator_k = update(Q_m, w_m, setpoint_k)  (tau_k, theta_hat_k)
+//   5. observer    <- update(m_k, T_k)                       (advance to k+1)
 //   6. plant       <- x_{k+1} = RK4(x_k, T_k, tau_k, dt)     (zero-order hold; with the
 //                     surroundings of step k, environment.h, drawn when truth_k is published)
 // Pure: Eigen and std only.
@@ -54,7 +56,8 @@ class VehicleLoop {
   std::optional<EnvironmentModel> environment_;  // wind, drag or disturbances
   Environment env_;                              // the surroundings of step k
   Wrench applied_;                               // acting on the body at t_k
-  Observer observer_;
+  std::optional<SensorModel> sensors_;           // none: ideal sensors (the reading is the state)
+  VelocityEstimator estimator_;                  // config.velocity (velocity_estimator.h)
   PositionController position_;
   std::unique_ptr<AttitudeLaw> attitude_;  // config.attitude_law (attitude_law.h)
 };

@@ -2,7 +2,8 @@
 //   p_hat_dot = v_hat + L1 p_tilde,
 //   v_hat_dot = (T/m) R z0 - g z0 + L2 p_tilde,   p_tilde = p - p_hat.
 // Sampled-data form: forward Euler over one step with the measurement and the applied thrust
-// held (zero-order hold). It never sees v.
+// held (zero-order hold). It never sees v. A position sensor slower than the loop
+// (quad/plant/sensors.h): a prediction by the model between samples, a jump at each.
 //
 // Inputs:     ObserverInput {p_W measured [m], R_WB measured, applied thrust T [N]}.
 // Outputs:    ObserverOutput: the estimate used at this step and the parts of its derivative
@@ -58,10 +59,26 @@ class Observer {
   // that was applied over the step.
   void update(const Vec3& p_W, const Mat3& R_WB, double thrust, double dt);
 
+  // The same two without a new position sample: the model alone (p_tilde = 0).
+  ObserverOutput predicted_output(const Mat3& R_WB) const;
+  void predict(const Mat3& R_WB, double thrust, double dt);
+
+  // A position sampled every N > 1 steps (the continuous-discrete form; docs/math.md,
+  // "Sensors"): at a sample the state jumps by the correction the continuous observer would
+  // integrate over the sample period N dt,
+  //   p_hat += dt v_hat + N dt L1 p_tilde,   v_hat += dt ((T/m) b3 - g z0) + N dt L2 p_tilde,
+  // and the output's derivatives are the model's flow (v_hat, -g z0): the jump is not a rate
+  // for the position loop to differentiate. Between samples, predict().
+  ObserverOutput sampled_output(const Vec3& p_W, const Mat3& R_WB) const;
+  void correct_sampled(const Vec3& p_W, const Mat3& R_WB, double thrust, double dt, long N);
+
   const ObserverState& state() const { return state_; }
   const ObserverParams& params() const { return params_; }
 
  private:
+  ObserverOutput with_innovation(const Vec3& p_tilde_W, const Mat3& R_WB) const;
+  void advance(const ObserverOutput& o, double thrust, double dt);
+
   ObserverParams params_;
   ObserverState state_;
 };

@@ -1,8 +1,10 @@
-// The observer role: the Luenberger observer of eq. (4) (quad/observer/observer.h) for a set of
-// vehicles, and every decision its process makes about when to use which sample.
+// The observer role: the Luenberger observer of eq. (4) (quad/observer/observer.h), or the
+// vehicle's other velocity source (quad/observer/velocity_estimator.h), for a set of vehicles,
+// and every decision its process makes about when to use which sample.
 //
 // @system ObserverService
-//   inputs:  measurement (p, Q of step k), actuator (the thrust applied at step k)
+//   inputs:  measurement (p, Q of step k, which are new samples; v from a velocity sensor),
+//            actuator (the thrust applied at step k)
 //   outputs: estimate (p_hat, v_hat of step k and the terms the position loop needs for
 //            u_dot), events
 //
@@ -24,7 +26,7 @@
 
 #include <map>
 
-#include "quad/observer/observer.h"
+#include "quad/observer/velocity_estimator.h"
 #include "quad/roles/samples.h"
 
 namespace quad::roles {
@@ -48,7 +50,7 @@ class ObserverService {
   // Times a vehicle's thrust switched to the failsafe law's (real time).
   long failsafe_entries() const;
   // The observer state of a vehicle (tests).
-  const ObserverState& state(unsigned id) const { return vehicles_.at(id).observer.state(); }
+  ObserverState state(unsigned id) const { return vehicles_.at(id).estimator.state(); }
   // Per vehicle, for the status file: times its thrust switched to the failsafe law's, and
   // the step at which it joined a flight under way (-1: from the start).
   struct VehicleStatus {
@@ -59,15 +61,19 @@ class ObserverService {
 
  private:
   struct Vehicle {
-    Vehicle(const VehicleConfig& c, const RigidBodyParams& body)
-        : config(c), nominal(body), observer(c.observer, c.observer_initial) {}
+    // `dt`: the control step.
+    Vehicle(const VehicleConfig& c, const RigidBodyParams& body, double dt)
+        : config(c),
+          nominal(body),
+          estimator(c.velocity, c.observer, c.observer_initial,
+                    period_steps(c.sensors.position, dt)) {}
     VehicleConfig config;
     RigidBodyParams nominal;  // the plant's parameters with the observer's mass and gravity
-    Observer observer;
+    VelocityEstimator estimator;
     long next = 0;         // lock-step: the step expected next
     long meas_step = -1;   // step of the held measurement (-1: none)
     bool pending = false;  // held measurement not yet used to advance the state
-    RigidBodyState meas;
+    SensorReading meas;
     double last_thrust = 0.0;           // [N]
     std::int64_t last_actuator_ns = 0;  // real time: when the last thrust came
     bool commanded = false;
@@ -75,13 +81,13 @@ class ObserverService {
     long failsafe_entries = 0;
     long joined_at = -1;
     bool done = false;
-    EstimateSample last_out;                    // repeated for a repeated measurement
-    std::map<long, RigidBodyState> early_meas;  // lock-step inbox, by step
-    std::map<long, double> early_thrust;        // lock-step inbox, by step [N]
+    EstimateSample last_out;                   // repeated for a repeated measurement
+    std::map<long, SensorReading> early_meas;  // lock-step inbox, by step
+    std::map<long, double> early_thrust;       // lock-step inbox, by step [N]
   };
   double thrust_now(unsigned id, Vehicle& v, std::int64_t steady_ns);
   void advance(Vehicle& v, double thrust);
-  void publish(unsigned id, Vehicle& v, long k, const RigidBodyState& x);
+  void publish(unsigned id, Vehicle& v, long k, const SensorReading& m);
   void mark_done(Vehicle& v, long k);
   void run_inbox(unsigned id, Vehicle& v);
   void check_order(unsigned id, const Vehicle& v, long k, const char* what) const;

@@ -3,7 +3,8 @@
 //
 // @system PlantService
 //   inputs:  actuator (T, tau of step k), the recorders' progress (lock-step flow control)
-//   outputs: measurement (p, Q, w: never v) and truth (p, v, Q, w) of step k, plant status
+//   outputs: measurement (the sensors' reading of step k: p, Q, w, and v only from a velocity
+//            sensor; quad/plant/sensors.h) and truth (p, v, Q, w) of step k, plant status
 //            (the failsafe's phase changes), events
 //
 // Lock-step (step()): a vehicle whose command for its step k is in integrates to k + 1 and
@@ -102,18 +103,26 @@ class PlantService {
  private:
   struct Vehicle {
     // `dt`: the integration step (lock-step: control_dt; real time: physics_dt).
-    Vehicle(const VehicleConfig& c, double dt) : model(c.plant, c.rotors), x(c.initial) {
+    // `dt`: the integration step; `control_dt`: the sensors' step.
+    Vehicle(const VehicleConfig& c, double dt, double control_dt)
+        : model(c.plant, c.rotors), x(c.initial) {
       if (has_surroundings(c)) {
         environment.emplace(c.environment, dt, c.id);
         env = environment->next();
       }
+      if (!c.sensors.ideal()) sensors.emplace(c.sensors, control_dt, c.id);
+      read();
     }
+    // The sensors' reading of step k from x (once per step: the sensors draw their noise).
+    void read() { reading = sensors ? sensors->sample(x) : ideal_reading(x); }
     PlantModel model;  // the body alone, or with rotors (quad/plant/plant_model.h)
     RigidBodyState x;
     Vec4 rotor_speeds = Vec4::Zero();
     bool rotors_started = false;
     std::optional<EnvironmentModel> environment;  // wind, drag or disturbances
     Environment env;                              // the surroundings of the next integration
+    std::optional<SensorModel> sensors;           // none: ideal (the reading is the state)
+    SensorReading reading;                        // of step k: what the measurement carries
     Wrench applied;                               // acting on the body now (PlantTruth)
     long saturated_steps = 0;  // integrations whose command did not fit the rotor bounds
     long k = 0;                // step of x

@@ -24,9 +24,10 @@ struct Stamp {
   double t = 0.0;  // [s] simulation time of the step
 };
 
-struct MeasurementSample {  // plant -> observer, attitude controller (p, Q, w; v is zero)
+struct MeasurementSample {  // plant -> observer, attitude controller: a sensor reading
   Stamp stamp;
-  RigidBodyState x;
+  RigidBodyState x;                   // p, Q, w; v from a velocity sensor, else zero
+  std::uint32_t fresh = kFreshIdeal;  // channels with a new sample (quad/plant/sensors.h)
 };
 
 struct TruthSample {  // plant -> recorder (the whole state)
