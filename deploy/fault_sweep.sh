@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
-# The measured delay and loss margin of each link of the loop: flies the paper scenario in
-# real time over a grid of injected latency and loss on one link at a time, and tabulates
-# the tracking error after the transient (RMS of |p_d - p| over t >= 5 s), the worst error,
-# the failsafe entries and whether the flight diverged.
+# The measured delay and loss margin of each link of the loop: flies the paper scenario (or
+# --scenario, one vehicle) in real time over a grid of injected latency and loss on one link
+# at a time, and tabulates the tracking error after the transient (RMS of |p_d - p| over
+# t >= 5 s), the worst error, the failsafe entries and whether the flight diverged.
 #   links: measurement->observer, estimate->position, attitude_setpoint->attitude,
 #          actuator->plant (the fault at that reader only: quad/link_fault.h)
 #   latency: fixed delays; loss: independent, and bursty (Gilbert-Elliott, mean burst 5
 #          samples) at the same mean
 # Usage: deploy/fault_sweep.sh [--out DIR] [--duration S] [--delays "0 0.01 ..."]
 #        [--losses "0.1 0.3 ..."] [--links "measurement:observer ..."] [--domain N]
+#        [--scenario FILE] (default deploy/scenarios/paper.yaml; its vehicle 0 is judged)
 #        [--plot-only]   (redraws DIR/sweep.png from DIR/sweep.csv, no flights)
 # Defaults: out/sweep, 12 s flights, delays 0 5 10 20 50 100 ms, losses 10 30 50 %, the four
 # links: 4 x (6 + 2 x 3) = 48 flights, about 15 minutes. Writes DIR/sweep.csv and
@@ -22,9 +23,12 @@ losses="0.1 0.3 0.5"
 links="measurement:observer estimate:position attitude_setpoint:attitude actuator:plant"
 domain=103
 plot_only=0
+scenario=$here/deploy/scenarios/paper.yaml
 while [ $# -gt 0 ]; do
   case "$1" in
-    -h|--help) sed -n '2,15p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,16p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --scenario) scenario=${2:?--scenario needs a file}; shift 2
+      [ -r "$scenario" ] || { echo "fault_sweep.sh: --scenario '$scenario': no such readable file" >&2; exit 2; } ;;
     --out) out=${2:?--out needs a folder}; shift 2 ;;
     --duration) duration=${2:?--duration needs seconds}; shift 2 ;;
     --delays) delays=${2?--delays needs a list}; shift 2 ;;
@@ -51,7 +55,7 @@ source "$here/deploy/shm_cleanup.sh"
 work=$(mktemp -d); touch "$work/.started"
 trap 'pkill -KILL -f -- "bin/quad_[a-z]* .*--domain $domain( |$)" 2>/dev/null || true; sleep 0.2; shm_cleanup $domain "$work/.started"; rm -rf "$work"' EXIT
 base="$work/base.yaml"
-sed "s/^duration: .*/duration: $duration/" "$here/deploy/scenarios/paper.yaml" > "$base"
+sed "s/^duration: .*/duration: $duration/" "$scenario" > "$base"
 csv="$out/sweep.csv"
 if [ $plot_only = 1 ]; then
   [ -s "$csv" ] || { echo "fault_sweep.sh: --plot-only: no $csv" >&2; exit 2; }
@@ -62,7 +66,7 @@ for l in $links; do
   for d in $delays; do runs+=("$l delay $d 0"); done
   for p in $losses; do runs+=("$l independent 0 $p" "$l bursty 0 $p"); done
 done
-echo "fault sweep: ${#runs[@]} real-time flights of $duration s (paper scenario), into $out"
+echo "fault sweep: ${#runs[@]} real-time flights of $duration s ($(basename "$scenario")), into $out"
 i=0
 for r in "${runs[@]}"; do
   read -r link kind delay loss <<< "$r"

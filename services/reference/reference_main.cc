@@ -91,16 +91,17 @@ int main(int argc, char** argv) {
     std::vector<quad::VehicleSummary> summaries;
     for (std::size_t i = 0; i < loops.size(); ++i) {
       csv[i]->close();
-      summaries.push_back({scenario.vehicles[i].id, stats[i].summary(), 0, steps, 0, true});
+      summaries.push_back({scenario.vehicles[i].id, stats[i].summary(), 0, steps, 0, true,
+                           loops[i].saturated_steps()});
       const auto& r = summaries.back().run;
       spdlog::info(
           "vehicle {}: final |dp| {:.2e} m, |p~| {:.2e} m, |d_eps| {:.2e}; peak T {:.1f} N",
           summaries.back().id, r.err_p.final, r.err_p_obs.final, r.dq_eps.final, r.thrust.max);
     }
-    quad::write_summary(out_dir / "summary.json",
-                        {scenario.name, "reference", scenario.dt, steps, wall,
-                         scenario.converge_within},
-                        summaries);
+    quad::write_summary(
+        out_dir / "summary.json",
+        {scenario.name, "reference", scenario.dt, steps, wall, scenario.converge_within},
+        summaries);
     spdlog::info("done in {:.3f} s wall; wrote {}", wall, out_dir.string());
     // The verdict of quad_launch (docs/operations.md, "Exit status"): a flight that ended
     // farther from its reference than converge_within did not succeed.

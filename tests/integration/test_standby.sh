@@ -28,8 +28,11 @@ set +e; wait $launcher; rc=$?; set -e
   fail "the failsafe started: $(grep "failsafe:" "$work/rt/logs/plant-0.log" | head -n 2)"
 # A killed process is noticed within 200 ms: the actuator writers' liveliness lease is 0.1 s,
 # so its readers (plant, observer) report the primary's loss 0.1 s after its last command.
+# The first loss at or after the kill: a machine stall before it (every process's writers
+# late at once) may have been reported as a loss already, and is not the kill's.
 for r in plant-0 observer-0; do
-  t_lost=$(status "$work/rt" $r readers.topic=actuator.first_liveliness_lost_ns)
+  t_lost=$(status "$work/rt" $r readers.topic=actuator.liveliness_lost_ns |
+    python3 -c "import json, sys; t = [x for x in json.load(sys.stdin) if x >= $t_kill]; print(t[0] if t else 'null')")
   [ "$t_lost" != null ] || fail "$r never reported the killed primary's liveliness lost"
   dt_ms=$(( (t_lost - t_kill) / 1000000 ))
   [ "$dt_ms" -gt 0 ] && [ "$dt_ms" -lt 200 ] || fail "$r did not notice the kill within 200 ms ($dt_ms ms)"

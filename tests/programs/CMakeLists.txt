@@ -8,8 +8,11 @@ add_test(NAME programs_reject_bad_input
 add_test(NAME fleet_trajectories_do_not_collide
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_fleet_separation.sh
           ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+add_test(NAME robustness_study_small_grid
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_robustness_study.sh
+          ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 set_tests_properties(reference_run_and_figures programs_reject_bad_input
-  fleet_trajectories_do_not_collide
+  fleet_trajectories_do_not_collide robustness_study_small_grid
   PROPERTIES LABELS programs TIMEOUT 300)
 # Real-time flights (3 of 8 s): alone, like the other real-time tests.
 add_test(NAME fault_sweep_small_grid

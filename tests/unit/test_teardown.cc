@@ -1,4 +1,5 @@
-// TeardownWatch: a teardown that hangs ends the process with the declared code; one that
+// TeardownWatch and the crash report: a teardown that hangs or crashes ends the process with
+// the declared code; a crash before it stays a crash; a teardown that
 // returns in time leaves the process alone. Each case runs in a child process (gtest's death
 // tests fork), since the watch ends the process it is in.
 #include <gtest/gtest.h>
@@ -6,6 +7,7 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <thread>
 
@@ -73,4 +75,33 @@ TEST(TeardownWatch, DeclaredExitIsTheLastDeclared) {
   EXPECT_EQ(declared_exit(), 4);
   EXPECT_EQ(declare_exit(0), 0);
   EXPECT_EQ(declared_exit(), 0);
+}
+
+TEST(CrashReport, ACrashAfterTheWorkIsDeclaredDoneEndsWithTheDeclaredCode) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  // The work was reported (exit 4 declared), then the teardown crashed: exit 4, the signal and
+  // a backtrace in the log.
+  EXPECT_EXIT(
+      {
+        install_crash_report("test");
+        declare_exit(4);
+        std::raise(SIGSEGV);
+      },
+      testing::ExitedWithCode(4), "fatal signal SEGV");
+}
+
+TEST(CrashReport, ACrashBeforeAnyDeclaredExitStaysACrash) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  EXPECT_EXIT(
+      {
+        install_crash_report("test");
+        std::raise(SIGSEGV);
+      },
+      testing::KilledBySignal(SIGSEGV), "fatal signal SEGV");
+  EXPECT_EXIT(
+      {
+        install_crash_report("test");
+        std::abort();  // e.g. a failed assertion inside Fast DDS during the run
+      },
+      testing::KilledBySignal(SIGABRT), "fatal signal ABRT");
 }

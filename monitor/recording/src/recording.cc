@@ -244,6 +244,7 @@ nlohmann::json summary_json(const RunInfo& info, const std::vector<VehicleSummar
          {"tau_norm_peak", r.tau_norm.max},
          {"theta_hat_final",
           {r.theta_hat_final.x(), r.theta_hat_final.y(), r.theta_hat_final.z()}}});
+    if (v.saturated_steps >= 0) j["vehicles"].back()["saturated_steps"] = v.saturated_steps;
   }
   j["converge_within"] = info.converge_within;
   j["complete"] = complete;

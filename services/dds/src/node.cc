@@ -101,7 +101,13 @@ void EndpointListener::on_liveliness_changed(fdds::DataReader*,
   if (s.not_alive_count_change > 0 && running_->load()) {
     status.liveliness_lost += s.not_alive_count_change;
     long long never = 0;
-    if (clock_) status.first_liveliness_lost_ns.compare_exchange_strong(never, clock_->now_ns());
+    if (clock_) {
+      const long long now = clock_->now_ns();
+      status.first_liveliness_lost_ns.compare_exchange_strong(never, now);
+      const int i = status.liveliness_lost_times.fetch_add(1);
+      if (i < EndpointStatus::kLivelinessTimes)
+        status.liveliness_lost_at_ns[static_cast<std::size_t>(i)] = now;
+    }
     meter.on_liveliness_lost(s.last_publication_handle, s.not_alive_count_change);
     spdlog::warn("{}: {} writer(s) lost liveliness ({} alive)", topic_, s.not_alive_count_change,
                  s.alive_count);
@@ -213,12 +219,18 @@ nlohmann::json Node::counters() const {
   for (const auto& l : listeners_) {
     if (!l->reads) continue;
     const long long lost_at = l->status.first_liveliness_lost_ns;
+    nlohmann::json times = nlohmann::json::array();
+    const int n =
+        std::min(l->status.liveliness_lost_times.load(), EndpointStatus::kLivelinessTimes);
+    for (int i = 0; i < n; ++i)
+      times.push_back(l->status.liveliness_lost_at_ns[static_cast<std::size_t>(i)].load());
     readers.push_back(
         {{"topic", l->topic()},
          {"matched", l->status.matched.load()},
          {"deadline_missed", l->status.deadline_missed.load()},
          {"liveliness_lost", l->status.liveliness_lost.load()},
-         {"first_liveliness_lost_ns", lost_at ? nlohmann::json(lost_at) : nlohmann::json()}});
+         {"first_liveliness_lost_ns", lost_at ? nlohmann::json(lost_at) : nlohmann::json()},
+         {"liveliness_lost_ns", times}});
   }
   j["readers"] = readers;
   const ParticipantOptions& p = options_.participant;

@@ -13,6 +13,7 @@
 
 #include "quad/cli/cli.h"
 #include "quad/dds/node.h"
+#include "quad/dds/teardown.h"
 #include "quad/scenario/scenario_loader.h"
 
 namespace quad::dds {
@@ -257,6 +258,7 @@ bool stop_requested() { return g_stop.load(); }
 int run_process(const char* name, const std::function<int()>& body) {
   spdlog::set_pattern(std::string("[%H:%M:%S.%e] [") + name + "] [%^%l%$] %v");
   install_stop_handlers();
+  install_crash_report(name);  // teardown.h
   try {
     return body();
   } catch (const ScenarioError& e) {

@@ -77,6 +77,9 @@ struct VehicleSummary {
   long last_step = -1;
   long dropped = 0;       // steps between them given up (real time: incomplete in the window)
   bool complete = false;  // recorded to the scenario's last step
+  // Steps whose command did not fit the rotor bounds, where the writer knows them (the
+  // reference runner; -1: not known to the recorder, in the plant's status instead).
+  long saturated_steps = -1;
 };
 
 struct RunInfo {

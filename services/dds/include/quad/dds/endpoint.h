@@ -4,6 +4,7 @@
 // endpoints).
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -53,6 +54,11 @@ struct EndpointStatus {
   std::atomic<long> incompatible_qos{0};
   std::atomic<long> samples_lost{0};  // readers: samples the writer gave up on (RELIABLE)
   std::atomic<long long> first_liveliness_lost_ns{0};  // readers: wall clock [ns]; 0: never
+  // Readers: the wall-clock times [ns] of the first kLivelinessTimes losses (a loss during a
+  // machine stall before the one a test provokes must not hide it).
+  static constexpr int kLivelinessTimes = 16;
+  std::array<std::atomic<long long>, kLivelinessTimes> liveliness_lost_at_ns{};
+  std::atomic<int> liveliness_lost_times{0};
 };
 
 // The process's data handler, run by whichever thread has new data, one at a time. A DDS

@@ -73,7 +73,8 @@ class Node {
   // "incompatible_qos", "samples_lost", "machine_stalls" (real time only), "transport":
   // {"received", "dropped", "delayed"} (a lossy or delayed transport only), "readers": per
   // topic read {"topic", "matched", "deadline_missed", "liveliness_lost",
-  // "first_liveliness_lost_ns" (wall clock; null: never)}, "udp_only" (no shared memory),
+  // "first_liveliness_lost_ns" (wall clock; null: never), "liveliness_lost_ns" (the first 16
+  // losses' times)}, "udp_only" (no shared memory),
   // "security_role" (the identity it runs with; null: no security), "faults": the table in force
   // {"version", "seed", "rules" (as quadctl prints them), "dropped", "delayed"} (a process
   // that reads loop samples)} (status.h).

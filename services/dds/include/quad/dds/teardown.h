@@ -29,6 +29,14 @@ int declare_exit(int code);
 // The code declared last, or kExitUndeclared.
 int declared_exit();
 
+// Fatal signals (SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT) write the signal and a backtrace to
+// standard error (the process's log). Before declare_exit the crash then takes its course (the
+// launcher sees the signal: a crash during the run is a failed run). After it, the process's
+// work is done and reported (everything is written before its participant goes), so a crash
+// in the teardown (once seen: a real-time plant, its status written, SIGSEGV while its DDS
+// entities were deleted) ends the process with the declared code, saying so.
+void install_crash_report(const char* process);
+
 // While alive, a thread waits `limit`; if the watch is still alive then, it logs `what` and
 // _exits with declared_exit(). The destructor stops the thread.
 class TeardownWatch {
