@@ -24,9 +24,9 @@ echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -
 python3 - "$out/bench_reference.json" <<'PY'
 import json, sys
 runs = json.load(open(sys.argv[1]))["benchmarks"]
-med = {b["run_name"]: b["real_time"] for b in runs if b.get("aggregate_name") == "median"}
+med = {b["run_name"].split("/")[0]: b["cpu_time"] for b in runs if b.get("aggregate_name") == "median"}
 p, e = med["PaperScenario40s"], med["EveryModel40s"]
-print(f"reference loop, 40 s at 1 kHz: paper {p:.1f} ms, every model {e:.1f} ms (medians): "
+print(f"reference loop, 40 s at 1 kHz: paper {p:.1f} ms, every model {e:.1f} ms (median CPU times): "
       f"every model costs {e / p:.2f}x the paper's per step")
 PY
 # Lock-step over DDS: the same two flights, 10 s each, alternated.

@@ -129,10 +129,16 @@ with open(sys.argv[2] + "/links.txt", "w") as f:
     f.write("\n".join(links))
 PY
 n=$(wc -l < "$work/links.txt"); n=$((n + 1))
+# The loss panel only when the grid has losses (--losses "" sweeps the delays alone).
+losses_swept=$(awk -F, 'NR > 1 && $2 != "delay"' "$csv" | wc -l)
 {
-  echo "set terminal pngcairo noenhanced size 1400,560 font 'sans,10'"
+  if [ "$losses_swept" -gt 0 ]; then
+    echo "set terminal pngcairo noenhanced size 1400,560 font 'sans,10'"
+  else
+    echo "set terminal pngcairo noenhanced size 700,560 font 'sans,10'"
+  fi
   echo "set output '$out/sweep.png'"
-  echo "set multiplot layout 1,2"
+  echo "set multiplot layout 1,$([ "$losses_swept" -gt 0 ] && echo 2 || echo 1)"
   echo "set logscale y; set grid; set key top left; set ylabel 'RMS |p_d - p| after 5 s [m]'"
   echo "set title 'injected latency (one link at a time; a diverged flight has no point)'; set xlabel 'delay [ms]'"
   printf "plot "
@@ -140,13 +146,15 @@ n=$(wc -l < "$work/links.txt"); n=$((n + 1))
     printf "'%s/delay_%d.dat' w lp title '%s'%s" "$work" $i "$(sed -n "$((i + 1))p" "$work/links.txt")" "$([ $i -lt $((n - 1)) ] && echo ', ')"
   done
   echo
-  echo "set title 'injected loss: independent (solid), bursty with mean burst 5 (dashed)'; set xlabel 'mean loss [%]'"
-  printf "plot "
-  for ((i = 0; i < n; i++)); do
-    printf "'%s/independent_%d.dat' w lp lc %d dt 1 title '%s', '%s/bursty_%d.dat' w lp lc %d dt 2 notitle%s" \
-      "$work" $i $((i + 1)) "$(sed -n "$((i + 1))p" "$work/links.txt")" "$work" $i $((i + 1)) "$([ $i -lt $((n - 1)) ] && echo ', ')"
-  done
-  echo
+  if [ "$losses_swept" -gt 0 ]; then
+    echo "set title 'injected loss: independent (solid), bursty with mean burst 5 (dashed)'; set xlabel 'mean loss [%]'"
+    printf "plot "
+    for ((i = 0; i < n; i++)); do
+      printf "'%s/independent_%d.dat' w lp lc %d dt 1 title '%s', '%s/bursty_%d.dat' w lp lc %d dt 2 notitle%s" \
+        "$work" $i $((i + 1)) "$(sed -n "$((i + 1))p" "$work/links.txt")" "$work" $i $((i + 1)) "$([ $i -lt $((n - 1)) ] && echo ', ')"
+    done
+    echo
+  fi
   echo "unset multiplot"
 } > "$work/plot.gp"
 gnuplot "$work/plot.gp" || { echo "fault_sweep.sh: gnuplot failed" >&2; exit 1; }
