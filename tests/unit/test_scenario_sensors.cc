@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
 
 #include "quad/scenario/scenario_loader.h"
 #include "scenario_text.h"
@@ -67,29 +68,29 @@ TEST(ScenarioSensors, AFiniteDifferenceTakesItsCutoffAndVehiclesOverlayTheDefaul
 }
 
 TEST(ScenarioSensors, EachMistakeNamesTheFileTheLineAndTheKey) {
-  // A 300 Hz position is 3.33 lock-step steps of 1 ms.
-  EXPECT_EQ(error_of(scenario("    sensors: {position: {rate: 300}}\n")),
-            "sensors.yaml:14: vehicles[0].sensors: position sensor rate 300.000000 Hz: its "
-            "period must be a whole number of control steps of 0.001000 s (lock-step: dt)");
-  // 3 ms is a whole number of 1 ms lock-step steps, not of the 2 ms real-time period.
-  EXPECT_EQ(error_of(scenario("    sensors: {gyro: {latency: 0.003}}\n")),
-            "sensors.yaml:14: vehicles[0].sensors: gyro latency 0.003000 s must be a whole "
-            "number of control steps of 0.002000 s (real time: control_dt)");
-  EXPECT_EQ(error_of(scenario("    sensors: {position: {noise: -1}}\n")),
-            "sensors.yaml:14: vehicles[0].sensors.position.noise: must be >= 0 (a standard "
-            "deviation per axis)");
-  EXPECT_EQ(error_of(scenario("    sensors: {lidar: {rate: 10}}\n")),
-            "sensors.yaml:14: vehicles[0].sensors.lidar: unknown key (allowed: attitude, gyro, "
-            "position, velocity)");
-  EXPECT_EQ(error_of(scenario("    velocity_source: measured\n")),
-            "sensors.yaml:14: vehicles[0].velocity_source: 'measured' needs a velocity sensor "
-            "(sensors.velocity)");
-  EXPECT_EQ(error_of(scenario("    velocity_source: kalman\n")),
-            "sensors.yaml:14: vehicles[0].velocity_source: must be 'observer', "
-            "'finite_difference' or 'measured', got 'kalman'");
-  EXPECT_EQ(error_of(scenario("    velocity_source: {type: observer, cutoff_hz: 5}\n")),
-            "sensors.yaml:14: vehicles[0].velocity_source.cutoff_hz: only finite_difference has a "
-            "cutoff");
+  // (the vehicle's lines, the message after "sensors.yaml:14: vehicles[0].")
+  const std::pair<const char*, const char*> cases[] = {
+      // A 300 Hz position is 3.33 lock-step steps of 1 ms.
+      {"    sensors: {position: {rate: 300}}\n",
+       "sensors: position sensor rate 300.000000 Hz: its period must be a whole number of "
+       "control steps of 0.001000 s (lock-step: dt)"},
+      // 3 ms is a whole number of 1 ms lock-step steps, not of the 2 ms real-time period.
+      {"    sensors: {gyro: {latency: 0.003}}\n",
+       "sensors: gyro latency 0.003000 s must be a whole number of control steps of 0.002000 s "
+       "(real time: control_dt)"},
+      {"    sensors: {position: {noise: -1}}\n",
+       "sensors.position.noise: must be >= 0 (a standard deviation per axis)"},
+      {"    sensors: {lidar: {rate: 10}}\n",
+       "sensors.lidar: unknown key (allowed: attitude, gyro, position, velocity)"},
+      {"    velocity_source: measured\n",
+       "velocity_source: 'measured' needs a velocity sensor (sensors.velocity)"},
+      {"    velocity_source: kalman\n",
+       "velocity_source: must be 'observer', 'finite_difference' or 'measured', got 'kalman'"},
+      {"    velocity_source: {type: observer, cutoff_hz: 5}\n",
+       "velocity_source.cutoff_hz: only finite_difference has a cutoff"},
+  };
+  for (const auto& [vehicle, message] : cases)
+    EXPECT_EQ(error_of(scenario(vehicle)), std::string("sensors.yaml:14: vehicles[0].") + message);
 }
 
 }  // namespace

@@ -40,6 +40,10 @@ class Field {
     if (node_ && node_.Mark().line >= 0) line_ = node_.Mark().line;
   }
 
+  Field(const Field&) = default;
+  // Not assignable: yaml-cpp's Node::operator= writes the other node into the document.
+  Field& operator=(const Field&) = delete;
+
   int line() const { return line_; }
 
   [[noreturn]] void fail(const std::string& reason) const {
