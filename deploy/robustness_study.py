@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""What the paper's gains tolerate: flies one vehicle (the paper's gains, 500 Hz, from 0.3 m
+"""What the paper's gains tolerate: flies one vehicle (the paper's gains, 500 Hz, from 0.58 m
 off the reference: rotors.yaml's start) in the reference runner over a grid of velocity source
 x position noise x motor time constant x turbulence, and tabulates for each flight the RMS and
 worst |p_d - p| after the transient, the observer's position and velocity errors, the steps

@@ -2,7 +2,7 @@
 # rotors on 0.2 m arms, each motor a 30 ms first-order lag, forces within 0.1 .. 4.9 N (the
 # four together twice the hover thrust). From the paper's start the commanded wrench needs
 # rotor forces of hundreds of newtons of both signs, which no rotor gives; so this starts
-# 0.3 m from the reference's first point, level, at rest, with the observer on the true
+# 0.58 m from the reference's first point, level, at rest, with the observer on the true
 # position.
 name: rotors
 dt: 0.001          # [s] plant (RK4) and controller step: 1 kHz
@@ -17,7 +17,7 @@ vehicles:
     mass: 1.0                        # [kg]
     inertia: [0.01, 0.05, 0.05]      # diag(J) [kg m^2], unknown to the controller
     initial:
-      position: [3.3, 0.0, 2.0]      # [m]: p_d(0) = (3, 0, 2)
+      position: [3.3, 0.0, 2.0]      # [m]: p_d(0) = (3, 0, 2.5), 0.58 m away
       attitude: [1.0, 0.0, 0.0, 0.0]
     observer_initial:
       position: [3.3, 0.0, 2.0]      # p_hat(0) = p(0) [m]

@@ -5,7 +5,7 @@
 # each with another velocity source for the position loop: the observer (the paper), the
 # finite difference of the measured position, a velocity sensor. Vehicle 3 has every model
 # on at once: rotors, wind, drag, a disturbance, the geometric attitude law and the sensors,
-# from rotors.yaml's start 0.3 m off the reference.
+# from rotors.yaml's start 0.58 m off the reference.
 name: sensors
 dt: 0.002          # [s] plant (RK4) and controller step: 500 Hz, as in real time
 duration: 20.0     # [s]
@@ -48,7 +48,7 @@ vehicles:
     velocity_source: measured        # the velocity sensor: the case the paper avoids
   - id: 3
     initial:
-      position: [3.3, 0.0, 2.0]      # [m]: p_d(0) = (3, 0, 2)
+      position: [3.3, 0.0, 2.0]      # [m]: p_d(0) = (3, 0, 2.5), 0.58 m away
       attitude: [1.0, 0.0, 0.0, 0.0]
     observer_initial:
       position: [3.3, 0.0, 2.0]      # p_hat(0) = p(0) [m]

@@ -1,4 +1,4 @@
-# The vehicle of rotors.yaml (the paper's vehicle and gains on rotors, starting 0.3 m off the
+# The vehicle of rotors.yaml (the paper's vehicle and gains on rotors, starting 0.58 m off the
 # reference) in a 2 m/s wind with light turbulence, linear drag, a sideways gust and two
 # disturbances (deploy/scenarios/README.md, "Wind and disturbances"; docs/math.md). Nothing
 # here is known to the controllers or the observer: they fly the paper's law unchanged.
@@ -28,7 +28,7 @@ vehicles:
     mass: 1.0                        # [kg]
     inertia: [0.01, 0.05, 0.05]      # diag(J) [kg m^2], unknown to the controller
     initial:
-      position: [3.3, 0.0, 2.0]      # [m]: p_d(0) = (3, 0, 2)
+      position: [3.3, 0.0, 2.0]      # [m]: p_d(0) = (3, 0, 2.5), 0.58 m away
       attitude: [1.0, 0.0, 0.0, 0.0]
     observer_initial:
       position: [3.3, 0.0, 2.0]      # p_hat(0) = p(0) [m]

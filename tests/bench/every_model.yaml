@@ -36,7 +36,7 @@ vehicle_defaults:
 vehicles:
   - id: 0
     initial:
-      position: [3.3, 0.0, 2.0]      # [m]: p_d(0) = (3, 0, 2)
+      position: [3.3, 0.0, 2.0]      # [m]: p_d(0) = (3, 0, 2.5), 0.58 m away
       attitude: [1.0, 0.0, 0.0, 0.0]
     observer_initial:
       position: [3.3, 0.0, 2.0]      # p_hat(0) = p(0) [m]

@@ -58,3 +58,4 @@ quad_integration_test(test_dashboard_load 50 200 RUN_SERIAL TRUE)
 quad_integration_test(test_full_disk 52 200)
 # A 60-second chaos soak (deploy/chaos.sh): kills, restarts, faults, CPU hogs.
 quad_integration_test(test_chaos 53 300 RUN_SERIAL TRUE)
+quad_integration_test(test_realistic 54 300 RUN_SERIAL TRUE)
