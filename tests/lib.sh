@@ -125,6 +125,15 @@ assert_none_left() {
 }
 
 # Same numbers, bit for bit: every vehicle CSV of run A equals run B's.
+# Flies SCENARIO in the reference runner ($work/NAME_ref) and in lock-step ($work/NAME, log
+# $work/NAME.log, exit 0 expected) and prints how many vehicles' CSVs are the same bit for bit
+# (fails when any differs).
+lockstep_vs_reference() {  # lockstep_vs_reference NAME SCENARIO
+  "$bin/quad_reference" -s "$2" -o "$work/$1_ref" -l warn >&2
+  launch_expect 0 "$work/$1.log" -s "$2" -o "$work/$1" -D "$domain" --no-figures --timeout 240
+  assert_same_csvs "$work/$1_ref" "$work/$1"
+}
+
 assert_same_csvs() {  # assert_same_csvs DIR_A DIR_B
   local n=0 a
   for a in "$1"/vehicle_*.csv; do

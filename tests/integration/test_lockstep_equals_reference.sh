@@ -21,10 +21,7 @@ pass "$n vehicle, $rows samples: distributed lock-step == reference, bit for bit
 echo "plant: $(status "$work/dist" plant-0 steps) steps, $(status "$work/dist" plant-0 steps_per_s) steps/s"
 
 shortened "$src/deploy/scenarios/rotors.yaml" 10.0 "$work/rotors10.yaml"
-"$bin/quad_reference" -s "$work/rotors10.yaml" -o "$work/rotors_ref" -l warn
-launch_expect 0 "$work/rotors.log" -s "$work/rotors10.yaml" -o "$work/rotors" -D "$domain" \
-  --no-figures --timeout 240
-n=$(assert_same_csvs "$work/rotors_ref" "$work/rotors")
+n=$(lockstep_vs_reference rotors "$work/rotors10.yaml")
 [ "$(status "$work/rotors" plant-0 vehicles.id=0.rotors)" = true ] || fail "the plant flew no rotors"
 converged "$work/rotors" 1 0.05
 pass "$n vehicle with rotors, 10 s: distributed lock-step == reference, bit for bit; converged"
@@ -33,19 +30,13 @@ python3 "$src/tests/tools/check_plant_truth.py" "$work/rotors/vehicle_0.csv" --r
   fail "the rotors' columns"
 
 shortened "$src/deploy/scenarios/wind.yaml" 16.0 "$work/wind16.yaml"
-"$bin/quad_reference" -s "$work/wind16.yaml" -o "$work/wind_ref" -l warn
-launch_expect 0 "$work/wind.log" -s "$work/wind16.yaml" -o "$work/wind" -D "$domain" \
-  --no-figures --timeout 240
-n=$(assert_same_csvs "$work/wind_ref" "$work/wind")
+n=$(lockstep_vs_reference wind "$work/wind16.yaml")
 python3 "$src/tests/tools/check_plant_truth.py" "$work/wind/vehicle_0.csv" --rotors 100 700 --wind ||
   fail "the wind's columns"
 converged "$work/wind" 1 1.5
 pass "$n vehicle in wind, 16 s: distributed lock-step == reference, bit for bit; within 1.5 m"
 
-"$bin/quad_reference" -s "$src/deploy/scenarios/sensors.yaml" -o "$work/sensors_ref" -l warn
-launch_expect 0 "$work/sensors.log" -s "$src/deploy/scenarios/sensors.yaml" -o "$work/sensors" \
-  -D "$domain" --no-figures --timeout 240
-n=$(assert_same_csvs "$work/sensors_ref" "$work/sensors")
+n=$(lockstep_vs_reference sensors "$src/deploy/scenarios/sensors.yaml")
 [ "$n" -eq 4 ] || fail "sensors.yaml: expected 4 vehicles, compared $n"
 converged "$work/sensors" 4 0.5
 pass "$n vehicles with sensors, every velocity source, every model on, 20 s: distributed lock-step == reference, bit for bit; within 0.5 m"

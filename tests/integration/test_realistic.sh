@@ -6,10 +6,7 @@
 # control 2 ms) within 0.1 m after the transient. Real time: runs alone (RUN_SERIAL).
 source "$(dirname "$0")/../lib.sh" "$@"
 shortened "$src/deploy/scenarios/realistic.yaml" 16.0 "$work/realistic.yaml"
-"$bin/quad_reference" -s "$work/realistic.yaml" -o "$work/ref" -l warn
-launch_expect 0 "$work/lockstep.log" -s "$work/realistic.yaml" -o "$work/lockstep" -D "$domain" \
-  --no-figures --timeout 120
-n=$(assert_same_csvs "$work/ref" "$work/lockstep")
+n=$(lockstep_vs_reference lockstep "$work/realistic.yaml")
 [ "$(status "$work/lockstep" plant-0 vehicles.id=0.rotors)" = true ] || fail "the plant flew no rotors"
 pass "$n vehicle, 16 s: lock-step == reference, bit for bit"
 launch_expect 0 "$work/realtime.log" -s "$work/realistic.yaml" -o "$work/rt" -D "$domain" \

@@ -143,8 +143,9 @@ void ObserverService::on_measurement(const MeasurementSample& m, std::int64_t st
   if (v.meas_step >= 0) {
     const long gap = std::min<long>(k - v.meas_step, 100000);
     const long updates = v.pending ? gap : gap - 1;
+    const EstimatorInput held = estimator_input(v.meas);
     for (long i = 0; i < updates; ++i)
-      v.estimator.update(estimator_input(v.meas), thrust_now(id, v, steady_ns), setup_.control_dt);
+      v.estimator.update(held, thrust_now(id, v, steady_ns), setup_.control_dt);
     v.pending = false;
   }
   publish(id, v, k, SensorReading{m.x, m.fresh});
