@@ -60,7 +60,7 @@ csv="$out/sweep.csv"
 if [ $plot_only = 1 ]; then
   [ -s "$csv" ] || { echo "fault_sweep.sh: --plot-only: no $csv" >&2; exit 2; }
 else
-echo "link,kind,delay_s,loss,rms_err_p_after_5s_m,max_err_p_after_5s_m,failsafe_entries,diverged,exit" > "$csv"
+echo "link,kind,delay_s,loss,rms_err_p_after_5s_m,max_err_p_after_5s_m,failsafe_entries,diverged,exit,machine_stalls" > "$csv"
 runs=()
 for l in $links; do
   for d in $delays; do runs+=("$l delay $d 0"); done
@@ -105,9 +105,22 @@ try:
 except (OSError, AttributeError):
     fs = -1
 diverged = int(not fin or len(fin) < len(errs) or worst > 1.0)
-print("%s,%s,%s,%s,%.6g,%.6g,%d,%d,%s" % (link.replace(":", "->"), kind, delay, loss, rms, worst, fs, diverged, rc))
+# The machine's stalls during the flight, as its processes saw them (stall_watch.h): a flight
+# that failed through one says more about the machine than about the loop.
+import glob, json
+stalls = 0
+for status in glob.glob(run + "/logs/*.status.json"):
+    try:
+        stalls = max(stalls, int(json.load(open(status)).get("machine_stalls") or 0))
+    except (OSError, ValueError, TypeError):
+        pass
+print("%s,%s,%s,%s,%.6g,%.6g,%d,%d,%s,%d" % (link.replace(":", "->"), kind, delay, loss, rms, worst, fs, diverged, rc, stalls))
 PY
   echo "[$i/${#runs[@]}] $(tail -n 1 "$csv")"
+  # A flight that went into the failsafe or diverged keeps its logs, to tell why.
+  if tail -n 1 "$csv" | awk -F, '{exit !($7 != 0 || $8 != 0)}'; then
+    cp -r "$work/run/logs" "$out/flight_${i}_logs" 2>/dev/null || true
+  fi
 done
 fi
 # Plot: RMS error against delay (left) and against mean loss (right), one line per link.

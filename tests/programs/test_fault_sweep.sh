@@ -3,14 +3,33 @@
 # observer link fault-free and with 30 % loss (independent, bursty): a CSV row per flight,
 # the plot written, and every flight tracking (RMS |dp| after 5 s under 5 cm, no failsafe,
 # not diverged). With 30 % loss on this link the observer once fell a step behind for good
-# at every lost sample and the flight diverged. (The full grid, 48 flights: docs/operations.md.)
+# at every lost sample and the flight diverged. A flight that failed while the machine
+# stalled (its processes' stall watch) is flown once more, the sweep again: a loop that loses
+# the CPU past its deadline rightly goes into the failsafe, and that is the machine's doing,
+# not a fault of the loop; a failure without a stall fails at once. A failed sweep keeps its
+# folder (the failed flights' logs in it). (The full grid, 48 flights: docs/operations.md.)
 set -euo pipefail
 bin=$1 src=$2
 out=$(mktemp -d "${TMPDIR:-/tmp}/quad_sweep.XXXXXX")
-trap 'rm -rf "$out"' EXIT
-BUILD_DIR=$(cd "$bin/.." && pwd) "$src/deploy/fault_sweep.sh" --out "$out" --duration 8 \
-  --links measurement:observer --delays 0 --losses 0.3 --domain 39 > "$out/sweep.log" 2>&1 ||
-  { cat "$out/sweep.log" >&2; echo "FAIL: the sweep failed" >&2; exit 1; }
-[ -s "$out/sweep.png" ] || { echo "FAIL: no plot" >&2; exit 1; }
+sweep() {
+  rm -rf "$out/sweep.csv" "$out/sweep.png"
+  BUILD_DIR=$(cd "$bin/.." && pwd) "$src/deploy/fault_sweep.sh" --out "$out" --duration 8 \
+    --links measurement:observer --delays 0 --losses 0.3 --domain 39 > "$out/sweep.log" 2>&1 ||
+    { cat "$out/sweep.log" >&2; echo "FAIL: the sweep failed (kept: $out)" >&2; exit 1; }
+  [ -s "$out/sweep.png" ] || { echo "FAIL: no plot (kept: $out)" >&2; exit 1; }
+}
+sweep
+set +e
 python3 "$src/tests/tools/check_fault_sweep.py" "$out/sweep.csv"
+rc=$?
+set -e
+if [ $rc = 3 ]; then
+  echo "the machine stalled during a failed flight: the sweep once more"
+  cp "$out/sweep.csv" "$out/sweep_first.csv"
+  sweep
+  rc=0
+  python3 "$src/tests/tools/check_fault_sweep.py" "$out/sweep.csv" || rc=$?
+fi
+[ $rc = 0 ] || { echo "FAIL: a flight of the sweep failed (kept: $out)" >&2; exit 1; }
+rm -rf "$out"
 echo "ok: fault sweep on a small grid"
