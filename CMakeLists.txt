@@ -15,14 +15,24 @@ option(QUAD_WERROR "Treat warnings in project code as errors" OFF)
 option(QUAD_FUZZ "Build the libFuzzer targets (clang; see deploy/fuzz.sh)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED CONFIG)  # header-only: Boost.Random's normal distribution
 find_package(fastcdr REQUIRED)
 find_package(fastrtps REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
-find_package(GTest REQUIRED)
-find_package(benchmark REQUIRED)
+# The tests and benchmarks (tests/): deploy/setup.sh run builds without them, so that a
+# machine that only flies needs none of the test-only packages.
+option(QUAD_BUILD_TESTS "build the tests and benchmarks (tests/)" ON)
+if(QUAD_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  find_package(benchmark REQUIRED)
+endif()
+find_package(ZLIB REQUIRED)  # CRC-32 of the MCAP recordings
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)  # MCAP chunk compression
+pkg_check_modules(LZ4 REQUIRED IMPORTED_TARGET liblz4)
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 find_program(GNUPLOT gnuplot REQUIRED)
 
@@ -33,8 +43,9 @@ if(QUAD_WERROR)
   list(APPEND QUAD_WARNINGS -Werror)
 endif()
 
-# Pure control/estimation libraries: Eigen and std only, no DDS, no I/O. A pure library may
-# depend only on Eigen and other pure libraries; tests/check_pure_includes.cmake also checks
+# Pure control/estimation libraries: Eigen and std only (and Boost.Random's normal distribution
+# in the plant), no DDS, no I/O. A pure library may depend only on Eigen, Boost's headers and
+# other pure libraries; tests/check_pure_includes.cmake also checks
 # every #include of their sources.
 set(QUAD_PURE_TARGETS "" CACHE INTERNAL "")
 set(QUAD_PURE_DIRS "" CACHE INTERNAL "")
@@ -47,7 +58,7 @@ function(quad_pure_library name)
   endforeach()
   add_library(${name} STATIC ${ARG_SOURCES})
   target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-  target_link_libraries(${name} PUBLIC Eigen3::Eigen ${ARG_DEPS})
+  target_link_libraries(${name} PUBLIC Eigen3::Eigen Boost::headers ${ARG_DEPS})
   target_compile_options(${name} PRIVATE ${QUAD_WARNINGS})
   set(QUAD_PURE_TARGETS ${QUAD_PURE_TARGETS} ${name} CACHE INTERNAL "")
   set(QUAD_PURE_DIRS ${QUAD_PURE_DIRS} ${CMAKE_CURRENT_SOURCE_DIR} CACHE INTERNAL "")
@@ -87,14 +98,16 @@ quad_layer(1 quad_plant quad_trajectory quad_observer quad_position_controller
   quad_attitude_controller quad_faults quad_input_guard)
 quad_layer(2 quad_loop quad_metrics quad_assembly quad_link_health quad_aggregation)
 quad_layer(3 quad_roles quad_recorder_service)
-quad_layer(4 quad_cli quad_yaml_field quad_scenario quad_deployment quad_recording quad_views quad_web quad_msgs)
+quad_layer(4 quad_cli quad_yaml_field quad_scenario quad_deployment quad_recording quad_mcap quad_views quad_web quad_msgs)
 quad_layer(5 quad_dds)
 quad_layer(6 quad_launcher)
 quad_check_layers(NAMES math models loop roles files communication processes
   EXCLUDE_DIRS ${PROJECT_SOURCE_DIR}/tests)
 
 enable_testing()
-add_subdirectory(tests)
-if(QUAD_FUZZ)
-  add_subdirectory(tests/fuzz)
+if(QUAD_BUILD_TESTS)
+  add_subdirectory(tests)
+  if(QUAD_FUZZ)
+    add_subdirectory(tests/fuzz)
+  endif()
 endif()

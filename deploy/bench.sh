@@ -16,7 +16,7 @@ case "${1:-}" in
   *) echo "bench.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
 esac
 build=${BUILD_DIR:-$here/build}
-cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release -DQUAD_BUILD_TESTS=ON >/dev/null
 cmake --build "$build" -j "$(nproc)" >/dev/null
 mkdir -p "$out"
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(free -g | awk '/Mem:/{print $2}') GiB"

@@ -18,8 +18,10 @@ N s/m (turbulence 0: no drag either, the paper's vehicle); tau_m = 0 is the pape
 actuator (no rotors). The reference runner has no failsafe (it is the
 real-time plant's): the failsafe entries are the delay sweep's.
 
-Writes DIR/robustness.csv, DIR/robustness.png (RMS |dp| against position noise, a panel per
-source and turbulence, a line per tau_m) and prints the table; exit 1 if a flight could not
+Writes DIR/robustness.csv (every flight), DIR/robustness.md (the RMS |dp| table of docs/math.md:
+a row per noise x tau_m, a column per turbulence x source; "div." diverged, a dagger: ended
+farther than converge_within), DIR/robustness.png (RMS |dp| against position noise, a panel per
+source and turbulence, a line per tau_m) and prints each flight as it ends; exit 1 if a flight could not
 be run at all (a diverged or unconverged flight is a result, not a failure).
 """
 import argparse
@@ -113,6 +115,38 @@ def numbers(text, what):
     return values
 
 
+def length(m):
+    """A length for the table: millimetres to two digits under a metre, else metres."""
+    mm = 1e3 * m
+    if mm >= 1000:
+        return f"{m:.3g} m"
+    return f"{mm:.2g} mm" if mm < 10 else f"{mm:.0f} mm"
+
+
+def markdown(rows):
+    sources = list(dict.fromkeys(r["source"] for r in rows))
+    winds = list(dict.fromkeys(r["turbulence_m_s"] for r in rows))
+    keys = list(dict.fromkeys((r["noise_m"], r["tau_m_s"]) for r in rows))
+    by = {(r["noise_m"], r["tau_m_s"], r["turbulence_m_s"], r["source"]): r for r in rows}
+    air = lambda w: "still air" if w == 0 else f"turbulence {w:g} m/s"
+    head = ["sigma", "tau_m"] + [f"{air(w)}: {s.replace('_', ' ')}" for w in winds for s in sources]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for noise, tau in keys:
+        cells = [length(noise) if noise > 0 else "0", f"{1e3 * tau:g} ms" if tau > 0 else "ideal"]
+        for w in winds:
+            for s in sources:
+                r = by.get((noise, tau, w, s))
+                if r is None:
+                    cells.append("")
+                elif r["outcome"] == "diverged":
+                    cells.append("div.")
+                else:
+                    cells.append(length(r["rms_err_p_m"]) +
+                                 (" †" if r["outcome"] != "converged" else ""))
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
 def plot(rows, out, work):
     sources = list(dict.fromkeys(r["source"] for r in rows))
     winds = list(dict.fromkeys(r["turbulence_m_s"] for r in rows))
@@ -190,8 +224,10 @@ def main():
             w = csv.DictWriter(f, FIELDS)
             w.writeheader()
             w.writerows(rows)
+        (a.out / "robustness.md").write_text(markdown(rows))
         plot(rows, a.out / "robustness.png", work)
-        print(f"robustness study: {a.out / 'robustness.csv'}, {a.out / 'robustness.png'}")
+        print(f"robustness study: {a.out / 'robustness.csv'}, {a.out / 'robustness.md'}, "
+              f"{a.out / 'robustness.png'}")
         if not a.no_delays:
             base = work / "delays.yaml"
             base.write_text(scenario(12, "observer", 0.001, 0.03, 0.0))

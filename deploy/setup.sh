@@ -2,12 +2,14 @@
 # Sets up a Debian 12 machine for the project, builds it, and optionally runs the main job or
 # the test suite. Idempotent: when every package is present it only (re)builds.
 #
-#   deploy/setup.sh            install the packages (as root) and build
+#   deploy/setup.sh            install the packages to build and fly (as root) and build
+#                              (with the tests if their packages are there)
 #   deploy/setup.sh run [DIR]  ... then run the main job into DIR (default out/fleet): the
 #                              8-vehicle fleet over Fast DDS in lock-step (one process per
-#                              role, and the recorder), with its figures
-#   deploy/setup.sh test       ... then build the fuzz targets (deploy/fuzz.sh) and run the
-#                              whole test suite (ctest -j2)
+#                              role, and the recorder), with its figures; no test package
+#   deploy/setup.sh test       install the test packages too, build with the tests and the
+#                              fuzz targets (deploy/fuzz.sh), fetch tests/node's npm packages
+#                              (its lock file) and run the whole test suite (ctest -j2)
 #   deploy/setup.sh --help
 #
 # Environment: BUILD_DIR (default: build), BUILD_TYPE (default: Release), JOBS (default: nproc),
@@ -19,7 +21,7 @@ build_dir=${BUILD_DIR:-$here/build}
 build_type=${BUILD_TYPE:-Release}
 jobs=${JOBS:-$(nproc)}
 
-usage() { sed -n '2,14p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,16p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; }
 
 action=build
 case "${1:-}" in
@@ -29,23 +31,33 @@ case "${1:-}" in
   *) echo "setup.sh: unknown argument '$1' (expected: run, test or --help)" >&2; exit 2 ;;
 esac
 
-# Debian packages the project needs: build tools, libraries, code generator, plotting, browser,
-# network namespaces for the multi-host tests (iproute2), ssh for quad_launch --all, openssl
-# for deploy/security, procps (pgrep, pkill) for the tests, clang and its libFuzzer runtime for
-# the fuzz targets (deploy/fuzz.sh), Eclipse Cyclone DDS and its idlc for the interoperability
-# test (a reader of another DDS implementation).
+# Debian packages to build and fly: build tools, libraries (Boost for its normal distribution
+# only, header-only; zstd, lz4 and zlib for the MCAP recordings), the code generator, plotting,
+# the dashboard's server and chart library, ssh for quad_launch --all, openssl for
+# deploy/security, procps (pgrep, pkill) for the sweeps.
 packages=(
   build-essential cmake pkg-config git python3
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
-  libeigen3-dev libspdlog-dev libfmt-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
+  libeigen3-dev libboost-dev libspdlog-dev libfmt-dev libyaml-cpp-dev libcli11-dev
+  nlohmann-json3-dev libzstd-dev liblz4-dev zlib1g-dev
+  gnuplot-nox libcpp-httplib-dev libjs-chart.js
+  openssh-client openssl procps
+)
+# ... and for the tests only (`test`): Google Test and Benchmark, a browser and its protocol's
+# client (the dashboard tests), network namespaces (iproute2: the multi-host tests), clang and
+# its libFuzzer runtime (deploy/fuzz.sh), Eclipse Cyclone DDS and its idlc (the
+# interoperability test), Node.js and npm (the MCAP readers of tests/node, from its lock file).
+test_packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
-  gnuplot-nox
-  libcpp-httplib-dev libjs-chart.js
-  chromium python3-websocket
-  iproute2 openssh-client openssl procps
+  chromium python3-websocket iproute2
   clang libclang-rt-14-dev
   cyclonedds-dev cyclonedds-tools
 )
+if [ "$action" = test ]; then
+  packages+=("${test_packages[@]}")
+  # Node.js from any source will do (this machine may have one that is not Debian's).
+  command -v node >/dev/null && command -v npm >/dev/null || packages+=(nodejs npm)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
@@ -64,8 +76,16 @@ else
   echo "setup.sh: all ${#packages[@]} packages present"
 fi
 
-echo "setup.sh: configuring ($build_type) in $build_dir"
-cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE="$build_type" -DQUAD_WERROR=ON >/dev/null
+# `test` builds the tests; `run` and a plain build do too when their packages are there (a
+# developer's machine), and leave them out on a machine set up only to fly.
+tests=OFF
+if [ "$action" = test ] ||
+   dpkg-query -W -f='${Status}' libgtest-dev 2>/dev/null | grep -q "install ok installed"; then
+  tests=ON
+fi
+echo "setup.sh: configuring ($build_type, tests $tests) in $build_dir"
+cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE="$build_type" -DQUAD_WERROR=ON \
+  -DQUAD_BUILD_TESTS="$tests" >/dev/null
 echo "setup.sh: building with $jobs job(s)"
 cmake --build "$build_dir" -j "$jobs"
 
@@ -83,6 +103,9 @@ case "$action" in
   test)
     # The fuzz targets build apart, with clang and sanitizers; the suite runs them from there.
     FUZZ_BUILD_DIR="$build_dir-fuzz" JOBS="$jobs" "$here/deploy/fuzz.sh" build
+    # The ecosystem's own MCAP readers, as the lock file pins them.
+    echo "setup.sh: installing the test tools of tests/node (npm ci)"
+    npm ci --prefix "$here/tests/node" --no-audit --no-fund --loglevel=error
     cd "$build_dir"
     ctest -j2 --output-on-failure --timeout 600
     ;;

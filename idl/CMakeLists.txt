@@ -19,7 +19,15 @@ foreach(idl IN LISTS QUAD_IDL_FILES)
   list(APPEND gen_sources ${gen_dir}/${base}.cxx ${gen_dir}/${base}PubSubTypes.cxx)
 endforeach()
 
-add_library(quad_msgs STATIC ${gen_sources})
+# The IDL text compiled in (quad/msgs/idl_text.h): the schema of the MCAP recordings. Read at
+# configure time; an edit of the file configures again.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/Quad.idl)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/Quad.idl idl_hex HEX)
+string(REGEX REPLACE "([0-9a-f][0-9a-f])" "0x\\1," idl_bytes "${idl_hex}")
+configure_file(idl_text.cc.in ${gen_dir}/quad_idl_text.cc @ONLY)
+
+add_library(quad_msgs STATIC ${gen_sources} ${gen_dir}/quad_idl_text.cc)
+target_include_directories(quad_msgs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # Generated code: included as a system directory so its warnings stay out of ours.
 target_include_directories(quad_msgs SYSTEM PUBLIC ${gen_dir})
 target_link_libraries(quad_msgs PUBLIC fastrtps fastcdr)

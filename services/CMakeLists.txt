@@ -1,4 +1,4 @@
-# Pure libraries (Eigen and std only). The loop composition, the scenario loader and the
+# Pure libraries (Eigen and std only, no I/O). The loop composition, the scenario loader and the
 # reference runner need the plant too, so the top level adds them after plant/.
 add_subdirectory(common)
 add_subdirectory(trajectory)

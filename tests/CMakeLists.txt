@@ -35,6 +35,7 @@ quad_unit_test(test_scenario_environment SOURCES unit/test_scenario_environment.
 quad_unit_test(test_scenario_laws SOURCES unit/test_scenario_laws.cc LIBS quad_scenario)
 quad_unit_test(test_scenario_sensors SOURCES unit/test_scenario_sensors.cc LIBS quad_scenario)
 quad_unit_test(test_recording SOURCES unit/test_recording.cc LIBS quad_recording)
+quad_unit_test(test_mcap_writer SOURCES unit/test_mcap_writer.cc LIBS quad_mcap PkgConfig::ZSTD ZLIB::ZLIB)
 quad_unit_test(test_messages SOURCES unit/test_messages.cc LIBS quad_msgs quad_dds)
 quad_unit_test(test_aggregation SOURCES unit/test_aggregation.cc LIBS quad_aggregation)
 quad_unit_test(test_terminal_view SOURCES unit/test_terminal_view.cc LIBS quad_views)
@@ -68,12 +69,12 @@ quad_unit_test(test_status SOURCES unit/test_status.cc LIBS quad_dds)
 quad_unit_test(test_teardown SOURCES unit/test_teardown.cc LIBS quad_dds)
 quad_unit_test(test_qos_profiles SOURCES unit/test_qos_profiles.cc LIBS fastrtps fastcdr)
 
-# The pure libraries include Eigen, std and each other only.
+# The pure libraries include Eigen, std, each other and one Boost.Random header only.
 string(REPLACE ";" "|" pure_dirs "${QUAD_PURE_DIRS}")
-add_test(NAME pure_libraries_include_only_eigen_and_std
+add_test(NAME pure_libraries_include_only_math
   COMMAND ${CMAKE_COMMAND} "-DDIRS=${pure_dirs}"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_pure_includes.cmake)
-set_tests_properties(pure_libraries_include_only_eigen_and_std PROPERTIES LABELS unit)
+set_tests_properties(pure_libraries_include_only_math PROPERTIES LABELS unit)
 
 # The layer check refuses a dependency that points up, and accepts one that points down.
 foreach(upward ON OFF)

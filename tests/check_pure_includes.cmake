@@ -1,5 +1,6 @@
-# Fails when a source of a pure library (Eigen and std only) includes anything else: no DDS,
-# no YAML, no logging, no I/O headers. Called by ctest with -DDIRS=<library folders>.
+# Fails when a source of a pure library includes anything but Eigen, std, the pure libraries'
+# own headers and Boost.Random's normal distribution (quad/plant/gaussian.h): no DDS, no YAML,
+# no logging, no I/O headers. Called by ctest with -DDIRS=<library folders>.
 set(allowed_std algorithm array cassert cmath cstddef cstdint cstring deque functional limits map memory
     numeric set optional random cstdio stdexcept string tuple utility vector)
 cmake_policy(SET CMP0057 NEW)  # if(IN_LIST)
@@ -18,6 +19,8 @@ foreach(dir IN LISTS DIRS)
     foreach(line IN LISTS lines)
       string(REGEX REPLACE "^[ \t]*#[ \t]*include[ \t]*[<\"]([^>\"]+)[>\"].*" "\\1" inc "${line}")
       if(inc MATCHES "^Eigen/" OR inc MATCHES "^unsupported/Eigen/")
+        continue()
+      elseif(inc STREQUAL "boost/random/normal_distribution.hpp")
         continue()
       elseif(inc IN_LIST pure_headers)
         continue()
@@ -38,6 +41,6 @@ if(ndirs LESS 11)
 endif()
 if(bad)
   string(REPLACE ";" "\n  " bad "${bad}")
-  message(FATAL_ERROR "pure libraries include more than Eigen and std:\n  ${bad}")
+  message(FATAL_ERROR "pure libraries include more than Eigen, std and Boost.Random's normal distribution:\n  ${bad}")
 endif()
-message(STATUS "${ndirs} pure library folders include only Eigen, std and each other")
+message(STATUS "${ndirs} pure library folders include only Eigen, std, each other and Boost.Random's normal distribution")

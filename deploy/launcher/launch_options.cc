@@ -65,8 +65,12 @@ void add_launch_options(CLI::App& app, LaunchOptions& o) {
                  "vehicles each role process serves (0: all in one process per role)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  app.add_option("-d,--decimate", o.decimate, "keep every N-th step in the CSV")
+  app.add_option("-d,--decimate", o.decimate, "keep every N-th step in the CSV and the MCAP")
       ->check(CLI::Range(1L, 1000000L))
+      ->capture_default_str();
+  app.add_flag("--no-mcap", o.no_mcap, "the recorder writes no run.mcap");
+  app.add_option("--mcap-compression", o.mcap_compression, "run.mcap's chunks: zstd, lz4, none")
+      ->check(CLI::IsMember({"zstd", "lz4", "none"}))
       ->capture_default_str();
   app.add_option("-q,--qos", o.qos, "Fast DDS XML QoS profiles (default: beside the executables)");
   app.add_option("--bin", o.bin_dir, "folder of the quad_* executables (default: this one's)");
@@ -255,6 +259,8 @@ PlanOptions plan_options(const LaunchOptions& o, const LaunchConfig& c, bool tty
   po.no_recorder = o.no_recorder;
   po.per_process = static_cast<std::size_t>(o.per_process);
   po.decimate = o.decimate;
+  po.no_mcap = o.no_mcap;
+  po.mcap_compression = o.mcap_compression;
   // The monitor's live table goes to this terminal (its fd 3); without one, log lines.
   const bool table = o.view == "table" || (o.view == "auto" && tty);
   po.recorder_view = table ? "table" : (o.view == "none" ? "none" : "log");

@@ -76,8 +76,9 @@ std::vector<PlannedChild> plan_run(const PlanOptions& o, const std::vector<int>&
   const int ready = on("observer") + on("position") + on("attitude") * (o.standby ? 2 : 1) + rec;
   std::map<std::string, std::vector<std::string>> expect = {
       {"recorder",
-       {e("record_truth", on("plant")), e("record_estimate", on("observer")),
-        e("record_attitude_setpoint", on("position")), e("record_actuator", on("attitude"))}},
+       {e("record_truth", on("plant")), e("record_measurement", on("plant")),
+        e("record_estimate", on("observer")), e("record_attitude_setpoint", on("position")),
+        e("record_actuator", on("attitude"))}},
       {"observer",
        {e("measurement", on("plant")), e("actuator", on("attitude")), e("estimate", on("position")),
         e("record_estimate", rec)}},
@@ -89,13 +90,16 @@ std::vector<PlannedChild> plan_run(const PlanOptions& o, const std::vector<int>&
         e("actuator", on("plant") + on("observer")), e("record_actuator", rec)}},
       {"plant",
        {e("measurement", on("observer") + on("attitude")), e("actuator", on("attitude")),
-        e("record_truth", rec), "--expect-ready", std::to_string(ready)}}};
+        e("record_truth", rec), e("record_measurement", rec), "--expect-ready",
+        std::to_string(ready)}}};
   if (o.deployment)
     expect["recorder"].insert(expect["recorder"].end(), {"--deploy", o.deployment->file.string()});
-  expect["recorder"].insert(expect["recorder"].begin(),
-                            {"--out", o.out_dir.string(), "--decimate", std::to_string(o.decimate),
-                             "--view", o.recorder_view, "--view-fd", o.view_fd, "--http",
-                             std::to_string(o.http_port), "--http-bind", o.http_bind});
+  expect["recorder"].insert(
+      expect["recorder"].begin(),
+      {"--out", o.out_dir.string(), "--decimate", std::to_string(o.decimate), "--mcap-compression",
+       o.mcap_compression, "--view", o.recorder_view, "--view-fd", o.view_fd, "--http",
+       std::to_string(o.http_port), "--http-bind", o.http_bind});
+  if (o.no_mcap) expect["recorder"].push_back("--no-mcap");
 
   std::vector<PlannedChild> out;
   const auto add = [&](const Process& p, const std::string& name, std::vector<std::string> extra) {

@@ -29,6 +29,8 @@ struct PlanOptions {
   bool respawn = false;         // dying observers and controllers are restarted (--respawn)
   std::size_t per_process = 0;  // vehicles per group (0: all); no deployment only
   long decimate = 1;
+  bool no_mcap = false;
+  std::string mcap_compression = "zstd";
   std::string recorder_view = "log";  // table, log, none
   std::string view_fd = "1";
   int http_port = 0;

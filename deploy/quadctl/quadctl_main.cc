@@ -13,6 +13,7 @@
 #include "fault_command.h"
 #include "inject.h"
 #include "quad/cli/cli.h"
+#include "quad/dds/process_log.h"
 
 using namespace quad;
 
@@ -57,6 +58,7 @@ int main(int argc, char** argv) {
   inject::Options io;
   inject::add_options(inj, io);
   if (const auto rc = quad::cli::parse(app, argc, argv)) return *rc;
+  quad::dds::setup_process_log("quadctl");  // NO_COLOR, Fast DDS's log in ours
   spdlog::set_level(spdlog::level::from_str(log_level));
   try {
     if (inj->parsed()) {

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # quad_figures: renders the paper's Figures 2-6 as PNG for every vehicle of a recorded run
-# (reference or distributed): RUN_DIR/vehicle_<id>.csv -> OUT_DIR/vehicle_<id>_fig{2..6}_*.png
+# (reference or distributed): RUN_DIR/vehicle_<id>.csv -> OUT_DIR/vehicle_<id>_fig{2..6}_*.png;
+# and the link figure of a distributed run: RUN_DIR/links.csv -> OUT_DIR/links.png
 set -euo pipefail
 
 usage() {
@@ -8,9 +9,12 @@ usage() {
 usage: quad_figures RUN_DIR [--out OUT_DIR] [--vehicle ID]
 
 Renders Figs. 2-6 of the paper (3-D trajectory; |dp| and |p~|; d_eta and |d_eps|; theta_hat;
-T and |tau|) from each vehicle_<id>.csv in RUN_DIR, with gnuplot.
+T and |tau|) from each vehicle_<id>.csv in RUN_DIR, with gnuplot; and, when RUN_DIR has the
+recorder's links.csv, links.png: each link's median latency and losses over time, the changes
+of the faults in force marked (link_figure.py).
   --out OUT_DIR   where the PNG files go (default: RUN_DIR/figures)
-  --vehicle ID    only this vehicle (default: every vehicle_*.csv)
+  --vehicle ID    only this vehicle (default: every vehicle_*.csv; then no link figure)
+  --version       the version
   -h, --help      this text
 USAGE
 }
@@ -19,6 +23,7 @@ run_dir="" out_dir="" only=""
 while [ $# -gt 0 ]; do
   case "$1" in
     -h|--help) usage; exit 0 ;;
+    --version) echo "quad_figures (@QUAD_FIGURES_VERSION@)"; exit 0 ;;
     --out) [ $# -ge 2 ] || { echo "quad_figures: --out needs a folder" >&2; exit 2; }; out_dir=$2; shift 2 ;;
     --vehicle) [ $# -ge 2 ] || { echo "quad_figures: --vehicle needs an id" >&2; exit 2; }; only=$2; shift 2 ;;
     -*) echo "quad_figures: unknown option '$1' (see --help)" >&2; exit 2 ;;
@@ -47,3 +52,6 @@ for csv in "${files[@]}"; do
 done
 [ $count -gt 0 ] || { echo "quad_figures: no recording for vehicle '$only' in $run_dir" >&2; exit 2; }
 echo "quad_figures: $((count * 5)) figure(s) for $count vehicle(s) in $out_dir"
+if [ -z "$only" ] && [ -f "$run_dir/links.csv" ]; then
+  python3 "$(dirname "$script")/link_figure.py" "$run_dir" "$out_dir/links.png"
+fi

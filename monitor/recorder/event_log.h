@@ -14,6 +14,7 @@
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "quad/dds/clock.h"
 #include "quad/dds/node.h"
@@ -44,13 +45,30 @@ class EventLog {
       if (b.suppressed > 0) j["suppressed_before"] = b.suppressed;
       b = {now, 0};
     }
-    out_ << j.dump() << '\n';
+    const std::string line = j.dump();
+    out_ << line << '\n';
     out_.flush();
+    if (keep_) kept_.push_back(line);
     // Called on DDS threads: never throw there; say it once, and the recorder's end reports it.
     if (!out_ && !failed_) {
       failed_ = true;
       spdlog::error("{}: write failed; later events are lost", path_.string());
     }
+  }
+  // Keep each line written from now on for take_lines() (the MCAP recording's /events).
+  void keep_lines() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    keep_ = true;
+  }
+  // Calls f on each line kept since the last call, in order (on the caller's thread).
+  template <typename F>
+  void take_lines(F&& f) {
+    std::vector<std::string> lines;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      lines.swap(kept_);
+    }
+    for (const std::string& l : lines) f(l);
   }
   bool failed() const {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -64,6 +82,8 @@ class EventLog {
   };
   mutable std::mutex mutex_;
   bool failed_ = false;
+  bool keep_ = false;
+  std::vector<std::string> kept_;
   std::ofstream out_;
   std::filesystem::path path_;
   dds::WallClock clock_;

@@ -3,19 +3,22 @@
 // (record_<topic>: quad/dds/record_feed.h; never a loop topic itself) and the run's control
 // topics (recorder_setup.h), and writes, for a distributed run, the reference runner's
 // per-vehicle CSV and summary JSON (so the two compare with cmp, and quad_figures renders
-// both), and <out>/events.jsonl (event_log.h); lock-step, recorder_progress for the plant's
-// flow control.
+// both), <out>/run.mcap (every sample as it came, the control topics and the events:
+// quad/dds/mcap_recording.h) and <out>/events.jsonl (event_log.h); lock-step,
+// recorder_progress for the plant's flow control.
 #include <spdlog/spdlog.h>
 
 #include <chrono>
 #include <csignal>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include "QuadPubSubTypes.h"
 #include "quad/cli/cli.h"
 #include "quad/dds/codec.h"
 #include "quad/dds/main_loop.h"
+#include "quad/dds/mcap_recording.h"
 #include "quad/dds/record_feed.h"
 #include "quad/dds/startup.h"
 #include "quad/dds/status.h"
@@ -40,7 +43,7 @@ void write_outputs(const monitor::RecorderService& recorder, const Node& node,
   const bool lockstep = S.mode == Mode::Lockstep;
   std::vector<VehicleSummary> summaries;
   for (const auto& [id, v] : recorder.vehicles()) {
-    csv.at(id)->close();
+    if (const auto w = csv.find(id); w != csv.end()) w->second->close();
     summaries.push_back({static_cast<int>(id), v.stats.summary(), v.first_written, v.last_written,
                          v.assembler.dropped(), v.done});
     if (v.assembler.skipped_at_start() > 0)
@@ -121,19 +124,54 @@ int main(int argc, char** argv) {
         topics::kRecorderProgress, profile(S.mode, "config", true));
     Source<quad_msgs::Truth, quad_msgs::TruthBatch, quad_msgs::TruthBatchPubSubType> truth(
         node, S.mode, topics::kRecordTruth, "record");
+    // The measurements go to run.mcap only (the CSV row has the truth).
+    Source<quad_msgs::Measurement, quad_msgs::MeasurementBatch,
+           quad_msgs::MeasurementBatchPubSubType>
+        measurement(node, S.mode, topics::kRecordMeasurement, "record");
 
     LiveView live(ro.view, ro.view_fd, ro.period(), clock);
     if (!ro.deploy_path.empty()) live.set_hosts(hosts_of(ro.deploy_path, S));
     std::map<unsigned, std::unique_ptr<CsvWriter>> csv;
     for (const auto& v : S.vehicles) {
       live.expect_vehicle(v.id);
-      csv[v.id] = std::make_unique<CsvWriter>(
-          ro.out_dir / ("vehicle_" + std::to_string(v.id) + ".csv"), ro.decimate);
+      if (!ro.no_csv)
+        csv[v.id] = std::make_unique<CsvWriter>(
+            ro.out_dir / ("vehicle_" + std::to_string(v.id) + ".csv"), ro.decimate);
     }
+    // run.mcap: log time = simulation time in lock-step (the control topics and events at the
+    // newest step's), the receive time on the wall clock in real time; publish time = the
+    // sample's send stamp.
+    std::optional<McapRecording> mcap;
+    if (!ro.no_mcap) {
+      mcap.emplace(ro.out_dir / "run.mcap",
+                   mcap::WriterOptions{mcap::compression_of(ro.mcap_compression), 1024 * 1024, "",
+                                       quad::cli::version()},
+                   mcap::Metadata{{"scenario", S.scenario.name},
+                                  {"mode", lockstep ? "lockstep" : "realtime"},
+                                  {"dt", fmt::format("{}", S.control_dt)},
+                                  {"log_time", lockstep ? "simulation time"
+                                                        : "receive time (wall clock, ns)"}});
+      events.keep_lines();
+    }
+    LinksCsvWriter links(ro.out_dir / "links.csv");  // links_csv.h
+    double sim_t = 0.0;                              // the newest step's time seen [s]
+    const auto log_time = [&](double t) -> std::uint64_t {
+      return lockstep ? mcap_time(t) : static_cast<std::uint64_t>(clock.now_ns());
+    };
+    const auto record = [&](const auto& m) {
+      if (!mcap || m.header().step() % static_cast<unsigned long long>(ro.decimate) != 0) return;
+      const std::uint64_t at = log_time(m.header().t());
+      const long long sent = m.header().send_time_ns();
+      mcap->write(m, at, sent > 0 ? static_cast<std::uint64_t>(sent) : at);
+    };
+    const auto take_events = [&] {
+      if (mcap)
+        events.take_lines([&](const std::string& l) { mcap->write_event(l, log_time(sim_t)); });
+    };
     const std::string me = monitor_id(opt.name_or("recorder"));
     monitor::RecorderService recorder(role_setup(S), ro.window, kRecordProgressEvery,
                                       {[&](unsigned id, const VehicleSample& s) {
-                                         csv.at(id)->write(s);
+                                         if (!ro.no_csv) csv.at(id)->write(s);
                                          live.add(static_cast<int>(id), s);
                                        },
                                        [&](unsigned id, long step) {
@@ -175,21 +213,32 @@ int main(int argc, char** argv) {
     bool finished = false;
     try {
       finished = run_until_done(node, [&] {
-        control.take(events, live);
+        control.take(events, live, {mcap ? &*mcap : nullptr, &links, log_time(sim_t), sim_t});
         truth.take_each([&](const quad_msgs::Truth& tr) {
           if (!recorder.started()) t_start = steady_ns();
+          sim_t = std::max(sim_t, tr.header().t());
+          record(tr);
           recorder.on_truth({stamp_of(tr), from_truth(tr), plant_truth_of(tr)});
         });
-        estimate.take_each(
-            [&](const quad_msgs::Estimate& e) { recorder.on_estimate(estimate_sample(e)); });
+        measurement.take_each([&](const quad_msgs::Measurement& m) { record(m); });
+        estimate.take_each([&](const quad_msgs::Estimate& e) {
+          record(e);
+          recorder.on_estimate(estimate_sample(e));
+        });
         setpoint.take_each([&](const quad_msgs::AttitudeSetpoint& sp) {
+          record(sp);
           recorder.on_setpoint(setpoint_sample(sp));
         });
-        actuator.take_each(
-            [&](const quad_msgs::Actuator& a) { recorder.on_actuator(actuator_sample(a)); });
+        actuator.take_each([&](const quad_msgs::Actuator& a) {
+          record(a);
+          recorder.on_actuator(actuator_sample(a));
+        });
         const bool done = recorder.poll();
         if (steady_ns() >= next_flush) {  // lines out within CsvWriter::kFlushSeconds
           for (auto& [id, w] : csv) w->flush_if_due();
+          links.flush_if_due();
+          take_events();
+          if (mcap) mcap->flush_if_due(steady_ns(), 1'000'000'000LL);  // chunks out within ~1 s
           renew_stalled();
           next_flush = steady_ns() + 100'000'000;
         }
@@ -205,6 +254,14 @@ int main(int argc, char** argv) {
     live.render(true);
     log_host_links(live.snapshot());
     progress.wait_for_acks(std::chrono::milliseconds(2000));
+    try {
+      take_events();
+      links.close();
+      if (mcap) mcap->close();
+    } catch (const RecordingWriteError& e) {
+      spdlog::error("{}: the recording stops here", e.what());
+      return declare_exit(kExitRecordingFailed);
+    }
     const double wall = 1e-9 * static_cast<double>(steady_ns() - t_start);
     write_outputs(recorder, node, S, opt, ro, csv, finished, wall, !events.failed(),
                   live.snapshot(), feeds_renewed);

@@ -17,8 +17,13 @@ double RecorderOptions::period() const {
 
 void add_recorder_options(CLI::App& app, RecorderOptions& o) {
   app.add_option("-o,--out", o.out_dir, "output folder (created if missing)")->required();
-  app.add_option("-d,--decimate", o.decimate, "keep every N-th step in the CSV")
+  app.add_option("-d,--decimate", o.decimate, "keep every N-th step in the CSV and the MCAP")
       ->check(CLI::Range(1L, 1000000L))
+      ->capture_default_str();
+  app.add_flag("--no-csv", o.no_csv, "write no vehicle_<id>.csv (quad_figures needs them)");
+  app.add_flag("--no-mcap", o.no_mcap, "write no run.mcap");
+  app.add_option("--mcap-compression", o.mcap_compression, "run.mcap's chunks: zstd, lz4, none")
+      ->check(CLI::IsMember({"zstd", "lz4", "none"}))
       ->capture_default_str();
   app.add_option("--window", o.window,
                  "real time: give up a step once one this many steps newer is complete")
@@ -58,17 +63,47 @@ ControlFeeds::ControlFeeds(dds::Node& node, Mode mode)
       link_reports_(node.reader<quad_msgs::LinkReport, quad_msgs::LinkReportPubSubType>(
           dds::topics::kLinkReport, dds::profile(mode, "config", false))) {}
 
-void ControlFeeds::take(EventLog& events, LiveView& live) {
+namespace {
+
+LinkRow link_row(const quad_msgs::LinkReport& r, const quad_msgs::LinkEntry& e, double t) {
+  LinkRow row;
+  row.t = t;
+  row.wall_ns = r.send_time_ns();
+  row.topic = e.topic().to_string();
+  row.reader = r.reader().to_string();
+  row.vehicle = e.vehicle_id();
+  row.samples = e.samples();
+  row.rate_hz = e.rate_hz();
+  row.latency_p50_us = e.latency_p50_us();
+  row.latency_p99_us = e.latency_p99_us();
+  row.lost = e.lost();
+  row.out_of_order = e.out_of_order();
+  row.deadline_missed = e.deadline_missed();
+  row.liveliness_lost = e.liveliness_lost();
+  row.writer_changes = e.writer_changes();
+  for (long long n : e.rejected()) row.refused += n;
+  row.gap_max_s = e.gap_max_s();
+  return row;
+}
+
+}  // namespace
+
+void ControlFeeds::take(EventLog& events, LiveView& live, const Sinks& sinks) {
   using namespace dds;
+  McapRecording* mcap = sinks.mcap;
+  const std::uint64_t log_time = sinks.log_time;
   joined_.take_each([&](const quad_msgs::ProcessReady& r) {
+    if (mcap) mcap->write(r, log_time);
     events.add(topics::kProcessReady, "process ready: " + r.name().to_string());
   });
   faults_.take_each([&](const quad_msgs::FaultTable& t) {
+    if (mcap) mcap->write(t, log_time);
     events.add(topics::kFaults, "faults in force (version " + std::to_string(t.version()) +
                                     ", seed " + std::to_string(t.seed()) +
                                     "): " + describe(from_msg(t)));
   });
   plant_status_.take_each([&](const quad_msgs::PlantStatus& p) {
+    if (mcap) mcap->write(p, log_time);
     static const char* phases[] = {"off", "level", "descend"};
     const std::string phase = p.failsafe() < 3 ? phases[p.failsafe()] : "?";
     live.set_failsafe(static_cast<int>(p.vehicle_id()), phase,
@@ -80,6 +115,9 @@ void ControlFeeds::take(EventLog& events, LiveView& live) {
                                          std::to_string(p.failsafe_entries()) + " so far)");
   });
   link_reports_.take_each([&](const quad_msgs::LinkReport& r) {
+    if (mcap) mcap->write(r, log_time);
+    if (sinks.links)
+      for (const quad_msgs::LinkEntry& e : r.links()) sinks.links->write(link_row(r, e, sinks.t));
     live.report_links(
         r, [&](const std::string& topic, const std::string& e) { events.add(topic, e); });
   });

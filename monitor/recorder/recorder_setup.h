@@ -13,15 +13,20 @@
 #include "QuadPubSubTypes.h"
 #include "event_log.h"
 #include "live_view.h"
+#include "quad/dds/mcap_recording.h"
 #include "quad/dds/node.h"
 #include "quad/dds/service.h"
 #include "quad/monitor/dashboard_server.h"
+#include "quad/monitor/links_csv.h"
 
 namespace quad {
 
 struct RecorderOptions {
   std::filesystem::path out_dir;
   long decimate = 1;
+  bool no_csv = false;                    // no vehicle_<id>.csv
+  bool no_mcap = false;                   // no run.mcap (quad/dds/mcap_recording.h)
+  std::string mcap_compression = "zstd";  // zstd, lz4, none
   long window = 50;
   std::string view = "auto";
   int view_fd = 1;
@@ -62,9 +67,16 @@ class Source {
 // in force, the failsafe's phases (plant_status) and the loop's link reports.
 class ControlFeeds {
  public:
+  // Where the control topics are recorded besides the event log and the live view.
+  struct Sinks {
+    dds::McapRecording* mcap = nullptr;  // run.mcap, if written
+    LinksCsvWriter* links = nullptr;     // links.csv, if written
+    std::uint64_t log_time = 0;          // [ns] their MCAP log time
+    double t = 0.0;                      // [s] the newest step's simulation time (links.csv)
+  };
   ControlFeeds(dds::Node& node, Mode mode);
-  // Takes what arrived into the event log and the live view.
-  void take(EventLog& events, LiveView& live);
+  // Takes what arrived into the event log, the live view and the sinks.
+  void take(EventLog& events, LiveView& live, const Sinks& sinks);
 
  private:
   dds::Reader<quad_msgs::ProcessReady> joined_;

@@ -1,6 +1,7 @@
 // quad_plant: the plant role (quad/roles/plant_service.h) as a DDS process, for a set of
 // vehicles. Reads actuator (per vehicle the strongest writer alive wins: owner_arbiter.h) and
-// the recorders' progress; writes measurement, truth and its recording feed (record_truth),
+// the recorders' progress; writes measurement, truth and their recording feeds (record_truth,
+// record_measurement),
 // plant_status (the failsafe's phase changes), and reports its links. It starts the loop: it
 // waits until its endpoints have matched (--expect) and the other processes are ready
 // (--expect-ready, startup.h), so that every sample of step 0 reaches its readers at once.
@@ -178,6 +179,8 @@ int main(int argc, char** argv) {
     auto feed =
         RecordFeed<quad_msgs::Truth, quad_msgs::TruthBatch>::make<quad_msgs::TruthBatchPubSubType>(
             node, topics::kRecordTruth, S);
+    auto measurement_feed = RecordFeed<quad_msgs::Measurement, quad_msgs::MeasurementBatch>::make<
+        quad_msgs::MeasurementBatchPubSubType>(node, topics::kRecordMeasurement, S);
     auto progress = node.reader<quad_msgs::RecorderProgress, quad_msgs::RecorderProgressPubSubType>(
         topics::kRecorderProgress, profile(S.mode, "config", false));
     auto plant_status = node.writer<quad_msgs::PlantStatus, quad_msgs::PlantStatusPubSubType>(
@@ -186,7 +189,10 @@ int main(int argc, char** argv) {
     // The loop's sample first: truth goes only to the recorder, off the critical path.
     roles::PlantService plant(role_setup(S), kRecordWindow,
                               {[&](const roles::MeasurementSample& m, const roles::TruthSample& t) {
-                                 measurement.write(to_measurement(m.stamp, m.x, m.fresh));
+                                 const quad_msgs::Measurement ms =
+                                     to_measurement(m.stamp, m.x, m.fresh);
+                                 measurement.write(ms);
+                                 measurement_feed.add(ms);
                                  const quad_msgs::Truth tr = to_truth(t.stamp, t.x, t.plant);
                                  truth.write(tr);
                                  feed.add(tr);
@@ -248,6 +254,7 @@ int main(int argc, char** argv) {
     const double wall = 1e-9 * static_cast<double>(steady_ns() - t_run);
     const std::string status = node.status_report();  // before the others stop
     feed.finish(finished);
+    measurement_feed.finish(finished);
     if (!lockstep) {  // in lock-step every sample was answered before the loop ended
       measurement.wait_for_acks(std::chrono::milliseconds(500));
       node.report_links(true);  // the final counts

@@ -34,9 +34,13 @@ Mat4 mixer_matrix(const RotorParams& p) {
   return m;
 }
 
-Wrench wrench_of_forces(const RotorParams& p, const Vec4& forces) {
-  const Vec4 w = mixer_matrix(p) * forces;
+Wrench wrench_of_forces(const Mat4& mixer, const Vec4& forces) {
+  const Vec4 w = mixer * forces;
   return {w[0], Vec3(w[1], w[2], w[3])};
+}
+
+Wrench wrench_of_forces(const RotorParams& p, const Vec4& forces) {
+  return wrench_of_forces(mixer_matrix(p), forces);
 }
 
 Vec4 forces_of_wrench(const RotorParams& p, const Wrench& w) {

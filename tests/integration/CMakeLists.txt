@@ -59,3 +59,5 @@ quad_integration_test(test_full_disk 52 200)
 # A 60-second chaos soak (deploy/chaos.sh): kills, restarts, faults, CPU hogs.
 quad_integration_test(test_chaos 53 300 RUN_SERIAL TRUE)
 quad_integration_test(test_realistic 54 300 RUN_SERIAL TRUE)
+# run.mcap of a lock-step and a real-time run, read by @mcap/core and decoded (tests/node).
+quad_integration_test(test_recorder_mcap 56 300 RUN_SERIAL TRUE)

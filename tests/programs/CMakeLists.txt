@@ -11,8 +11,17 @@ add_test(NAME fleet_trajectories_do_not_collide
 add_test(NAME robustness_study_small_grid
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_robustness_study.sh
           ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+# run.mcap read by @mcap/core and @foxglove/omgidl-serialization (tests/node, npm ci).
+add_test(NAME reference_mcap_read_by_foxglove_libraries
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_reference_mcap.sh
+          ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+# NO_COLOR, Fast DDS's log in ours, --version: on a pseudo-terminal.
+add_test(NAME programs_terminal_output
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_terminal_output.sh
+          ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 set_tests_properties(reference_run_and_figures programs_reject_bad_input
   fleet_trajectories_do_not_collide robustness_study_small_grid
+  reference_mcap_read_by_foxglove_libraries programs_terminal_output
   PROPERTIES LABELS programs TIMEOUT 300)
 # Real-time flights (3 of 8 s): alone, like the other real-time tests.
 add_test(NAME fault_sweep_small_grid

@@ -63,6 +63,8 @@ TEST(Plan, EachProcessWaitsForEveryProcessOfTheRolesItTalksTo) {
   EXPECT_TRUE(has(plant, "--expect=measurement=4"));
   EXPECT_TRUE(has(plant, "--expect=actuator=2"));
   EXPECT_TRUE(has(plant, "--expect=record_truth=1"));
+  EXPECT_TRUE(has(plant, "--expect=record_measurement=1"));
+  EXPECT_TRUE(has(child(plan, "recorder"), "--expect=record_measurement=2"));  // 2 plants
   // Ready: 2 observers + 2 position + 2 attitude controllers + the recorder.
   EXPECT_EQ(after(plant, "--expect-ready"), "7");
   EXPECT_TRUE(has(child(plan, "attitude-0"), "--expect=actuator=4"));  // 2 plants + 2 observers
@@ -119,5 +121,6 @@ TEST(Plan, WithoutARecorderNobodyWaitsForOne) {
   const auto plan = plan_run(o, {0});
   EXPECT_EQ(names(plan).front(), "observer-0");
   EXPECT_TRUE(has(child(plan, "plant-0"), "--expect=record_truth=0"));
+  EXPECT_TRUE(has(child(plan, "plant-0"), "--expect=record_measurement=0"));
   EXPECT_EQ(after(child(plan, "plant-0"), "--expect-ready"), "3");
 }

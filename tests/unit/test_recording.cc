@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "quad/monitor/links_csv.h"
 #include "quad/monitor/recording.h"
 
 namespace quad {
@@ -309,6 +310,46 @@ TEST(Recording, SummarySaysWhatWasFlownAndWhetherItIsCompleteAndConverged) {
   EXPECT_EQ(j["complete"], true);
   EXPECT_EQ(j["converged"], false);
   EXPECT_EQ(j["vehicles"][1]["converged"], false);
+}
+
+TEST(Recording, LinksCsvRowsReadBackFieldByField) {
+  const fs::path dir = temp_dir();
+  LinkRow r;
+  r.t = 2.5;
+  r.wall_ns = 1765000000123456789LL;
+  r.topic = "estimate";
+  r.reader = "position,0";  // a comma would split the row: written as '_'
+  r.vehicle = 3;
+  r.samples = 1250;
+  r.rate_hz = 499.5;
+  r.latency_p50_us = 20123.25;
+  r.latency_p99_us = 1.0 / 3.0;
+  r.lost = 7;
+  r.refused = 2;
+  r.gap_max_s = 0.0215;
+  {
+    LinksCsvWriter w(dir / "links.csv");
+    w.write(r);
+    w.close();
+  }
+  std::ifstream in(dir / "links.csv");
+  std::string header, line;
+  std::getline(in, header);
+  std::getline(in, line);
+  EXPECT_EQ(split(header), link_columns());
+  const auto f = split(line);
+  ASSERT_EQ(f.size(), link_columns().size());
+  EXPECT_EQ(f[0], "2.5");
+  EXPECT_EQ(f[1], "1765000000123456789");
+  EXPECT_EQ(f[2], "estimate");
+  EXPECT_EQ(f[3], "position_0");
+  EXPECT_EQ(f[4], "3");
+  EXPECT_EQ(std::stod(f[7]), 20123.25);
+  EXPECT_EQ(std::stod(f[8]), 1.0 / 3.0);  // shortest round trip: the same double
+  EXPECT_EQ(f[9], "7");
+  EXPECT_EQ(f[14], "2");
+  EXPECT_EQ(f[15], "0.0215");
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -30,25 +30,6 @@ void append(std::string& line, const Quat& q) {
   append(line, q.eps);
 }
 
-// Writes all of `data` to `fd`; 0, or the errno of the write that failed (ENOSPC for one that
-// wrote nothing).
-int write_all(int fd, const std::string& data) {
-  std::size_t done = 0;
-  while (done < data.size()) {
-    const ssize_t n = ::write(fd, data.data() + done, data.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return n < 0 ? errno : ENOSPC;
-    done += static_cast<std::size_t>(n);
-  }
-  return 0;
-}
-
-long long steady_now_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
-
 nlohmann::json to_json(const SignalStats& s) {
   nlohmann::json j = {{"final", s.final}, {"rms", s.rms}, {"max", s.max}};
   j["settling_time"] =
@@ -71,31 +52,19 @@ const std::vector<std::string>& csv_columns() {
   return columns;
 }
 
-CsvWriter::CsvWriter(const std::filesystem::path& path, long decimation)
-    : path_(path), decimation_(decimation < 1 ? 1 : decimation) {
-  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_CLOEXEC, 0644);
-  if (fd_ < 0) {
-    const int err = errno;
-    throw RecordingWriteError("cannot write " + path.string() + ": " +
-                              (err == ELOOP
-                                   ? std::string("it is a symbolic link (refused: not followed)")
-                                   : std::string(std::strerror(err))));
-  }
-  for (const auto& c : csv_columns()) buffer_ += c + ",";
-  buffer_.back() = '\n';
-  write_out();
+namespace {
+
+std::string csv_header() {
+  std::string h;
+  for (const auto& c : csv_columns()) h += c + ",";
+  h.back() = '\n';
+  return h;
 }
 
-CsvWriter::~CsvWriter() {
-  if (fd_ >= 0) {
-    try {
-      write_out();
-    } catch (const std::exception&) {
-      // Already reported by the writer's owner, or the process is ending on an error.
-    }
-    ::close(fd_);
-  }
-}
+}  // namespace
+
+CsvWriter::CsvWriter(const std::filesystem::path& path, long decimation)
+    : file_(path, csv_header()), decimation_(decimation < 1 ? 1 : decimation) {}
 
 void CsvWriter::write(const VehicleSample& s) {
   if (s.step % decimation_ != 0) return;
@@ -122,55 +91,7 @@ void CsvWriter::write(const VehicleSample& s) {
   append(line_, s.plant.applied.tau_B);
   append(line_, s.plant.wind_W);
   line_.back() = '\n';
-  if (buffer_.empty()) oldest_ns_ = steady_now_ns();
-  buffer_ += line_;
-  if (buffer_.size() >= kFlushBytes)
-    write_out();
-  else
-    flush_if_due();
-}
-
-void CsvWriter::flush_if_due() {
-  if (!buffer_.empty() &&
-      steady_now_ns() - oldest_ns_ >= static_cast<long long>(kFlushSeconds * 1e9))
-    write_out();
-}
-
-void CsvWriter::flush() { write_out(); }
-
-void CsvWriter::write_out() {
-  if (fd_ < 0 || buffer_.empty()) return;
-  if (const int err = write_all(fd_, buffer_)) {
-    // Back to the last whole line: a reader never sees half of one. (Should this fail too,
-    // the write's error is still the one to report.)
-    const bool trimmed = ::ftruncate(fd_, written_) == 0;
-    ::lseek(fd_, written_, SEEK_SET);
-    buffer_.clear();
-    throw RecordingWriteError(
-        "error writing " + path_.string() + ": " + std::strerror(err) +
-        (trimmed ? " (kept its first " + std::to_string(written_) + " bytes, whole lines)"
-                 : std::string(" (could not cut it back)")));
-  }
-  written_ += static_cast<long long>(buffer_.size());
-  buffer_.clear();
-}
-
-void CsvWriter::close() {
-  if (fd_ < 0) return;
-  const int fd = fd_;
-  try {
-    write_out();
-  } catch (...) {
-    fd_ = -1;
-    ::close(fd);
-    throw;
-  }
-  fd_ = -1;
-  const bool sync_failed = ::fsync(fd) != 0 && errno != EINVAL;
-  const int sync_errno = errno;
-  if (::close(fd) != 0 || sync_failed)
-    throw RecordingWriteError("error writing " + path_.string() + ": " +
-                              std::strerror(sync_failed ? sync_errno : errno));
+  file_.append(line_);
 }
 
 long trim_torn_line(const std::filesystem::path& path) {

@@ -14,6 +14,7 @@
 
 #include "quad/dds/endpoint.h"
 #include "quad/dds/lossy_transport.h"
+#include "quad/dds/process_log.h"
 #include "quad/dds/teardown.h"
 
 namespace quad::dds {
@@ -87,9 +88,11 @@ Participant::Participant(const ParticipantOptions& options) : options_(options) 
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   if (!std::filesystem::is_regular_file(options.qos_file))
     throw DdsError(options.qos_file.string() + ": QoS profile file not found");
-  if (factory->load_XML_profiles_file(options.qos_file.string()) != 0)
+  if (factory->load_XML_profiles_file(options.qos_file.string()) != 0) {
+    flush_fastdds_log();  // its parser's lines first (process_log.h)
     throw DdsError(options.qos_file.string() +
                    ": not a valid Fast DDS XML profile file (see the Fast DDS log above)");
+  }
   fdds::DomainParticipantQos qos;
   if (factory->get_participant_qos_from_profile(options.profile, qos) != 0)
     throw DdsError(options.qos_file.string() + ": no participant profile '" + options.profile +

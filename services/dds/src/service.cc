@@ -13,6 +13,7 @@
 
 #include "quad/cli/cli.h"
 #include "quad/dds/node.h"
+#include "quad/dds/process_log.h"
 #include "quad/dds/teardown.h"
 #include "quad/scenario/scenario_loader.h"
 
@@ -256,11 +257,13 @@ void install_stop_handlers() {
 bool stop_requested() { return g_stop.load(); }
 
 int run_process(const char* name, const std::function<int()>& body) {
-  spdlog::set_pattern(std::string("[%H:%M:%S.%e] [") + name + "] [%^%l%$] %v");
+  setup_process_log(name);  // process_log.h
   install_stop_handlers();
   install_crash_report(name);  // teardown.h
   try {
-    return body();
+    const int rc = body();
+    flush_fastdds_log();
+    return rc;
   } catch (const ScenarioError& e) {
     spdlog::error("{}", e.what());
   } catch (const ConfigError& e) {

@@ -7,6 +7,7 @@
 #include <system_error>
 
 #include "quad/dds/node.h"
+#include "quad/dds/process_log.h"
 
 namespace quad::dds {
 
@@ -16,6 +17,7 @@ nlohmann::json status_of(const Node& node, const std::string& role, const std::s
   j["role"] = role;
   j["name"] = name;
   j["finished"] = finished;
+  j["fastdds_log"] = fastdds_log_counts();  // Fast DDS's own warnings and errors (process_log.h)
   return j;
 }
 

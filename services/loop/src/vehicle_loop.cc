@@ -38,7 +38,8 @@ VehicleSample VehicleLoop::step() {
   s.truth = x;
   if (environment_) env_ = environment_->next();
   s.plant = {x_.rotor_speeds, applied_, env_.wind_W};
-  const SensorReading m = sensors_ ? sensors_->sample(x) : ideal_reading(x);
+  s.measurement = sensors_ ? sensors_->sample(x) : ideal_reading(x);
+  const SensorReading& m = s.measurement;
   const EstimatorInput in = estimator_input(m);
   s.estimate = estimator_.output(in);
   s.reference = evaluate(config_.trajectory, s.t);

@@ -15,19 +15,19 @@
 // w) obeys x_{n+1} = Phi x_n + e_n with Phi = exp(A dt) and e_n ~ N(0, P - Phi P Phi'), P the
 // stationary covariance, so the samples have the continuous process's statistics at every
 // dt (no discretisation error) and start stationary (x_0 ~ N(0, P)). Seeded: the same seed
-// and stream give the same sequence (std::mt19937_64, std::normal_distribution).
+// and stream give the same sequence (std::mt19937_64 and the draws of gaussian.h).
 //
 // Units: sigma [m/s], L [m], V [m/s], dt [s].
-// Pure math: Eigen and std only.
+// Pure math: Eigen, std and Boost.Random's normal distribution (gaussian.h).
 #pragma once
 
 #include <Eigen/Core>
 #include <cstdint>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "quad/common/quaternion.h"
+#include "quad/plant/gaussian.h"
 
 namespace quad {
 
@@ -55,8 +55,8 @@ class DrydenTurbulence {
   using Mat2 = Eigen::Matrix2d;
   double normal() { return gauss_(rng_); }
 
-  std::mt19937_64 rng_;
-  std::normal_distribution<double> gauss_{0.0, 1.0};
+  Engine rng_;
+  StandardNormal gauss_;
   // u: x_{n+1} = a x_n + s e_n, the output x itself.
   double a_u_ = 0.0, s_u_ = 0.0, x_u_ = 0.0;
   // v and w (index 0 and 1): the two-state filters, their noise factors and output rows.

@@ -22,13 +22,13 @@ struct RotorBodyState {
 class RotorBody {
  public:
   RotorBody(const RigidBodyParams& body, const RotorParams& rotors)
-      : body_(body), rotors_(rotors) {}
+      : body_(body), rotors_(rotors), mixer_(mixer_matrix(rotors)) {}
 
   const RotorParams& rotors() const { return rotors_; }
 
   // The wrench the rotors apply at these speeds.
   Wrench applied(const Vec4& speeds) const {
-    return wrench_of_forces(rotors_, forces_of_speeds(rotors_, speeds));
+    return wrench_of_forces(mixer_, forces_of_speeds(rotors_, speeds));
   }
 
   // One RK4 step of length dt [s] with the speed commands (and the surroundings, if given)
@@ -39,6 +39,7 @@ class RotorBody {
  private:
   RigidBody body_;
   RotorParams rotors_;
+  Mat4 mixer_;  // M of rotors.h
 };
 
 }  // namespace quad

@@ -57,6 +57,8 @@ struct Wrench {
 // M of the header: rotor forces to (T, tau_x, tau_y, tau_z).
 Mat4 mixer_matrix(const RotorParams& p);
 Wrench wrench_of_forces(const RotorParams& p, const Vec4& forces);
+// The same with M computed once (mixer_matrix(p)): the integrator's four stages per step.
+Wrench wrench_of_forces(const Mat4& mixer, const Vec4& forces);
 // M^-1 w, unbounded (forces may be negative).
 Vec4 forces_of_wrench(const RotorParams& p, const Wrench& w);
 

@@ -17,16 +17,16 @@
 // of the turbulence's; the draws of a step come in a fixed order, so a run repeats exactly.
 // With every channel ideal (the default: every step, no latency, no noise, no bias) the
 // reading is the state, bit for bit, and always fresh (the paper's measurement).
-// Pure math: Eigen and std only.
+// Pure math: Eigen, std and Boost.Random's normal distribution (gaussian.h).
 #pragma once
 
 #include <cstdint>
 #include <deque>
 #include <optional>
-#include <random>
 #include <string>
 #include <vector>
 
+#include "quad/plant/gaussian.h"
 #include "quad/plant/rigid_body.h"
 #include "quad/plant/rotors.h"  // Vec4
 
@@ -109,8 +109,8 @@ class SensorModel {
   SensorParams p_;
   double dt_;
   long k_ = 0;
-  std::mt19937_64 rng_;
-  std::normal_distribution<double> normal_{0.0, 1.0};
+  Engine rng_;
+  StandardNormal normal_;
   Vec3 bias_;
   Channel position_, attitude_, rate_, velocity_;
 };

@@ -10,59 +10,37 @@
 #include <string>
 #include <vector>
 
+#include "quad/monitor/line_file.h"
 #include "quad/monitor/metrics.h"
 
 namespace quad {
 
-// A recording file could not be written (a full disk, an I/O error, a symlink in the way).
-class RecordingWriteError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 // The recorder's exit status when it stopped on one: its launcher ends the run (exit 1).
 inline constexpr int kExitRecordingFailed = 6;
 
 // Header of the per-vehicle CSV, in column order.
 const std::vector<std::string>& csv_columns();
 
-// A per-vehicle CSV that a reader never sees torn: lines are buffered whole and written with
-// write(2) when the buffer holds kFlushBytes or the oldest unwritten line is kFlushSeconds
-// old (checked on each write and by flush_if_due()), so after a SIGKILL the file ends on a
-// whole line, at most that much behind - unless the kill lands inside a write(2), which
-// Linux may cut at a page; trim_torn_line() (the launcher calls it when its recorder was
-// killed) then removes the part line. The file is created without following a symlink
-// (O_NOFOLLOW: a planted link is refused, not written through). A failed write (a full disk)
-// throws at once, naming the path and the reason, and cuts the file back to its last whole
-// line so that what was written stays readable.
+// A per-vehicle CSV: a LineFile (line_file.h: never torn, no symlink followed, a failed write
+// reported at once with the file cut back to whole lines) of the columns above.
 class CsvWriter {
  public:
-  static constexpr std::size_t kFlushBytes = 64 * 1024;
-  static constexpr double kFlushSeconds = 0.5;
+  static constexpr std::size_t kFlushBytes = LineFile::kFlushBytes;
+  static constexpr double kFlushSeconds = LineFile::kFlushSeconds;
 
   // Creates (truncates) `path`; keeps a sample when step % decimation == 0. Throws
-  // std::runtime_error naming the path when it cannot be written.
+  // RecordingWriteError naming the path when it cannot be written.
   CsvWriter(const std::filesystem::path& path, long decimation);
-  ~CsvWriter();
-  CsvWriter(const CsvWriter&) = delete;
-  CsvWriter& operator=(const CsvWriter&) = delete;
 
   void write(const VehicleSample& s);
-  // Writes the buffered lines if the oldest is kFlushSeconds old.
-  void flush_if_due();
-  // Writes what is buffered.
-  void flush();
-  // Flushes, syncs and closes; throws on a write error (disk full, ...).
-  void close();
-  const std::filesystem::path& path() const { return path_; }
+  void flush_if_due() { file_.flush_if_due(); }
+  void flush() { file_.flush(); }
+  void close() { file_.close(); }
+  const std::filesystem::path& path() const { return file_.path(); }
 
  private:
-  void write_out();
-  std::filesystem::path path_;
+  LineFile file_;
   long decimation_;
-  int fd_ = -1;
-  long long written_ = 0;     // bytes in the file, all whole lines
-  std::string buffer_;        // whole lines not yet written
-  long long oldest_ns_ = -1;  // steady time of the oldest buffered line
   std::string line_;
 };
 

@@ -12,8 +12,9 @@ inline constexpr const char* kAttitudeSetpoint =
 inline constexpr const char* kActuator = "actuator";  // attitude -> plant, observer, monitor
 inline constexpr const char* kMission = "mission";    // launcher -> position, monitor
 // Lock-step recording feeds (quad/dds/record_feed.h): batches of the loop topics above.
-inline constexpr const char* kRecordTruth = "record_truth";        // plant -> monitor only
-inline constexpr const char* kRecordEstimate = "record_estimate";  // observer -> monitor
+inline constexpr const char* kRecordTruth = "record_truth";              // plant -> monitor only
+inline constexpr const char* kRecordMeasurement = "record_measurement";  // plant -> monitor (MCAP)
+inline constexpr const char* kRecordEstimate = "record_estimate";        // observer -> monitor
 inline constexpr const char* kRecordAttitudeSetpoint =
     "record_attitude_setpoint";                                    // position -> monitor
 inline constexpr const char* kRecordActuator = "record_actuator";  // attitude -> monitor

@@ -27,6 +27,7 @@ struct VehicleSample {
   long step = 0;
   double t = 0.0;              // [s]
   RigidBodyState truth;        // plant state x_k
+  SensorReading measurement;   // what the sensors reported of x_k (the measurement topic)
   PlantTruth plant;            // rotor speeds, applied wrench, wind at t_k
   ObserverOutput estimate;     // estimate_k
   TrajectorySample reference;  // p_d(t_k) and derivatives

@@ -1,0 +1,24 @@
+// The log of a quad_* process: spdlog with the project's format ("[time] [name] [level] text"),
+// in colour only on a terminal and never when NO_COLOR is set (https://no-color.org: set and
+// not empty), and Fast DDS's own log (its warnings and errors, e.g. "Buffer is being
+// invalidated, segment_size may be insufficient") routed through its log-consumer API into it
+// as "Fast DDS <category>: <message>", counted by kind for the status file, never written raw
+// to the terminal in Fast DDS's format.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace quad::dds {
+
+// Sets the process's log up as above; `name` goes in every line. Call once, first.
+void setup_process_log(const std::string& name);
+
+// Fast DDS log entries seen so far: {"errors": n, "warnings": n, "infos": n}.
+nlohmann::json fastdds_log_counts();
+
+// Drains Fast DDS's log thread into ours (call before the process ends, so that nothing is
+// lost and nothing is logged while the statics go).
+void flush_fastdds_log();
+
+}  // namespace quad::dds

@@ -1,0 +1,68 @@
+#include "quad/dds/process_log.h"
+
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <fastdds/dds/log/Log.hpp>
+#include <memory>
+
+namespace quad::dds {
+namespace {
+
+namespace fdds = eprosima::fastdds::dds;
+
+std::atomic<long> errors{0}, warnings{0}, infos{0};
+
+// Called on Fast DDS's log thread. Holds the logger, so that it outlives the static teardown.
+class Consumer : public fdds::LogConsumer {
+ public:
+  explicit Consumer(std::shared_ptr<spdlog::logger> log) : log_(std::move(log)) {}
+  void Consume(const fdds::Log::Entry& e) override {
+    const char* category = e.context.category ? e.context.category : "";
+    switch (e.kind) {
+      case fdds::Log::Error:
+        ++errors;
+        log_->error("Fast DDS {}: {}", category, e.message);
+        break;
+      case fdds::Log::Warning:
+        ++warnings;
+        log_->warn("Fast DDS {}: {}", category, e.message);
+        break;
+      default:
+        ++infos;
+        log_->debug("Fast DDS {}: {}", category, e.message);
+        break;
+    }
+  }
+
+ private:
+  std::shared_ptr<spdlog::logger> log_;
+};
+
+bool no_color() {
+  const char* v = std::getenv("NO_COLOR");
+  return v != nullptr && *v != '\0';
+}
+
+}  // namespace
+
+void setup_process_log(const std::string& name) {
+  if (no_color()) {
+    auto plain = spdlog::stdout_color_mt("quad", spdlog::color_mode::never);
+    plain->set_level(spdlog::default_logger()->level());
+    spdlog::set_default_logger(plain);
+  }
+  spdlog::set_pattern("[%H:%M:%S.%e] [" + name + "] [%^%l%$] %v");
+  fdds::Log::ClearConsumers();  // Fast DDS's own: colour on stdout, its own format
+  fdds::Log::RegisterConsumer(std::make_unique<Consumer>(spdlog::default_logger()));
+}
+
+nlohmann::json fastdds_log_counts() {
+  return {{"errors", errors.load()}, {"warnings", warnings.load()}, {"infos", infos.load()}};
+}
+
+void flush_fastdds_log() { fdds::Log::Flush(); }
+
+}  // namespace quad::dds
