@@ -4,7 +4,7 @@
 # noise and 4 ms of latency; attitude and gyro at the 500 Hz loop rate with noise and a
 # drifting gyro bias; light turbulence felt through drag. Nothing of the rotors, the drag or
 # the wind is known to the controllers. The gains are retuned from the paper's (which leave
-# 0.2 m of RMS error here): a faster observer (its bias from the unmodelled drag shrinks as
+# 0.3 m of RMS error here): a faster observer (its bias from the unmodelled drag shrinks as
 # 1/L2), stiffer horizontal position gains, and the geometric attitude law with this
 # vehicle's nominal inertia. It starts 0.71 m off the reference's first point, level, at rest,
 # the observer on the measured position: a start real rotors can recover from.
