@@ -98,7 +98,7 @@ case "$action" in
     # --force: the main job replaces its own folder's earlier run (never one in use).
     "$build_dir/bin/quad_launch" --scenario "$here/deploy/scenarios/fleet.yaml" --out "$out" \
       --force --decimate 10 --http "$http"
-    echo "setup.sh: recording (vehicle_<id>.csv, summary.json), figures/ and logs/ in $out"
+    echo "setup.sh: recording (vehicle_<id>.csv, run.mcap, links.csv, summary.json), figures/ and logs/ in $out"
     ;;
   test)
     # The fuzz targets build apart, with clang and sanitizers; the suite runs them from there.
