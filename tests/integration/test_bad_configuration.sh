@@ -9,7 +9,8 @@ check() {  # check WHAT PATTERN COMMAND...
   set +e; "$@" > "$work/out.txt" 2>&1; local rc=$?; set -e
   [ $rc -eq 2 ] || { cat "$work/out.txt" >&2; fail "$what: exit status $rc (expected 2)"; }
   grep -qE -- "$pattern" "$work/out.txt" || { cat "$work/out.txt" >&2; fail "$what: no '$pattern'"; }
-  [ "$(grep -cE 'error' "$work/out.txt")" -eq 1 ] || { cat "$work/out.txt" >&2; fail "$what: not one message"; }
+  # One error of ours (Fast DDS's own lines, "Fast DDS <category>: ...", may come before it).
+  [ "$(grep -E 'error' "$work/out.txt" | grep -vcE '\] Fast DDS [A-Z_]+: ')" -eq 1 ] || { cat "$work/out.txt" >&2; fail "$what: not one message"; }
 }
 for exe in quad_plant quad_observer quad_position quad_attitude; do
   check "$exe, bad scenario" "bad.yaml:[0-9]+: vehicles\[0\]\.gains\.k_eps: must be > 0" \

@@ -15,7 +15,7 @@ add_test(NAME robustness_study_small_grid
 add_test(NAME reference_mcap_read_by_foxglove_libraries
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_reference_mcap.sh
           ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
-# NO_COLOR, Fast DDS's log in ours, --version: on a pseudo-terminal.
+# NO_COLOR and CLICOLOR_FORCE, Fast DDS's log in ours, --version.
 add_test(NAME programs_terminal_output
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_terminal_output.sh
           ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})

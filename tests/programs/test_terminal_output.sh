@@ -1,31 +1,33 @@
 #!/usr/bin/env bash
-# What a user's terminal shows, on a real pseudo-terminal (script(1)):
-# (1) colour in the log's level names on a terminal, none with NO_COLOR set;
+# What a user's terminal shows:
+# (1) colour in the log's level names when asked (CLICOLOR_FORCE, as on a terminal), none with
+#     NO_COLOR set (it wins), none into a pipe;
 # (2) Fast DDS's own log in ours: a QoS file Fast DDS cannot parse makes its XML parser log
 #     errors, which appear as our lines ("[time] [launch] [error] Fast DDS XMLPARSER: ..."),
-#     never in Fast DDS's own format ("[XMLPARSER Error]");
+#     before our error that points to them, never in Fast DDS's own format ("[XMLPARSER Error]");
 # (3) every program answers --version with the project's version, exit 0.
 bin=$1 src=$2
 source "$(dirname "$0")/../lib.sh"
-command -v script > /dev/null || fail "script(1) not found (util-linux)"
-on_tty() {  # on_tty OUT COMMAND...: runs COMMAND on a pseudo-terminal, its output in OUT
+esc=$'\033['
+run() {  # run OUT COMMAND...: its output (stdout and stderr) in OUT, whatever its exit
   local out=$1
   shift
-  script -qec "$*" /dev/null > "$out" 2>&1 || true
+  "$@" > "$out" 2>&1 || true
 }
-esc=$'\033['
 
-on_tty "$work/colour.txt" "$bin/quad_reference -s $work/missing.yaml -o $work/x"
+run "$work/colour.txt" env CLICOLOR_FORCE=1 "$bin/quad_reference" -s "$work/missing.yaml" -o "$work/x"
 grep -q "missing.yaml" "$work/colour.txt" || fail "(1) no error about the missing file: $(cat "$work/colour.txt")"
-grep -qF "$esc" "$work/colour.txt" || fail "(1) no colour on a terminal without NO_COLOR"
-on_tty "$work/plain.txt" "NO_COLOR=1 $bin/quad_reference -s $work/missing.yaml -o $work/x"
+grep -qF "$esc" "$work/colour.txt" || fail "(1) no colour with CLICOLOR_FORCE=1"
+run "$work/plain.txt" env CLICOLOR_FORCE=1 NO_COLOR=1 "$bin/quad_reference" -s "$work/missing.yaml" -o "$work/x"
 grep -q "missing.yaml" "$work/plain.txt" || fail "(1) NO_COLOR: no error: $(cat "$work/plain.txt")"
 ! grep -qF "$esc" "$work/plain.txt" || fail "(1) colour with NO_COLOR=1"
-pass "(1) colour on a terminal, none with NO_COLOR"
+run "$work/pipe.txt" "$bin/quad_reference" -s "$work/missing.yaml" -o "$work/x"
+! grep -qF "$esc" "$work/pipe.txt" || fail "(1) colour into a pipe"
+pass "(1) colour when forced, none with NO_COLOR, none into a pipe"
 
 printf '<?xml version="1.0"?>\n<dds><profiles><participant profile_name="x"><rtps><bad_tag>\n' > "$work/broken.xml"
-on_tty "$work/fastdds.txt" "$bin/quad_launch -s $src/deploy/scenarios/paper.yaml -o $work/run -D 99 -q $work/broken.xml --no-figures --view none --timeout 30"
-sed -i 's/\x1b\[[0-9;]*m//g' "$work/fastdds.txt"  # the level's colour codes
+run "$work/fastdds.txt" "$bin/quad_launch" -s "$src/deploy/scenarios/paper.yaml" -o "$work/run" -D 99 \
+  -q "$work/broken.xml" --no-figures --view none --timeout 30
 grep -q "\[launch\] \[error\] Fast DDS XMLPARSER" "$work/fastdds.txt" ||
   fail "(2) Fast DDS's parser errors not in our log: $(head -c 600 "$work/fastdds.txt")"
 ! grep -qE "\[[A-Z_]+ (Error|Warning|Info)\]" "$work/fastdds.txt" ||

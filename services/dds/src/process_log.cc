@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <fastdds/dds/log/Log.hpp>
 #include <memory>
+#include <string>
 
 namespace quad::dds {
 namespace {
@@ -41,18 +42,19 @@ class Consumer : public fdds::LogConsumer {
   std::shared_ptr<spdlog::logger> log_;
 };
 
-bool no_color() {
-  const char* v = std::getenv("NO_COLOR");
-  return v != nullptr && *v != '\0';
+bool set(const char* name) {  // set and not empty (and not "0")
+  const char* v = std::getenv(name);
+  return v != nullptr && *v != '\0' && std::string(v) != "0";
 }
 
 }  // namespace
 
 void setup_process_log(const std::string& name) {
-  if (no_color()) {
-    auto plain = spdlog::stdout_color_mt("quad", spdlog::color_mode::never);
-    plain->set_level(spdlog::default_logger()->level());
-    spdlog::set_default_logger(plain);
+  if (set("NO_COLOR") || set("CLICOLOR_FORCE")) {
+    auto log = spdlog::stdout_color_mt(
+        "quad", set("NO_COLOR") ? spdlog::color_mode::never : spdlog::color_mode::always);
+    log->set_level(spdlog::default_logger()->level());
+    spdlog::set_default_logger(log);
   }
   spdlog::set_pattern("[%H:%M:%S.%e] [" + name + "] [%^%l%$] %v");
   fdds::Log::ClearConsumers();  // Fast DDS's own: colour on stdout, its own format

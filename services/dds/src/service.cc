@@ -260,24 +260,30 @@ int run_process(const char* name, const std::function<int()>& body) {
   setup_process_log(name);  // process_log.h
   install_stop_handlers();
   install_crash_report(name);  // teardown.h
-  try {
-    const int rc = body();
+  // Fast DDS logs on a thread of its own: its lines are drained before ours that end the
+  // process (they often say why), and before it ends.
+  const auto failed = [](const char* prefix, const std::exception& e) {
     flush_fastdds_log();
-    return rc;
+    spdlog::error("{}{}", prefix, e.what());
+  };
+  int rc = 2;
+  try {
+    rc = body();
   } catch (const ScenarioError& e) {
-    spdlog::error("{}", e.what());
+    failed("", e);
   } catch (const ConfigError& e) {
-    spdlog::error("{}", e.what());
+    failed("", e);
   } catch (const DdsError& e) {
-    spdlog::error("{}", e.what());
+    failed("", e);
   } catch (const StartupIncomplete& e) {
-    spdlog::error("{}", e.what());
-    return kExitStartupIncomplete;
+    failed("", e);
+    rc = kExitStartupIncomplete;
   } catch (const std::exception& e) {
-    spdlog::error("failed: {}", e.what());
-    return 1;
+    failed("failed: ", e);
+    rc = 1;
   }
-  return 2;
+  flush_fastdds_log();
+  return rc;
 }
 
 roles::RoleSetup role_setup(const ServiceSetup& S) {

@@ -1,9 +1,9 @@
 // The log of a quad_* process: spdlog with the project's format ("[time] [name] [level] text"),
-// in colour only on a terminal and never when NO_COLOR is set (https://no-color.org: set and
-// not empty), and Fast DDS's own log (its warnings and errors, e.g. "Buffer is being
-// invalidated, segment_size may be insufficient") routed through its log-consumer API into it
-// as "Fast DDS <category>: <message>", counted by kind for the status file, never written raw
-// to the terminal in Fast DDS's format.
+// in colour on a terminal, never when NO_COLOR is set (https://no-color.org: set and not
+// empty), always when CLICOLOR_FORCE is (NO_COLOR wins), and Fast DDS's own log (its warnings and
+// errors, e.g. "Buffer is being invalidated, segment_size may be insufficient") routed through its
+// log-consumer API into it as "Fast DDS <category>: <message>", counted by kind for the status
+// file, never written raw to the terminal in Fast DDS's format.
 #pragma once
 
 #include <nlohmann/json.hpp>
