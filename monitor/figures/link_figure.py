@@ -17,9 +17,12 @@ import tempfile
 
 
 def main():
-    if len(sys.argv) != 3 or sys.argv[1] in ("-h", "--help"):
-        print(__doc__.strip(), file=sys.stderr if len(sys.argv) != 2 else sys.stdout)
-        return 0 if len(sys.argv) == 2 else 2
+    if len(sys.argv) == 2 and sys.argv[1] in ("-h", "--help"):
+        print(__doc__.strip())
+        return 0
+    if len(sys.argv) != 3:
+        print(__doc__.strip(), file=sys.stderr)
+        return 2
     run, out = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2])
     links = run / "links.csv"
     if not links.is_file():
