@@ -93,6 +93,8 @@ add_subdirectory(monitor/recorder)
 add_subdirectory(deploy/launcher)
 add_subdirectory(deploy/quadctl)
 
+include(deploy/package.cmake)  # install() and the Debian package
+
 quad_layer(0 quad_math)
 quad_layer(1 quad_plant quad_trajectory quad_observer quad_position_controller
   quad_attitude_controller quad_faults quad_input_guard)

@@ -34,9 +34,10 @@ esac
 # Debian packages to build and fly: build tools, libraries (Boost for its normal distribution
 # only, header-only; zstd, lz4 and zlib for the MCAP recordings), the code generator, plotting,
 # the dashboard's server and chart library, ssh for quad_launch --all, openssl for
-# deploy/security, procps (pgrep, pkill) for the sweeps.
+# deploy/security, procps (pgrep, pkill) for the sweeps, file (cpack's Debian package: it
+# finds the programs whose libraries dpkg-shlibdeps turns into Depends).
 packages=(
-  build-essential cmake pkg-config git python3
+  build-essential cmake pkg-config git python3 file
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libeigen3-dev libboost-dev libspdlog-dev libfmt-dev libyaml-cpp-dev libcli11-dev
   nlohmann-json3-dev libzstd-dev liblz4-dev zlib1g-dev
@@ -46,12 +47,13 @@ packages=(
 # ... and for the tests only (`test`): Google Test and Benchmark, a browser and its protocol's
 # client (the dashboard tests), network namespaces (iproute2: the multi-host tests), clang and
 # its libFuzzer runtime (deploy/fuzz.sh), Eclipse Cyclone DDS and its idlc (the
-# interoperability test), Node.js and npm (the MCAP readers of tests/node, from its lock file).
+# interoperability test), Node.js and npm (the MCAP readers of tests/node, from its lock file),
+# debootstrap (the Debian package's test installs it into a pristine Debian 12 root).
 test_packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   chromium python3-websocket iproute2
   clang libclang-rt-14-dev
-  cyclonedds-dev cyclonedds-tools
+  cyclonedds-dev cyclonedds-tools debootstrap
 )
 if [ "$action" = test ]; then
   packages+=("${test_packages[@]}")

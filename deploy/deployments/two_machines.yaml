@@ -1,9 +1,9 @@
 # Two machines: the plants and the monitor on one (a desk machine), the observer, position
-# and attitude controllers on the other. Put each machine's own address below; clone and
-# build the repository at the same path on both (deploy/setup.sh). Then on the first:
-#   build/bin/quad_launch --deploy deploy/deployments/two_machines.yaml --host desk -m realtime
+# and attitude controllers on the other. Put each machine's own address below; install the
+# Debian package on both (or build the repository at the same path on both). Then on the first:
+#   quad_launch --deploy two_machines.yaml --host desk -m realtime
 # and on the second:
-#   build/bin/quad_launch --deploy deploy/deployments/two_machines.yaml --host controllers -m realtime
+#   quad_launch --deploy two_machines.yaml --host controllers -m realtime
 # (or only the first with --all, which starts the second over ssh: docs/operations.md, "Across machines").
 scenario: ../scenarios/fleet.yaml
 discovery: multicast      # a network without multicast: {server: desk, port: 11811}

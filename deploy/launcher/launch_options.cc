@@ -72,7 +72,9 @@ void add_launch_options(CLI::App& app, LaunchOptions& o) {
   app.add_option("--mcap-compression", o.mcap_compression, "run.mcap's chunks: zstd, lz4, none")
       ->check(CLI::IsMember({"zstd", "lz4", "none"}))
       ->capture_default_str();
-  app.add_option("-q,--qos", o.qos, "Fast DDS XML QoS profiles (default: beside the executables)");
+  app.add_option("-q,--qos", o.qos,
+                 "Fast DDS XML QoS profiles (default: quad_qos.xml beside the executables, or in "
+                 "PREFIX/share/quad-dds once installed)");
   app.add_option("--bin", o.bin_dir, "folder of the quad_* executables (default: this one's)");
   app.add_option("-l,--log-level", o.log_level, "log level of the launcher and its children")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}))
@@ -215,8 +217,8 @@ LaunchConfig resolve(const LaunchOptions& o) {
   if (o.standby && c.mode == Mode::Lockstep)
     throw ConfigError("--standby needs -m realtime (a lock-step loop has no failover to do)");
   c.rt_priority = o.rt_priority >= 0 ? o.rt_priority : (c.mode == Mode::Realtime ? 20 : 0);
-  c.bin_dir = o.bin_dir.empty() ? dds::default_qos_file().parent_path() : fs::absolute(o.bin_dir);
-  c.qos = o.qos.empty() ? c.bin_dir / "quad_qos.xml" : o.qos;
+  c.bin_dir = o.bin_dir.empty() ? dds::program_dir() : fs::absolute(o.bin_dir);
+  c.qos = o.qos.empty() ? dds::default_qos_file() : o.qos;
   c.out_dir = o.out_dir.empty() ? fs::path("out") / c.scenario.name : o.out_dir;
   if (!o.run_id.empty()) {
     if (const std::string why = run_id_problem(o.run_id); !why.empty())

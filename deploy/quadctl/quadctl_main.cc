@@ -36,7 +36,8 @@ int main(int argc, char** argv) {
                  "*: every run on the domain")
       ->capture_default_str();
   app.add_option("-q,--qos", run.qos,
-                 "Fast DDS XML QoS profiles (default: quad_qos.xml beside the executable)");
+                 "Fast DDS XML QoS profiles (default: quad_qos.xml beside the executable, or "
+                 "PREFIX/share/quad-dds/quad_qos.xml once installed)");
   app.add_option("--timeout", run.timeout_s, "seconds to wait for the launcher's answer")
       ->check(quad::cli::positive())
       ->capture_default_str();

@@ -34,7 +34,12 @@ done
 [ -d "$run_dir" ] || { echo "quad_figures: $run_dir: no such folder" >&2; exit 2; }
 out_dir=${out_dir:-$run_dir/figures}
 mkdir -p "$out_dir"
-script="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)/figures.gp"
+# figures.gp and link_figure.py: beside this script in a build tree, in
+# PREFIX/share/quad-dds/figures once installed.
+here="$(cd "$(dirname "$(readlink -f "${BASH_SOURCE[0]}")")" && pwd)"
+script=$here/figures.gp
+[ -f "$script" ] || script=$here/../share/quad-dds/figures/figures.gp
+[ -f "$script" ] || { echo "quad_figures: figures.gp not found beside $here/quad_figures nor in $here/../share/quad-dds/figures" >&2; exit 2; }
 command -v gnuplot >/dev/null || { echo "quad_figures: gnuplot not found (deploy/setup.sh installs it)" >&2; exit 2; }
 
 shopt -s nullglob

@@ -146,7 +146,7 @@ std::unique_ptr<DashboardServer> start_dashboard(const RecorderOptions& o, LiveV
   DashboardServer::Config dc;
   dc.bind = o.http_bind;
   dc.port = o.http_port;
-  dc.web_dir = dds::default_qos_file().parent_path() / "web";
+  dc.web_dir = dds::data_dir() / "web";
   std::unique_ptr<DashboardServer> d;
   try {
     d = std::make_unique<DashboardServer>(

@@ -1,6 +1,6 @@
 # The web dashboard: JSON of the aggregation, an HTTP server (cpp-httplib: Debian's
 # libcpp-httplib-dev, a shared library found by pkg-config), the page and its script (copied
-# beside the executables, bin/web/), Chart.js from Debian's libjs-chart.js at run time.
+# beside the executables, bin/web/; installed in share/quad-dds/web), Chart.js from Debian's libjs-chart.js at run time.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 find_package(Threads REQUIRED)

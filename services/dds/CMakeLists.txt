@@ -5,6 +5,11 @@ target_include_directories(quad_dds PUBLIC include)
 target_link_libraries(quad_dds PUBLIC quad_msgs quad_mcap quad_roles quad_loop quad_scenario quad_link_health quad_faults fastrtps fastcdr
                       spdlog::spdlog CLI11::CLI11 quad_cli nlohmann_json::nlohmann_json)
 quad_io_target(quad_dds)
+# The installed data folder (QoS, web page) as seen from the installed programs' folder:
+# data_dir() in quad/dds/service.h looks there when no quad_qos.xml is beside the program.
+include(GNUInstallDirs)
+file(RELATIVE_PATH quad_data_from_bin ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/quad-dds)
+target_compile_definitions(quad_dds PRIVATE QUAD_DATA_FROM_BIN="${quad_data_from_bin}")
 configure_file(${PROJECT_SOURCE_DIR}/deploy/qos/quad_qos.xml ${CMAKE_BINARY_DIR}/bin/quad_qos.xml
                COPYONLY)
 

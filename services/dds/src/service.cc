@@ -34,8 +34,8 @@ void add_service_options(CLI::App& app, ServiceOptions& o) {
       ->check(CLI::Range(0, 232))
       ->capture_default_str();
   app.add_option("-q,--qos", o.qos,
-                 "Fast DDS XML QoS profiles (default: quad_qos.xml beside "
-                 "the executable)");
+                 "Fast DDS XML QoS profiles (default: quad_qos.xml beside the executable, or "
+                 "PREFIX/share/quad-dds/quad_qos.xml once installed)");
   app.add_option("-m,--mode", o.mode, "lockstep or realtime")
       ->check(CLI::IsMember({"lockstep", "realtime"}))
       ->capture_default_str();
@@ -152,13 +152,23 @@ std::vector<int> parse_vehicle_list(const std::string& text, const Scenario& s) 
   return {chosen.begin(), chosen.end()};
 }
 
-std::filesystem::path default_qos_file() {
+std::filesystem::path program_dir() {
   char buf[4096];
   const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof buf - 1);
-  if (n <= 0) return "quad_qos.xml";
+  if (n <= 0) return std::filesystem::current_path();
   buf[n] = '\0';
-  return std::filesystem::path(buf).parent_path() / "quad_qos.xml";
+  return std::filesystem::path(buf).parent_path();
 }
+
+std::filesystem::path data_dir() {
+  const std::filesystem::path here = program_dir();
+  if (std::filesystem::is_regular_file(here / "quad_qos.xml")) return here;
+  // QUAD_DATA_FROM_BIN: the installed data folder relative to the installed bin folder
+  // (services/dds/CMakeLists.txt, from GNUInstallDirs).
+  return (here / QUAD_DATA_FROM_BIN).lexically_normal();
+}
+
+std::filesystem::path default_qos_file() { return data_dir() / "quad_qos.xml"; }
 
 std::string run_id_problem(const std::string& id) {
   if (id.empty() || id.size() > 32) return "must be 1 to 32 characters";

@@ -36,7 +36,7 @@ struct ServiceOptions {
   std::filesystem::path scenario;
   std::string vehicles = "all";  // "all", or ids and ranges: "0,2,4-7"
   int domain = 0;
-  std::filesystem::path qos;  // default: quad_qos.xml beside the executable
+  std::filesystem::path qos;  // default: default_qos_file()
   std::string mode = "lockstep";
   std::string log_level = "info";
   int rt_priority = 0;              // SCHED_FIFO priority of the whole process (0: normal)
@@ -109,7 +109,16 @@ std::vector<int> parse_vehicle_list(const std::string& text, const Scenario& s);
 // "config_<writer|reader>" for mission and control topics.
 std::string profile(Mode mode, const std::string& topic_class, bool writer);
 
-// The default QoS file: quad_qos.xml beside this executable.
+// The folder of this executable (/proc/self/exe).
+std::filesystem::path program_dir();
+
+// The folder of the data the programs read (quad_qos.xml, web/): in a build tree the
+// executable's own folder (build/bin holds copies), once installed PREFIX/share/quad-dds
+// (found from PREFIX/bin). The first of the two that has quad_qos.xml; the installed one if
+// neither has, so that the error names where the file was expected.
+std::filesystem::path data_dir();
+
+// The default QoS file: data_dir()/quad_qos.xml.
 std::filesystem::path default_qos_file();
 
 // Puts the calling thread (and the threads it starts later, e.g. Fast DDS's) under SCHED_FIFO
