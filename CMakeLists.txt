@@ -90,6 +90,7 @@ add_subdirectory(services/observer/process)
 add_subdirectory(services/position_controller/process)
 add_subdirectory(services/attitude_controller/process)
 add_subdirectory(monitor/recorder)
+add_subdirectory(monitor/export)     # quad_mcap_csv
 add_subdirectory(deploy/launcher)
 add_subdirectory(deploy/quadctl)
 

@@ -11,7 +11,7 @@ set(quad_doc ${CMAKE_INSTALL_DATADIR}/doc/quad-dds)
 
 install(TARGETS quad_plant_process quad_observer_process quad_position_process
         quad_attitude_process quad_recorder_process quad_launch_process quadctl_process
-        quad_reference
+        quad_mcap_csv_process quad_reference
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(PROGRAMS ${CMAKE_BINARY_DIR}/bin/quad_figures DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/deploy/qos/quad_qos.xml DESTINATION ${quad_data})

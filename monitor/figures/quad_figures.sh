@@ -1,18 +1,21 @@
 #!/usr/bin/env bash
 # quad_figures: renders the paper's Figures 2-6 as PNG for every vehicle of a recorded run
 # (reference or distributed): RUN_DIR/vehicle_<id>.csv -> OUT_DIR/vehicle_<id>_fig{2..6}_*.png;
-# and the link figure of a distributed run: RUN_DIR/links.csv -> OUT_DIR/links.png
+# and the link figure of a distributed run: RUN_DIR/links.csv -> OUT_DIR/links.png. Or from a
+# run's MCAP file alone: its CSVs are made again first (quad_mcap_csv, beside this script).
 set -euo pipefail
 
 usage() {
   cat <<USAGE
-usage: quad_figures RUN_DIR [--out OUT_DIR] [--vehicle ID]
+usage: quad_figures RUN_DIR|RUN.mcap [--out OUT_DIR] [--vehicle ID]
 
 Renders Figs. 2-6 of the paper (3-D trajectory; |dp| and |p~|; d_eta and |d_eps|; theta_hat;
 T and |tau|) from each vehicle_<id>.csv in RUN_DIR, with gnuplot; and, when RUN_DIR has the
 recorder's links.csv, links.png: each link's median latency and losses over time, the changes
-of the faults in force marked (link_figure.py).
-  --out OUT_DIR   where the PNG files go (default: RUN_DIR/figures)
+of the faults in force marked (link_figure.py). Given a run's .mcap file instead, it draws
+the same from the recording in it (quad_mcap_csv makes the CSVs again, in a temporary folder;
+a file whose recorder was killed gives what is whole in it).
+  --out OUT_DIR   where the PNG files go (default: RUN_DIR/figures, or figures beside RUN.mcap)
   --vehicle ID    only this vehicle (default: every vehicle_*.csv; then no link figure)
   --version       the version
   -h, --help      this text
@@ -31,12 +34,23 @@ while [ $# -gt 0 ]; do
   esac
 done
 [ -n "$run_dir" ] || { usage >&2; exit 2; }
-[ -d "$run_dir" ] || { echo "quad_figures: $run_dir: no such folder" >&2; exit 2; }
+here="$(cd "$(dirname "$(readlink -f "${BASH_SOURCE[0]}")")" && pwd)"
+if [ -f "$run_dir" ] && [[ "$run_dir" == *.mcap ]]; then
+  mcap=$run_dir
+  out_dir=${out_dir:-$(dirname "$mcap")/figures}
+  run_dir=$(mktemp -d "${TMPDIR:-/tmp}/quad_figures.XXXXXX")
+  trap 'rm -rf "$run_dir"' EXIT
+  set +e
+  "$here/quad_mcap_csv" "$mcap" --out "$run_dir" --log-level warn
+  rc=$?
+  set -e
+  [ $rc = 0 ] || [ $rc = 5 ] || { echo "quad_figures: $mcap: could not be read (quad_mcap_csv exit $rc)" >&2; exit 1; }
+fi
+[ -d "$run_dir" ] || { echo "quad_figures: $run_dir: no such folder (or not a .mcap file)" >&2; exit 2; }
 out_dir=${out_dir:-$run_dir/figures}
 mkdir -p "$out_dir"
 # figures.gp and link_figure.py: beside this script in a build tree, in
 # PREFIX/share/quad-dds/figures once installed.
-here="$(cd "$(dirname "$(readlink -f "${BASH_SOURCE[0]}")")" && pwd)"
 script=$here/figures.gp
 [ -f "$script" ] || script=$here/../share/quad-dds/figures/figures.gp
 [ -f "$script" ] || { echo "quad_figures: figures.gp not found beside $here/quad_figures nor in $here/../share/quad-dds/figures" >&2; exit 2; }
@@ -57,6 +71,7 @@ for csv in "${files[@]}"; do
 done
 [ $count -gt 0 ] || { echo "quad_figures: no recording for vehicle '$only' in $run_dir" >&2; exit 2; }
 echo "quad_figures: $((count * 5)) figure(s) for $count vehicle(s) in $out_dir"
-if [ -z "$only" ] && [ -f "$run_dir/links.csv" ]; then
+# (A links.csv of a header alone, e.g. made from a reference run's MCAP, has nothing to draw.)
+if [ -z "$only" ] && [ -f "$run_dir/links.csv" ] && [ "$(wc -l < "$run_dir/links.csv")" -ge 2 ]; then
   python3 "$(dirname "$script")/link_figure.py" "$run_dir" "$out_dir/links.png"
 fi

@@ -8,7 +8,9 @@
 #   /events recorded;
 # - real time, the paper scenario for 8 s, 20 ms set on the estimate link and cleared: read
 #   whole, numbers equal to the CSV, each fault table on /faults, the link reports on /links,
-#   and links.csv (and its figure) showing the latency rise and fall.
+#   and links.csv (and its figure) showing the latency rise and fall;
+# - the CSVs made again from the MCAP alone (quad_mcap_csv) equal the recorder's byte for byte
+#   (lock-step), and quad_figures draws the figures and the link figure from it (real time).
 source "$(dirname "$0")/../lib.sh" "$@"
 command -v node > /dev/null || fail "node not found (deploy/setup.sh test installs Node.js)"
 [ -d "$src/tests/node/node_modules/@mcap/core" ] ||
@@ -47,6 +49,13 @@ for t in /links /process_ready /events; do
   [ "$(echo "$report" | field "['topics'].get('$t', 0)")" -gt 0 ] || fail "nothing on $t"
 done
 pass "lock-step: $vehicles vehicles x $rows steps, every number equal to the CSVs; control topics and events in"
+# The recorder's CSVs made again from its run.mcap alone (quad_mcap_csv): byte for byte.
+"$bin/quad_mcap_csv" "$work/ls/run.mcap" --out "$work/ls_again" > "$work/again.log" 2>&1 ||
+  fail "quad_mcap_csv on the lock-step run.mcap: $(tail -n 2 "$work/again.log")"
+for f in "$work/ls"/vehicle_*.csv "$work/ls/links.csv"; do
+  cmp "$f" "$work/ls_again/$(basename "$f")" || fail "$(basename "$f") from run.mcap differs from the recorder's"
+done
+pass "lock-step: every vehicle_<id>.csv and links.csv made from run.mcap equal the recorder's, byte for byte"
 
 # Real time, 8 s: 20 ms on estimate -> position set at about 2 s (quadctl) and cleared 2.5 s
 # later; links.csv and the link figure show it come and go, the MCAP has it on /faults.
@@ -84,3 +93,13 @@ PY
 changes=$(grep -oE "[0-9]+ fault change" "$work/figures.log" | grep -oE "^[0-9]+" || echo 0)
 [ "$changes" -ge 2 ] || fail "the link figure marks $changes fault changes, expected the set and the clear"
 pass "real time: read whole, numbers equal to the CSV; the fault set and cleared on /faults, in links.csv and links.png"
+# The link figure from the MCAP alone shows the same two fault changes (its /events).
+mkdir "$work/rt_mcap"
+cp "$work/rt/run.mcap" "$work/rt_mcap/"
+"$bin/quad_figures" "$work/rt_mcap/run.mcap" > "$work/figures_mcap.log" 2>&1 ||
+  fail "quad_figures run.mcap: $(tail -n 2 "$work/figures_mcap.log")"
+[ -s "$work/rt_mcap/figures/links.png" ] && [ -s "$work/rt_mcap/figures/vehicle_0_fig3_errors.png" ] ||
+  fail "quad_figures run.mcap drew no link figure or no Fig. 3"
+changes=$(grep -oE "[0-9]+ fault change" "$work/figures_mcap.log" | grep -oE "^[0-9]+" || echo 0)
+[ "$changes" -ge 2 ] || fail "the link figure from run.mcap marks $changes fault changes, expected 2"
+pass "real time: Figs. 2-6 and the link figure, with both fault changes, drawn from run.mcap alone"

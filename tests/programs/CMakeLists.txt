@@ -15,13 +15,17 @@ add_test(NAME robustness_study_small_grid
 add_test(NAME reference_mcap_read_by_foxglove_libraries
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_reference_mcap.sh
           ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+# quad_mcap_csv and quad_figures RUN.mcap: the CSVs again from run.mcap, byte for byte.
+add_test(NAME mcap_csv_equals_the_recording
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_mcap_csv.sh
+          ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 # NO_COLOR and CLICOLOR_FORCE, Fast DDS's log in ours, --version.
 add_test(NAME programs_terminal_output
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_terminal_output.sh
           ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 set_tests_properties(reference_run_and_figures programs_reject_bad_input
   fleet_trajectories_do_not_collide robustness_study_small_grid
-  reference_mcap_read_by_foxglove_libraries programs_terminal_output
+  reference_mcap_read_by_foxglove_libraries programs_terminal_output mcap_csv_equals_the_recording
   PROPERTIES LABELS programs TIMEOUT 300)
 # Real-time flights (3 of 8 s): alone, like the other real-time tests.
 add_test(NAME fault_sweep_small_grid

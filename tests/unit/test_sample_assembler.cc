@@ -62,3 +62,21 @@ TEST(SampleAssembler, RealTimeGivesUpAStepOnceOneAWindowNewerIsComplete) {
   EXPECT_EQ(a.pop_complete().size(), 10u);  // 0 dropped; 1..10 out
   EXPECT_EQ(a.dropped(), 1);
 }
+
+TEST(SampleAssembler, AtTheEndTheCompleteStepsGoOutAndTheIncompleteAreCounted) {
+  // A recording read back: step 0 lost its estimate and holds 1..3 back (window 10); at the
+  // end 1..3 go out, 0 and 4 (no actuator) are given up, and nothing comes out twice.
+  SampleAssembler a(10);
+  add_parts(a, 0, true, false, true, true);
+  for (long k = 1; k < 4; ++k) add_all(a, k);
+  add_parts(a, 4, true, true, true, false);
+  EXPECT_TRUE(a.pop_complete().empty());
+  const auto out = a.pop_remaining();
+  ASSERT_EQ(out.size(), 3u);
+  EXPECT_EQ(out.front().step, 1);
+  EXPECT_EQ(out.back().step, 3);
+  EXPECT_EQ(a.dropped(), 2);
+  EXPECT_EQ(a.pending(), 0);
+  add_all(a, 3);  // older than what went out: ignored
+  EXPECT_TRUE(a.pop_remaining().empty());
+}

@@ -101,4 +101,19 @@ std::vector<VehicleSample> SampleAssembler::pop_complete() {
   return out;
 }
 
+std::vector<VehicleSample> SampleAssembler::pop_remaining() {
+  std::vector<VehicleSample> out = pop_complete();
+  for (const auto& [step, p] : parts_) {
+    if (p.have == kAll) {
+      out.push_back(p.s);
+      handed_out_ = true;
+    } else {
+      ++dropped_;
+    }
+    next_ = step + 1;
+  }
+  parts_.clear();
+  return out;
+}
+
 }  // namespace quad

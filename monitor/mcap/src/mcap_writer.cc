@@ -11,30 +11,11 @@
 #include <stdexcept>
 #include <utility>
 
+#include "mcap_format.h"
 #include "quad/monitor/recording.h"
 
 namespace quad::mcap {
 namespace {
-
-// Opcodes of the specification's records.
-enum Op : std::uint8_t {
-  kHeader = 0x01,
-  kFooter = 0x02,
-  kSchema = 0x03,
-  kChannel = 0x04,
-  kMessage = 0x05,
-  kChunk = 0x06,
-  kMessageIndex = 0x07,
-  kChunkIndex = 0x08,
-  kStatistics = 0x0B,
-  kMetadata = 0x0C,
-  kMetadataIndex = 0x0D,
-  kSummaryOffset = 0x0E,
-  kDataEnd = 0x0F,
-};
-
-constexpr char kMagic[] = "\x89MCAP0\r\n";  // 8 bytes
-constexpr std::size_t kMagicSize = 8;
 
 // Little-endian serialisation of the specification's field types.
 class Fields {

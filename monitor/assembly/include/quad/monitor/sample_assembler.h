@@ -26,6 +26,9 @@ class SampleAssembler {
 
   // The complete samples, oldest first (each once).
   std::vector<VehicleSample> pop_complete();
+  // The end of the feeds (a recording read back): every complete step still pending, oldest
+  // first; the incomplete ones are given up and counted in dropped().
+  std::vector<VehicleSample> pop_remaining();
 
   long dropped() const { return dropped_; }  // incomplete steps given up (real time)
   long skipped_at_start() const { return skipped_at_start_; }  // lock-step, joined late

@@ -1,0 +1,163 @@
+// The MCAP reader (quad/monitor/mcap_reader.h): what the writer wrote comes back, message for
+// message, with every compression; a file whose writer was killed reads to its last whole
+// chunk and says that it stops early; damage is refused naming the file and the byte.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "quad/monitor/mcap_reader.h"
+#include "quad/monitor/mcap_writer.h"
+
+namespace fs = std::filesystem;
+using quad::mcap::Compression;
+using quad::mcap::Reader;
+using quad::mcap::ReadError;
+using quad::mcap::Writer;
+using quad::mcap::WriterOptions;
+
+namespace {
+
+fs::path temp_file(const std::string& name) {
+  return fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()) + ".mcap");
+}
+
+struct Got {
+  std::string topic;
+  std::uint32_t sequence;
+  std::uint64_t log_time, publish_time;
+  std::string data;
+};
+
+std::vector<Got> read_all(Reader& r, quad::mcap::ReadResult* result = nullptr) {
+  std::vector<Got> out;
+  const auto res = r.read([&](const quad::mcap::Message& m) {
+    out.push_back({m.channel->topic, m.sequence, m.log_time, m.publish_time,
+                   std::string(reinterpret_cast<const char*>(m.data), m.size)});
+  });
+  if (result) *result = res;
+  return out;
+}
+
+// Message i of the test files: on channel a (even i) or b (odd i), 40 to 139 bytes.
+std::string payload(int i) {
+  return std::string(static_cast<std::size_t>(40 + i % 100), 'a' + i % 26);
+}
+
+// Writes n messages into `path` with chunks of about 1 KiB; `flush_after`: the writer's
+// flush() after that many (the file is copied then into `snapshot`, as a reader would see
+// it while the writer still runs).
+void write_file(const fs::path& path, Compression c, int n, int flush_after = -1,
+                const fs::path& snapshot = {}) {
+  Writer w(path, WriterOptions{c, 1024, "", "test"});
+  const auto schema = w.add_schema("quad_msgs::Truth", "omgidl", "module quad_msgs {};");
+  const auto a = w.add_channel(schema, "/vehicle_0/truth", "cdr", {{"vehicle_id", "0"}});
+  const auto b = w.add_channel(0, "/events", "json");
+  w.add_metadata("run", {{"mode", "lockstep"}});
+  for (int i = 0; i < n; ++i) {
+    const std::string p = payload(i);
+    w.write(i % 2 ? b : a, static_cast<std::uint64_t>(i) * 1000, static_cast<std::uint64_t>(i),
+            reinterpret_cast<const std::uint8_t*>(p.data()), p.size());
+    if (i + 1 == flush_after) {
+      w.flush();
+      fs::copy_file(path, snapshot, fs::copy_options::overwrite_existing);
+    }
+  }
+  w.close();
+}
+
+}  // namespace
+
+TEST(McapReader, EveryMessageComesBackWithEachCompression) {
+  for (Compression c : {Compression::None, Compression::Zstd, Compression::Lz4}) {
+    const fs::path f = temp_file("reader_roundtrip");
+    write_file(f, c, 500);
+    Reader r(f);
+    quad::mcap::ReadResult res;
+    const auto got = read_all(r, &res);
+    EXPECT_TRUE(res.finished);
+    EXPECT_EQ(res.whole_bytes, fs::file_size(f));
+    EXPECT_EQ(res.messages, 500u);
+    EXPECT_GT(res.chunks, 10u);  // 500 messages of ~90 bytes in chunks of 1 KiB
+    ASSERT_EQ(got.size(), 500u);
+    for (int i = 0; i < 500; ++i) {
+      const auto& m = got[static_cast<std::size_t>(i)];
+      EXPECT_EQ(m.topic, i % 2 ? "/events" : "/vehicle_0/truth");
+      EXPECT_EQ(m.sequence, static_cast<std::uint32_t>(i / 2));  // per channel, from 0
+      EXPECT_EQ(m.log_time, static_cast<std::uint64_t>(i) * 1000);
+      EXPECT_EQ(m.publish_time, static_cast<std::uint64_t>(i));
+      EXPECT_EQ(m.data, payload(i));
+    }
+    EXPECT_EQ(r.library(), "test");
+    ASSERT_EQ(r.schemas().size(), 1u);
+    EXPECT_EQ(r.schemas().begin()->second.name, "quad_msgs::Truth");
+    EXPECT_EQ(r.channels().at(1).metadata.at("vehicle_id"), "0");
+    EXPECT_EQ(r.channels().at(2).schema_id, 0);
+    ASSERT_EQ(r.metadata().size(), 1u);
+    EXPECT_EQ(r.metadata()[0].second.at("mode"), "lockstep");
+    fs::remove(f);
+  }
+}
+
+TEST(McapReader, AFileWhoseWriterWasKilledReadsToItsLastWholeChunk) {
+  // The snapshot after flush() at message 300 is what a SIGKILL then leaves: whole chunks, no
+  // summary, no footer. A cut in the middle of a chunk loses that chunk only.
+  const fs::path f = temp_file("reader_full"), snap = temp_file("reader_snapshot");
+  write_file(f, Compression::None, 500, 300, snap);  // chunks of ~1 KiB as they are
+  Reader r(snap);
+  quad::mcap::ReadResult res;
+  const auto got = read_all(r, &res);
+  EXPECT_FALSE(res.finished);
+  EXPECT_EQ(got.size(), 300u);
+  EXPECT_EQ(res.whole_bytes, fs::file_size(snap));
+  EXPECT_EQ(got.back().data, payload(299));
+
+  const auto size = fs::file_size(snap);
+  // Past the last chunk's message indexes (2 of about 110 bytes) into its records.
+  fs::resize_file(snap, size - 600);
+  Reader cut(snap);
+  const auto got_cut = read_all(cut, &res);
+  EXPECT_FALSE(res.finished);
+  EXPECT_LT(got_cut.size(), 300u);
+  EXPECT_GT(got_cut.size(), 270u);  // one chunk of about 11 messages lost
+  EXPECT_LT(res.whole_bytes, size - 600);
+  fs::remove(f);
+  fs::remove(snap);
+}
+
+TEST(McapReader, DamageIsRefusedNamingTheFileAndTheByte) {
+  const fs::path f = temp_file("reader_damage");
+  write_file(f, Compression::None, 100);
+  // A byte inside the first chunk's records: its CRC-32 no longer matches.
+  std::string bytes;
+  {
+    std::ifstream in(f, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    bytes = s.str();
+  }
+  const auto at = bytes.find(payload(10));
+  ASSERT_NE(at, std::string::npos);
+  bytes[at] ^= 0x20;
+  std::ofstream(f, std::ios::binary | std::ios::trunc) << bytes;
+  Reader r(f);
+  try {
+    read_all(r);
+    FAIL() << "a damaged chunk was read";
+  } catch (const ReadError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(f.string() + ": at byte "), std::string::npos) << what;
+    EXPECT_NE(what.find("CRC-32"), std::string::npos) << what;
+  }
+  std::ofstream(f, std::ios::binary | std::ios::trunc) << "step,t\n0,0\n";
+  EXPECT_THROW(Reader{f}, ReadError);
+  try {
+    Reader bad(f);
+  } catch (const ReadError& e) {
+    EXPECT_NE(std::string(e.what()).find("not an MCAP file"), std::string::npos) << e.what();
+  }
+  fs::remove(f);
+}
