@@ -106,6 +106,9 @@ int main(int argc, char** argv) {
     const WallClock clock(opt.clock_offset);  // the node's too (node_options)
     EventLog events(ro.out_dir / "events.jsonl",
                     clock);  // outlives the node: DDS threads write to it
+    // run.mcap's /events: from the first event on (the matches of start-up come before the
+    // file opens); those of the node's shutdown come after it closes, in events.jsonl only.
+    if (!ro.no_mcap) events.keep_lines();
     Node node(node_options(opt, S, "recorder"));
     if (!lockstep) node.watch_stalls(stall_threshold_s(S));  // stall_watch.h
     node.set_event_sink(
@@ -151,7 +154,6 @@ int main(int argc, char** argv) {
                                   {"dt", fmt::format("{}", S.control_dt)},
                                   {"log_time", lockstep ? "simulation time"
                                                         : "receive time (wall clock, ns)"}});
-      events.keep_lines();
     }
     LinksCsvWriter links(ro.out_dir / "links.csv");  // links_csv.h
     double sim_t = 0.0;                              // the newest step's time seen [s]
