@@ -91,6 +91,7 @@ add_subdirectory(services/position_controller/process)
 add_subdirectory(services/attitude_controller/process)
 add_subdirectory(monitor/recorder)
 add_subdirectory(monitor/export)     # quad_mcap_csv
+add_subdirectory(monitor/replay)     # quad_replay
 add_subdirectory(deploy/launcher)
 add_subdirectory(deploy/quadctl)
 
@@ -103,7 +104,7 @@ quad_layer(2 quad_loop quad_metrics quad_assembly quad_link_health quad_aggregat
 quad_layer(3 quad_roles quad_recorder_service)
 quad_layer(4 quad_cli quad_yaml_field quad_scenario quad_deployment quad_recording quad_mcap quad_views quad_web quad_msgs)
 quad_layer(5 quad_dds)
-quad_layer(6 quad_launcher)
+quad_layer(6 quad_launcher quad_replay)
 quad_check_layers(NAMES math models loop roles files communication processes
   EXCLUDE_DIRS ${PROJECT_SOURCE_DIR}/tests)
 

@@ -11,12 +11,12 @@ set(quad_doc ${CMAKE_INSTALL_DATADIR}/doc/quad-dds)
 
 install(TARGETS quad_plant_process quad_observer_process quad_position_process
         quad_attitude_process quad_recorder_process quad_launch_process quadctl_process
-        quad_mcap_csv_process quad_reference
+        quad_mcap_csv_process quad_replay_process quad_reference
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(PROGRAMS ${CMAKE_BINARY_DIR}/bin/quad_figures DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/deploy/qos/quad_qos.xml DESTINATION ${quad_data})
-install(FILES ${PROJECT_SOURCE_DIR}/monitor/web/static/index.html
-        ${PROJECT_SOURCE_DIR}/monitor/web/static/app.js DESTINATION ${quad_data}/web)
+list(TRANSFORM QUAD_WEB_FILES PREPEND ${PROJECT_SOURCE_DIR}/monitor/web/static/ OUTPUT_VARIABLE web_files)
+install(FILES ${web_files} DESTINATION ${quad_data}/web)
 # quad_figures looks for these beside itself, then in PREFIX/share/quad-dds/figures.
 install(FILES ${PROJECT_SOURCE_DIR}/monitor/figures/figures.gp DESTINATION ${quad_data}/figures)
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/monitor/figures/link_figure.py

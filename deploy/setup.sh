@@ -33,14 +33,14 @@ esac
 
 # Debian packages to build and fly: build tools, libraries (Boost for its normal distribution
 # only, header-only; zstd, lz4 and zlib for the MCAP recordings), the code generator, plotting,
-# the dashboard's server and chart library, ssh for quad_launch --all, openssl for
-# deploy/security, procps (pgrep, pkill) for the sweeps, file (cpack's Debian package: it
+# the dashboard's server, chart library and write token (OpenSSL), ssh for quad_launch
+# --all, openssl for deploy/security, procps (pgrep, pkill) for the sweeps, file (cpack's Debian package: it
 # finds the programs whose libraries dpkg-shlibdeps turns into Depends).
 packages=(
   build-essential cmake pkg-config git python3 file
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libeigen3-dev libboost-dev libspdlog-dev libfmt-dev libyaml-cpp-dev libcli11-dev
-  nlohmann-json3-dev libzstd-dev liblz4-dev zlib1g-dev
+  nlohmann-json3-dev libzstd-dev liblz4-dev zlib1g-dev libssl-dev
   gnuplot-nox libcpp-httplib-dev libjs-chart.js
   openssh-client openssl procps
 )

@@ -39,8 +39,10 @@ quad_unit_test(test_mcap_writer SOURCES unit/test_mcap_writer.cc LIBS quad_mcap 
 quad_unit_test(test_mcap_reader SOURCES unit/test_mcap_reader.cc LIBS quad_mcap)
 quad_unit_test(test_messages SOURCES unit/test_messages.cc LIBS quad_msgs quad_dds)
 quad_unit_test(test_aggregation SOURCES unit/test_aggregation.cc LIBS quad_aggregation)
+quad_unit_test(test_timeline SOURCES unit/test_timeline.cc LIBS quad_aggregation)
 quad_unit_test(test_terminal_view SOURCES unit/test_terminal_view.cc LIBS quad_views)
 quad_unit_test(test_dashboard_server SOURCES unit/test_dashboard_server.cc LIBS quad_web)
+quad_unit_test(test_fault_request SOURCES unit/test_fault_request.cc LIBS quad_dds)
 quad_unit_test(test_record_flow SOURCES unit/test_record_flow.cc LIBS quad_roles)
 # The role services: each process's decisions, without DDS.
 quad_unit_test(test_plant_service SOURCES unit/test_plant_service.cc LIBS quad_roles)

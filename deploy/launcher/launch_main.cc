@@ -10,12 +10,17 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cerrno>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <iostream>
 #include <limits>
 #include <optional>
 #include <thread>
+#include <vector>
 
 #include "coordinator.h"
 #include "deploy_host.h"
@@ -25,6 +30,7 @@
 #include "quad/dds/service.h"
 #include "quad/dds/status.h"
 #include "quad/monitor/dashboard_server.h"
+#include "quad/monitor/dashboard_token.h"
 #include "quad/monitor/recording.h"
 #include "run_folder.h"
 #include "supervise.h"
@@ -115,6 +121,37 @@ Verdict finish(const SuperviseResult& run, const std::vector<Child>& children,
   return v;
 }
 
+// The dashboard's write token (dashboard_token.h): made here, in OUT/dashboard.token (0600) for
+// the recorder (--http-token-file); the page's address with it goes to a terminal only, never
+// into a log file.
+void announce_dashboard(const LaunchOptions& o, const LaunchConfig& c) {
+  const std::string token = make_dashboard_token();
+  write_dashboard_token(c.out_dir / "dashboard.token", token);
+  const std::string host =
+      o.http_bind == "0.0.0.0" || o.http_bind == "::" ? "localhost" : o.http_bind;
+  const std::string page = "http://" + host + ":" + std::to_string(o.http_port) + "/";
+  if (::isatty(STDOUT_FILENO)) std::printf("dashboard: %s#token=%s\n", page.c_str(), token.c_str());
+  spdlog::info(
+      "dashboard on {} (to change faults from it: the address with #token=<the token in "
+      "{}>)",
+      page, (c.out_dir / "dashboard.token").string());
+}
+
+// --replay RUN: quad_replay in this process's place (its exit status and signals are the
+// user's); returns only when it cannot be started.
+int exec_replay(const LaunchOptions& o) {
+  const fs::path exe = (o.bin_dir.empty() ? quad::dds::program_dir() : o.bin_dir) / "quad_replay";
+  const std::string port = std::to_string(o.http_port > 0 ? o.http_port : 8080);
+  std::vector<std::string> args = {exe.string(),  o.replay.string(), "--http", port,
+                                   "--http-bind", o.http_bind,       "-l",     o.log_level};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  ::execv(exe.c_str(), argv.data());
+  std::fprintf(stderr, "quad_launch: cannot start %s: %s\n", exe.c_str(), std::strerror(errno));
+  return 2;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -126,6 +163,7 @@ int main(int argc, char** argv) {
   LaunchOptions o;
   add_launch_options(app, o);
   if (const auto rc = quad::cli::parse(app, argc, argv)) return *rc;
+  if (!o.replay.empty()) return exec_replay(o);
   return quad::dds::run_process("launch", [&]() -> int {
     spdlog::set_level(spdlog::level::from_str(o.log_level));
     const LaunchConfig c = resolve(o);
@@ -158,6 +196,9 @@ int main(int argc, char** argv) {
       group_of.push_back(pc.group);
     }
     add_common_arguments(children, o, c);
+    const bool records_here = std::any_of(children.begin(), children.end(),
+                                          [](const Child& ch) { return ch.role == "recorder"; });
+    if (o.http_port > 0 && records_here) announce_dashboard(o, c);
     if (c.deployment) {
       const auto peers = peer_arguments(*c.deployment);
       for (auto& ch : children) ch.argv.insert(ch.argv.end(), peers.begin(), peers.end());

@@ -136,6 +136,11 @@ void add_launch_options(CLI::App& app, LaunchOptions& o) {
                  "the monitor serves its web dashboard on this port (0: off)")
       ->check(CLI::Range(0, 65535))
       ->capture_default_str();
+  app.add_option("--replay", o.replay,
+                 "serve a finished run's recording (RUN_DIR or its run.mcap) in the dashboard, "
+                 "with a time slider, on --http (default 8080): runs quad_replay, nothing flies")
+      ->excludes("--scenario")
+      ->excludes("--deploy");
   app.add_option("--http-bind", o.http_bind,
                  "address the dashboard listens on (default localhost only; 0.0.0.0: all)")
       ->capture_default_str();
@@ -269,6 +274,7 @@ PlanOptions plan_options(const LaunchOptions& o, const LaunchConfig& c, bool tty
   po.view_fd = table ? "3" : "1";
   po.http_port = o.http_port;
   po.http_bind = o.http_bind;
+  if (o.http_port > 0) po.http_token_file = c.out_dir / "dashboard.token";
   po.start_delay = c.start_delay;
   po.deployment = c.deployment ? &*c.deployment : nullptr;
   return po;

@@ -100,6 +100,9 @@ std::vector<PlannedChild> plan_run(const PlanOptions& o, const std::vector<int>&
        o.mcap_compression, "--view", o.recorder_view, "--view-fd", o.view_fd, "--http",
        std::to_string(o.http_port), "--http-bind", o.http_bind});
   if (o.no_mcap) expect["recorder"].push_back("--no-mcap");
+  if (!o.http_token_file.empty())
+    expect["recorder"].insert(expect["recorder"].end(),
+                              {"--http-token-file", o.http_token_file.string()});
 
   std::vector<PlannedChild> out;
   const auto add = [&](const Process& p, const std::string& name, std::vector<std::string> extra) {

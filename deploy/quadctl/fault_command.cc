@@ -10,6 +10,7 @@
 #include "QuadPubSubTypes.h"
 #include "quad/cli/cli.h"
 #include "quad/dds/fault_codec.h"
+#include "quad/dds/fault_request.h"
 #include "quad/dds/node.h"
 #include "quad/dds/service.h"
 #include "quad/dds/topics.h"
@@ -20,17 +21,6 @@ using namespace quad::dds;
 
 namespace {
 
-int vehicle_of(const std::string& v) {
-  if (v == "all") return -1;
-  try {
-    std::size_t used = 0;
-    const int id = std::stoi(v, &used);
-    if (used == v.size() && id >= 0) return id;
-  } catch (const std::exception&) {
-  }
-  throw ConfigError("--vehicle '" + v + "': a vehicle id (>= 0) or all");
-}
-
 void print(const quad_msgs::FaultTable& t) {
   const std::vector<FaultRule> rules = from_msg(t);
   std::cout << "faults in force (version " << t.version() << ", seed " << t.seed()
@@ -39,29 +29,6 @@ void print(const quad_msgs::FaultTable& t) {
 }
 
 }  // namespace
-
-double parse_duration(const std::string& text, const char* option) {
-  std::size_t used = 0;
-  double x = 0.0;
-  try {
-    x = std::stod(text, &used);
-  } catch (const std::exception&) {
-    throw ConfigError(std::string(option) + " '" + text + "': not a duration (e.g. 20ms, 0.5s)");
-  }
-  std::string unit = text.substr(used);
-  unit.erase(0, unit.find_first_not_of(' '));
-  double scale = 1.0;
-  if (unit == "ms")
-    scale = 1e-3;
-  else if (unit == "us")
-    scale = 1e-6;
-  else if (unit != "s" && !unit.empty())
-    throw ConfigError(std::string(option) + " '" + text + "': unknown unit '" + unit +
-                      "' (s, ms, us)");
-  if (!std::isfinite(x) || x < 0)
-    throw ConfigError(std::string(option) + " '" + text + "': must be >= 0");
-  return x * scale;
-}
 
 void add_set_options(CLI::App* set, Options& o) {
   set->add_option("--topic", o.topic, "measurement, estimate, attitude_setpoint or actuator")
@@ -100,40 +67,15 @@ void add_clear_options(CLI::App* clear, Options& o) {
   clear->add_option("--vehicle", o.vehicle, "only this vehicle's (or all)")->capture_default_str();
 }
 
-FaultRule rule_of(const Options& o, bool set) {
-  FaultRule r;
-  r.topic = o.topic;
-  r.reader = o.reader;
-  r.vehicle = vehicle_of(o.vehicle);
-  if (set) {
-    r.fault.delay_s = parse_duration(o.delay, "--delay");
-    r.fault.jitter_s = parse_duration(o.jitter, "--jitter");
-    r.fault.jitter =
-        o.jitter_dist == "normal" ? LinkFault::Jitter::Normal : LinkFault::Jitter::Uniform;
-    r.fault.loss = o.loss;
-    r.fault.burst_enter = o.burst_enter;
-    r.fault.burst_exit = o.burst_exit;
-    r.fault.loss_good = o.loss_good;
-    r.fault.loss_bad = o.loss_bad;
-    if (const std::string bad = fault_rule_invalid(r, false, true); !bad.empty())
-      throw ConfigError(bad);
-  } else if (o.topic.empty() && (!o.reader.empty() || r.vehicle >= 0)) {
-    throw ConfigError("clear: --reader and --vehicle need --topic");
-  }
-  return r;
-}
-
 int send(Op op, const FaultRule& rule, const Run& run) {
   const bool listing = op == Op::List;
-  quad_msgs::FaultCommand cmd;
   char host[32] = {};
   ::gethostname(host, sizeof host - 1);
-  cmd.from(("quadctl@" + std::string(host)).substr(0, 48) + ":" + std::to_string(::getpid()));
-  cmd.id(1);
-  if (!listing) {
-    cmd.op(op == Op::Set ? "set" : "clear");
-    cmd.rule(to_msg(rule));
-  }
+  const quad_msgs::FaultCommand cmd = fault_command(
+      listing         ? ""
+      : op == Op::Set ? "set"
+                      : "clear",
+      rule, ("quadctl@" + std::string(host)).substr(0, 48) + ":" + std::to_string(::getpid()), 1);
   NodeOptions no;
   no.participant.domain = run.domain;
   no.participant.qos_file = run.qos.empty() ? default_qos_file() : run.qos;

@@ -7,24 +7,16 @@
 #include <filesystem>
 #include <string>
 
+#include "quad/dds/fault_request.h"
 #include "quad/faults/link_fault.h"
 
 namespace quad::faultctl {
 
-// The options of `fault set` and `fault clear`, as given.
-struct Options {
-  std::string topic, reader, vehicle = "all", delay = "0", jitter = "0", jitter_dist = "uniform";
-  double loss = 0.0, burst_enter = 0.0, burst_exit = 1.0, loss_good = 0.0, loss_bad = 1.0;
-};
+// The options of `fault set` and `fault clear`, as given (quad/dds/fault_request.h: the same
+// fields as the dashboard's POST /api/faults, and checked by the same rule_of).
+using Options = dds::FaultRequest;
 void add_set_options(CLI::App* set, Options& o);
 void add_clear_options(CLI::App* clear, Options& o);
-
-// The rule the options describe (`set`: with its fault, checked; clear: which rules);
-// throws ConfigError naming the option that is wrong.
-FaultRule rule_of(const Options& o, bool set);
-
-// "20ms", "20 ms", "500us", "0.02s", "0.02" (seconds) -> seconds; throws naming the option.
-double parse_duration(const std::string& text, const char* option);
 
 // Where the run is and how long to wait for its launcher's answer.
 struct Run {

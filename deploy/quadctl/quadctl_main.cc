@@ -69,7 +69,7 @@ int main(int argc, char** argv) {
     if (fault->got_subcommand("list")) return faultctl::send(faultctl::Op::List, {}, run);
     const bool setting = set->parsed();
     return faultctl::send(setting ? faultctl::Op::Set : faultctl::Op::Clear,
-                          faultctl::rule_of(fo, setting), run);
+                          dds::rule_of(fo, setting), run);
   } catch (const std::exception& e) {
     std::cerr << "quadctl: " << e.what() << "\n";
     return 2;

@@ -5,8 +5,8 @@
 # Roles: plant, observer, position, attitude, recorder (the monitor), launcher (missions and
 # the fault table), quadctl. Each role may publish only its own topics (roles.txt beside this
 # script: only the attitude controller writes actuator, only the plant measurement and
-# truth; the monitor writes only its flow control and its start-up notice, and reads the
-# rest); everything else is denied. Governance: no unauthenticated participant joins, join
+# truth; the monitor writes only its flow control, its start-up notice and the dashboard's
+# fault commands, and reads the rest); everything else is denied. Governance: no unauthenticated participant joins, join
 # access control on, discovery, liveliness and every topic's data encrypted (AES-GCM), read
 # and write access control on every topic. (Whole-message RTPS protection is off: with it,
 # 1 run in 8 of a 4-process secure flight left an endpoint unmatched; with per-topic data

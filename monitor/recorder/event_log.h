@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -31,29 +32,12 @@ class EventLog {
   }
 
   void add(const std::string& topic, const std::string& event) {
-    const long long now = clock_.now_ns();
-    std::lock_guard<std::mutex> lock(mutex_);
-    nlohmann::json j = {{"wall_ns", now}, {"topic", topic}, {"event", event}};
-    // Kinds that can come at the sample rate are thinned; matches and joins never are.
-    for (const char* bursty : {"samples lost", "requested deadline missed", "liveliness changed"}) {
-      if (event.rfind(bursty, 0) != 0) continue;
-      Burst& b = bursts_[topic + "|" + bursty];
-      if (now - b.last_ns < 1000000000LL) {
-        ++b.suppressed;
-        return;
-      }
-      if (b.suppressed > 0) j["suppressed_before"] = b.suppressed;
-      b = {now, 0};
-    }
-    const std::string line = j.dump();
-    out_ << line << '\n';
-    out_.flush();
-    if (keep_) kept_.push_back(line);
-    // Called on DDS threads: never throw there; say it once, and the recorder's end reports it.
-    if (!out_ && !failed_) {
-      failed_ = true;
-      spdlog::error("{}: write failed; later events are lost", path_.string());
-    }
+    if (write(topic, event) && listener_) listener_(topic, event);
+  }
+  // Called with every event written, after the log's lock is released (the dashboard's
+  // marks: LiveView::add_event). Set before the first event.
+  void set_listener(std::function<void(const std::string&, const std::string&)> f) {
+    listener_ = std::move(f);
   }
   // Keep each line written from now on for take_lines() (the MCAP recording's /events).
   void keep_lines() {
@@ -76,6 +60,34 @@ class EventLog {
   }
 
  private:
+  // Writes the event's line unless its kind is being thinned; whether it wrote it.
+  bool write(const std::string& topic, const std::string& event) {
+    const long long now = clock_.now_ns();
+    std::lock_guard<std::mutex> lock(mutex_);
+    nlohmann::json j = {{"wall_ns", now}, {"topic", topic}, {"event", event}};
+    // Kinds that can come at the sample rate are thinned; matches and joins never are.
+    for (const char* bursty : {"samples lost", "requested deadline missed", "liveliness changed"}) {
+      if (event.rfind(bursty, 0) != 0) continue;
+      Burst& b = bursts_[topic + "|" + bursty];
+      if (now - b.last_ns < 1000000000LL) {
+        ++b.suppressed;
+        return false;
+      }
+      if (b.suppressed > 0) j["suppressed_before"] = b.suppressed;
+      b = {now, 0};
+    }
+    const std::string line = j.dump();
+    out_ << line << '\n';
+    out_.flush();
+    if (keep_) kept_.push_back(line);
+    // Called on DDS threads: never throw there; say it once, and the recorder's end reports it.
+    if (!out_ && !failed_) {
+      failed_ = true;
+      spdlog::error("{}: write failed; later events are lost", path_.string());
+    }
+    return true;
+  }
+
   struct Burst {
     long long last_ns = -2000000000LL;
     long suppressed = 0;
@@ -88,6 +100,7 @@ class EventLog {
   std::filesystem::path path_;
   dds::WallClock clock_;
   std::map<std::string, Burst> bursts_;
+  std::function<void(const std::string&, const std::string&)> listener_;
 };
 
 }  // namespace quad

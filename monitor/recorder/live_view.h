@@ -66,40 +66,39 @@ class LiveView {
     return monitor_.series(id, since);
   }
 
-  // A reader's link report; `event(topic, text)` is called for every link whose deadline
-  // misses, liveliness losses or refused samples rose since its previous report.
+  std::vector<FleetPoint> fleet_series(std::size_t buckets) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return monitor_.fleet_series(buckets);
+  }
+  // vehicle -1: the fleet's series per role.
+  std::vector<LinkSeries> link_series(int vehicle, double since) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return vehicle < 0 ? monitor_.timeline().fleet_links(since)
+                       : monitor_.timeline().links(vehicle, since);
+  }
+  std::vector<Mark> marks(double since) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return monitor_.timeline().marks(since);
+  }
+  // An event of the run (the event log's listener): a mark on the charts' time axis.
+  void add_event(const std::string& topic, const std::string& text) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    monitor_.add_event(topic, text);
+  }
+
+  // A reader's link report; `event(topic, text)` is called (after the view's lock is
+  // released) for every link whose deadline misses, liveliness losses, writer changes or
+  // refused samples rose since its previous report.
   template <typename F>
   void report_links(const quad_msgs::LinkReport& r, F&& event) {
     const long long now = clock_.now_ns();
     const std::string reader = r.reader().to_string();
-    std::lock_guard<std::mutex> lock(mutex_);
-    for (const quad_msgs::LinkEntry& e : r.links()) {
-      LinkStats st;
-      st.samples = e.samples();
-      st.rate_hz = e.rate_hz();
-      st.age_s = e.age_s();
-      st.latency_p50_us = e.latency_p50_us();
-      st.latency_p99_us = e.latency_p99_us();
-      st.lost = e.lost();
-      st.out_of_order = e.out_of_order();
-      st.deadline_missed = e.deadline_missed();
-      st.liveliness_lost = e.liveliness_lost();
-      st.writer_changes = e.writer_changes();
-      st.gap_max_s = e.gap_max_s();
-      for (int k = 0; k < kRejectionKinds; ++k) st.rejected.by_kind[k] = e.rejected()[k];
-      const std::string topic = e.topic().to_string();
-      const int vehicle = static_cast<int>(e.vehicle_id());
-      const LinkStats before = monitor_.report_link(topic, reader, vehicle, st, now);
-      const std::string who = "vehicle " + std::to_string(vehicle) + " at " + reader + ": ";
-      if (st.deadline_missed > before.deadline_missed)
-        event(topic,
-              who + "requested deadline missed (total " + std::to_string(st.deadline_missed) + ")");
-      if (st.liveliness_lost > before.liveliness_lost)
-        event(topic,
-              who + "writer lost liveliness (total " + std::to_string(st.liveliness_lost) + ")");
-      if (st.rejected.total() > before.rejected.total())
-        event(topic, who + "refused samples (" + st.rejected.describe() + ")");
+    std::vector<std::pair<std::string, std::string>> events;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      for (const quad_msgs::LinkEntry& e : r.links()) report_link(reader, e, now, events);
     }
+    for (const auto& [topic, text] : events) event(topic, text);
   }
 
   // Renders if a period has passed since the last time; `final`: now, the run being over.
@@ -124,6 +123,37 @@ class LiveView {
   }
 
  private:
+  void report_link(const std::string& reader, const quad_msgs::LinkEntry& e, long long now,
+                   std::vector<std::pair<std::string, std::string>>& events) {
+    LinkStats st;
+    st.samples = e.samples();
+    st.rate_hz = e.rate_hz();
+    st.age_s = e.age_s();
+    st.latency_p50_us = e.latency_p50_us();
+    st.latency_p99_us = e.latency_p99_us();
+    st.lost = e.lost();
+    st.out_of_order = e.out_of_order();
+    st.deadline_missed = e.deadline_missed();
+    st.liveliness_lost = e.liveliness_lost();
+    st.writer_changes = e.writer_changes();
+    st.gap_max_s = e.gap_max_s();
+    for (int k = 0; k < kRejectionKinds; ++k) st.rejected.by_kind[k] = e.rejected()[k];
+    const std::string topic = e.topic().to_string();
+    const int vehicle = static_cast<int>(e.vehicle_id());
+    const LinkStats before = monitor_.report_link(topic, reader, vehicle, st, now);
+    const std::string who = "vehicle " + std::to_string(vehicle) + " at " + reader + ": ";
+    const auto total = [](long n) { return " (total " + std::to_string(n) + ")"; };
+    if (st.deadline_missed > before.deadline_missed)
+      events.emplace_back(topic, who + "requested deadline missed" + total(st.deadline_missed));
+    if (st.liveliness_lost > before.liveliness_lost)
+      events.emplace_back(topic, who + "writer lost liveliness" + total(st.liveliness_lost));
+    if (st.writer_changes > before.writer_changes)
+      events.emplace_back(
+          topic, who + "samples from another writer (a failover)" + total(st.writer_changes));
+    if (st.rejected.total() > before.rejected.total())
+      events.emplace_back(topic, who + "refused samples (" + st.rejected.describe() + ")");
+  }
+
   mutable std::mutex mutex_;
   FleetMonitor monitor_;
   bool finished_ = false;

@@ -109,6 +109,10 @@ int main(int argc, char** argv) {
     // run.mcap's /events: from the first event on (the matches of start-up come before the
     // file opens); those of the node's shutdown come after it closes, in events.jsonl only.
     if (!ro.no_mcap) events.keep_lines();
+    // Before the node: its DDS threads mark events on the dashboard's time axis from the start.
+    LiveView live(ro.view, ro.view_fd, ro.period(), clock);
+    events.set_listener(
+        [&live](const std::string& topic, const std::string& e) { live.add_event(topic, e); });
     Node node(node_options(opt, S, "recorder"));
     if (!lockstep) node.watch_stalls(stall_threshold_s(S));  // stall_watch.h
     node.set_event_sink(
@@ -132,7 +136,6 @@ int main(int argc, char** argv) {
            quad_msgs::MeasurementBatchPubSubType>
         measurement(node, S.mode, topics::kRecordMeasurement, "record");
 
-    LiveView live(ro.view, ro.view_fd, ro.period(), clock);
     if (!ro.deploy_path.empty()) live.set_hosts(hosts_of(ro.deploy_path, S));
     std::map<unsigned, std::unique_ptr<CsvWriter>> csv;
     for (const auto& v : S.vehicles) {
@@ -183,7 +186,11 @@ int main(int argc, char** argv) {
                                          p.step(step);
                                          progress.write(p);
                                        }});
-    const std::unique_ptr<DashboardServer> dashboard = start_dashboard(ro, live);
+    // The dashboard's fault panel: commands to the launcher, as quadctl's (fault_desk.h).
+    std::optional<FaultDesk> desk;
+    if (ro.http_port > 0) desk.emplace(node, S.mode, me);
+    const std::unique_ptr<DashboardServer> dashboard =
+        start_dashboard(ro, live, desk ? &*desk : nullptr);
     spdlog::info("recording {} vehicle(s) into {}", S.vehicles.size(), ro.out_dir.string());
 
     // Every writer it records matched (startup.h): the plant may start, and waits for it.
@@ -215,7 +222,9 @@ int main(int argc, char** argv) {
     bool finished = false;
     try {
       finished = run_until_done(node, [&] {
-        control.take(events, live, {mcap ? &*mcap : nullptr, &links, log_time(sim_t), sim_t});
+        control.take(
+            events, live,
+            {mcap ? &*mcap : nullptr, &links, log_time(sim_t), sim_t, desk ? &*desk : nullptr});
         truth.take_each([&](const quad_msgs::Truth& tr) {
           if (!recorder.started()) t_start = steady_ns();
           sim_t = std::max(sim_t, tr.header().t());

@@ -7,6 +7,7 @@
 #include "quad/dds/codec.h"
 #include "quad/dds/fault_codec.h"
 #include "quad/dds/topics.h"
+#include "quad/monitor/dashboard_token.h"
 #include "quad/scenario/deployment.h"
 
 namespace quad {
@@ -43,9 +44,13 @@ void add_recorder_options(CLI::App& app, RecorderOptions& o) {
       ->check(quad::cli::positive());
   app.add_option("--http", o.http_port,
                  "serve the web dashboard on this TCP port (0: off); page, JSON endpoints "
-                 "/api/fleet and /api/vehicles/<id>/series, server-sent events /events")
+                 "/api/fleet, /api/vehicles/<id>/series and /api/faults (POST: with the token), "
+                 "server-sent events /events")
       ->check(CLI::Range(0, 65535))
       ->capture_default_str();
+  app.add_option("--http-token-file", o.http_token_file,
+                 "the dashboard's write token (quad_launch makes it); default: a new one, "
+                 "written to OUT/dashboard.token (mode 0600)");
   app.add_option("--http-bind", o.http_bind,
                  "address the dashboard listens on (default localhost only; 0.0.0.0: all)")
       ->capture_default_str();
@@ -74,6 +79,7 @@ void ControlFeeds::take(EventLog& events, LiveView& live, const Sinks& sinks) {
   });
   faults_.take_each([&](const quad_msgs::FaultTable& t) {
     if (mcap) mcap->write(t, log_time);
+    if (sinks.desk) sinks.desk->on_table(t);
     events.add(topics::kFaults, "faults in force (version " + std::to_string(t.version()) +
                                     ", seed " + std::to_string(t.seed()) +
                                     "): " + describe(from_msg(t)));
@@ -117,23 +123,46 @@ std::map<std::pair<std::string, int>, std::string> hosts_of(const std::filesyste
   return host_of;
 }
 
-std::unique_ptr<DashboardServer> start_dashboard(const RecorderOptions& o, LiveView& live) {
+std::unique_ptr<DashboardServer> start_dashboard(const RecorderOptions& o, LiveView& live,
+                                                 FaultDesk* desk) {
   if (o.http_port <= 0) return nullptr;
   DashboardServer::Config dc;
   dc.bind = o.http_bind;
   dc.port = o.http_port;
   dc.web_dir = dds::data_dir() / "web";
+  // The write token: the launcher's (--http-token-file), else one of our own in the run folder.
+  const std::filesystem::path token_file =
+      o.http_token_file.empty() ? o.out_dir / "dashboard.token" : o.http_token_file;
   std::unique_ptr<DashboardServer> d;
   try {
-    d = std::make_unique<DashboardServer>(
-        dc,
-        DashboardServer::Source{[&live] { return live.snapshot(); },
-                                [&live](int id, double since) { return live.series(id, since); }});
+    if (o.http_token_file.empty()) {
+      dc.token = make_dashboard_token();
+      write_dashboard_token(token_file, dc.token);
+    } else {
+      dc.token = read_dashboard_token(token_file);
+    }
+    DashboardServer::Source src;
+    src.snapshot = [&live] { return live.snapshot(); };
+    src.series = [&live](int id, double since) { return live.series(id, since); };
+    src.fleet_series = [&live](std::size_t buckets) { return live.fleet_series(buckets); };
+    src.link_series = [&live](int vehicle, double since) {
+      return live.link_series(vehicle, since);
+    };
+    src.marks = [&live](double since) { return live.marks(since); };
+    if (desk) {
+      src.faults = [desk] { return desk->table_json(); };
+      src.fault_command = [desk](const std::string& op, const std::string& body) {
+        return desk->submit(op, body);
+      };
+    }
+    d = std::make_unique<DashboardServer>(dc, src);
     d->start();
   } catch (const std::runtime_error& e) {
     throw dds::ConfigError(e.what());
   }
-  spdlog::info("dashboard on http://{}:{}/", o.http_bind, o.http_port);
+  // The token is not logged (the log files are not private): it is in the token file.
+  spdlog::info("dashboard on http://{}:{}/ (writes: the token in {})", o.http_bind, o.http_port,
+               token_file.string());
   if (const std::string w = dashboard_exposure(o.http_bind, o.http_port); !w.empty())
     spdlog::warn("{}", w);
   return d;

@@ -12,6 +12,7 @@
 
 #include "QuadPubSubTypes.h"
 #include "event_log.h"
+#include "fault_desk.h"
 #include "live_view.h"
 #include "quad/dds/mcap_recording.h"
 #include "quad/dds/node.h"
@@ -33,6 +34,7 @@ struct RecorderOptions {
   double view_period = 0.0;
   int http_port = 0;
   std::string http_bind = "127.0.0.1";
+  std::filesystem::path http_token_file;  // "": make one, in OUT/dashboard.token
   std::filesystem::path deploy_path;
   // The live view's refresh period: --view-period, or 0.2 s for the table and 2 s for lines.
   double period() const;
@@ -73,6 +75,7 @@ class ControlFeeds {
     LinksCsvWriter* links = nullptr;     // links.csv, if written
     std::uint64_t log_time = 0;          // [ns] their MCAP log time
     double t = 0.0;                      // [s] the newest step's simulation time (links.csv)
+    FaultDesk* desk = nullptr;           // the dashboard's fault panel, if served
   };
   ControlFeeds(dds::Node& node, Mode mode);
   // Takes what arrived into the event log, the live view and the sinks.
@@ -89,8 +92,10 @@ class ControlFeeds {
 std::map<std::pair<std::string, int>, std::string> hosts_of(const std::filesystem::path& deploy,
                                                             const dds::ServiceSetup& S);
 
-// The web dashboard over the live view, started; nothing when the port is 0. Throws ConfigError.
-std::unique_ptr<DashboardServer> start_dashboard(const RecorderOptions& o, LiveView& live);
+// The web dashboard over the live view (and the fault table through `desk`, if given), started;
+// nothing when the port is 0. Throws ConfigError.
+std::unique_ptr<DashboardServer> start_dashboard(const RecorderOptions& o, LiveView& live,
+                                                 FaultDesk* desk);
 
 // Logs what the loop's links measured between hosts, and the clock check (host_links.h).
 void log_host_links(const Snapshot& last);

@@ -1,6 +1,6 @@
 # DDS plumbing shared by the process wrappers: participant, typed endpoints, message codec,
 # common options. Not pure (DDS, logging).
-add_library(quad_dds STATIC src/participant.cc src/node.cc src/link_report.cc src/fault_follow.cc src/lossy_transport.cc src/codec.cc src/service.cc src/status.cc src/teardown.cc src/mcap_recording.cc src/mcap_playback.cc src/process_log.cc)
+add_library(quad_dds STATIC src/participant.cc src/node.cc src/link_report.cc src/fault_follow.cc src/lossy_transport.cc src/codec.cc src/service.cc src/status.cc src/teardown.cc src/mcap_recording.cc src/mcap_playback.cc src/fault_request.cc src/process_log.cc)
 target_include_directories(quad_dds PUBLIC include)
 target_link_libraries(quad_dds PUBLIC quad_msgs quad_mcap quad_assembly quad_roles quad_loop quad_scenario quad_link_health quad_faults fastrtps fastcdr
                       spdlog::spdlog CLI11::CLI11 quad_cli nlohmann_json::nlohmann_json)

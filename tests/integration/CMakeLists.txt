@@ -61,6 +61,12 @@ quad_integration_test(test_chaos 53 300 RUN_SERIAL TRUE)
 quad_integration_test(test_realistic 54 300 RUN_SERIAL TRUE)
 # run.mcap of a lock-step and a real-time run, read by @mcap/core and decoded (tests/node).
 quad_integration_test(test_recorder_mcap 56 300 RUN_SERIAL TRUE)
+# Faults set and cleared from the dashboard page in headless Chromium (the write token).
+quad_integration_test(test_dashboard_faults 58 300 RUN_SERIAL TRUE)
+# 64 vehicles on the page in headless Chromium: responsive (measured), one vehicle in focus.
+quad_integration_test(test_dashboard_fleet 59 300 RUN_SERIAL TRUE)
+# A finished run replayed in the page (quad_launch --replay) in headless Chromium.
+quad_integration_test(test_dashboard_replay 60 200 RUN_SERIAL TRUE)
 # The .deb (cpack) installed with apt into a pristine Debian 12 root and flown there (root;
 # debootstrap's root and apt's downloads cached in /var/cache/quad-dds-test).
 quad_integration_test(test_deb_package 57 900)

@@ -90,7 +90,7 @@ in_root /bin/bash -c "$update DEBIAN_FRONTEND=noninteractive apt-get install -y 
   fail "apt-get install of the package: $(tail -n 8 "$work/apt.log")"
 pass "installed with apt-get into a minbase Debian 12 root"
 for p in quad_launch quad_plant quad_observer quad_position quad_attitude quad_recorder quadctl \
-  quad_reference quad_mcap_csv quad_figures; do
+  quad_reference quad_mcap_csv quad_replay quad_figures; do
   v=$(in_root "$p" --version 2>&1) || fail "$p --version (installed): $v"
   grep -q "quad_dds" <<< "$v" || fail "$p --version says '$v'"
 done

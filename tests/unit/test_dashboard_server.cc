@@ -1,8 +1,13 @@
 // The dashboard server (quad/monitor/dashboard_server.h): what it says of the address it is
-// told to listen on.
+// told to listen on; which write requests its token lets through (dashboard_token.h).
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 
 #include "quad/monitor/dashboard_server.h"
+#include "quad/monitor/dashboard_token.h"
 
 namespace quad {
 namespace {
@@ -22,6 +27,59 @@ TEST(DashboardExposure, AnyOtherAddressIsNamedWithWhatItShows) {
   const std::string one = dashboard_exposure("198.18.0.1", 9000);
   EXPECT_NE(one.find("198.18.0.1:9000"), std::string::npos) << one;
   EXPECT_NE(one.find("the network of 198.18.0.1"), std::string::npos) << one;
+}
+
+}  // namespace
+}  // namespace quad
+
+namespace quad {
+namespace {
+
+// Writes (POST /api/...) need the token as a bearer credential, from the page's own origin.
+const std::string kToken(64, 'a');
+
+TEST(DashboardWrites, NeedTheTokenAsABearerCredential) {
+  EXPECT_EQ(write_refusal(kToken, "Bearer " + kToken, "", "localhost:8080"), 0);
+  EXPECT_EQ(write_refusal(kToken, "", "", "localhost:8080"), 401);
+  EXPECT_EQ(write_refusal(kToken, "Bearer " + std::string(64, 'b'), "", "localhost:8080"), 401);
+  EXPECT_EQ(write_refusal(kToken, "Bearer " + kToken.substr(1), "", "localhost:8080"), 401);
+  EXPECT_EQ(write_refusal(kToken, "Basic " + kToken, "", "localhost:8080"), 401);
+  EXPECT_EQ(write_refusal(kToken, kToken, "", "localhost:8080"), 401);
+}
+
+TEST(DashboardWrites, FromAnotherPageAreRefusedEvenWithTheToken) {
+  EXPECT_EQ(write_refusal(kToken, "Bearer " + kToken, "http://localhost:8080", "localhost:8080"),
+            0);
+  EXPECT_EQ(write_refusal(kToken, "Bearer " + kToken, "http://evil.example", "localhost:8080"),
+            403);
+  EXPECT_EQ(write_refusal(kToken, "Bearer " + kToken, "http://localhost:9090", "localhost:8080"),
+            403);
+  EXPECT_EQ(write_refusal(kToken, "Bearer " + kToken, "null", "localhost:8080"), 403);
+}
+
+TEST(DashboardWrites, AreOffWithoutAToken) {
+  EXPECT_EQ(write_refusal("", "Bearer ", "", "localhost:8080"), 403);
+  EXPECT_EQ(write_refusal("", "", "", "localhost:8080"), 403);
+}
+
+TEST(DashboardToken, Is64HexDigitsNewEachTimeAndKeptPrivate) {
+  const std::string a = make_dashboard_token(), b = make_dashboard_token();
+  EXPECT_EQ(a.size(), 64u);
+  EXPECT_EQ(a.find_first_not_of("0123456789abcdef"), std::string::npos) << a;
+  EXPECT_NE(a, b);
+  EXPECT_TRUE(same_token(a, a));
+  EXPECT_FALSE(same_token(b, a));
+  EXPECT_FALSE(same_token("", ""));  // no secret: nothing matches
+  const auto path =
+      std::filesystem::temp_directory_path() / ("dashboard_token_" + std::to_string(::getpid()));
+  { std::ofstream(path) << "old"; }
+  std::filesystem::permissions(path, std::filesystem::perms::all);  // 0777 before
+  write_dashboard_token(path, a);
+  EXPECT_EQ(read_dashboard_token(path), a);
+  EXPECT_EQ(std::filesystem::status(path).permissions() & std::filesystem::perms::all,
+            std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
+  std::filesystem::remove(path);
+  EXPECT_THROW(read_dashboard_token(path), std::runtime_error);
 }
 
 }  // namespace

@@ -30,6 +30,7 @@ void FleetMonitor::add(int id, const VehicleSample& s) {
   if (v.step < 0) v.t_first = s.t;
   v.step = s.step;
   v.t = s.t;
+  t_newest_ = std::max(t_newest_, s.t);
   if (!finite(s)) {
     v.non_finite = true;
     return;
@@ -43,8 +44,25 @@ void FleetMonitor::add(int id, const VehicleSample& s) {
   v.thrust.add(s.t, e.thrust);
   v.tau_norm.add(s.t, e.tau_norm);
   for (int i = 0; i < 3; ++i) v.theta_hat[static_cast<std::size_t>(i)] = s.actuator.theta_hat(i);
-  v.series.add({s.t, e.err_p, e.err_p_obs, e.err_v_obs, e.dq_eps, s.truth.p_W.x(), s.truth.p_W.y(),
-                s.reference.p_W.x(), s.reference.p_W.y()});
+  SeriesPoint p;
+  p.t = s.t;
+  p.err_p = e.err_p;
+  p.err_p_obs = e.err_p_obs;
+  p.err_v_obs = e.err_v_obs;
+  p.dq_eps = e.dq_eps;
+  p.x = s.truth.p_W.x();
+  p.y = s.truth.p_W.y();
+  p.z = s.truth.p_W.z();
+  p.x_d = s.reference.p_W.x();
+  p.y_d = s.reference.p_W.y();
+  p.z_d = s.reference.p_W.z();
+  p.dq_eta = e.dq_eta;
+  p.theta_1 = s.actuator.theta_hat(0);
+  p.theta_2 = s.actuator.theta_hat(1);
+  p.theta_3 = s.actuator.theta_hat(2);
+  p.thrust = e.thrust;
+  p.tau_norm = e.tau_norm;
+  v.series.add(p);
 }
 
 std::vector<SeriesPoint> FleetMonitor::series(int id, double since) const {
@@ -63,7 +81,19 @@ LinkStats FleetMonitor::report_link(const std::string& topic, const std::string&
   Report& r = links_[{topic, reader, vehicle}];
   const LinkStats before = r.stats;
   r = Report{stats, received_ns};
+  timeline_.add_link(topic, reader, vehicle, t_newest_, stats);
   return before;
+}
+
+void FleetMonitor::add_event(const std::string& topic, const std::string& text) {
+  timeline_.add_mark(t_newest_, topic, text);
+}
+
+std::vector<FleetPoint> FleetMonitor::fleet_series(std::size_t buckets) const {
+  std::vector<const std::vector<SeriesPoint>*> all;
+  all.reserve(vehicles_.size());
+  for (const auto& [id, v] : vehicles_) all.push_back(&v.series.points());
+  return fleet_envelope(all, buckets);
 }
 
 VehicleStatus FleetMonitor::status(int id, const Vehicle& v) const {

@@ -21,4 +21,97 @@ std::vector<SeriesPoint> SeriesBuffer::since(double t) const {
   return {it, points_.end()};
 }
 
+std::vector<SeriesPoint> decimate(const std::vector<SeriesPoint>& points, std::size_t buckets) {
+  if (buckets == 0 || points.size() <= buckets) return points;
+  const double t0 = points.front().t, span = points.back().t - t0;
+  std::vector<SeriesPoint> out;
+  out.reserve(buckets);
+  std::size_t current = 0;
+  for (const SeriesPoint& p : points) {
+    const std::size_t b =
+        span > 0.0
+            ? std::min(buckets - 1,
+                       static_cast<std::size_t>((p.t - t0) / span * static_cast<double>(buckets)))
+            : 0;
+    if (out.empty() || b != current) {
+      out.push_back(p);
+      current = b;
+      continue;
+    }
+    const SeriesPoint peak = out.back();
+    out.back() = p;
+    out.back().err_p = std::max(peak.err_p, p.err_p);
+    out.back().err_p_obs = std::max(peak.err_p_obs, p.err_p_obs);
+    out.back().err_v_obs = std::max(peak.err_v_obs, p.err_v_obs);
+    out.back().dq_eps = std::max(peak.dq_eps, p.dq_eps);
+  }
+  return out;
+}
+
+namespace {
+
+double median(std::vector<double>& v) {
+  const std::size_t n = v.size();
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(n / 2), v.end());
+  const double hi = v[n / 2];
+  if (n % 2 == 1) return hi;
+  return 0.5 * (hi + *std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(n / 2)));
+}
+
+}  // namespace
+
+std::vector<FleetPoint> fleet_envelope(const std::vector<const std::vector<SeriesPoint>*>& vehicles,
+                                       std::size_t buckets) {
+  double t0 = 0.0, t1 = 0.0;
+  bool any = false;
+  for (const auto* v : vehicles) {
+    if (v->empty()) continue;
+    t0 = any ? std::min(t0, v->front().t) : v->front().t;
+    t1 = any ? std::max(t1, v->back().t) : v->back().t;
+    any = true;
+  }
+  if (!any || buckets == 0) return {};
+  const double span = t1 - t0;
+  const auto bucket_of = [&](double t) {
+    return span > 0.0
+               ? std::min(buckets - 1,
+                          static_cast<std::size_t>((t - t0) / span * static_cast<double>(buckets)))
+               : std::size_t{0};
+  };
+  struct Bucket {
+    double t = 0.0;
+    std::vector<double> err_p, err_p_obs;  // one a vehicle: its highest in the bucket
+  };
+  std::vector<Bucket> b(buckets);
+  for (const auto* v : vehicles) {
+    std::size_t current = buckets;  // none yet
+    for (const SeriesPoint& p : *v) {
+      const std::size_t k = bucket_of(p.t);
+      Bucket& q = b[k];
+      q.t = std::max(q.t, p.t);
+      if (k != current) {
+        q.err_p.push_back(p.err_p);
+        q.err_p_obs.push_back(p.err_p_obs);
+        current = k;
+      } else {
+        q.err_p.back() = std::max(q.err_p.back(), p.err_p);
+        q.err_p_obs.back() = std::max(q.err_p_obs.back(), p.err_p_obs);
+      }
+    }
+  }
+  std::vector<FleetPoint> out;
+  for (Bucket& q : b) {
+    if (q.err_p.empty()) continue;
+    FleetPoint f;
+    f.t = q.t;
+    f.vehicles = static_cast<int>(q.err_p.size());
+    f.err_p_max = *std::max_element(q.err_p.begin(), q.err_p.end());
+    f.err_p_obs_max = *std::max_element(q.err_p_obs.begin(), q.err_p_obs.end());
+    f.err_p_median = median(q.err_p);
+    f.err_p_obs_median = median(q.err_p_obs);
+    out.push_back(f);
+  }
+  return out;
+}
+
 }  // namespace quad

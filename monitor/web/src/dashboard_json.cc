@@ -96,19 +96,28 @@ nlohmann::json fleet_json(const Snapshot& s) {
 }
 
 nlohmann::json series_json(int id, const std::vector<SeriesPoint>& points) {
+  static const std::pair<const char*, double SeriesPoint::*> columns[] = {
+      {"t", &SeriesPoint::t},
+      {"err_p", &SeriesPoint::err_p},
+      {"err_p_obs", &SeriesPoint::err_p_obs},
+      {"err_v_obs", &SeriesPoint::err_v_obs},
+      {"dq_eps", &SeriesPoint::dq_eps},
+      {"dq_eta", &SeriesPoint::dq_eta},
+      {"x", &SeriesPoint::x},
+      {"y", &SeriesPoint::y},
+      {"z", &SeriesPoint::z},
+      {"x_d", &SeriesPoint::x_d},
+      {"y_d", &SeriesPoint::y_d},
+      {"z_d", &SeriesPoint::z_d},
+      {"theta_1", &SeriesPoint::theta_1},
+      {"theta_2", &SeriesPoint::theta_2},
+      {"theta_3", &SeriesPoint::theta_3},
+      {"thrust", &SeriesPoint::thrust},
+      {"tau_norm", &SeriesPoint::tau_norm}};
   nlohmann::json j = {{"id", id}};
-  for (const char* k : {"t", "err_p", "err_p_obs", "err_v_obs", "dq_eps", "x", "y", "x_d", "y_d"})
-    j[k] = nlohmann::json::array();
-  for (const auto& p : points) {
-    j["t"].push_back(num(p.t));
-    j["err_p"].push_back(num(p.err_p));
-    j["err_p_obs"].push_back(num(p.err_p_obs));
-    j["err_v_obs"].push_back(num(p.err_v_obs));
-    j["dq_eps"].push_back(num(p.dq_eps));
-    j["x"].push_back(num(p.x));
-    j["y"].push_back(num(p.y));
-    j["x_d"].push_back(num(p.x_d));
-    j["y_d"].push_back(num(p.y_d));
+  for (const auto& [name, member] : columns) {
+    nlohmann::json& c = j[name] = nlohmann::json::array();
+    for (const SeriesPoint& p : points) c.push_back(num(p.*member));
   }
   return j;
 }

@@ -5,6 +5,7 @@
 
 #include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <memory>
@@ -13,9 +14,18 @@
 
 #include "growing_pool.h"
 #include "quad/monitor/dashboard_json.h"
+#include "quad/monitor/dashboard_token.h"
 
 namespace quad {
 namespace {
+
+// cpp-httplib compresses an answer whose type is exactly "application/json" or
+// "application/javascript", or any "text/...", with Brotli at its slowest quality when the
+// browser accepts it: 1.5 s for a 400 kB series here, which froze the page's polling. With a
+// charset parameter the JSON and the scripts go out uncompressed (the page is served on a
+// loopback or a local network; the short page itself may stay compressed).
+constexpr const char* kJson = "application/json; charset=utf-8";
+constexpr const char* kScript = "application/javascript; charset=utf-8";
 
 std::string read_file(const std::filesystem::path& p, const char* what) {
   std::ifstream in(p, std::ios::binary);
@@ -23,6 +33,36 @@ std::string read_file(const std::filesystem::path& p, const char* what) {
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+// A query parameter as a number (`fallback` when absent); std::invalid_argument naming it
+// when it is not one, or not finite.
+double param(const httplib::Request& req, const char* name, double fallback) {
+  if (!req.has_param(name)) return fallback;
+  const std::string text = req.get_param_value(name);
+  std::size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(v))
+    throw std::invalid_argument(std::string(name) + "=" + text + ": not a number");
+  return v;
+}
+
+// At most this many points a series (?points=N, clamped to [1, kMaxPoints]; 0: all).
+constexpr double kMaxPoints = 10000;
+std::size_t points_param(const httplib::Request& req) {
+  const double n = param(req, "points", 0.0);
+  if (n < 0) throw std::invalid_argument("points=" + req.get_param_value("points") + ": below 0");
+  return static_cast<std::size_t>(std::min(n, kMaxPoints));
+}
+
+void bad_request(httplib::Response& res, const std::string& why) {
+  res.status = 400;
+  res.set_content(nlohmann::json{{"error", why}}.dump(), kJson);
 }
 
 }  // namespace
@@ -36,9 +76,15 @@ std::string dashboard_exposure(const std::string& bind, int port) {
          "without a password (the default, 127.0.0.1, keeps it on this machine)";
 }
 
+const std::vector<std::string>& DashboardServer::page_files() {
+  static const std::vector<std::string> files = {"index.html", "charts.js", "app.js",
+                                                 "focus.js",   "faults.js", "replay.js"};
+  return files;
+}
+
 DashboardServer::DashboardServer(Config c, Source s) : cfg_(std::move(c)), src_(std::move(s)) {
-  index_html_ = read_file(cfg_.web_dir / "index.html", "page");
-  app_js_ = read_file(cfg_.web_dir / "app.js", "script");
+  for (const std::string& f : page_files())
+    page_files_.emplace_back(f, read_file(cfg_.web_dir / f, "page file"));
   chart_js_ = read_file(cfg_.chart_js, "Chart.js (Debian package libjs-chart.js)");
 }
 
@@ -94,26 +140,105 @@ void DashboardServer::start() {
       res.set_content(body, type);
     };
   };
-  svr.Get("/", text(index_html_, "text/html; charset=utf-8"));
-  svr.Get("/app.js", text(app_js_, "text/javascript"));
-  svr.Get("/chart.js", text(chart_js_, "text/javascript"));
+  for (const auto& [name, content] : page_files_) {
+    const bool html = name.size() > 5 && name.compare(name.size() - 5, 5, ".html") == 0;
+    svr.Get(name == "index.html" ? "/" : "/" + name,
+            text(content, html ? "text/html; charset=utf-8" : kScript));
+  }
+  svr.Get("/chart.js", text(chart_js_, kScript));
   svr.Get("/api/fleet", [this](const httplib::Request&, httplib::Response& res) {
-    res.set_content(fleet_text(), "application/json");
+    res.set_content(fleet_text(), kJson);
   });
-  svr.Get(R"(/api/vehicles/(\d+)/series)",
-          [this](const httplib::Request& req, httplib::Response& res) {
-            int id = 0;
-            double since = -1.0;
-            try {
-              id = std::stoi(req.matches[1].str());
-              if (req.has_param("since")) since = std::stod(req.get_param_value("since"));
-            } catch (const std::exception&) {
-              res.status = 400;
-              res.set_content(R"({"error": "bad vehicle id or since"})", "application/json");
-              return;
-            }
-            res.set_content(series_json(id, src_.series(id, since)).dump(), "application/json");
-          });
+  svr.Get(R"(/api/vehicles/(\d+)/series)", [this](const httplib::Request& req,
+                                                  httplib::Response& res) {
+    try {
+      const int id = std::stoi(req.matches[1].str());
+      const auto points = decimate(src_.series(id, param(req, "since", -1.0)), points_param(req));
+      res.set_content(series_json(id, points).dump(), kJson);
+    } catch (const std::exception& e) {
+      bad_request(res, e.what());
+    }
+  });
+  svr.Get("/api/fleet/series", [this](const httplib::Request& req, httplib::Response& res) {
+    try {
+      const std::size_t n = points_param(req);
+      const auto points =
+          src_.fleet_series ? src_.fleet_series(n == 0 ? 1000 : n) : std::vector<FleetPoint>{};
+      res.set_content(fleet_series_json(points).dump(), kJson);
+    } catch (const std::exception& e) {
+      bad_request(res, e.what());
+    }
+  });
+  svr.Get("/api/links/series", [this](const httplib::Request& req, httplib::Response& res) {
+    try {
+      const double vehicle = param(req, "vehicle", -1.0);
+      if (vehicle != -1.0 && (vehicle < 0 || vehicle != std::floor(vehicle)))
+        throw std::invalid_argument("vehicle=" + req.get_param_value("vehicle") +
+                                    ": not a vehicle id");
+      const auto links =
+          src_.link_series ? src_.link_series(static_cast<int>(vehicle), param(req, "since", -1.0))
+                           : std::vector<LinkSeries>{};
+      res.set_content(link_series_json(links, points_param(req)).dump(), kJson);
+    } catch (const std::exception& e) {
+      bad_request(res, e.what());
+    }
+  });
+  svr.Get("/api/marks", [this](const httplib::Request& req, httplib::Response& res) {
+    try {
+      const auto marks = src_.marks ? src_.marks(param(req, "since", -1.0)) : std::vector<Mark>{};
+      res.set_content(marks_json(marks).dump(), kJson);
+    } catch (const std::exception& e) {
+      bad_request(res, e.what());
+    }
+  });
+  svr.Get("/api/replay", [this](const httplib::Request& req, httplib::Response& res) {
+    if (!src_.replay) {
+      res.status = 404;
+      res.set_content(R"({"error": "a live run, not a replay"})", kJson);
+      return;
+    }
+    try {
+      const double at = param(req, "at", 0.0);
+      res.set_content(src_.replay(req.has_param("at") ? &at : nullptr), kJson);
+    } catch (const std::exception& e) {
+      bad_request(res, e.what());
+    }
+  });
+  svr.Get("/api/faults", [this](const httplib::Request&, httplib::Response& res) {
+    const std::string table = src_.faults ? src_.faults() : "";
+    if (table.empty()) {
+      res.status = 404;
+      res.set_content(R"({"error": "this dashboard has no fault table"})", kJson);
+      return;
+    }
+    res.set_content(table, kJson);
+  });
+  for (const char* op : {"set", "clear"}) {
+    const std::string path =
+        std::string("/api/faults") + (op == std::string("set") ? "" : "/clear");
+    svr.Post(path, [this, op](const httplib::Request& req, httplib::Response& res) {
+      const int refused =
+          write_refusal(cfg_.token, req.get_header_value("Authorization"),
+                        req.get_header_value("Origin"), req.get_header_value("Host"));
+      if (refused != 0) {
+        res.status = refused;
+        if (refused == 401) res.set_header("WWW-Authenticate", "Bearer");
+        const char* why = refused == 401
+                              ? "a write needs Authorization: Bearer <token> (OUT/dashboard.token)"
+                              : "writing is off here, or the request comes from another page";
+        res.set_content(nlohmann::json{{"error", why}}.dump(), kJson);
+        return;
+      }
+      if (!src_.fault_command) {
+        res.status = 404;
+        res.set_content(R"({"error": "this dashboard has no fault table"})", kJson);
+        return;
+      }
+      const Answer a = src_.fault_command(op, req.body);
+      res.status = a.status;
+      res.set_content(a.json, kJson);
+    });
+  }
   svr.Get("/events", [this](const httplib::Request&, httplib::Response& res) {
     if (++event_clients_ > cfg_.max_event_clients) {
       --event_clients_;

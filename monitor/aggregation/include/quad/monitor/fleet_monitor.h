@@ -18,6 +18,7 @@
 #include "quad/monitor/metrics.h"
 #include "quad/monitor/series_buffer.h"
 #include "quad/monitor/signal_window.h"
+#include "quad/monitor/timeline.h"
 
 namespace quad {
 
@@ -87,7 +88,8 @@ class FleetMonitor {
   // A complete sample of a vehicle (steps in increasing order).
   void add(int id, const VehicleSample& s);
   // What `reader` reported of its link `topic` for `vehicle`, received at `received_ns`
-  // (replaces its previous report, which it returns: default counts for a new link).
+  // (replaces its previous report, which it returns: default counts for a new link). The
+  // timeline keeps it at the newest step's time.
   LinkStats report_link(const std::string& topic, const std::string& reader, int vehicle,
                         const LinkStats& stats, long long received_ns);
 
@@ -95,6 +97,14 @@ class FleetMonitor {
   Snapshot snapshot(long long now_ns, bool finished = false) const;
   // A vehicle's chart points after `since` [s] (empty for an unknown vehicle).
   std::vector<SeriesPoint> series(int id, double since) const;
+  // An event of the run (the event log's topic and text), marked at the newest step's time.
+  void add_event(const std::string& topic, const std::string& text);
+  // Link health over time and the event marks (timeline.h).
+  const Timeline& timeline() const { return timeline_; }
+  // Every vehicle's errors in `buckets` points (series_buffer.h, fleet_envelope).
+  std::vector<FleetPoint> fleet_series(std::size_t buckets) const;
+  // The newest step's time over the vehicles [s] (0 before the first).
+  double newest_t() const { return t_newest_; }
 
  private:
   struct Vehicle {
@@ -120,6 +130,8 @@ class FleetMonitor {
   };
   std::map<std::tuple<std::string, std::string, int>, Report> links_;
   std::map<std::pair<std::string, int>, std::string> host_of_;
+  Timeline timeline_;
+  double t_newest_ = 0.0;
 };
 
 }  // namespace quad

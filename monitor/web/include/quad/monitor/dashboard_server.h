@@ -2,10 +2,25 @@
 // Chart.js from Debian's libjs-chart.js (never a CDN), the JSON endpoints, and server-sent
 // events at 10 Hz.
 //   GET /                             the page (monitor/web/static/index.html)
-//   GET /app.js, /chart.js            its script; Chart.js
+//   GET /charts.js, /app.js, /focus.js, /faults.js, /replay.js, /chart.js   its scripts; Chart.js
 //   GET /api/fleet                    fleet summary (dashboard_json.h)
-//   GET /api/vehicles/<id>/series     a vehicle's chart points; ?since=T for those after T [s]
+//   GET /api/vehicles/<id>/series     a vehicle's chart points (Figs. 2-6); ?since=T for those
+//                                     after T [s], ?points=N for at most N (series_buffer.h)
+//   GET /api/fleet/series?points=N    every vehicle's errors as the fleet's highest and median
+//   GET /api/links/series             link health over time (timeline.h): ?vehicle=ID for that
+//                                     vehicle's links, else the fleet's worst per role;
+//                                     ?since=T, ?points=N
+//   GET /api/marks?since=T            the run's events as marks on the time axis
+//   GET /api/replay[?at=T]            a replay (quad_replay): the run and its cursor; at=T moves
+//                                     the cursor, for every page open on it (404: live)
 //   GET /events                       text/event-stream: the fleet summary every 100 ms
+//   GET /api/faults                   the run's fault table (dashboard faults source)
+//   POST /api/faults                  set a fault: a JSON object of quadctl fault set's fields
+//                                     (quad/dds/fault_request.h); answers the new table
+//   POST /api/faults/clear            clear: {} every rule, or {topic[, reader, vehicle]}
+// A write (POST) needs "Authorization: Bearer <token>" (dashboard_token.h) and, when the
+// request has an Origin, the page's own; otherwise 401 or 403 and nothing changes. Reads are
+// open to whoever reaches the bound address.
 // No client can starve another or the flight: each connection is served by a thread of its
 // own (up to max_threads; more wait their turn), at most max_event_clients event streams are
 // open at once (one more is refused with 503 and Retry-After), a client that sends nothing
@@ -39,19 +54,37 @@ std::string dashboard_exposure(const std::string& bind, int port);
 
 class DashboardServer {
  public:
+  // The page's files, in web_dir (monitor/web/static): served at /<name>, index.html at /.
+  static const std::vector<std::string>& page_files();
   struct Config {
     std::string bind = "127.0.0.1";  // localhost unless told otherwise
     int port = 0;
-    std::filesystem::path web_dir;  // index.html, app.js
+    std::filesystem::path web_dir;  // the page's files (kPageFiles)
     std::filesystem::path chart_js = "/usr/share/javascript/chart.js/chart.min.js";
     double event_period_s = 0.1;  // [s]: 10 Hz
     int max_event_clients = 64;   // open event streams at once
     int max_threads = 512;        // connections served at once
     double io_timeout_s = 2.0;    // [s] a read or write that waits longer drops the client
+    std::string token;            // the write token; "" turns every write off (403)
+  };
+  // A write's answer: HTTP status and JSON body.
+  struct Answer {
+    int status = 200;
+    std::string json;
   };
   struct Source {
     std::function<Snapshot()> snapshot;
     std::function<std::vector<SeriesPoint>(int id, double since)> series;
+    std::function<std::vector<FleetPoint>(std::size_t buckets)> fleet_series;
+    // vehicle -1: the fleet's series per role (Timeline::fleet_links)
+    std::function<std::vector<LinkSeries>(int vehicle, double since)> link_series;
+    std::function<std::vector<Mark>(double since)> marks;
+    std::function<std::string()> faults;  // the fault table as JSON ("" : none: 404)
+    // A replay's state as JSON, after moving its cursor to *at when at is not null (replay_model.h;
+    // nullptr: not a replay: 404).
+    std::function<std::string(const double* at)> replay;
+    // A fault command: op "set" or "clear" with the request's JSON body (nullptr: none: 404).
+    std::function<Answer(const std::string& op, const std::string& body)> fault_command;
   };
   // Reads the page files; throws std::runtime_error naming a missing one. Does not listen yet.
   DashboardServer(Config c, Source s);
@@ -66,7 +99,8 @@ class DashboardServer {
  private:
   Config cfg_;
   Source src_;
-  std::string index_html_, app_js_, chart_js_;
+  std::vector<std::pair<std::string, std::string>> page_files_;  // name, content
+  std::string chart_js_;
   // The fleet summary as JSON text, made at most once per event period.
   std::string fleet_text();
   std::mutex fleet_mutex_;
