@@ -4,7 +4,8 @@
 browser_check.py URL SCREENSHOT.png VEHICLES
 Opens URL, waits until the page shows VEHICLES vehicle rows, reads the number of chart points
 twice, 3 to 20 s apart (they must grow: the charts' data change while the fleet flies), checks every
-fleet chart has data (errors, link latency and loss over time, the overview), focuses vehicle 1 by
+fleet chart has data (errors, link latency and loss over time, the overview), that the wheel
+zooms every time chart alike and a double-click shows the whole run, focuses vehicle 1 by
 clicking its row and checks its Figs. 2-6 fill and the links table shows its links only, saves a
 screenshot of the page and one of the focus panel (SCREENSHOT_focus.png). Exits 1 with a
 message on any failure; 2 when Chromium
@@ -65,6 +66,20 @@ def check(b, url, shot, vehicles):
     if not per_chart or min(per_chart.values()) == 0:
         print("FAIL: charts and their points: %s" % per_chart)
         return 1
+    # Zoom and pan on one time chart move every time chart; a double-click shows the whole run.
+    js("""(() => { const c = window.quad.charts.err_p.canvas, r = c.getBoundingClientRect();
+      c.dispatchEvent(new WheelEvent('wheel', {deltaY: -100, clientX: r.left + r.width / 2,
+                                               clientY: r.top + r.height / 2, bubbles: true})); })()""")
+    zoomed = js("document.body.dataset.timeRange")
+    ranges = js("window.quad.timeAxis.charts.map(c => [c.scales.x.min, c.scales.x.max])")
+    if zoomed == "all" or not zoomed or len({tuple(r) for r in ranges}) != 1:
+        print("FAIL: the wheel did not zoom every time chart alike: %s, %s" % (zoomed, ranges))
+        return 1
+    js("window.quad.charts.latency.canvas.dispatchEvent(new MouseEvent('dblclick', {bubbles: true}))")
+    if js("document.body.dataset.timeRange") != "all":
+        print("FAIL: a double-click did not show the whole run: %s" % js("document.body.dataset.timeRange"))
+        return 1
+    print("ok: the wheel zoomed every time chart to %s; a double-click showed the whole run" % zoomed)
     # One vehicle in focus (a click on its row): Figs. 2-6 fill with its series.
     js("document.querySelector('tr.vehicle[data-id=\"1\"]').click()")
     focus = b.wait("Number(document.body.dataset.focusPoints || 0) > 0 && "
