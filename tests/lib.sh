@@ -145,6 +145,13 @@ assert_same_csvs() {  # assert_same_csvs DIR_A DIR_B
 }
 
 # The fleet's first 4 vehicles (its first 55 lines), flying SECONDS, as scenario OUT.
+# Headless Chromium and its DevTools client, or the test fails (never skips): deploy/setup.sh
+# test installs both.
+need_browser() {
+  command -v chromium > /dev/null || fail "chromium not installed (Debian package chromium; deploy/setup.sh installs it)"
+  /usr/bin/python3 -c "import websocket" 2> /dev/null || fail "python3-websocket not installed (deploy/setup.sh installs it)"
+}
+
 fleet4() {  # fleet4 SECONDS OUT
   sed -n '1,55p' "$src/deploy/scenarios/fleet.yaml" |
     sed "s/^duration: .*/duration: $1/; s/^name: .*/name: fleet4/" > "$2"

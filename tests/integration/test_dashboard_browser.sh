@@ -9,8 +9,7 @@
 # monitor and the browser then run on what is left of 2 cores (the page came up in 8 s here;
 # 11 to 46 s while the monitor still read every loop sample itself): the flight lasts 60 s.
 source "$(dirname "$0")/../lib.sh" "$@"
-command -v chromium > /dev/null || fail "chromium not installed (Debian package chromium; deploy/setup.sh installs it)"
-/usr/bin/python3 -c "import websocket" 2> /dev/null || fail "python3-websocket not installed (deploy/setup.sh installs it)"
+need_browser
 port=$((18000 + domain))
 artefacts="$bin/../test-artefacts"
 mkdir -p "$artefacts"

@@ -7,8 +7,7 @@
 # nothing. The launcher's log and the recorder's events.jsonl record both changes as coming
 # from the dashboard (the recorder's name), as they record quadctl's. The token file is mode 0600.
 source "$(dirname "$0")/../lib.sh" "$@"
-command -v chromium > /dev/null || fail "chromium not installed (Debian package chromium; deploy/setup.sh installs it)"
-/usr/bin/python3 -c "import websocket" 2> /dev/null || fail "python3-websocket not installed (deploy/setup.sh installs it)"
+need_browser
 port=$((18000 + domain))
 artefacts="$bin/../test-artefacts"
 mkdir -p "$artefacts"

@@ -5,8 +5,7 @@
 # drawing and series times measured for 15 s, written to build/test-artefacts/dashboard_fleet64.json
 # and quoted in docs/operations.md), and one vehicle focused from the selector gets its Figs. 2-6.
 source "$(dirname "$0")/../lib.sh" "$@"
-command -v chromium > /dev/null || fail "chromium not installed (Debian package chromium; deploy/setup.sh installs it)"
-/usr/bin/python3 -c "import websocket" 2> /dev/null || fail "python3-websocket not installed (deploy/setup.sh installs it)"
+need_browser
 port=$((18000 + domain))
 artefacts="$bin/../test-artefacts"
 mkdir -p "$artefacts"

@@ -5,8 +5,7 @@
 # it, and its time slider moves the tables and charts to the middle of the run. A damaged file is
 # refused (exit 1, naming the byte), a folder without run.mcap too (exit 2).
 source "$(dirname "$0")/../lib.sh" "$@"
-command -v chromium > /dev/null || fail "chromium not installed (Debian package chromium; deploy/setup.sh installs it)"
-/usr/bin/python3 -c "import websocket" 2> /dev/null || fail "python3-websocket not installed (deploy/setup.sh installs it)"
+need_browser
 port=$((18000 + domain))
 artefacts="$bin/../test-artefacts"
 mkdir -p "$artefacts"

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "quad/monitor/series_buffer.h"
+#include "quad/monitor/time_buckets.h"
 #include "quad/monitor/timeline.h"
 
 namespace quad {
@@ -85,6 +86,18 @@ TEST(RoleOf, DropsTheProcessNumberOnly) {
   EXPECT_EQ(role_of("plant"), "plant");
   EXPECT_EQ(role_of("my-observer"), "my-observer");
   EXPECT_EQ(role_of("x-"), "x-");
+}
+
+TEST(TimeBuckets, SplitTheSpanEvenlyWithItsEndInTheLast) {
+  const TimeBuckets b(10.0, 20.0, 4);  // [10, 12.5) [12.5, 15) [15, 17.5) [17.5, 20]
+  EXPECT_EQ(b.of(10.0), 0u);
+  EXPECT_EQ(b.of(12.49), 0u);
+  EXPECT_EQ(b.of(12.5), 1u);
+  EXPECT_EQ(b.of(19.99), 3u);
+  EXPECT_EQ(b.of(20.0), 3u);
+  EXPECT_EQ(b.of(5.0), 0u);   // before the span: the first
+  EXPECT_EQ(b.of(25.0), 3u);  // after it: the last
+  EXPECT_EQ(TimeBuckets(3.0, 3.0, 4).of(3.0), 0u);
 }
 
 TEST(Downsample, KeepsEachBucketsPeakAndSumsItsCounts) {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "quad/monitor/time_buckets.h"
+
 namespace quad {
 
 void SeriesBuffer::add(const SeriesPoint& p) {
@@ -22,30 +24,14 @@ std::vector<SeriesPoint> SeriesBuffer::since(double t) const {
 }
 
 std::vector<SeriesPoint> decimate(const std::vector<SeriesPoint>& points, std::size_t buckets) {
-  if (buckets == 0 || points.size() <= buckets) return points;
-  const double t0 = points.front().t, span = points.back().t - t0;
-  std::vector<SeriesPoint> out;
-  out.reserve(buckets);
-  std::size_t current = 0;
-  for (const SeriesPoint& p : points) {
-    const std::size_t b =
-        span > 0.0
-            ? std::min(buckets - 1,
-                       static_cast<std::size_t>((p.t - t0) / span * static_cast<double>(buckets)))
-            : 0;
-    if (out.empty() || b != current) {
-      out.push_back(p);
-      current = b;
-      continue;
-    }
-    const SeriesPoint peak = out.back();
-    out.back() = p;
-    out.back().err_p = std::max(peak.err_p, p.err_p);
-    out.back().err_p_obs = std::max(peak.err_p_obs, p.err_p_obs);
-    out.back().err_v_obs = std::max(peak.err_v_obs, p.err_v_obs);
-    out.back().dq_eps = std::max(peak.dq_eps, p.dq_eps);
-  }
-  return out;
+  return reduce_to_buckets(points, buckets, [](SeriesPoint& kept, const SeriesPoint& p) {
+    const SeriesPoint peak = kept;
+    kept = p;
+    kept.err_p = std::max(peak.err_p, p.err_p);
+    kept.err_p_obs = std::max(peak.err_p_obs, p.err_p_obs);
+    kept.err_v_obs = std::max(peak.err_v_obs, p.err_v_obs);
+    kept.dq_eps = std::max(peak.dq_eps, p.dq_eps);
+  });
 }
 
 namespace {
@@ -71,13 +57,7 @@ std::vector<FleetPoint> fleet_envelope(const std::vector<const std::vector<Serie
     any = true;
   }
   if (!any || buckets == 0) return {};
-  const double span = t1 - t0;
-  const auto bucket_of = [&](double t) {
-    return span > 0.0
-               ? std::min(buckets - 1,
-                          static_cast<std::size_t>((t - t0) / span * static_cast<double>(buckets)))
-               : std::size_t{0};
-  };
+  const TimeBuckets bucket(t0, t1, buckets);
   struct Bucket {
     double t = 0.0;
     std::vector<double> err_p, err_p_obs;  // one a vehicle: its highest in the bucket
@@ -86,7 +66,7 @@ std::vector<FleetPoint> fleet_envelope(const std::vector<const std::vector<Serie
   for (const auto* v : vehicles) {
     std::size_t current = buckets;  // none yet
     for (const SeriesPoint& p : *v) {
-      const std::size_t k = bucket_of(p.t);
+      const std::size_t k = bucket.of(p.t);
       Bucket& q = b[k];
       q.t = std::max(q.t, p.t);
       if (k != current) {

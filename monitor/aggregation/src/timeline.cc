@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "quad/monitor/time_buckets.h"
+
 namespace quad {
 namespace {
 
@@ -125,31 +127,14 @@ std::vector<Mark> Timeline::marks(double since) const {
 }
 
 std::vector<LinkPoint> downsample(const std::vector<LinkPoint>& points, std::size_t buckets) {
-  if (buckets == 0 || points.size() <= buckets) return points;
-  const double t0 = points.front().t, span = points.back().t - t0;
-  std::vector<LinkPoint> out;
-  out.reserve(buckets);
-  std::size_t current = 0;
-  for (const LinkPoint& p : points) {
-    const std::size_t b =
-        span > 0.0
-            ? std::min(buckets - 1,
-                       static_cast<std::size_t>((p.t - t0) / span * static_cast<double>(buckets)))
-            : 0;
-    if (out.empty() || b != current) {
-      out.push_back(p);
-      current = b;
-      continue;
-    }
-    LinkPoint& q = out.back();
-    q.t = p.t;
-    q.p50_us = std::max(q.p50_us, p.p50_us);
-    q.p99_us = std::max(q.p99_us, p.p99_us);
-    q.loss = std::max(q.loss, p.loss);
-    q.deadline_missed += p.deadline_missed;
-    q.liveliness_lost += p.liveliness_lost;
-  }
-  return out;
+  return reduce_to_buckets(points, buckets, [](LinkPoint& kept, const LinkPoint& p) {
+    kept.t = p.t;
+    kept.p50_us = std::max(kept.p50_us, p.p50_us);
+    kept.p99_us = std::max(kept.p99_us, p.p99_us);
+    kept.loss = std::max(kept.loss, p.loss);
+    kept.deadline_missed += p.deadline_missed;
+    kept.liveliness_lost += p.liveliness_lost;
+  });
 }
 
 }  // namespace quad
