@@ -49,13 +49,16 @@ LinkStats LinkHealth::stats(long long now_ns) const {
   if (samples_ > 0) {
     s.age_s = 1e-9 * static_cast<double>(now_ns - last_recv_ns_);
     s.stale = s.age_s > cfg_.stale_after_s;
-    std::vector<double> sorted(latencies_us_.begin(), latencies_us_.end());
-    std::sort(sorted.begin(), sorted.end());
+    // Two selections, not a sort: the reports run on the loop's thread, and at 96 vehicles
+    // sorting every link's 512 latencies five times a second delayed whole steps.
+    std::vector<double> v(latencies_us_.begin(), latencies_us_.end());
     const auto q = [&](double f) {
-      return sorted[static_cast<std::size_t>(f * static_cast<double>(sorted.size() - 1))];
+      const auto k = static_cast<std::ptrdiff_t>(f * static_cast<double>(v.size() - 1));
+      std::nth_element(v.begin(), v.begin() + k, v.end());
+      return v[static_cast<std::size_t>(k)];
     };
-    s.latency_p50_us = q(0.5);
     s.latency_p99_us = q(0.99);
+    s.latency_p50_us = q(0.5);
   }
   return s;
 }
