@@ -19,7 +19,10 @@ cleanup() {
   local rc=$?
   if [ -n "$domain" ]; then
     pkill -KILL -f -- "--domain $domain( |$)" 2>/dev/null || true
-    sleep 0.2
+    # Gone before the clean-up: a killed process keeps its segments mapped while it exits
+    # (0.2 s was too short for the 34 processes of a failed 64-vehicle start).
+    local i
+    for i in $(seq 50); do pgrep -f -- "--domain $domain( |$)" > /dev/null || break; sleep 0.1; done
     shm_cleanup "$domain" "$marker"
   fi
   if [ $rc -ne 0 ] && [ -d "$work" ]; then

@@ -1,12 +1,11 @@
 #include "quad/monitor/dashboard_json.h"
 
-#include <cmath>
+#include "json_number.h"
 
 namespace quad {
 namespace {
 
-// JSON has no NaN or infinity: a non-finite number goes out as null.
-nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+using web_detail::num;
 
 // {"total": n, "non-finite": n, "quaternion norm": n, ...}
 nlohmann::json rejected_json(const RejectCounts& r) {

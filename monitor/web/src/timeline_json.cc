@@ -1,14 +1,10 @@
 // The timeline's JSON for the dashboard's charts (dashboard_json.h).
-#include <cmath>
-
+#include "json_number.h"
 #include "quad/monitor/dashboard_json.h"
 
 namespace quad {
-namespace {
 
-nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
-
-}  // namespace
+using web_detail::num;
 
 nlohmann::json link_series_json(const std::vector<LinkSeries>& links, std::size_t buckets) {
   nlohmann::json out = nlohmann::json::array();
