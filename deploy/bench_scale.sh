@@ -7,8 +7,9 @@
 #       of them, the loop alone (no recorder): steps/s, vehicle-steps/s, multiple of real time
 #       (dt 1 ms), CPU (all processes, user + system) and peak memory; three runs each, the
 #       median reported;
-#   (c) real-time capacity at 250 Hz control and 1 kHz physics: fleets of 8, 16, 32, 64, 96,
-#       128 for 10 s each until one fails the limits: deadline misses under 0.1 % of the
+#   (c) real-time capacity at 250 Hz control and 1 kHz physics: fleets of 8, 16, 32, 64, 128,
+#       192, 256 (the most a run takes) for 10 s each until one fails the limits: deadline
+#       misses under 0.1 % of the
 #       (reader, vehicle, period) slots of the loop's 6 reader links (a DDS deadline miss
 #       names a sample set: it counts for every vehicle in it), and the plant's
 #       end-to-end loop latency p99 under one control period (4 ms); CPU per vehicle;
@@ -40,7 +41,7 @@ work=$(mktemp -d); touch "$work/.started"
 trap 'pkill -KILL -f -- "bin/[a-z_]* .*--domain $domain( |$)" 2>/dev/null || true; sleep 0.2; shm_cleanup $domain "$work/.started"; rm -rf "$work"' EXIT
 
 if [ $quick = 1 ]; then lockstep_fleets="1 8"; realtime_fleets="8"; else
-  lockstep_fleets="1 8 32 64"; realtime_fleets="8 16 32 64 96 128"; fi
+  lockstep_fleets="1 8 32 64"; realtime_fleets="8 16 32 64 128 192 256"; fi
 # Simulated seconds per lock-step run: about the same wall time for each size.
 ls_duration() { case $1 in 1) echo 10;; 8) echo 10;; 32) echo 5;; *) echo 3;; esac; }
 

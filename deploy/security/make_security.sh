@@ -6,14 +6,13 @@
 # the fault table), quadctl. Each role may publish only its own topics (roles.txt beside this
 # script: only the attitude controller writes actuator, only the plant measurement and
 # truth; the monitor writes only its flow control, its start-up notice and the dashboard's
-# fault commands, and reads the rest); everything else is denied. Governance: no unauthenticated participant joins, join
-# access control on, discovery, liveliness and every topic's data encrypted (AES-GCM), read
-# and write access control on every topic. (Whole-message RTPS protection is off: with it,
-# 1 run in 8 of a 4-process secure flight left an endpoint unmatched; with per-topic data
-# protection 20 such runs of 20 matched; but with the monitor too (5 processes) about 1 run
-# in 8 still leaves a pair of participants that never complete their handshake, in Fast DDS
-# 2.9: not understood yet.) Turn it on for a run with `security: OUT_DIR` in the
-# scenario, or `quad_launch --security OUT_DIR`.
+# fault commands, and reads the rest); everything else is denied. Governance: no
+# unauthenticated participant joins, join access control on, every RTPS message protected
+# whole (AES-GCM: discovery, liveliness, heartbeats and data alike), every topic's data
+# encrypted as well, read and write access control on every topic. (Fast DDS 2.9 sometimes
+# never completes a handshake between two participants, with or without whole-message
+# protection; the launcher's start-up retries cover it.) Turn it on for a run with
+# `security: OUT_DIR` in the scenario, or `quad_launch --security OUT_DIR`.
 # Writes OUT_DIR/ca.{key,cert}.pem, ROLE.{key,cert}.pem, governance.{xml,smime},
 # ROLE_permissions.{xml,smime}. Keys are EC prime256v1, unencrypted (mode 600).
 set -euo pipefail
@@ -21,7 +20,7 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 out="" days=365
 while [ $# -gt 0 ]; do
   case "$1" in
-    -h|--help) sed -n '2,14p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,17p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     --days) days=${2:?--days needs a number}; shift 2
       [[ "$days" =~ ^[1-9][0-9]*$ ]] || { echo "make_security.sh: --days '$days': a positive whole number" >&2; exit 2; } ;;
     -*) echo "make_security.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;

@@ -202,9 +202,11 @@ int main(int argc, char** argv) {
                                },
                                log_event});
     const auto take_commands = [&] {
-      actuator.take_each([&](const quad_msgs::Actuator& a) {
-        plant.on_actuator(actuator_sample(a), steady_ns(), node.clock().now_ns());
-      });
+      // One arrival time per take (a set's samples came together).
+      actuator.take_each(
+          [&, now = steady_ns(), wall = node.clock().now_ns()](const quad_msgs::Actuator& a) {
+            plant.on_actuator(actuator_sample(a), now, wall);
+          });
     };
     spdlog::info("serving {} vehicle(s); waiting for matches and {} ready process(es)",
                  S.vehicles.size(), expect_ready);

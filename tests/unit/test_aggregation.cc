@@ -93,6 +93,31 @@ TEST(LinkHealth, TheLongestGapBetweenArrivalsAndWriterChangesAreKept) {
   EXPECT_EQ(s.writer_changes, 1);
 }
 
+TEST(LinkHealth, WindowsHoldTheNewestSamplesOnlyAtAnyRate) {
+  // 5 s at 1 kHz: the rate window (1 s) holds 1 000 arrivals, past the first ring's 64; the
+  // latency window holds the last 512 samples. Sample i took i us, so the window is
+  // 4488..4999 us: p50 = element floor(0.5 * 511) = 255 -> 4743, p99 = element 505 -> 4993.
+  LinkHealth l;
+  long long last = 0;
+  for (int i = 0; i < 5000; ++i) {
+    const long long recv = 1000 * kMs + i * kMs;
+    l.on_sample(i, recv - 1000LL * i, recv);
+    last = recv;
+  }
+  LinkStats s = l.stats(last);
+  EXPECT_DOUBLE_EQ(s.rate_hz, 1000.0);  // arrivals in (last - 1 s, last]
+  EXPECT_DOUBLE_EQ(s.latency_p50_us, 4743.0);
+  EXPECT_DOUBLE_EQ(s.latency_p99_us, 4993.0);
+  // At 10 Hz now: after 2 s only the slow arrivals are in the window.
+  for (int i = 0; i < 20; ++i) {
+    last += 100 * kMs;
+    l.on_sample(5000 + i, last, last);
+  }
+  s = l.stats(last);
+  EXPECT_DOUBLE_EQ(s.rate_hz, 10.0);
+  EXPECT_EQ(s.samples, 5020);
+}
+
 TEST(LinkHealth, DdsEventsAreCounted) {
   LinkHealth l;
   l.on_deadline_missed(3);

@@ -75,11 +75,13 @@ int main(int argc, char** argv) {
     startup.announce();
     const bool finished = run_until_done(node, [&] {
       actuator.resend_to_new_readers();  // a reader that matched late gets the latest
-      measurement.take_each([&](const quad_msgs::Measurement& m) {
-        service.on_measurement(measurement_sample(m), steady_ns());
+      // One arrival time per take (a set's samples came together): a clock read per sample
+      // was a measurable share of a step at 64 vehicles.
+      measurement.take_each([&, now = steady_ns()](const quad_msgs::Measurement& m) {
+        service.on_measurement(measurement_sample(m), now);
       });
-      setpoint.take_each([&](const quad_msgs::AttitudeSetpoint& sp) {
-        service.on_setpoint(setpoint_sample(sp), steady_ns());
+      setpoint.take_each([&, now = steady_ns()](const quad_msgs::AttitudeSetpoint& sp) {
+        service.on_setpoint(setpoint_sample(sp), now);
       });
       // Deadline misses count from step 1 (the loop is closed) until this process is done.
       node.set_running(service.stepping() && !service.done());

@@ -1,6 +1,12 @@
-// Node::report_links: the link_report topic (Quad.idl LinkReport), written from the main loop
-// every 200 ms by each process that reads loop samples.
+// Node::report_links: the link_report topic (Quad.idl LinkReport), asked for by the main loop
+// every 200 ms in each process that reads loop samples.
+#include <pthread.h>
+#include <sched.h>
 #include <spdlog/spdlog.h>
+
+#include <condition_variable>
+#include <mutex>
+#include <thread>
 
 #include "QuadPubSubTypes.h"
 #include "quad/dds/node.h"
@@ -8,17 +14,38 @@
 
 namespace quad::dds {
 
+// The reports are made on a thread of their own at normal scheduling: at a few hundred vehicles
+// a report takes milliseconds (every link's latency percentiles), which on the loop's thread, or
+// at its SCHED_FIFO priority, would delay steps. Only the final report is made by the caller.
 class LinkReporter {
  public:
   fdds::DataWriter* writer = nullptr;
   std::chrono::steady_clock::time_point last{};
   bool warned_truncated = false;
+  std::mutex mutex;
+  std::condition_variable cv;
+  bool due = false, stop = false;
+  std::vector<const EndpointListener*> metered;  // the readers of the report due
+  std::thread thread;
+  ~LinkReporter() { finish(); }
+  void finish() {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      stop = true;
+    }
+    cv.notify_one();
+    if (thread.joinable()) thread.join();
+  }
 };
+
+void Node::stop_link_reports() {
+  if (link_reporter_) link_reporter_->finish();
+}
 
 void Node::report_links(bool now, std::chrono::milliseconds period) {
   const auto t = std::chrono::steady_clock::now();
   if (link_reporter_ && !now && t - link_reporter_->last < period) return;
-  std::vector<const EndpointListener*> metered;
+  std::vector<const EndpointListener*> metered;  // taken here: listeners_ is this thread's
   for (const auto& l : listeners_)
     if (l->metered) metered.push_back(l.get());
   if (metered.empty()) return;
@@ -31,6 +58,37 @@ void Node::report_links(bool now, std::chrono::milliseconds period) {
                              "config_writer", l.get(), 0.0);
   }
   link_reporter_->last = t;
+  LinkReporter& rep = *link_reporter_;
+  if (now) {  // the final counts: the thread stops first (one report at a time)
+    rep.finish();
+    write_link_report(metered);
+    return;
+  }
+  {
+    std::lock_guard<std::mutex> lock(rep.mutex);
+    if (rep.stop) return;
+    rep.due = true;
+    rep.metered = std::move(metered);
+    if (!rep.thread.joinable())
+      rep.thread = std::thread([this, &rep] {
+        const sched_param normal{};
+        pthread_setschedparam(pthread_self(), SCHED_OTHER, &normal);
+        std::unique_lock<std::mutex> held(rep.mutex);
+        while (true) {
+          rep.cv.wait(held, [&] { return rep.due || rep.stop; });
+          if (rep.stop) return;
+          rep.due = false;
+          const std::vector<const EndpointListener*> of = rep.metered;
+          held.unlock();
+          write_link_report(of);
+          held.lock();
+        }
+      });
+  }
+  rep.cv.notify_one();
+}
+
+void Node::write_link_report(const std::vector<const EndpointListener*>& metered) {
   quad_msgs::LinkReport r;
   r.reader(options_.participant.name);
   const long long stamp = clock_.now_ns();

@@ -166,6 +166,7 @@ Node::Node(const NodeOptions& options)
 }
 
 Node::~Node() {
+  stop_link_reports();  // its thread writes with the participant's writer
   // The DDS entities go before the listeners and the fault gate they call.
   participant_.reset();
 }

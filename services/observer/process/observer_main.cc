@@ -54,11 +54,12 @@ int main(int argc, char** argv) {
     startup.announce();
     const bool finished = run_until_done(node, [&] {
       estimate.resend_to_new_readers();  // a reader that matched late gets the latest
-      measurement.take_each([&](const quad_msgs::Measurement& m) {
-        service.on_measurement(measurement_sample(m), steady_ns());
+      // One arrival time per take (a set's samples came together).
+      measurement.take_each([&, now = steady_ns()](const quad_msgs::Measurement& m) {
+        service.on_measurement(measurement_sample(m), now);
       });
-      actuator.take_each([&](const quad_msgs::Actuator& a) {
-        service.on_actuator(actuator_sample(a), steady_ns());
+      actuator.take_each([&, now = steady_ns()](const quad_msgs::Actuator& a) {
+        service.on_actuator(actuator_sample(a), now);
       });
       // Deadline misses count from step 1 (the loop is closed) until this process is done.
       node.set_running(service.stepping() && !service.done());

@@ -86,15 +86,17 @@ void ObserverService::mark_done(Vehicle& v, long k) {
 void ObserverService::run_inbox(unsigned id, Vehicle& v) {
   while (true) {
     if (!v.pending) {
-      auto m = v.early_meas.find(v.next);
-      if (m == v.early_meas.end()) return;
-      publish(id, v, v.next, m->second);
-      v.early_meas.erase(m);
+      const SensorReading* m = v.early_meas.find(v.next);
+      if (!m) return;
+      const SensorReading reading = *m;
+      v.early_meas.erase(v.next);
+      publish(id, v, v.next, reading);
     }
-    auto a = v.early_thrust.find(v.next);
-    if (a == v.early_thrust.end()) return;
-    advance(v, a->second);
-    v.early_thrust.erase(a);
+    const double* a = v.early_thrust.find(v.next);
+    if (!a) return;
+    const double thrust = *a;
+    v.early_thrust.erase(v.next);
+    advance(v, thrust);
     mark_done(v, v.next);
     ++v.next;
   }
@@ -115,7 +117,7 @@ void ObserverService::on_measurement(const MeasurementSample& m, std::int64_t st
   if (setup_.lockstep()) {
     if (k < v.next || (k == v.next && v.pending)) return;  // replayed
     check_order(id, v, k, "measurement");
-    v.early_meas.emplace(k, SensorReading{m.x, m.fresh});
+    v.early_meas.put(k, SensorReading{m.x, m.fresh});
     run_inbox(id, v);
     return;
   }
@@ -160,7 +162,7 @@ void ObserverService::on_actuator(const ActuatorSample& a, std::int64_t steady_n
   if (setup_.lockstep()) {
     if (k < v.next) return;  // replayed
     check_order(id, v, k, "actuator");
-    v.early_thrust.emplace(k, a.thrust);
+    v.early_thrust.put(k, a.thrust);
     run_inbox(id, v);
     return;
   }

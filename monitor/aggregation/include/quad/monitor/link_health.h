@@ -45,6 +45,11 @@ class LinkHealth {
   void on_writer_change() { ++writer_changes_; }
 
   LinkStats stats(long long now_ns) const;
+  // stats() in two parts, for a caller that holds a lock: counts() is everything but the
+  // latency percentiles, latencies_us() the window they come from (in no particular order);
+  // copy both under the lock, then set_latency_percentiles() after releasing it.
+  LinkStats counts(long long now_ns) const;
+  const std::vector<double>& latencies_us() const { return latencies_us_; }
 
  private:
   Config cfg_;
@@ -53,10 +58,20 @@ class LinkHealth {
   long long gap_max_ns_ = 0;
   long last_step_ = -1;
   long long last_recv_ns_ = 0;
-  std::deque<long long> arrivals_ns_;  // within the rate window
-  std::deque<double> latencies_us_;    // the last latency_window
+  // The samples' arrival times within the rate window, oldest first: a ring over `arrivals_ns_`
+  // from `arrivals_head_`, `arrivals_n_` long; its size is a power of two (64 at first), doubled
+  // when full (no allocation per sample once it holds a window).
+  std::vector<long long> arrivals_ns_;
+  std::size_t arrivals_head_ = 0, arrivals_n_ = 0;
+  // The last latency_window latencies, a ring: `latencies_next_` is the slot written next.
+  std::vector<double> latencies_us_;
+  std::size_t latencies_next_ = 0;
   static constexpr std::size_t kMissingKept = 256;
   std::deque<long> missing_;  // the latest steps of gaps (late arrivals are found here)
 };
+
+// Sets the p50 and p99 latencies of `s` from a window's `latencies` (which it reorders);
+// nothing for an empty window.
+void set_latency_percentiles(LinkStats& s, std::vector<double>& latencies);
 
 }  // namespace quad

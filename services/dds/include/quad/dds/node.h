@@ -91,6 +91,8 @@ class Node {
   // Publishes what every reader of loop samples saw of its link, per vehicle (link_meter.h),
   // on link_report for the monitor, if `period` passed since the last time (or `now`); does
   // nothing in a process without such readers.
+  // The reports are made on a thread of their own at normal scheduling (link_report.cc); the
+  // final one (`now`) by the caller, after that thread stopped.
   void report_links(bool now = false,
                     std::chrono::milliseconds period = std::chrono::milliseconds(200));
   // The fault injection on this process's inputs (fault_gate.h), following the launcher's
@@ -116,10 +118,18 @@ class Node {
       auto parts = std::make_shared<unsigned>(0);  // parts written so far
       Writer<Msg> out(
           w, l, &clock_,
-          [w, set, parts](const Msg* items, std::size_t n, unsigned part) {
+          [w, set, parts](std::vector<Msg>& gathered, std::size_t first, std::size_t n,
+                          unsigned part) {
             set->part(part);
-            set->items().assign(items, items + n);
             *parts = std::max(*parts, part + 1);
+            if (first == 0 && n == gathered.size()) {  // the whole of it: no copy
+              set->items().swap(gathered);
+              const bool ok = static_cast<bool>(w->write(set.get()));
+              set->items().swap(gathered);
+              return ok;
+            }
+            set->items().assign(gathered.begin() + static_cast<std::ptrdiff_t>(first),
+                                gathered.begin() + static_cast<std::ptrdiff_t>(first + n));
             return static_cast<bool>(w->write(set.get()));
           },
           [w, id = participant_->writer_id(), parts] {
@@ -197,6 +207,8 @@ class Node {
   EventSink events_;
   std::shared_ptr<class StallWatch> stall_watch_;
   std::shared_ptr<class LinkReporter> link_reporter_;
+  void write_link_report(const std::vector<const EndpointListener*>& metered);  // link_report.cc
+  void stop_link_reports();
   void follow_faults();  // fault_follow.cc
   std::shared_ptr<FaultGate> faults_;
   std::shared_ptr<fdds::DataReaderListener> faults_listener_;

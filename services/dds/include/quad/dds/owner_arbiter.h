@@ -17,12 +17,13 @@
 //   - Ties keep the current owner (DDS breaks them by GUID; keeping is stabler and a tie
 //     happens only with a restarted controller beside its dead self).
 //
-// Pure (std only), keyed by any ordered writer id; thread-safe (forget() comes from the
-// reader's listener thread).
+// Pure (std only), keyed by any ordered, default-constructible writer id; thread-safe (forget()
+// comes from the reader's listener thread).
 #pragma once
 
-#include <map>
 #include <mutex>
+
+#include "quad/common/vehicle_slots.h"
 
 namespace quad::dds {
 
@@ -35,27 +36,38 @@ class OwnerArbiter {
   // Whether the sample `writer` (with `strength`) sent for `vehicle`, taken at now_ns, is
   // the owner's (then it becomes the owner if it was not).
   bool accept(unsigned vehicle, const WriterKey& writer, long strength, long long now_ns) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    auto it = owner_.find(vehicle);
-    if (it == owner_.end()) {
-      owner_.emplace(vehicle, Owner{writer, strength, now_ns, false});
-      return true;
-    }
-    Owner& o = it->second;
-    const bool same = !(o.writer < writer) && !(writer < o.writer);
-    const bool owner_alive = !o.gone && (lease_ns_ <= 0 || now_ns - o.last_ns <= lease_ns_);
-    if (same || !owner_alive || strength > o.strength) {
-      if (!same) ++changes_;
-      o = Owner{writer, strength, now_ns, false};
-      return true;
-    }
-    return false;
+    return Pass(*this).accept(vehicle, writer, strength, now_ns);
   }
+  // The same for the samples of one sample set, under one lock.
+  class Pass {
+   public:
+    explicit Pass(OwnerArbiter& a) : a_(a), lock_(a.mutex_) {}
+    bool accept(unsigned vehicle, const WriterKey& writer, long strength, long long now_ns) {
+      Owner& o = a_.owner_[vehicle];
+      if (!o.known) {
+        o = Owner{writer, strength, now_ns, false, true};
+        return true;
+      }
+      const bool same = !(o.writer < writer) && !(writer < o.writer);
+      const bool owner_alive = !o.gone && (a_.lease_ns_ <= 0 || now_ns - o.last_ns <= a_.lease_ns_);
+      if (same || !owner_alive || strength > o.strength) {
+        if (!same) ++a_.changes_;
+        o = Owner{writer, strength, now_ns, false, true};
+        return true;
+      }
+      return false;
+    }
+
+   private:
+    OwnerArbiter& a_;
+    std::lock_guard<std::mutex> lock_;
+  };
   // The writer is gone (unmatched): whatever it owned passes at the next sample of another.
   void forget(const WriterKey& writer) {
     std::lock_guard<std::mutex> lock(mutex_);
-    for (auto& [vehicle, o] : owner_)
-      if (!(o.writer < writer) && !(writer < o.writer)) o.gone = true;
+    for (auto& s : owner_)
+      if (s.value.known && !(s.value.writer < writer) && !(writer < s.value.writer))
+        s.value.gone = true;
   }
   // Hand-overs so far, over every vehicle (the first owner of each is not one).
   long changes() const {
@@ -65,14 +77,15 @@ class OwnerArbiter {
 
  private:
   struct Owner {
-    WriterKey writer;
-    long strength;
-    long long last_ns;
-    bool gone;
+    WriterKey writer{};
+    long strength = 0;
+    long long last_ns = 0;
+    bool gone = false;
+    bool known = false;  // false: no sample of the vehicle yet
   };
   const long long lease_ns_;
   mutable std::mutex mutex_;
-  std::map<unsigned, Owner> owner_;
+  VehicleSlots<Owner> owner_;
   long changes_ = 0;
 };
 

@@ -8,6 +8,8 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <map>
 #include <memory>
+#include <optional>
+#include <vector>
 
 #include "quad/dds/clock.h"
 #include "quad/dds/endpoint.h"
@@ -45,9 +47,12 @@ class Reader {
         if (!infos[i].valid_data) continue;
         const Wire& w = static_cast<const Wire&>(data[i]);
         if constexpr (has_set<Msg>::value) {
-          for (const Msg& m : w.items()) n += handle(m, infos[i], f);
+          n += handle(w.items().data(), w.items().size(), infos[i], f);
+        } else if constexpr (is_stamped<Msg>::value) {
+          n += handle(&w, 1, infos[i], f);
         } else {
-          n += handle(w, infos[i], f);
+          f(w);
+          ++n;
         }
       }
       r_->return_loan(data, infos);
@@ -58,7 +63,8 @@ class Reader {
         while (!held_->empty() && held_->begin()->first <= now) {
           const HeldSample h = held_->begin()->second;
           held_->erase(held_->begin());
-          if (deliver(h.m, h.instance, h.writer, f)) ++n;
+          const Msg* m = &h.m;
+          n += deliver(&m, 1, h.instance, h.writer, f);
         }
         if (!held_->empty() && faults_) faults_->note_due(held_->begin()->first);
       }
@@ -76,45 +82,79 @@ class Reader {
     Msg m;
     LinkMeter::Handle instance, writer;
   };
-  using Held = std::multimap<long long, HeldSample>;  // release time (steady ns) -> sample
-  // One sample as it came (alone, or out of a set): 1 if the service got it.
+  struct Refusal {
+    unsigned vehicle;
+    unsigned long long step;
+    Rejection why;
+  };
+  // Samples held by the fault injection, by release time (steady ns); and the scratch lists of
+  // one set's way through the chain (kept to spare an allocation per set).
+  struct Held : std::multimap<long long, HeldSample> {
+    std::vector<const Msg*> go, pass;
+    std::vector<Refusal> refused;
+  };
+  // The samples of one set as they came (or one lone sample): how many the service got. The
+  // process's fault injection drops or holds some; the rest go on together.
   template <typename F>
-  std::size_t handle(const Msg& m, const fdds::SampleInfo& info, F& f) {
-    if constexpr (is_stamped<Msg>::value) {
-      if (faults_ && faults_->active()) {
+  std::size_t handle(const Msg* items, std::size_t count, const fdds::SampleInfo& info, F& f) {
+    auto& go = held_->go;
+    go.clear();
+    const bool faults = faults_ && faults_->active();
+    for (std::size_t i = 0; i < count; ++i) {
+      if (faults) {
+        const Msg& m = items[i];
         const FaultDecision d = faults_->decide(l_->topic(), static_cast<int>(m.vehicle_id()));
-        if (d.drop) return 0;
+        if (d.drop) continue;
         if (d.delay_s > 0.0) {
           held_->emplace(FaultGate::steady_ns() + static_cast<long long>(d.delay_s * 1e9),
                          HeldSample{m, info.instance_handle, info.publication_handle});
-          return 0;
+          continue;
         }
       }
-      return deliver(m, info.instance_handle, info.publication_handle, f) ? 1 : 0;
-    } else {
-      f(m);
-      return 1;
+      go.push_back(&items[i]);
     }
+    return deliver(go.data(), go.size(), info.instance_handle, info.publication_handle, f);
   }
+  // Samples that came together, from one writer in one instance: the input guard, the
+  // ownership arbitration and the link meter each take their lock once for all of them, and
+  // one receive time stands for all (they were taken at once); then the service gets the ones
+  // that passed, in order, with no lock of the chain held.
   template <typename F>
-  bool deliver(const Msg& m, const LinkMeter::Handle& instance, const LinkMeter::Handle& writer,
-               F& f) {
-    Rejection why{};
-    bool first = false;
-    if (!l_->meter.admit(m.vehicle_id(), m.header().step(), content_of(m), &why, &first)) {
-      if (first) log_refusal(l_->topic(), m.vehicle_id(), m.header().step(), why);
-      return false;
+  std::size_t deliver(const Msg* const* items, std::size_t count, const LinkMeter::Handle& instance,
+                      const LinkMeter::Handle& writer, F& f) {
+    if (count == 0) return 0;
+    auto& pass = held_->pass;
+    pass.clear();
+    auto& refused = held_->refused;
+    refused.clear();
+    {
+      LinkMeter::Pass meter(l_->meter);
+      const long long recv_ns = l_->metered ? clock_->now_ns() : 0;
+      const long long steady = has_strength<Msg>::value && l_->owners ? FaultGate::steady_ns() : 0;
+      std::optional<typename OwnerArbiter<LinkMeter::Handle>::Pass> owners;
+      if constexpr (has_strength<Msg>::value)
+        if (l_->owners) owners.emplace(*l_->owners);
+      for (std::size_t i = 0; i < count; ++i) {
+        const Msg& m = *items[i];
+        Rejection why{};
+        bool first = false;
+        if (!meter.admit(m.vehicle_id(), m.header().step(), content_of(m), &why, &first)) {
+          if (first) refused.push_back({m.vehicle_id(), m.header().step(), why});
+          continue;
+        }
+        if constexpr (has_strength<Msg>::value)
+          if (owners &&
+              !owners->accept(m.vehicle_id(), writer, static_cast<long>(m.strength()), steady))
+            continue;
+        if (l_->metered)
+          meter.on_sample(m.vehicle_id(), static_cast<long>(m.header().step()),
+                          m.header().send_time_ns(), recv_ns, instance, writer);
+        pass.push_back(items[i]);
+      }
     }
-    if constexpr (has_strength<Msg>::value) {
-      if (l_->owners && !l_->owners->accept(m.vehicle_id(), writer, static_cast<long>(m.strength()),
-                                            FaultGate::steady_ns()))
-        return false;
-    }
-    if (l_->metered)
-      l_->meter.on_sample(m.vehicle_id(), static_cast<long>(m.header().step()),
-                          m.header().send_time_ns(), clock_->now_ns(), instance, writer);
-    f(m);
-    return true;
+    for (const Refusal& r : refused) log_refusal(l_->topic(), r.vehicle, r.step, r.why);
+    for (const Msg* m : pass) f(*m);
+    return pass.size();
   }
   fdds::DataReader* r_ = nullptr;
   std::shared_ptr<EndpointListener> l_;

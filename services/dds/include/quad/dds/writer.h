@@ -1,6 +1,6 @@
 // Typed writers (Node::writer): the latest sample per vehicle for late readers, and the
 // sample sets of the loop topics (sample_set.h). A loop sample written without a send time
-// (0) gets the node's wall clock's (clock.h) as it is written.
+// (0) gets the node's wall clock's (clock.h) when its set goes out (one reading per set).
 #pragma once
 
 #include <algorithm>
@@ -8,11 +8,11 @@
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <functional>
-#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "quad/common/vehicle_slots.h"
 #include "quad/dds/clock.h"
 #include "quad/dds/endpoint.h"
 #include "quad/dds/sample_traits.h"
@@ -28,8 +28,10 @@ namespace quad::dds {
 template <typename Msg>
 class Writer {
  public:
-  // Sends gathered samples as sets: (first, count) of one set's items.
-  using SetSender = std::function<bool(const Msg* items, std::size_t n, unsigned part)>;
+  // Sends gathered samples as one set: `n` of them from `first` (the whole of `gathered`, or a
+  // part of it when it holds more than a set takes); it may borrow `gathered` meanwhile.
+  using SetSender = std::function<bool(std::vector<Msg>& gathered, std::size_t first, std::size_t n,
+                                       unsigned part)>;
   Writer() = default;
   // `retire_sets`: disposes and unregisters every set instance written (retire()).
   Writer(fdds::DataWriter* w, std::shared_ptr<EndpointListener> l, const WallClock* clock,
@@ -42,29 +44,32 @@ class Writer {
   // acknowledging for longer than the profile's max_blocking_time): never a silent loss.
   void write(const Msg& m) {
     if constexpr (has_set<Msg>::value) {
-      auto& p = gather_->pending;
-      for (const Msg& q : p)
-        if (q.vehicle_id() == m.vehicle_id()) {
-          flush();
-          break;
-        }
-      p.push_back(m);
-      Msg& sent = p.back();
-      if constexpr (is_stamped<Msg>::value)
-        if (sent.header().send_time_ns() == 0 && clock_)
-          sent.header().send_time_ns(clock_->now_ns());
-      remember(sent);
+      Gather& g = *gather_;
+      unsigned long& gathered = g.gathered[m.vehicle_id()];
+      if (gathered == g.round) flush();  // the vehicle is in the set gathered already
+      gathered = g.round;
+      g.pending.push_back(m);
+      remember(latest_[m.vehicle_id()], m);
       return;
     }
-    remember(m);
+    if constexpr (has_vehicle_id<Msg>::value) remember(latest_[m.vehicle_id()], m);
     if (!w_->write(const_cast<Msg*>(&m))) fail();
   }
   // Sends what was gathered (sample sets; nothing otherwise).
   void flush() {
     if constexpr (has_set<Msg>::value) {
       auto& p = gather_->pending;
+      ++gather_->round;
+      if (p.empty()) return;
+      // One send time for the set (a sample written without one): when it goes out.
+      if constexpr (is_stamped<Msg>::value)
+        if (clock_) {
+          const long long now = clock_->now_ns();
+          for (Msg& m : p)
+            if (m.header().send_time_ns() == 0) m.header().send_time_ns(now);
+        }
       for (std::size_t first = 0, part = 0; first < p.size(); first += kSampleSetMax, ++part)
-        if (!gather_->send(p.data() + first, std::min(kSampleSetMax, p.size() - first),
+        if (!gather_->send(p, first, std::min(kSampleSetMax, p.size() - first),
                            static_cast<unsigned>(part)))
           fail();
       p.clear();
@@ -85,10 +90,10 @@ class Writer {
     if (matched > matched_seen_ && !latest_.empty()) {
       if constexpr (has_set<Msg>::value) {
         flush();
-        for (const auto& kv : latest_) gather_->pending.push_back(kv.second);
+        for (const auto& s : latest_) gather_->pending.push_back(s.value.m);
         flush();
       } else {
-        for (const auto& kv : latest_) w_->write(const_cast<Msg*>(&kv.second));
+        for (auto& s : latest_) w_->write(&s.value.m);
       }
     }
     matched_seen_ = matched;
@@ -106,15 +111,21 @@ class Writer {
   // What flush() needs, shared by the copies of this writer (Node::flush_sets holds one).
   struct Gather {
     std::vector<Msg> pending;
+    unsigned long round = 1;               // sets gathered so far, this one included
+    VehicleSlots<unsigned long> gathered;  // by vehicle: the round it was last gathered in
     SetSender send;
     std::function<void()> retire;
   };
+  struct Latest {
+    Msg m;  // the vehicle's latest sample
+  };
   // Readers matched at the first write get it: only later ones need a resend.
-  void remember(const Msg& m) {
-    if constexpr (has_vehicle_id<Msg>::value) {
-      if (latest_.empty()) matched_seen_ = l_->status.matched;
-      latest_[m.vehicle_id()] = m;
+  void remember(Latest& latest, const Msg& m) {
+    if (!seen_) {
+      matched_seen_ = l_->status.matched;
+      seen_ = true;
     }
+    latest.m = m;
   }
   [[noreturn]] void fail() const {
     throw DdsError("cannot write on '" + w_->get_topic()->get_name() +
@@ -124,7 +135,8 @@ class Writer {
   std::shared_ptr<EndpointListener> l_;
   const WallClock* clock_ = nullptr;
   std::shared_ptr<Gather> gather_;
-  std::map<unsigned, Msg> latest_;
+  VehicleSlots<Latest> latest_;  // by vehicle (quad/common/vehicle_slots.h)
+  bool seen_ = false;            // a sample was written
   int matched_seen_ = 0;
 };
 

@@ -24,6 +24,7 @@
 // Pure: Eigen and std only.
 #pragma once
 
+#include <array>
 #include <map>
 
 #include "quad/observer/velocity_estimator.h"
@@ -60,6 +61,28 @@ class ObserverService {
   std::vector<VehicleStatus> vehicle_status() const;
 
  private:
+  // A lock-step inbox of one input: the steps next and next + 1, the only ones check_order
+  // lets in (a map would allocate a node per vehicle and step). The first sample of a step is
+  // kept, a repeat ignored.
+  template <typename T>
+  struct StepInbox {
+    std::array<long, 2> step{-1, -1};
+    std::array<T, 2> value{};
+    void put(long k, const T& x) {
+      long& s = step[static_cast<std::size_t>(k & 1)];
+      if (s == k) return;
+      s = k;
+      value[static_cast<std::size_t>(k & 1)] = x;
+    }
+    const T* find(long k) const {
+      const auto i = static_cast<std::size_t>(k & 1);
+      return step[i] == k ? &value[i] : nullptr;
+    }
+    void erase(long k) {
+      long& s = step[static_cast<std::size_t>(k & 1)];
+      if (s == k) s = -1;
+    }
+  };
   struct Vehicle {
     // `dt`: the control step.
     Vehicle(const VehicleConfig& c, const RigidBodyParams& body, double dt)
@@ -81,9 +104,9 @@ class ObserverService {
     long failsafe_entries = 0;
     long joined_at = -1;
     bool done = false;
-    EstimateSample last_out;                   // repeated for a repeated measurement
-    std::map<long, SensorReading> early_meas;  // lock-step inbox, by step
-    std::map<long, double> early_thrust;       // lock-step inbox, by step [N]
+    EstimateSample last_out;              // repeated for a repeated measurement
+    StepInbox<SensorReading> early_meas;  // lock-step inbox
+    StepInbox<double> early_thrust;       // lock-step inbox [N]
   };
   double thrust_now(unsigned id, Vehicle& v, std::int64_t steady_ns);
   void advance(Vehicle& v, double thrust);
