@@ -38,6 +38,19 @@ class LinkReporter {
   }
 };
 
+// The report writer is made with the first metered reader, before the loop starts: made at
+// the first report, in the loop's first step, it held the plant's physics up for some 30 ms
+// (an entity and its discovery) at 128 vehicles.
+void Node::start_link_reports() {
+  if (link_reporter_) return;
+  link_reporter_ = std::make_shared<LinkReporter>();
+  auto l = std::make_shared<EndpointListener>(topics::kLinkReport, nullptr, nullptr, &running_);
+  listeners_.push_back(l);
+  link_reporter_->writer =
+      participant_->writer(topic_for<quad_msgs::LinkReportPubSubType>(topics::kLinkReport),
+                           "config_writer", l.get(), 0.0);
+}
+
 void Node::stop_link_reports() {
   if (link_reporter_) link_reporter_->finish();
 }
@@ -49,14 +62,7 @@ void Node::report_links(bool now, std::chrono::milliseconds period) {
   for (const auto& l : listeners_)
     if (l->metered) metered.push_back(l.get());
   if (metered.empty()) return;
-  if (!link_reporter_) {
-    link_reporter_ = std::make_shared<LinkReporter>();
-    auto l = std::make_shared<EndpointListener>(topics::kLinkReport, nullptr, nullptr, &running_);
-    listeners_.push_back(l);
-    link_reporter_->writer =
-        participant_->writer(topic_for<quad_msgs::LinkReportPubSubType>(topics::kLinkReport),
-                             "config_writer", l.get(), 0.0);
-  }
+  start_link_reports();
   link_reporter_->last = t;
   LinkReporter& rep = *link_reporter_;
   if (now) {  // the final counts: the thread stops first (one report at a time)

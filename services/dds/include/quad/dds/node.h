@@ -172,6 +172,7 @@ class Node {
     else
       t = topic_for<PubSubType>(topic);
     fdds::DataReader* r = participant_->reader(t, profile, l.get(), deadline_s);
+    if (l->metered) start_link_reports();
     if constexpr (has_strength<Msg>::value)
       if (chain.ownership)
         l->owners = std::make_shared<OwnerArbiter<LinkMeter::Handle>>(Participant::lease_ns(r));
@@ -208,6 +209,7 @@ class Node {
   std::shared_ptr<class StallWatch> stall_watch_;
   std::shared_ptr<class LinkReporter> link_reporter_;
   void write_link_report(const std::vector<const EndpointListener*>& metered);  // link_report.cc
+  void start_link_reports();  // the report writer (link_report.cc)
   void stop_link_reports();
   void follow_faults();  // fault_follow.cc
   std::shared_ptr<FaultGate> faults_;

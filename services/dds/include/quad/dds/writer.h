@@ -24,7 +24,8 @@ namespace quad::dds {
 // sample of a step they already have). On a topic of sample sets (sample_set.h) it gathers
 // the samples written until flush() (Node::flush_sets) and sends them as sets; a second
 // sample of a vehicle already gathered sends the gathered ones first (a set holds one sample
-// per vehicle, in the order written).
+// per vehicle, in the order written). Each vehicle has a fixed part: the first kSampleSetMax
+// vehicles written go in part 0, the next in part 1, and so on, whichever of them a flush has.
 template <typename Msg>
 class Writer {
  public:
@@ -45,9 +46,13 @@ class Writer {
   void write(const Msg& m) {
     if constexpr (has_set<Msg>::value) {
       Gather& g = *gather_;
-      unsigned long& gathered = g.gathered[m.vehicle_id()];
-      if (gathered == g.round) flush();  // the vehicle is in the set gathered already
-      gathered = g.round;
+      Place& place = g.place[m.vehicle_id()];
+      if (!place.placed) {  // a vehicle keeps the part it is first given
+        place.part = static_cast<unsigned>(g.placed++ / kSampleSetMax);
+        place.placed = true;
+      }
+      if (place.round == g.round) flush();  // the vehicle is in the set gathered already
+      place.round = g.round;
       g.pending.push_back(m);
       remember(latest_[m.vehicle_id()], m);
       return;
@@ -68,10 +73,16 @@ class Writer {
           for (Msg& m : p)
             if (m.header().send_time_ns() == 0) m.header().send_time_ns(now);
         }
-      for (std::size_t first = 0, part = 0; first < p.size(); first += kSampleSetMax, ++part)
-        if (!gather_->send(p, first, std::min(kSampleSetMax, p.size() - first),
-                           static_cast<unsigned>(part)))
-          fail();
+      // One set per part, in the order gathered (a run of samples of one part; a part holds at
+      // most kSampleSetMax vehicles).
+      const auto part_of = [this](const Msg& m) { return gather_->place[m.vehicle_id()].part; };
+      for (std::size_t first = 0; first < p.size();) {
+        const unsigned part = part_of(p[first]);
+        std::size_t end = first + 1;
+        while (end < p.size() && end - first < kSampleSetMax && part_of(p[end]) == part) ++end;
+        if (!gather_->send(p, first, end - first, part)) fail();
+        first = end;
+      }
       p.clear();
     }
   }
@@ -108,11 +119,22 @@ class Writer {
   fdds::DataWriter* raw() const { return w_; }
 
  private:
+  // A vehicle's part of the writer's sets, fixed at its first sample: a reader's deadline is
+  // per part (a DDS instance), so a part whose vehicles moved to another would look silent
+  // (with parts numbered per flush, a process that flushed a step's vehicles in two goes,
+  // as they came in, left part 1 unwritten, and every reader missed its deadline on it all
+  // run long). The round it was last gathered in.
+  struct Place {
+    unsigned part = 0;
+    bool placed = false;
+    unsigned long round = 0;
+  };
   // What flush() needs, shared by the copies of this writer (Node::flush_sets holds one).
   struct Gather {
     std::vector<Msg> pending;
-    unsigned long round = 1;               // sets gathered so far, this one included
-    VehicleSlots<unsigned long> gathered;  // by vehicle: the round it was last gathered in
+    unsigned long round = 1;    // sets gathered so far, this one included
+    VehicleSlots<Place> place;  // by vehicle
+    std::size_t placed = 0;     // vehicles given a part so far
     SetSender send;
     std::function<void()> retire;
   };
