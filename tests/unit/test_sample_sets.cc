@@ -3,8 +3,8 @@
 // other test): what a
 // Writer gathers goes out at flush(), each vehicle's sample reaches the Reader as its own,
 // in the order written; a second sample of a vehicle already gathered sends the first set
-// ahead of it; more vehicles than a set holds go out in parts; and on the wire a step of 3
-// vehicles is one DDS sample.
+// ahead of it; more vehicles than a set holds go out in parts, each vehicle always in its
+// own part; and on the wire a step of 3 vehicles is one DDS sample.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -108,6 +108,23 @@ TEST(SampleSets, MoreVehiclesThanASetHoldsGoOutInParts) {
   const Got got = p.take(std::chrono::milliseconds(500));
   ASSERT_EQ(got.size(), n);
   for (unsigned id = 0; id < n; ++id) EXPECT_EQ(got[id], (std::pair<unsigned, long>{id, 3}));
+  // A step flushed in two goes, as its inputs came in (real time): each vehicle stays in its
+  // part. A reader's deadline is per part, so vehicles 64..69 alone must come as part 1 (they
+  // came as part 0 once, leaving part 1 silent for the rest of the run).
+  for (unsigned id = kSampleSetMax; id < n; ++id) p.writer.write(measurement(id, 4));
+  p.writer.flush();
+  for (unsigned id = 0; id < kSampleSetMax; ++id) p.writer.write(measurement(id, 4));
+  p.writer.flush();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  fdds::LoanableSequence<quad_msgs::MeasurementSet> sets;
+  fdds::SampleInfoSeq infos;
+  ASSERT_EQ(p.reader.raw()->take(sets, infos), 0u);
+  std::vector<std::pair<unsigned, std::size_t>> parts;  // (part, samples) of each set taken
+  for (fdds::LoanableCollection::size_type i = 0; i < sets.length(); ++i)
+    if (infos[i].valid_data) parts.emplace_back(sets[i].part(), sets[i].items().size());
+  p.reader.raw()->return_loan(sets, infos);
+  // The sets come by instance (part 0's, then part 1's), each instance in the order written.
+  EXPECT_EQ(parts, (std::vector<std::pair<unsigned, std::size_t>>{{0, 64}, {1, 6}}));
 }
 
 }  // namespace
