@@ -72,6 +72,7 @@ RealtimeRun run_realtime(Node& node, roles::PlantService& plant, const ServiceSe
   spdlog::info("loop closed after {:.3f} s; clock started",
                1e-9 * static_cast<double>(steady_ns() - t_close));
   const roles::RoleSetup R = role_setup(S);
+  node.start_link_reports();  // not in the first physics step
   roles::TickClock ticks(steady_ns(), static_cast<long long>(R.realtime.physics_dt * 1e9));
   node.set_running(true);
   for (long k = 1; k <= S.last_step && !stop_requested(); ++k) {

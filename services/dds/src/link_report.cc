@@ -4,6 +4,7 @@
 #include <sched.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <condition_variable>
 #include <mutex>
 #include <thread>
@@ -38,11 +39,11 @@ class LinkReporter {
   }
 };
 
-// The report writer is made with the first metered reader, before the loop starts: made at
-// the first report, in the loop's first step, it held the plant's physics up for some 30 ms
-// (an entity and its discovery) at 128 vehicles.
 void Node::start_link_reports() {
   if (link_reporter_) return;
+  if (std::none_of(listeners_.begin(), listeners_.end(),
+                   [](const auto& l) { return l->metered.load(); }))
+    return;
   link_reporter_ = std::make_shared<LinkReporter>();
   auto l = std::make_shared<EndpointListener>(topics::kLinkReport, nullptr, nullptr, &running_);
   listeners_.push_back(l);

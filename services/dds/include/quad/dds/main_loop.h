@@ -23,6 +23,7 @@ inline bool run_until_done(Node& node, const std::function<bool()>& step,
     node.flush_sets();
     return done;
   });
+  node.start_link_reports();
   bool done = false;
   while (!stop_requested()) {
     node.faults().clear_due();  // the readers note again what they hold (fault_gate.h)

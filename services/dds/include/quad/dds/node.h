@@ -95,6 +95,10 @@ class Node {
   // final one (`now`) by the caller, after that thread stopped.
   void report_links(bool now = false,
                     std::chrono::milliseconds period = std::chrono::milliseconds(200));
+  // Makes the report writer now (a process with readers of loop samples), so that the first
+  // report in the loop does not: an entity and its discovery held the plant's first step up
+  // for some 30 ms at 128 vehicles. Called before the loop starts (main_loop.h, the plant).
+  void start_link_reports();
   // The fault injection on this process's inputs (fault_gate.h), following the launcher's
   // `faults` table once a reader of loop samples exists.
   FaultGate& faults() { return *faults_; }
@@ -172,7 +176,6 @@ class Node {
     else
       t = topic_for<PubSubType>(topic);
     fdds::DataReader* r = participant_->reader(t, profile, l.get(), deadline_s);
-    if (l->metered) start_link_reports();
     if constexpr (has_strength<Msg>::value)
       if (chain.ownership)
         l->owners = std::make_shared<OwnerArbiter<LinkMeter::Handle>>(Participant::lease_ns(r));
@@ -209,7 +212,6 @@ class Node {
   std::shared_ptr<class StallWatch> stall_watch_;
   std::shared_ptr<class LinkReporter> link_reporter_;
   void write_link_report(const std::vector<const EndpointListener*>& metered);  // link_report.cc
-  void start_link_reports();  // the report writer (link_report.cc)
   void stop_link_reports();
   void follow_faults();  // fault_follow.cc
   std::shared_ptr<FaultGate> faults_;
