@@ -59,11 +59,11 @@ void Node::stop_link_reports() {
 void Node::report_links(bool now, std::chrono::milliseconds period) {
   const auto t = std::chrono::steady_clock::now();
   if (link_reporter_ && !now && t - link_reporter_->last < period) return;
+  start_link_reports();
+  if (!link_reporter_) return;                   // no reader of loop samples
   std::vector<const EndpointListener*> metered;  // taken here: listeners_ is this thread's
   for (const auto& l : listeners_)
     if (l->metered) metered.push_back(l.get());
-  if (metered.empty()) return;
-  start_link_reports();
   link_reporter_->last = t;
   LinkReporter& rep = *link_reporter_;
   if (now) {  // the final counts: the thread stops first (one report at a time)

@@ -101,10 +101,10 @@ class Writer {
     if (matched > matched_seen_ && !latest_.empty()) {
       if constexpr (has_set<Msg>::value) {
         flush();
-        for (const auto& s : latest_) gather_->pending.push_back(s.value.m);
+        for (const auto& s : latest_) gather_->pending.push_back(s.value);
         flush();
       } else {
-        for (auto& s : latest_) w_->write(&s.value.m);
+        for (auto& s : latest_) w_->write(&s.value);
       }
     }
     matched_seen_ = matched;
@@ -138,16 +138,13 @@ class Writer {
     SetSender send;
     std::function<void()> retire;
   };
-  struct Latest {
-    Msg m;  // the vehicle's latest sample
-  };
   // Readers matched at the first write get it: only later ones need a resend.
-  void remember(Latest& latest, const Msg& m) {
+  void remember(Msg& latest, const Msg& m) {
     if (!seen_) {
       matched_seen_ = l_->status.matched;
       seen_ = true;
     }
-    latest.m = m;
+    latest = m;
   }
   [[noreturn]] void fail() const {
     throw DdsError("cannot write on '" + w_->get_topic()->get_name() +
@@ -157,8 +154,8 @@ class Writer {
   std::shared_ptr<EndpointListener> l_;
   const WallClock* clock_ = nullptr;
   std::shared_ptr<Gather> gather_;
-  VehicleSlots<Latest> latest_;  // by vehicle (quad/common/vehicle_slots.h)
-  bool seen_ = false;            // a sample was written
+  VehicleSlots<Msg> latest_;  // by vehicle (quad/common/vehicle_slots.h)
+  bool seen_ = false;         // a sample was written
   int matched_seen_ = 0;
 };
 
