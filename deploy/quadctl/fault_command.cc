@@ -76,14 +76,7 @@ int send(Op op, const FaultRule& rule, const Run& run) {
       : op == Op::Set ? "set"
                       : "clear",
       rule, ("quadctl@" + std::string(host)).substr(0, 48) + ":" + std::to_string(::getpid()), 1);
-  NodeOptions no;
-  no.participant.domain = run.domain;
-  no.participant.qos_file = run.qos.empty() ? default_qos_file() : run.qos;
-  no.participant.name = "quadctl";
-  no.participant.security_dir = run.security;
-  no.participant.security_role = "quadctl";
-  no.participant.run_id = run.run_id;
-  Node node(no);
+  Node node(quadctl::tool_node_options("quadctl", run));
   auto tables = node.reader<quad_msgs::FaultTable, quad_msgs::FaultTablePubSubType>(
       topics::kFaults, profile(Mode::Lockstep, "config", false));
   Writer<quad_msgs::FaultCommand> commands;

@@ -9,6 +9,7 @@
 
 #include "quad/dds/fault_request.h"
 #include "quad/faults/link_fault.h"
+#include "tool_node.h"
 
 namespace quad::faultctl {
 
@@ -18,13 +19,7 @@ using Options = dds::FaultRequest;
 void add_set_options(CLI::App* set, Options& o);
 void add_clear_options(CLI::App* clear, Options& o);
 
-// Where the run is and how long to wait for its launcher's answer.
-struct Run {
-  int domain = 0;
-  std::string run_id = "*";  // the run addressed; "*": every run on the domain
-  std::filesystem::path qos, security;
-  double timeout_s = 10.0;
-};
+using Run = quadctl::Target;
 enum class Op { Set, Clear, List };
 // Sends the command (List: none) and prints the table that answers it.
 int send(Op op, const FaultRule& rule, const Run& run);

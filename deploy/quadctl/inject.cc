@@ -148,20 +148,12 @@ void spoil(quad_msgs::Actuator& m, const Options& o) {
   m.strength(m.strength() + 1);  // stronger than its writer: owner at once, were it accepted
 }
 
-int run(const Options& o, int domain, const std::filesystem::path& qos,
-        const std::filesystem::path& security, const std::string& run_id) {
+int run(const Options& o, const quadctl::Target& target) {
   if (o.kind == Kind::Quaternion && o.topic != dds::topics::kMeasurement &&
       o.topic != dds::topics::kAttitudeSetpoint)
     throw ConfigError("--kind quaternion: topic '" + o.topic +
                       "' has no quaternion (measurement, attitude_setpoint)");
-  dds::NodeOptions no;
-  no.participant.domain = domain;
-  no.participant.qos_file = qos.empty() ? dds::default_qos_file() : qos;
-  no.participant.name = "quadctl-inject";
-  no.participant.security_dir = security;
-  no.participant.security_role = "quadctl";
-  no.participant.run_id = run_id;
-  dds::Node node(no);
+  dds::Node node(quadctl::tool_node_options("quadctl-inject", target));
   namespace t = dds::topics;
   if (o.topic == t::kMeasurement)
     return inject<quad_msgs::Measurement, quad_msgs::MeasurementPubSubType>(node, o, "loop");

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "Quad.h"
+#include "tool_node.h"
 
 namespace quad::inject {
 
@@ -45,9 +46,8 @@ void spoil(quad_msgs::Estimate& m, const Options& o);
 void spoil(quad_msgs::AttitudeSetpoint& m, const Options& o);
 void spoil(quad_msgs::Actuator& m, const Options& o);
 
-// Runs the injection on a participant of `domain` in run `run_id`'s partition ("*": every
-// run's); returns the exit code.
-int run(const Options& o, int domain, const std::filesystem::path& qos,
-        const std::filesystem::path& security, const std::string& run_id);
+// Runs the injection on a participant of the target's domain in its run's partition ("*":
+// every run's); returns the exit code.
+int run(const Options& o, const quadctl::Target& target);
 
 }  // namespace quad::inject

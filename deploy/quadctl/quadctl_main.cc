@@ -35,6 +35,11 @@ int main(int argc, char** argv) {
                  "the run addressed (quad_launch prints it; logs/launch.status.json run_id); "
                  "*: every run on the domain")
       ->capture_default_str();
+  app.add_option("--discovery", run.discovery,
+                 "the run's discovery (quad_launch --discovery): localhost, reached on "
+                 "127.0.0.1; network, on every network of the machine (a run across machines)")
+      ->check(CLI::IsMember({"localhost", "network"}))
+      ->capture_default_str();
   app.add_option("-q,--qos", run.qos,
                  "Fast DDS XML QoS profiles (default: quad_qos.xml beside the executable, or "
                  "PREFIX/share/quad-dds/quad_qos.xml once installed)");
@@ -64,12 +69,12 @@ int main(int argc, char** argv) {
   try {
     if (inj->parsed()) {
       inject::resolve(io, run.timeout_s);
-      return inject::run(io, run.domain, run.qos, run.security, run.run_id);
+      return inject::run(io, run);
     }
     if (fault->got_subcommand("list")) return faultctl::send(faultctl::Op::List, {}, run);
     const bool setting = set->parsed();
     return faultctl::send(setting ? faultctl::Op::Set : faultctl::Op::Clear,
-                          dds::rule_of(fo, setting), run);
+                          quad::dds::rule_of(fo, setting), run);
   } catch (const std::exception& e) {
     std::cerr << "quadctl: " << e.what() << "\n";
     return 2;

@@ -9,6 +9,9 @@
 #   measurement as vehicle 999         -> refused by the observer and the attitude controller
 # Each is counted at its readers and reported to the monitor (/api/fleet links, events.jsonl),
 # nothing else is refused, the flight goes on and converges, and no NaN reaches the recording.
+# The six injectors joining and leaving never pause the loop: every loop link's longest gap
+# between two samples stays under 0.2 s (quadctl is UDP only: docs/operations.md, joining a
+# flying run).
 source "$(dirname "$0")/../lib.sh" "$@"
 port=$((18000 + domain))
 start_fleet4_dashboard 25 "$port"

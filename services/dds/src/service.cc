@@ -64,7 +64,10 @@ void add_service_options(CLI::App& app, ServiceOptions& o) {
       ->check(quad::cli::range(0.0, 1.0));
   app.add_flag("--udp-only", o.udp_only,
                "UDP only, no shared memory: the others survive this process's SIGKILL without "
-               "a freeze (quad_launch --standby sets it on both attitude controllers)");
+               "a freeze (quad_launch --standby sets it on both attitude controllers), and a "
+               "process that joins a flying run does not pause its writers (a second "
+               "quad_recorder, with --localhost-only for a run on this machine; "
+               "docs/operations.md, joining a flying run)");
   app.add_option("--peers", o.peers,
                  "discovery by initial peers too: comma-separated IPv4 addresses of the hosts "
                  "of the run (for networks without multicast; quad_launch --deploy sets it)");
