@@ -75,7 +75,7 @@ monitor_n=0
 start_monitor() {
   monitor_n=$((monitor_n + 1))
   "$bin/quad_recorder" -s "$out/fleet16.yaml" --domain "$domain" -m realtime --run-id "$run_id" \
-    --name "monitor-b" -o "$out/monitor-b-$monitor_n" --view none --udp-only \
+    --name "monitor-b" -o "$out/monitor-b-$monitor_n" --view none --udp-only --localhost-only \
     > "$out/monitor-b-$monitor_n.log" 2>&1 &  # UDP only: it is SIGKILLed (docs/operations.md)
   monitor=$!
 }

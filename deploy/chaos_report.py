@@ -13,6 +13,7 @@ OUT/chaos.png (the largest |p_d - p| of the fleet over time, the events marked).
             steps once, as the real-time tests' wait_realtime allows)
   torn:     every CSV line whole (the header's number of cells, ending in a newline)
   recorded: every vehicle recorded to the scenario's last step (summary.json last_step)
+  monitors: each incarnation of the second monitor recorded every vehicle (a whole row at least)
   launcher: it exited 0, or 5 (gaps in the recording, expected: killed services)
 Exit 0 when every check passes, 1 otherwise.
 
@@ -76,6 +77,19 @@ def main():
     checks["recorded"] = not short
     details["recorded_short"] = short
     details["torn_lines"] = sum(torn.values())
+
+    # The second monitor: each incarnation (OUT/monitor-b-N, SIGKILLed but the last) recorded
+    # every vehicle, so that killing it took a reader the loop's writers were writing to.
+    monitors = {}
+    for d in sorted(f for f in os.listdir(a.out)
+                    if f.startswith("monitor-b-") and os.path.isdir(os.path.join(a.out, f))):
+        rows = {}
+        for v in vehicles:
+            path = os.path.join(a.out, d, f"vehicle_{v}.csv")
+            rows[v] = max(0, len(open(path, "rb").read().split(b"\n")) - 2) if os.path.exists(path) else 0
+        monitors[d] = min(rows.values(), default=0)
+    checks["monitors"] = bool(monitors) and all(n > 0 for n in monitors.values())
+    details["monitor_b_fewest_rows"] = monitors
 
     # Settle: after each event the fleet's worst error is back below settle_m for good (until
     # the next event, or the end) within settle_s: back_after_s is the last time after the
