@@ -92,6 +92,12 @@ set_tests_properties(layer_check_upward_ON PROPERTIES LABELS unit
 set_tests_properties(layer_check_upward_OFF PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "library layers: 2 libraries, no dependency points up")
 
+# The real-time test's deadline check (tests/tools/check_deadline_misses.py), on made-up
+# status files: which misses a machine stall explains and which it does not.
+add_test(NAME deadline_misses_matched_with_stalls
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_check_deadline_misses.py)
+set_tests_properties(deadline_misses_matched_with_stalls PROPERTIES LABELS unit)
+
 # The programs, end to end: reference run, figures, bad input.
 add_subdirectory(programs)
 

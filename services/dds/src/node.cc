@@ -86,8 +86,14 @@ void EndpointListener::on_subscription_matched(fdds::DataReader*,
 
 void EndpointListener::on_requested_deadline_missed(fdds::DataReader*,
                                                     const fdds::RequestedDeadlineMissedStatus& s) {
-  ++(running_->load() ? status.deadline_missed : status.deadline_missed_outside);
-  if (running_->load()) meter.on_deadline_missed(s.last_instance_handle, s.total_count_change);
+  const bool in_run = running_->load();
+  ++(in_run ? status.deadline_missed : status.deadline_missed_outside);
+  if (in_run) {
+    meter.on_deadline_missed(s.last_instance_handle, s.total_count_change);
+    const int i = status.deadline_missed_times.fetch_add(1);
+    if (clock_ && i < EndpointStatus::kDeadlineTimes)
+      status.deadline_missed_at_ns[static_cast<std::size_t>(i)] = clock_->now_ns();
+  }
   spdlog::debug("{}: deadline missed (total {})", topic_, s.total_count);
   event("requested deadline missed (total " + std::to_string(s.total_count) + ")");
   poke();
@@ -188,8 +194,8 @@ std::string Node::unmatched(const std::map<std::string, int>& expect) const {
   return missing;
 }
 
-void Node::watch_stalls(double threshold_s) {
-  stall_watch_ = std::make_shared<StallWatch>(threshold_s);
+void Node::watch_stalls(double threshold_s, double note_s) {
+  stall_watch_ = std::make_shared<StallWatch>(threshold_s, std::min(note_s, threshold_s), clock_);
 }
 
 std::string Node::status_report() const {
@@ -215,7 +221,18 @@ nlohmann::json Node::counters() const {
                       {"liveliness_lost", lost},
                       {"incompatible_qos", incompatible},
                       {"samples_lost", samples_lost}};
-  if (stall_watch_) j["machine_stalls"] = stall_watch_->stalls();
+  if (stall_watch_) {
+    j["machine_stalls"] = stall_watch_->stalls();
+    nlohmann::json at = nlohmann::json::array(), late = nlohmann::json::array();
+    for (const StallWatch::Stall& s : stall_watch_->noted_stalls()) {
+      at.push_back(s.at_ns);
+      late.push_back(s.late_s * 1e3);
+    }
+    j["short_stalls"] = {{"min_late_ms", stall_watch_->note_s() * 1e3},
+                         {"count", stall_watch_->noted()},
+                         {"at_ns", at},
+                         {"late_ms", late}};
+  }
   nlohmann::json readers = nlohmann::json::array();
   for (const auto& l : listeners_) {
     if (!l->reads) continue;
@@ -225,13 +242,18 @@ nlohmann::json Node::counters() const {
         std::min(l->status.liveliness_lost_times.load(), EndpointStatus::kLivelinessTimes);
     for (int i = 0; i < n; ++i)
       times.push_back(l->status.liveliness_lost_at_ns[static_cast<std::size_t>(i)].load());
+    nlohmann::json missed_at = nlohmann::json::array();
+    const int m = std::min(l->status.deadline_missed_times.load(), EndpointStatus::kDeadlineTimes);
+    for (int i = 0; i < m; ++i)
+      missed_at.push_back(l->status.deadline_missed_at_ns[static_cast<std::size_t>(i)].load());
     readers.push_back(
         {{"topic", l->topic()},
          {"matched", l->status.matched.load()},
          {"deadline_missed", l->status.deadline_missed.load()},
          {"liveliness_lost", l->status.liveliness_lost.load()},
          {"first_liveliness_lost_ns", lost_at ? nlohmann::json(lost_at) : nlohmann::json()},
-         {"liveliness_lost_ns", times}});
+         {"liveliness_lost_ns", times},
+         {"deadline_missed_ns", missed_at}});
   }
   j["readers"] = readers;
   const ParticipantOptions& p = options_.participant;

@@ -59,6 +59,11 @@ struct EndpointStatus {
   static constexpr int kLivelinessTimes = 16;
   std::array<std::atomic<long long>, kLivelinessTimes> liveliness_lost_at_ns{};
   std::atomic<int> liveliness_lost_times{0};
+  // Readers: the wall-clock times [ns] of the run's first kDeadlineTimes deadline misses (a
+  // test matches each with a machine stall before it: stall_watch.h).
+  static constexpr int kDeadlineTimes = 64;
+  std::array<std::atomic<long long>, kDeadlineTimes> deadline_missed_at_ns{};
+  std::atomic<int> deadline_missed_times{0};
 };
 
 // The process's data handler, run by whichever thread has new data, one at a time. A DDS

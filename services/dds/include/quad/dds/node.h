@@ -74,7 +74,9 @@ class Node {
   // {"received", "dropped", "delayed"} (a lossy or delayed transport only), "readers": per
   // topic read {"topic", "matched", "deadline_missed", "liveliness_lost",
   // "first_liveliness_lost_ns" (wall clock; null: never), "liveliness_lost_ns" (the first 16
-  // losses' times)}, "udp_only" (no shared memory),
+  // losses' times), "deadline_missed_ns" (the run's first 64 misses' times)}, "short_stalls"
+  // (real time only: {"min_late_ms", "count", "at_ns", "late_ms"}, the stall watch's first 512
+  // wake-ups that late), "udp_only" (no shared memory),
   // "security_role" (the identity it runs with; null: no security), "faults": the table in force
   // {"version", "seed", "rules" (as quadctl prints them), "dropped", "delayed"} (a process
   // that reads loop samples)} (status.h).
@@ -86,8 +88,9 @@ class Node {
   // Deadline misses count as the run's between set_running(true) (the loop is closed and
   // stepping) and set_running(false) (this process is done); others are counted apart.
   void set_running(bool on) { running_ = on; }
-  // Real time: counts this process's machine stalls (stall_watch.h) for the status line.
-  void watch_stalls(double threshold_s);
+  // Real time: counts this process's machine stalls (stall_watch.h) for the status line, and
+  // notes when those `note_s` or longer happened.
+  void watch_stalls(double threshold_s, double note_s = 0.002);
   // Publishes what every reader of loop samples saw of its link, per vehicle (link_meter.h),
   // on link_report for the monitor, if `period` passed since the last time (or `now`); does
   // nothing in a process without such readers.
