@@ -74,10 +74,24 @@ TEST(Timeline, ALinksPointsStayBoundedAndCoverTheWholeRun) {
   Timeline t(100);
   for (int i = 0; i < 1000; ++i)
     t.add_link("actuator", "plant", 0, 1.0 * i, report(10 * i, 0, 1, 2));
-  const auto& p = t.links(0, -1.0)[0].points;
+  const auto p = t.links(0, -1.0)[0].points;  // a copy: links() returns a temporary
   EXPECT_LE(p.size(), 100u);
   EXPECT_DOUBLE_EQ(p.front().t, 0.0);
   EXPECT_DOUBLE_EQ(p.back().t, 999.0);
+}
+
+TEST(Timeline, ALinksPointsHoldTheirCapPlusOneWhateverTheRunsLength) {
+  // One link and its role's fleet series, cap 100: 2 x 101 points of 48 bytes, after 50
+  // reports as after 10 000 (the thinning keeps the room it was given).
+  static_assert(sizeof(LinkPoint) == 48);
+  Timeline t(100);
+  for (int i = 0; i < 50; ++i) t.add_link("actuator", "plant", 0, 1.0 * i, report(10 * i, 0, 1, 2));
+  EXPECT_EQ(t.point_bytes(), 2u * 101u * 48u);
+  for (int i = 50; i < 10000; ++i)
+    t.add_link("actuator", "plant", 0, 1.0 * i, report(10 * i, 0, 1, 2));
+  EXPECT_EQ(t.point_bytes(), 2u * 101u * 48u);
+  t.add_link("actuator", "plant", 1, 0.0, report(1, 0, 1, 2));  // a second vehicle's link
+  EXPECT_EQ(t.point_bytes(), 3u * 101u * 48u);
 }
 
 TEST(RoleOf, DropsTheProcessNumberOnly) {

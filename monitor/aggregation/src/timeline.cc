@@ -9,15 +9,15 @@ namespace {
 
 bool has(const std::string& text, const char* word) { return text.find(word) != std::string::npos; }
 
-// Keeps `points` within `cap`: the older half thinned to every other point.
+// Keeps `points` within `cap`: the older half thinned to every other point, in place, so that
+// the vector keeps the capacity push gave it (a copy would double it at the next insert).
 void thin(std::vector<LinkPoint>& points, std::size_t cap) {
   if (points.size() <= cap) return;
   const std::size_t half = points.size() / 2;
-  std::vector<LinkPoint> kept;
-  kept.reserve(cap);
-  for (std::size_t i = 0; i < half; i += 2) kept.push_back(points[i]);
-  kept.insert(kept.end(), points.begin() + static_cast<std::ptrdiff_t>(half), points.end());
-  points = std::move(kept);
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < half; i += 2) points[kept++] = points[i];
+  points.erase(points.begin() + static_cast<std::ptrdiff_t>(kept),
+               points.begin() + static_cast<std::ptrdiff_t>(half));
 }
 
 std::vector<LinkPoint> after(const std::vector<LinkPoint>& points, double since) {
@@ -48,6 +48,9 @@ std::string role_of(const std::string& reader) {
 }
 
 void Timeline::push(std::vector<LinkPoint>& points, const LinkPoint& p) const {
+  // Room for the cap and the point over it that thinning removes, once: growth by doubling
+  // would hold up to twice that (seen: 13 MiB instead of 7 for 128 links at the default cap).
+  if (points.capacity() < cap_ + 1) points.reserve(cap_ + 1);
   // A report older than the newest point (a late reader) goes in its place in time.
   const auto it = std::upper_bound(points.begin(), points.end(), p.t,
                                    [](double v, const LinkPoint& q) { return v < q.t; });
@@ -92,6 +95,13 @@ void Timeline::add_link(const std::string& topic, const std::string& reader, int
   } else {
     push(r.points, worst);
   }
+}
+
+std::size_t Timeline::point_bytes() const {
+  std::size_t n = 0;
+  for (const auto& [key, l] : links_) n += l.points.capacity();
+  for (const auto& [key, r] : roles_) n += r.points.capacity();
+  return n * sizeof(LinkPoint);
 }
 
 void Timeline::add_mark(double t, const std::string& topic, const std::string& text) {

@@ -66,6 +66,9 @@ class Timeline {
   std::vector<LinkSeries> fleet_links(double since) const;
   // The marks after `since` [s], oldest first.
   std::vector<Mark> marks(double since) const;
+  // The memory the points hold [bytes]: (cap + 1) points for each link and each fleet series,
+  // reserved at its first point, so that the timeline's growth ends there.
+  std::size_t point_bytes() const;
 
  private:
   struct Link {
