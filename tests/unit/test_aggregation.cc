@@ -240,5 +240,18 @@ TEST(SeriesBuffer, KeepsOnePointPerStepAndTheWholeRunWhenFull) {
   EXPECT_DOUBLE_EQ(c.points().back().t, 10.0);
 }
 
+TEST(SeriesBuffer, HoldsRoomForItsCapacityPlusOneWhateverTheRunsLength) {
+  // Capacity 10: room for 11 points from the first one on, and still 11 after 1000 points and
+  // seven halvings (the thinning is in place; a copy would grow again by doubling).
+  SeriesBuffer b(1.0, 10);
+  b.add({0.0});
+  EXPECT_EQ(b.points().capacity(), 11u);
+  for (int i = 1; i <= 1000; ++i) b.add({1.0 * i});
+  EXPECT_EQ(b.points().capacity(), 11u);
+  EXPECT_LE(b.points().size(), 10u);
+  EXPECT_DOUBLE_EQ(b.points().front().t, 0.0);
+  EXPECT_DOUBLE_EQ(b.points().back().t, 1000.0 - std::fmod(1000.0, b.dt()));
+}
+
 }  // namespace
 }  // namespace quad

@@ -8,12 +8,14 @@ namespace quad {
 
 void SeriesBuffer::add(const SeriesPoint& p) {
   if (!points_.empty() && p.t < points_.back().t + dt_ - 1e-12) return;
+  // Room for the capacity and the point over it, once; thinned in place, so that it stays that
+  // (a thinned copy grew again by doubling: up to twice the points for a while).
+  if (points_.capacity() < cap_ + 1) points_.reserve(cap_ + 1);
   points_.push_back(p);
   if (points_.size() <= cap_) return;
-  std::vector<SeriesPoint> kept;
-  kept.reserve(cap_ / 2 + 1);
-  for (std::size_t i = 0; i < points_.size(); i += 2) kept.push_back(points_[i]);
-  points_ = std::move(kept);
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < points_.size(); i += 2) points_[kept++] = points_[i];
+  points_.resize(kept);
   dt_ *= 2.0;
 }
 
