@@ -5,7 +5,10 @@ OUT/chaos.png (the largest |p_d - p| of the fleet over time, the events marked).
   settle:   after each event, every vehicle within SETTLE_M of its reference within SETTLE_S
   leftover: no process of the run left once it ended
   memory:   each process's resident memory grew by at most MEMORY_MIB (the last incarnation of
-            each name, from its first sample 20 s or more after it started to its last)
+            each name, sampled every 5 s: from the median of its samples in the first minute
+            after its first 20 s to the median of its last minute; a third of that span
+            each for an incarnation shorter than 200 s. Medians, because a recorder's
+            compression buffers come and go and one sample can catch them: +3.8 MiB seen)
   gaps:     every step missing from the recording lies within 1 s before to GAP_S after an
             event, but for the machine's own stalls: gaps of at most STALL_STEPS steps away from
             the events, together at most 0.1 % of each vehicle's steps (a 2-core machine with
@@ -23,6 +26,7 @@ import argparse
 import csv
 import json
 import os
+import statistics
 import subprocess
 import sys
 
@@ -143,7 +147,11 @@ def main():
         start = mine[0][0]
         steady = [x for x in mine if x[0] >= start + 20.0]
         if len(steady) >= 2:
-            growth[name] = round((steady[-1][2] - steady[0][2]) / 1024.0, 2)
+            t0, t1 = steady[0][0], steady[-1][0]
+            w = min(60.0, (t1 - t0) / 3.0)
+            first = statistics.median(x[2] for x in steady if x[0] <= t0 + w)
+            last = statistics.median(x[2] for x in steady if x[0] >= t1 - w)
+            growth[name] = round((last - first) / 1024.0, 2)
     checks["memory"] = all(g <= a.memory_mib for g in growth.values())
     details["memory_growth_mib"] = growth
 
