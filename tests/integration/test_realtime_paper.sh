@@ -15,11 +15,8 @@ python3 "$src/tests/tools/check_realtime_paper.py" "$work/rt/summary.json" || fa
 # before it (or the 8 ms after: the timer that reports it is held up too) and fails on any
 # other. Short stalls on two hops add up to a miss that neither explains alone (seen: a physics
 # tick 6.8 ms late, one miss at the end of the chain, no stall of 14 ms).
-set +e
-python3 "$src/tests/tools/check_deadline_misses.py" "$work/rt" --deadline-s 0.016 > "$work/misses.json"
-rc=$?
-set -e
-[ "$rc" = 0 ] || fail "a deadline miss the machine's stalls do not explain: $(cat "$work/misses.json")"
+python3 "$src/tests/tools/check_deadline_misses.py" "$work/rt" --deadline-s 0.016 > "$work/misses.json" ||
+  fail "a deadline miss the machine's stalls do not explain: $(cat "$work/misses.json")"
 misses=$(python3 -c 'import json,sys; print(json.load(sys.stdin)["misses"])' < "$work/misses.json")
 if [ "$misses" -gt 0 ]; then
   echo "WARNING: $misses deadline miss(es), each right after a machine stall: $(cat "$work/misses.json")"

@@ -90,9 +90,7 @@ void EndpointListener::on_requested_deadline_missed(fdds::DataReader*,
   ++(in_run ? status.deadline_missed : status.deadline_missed_outside);
   if (in_run) {
     meter.on_deadline_missed(s.last_instance_handle, s.total_count_change);
-    const int i = status.deadline_missed_times.fetch_add(1);
-    if (clock_ && i < EndpointStatus::kDeadlineTimes)
-      status.deadline_missed_at_ns[static_cast<std::size_t>(i)] = clock_->now_ns();
+    if (clock_) status.deadline_missed_at.note(clock_->now_ns());
   }
   spdlog::debug("{}: deadline missed (total {})", topic_, s.total_count);
   event("requested deadline missed (total " + std::to_string(s.total_count) + ")");
@@ -110,9 +108,7 @@ void EndpointListener::on_liveliness_changed(fdds::DataReader*,
     if (clock_) {
       const long long now = clock_->now_ns();
       status.first_liveliness_lost_ns.compare_exchange_strong(never, now);
-      const int i = status.liveliness_lost_times.fetch_add(1);
-      if (i < EndpointStatus::kLivelinessTimes)
-        status.liveliness_lost_at_ns[static_cast<std::size_t>(i)] = now;
+      status.liveliness_lost_at.note(now);
     }
     meter.on_liveliness_lost(s.last_publication_handle, s.not_alive_count_change);
     spdlog::warn("{}: {} writer(s) lost liveliness ({} alive)", topic_, s.not_alive_count_change,
@@ -237,23 +233,14 @@ nlohmann::json Node::counters() const {
   for (const auto& l : listeners_) {
     if (!l->reads) continue;
     const long long lost_at = l->status.first_liveliness_lost_ns;
-    nlohmann::json times = nlohmann::json::array();
-    const int n =
-        std::min(l->status.liveliness_lost_times.load(), EndpointStatus::kLivelinessTimes);
-    for (int i = 0; i < n; ++i)
-      times.push_back(l->status.liveliness_lost_at_ns[static_cast<std::size_t>(i)].load());
-    nlohmann::json missed_at = nlohmann::json::array();
-    const int m = std::min(l->status.deadline_missed_times.load(), EndpointStatus::kDeadlineTimes);
-    for (int i = 0; i < m; ++i)
-      missed_at.push_back(l->status.deadline_missed_at_ns[static_cast<std::size_t>(i)].load());
     readers.push_back(
         {{"topic", l->topic()},
          {"matched", l->status.matched.load()},
          {"deadline_missed", l->status.deadline_missed.load()},
          {"liveliness_lost", l->status.liveliness_lost.load()},
          {"first_liveliness_lost_ns", lost_at ? nlohmann::json(lost_at) : nlohmann::json()},
-         {"liveliness_lost_ns", times},
-         {"deadline_missed_ns", missed_at}});
+         {"liveliness_lost_ns", l->status.liveliness_lost_at.times()},
+         {"deadline_missed_ns", l->status.deadline_missed_at.times()}});
   }
   j["readers"] = readers;
   const ParticipantOptions& p = options_.participant;

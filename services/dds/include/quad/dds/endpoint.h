@@ -4,6 +4,7 @@
 // endpoints).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <chrono>
@@ -16,6 +17,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "quad/dds/clock.h"
 #include "quad/dds/link_meter.h"
@@ -44,6 +46,26 @@ class Wakeup {
   bool pending_ = false;
 };
 
+// The times [ns] of the first N events of a kind, noted by any thread, read by anyone.
+template <int N>
+class FirstTimes {
+ public:
+  void note(long long ns) {
+    const int i = noted_.fetch_add(1);
+    if (i < N) at_[static_cast<std::size_t>(i)] = ns;
+  }
+  std::vector<long long> times() const {
+    std::vector<long long> out;
+    for (int i = 0; i < std::min(noted_.load(), N); ++i)
+      if (const long long t = at_[static_cast<std::size_t>(i)]; t != 0) out.push_back(t);
+    return out;  // a slot still 0 is being written: left out
+  }
+
+ private:
+  std::array<std::atomic<long long>, N> at_{};
+  std::atomic<int> noted_{0};
+};
+
 // Status counters of one endpoint, updated by DDS threads, read by anyone.
 struct EndpointStatus {
   std::atomic<int> matched{0};
@@ -54,16 +76,11 @@ struct EndpointStatus {
   std::atomic<long> incompatible_qos{0};
   std::atomic<long> samples_lost{0};  // readers: samples the writer gave up on (RELIABLE)
   std::atomic<long long> first_liveliness_lost_ns{0};  // readers: wall clock [ns]; 0: never
-  // Readers: the wall-clock times [ns] of the first kLivelinessTimes losses (a loss during a
-  // machine stall before the one a test provokes must not hide it).
-  static constexpr int kLivelinessTimes = 16;
-  std::array<std::atomic<long long>, kLivelinessTimes> liveliness_lost_at_ns{};
-  std::atomic<int> liveliness_lost_times{0};
-  // Readers: the wall-clock times [ns] of the run's first kDeadlineTimes deadline misses (a
-  // test matches each with a machine stall before it: stall_watch.h).
-  static constexpr int kDeadlineTimes = 64;
-  std::array<std::atomic<long long>, kDeadlineTimes> deadline_missed_at_ns{};
-  std::atomic<int> deadline_missed_times{0};
+  // Readers: the wall-clock times of the first 16 losses (a loss during a machine stall
+  // before the one a test provokes must not hide it) and of the run's first 64 deadline misses
+  // (a test matches each with a machine stall before it: stall_watch.h).
+  FirstTimes<16> liveliness_lost_at;
+  FirstTimes<64> deadline_missed_at;
 };
 
 // The process's data handler, run by whichever thread has new data, one at a time. A DDS
