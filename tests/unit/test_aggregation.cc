@@ -74,13 +74,17 @@ TEST(LinkHealth, RateAgeAndLatencyPercentiles) {
   LinkStats s = l.stats(last);
   EXPECT_DOUBLE_EQ(s.latency_p50_us, 149.0);
   EXPECT_DOUBLE_EQ(s.latency_p99_us, 198.0);
-  EXPECT_DOUBLE_EQ(s.rate_hz, 100.0);  // all 100 within the last second (0.99 s span)
+  // The rate counts 50 ms slots (1 s / 20): the last arrival's, 1950-2000 ms, and the 19
+  // before it, from 1000 ms, the first arrival, which opens the span: 99 intervals in 0.99 s.
+  EXPECT_DOUBLE_EQ(s.rate_hz, 100.0);
   EXPECT_DOUBLE_EQ(s.age_s, 0.0);
   EXPECT_FALSE(s.stale);
   s = l.stats(last + 600 * kMs);  // 0.6 s later: past the 0.5 s stale threshold
   EXPECT_NEAR(s.age_s, 0.6, 1e-9);
   EXPECT_TRUE(s.stale);
-  EXPECT_DOUBLE_EQ(s.rate_hz, 40.0);  // arrivals in (last - 0.4 s, last + 0.6 s]: 40
+  // Now at 2590 ms, in the slot 2550-2600 ms; the 20 slots from 1600 ms hold the 40 arrivals
+  // 1600, 1610, ..., 1990 ms: 40 in 0.99 s.
+  EXPECT_DOUBLE_EQ(s.rate_hz, 40.0 / 0.99);
 }
 
 TEST(LinkHealth, TheLongestGapBetweenArrivalsAndWriterChangesAreKept) {
@@ -94,8 +98,8 @@ TEST(LinkHealth, TheLongestGapBetweenArrivalsAndWriterChangesAreKept) {
 }
 
 TEST(LinkHealth, WindowsHoldTheNewestSamplesOnlyAtAnyRate) {
-  // 5 s at 1 kHz: the rate window (1 s) holds 1 000 arrivals, past the first ring's 64; the
-  // latency window holds the last 512 samples. Sample i took i us, so the window is
+  // 5 s at 1 kHz: the rate window (1 s) holds 1 000 arrivals; the latency window holds the
+  // last 512 samples. Sample i took i us, so the window is
   // 4488..4999 us: p50 = element floor(0.5 * 511) = 255 -> 4743, p99 = element 505 -> 4993.
   LinkHealth l;
   long long last = 0;
@@ -105,7 +109,8 @@ TEST(LinkHealth, WindowsHoldTheNewestSamplesOnlyAtAnyRate) {
     last = recv;
   }
   LinkStats s = l.stats(last);
-  EXPECT_DOUBLE_EQ(s.rate_hz, 1000.0);  // arrivals in (last - 1 s, last]
+  // The last arrival at 5999 ms: the 20 slots from 5000 ms hold 5000..5999 ms, 1000 in 0.999 s.
+  EXPECT_DOUBLE_EQ(s.rate_hz, 1000.0 / 0.999);
   EXPECT_DOUBLE_EQ(s.latency_p50_us, 4743.0);
   EXPECT_DOUBLE_EQ(s.latency_p99_us, 4993.0);
   // At 10 Hz now: after 2 s only the slow arrivals are in the window.
@@ -113,9 +118,21 @@ TEST(LinkHealth, WindowsHoldTheNewestSamplesOnlyAtAnyRate) {
     last += 100 * kMs;
     l.on_sample(5000 + i, last, last);
   }
-  s = l.stats(last);
-  EXPECT_DOUBLE_EQ(s.rate_hz, 10.0);
+  s = l.stats(last);  // at 7999 ms: from 7000 ms, 7099, 7199, ..., 7999: 10 in 0.999 s
+  EXPECT_DOUBLE_EQ(s.rate_hz, 10.0 / 0.999);
   EXPECT_EQ(s.samples, 5020);
+}
+
+TEST(LinkHealth, TheRateFallsToZeroAWindowAfterTheLastArrivalAndComesBackAfterASilence) {
+  LinkHealth l;
+  for (int i = 0; i < 100; ++i) l.on_sample(i, 0, 1000 * kMs + 10 * kMs * i);  // to 1990 ms
+  EXPECT_GT(l.stats(2900 * kMs).rate_hz, 0.0);      // 2900 ms: the slots from 1950 ms count
+  EXPECT_DOUBLE_EQ(l.stats(3000 * kMs).rate_hz, 0.0);  // from 2050 ms: none
+  // 10 s of silence, then 250 Hz for 2 s: slots left from before are not counted again.
+  long long t = 12 * 1000 * kMs;
+  for (int i = 0; i < 500; ++i, t += 4 * kMs) l.on_sample(100 + i, 0, t);
+  // Last arrival 13996 ms; the slots from 13000 ms hold 13000, 13004, ..., 13996: 250 in 0.996 s.
+  EXPECT_DOUBLE_EQ(l.stats(t - 4 * kMs).rate_hz, 250.0 / 0.996);
 }
 
 TEST(LinkHealth, DdsEventsAreCounted) {

@@ -4,6 +4,9 @@
 
 namespace quad {
 
+LinkHealth::LinkHealth(const Config& c)
+    : cfg_(c), slot_ns_(std::max(1LL, static_cast<long long>(c.rate_window_s * 1e9) / kRateSlots)) {}
+
 void LinkHealth::on_sample(long step, long long send_ns, long long recv_ns) {
   ++samples_;
   if (last_step_ >= 0 && step <= last_step_) {
@@ -25,23 +28,14 @@ void LinkHealth::on_sample(long step, long long send_ns, long long recv_ns) {
   }
   if (samples_ > 1) gap_max_ns_ = std::max(gap_max_ns_, recv_ns - last_recv_ns_);
   last_recv_ns_ = std::max(last_recv_ns_, recv_ns);
-  // The arrivals' ring has a power-of-two size: an index is masked, not divided.
-  const long long window_ns = static_cast<long long>(cfg_.rate_window_s * 1e9);
-  std::size_t mask = arrivals_ns_.size() - 1;
-  while (arrivals_n_ > 0 && arrivals_ns_[arrivals_head_] <= recv_ns - window_ns) {
-    arrivals_head_ = (arrivals_head_ + 1) & mask;
-    --arrivals_n_;
+  if (samples_ == 1) first_recv_ns_ = recv_ns;
+  const long long slot = recv_ns / slot_ns_;
+  if (slot > newest_slot_) {  // the slots between the last arrival's and this one are empty
+    for (long long k = std::max(newest_slot_ + 1, slot - kRateSlots + 1); k <= slot; ++k)
+      arrivals_[ring(k)] = 0;
+    newest_slot_ = slot;
   }
-  if (arrivals_n_ == arrivals_ns_.size()) {  // full: unroll into one twice the size
-    std::vector<long long> grown(arrivals_ns_.empty() ? 64 : 2 * arrivals_ns_.size());
-    for (std::size_t i = 0; i < arrivals_n_; ++i)
-      grown[i] = arrivals_ns_[(arrivals_head_ + i) & mask];
-    arrivals_ns_.swap(grown);
-    arrivals_head_ = 0;
-    mask = arrivals_ns_.size() - 1;
-  }
-  arrivals_ns_[(arrivals_head_ + arrivals_n_) & mask] = recv_ns;
-  ++arrivals_n_;
+  if (slot > newest_slot_ - kRateSlots) ++arrivals_[ring(slot)];
   const double latency_us = 1e-3 * static_cast<double>(recv_ns - send_ns);
   if (latencies_us_.size() < cfg_.latency_window) {
     latencies_us_.push_back(latency_us);
@@ -49,6 +43,10 @@ void LinkHealth::on_sample(long step, long long send_ns, long long recv_ns) {
     latencies_us_[latencies_next_] = latency_us;
     if (++latencies_next_ == cfg_.latency_window) latencies_next_ = 0;
   }
+}
+
+std::size_t LinkHealth::ring(long long slot) {
+  return static_cast<std::size_t>(((slot % kRateSlots) + kRateSlots) % kRateSlots);
 }
 
 LinkStats LinkHealth::counts(long long now_ns) const {
@@ -60,13 +58,17 @@ LinkStats LinkHealth::counts(long long now_ns) const {
   s.liveliness_lost = liveliness_lost_;
   s.writer_changes = writer_changes_;
   s.gap_max_s = 1e-9 * static_cast<double>(gap_max_ns_);
-  const long long window_ns = static_cast<long long>(cfg_.rate_window_s * 1e9);
-  long recent = 0;  // the ring is in time order: count back from the newest
-  for (std::size_t i = arrivals_n_; i-- > 0;) {
-    if (arrivals_ns_[(arrivals_head_ + i) & (arrivals_ns_.size() - 1)] <= now_ns - window_ns) break;
-    ++recent;
-  }
-  s.rate_hz = static_cast<double>(recent) / cfg_.rate_window_s;
+  const long long width = slot_ns_;
+  const long long now_slot = now_ns / width;
+  long recent = 0;  // arrivals in the slots now_slot - kRateSlots + 1 .. now_slot
+  for (long long k = std::max(now_slot - kRateSlots + 1, newest_slot_ - kRateSlots + 1);
+       k <= std::min(now_slot, newest_slot_); ++k)
+    recent += arrivals_[ring(k)];
+  const long long from = std::max((now_slot - kRateSlots + 1) * width, first_recv_ns_);
+  // A span that opens at the first arrival holds one interval fewer than arrivals.
+  const long intervals = from == first_recv_ns_ ? recent - 1 : recent;
+  if (intervals > 0 && now_ns > from)
+    s.rate_hz = 1e9 * static_cast<double>(intervals) / static_cast<double>(now_ns - from);
   if (samples_ > 0) {
     s.age_s = 1e-9 * static_cast<double>(now_ns - last_recv_ns_);
     s.stale = s.age_s > cfg_.stale_after_s;

@@ -15,7 +15,7 @@ namespace quad {
 
 struct LinkStats {
   long samples = 0;                                   // received
-  double rate_hz = 0.0;                               // arrivals in the last window / window
+  double rate_hz = 0.0;  // arrivals per second over about the last window (LinkHealth)
   double age_s = -1.0;                                // since the last arrival [s]; -1: none yet
   double latency_p50_us = 0.0, latency_p99_us = 0.0;  // over the last latency_window samples
   long lost = 0;          // steps that never came (a gap of g steps counts g - 1, less
@@ -37,7 +37,7 @@ class LinkHealth {
     double stale_after_s = 0.5;        // [s]
   };
   LinkHealth() : LinkHealth(Config{}) {}
-  explicit LinkHealth(const Config& c) : cfg_(c) {}
+  explicit LinkHealth(const Config& c);
 
   void on_sample(long step, long long send_ns, long long recv_ns);
   void on_deadline_missed(long count = 1) { deadline_missed_ += count; }
@@ -58,11 +58,19 @@ class LinkHealth {
   long long gap_max_ns_ = 0;
   long last_step_ = -1;
   long long last_recv_ns_ = 0;
-  // The samples' arrival times within the rate window, oldest first: a ring over `arrivals_ns_`
-  // from `arrivals_head_`, `arrivals_n_` long; its size is a power of two (64 at first), doubled
-  // when full (no allocation per sample once it holds a window).
-  std::vector<long long> arrivals_ns_;
-  std::size_t arrivals_head_ = 0, arrivals_n_ = 0;
+  // The rate: arrivals counted in time slots of rate_window_s / kRateSlots, the current slot
+  // and the kRateSlots - 1 before it (a ring by slot number). rate_hz is their count over the
+  // time they span, from the start of the oldest (or the first arrival, if later, which then
+  // only opens the span) to now: at a steady rate it reads that rate, and it falls to 0 a
+  // window after the last arrival. A few
+  // counters per link, not every arrival time in the window: a ring of those (up to 8 KiB a
+  // link at 1 kHz, read a window after it was written) cost a cache miss per sample.
+  static constexpr long kRateSlots = 20;
+  static std::size_t ring(long long slot);  // the slot's place in arrivals_
+  long long slot_ns_;                        // a slot's width [ns]
+  long arrivals_[kRateSlots] = {};
+  long long newest_slot_ = -1;  // the slot number (time / slot_ns) of the last arrival
+  long long first_recv_ns_ = 0;
   // The last latency_window latencies, a ring: `latencies_next_` is the slot written next.
   std::vector<double> latencies_us_;
   std::size_t latencies_next_ = 0;
