@@ -117,8 +117,9 @@ void add_launch_options(CLI::App& app, LaunchOptions& o) {
                  "authentication between two participants sometimes never completes; else 0)")
       ->check(CLI::Range(0, 100));
   app.add_flag("--no-recorder", o.no_recorder,
-               "fly without the recorder (nothing is recorded, no figures; the loop alone, "
-               "e.g. for benchmarks)");
+               "fly without the recorder (nothing is recorded, no figures, and the roles write "
+               "no recording feeds: the loop alone, e.g. for benchmarks; with a deployment, "
+               "give it on every host)");
   app.add_option("--pin", o.pin,
                  "CPU placement: on puts each group's plant and attitude controller on one CPU "
                  "and its observer and position controller on the next (hand-offs within a "

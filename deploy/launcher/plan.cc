@@ -92,6 +92,14 @@ std::vector<PlannedChild> plan_run(const PlanOptions& o, const std::vector<int>&
        {e("measurement", on("observer") + on("attitude")), e("actuator", on("attitude")),
         e("record_truth", rec), e("record_measurement", rec), "--expect-ready",
         std::to_string(ready)}}};
+  // Without a recorder the roles write no recording feeds (--no-record-feeds), so they have
+  // no endpoint to expect matches on there.
+  if (!have_recorder)
+    for (auto& [role, args] : expect)
+      args.erase(
+          std::remove_if(args.begin(), args.end(),
+                         [](const std::string& a) { return a.rfind("--expect=record_", 0) == 0; }),
+          args.end());
   if (o.deployment)
     expect["recorder"].insert(expect["recorder"].end(), {"--deploy", o.deployment->file.string()});
   expect["recorder"].insert(
@@ -138,6 +146,7 @@ std::vector<PlannedChild> plan_run(const PlanOptions& o, const std::vector<int>&
       c.argv.push_back(std::to_string(o.transport_delay));
     }
     if (o.udp_only) c.argv.push_back("--udp-only");
+    if (!have_recorder && p.role != "recorder") c.argv.push_back("--no-record-feeds");
     c.argv.insert(c.argv.end(), extra.begin(), extra.end());
     c.log = o.out_dir / "logs" / (c.name + ".log");
     c.argv.insert(c.argv.end(),

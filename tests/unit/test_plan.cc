@@ -115,12 +115,20 @@ TEST(Plan, ThePlantRunsTenPrioritiesAboveTheServicesAndTheRecorderAtNone) {
   EXPECT_EQ(after(child(plan, "recorder"), "--rt-priority"), "0");
 }
 
-TEST(Plan, WithoutARecorderNobodyWaitsForOne) {
+TEST(Plan, WithoutARecorderNobodyWaitsForOneAndNoRoleWritesTheRecordingFeeds) {
   PlanOptions o = options();
   o.no_recorder = true;
   const auto plan = plan_run(o, {0});
   EXPECT_EQ(names(plan).front(), "observer-0");
-  EXPECT_TRUE(has(child(plan, "plant-0"), "--expect=record_truth=0"));
-  EXPECT_TRUE(has(child(plan, "plant-0"), "--expect=record_measurement=0"));
+  for (const char* name : {"plant-0", "observer-0", "position-0", "attitude-0"}) {
+    const auto& c = child(plan, name);
+    EXPECT_TRUE(has(c, "--no-record-feeds")) << name;
+    for (const std::string& a : c.argv)
+      EXPECT_NE(a.rfind("--expect=record_", 0), 0u) << name << ": " << a;
+  }
   EXPECT_EQ(after(child(plan, "plant-0"), "--expect-ready"), "3");
+  // With the recorder, every role feeds it.
+  const auto recorded = plan_run(options(), {0});
+  EXPECT_FALSE(has(child(recorded, "plant-0"), "--no-record-feeds"));
+  EXPECT_TRUE(has(child(recorded, "plant-0"), "--expect=record_truth=1"));
 }

@@ -91,6 +91,9 @@ void add_service_options(CLI::App& app, ServiceOptions& o) {
                "discovery and UDP on the loopback interface only (and shared memory): nothing "
                "on other machines is found (quad_launch sets it unless a deployment spans "
                "machines)");
+  app.add_flag("--no-record-feeds", o.no_record_feeds,
+               "write no recording feeds (record_*): the run has no recorder (quad_launch "
+               "--no-recorder, or a deployment without one), so their batches would go nowhere");
   app.add_option("--match-timeout", o.match_timeout,
                  "seconds to wait for those matches, a mission or a first command (then exit 3)")
       ->check(quad::cli::positive())
@@ -207,6 +210,7 @@ ServiceSetup load_setup(const ServiceOptions& o) {
   s.qos_file = o.qos.empty() ? default_qos_file() : o.qos;
   s.expect = parse_expectations(o.expect);
   s.match_timeout = o.match_timeout;
+  s.record_feeds = !o.no_record_feeds;
   set_realtime_priority(o.rt_priority);  // before the participant starts its threads
   if (!std::filesystem::is_regular_file(s.qos_file))
     throw ConfigError(s.qos_file.string() + ": QoS profile file not found (--qos)");

@@ -10,19 +10,22 @@
 // where it matters, by the loop's readers (link_meter.h, Node::report_links).
 //
 // A batch goes out when it holds kRecordBatch samples, at the vehicle's last step, and at
-// finish(), so the recording is complete up to where the run ended. Lock-step: late readers
-// get the writer's history (durable), and the plant's flow control keeps the monitor within
-// it. Real time: never blocks the loop (KEEP_LAST: a monitor that lags loses the oldest
+// finish(), so the recording is complete up to where the run ended. The vehicles' first
+// batches are shorter by 0, 1, ..., kRecordBatch - 1 samples in the order they first come, so
+// that a step sends the batches of 1/kRecordBatch of the vehicles, not all of them every
+// kRecordBatch steps (a burst of a batch per vehicle and feed in one control period). Lock-step:
+// late readers get the writer's history (durable), and the plant's flow control keeps the monitor
+// within it. Real time: never blocks the loop (KEEP_LAST: a monitor that lags loses the oldest
 // batches, which it counts as incomplete steps).
 #pragma once
 
 #include <spdlog/spdlog.h>
 
 #include <chrono>
-#include <map>
 #include <string>
 
 #include "Quad.h"
+#include "quad/common/vehicle_slots.h"
 #include "quad/dds/node.h"
 #include "quad/dds/service.h"
 
@@ -42,22 +45,34 @@ template <typename Msg, typename Batch>
 class RecordFeed {
  public:
   RecordFeed(Writer<Batch> w, long last_step, bool lockstep)
-      : w_(std::move(w)), last_(last_step), lockstep_(lockstep) {}
+      : w_(std::move(w)), on_(true), last_(last_step), lockstep_(lockstep) {}
+  RecordFeed() = default;  // off: no writer, add() and finish() do nothing
 
+  // Off in a run without a recorder (ServiceSetup::record_feeds).
   template <typename PubSubType>
   static RecordFeed make(Node& node, const std::string& topic, const ServiceSetup& S,
                          const std::string& topic_class = "record") {
+    if (!S.record_feeds) return RecordFeed();
     return RecordFeed(node.writer<Batch, PubSubType>(topic, profile(S.mode, topic_class, true)),
                       S.last_step, S.mode == Mode::Lockstep);
   }
 
   // Call with every sample written on the loop topic, once per step (not with repeats).
   void add(const Msg& m) {
-    Batch& b = pending_[m.vehicle_id()];
-    b.vehicle_id(m.vehicle_id());
+    if (!on_) return;
+    Pending* p = pending_.find(m.vehicle_id());
+    if (!p) {
+      p = &pending_.emplace(m.vehicle_id(), Pending{});
+      p->batch.vehicle_id(m.vehicle_id());
+      p->batch.samples().reserve(kRecordBatch);
+      p->size = kRecordBatch - static_cast<unsigned>(vehicles_++ % kRecordBatch);
+    }
+    Batch& b = p->batch;
     b.samples().push_back(m);
-    if (b.samples().size() >= kRecordBatch || static_cast<long>(m.header().step()) >= last_)
+    if (b.samples().size() >= p->size || static_cast<long>(m.header().step()) >= last_) {
       flush(b);
+      p->size = kRecordBatch;
+    }
   }
 
   // End of the run: sends what is pending (a run stopped early), then waits until the
@@ -67,8 +82,9 @@ class RecordFeed {
   // monitor silent for more (3 s) is no longer waited for by the plant either, and a dead one
   // stays matched (the participant lease is infinite: quad_qos.xml).
   void finish(bool finished) {
-    for (auto& [id, b] : pending_)
-      if (!b.samples().empty()) flush(b);
+    if (!on_) return;
+    for (auto& slot : pending_)
+      if (!slot.value.batch.samples().empty()) flush(slot.value.batch);
     const auto timeout = lockstep_ && finished ? std::chrono::seconds(5) : std::chrono::seconds(2);
     if (w_.status().matched > 0 && !w_.wait_for_acks(timeout))
       spdlog::warn("recording feed: the monitor has not acknowledged every batch after {} s",
@@ -76,17 +92,23 @@ class RecordFeed {
   }
 
   // Monitors reading the feed.
-  int matched() const { return w_.status().matched.load(); }
+  int matched() const { return on_ ? w_.status().matched.load() : 0; }
 
  private:
   void flush(Batch& b) {
     w_.write(b);
     b.samples().clear();
   }
+  struct Pending {
+    Batch batch;
+    unsigned size = kRecordBatch;  // the samples it goes out with
+  };
   Writer<Batch> w_;
+  bool on_ = false;
   long last_ = 0;
   bool lockstep_ = true;
-  std::map<unsigned, Batch> pending_;
+  VehicleSlots<Pending> pending_;  // by vehicle
+  std::size_t vehicles_ = 0;       // given a first batch so far
 };
 
 }  // namespace quad::dds

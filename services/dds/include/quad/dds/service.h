@@ -52,6 +52,7 @@ struct ServiceOptions {
   std::filesystem::path status;     // the final status as JSON (status.h); empty: none
   std::string run_id = "default";   // the run's identity (ParticipantOptions::run_id)
   bool localhost_only = false;      // discovery on this host only (ParticipantOptions)
+  bool no_record_feeds = false;     // no recording feeds (record_feed.h): a run without recorder
   // The process name: --name, or `role` without one.
   std::string name_or(const char* role) const { return name.empty() ? role : name; }
 };
@@ -79,6 +80,7 @@ struct ServiceSetup {
   std::filesystem::path qos_file;
   std::map<std::string, int> expect;  // topic -> matches each of its endpoints here needs
   double match_timeout = 60.0;        // [s]
+  bool record_feeds = true;           // write the recording feeds (record_feed.h)
 };
 
 // What a role service (quad/roles/) needs of the setup.

@@ -1,5 +1,5 @@
-// Typed writers (Node::writer): the latest sample per vehicle for late readers, and the
-// sample sets of the loop topics (sample_set.h). A loop sample written without a send time
+// Typed writers (Node::writer): the sample sets of the loop topics (sample_set.h), and their
+// latest sample per vehicle for late readers. A loop sample written without a send time
 // (0) gets the node's wall clock's (clock.h) when its set goes out (one reading per set).
 #pragma once
 
@@ -19,9 +19,10 @@
 
 namespace quad::dds {
 
-// A writer that remembers its latest sample per vehicle, so that it can send it again to a
-// reader that matches late (in lock-step the loop waits for that reader; receivers drop a
-// sample of a step they already have). On a topic of sample sets (sample_set.h) it gathers
+// On a topic of sample sets (sample_set.h), a writer remembers its latest sample per vehicle,
+// so that it can send it again to a reader that matches late (in lock-step the loop waits for
+// that reader; receivers drop a sample of a step they already have); other topics keep nothing
+// (a record feed's late reader gets the writer's history instead). It gathers
 // the samples written until flush() (Node::flush_sets) and sends them as sets; a second
 // sample of a vehicle already gathered sends the gathered ones first (a set holds one sample
 // per vehicle, in the order written). Each vehicle has a fixed part: the first kSampleSetMax
@@ -57,7 +58,6 @@ class Writer {
       remember(latest_[m.vehicle_id()], m);
       return;
     }
-    if constexpr (has_vehicle_id<Msg>::value) remember(latest_[m.vehicle_id()], m);
     if (!w_->write(const_cast<Msg*>(&m))) fail();
   }
   // Sends what was gathered (sample sets; nothing otherwise).
@@ -95,17 +95,15 @@ class Writer {
       gather_->retire();
     }
   }
-  // Sends every vehicle's latest sample again if readers matched since the last call.
+  // Sends every vehicle's latest sample again if readers matched since the last call (loop
+  // topics: only their writers keep the latest; a record feed's late reader gets its history).
   void resend_to_new_readers() {
+    static_assert(has_set<Msg>::value, "only a writer of sample sets keeps each vehicle's latest");
     const int matched = l_->status.matched;
     if (matched > matched_seen_ && !latest_.empty()) {
-      if constexpr (has_set<Msg>::value) {
-        flush();
-        for (const auto& s : latest_) gather_->pending.push_back(s.value);
-        flush();
-      } else {
-        for (auto& s : latest_) w_->write(&s.value);
-      }
+      flush();
+      for (const auto& s : latest_) gather_->pending.push_back(s.value);
+      flush();
     }
     matched_seen_ = matched;
   }
