@@ -72,6 +72,7 @@ quad_unit_test(test_sample_sets SOURCES unit/test_sample_sets.cc LIBS quad_dds)
 quad_unit_test(test_reader_renew SOURCES unit/test_reader_renew.cc LIBS quad_dds)
 quad_unit_test(test_status SOURCES unit/test_status.cc LIBS quad_dds)
 quad_unit_test(test_teardown SOURCES unit/test_teardown.cc LIBS quad_dds)
+quad_unit_test(test_stall_watch SOURCES unit/test_stall_watch.cc LIBS quad_dds)
 quad_unit_test(test_qos_profiles SOURCES unit/test_qos_profiles.cc LIBS fastrtps fastcdr)
 
 # The pure libraries include Eigen, std, each other and one Boost.Random header only.

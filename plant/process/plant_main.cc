@@ -118,6 +118,9 @@ void report(const roles::PlantService& plant, const Node& node, const ServiceOpt
                finished ? "finished" : "stopped", plant.steps(), wall,
                static_cast<double>(plant.steps()) / wall, latency_report(plant.latencies_us()),
                status);
+  if (!lockstep)
+    spdlog::info("loop latency outside the machine's stalls: {}",
+                 latency_report(plant.latencies_outside_stalls_us()));
   nlohmann::json st = status_of(node, "plant", opt.name_or("plant"), finished);
   char digest[17];
   std::snprintf(digest, sizeof digest, "%016llx", static_cast<unsigned long long>(plant.digest()));
@@ -126,6 +129,8 @@ void report(const roles::PlantService& plant, const Node& node, const ServiceOpt
   st["wall_s"] = wall;
   st["steps_per_s"] = static_cast<double>(plant.steps()) / wall;
   st["loop_latency"] = percentiles(plant.latencies_us());
+  if (!lockstep)
+    st["loop_latency_outside_stalls"] = percentiles(plant.latencies_outside_stalls_us());
   st["rejected_commands"] = plant.rejected_commands();
   st["failsafe_entries"] = plant.failsafe_entries();
   st["crashed_vehicles"] = plant.crashed_vehicles();
@@ -201,7 +206,10 @@ int main(int argc, char** argv) {
                                [&](const roles::PlantStatusSample& st) {
                                  plant_status.write(to_message(st, node.clock().now_ns()));
                                },
-                               log_event});
+                               log_event,
+                               [&](std::int64_t from_ns, std::int64_t to_ns) {
+                                 return node.stalled_between(from_ns, to_ns);
+                               }});
     const auto take_commands = [&] {
       // One arrival time per take (a set's samples came together).
       actuator.take_each(

@@ -126,7 +126,7 @@ TEST(LinkHealth, WindowsHoldTheNewestSamplesOnlyAtAnyRate) {
 TEST(LinkHealth, TheRateFallsToZeroAWindowAfterTheLastArrivalAndComesBackAfterASilence) {
   LinkHealth l;
   for (int i = 0; i < 100; ++i) l.on_sample(i, 0, 1000 * kMs + 10 * kMs * i);  // to 1990 ms
-  EXPECT_GT(l.stats(2900 * kMs).rate_hz, 0.0);      // 2900 ms: the slots from 1950 ms count
+  EXPECT_GT(l.stats(2900 * kMs).rate_hz, 0.0);         // 2900 ms: the slots from 1950 ms count
   EXPECT_DOUBLE_EQ(l.stats(3000 * kMs).rate_hz, 0.0);  // from 2050 ms: none
   // 10 s of silence, then 250 Hz for 2 s: slots left from before are not counted again.
   long long t = 12 * 1000 * kMs;

@@ -3,6 +3,7 @@
 // crashes and the digest; checked against the RigidBody and failsafe libraries directly.
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <limits>
 #include <stdexcept>
 
@@ -16,15 +17,18 @@ using namespace quad::roles::testing;
 
 namespace {
 
+using Stalled = std::function<bool(std::int64_t, std::int64_t)>;
+
 struct Harness {
-  explicit Harness(const RoleSetup& s, long window = 96)
+  explicit Harness(const RoleSetup& s, long window = 96, Stalled stalled = nullptr)
       : setup(s),
         service(s, window,
                 {[this](const MeasurementSample& m, const TruthSample& t) {
                    measurements.push_back(m);
                    truths.push_back(t);
                  },
-                 [this](const PlantStatusSample& st) { status.push_back(st); }, log.sink()}) {}
+                 [this](const PlantStatusSample& st) { status.push_back(st); }, log.sink(),
+                 std::move(stalled)}) {}
   RoleSetup setup;
   std::vector<MeasurementSample> measurements;
   std::vector<TruthSample> truths;
@@ -265,6 +269,28 @@ TEST(PlantService, TheLoopLatencyIsFromTheMeasurementSentToItsCommandIn) {
   ASSERT_EQ(h.service.latencies_us().count(), 1);
   EXPECT_DOUBLE_EQ(h.service.latencies_us().max(), 250.0);
   EXPECT_DOUBLE_EQ(h.service.latencies_us().quantile(0.5), 250.0);  // min(bin centre, max)
+}
+
+TEST(PlantService, ALatencyOnWhoseWayTheMachineStalledIsKeptApart) {
+  // The machine stalled from 2.1 to 2.3 ms (wall). Step 0 goes out at 1 ms, its command comes
+  // at 1.25 ms: clear of it. Step 1 goes out at 2 ms, its command at 2.6 ms: over it.
+  const auto stalled = [](std::int64_t from, std::int64_t to) {
+    return from <= 2300000 && to >= 2100000;
+  };
+  Harness h(paper_setup(Mode::Lockstep, 1, 2), 96, stalled);
+  h.service.publish_all(1000000);
+  h.service.on_actuator(act(0, 9.8), 0, 1250000);
+  h.service.step(0, 0.0, 2000000);  // publishes step 1 at 2 ms
+  h.service.on_actuator(act(1, 9.8), 0, 2600000);
+  EXPECT_EQ(h.service.latencies_us().count(), 2);
+  EXPECT_DOUBLE_EQ(h.service.latencies_us().max(), 600.0);
+  ASSERT_EQ(h.service.latencies_outside_stalls_us().count(), 1);
+  EXPECT_DOUBLE_EQ(h.service.latencies_outside_stalls_us().max(), 250.0);
+  // Without a stall watch, every latency is outside stalls.
+  Harness none(paper_setup(Mode::Lockstep, 1, 2));
+  none.service.publish_all(1000000);
+  none.service.on_actuator(act(0, 9.8), 0, 1250000);
+  EXPECT_EQ(none.service.latencies_outside_stalls_us().count(), 1);
 }
 
 TEST(LatencyHistogram, QuantilesToTheMicrosecondInConstantMemory) {

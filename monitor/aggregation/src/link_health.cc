@@ -5,7 +5,8 @@
 namespace quad {
 
 LinkHealth::LinkHealth(const Config& c)
-    : cfg_(c), slot_ns_(std::max(1LL, static_cast<long long>(c.rate_window_s * 1e9) / kRateSlots)) {}
+    : cfg_(c),
+      slot_ns_(std::max(1LL, static_cast<long long>(c.rate_window_s * 1e9) / kRateSlots)) {}
 
 void LinkHealth::on_sample(long step, long long send_ns, long long recv_ns) {
   ++samples_;

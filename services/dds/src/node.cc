@@ -194,6 +194,10 @@ void Node::watch_stalls(double threshold_s, double note_s) {
   stall_watch_ = std::make_shared<StallWatch>(threshold_s, std::min(note_s, threshold_s), clock_);
 }
 
+bool Node::stalled_between(long long from_ns, long long to_ns) const {
+  return stall_watch_ && stall_watch_->overlaps(from_ns, to_ns);
+}
+
 std::string Node::status_report() const {
   const nlohmann::json c = counters();
   const auto n = [&](const char* key) { return std::to_string(c[key].get<long>()); };

@@ -98,9 +98,10 @@ void PlantService::on_actuator(const ActuatorSample& a, std::int64_t steady_ns,
                              " at plant step " + std::to_string(v.k));
   v.u = {a.thrust, a.output.tau_B};
   if (v.k - k < 64) {
-    const double us =
-        1e-3 * static_cast<double>(wall_ns - v.sent_ns[static_cast<std::size_t>(k % 64)]);
+    const std::int64_t sent_ns = v.sent_ns[static_cast<std::size_t>(k % 64)];
+    const double us = 1e-3 * static_cast<double>(wall_ns - sent_ns);
     latency_us_.add(us);
+    if (!out_.machine_stalled || !out_.machine_stalled(sent_ns, wall_ns)) latency_calm_us_.add(us);
     if (us > 2000.0)
       say(Event::Level::Debug,
           vehicle(id) + ": step " + std::to_string(k) + " command after " + fixed(us, 0) + " us");

@@ -14,9 +14,9 @@
 namespace quad {
 
 struct LinkStats {
-  long samples = 0;                                   // received
+  long samples = 0;      // received
   double rate_hz = 0.0;  // arrivals per second over about the last window (LinkHealth)
-  double age_s = -1.0;                                // since the last arrival [s]; -1: none yet
+  double age_s = -1.0;   // since the last arrival [s]; -1: none yet
   double latency_p50_us = 0.0, latency_p99_us = 0.0;  // over the last latency_window samples
   long lost = 0;          // steps that never came (a gap of g steps counts g - 1, less
                           // those of its steps that came late)
@@ -67,7 +67,7 @@ class LinkHealth {
   // link at 1 kHz, read a window after it was written) cost a cache miss per sample.
   static constexpr long kRateSlots = 20;
   static std::size_t ring(long long slot);  // the slot's place in arrivals_
-  long long slot_ns_;                        // a slot's width [ns]
+  long long slot_ns_;                       // a slot's width [ns]
   long arrivals_[kRateSlots] = {};
   long long newest_slot_ = -1;  // the slot number (time / slot_ns) of the last arrival
   long long first_recv_ns_ = 0;

@@ -91,6 +91,9 @@ class Node {
   // Real time: counts this process's machine stalls (stall_watch.h) for the status line, and
   // notes when those `note_s` or longer happened.
   void watch_stalls(double threshold_s, double note_s = 0.002);
+  // Whether the stall watch noted a stall within [from_ns, to_ns] (wall clock; false without
+  // a watch): StallWatch::overlaps.
+  bool stalled_between(long long from_ns, long long to_ns) const;
   // Publishes what every reader of loop samples saw of its link, per vehicle (link_meter.h),
   // on link_report for the monitor, if `period` passed since the last time (or `now`); does
   // nothing in a process without such readers.

@@ -9,7 +9,8 @@
 // first kNoted wake-ups that came `note` or more late. Several such stalls on the hops of one
 // loop add up to a deadline miss that none of them reaches alone, so a test matches each miss
 // with the stalls just before it (tests/tools/check_deadline_misses.py) instead of trusting the
-// count.
+// count. And it keeps the latest RecentStalls::kKept of them, so that the plant can tell the loop
+// latencies of samples on their way during a stall from the rest (overlaps()).
 #pragma once
 
 #include <pthread.h>
@@ -25,6 +26,40 @@
 #include "quad/dds/clock.h"
 
 namespace quad::dds {
+
+// The latest kKept stalls a watch noted, to ask whether one came within a time span. Noted by
+// the watch's threads, asked by the loop's: lock-free. A stall is a watcher's wake-up `late`
+// ns late at `at` (wall clock): the CPU was taken within [at - late - 1 ms, at], the sleep
+// it made late.
+class RecentStalls {
+ public:
+  static constexpr long kKept = 64;
+  void note(long long at_ns, long long late_ns) {
+    const auto slot = static_cast<std::size_t>(n_.fetch_add(1) % kKept);
+    at_[slot].store(0, std::memory_order_relaxed);  // being written: skipped
+    late_[slot].store(late_ns, std::memory_order_relaxed);
+    at_[slot].store(at_ns, std::memory_order_release);
+    long long seen = latest_.load();
+    while (seen < at_ns && !latest_.compare_exchange_weak(seen, at_ns)) {
+    }
+  }
+  bool overlaps(long long from_ns, long long to_ns) const {
+    if (latest_.load(std::memory_order_acquire) < from_ns) return false;  // the usual case
+    const long n = n_.load(std::memory_order_acquire);
+    for (long i = std::max(0L, n - kKept); i < n; ++i) {
+      const auto slot = static_cast<std::size_t>(i % kKept);
+      const long long at = at_[slot].load(std::memory_order_acquire);
+      const long long begin = at - late_[slot].load(std::memory_order_relaxed) - 1000000LL;
+      if (at != 0 && at >= from_ns && begin <= to_ns) return true;
+    }
+    return false;
+  }
+
+ private:
+  std::array<std::atomic<long long>, kKept> at_{}, late_{};  // a ring, by n_ % kKept
+  std::atomic<long> n_{0};                                   // slots taken so far
+  std::atomic<long long> latest_{0};                         // the latest `at` noted
+};
 
 class StallWatch {
  public:
@@ -53,6 +88,12 @@ class StallWatch {
   long stalls() const { return stalls_; }
   double note_s() const { return static_cast<double>(note_ns_) * 1e-9; }
   long noted() const { return noted_; }  // all of them, also those past kNoted
+  // Whether a stall of the latest RecentStalls::kKept noted took the CPU within [from_ns,
+  // to_ns] (wall clock). A stall is noted as its watcher wakes, so a query made at its very
+  // end may miss it.
+  bool overlaps(long long from_ns, long long to_ns) const {
+    return recent_.overlaps(from_ns, to_ns);
+  }
   std::vector<Stall> noted_stalls() const {
     std::vector<Stall> out;
     for (int i = 0; i < std::min<long>(noted_.load(), kNoted); ++i) {
@@ -84,11 +125,13 @@ class StallWatch {
       const long long late = mono_ns() - before - 1000000LL;
       if (late >= threshold_ns_) ++stalls_;
       if (late >= note_ns_) {
+        const long long at = clock_.now_ns();
         const long i = noted_.fetch_add(1);
         if (i < kNoted) {
           late_ns_[static_cast<std::size_t>(i)] = late;
-          at_ns_[static_cast<std::size_t>(i)] = clock_.now_ns();
+          at_ns_[static_cast<std::size_t>(i)] = at;
         }
+        recent_.note(at, late);
       }
     }
   }
@@ -97,6 +140,7 @@ class StallWatch {
   std::atomic<bool> stop_{false};
   std::atomic<long> stalls_{0}, noted_{0};
   std::array<std::atomic<long long>, kNoted> at_ns_{}, late_ns_{};
+  RecentStalls recent_;
   std::vector<std::thread> threads_;
 };
 

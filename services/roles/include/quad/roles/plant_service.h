@@ -42,6 +42,9 @@ class PlantService {
     std::function<void(const MeasurementSample&, const TruthSample&)> publish;
     std::function<void(const PlantStatusSample&)> status;
     EventSink event;
+    // Real time: whether the machine stalled between two wall-clock times [ns] (the process's
+    // stall watch); a loop latency whose way it stalled is also kept apart. None: never.
+    std::function<bool(std::int64_t from_ns, std::int64_t to_ns)> machine_stalled;
   };
   // `record_window`: steps a vehicle may run ahead of the slowest recorder (lock-step).
   PlantService(const RoleSetup& setup, long record_window, Outputs out);
@@ -77,6 +80,9 @@ class PlantService {
   long recorders_dropped() const { return flow_.drops(); }  // silent ones no longer waited for
   // Loop latencies [us]: measurement sent -> its command in.
   const LatencyHistogram& latencies_us() const { return latency_us_; }
+  // ... of the samples on whose way (send to command in) the machine did not stall: what the
+  // loop itself costs, without the hypervisor's pauses (Outputs::machine_stalled).
+  const LatencyHistogram& latencies_outside_stalls_us() const { return latency_calm_us_; }
   const RigidBodyState& state(unsigned id) const { return vehicles_.at(id).x; }
   long step_of(unsigned id) const { return vehicles_.at(id).k; }
   FailsafePhase failsafe(unsigned id) const { return vehicles_.at(id).failsafe; }
@@ -154,7 +160,7 @@ class PlantService {
   long rejected_ = 0;
   long crashed_ = 0;
   long deferred_ = 0;
-  LatencyHistogram latency_us_;
+  LatencyHistogram latency_us_, latency_calm_us_;
 };
 
 // Real time: the physics ticks of the plant's clock, period `period_ns` from `start_ns`, and
