@@ -12,7 +12,9 @@
 #       misses under 0.1 % of the
 #       (reader, vehicle, period) slots of the loop's 6 reader links (a DDS deadline miss
 #       names a sample set: it counts for every vehicle in it), and the plant's
-#       end-to-end loop latency p99 under one control period (4 ms); CPU per vehicle;
+#       end-to-end loop latency p99 under one control period (4 ms); CPU per vehicle; the p99
+#       also of the samples on whose way the machine did not stall (the plant's stall watch),
+#       for comparison; then the largest fleet within the limits again, with the recorder;
 #   (d) the reference runner (the same loop in one process, no DDS) on the same work;
 #   (e) the cost of DDS Security: the 8-vehicle lock-step and real-time runs, secured.
 # Usage: deploy/bench_scale.sh [--out DIR] [--quick]   (default out/bench; --quick: only
@@ -96,26 +98,25 @@ for n in $lockstep_fleets; do
   steps=$(echo "$line" | awk '{print $2}'); wall=$(echo "$line" | awk '{print $5}')
   sps=$(echo "$line" | grep -o '([0-9]*' | tr -d '(')
   cpu=$(cpu_of "$work/ls$n.$r"); mem=$(mem_of "$work/ls$n.$r")
-  rows+=("lockstep,$n,$d,$wall,$sps,$((sps * n)),$(python3 -c "print(round($sps * 0.001, 2))"),$cpu,$(python3 -c "print(round($cpu / $wall / $n, 4))"),$mem,,,")
+  rows+=("lockstep,$n,$d,$wall,$sps,$((sps * n)),$(python3 -c "print(round($sps * 0.001, 2))"),$cpu,$(python3 -c "print(round($cpu / $wall / $n, 4))"),$mem,,,,")
   echo "[d] reference runner, $n vehicle(s), $d s simulated"
   # Timed for its speed: a fleet flown for a few seconds may not have converged yet (exit 4).
   "$bin/quad_reference" -s "$work/ls$n.yaml" -o "$work/ref$n" -d 1000 -l warn > /dev/null ||
     [ $? = 4 ]
   rw=$(python3 -c "import json; print(json.load(open('$work/ref$n/summary.json'))['wall_time_s'])")
-  rows+=("reference,$n,$d,$rw,$(python3 -c "print(round($d * 1000 / $rw))"),$(python3 -c "print(round($d * 1000 * $n / $rw))"),$(python3 -c "print(round($d / $rw, 1))"),,,,,,")
+  rows+=("reference,$n,$d,$rw,$(python3 -c "print(round($d * 1000 / $rw))"),$(python3 -c "print(round($d * 1000 * $n / $rw))"),$(python3 -c "print(round($d / $rw, 1))"),,,,,,,")
 done
 
 # (c) Real-time capacity at 250 Hz.
-capacity=0
-for n in $realtime_fleets; do
-  python3 "$here/deploy/fleet_scenario.py" $n --duration 10 --control-hz 250 --physics-hz 1000 -o "$work/rt$n.yaml"
-  echo "[c] real time 250 Hz, $n vehicles, 10 s"
-  launch "$work/rt$n" -s "$work/rt$n.yaml" -m realtime --no-recorder
-  [ -n "${BENCH_KEEP:-}" ] && cp -r "$work/rt$n" "$BENCH_KEEP/"
-  plant="$work/rt$n/logs/plant-0.log"
+# rt_row KIND N DIR: the CSV row of a 10 s real-time run of N vehicles in DIR; sets $ok.
+rt_row() {
+  local kind=$1 n=$2 dir=$3 plant p99 calm wall misses slots per_set miss_pct cpu mem
+  plant="$dir/logs/plant-0.log"
   p99=$(grep -o 'loop latency p50 [0-9]* us, p99 [0-9]* us' "$plant" | awk '{print $7}')
+  # The same, of the samples on whose way no machine stall was noted (the plant's stall watch).
+  calm=$(python3 -c "import json,sys; print(round(json.load(open(sys.argv[1]))['loop_latency_outside_stalls']['p99_us']))" "$dir/logs/plant-0.status.json")
   wall=$(grep -o 'finished [0-9]* steps in [0-9.]* s' "$plant" | awk '{print $5}')
-  misses=$(grep -ho 'status: deadline_missed=[0-9]*' "$work/rt$n"/logs/*.log | cut -d= -f2 | awk '{s += $1} END {print s + 0}')
+  misses=$(grep -ho 'status: deadline_missed=[0-9]*' "$dir"/logs/*.log | cut -d= -f2 | awk '{s += $1} END {print s + 0}')
   # Slots: 6 reader links (measurement at the observer and the attitude controller, actuator
   # at the plant and the observer, estimate, attitude_setpoint) x vehicles x control steps.
   slots=$((6 * n * 2500))
@@ -124,12 +125,33 @@ for n in $realtime_fleets; do
   per_set=$((n < 64 ? n : 64))
   misses=$((misses * per_set))
   miss_pct=$(python3 -c "print(round(100.0 * $misses / $slots, 4))")
-  cpu=$(cpu_of "$work/rt$n"); mem=$(mem_of "$work/rt$n")
+  cpu=$(cpu_of "$dir"); mem=$(mem_of "$dir")
   ok=$(python3 -c "print('yes' if $miss_pct < 0.1 and $p99 < 4000 else 'no')")
-  rows+=("realtime_250hz,$n,10,$wall,250,$((250 * n)),1,$cpu,$(python3 -c "print(round($cpu / $wall / $n, 4))"),$mem,$miss_pct,$p99,$ok")
-  echo "    deadline misses $misses of $slots slots ($miss_pct %), loop latency p99 $p99 us: within the limits: $ok"
+  rows+=("$kind,$n,10,$wall,250,$((250 * n)),1,$cpu,$(python3 -c "print(round($cpu / $wall / $n, 4))"),$mem,$miss_pct,$p99,$ok,$calm")
+  echo "    deadline misses $misses of $slots slots ($miss_pct %), loop latency p99 $p99 us ($calm us outside machine stalls): within the limits: $ok"
+}
+capacity=0
+for n in $realtime_fleets; do
+  python3 "$here/deploy/fleet_scenario.py" $n --duration 10 --control-hz 250 --physics-hz 1000 -o "$work/rt$n.yaml"
+  echo "[c] real time 250 Hz, $n vehicles, 10 s"
+  launch "$work/rt$n" -s "$work/rt$n.yaml" -m realtime --no-recorder
+  [ -n "${BENCH_KEEP:-}" ] && cp -r "$work/rt$n" "$BENCH_KEEP/"
+  rt_row realtime_250hz $n "$work/rt$n"
   [ "$ok" = yes ] && capacity=$n || break
 done
+# The largest fleet within the limits again, with the recorder (the main job's setting: every
+# role also feeds it, and the recorder shares the two cores).
+if [ $capacity -gt 0 ]; then
+  echo "[c] real time 250 Hz, $capacity vehicles, 10 s, with the recorder"
+  # Exit 5 (steps missing from the recording) is a result here, not a failure of the bench.
+  rc=0
+  "$bin/quad_launch" -o "$work/rt${capacity}r" -D $domain --no-figures -s "$work/rt$capacity.yaml" \
+    -m realtime --http 0 > "$work/rt${capacity}r.log" 2>&1 || rc=$?
+  case $rc in 0) ;; 5) echo "    the recording has gaps (launcher exit 5)" ;;
+    *) grep -v RTPS_ "$work/rt${capacity}r.log" | tail -n 20 >&2; exit 1 ;; esac
+  cp "$work/rt${capacity}r.log" "$work/rt${capacity}r/launch.log"
+  rt_row realtime_250hz_recorded $capacity "$work/rt${capacity}r"
+fi
 
 # (e) The cost of DDS Security (deploy/security): the 8-vehicle lock-step run and the
 # 8-vehicle real-time run again, every participant authenticated, RTPS messages encrypted.
@@ -139,22 +161,14 @@ launch "$work/ls8s" -s "$work/ls8.yaml" --no-recorder --security "$work/sec"
 line=$(grep -o 'finished [0-9]* steps in [0-9.]* s ([0-9]* steps/s)' "$work/ls8s/logs/plant-0.log")
 wall=$(echo "$line" | awk '{print $5}'); sps=$(echo "$line" | grep -o '([0-9]*' | tr -d '(')
 cpu=$(cpu_of "$work/ls8s"); mem=$(mem_of "$work/ls8s")
-rows+=("lockstep_secure,8,$(ls_duration 8),$wall,$sps,$((sps * 8)),$(python3 -c "print(round($sps * 0.001, 2))"),$cpu,$(python3 -c "print(round($cpu / $wall / 8, 4))"),$mem,,,")
+rows+=("lockstep_secure,8,$(ls_duration 8),$wall,$sps,$((sps * 8)),$(python3 -c "print(round($sps * 0.001, 2))"),$cpu,$(python3 -c "print(round($cpu / $wall / 8, 4))"),$mem,,,,")
 echo "[e] security: real time 250 Hz, 8 vehicles, 10 s"
 launch "$work/rt8s" -s "$work/rt8.yaml" -m realtime --no-recorder --security "$work/sec"
-plant="$work/rt8s/logs/plant-0.log"
-p99=$(grep -o 'loop latency p50 [0-9]* us, p99 [0-9]* us' "$plant" | awk '{print $7}')
-wall=$(grep -o 'finished [0-9]* steps in [0-9.]* s' "$plant" | awk '{print $5}')
-misses=$(grep -ho 'status: deadline_missed=[0-9]*' "$work/rt8s"/logs/*.log | cut -d= -f2 | awk '{s += $1} END {print s + 0}')
-misses=$((misses * 8))  # a miss names a sample set of the 8 vehicles, as in (c)
-miss_pct=$(python3 -c "print(round(100.0 * $misses / (6 * 8 * 2500), 4))")
-cpu=$(cpu_of "$work/rt8s"); mem=$(mem_of "$work/rt8s")
-ok=$(python3 -c "print('yes' if $miss_pct < 0.1 and $p99 < 4000 else 'no')")
-rows+=("realtime_250hz_secure,8,10,$wall,250,2000,1,$cpu,$(python3 -c "print(round($cpu / $wall / 8, 4))"),$mem,$miss_pct,$p99,$ok")
+rt_row realtime_250hz_secure 8 "$work/rt8s"
 
 csv="$out/bench_scale.csv"
 {
-  echo "kind,vehicles,sim_s,wall_s,steps_per_s,vehicle_steps_per_s,x_real_time,cpu_s,cpu_cores_per_vehicle,peak_mem_mib,deadline_miss_pct,loop_latency_p99_us,within_limits"
+  echo "kind,vehicles,sim_s,wall_s,steps_per_s,vehicle_steps_per_s,x_real_time,cpu_s,cpu_cores_per_vehicle,peak_mem_mib,deadline_miss_pct,loop_latency_p99_us,within_limits,loop_latency_p99_outside_stalls_us"
   printf '%s\n' "${rows[@]}"
 } > "$csv"
 python3 - "$csv" "$out/bench_scale.json" "$rtt" "$floor" "$capacity" "${pct_pairs:-nan}" <<'PY'
@@ -171,6 +185,8 @@ res = {"pingpong_round_trip_us": rtt, "four_hop_floor_steps_per_s": floor,
 big = [n for n in ls if n > 1]
 for n in big:
     res["lockstep_%d_vehicles_aggregate_x_one" % n] = round(float(ls[n]["vehicle_steps_per_s"]) / one, 2)
+for n in ls:
+    res["lockstep_%d_vehicle_steps_per_floor_step" % n] = round(float(ls[n]["vehicle_steps_per_s"]) / floor, 2)
 if len(ls) >= 2:
     lo, hi = min(ls), max(ls)
     res["memory_per_vehicle_mib"] = round((float(ls[hi]["peak_mem_mib"]) - float(ls[lo]["peak_mem_mib"])) / (hi - lo), 3)
@@ -181,7 +197,9 @@ print("| Fast DDS ping-pong round trip (median of 3) | %.1f us |" % rtt)
 print("| four-hop floor 1 / (2 round trips) | %d steps/s |" % floor)
 for n in sorted(ls):
     r = ls[n]
-    extra = "" if n == 1 else ", %.2f x the one-vehicle aggregate" % res["lockstep_%d_vehicles_aggregate_x_one" % n]
+    extra = ", %.2f vehicle-steps per floor step" % res["lockstep_%d_vehicle_steps_per_floor_step" % n]
+    if n > 1:
+        extra += ", %.2f x the one-vehicle aggregate" % res["lockstep_%d_vehicles_aggregate_x_one" % n]
     pct = (" (%.1f %% of the floor; %.1f %%: median of the 3 runs' shares of their own floor)"
            % (res["lockstep_1_vehicle_pct_of_floor"], pct_pairs)) if n == 1 else ""
     print("| lock-step, %d vehicle(s) | %s steps/s%s = %s vehicle-steps/s (%s x real time)%s; CPU %s s, peak memory %s MiB |"
@@ -190,10 +208,12 @@ for r in rows:
     if r["kind"] == "reference":
         print("| reference runner, %s vehicle(s), same work | %s vehicle-steps/s (%s x real time) |" % (r["vehicles"], r["vehicle_steps_per_s"], r["x_real_time"]))
 for r in rows:
-    if r["kind"] == "realtime_250hz":
-        print("| real time 250 Hz, %s vehicles | deadline misses %s %%, loop latency p99 %s us, CPU %s cores per vehicle, peak memory %s MiB: %s |"
-              % (r["vehicles"], r["deadline_miss_pct"], r["loop_latency_p99_us"], r["cpu_cores_per_vehicle"],
-                 r["peak_mem_mib"], "within the limits" if r["within_limits"] == "yes" else "over the limits"))
+    if r["kind"] in ("realtime_250hz", "realtime_250hz_recorded"):
+        print("| real time 250 Hz, %s vehicles%s | deadline misses %s %%, loop latency p99 %s us (%s us outside machine stalls), CPU %s cores per vehicle, peak memory %s MiB: %s |"
+              % (r["vehicles"], ", with the recorder" if r["kind"].endswith("recorded") else "",
+                 r["deadline_miss_pct"], r["loop_latency_p99_us"], r["loop_latency_p99_outside_stalls_us"],
+                 r["cpu_cores_per_vehicle"], r["peak_mem_mib"],
+                 "within the limits" if r["within_limits"] == "yes" else "over the limits"))
 rt = {int(r["vehicles"]): r for r in rows if r["kind"] == "realtime_250hz" and r["within_limits"] == "yes"}
 if len(rt) >= 2:
     lo, hi = min(rt), max(rt)
