@@ -66,7 +66,7 @@ status() {  # status RUN NAME PATH, e.g. status "$work/rt" plant-0 digest
   python3 "$src/tests/tools/status.py" "$1/logs/$2.status.json" "$3"
 }
 
-# The plant's state digest of a run (FNV-1a of every state it published: two lock-step runs flew
+# The plant's state digest of a run (FNV-1a over every state it published: two lock-step runs flew
 # the same trajectories exactly when their digests agree).
 digest() {  # digest RUN
   status "$1" plant-0 digest

@@ -37,7 +37,7 @@ void LinkHealth::on_sample(long step, long long send_ns, long long recv_ns) {
     newest_slot_ = slot;
   }
   if (slot > newest_slot_ - kRateSlots) ++arrivals_[ring(slot)];
-  const double latency_us = 1e-3 * static_cast<double>(recv_ns - send_ns);
+  const auto latency_us = static_cast<float>(1e-3 * static_cast<double>(recv_ns - send_ns));
   if (latencies_us_.size() < cfg_.latency_window) {
     latencies_us_.push_back(latency_us);
   } else if (cfg_.latency_window > 0) {
@@ -79,7 +79,7 @@ LinkStats LinkHealth::counts(long long now_ns) const {
 
 LinkStats LinkHealth::stats(long long now_ns) const {
   LinkStats s = counts(now_ns);
-  std::vector<double> v(latencies_us_);
+  std::vector<double> v(latencies_us_.begin(), latencies_us_.end());
   set_latency_percentiles(s, v);
   return s;
 }

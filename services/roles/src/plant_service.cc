@@ -14,14 +14,16 @@ namespace {
 
 constexpr std::uint64_t kFnvPrime = 1099511628211ULL;
 
-// Folds a state's numbers, bit for bit, into an FNV-1a digest.
+// Folds a state's numbers, bit for bit, into an FNV-1a digest, a 64-bit word (a double's
+// bits) at a time (13 multiplications a state, not 104): each step is a bijection of the
+// digest, so a state that differs in any one word changes it.
 void fold(std::uint64_t& h, const RigidBodyState& x) {
   const double v[13] = {x.p_W.x(), x.p_W.y(),  x.p_W.z(),      x.v_W.x(),      x.v_W.y(),
                         x.v_W.z(), x.Q_WB.eta, x.Q_WB.eps.x(), x.Q_WB.eps.y(), x.Q_WB.eps.z(),
                         x.w_B.x(), x.w_B.y(),  x.w_B.z()};
-  unsigned char bytes[sizeof v];
-  std::memcpy(bytes, v, sizeof v);
-  for (unsigned char b : bytes) h = (h ^ b) * kFnvPrime;
+  std::uint64_t words[13];
+  std::memcpy(words, v, sizeof v);
+  for (std::uint64_t w : words) h = (h ^ w) * kFnvPrime;
 }
 
 std::string vehicle(unsigned id) { return "vehicle " + std::to_string(id); }

@@ -49,7 +49,7 @@ class LinkHealth {
   // latency percentiles, latencies_us() the window they come from (in no particular order);
   // copy both under the lock, then set_latency_percentiles() after releasing it.
   LinkStats counts(long long now_ns) const;
-  const std::vector<double>& latencies_us() const { return latencies_us_; }
+  const std::vector<float>& latencies_us() const { return latencies_us_; }
 
  private:
   Config cfg_;
@@ -72,7 +72,9 @@ class LinkHealth {
   long long newest_slot_ = -1;  // the slot number (time / slot_ns) of the last arrival
   long long first_recv_ns_ = 0;
   // The last latency_window latencies, a ring: `latencies_next_` is the slot written next.
-  std::vector<double> latencies_us_;
+  // As floats (to 0.01 us below 100 ms): half the memory of a link's 512, which the loop's
+  // processes write one per vehicle and step.
+  std::vector<float> latencies_us_;
   std::size_t latencies_next_ = 0;
   static constexpr std::size_t kMissingKept = 256;
   std::deque<long> missing_;  // the latest steps of gaps (late arrivals are found here)

@@ -19,9 +19,9 @@
 // arrives; each phase change goes out on plant status.
 // Both: a non-finite command is refused (the last good one held); a state beyond any flight's
 // bounds (quad/plant/crash.h) is not taken: the vehicle has crashed and its last plausible state is
-// held. The digest folds every published state bit for bit (FNV-1a): two lock-step runs flew
-// the same trajectories exactly when their digests agree.
-// Pure: Eigen and std only.
+// held. The digest folds every published state bit for bit (FNV-1a over its 64-bit words): two
+// lock-step runs flew the same trajectories exactly when their digests agree. Pure: Eigen and std
+// only.
 #pragma once
 
 #include <array>
