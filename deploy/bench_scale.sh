@@ -8,7 +8,8 @@
 #       (dt 1 ms), CPU (all processes, user + system) and peak memory; three runs each, the
 #       median reported;
 #   (c) real-time capacity at 250 Hz control and 1 kHz physics: fleets of 8, 16, 32, 64, 128,
-#       192, 256 (the most a run takes) for 10 s each until one fails the limits: deadline
+#       192, 256, 384, 512 (the most a run takes) for 10 s each; the capacity is the largest
+#       fleet up to which every one is within the limits: deadline
 #       misses under 0.1 % of the
 #       (reader, vehicle, period) slots of the loop's 6 reader links (a DDS deadline miss
 #       names a sample set: it counts for every vehicle in it), and the plant's
@@ -43,7 +44,7 @@ work=$(mktemp -d); touch "$work/.started"
 trap 'pkill -KILL -f -- "bin/[a-z_]* .*--domain $domain( |$)" 2>/dev/null || true; sleep 0.2; shm_cleanup $domain "$work/.started"; rm -rf "$work"' EXIT
 
 if [ $quick = 1 ]; then lockstep_fleets="1 8"; realtime_fleets="8"; else
-  lockstep_fleets="1 8 32 64"; realtime_fleets="8 16 32 64 128 192 256"; fi
+  lockstep_fleets="1 8 32 64"; realtime_fleets="8 16 32 64 128 192 256 384 512"; fi
 # Simulated seconds per lock-step run: about the same wall time for each size.
 ls_duration() { case $1 in 1) echo 10;; 8) echo 10;; 32) echo 5;; *) echo 3;; esac; }
 
@@ -130,14 +131,14 @@ rt_row() {
   rows+=("$kind,$n,10,$wall,250,$((250 * n)),1,$cpu,$(python3 -c "print(round($cpu / $wall / $n, 4))"),$mem,$miss_pct,$p99,$ok,$calm")
   echo "    deadline misses $misses of $slots slots ($miss_pct %), loop latency p99 $p99 us ($calm us outside machine stalls): within the limits: $ok"
 }
-capacity=0
+capacity=0 over=0  # over: a smaller fleet was over the limits
 for n in $realtime_fleets; do
   python3 "$here/deploy/fleet_scenario.py" $n --duration 10 --control-hz 250 --physics-hz 1000 -o "$work/rt$n.yaml"
   echo "[c] real time 250 Hz, $n vehicles, 10 s"
   launch "$work/rt$n" -s "$work/rt$n.yaml" -m realtime --no-recorder
   [ -n "${BENCH_KEEP:-}" ] && cp -r "$work/rt$n" "$BENCH_KEEP/"
   rt_row realtime_250hz $n "$work/rt$n"
-  [ "$ok" = yes ] && capacity=$n || break
+  if [ "$ok" = yes ] && [ $over = 0 ]; then capacity=$n; else over=1; fi
 done
 # The largest fleet within the limits again, with the recorder (the main job's setting: every
 # role also feeds it, and the recorder shares the two cores).

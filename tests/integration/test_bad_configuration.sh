@@ -62,10 +62,15 @@ usage "quad_launch -D 999" "--domain" "$bin/quad_launch" --scenario "$src/deploy
 sed 's/^duration: \(.*\)$/duration: \1\nduration: 1/' "$src/deploy/scenarios/paper.yaml" > "$work/twice.yaml"
 check "quad_launch, a key given twice" "twice.yaml:[0-9]+: key 'duration' given twice \(lines [0-9]+ and [0-9]+\)" \
   "$bin/quad_launch" --scenario "$work/twice.yaml" --out "$work/l" --domain "$domain"
-python3 "$src/deploy/fleet_scenario.py" 300 -o "$work/big.yaml"
-check "quad_launch, more vehicles than a run takes" "big.yaml: 300 vehicles; a run takes at most 256" \
+# 600 vehicles: the 512 that fleet_scenario.py makes at most, and 88 more far beyond them.
+python3 "$src/deploy/fleet_scenario.py" 512 -o "$work/big.yaml"
+for i in $(seq 512 599); do
+  printf '  - id: %d\n    initial: {position: [%d.5, 1000.5, 0]}\n    observer_initial: {position: [%d.5, 1000.5, 0]}\n    trajectory: {type: circle, centre: [%d.0, 1000.0, 2.0]}\n' \
+    "$i" "$((10 * i))" "$((10 * i))" "$((10 * i))" >> "$work/big.yaml"
+done
+check "quad_launch, more vehicles than a run takes" "big.yaml: 600 vehicles; a run takes at most 512" \
   "$bin/quad_launch" --scenario "$work/big.yaml" --out "$work/big" --domain "$domain"
-check "quad_plant, more vehicles than a run takes" "big.yaml: 300 vehicles; a run takes at most 256" \
+check "quad_plant, more vehicles than a run takes" "big.yaml: 600 vehicles; a run takes at most 512" \
   "$bin/quad_plant" --scenario "$work/big.yaml" --domain "$domain"
 [ ! -e "$work/l/vehicle_0.csv" ] || fail "the launcher started a run with a bad scenario"
 assert_none_left

@@ -188,7 +188,7 @@ void check_fleet_size(const Scenario& s, const std::filesystem::path& file) {
   if (s.vehicles.size() <= kMaxVehiclesPerRun) return;
   throw ConfigError(file.string() + ": " + std::to_string(s.vehicles.size()) +
                     " vehicles; a run takes at most " + std::to_string(kMaxVehiclesPerRun) +
-                    " (larger fleets stall: see kMaxVehiclesPerRun in quad/dds/service.h): split "
+                    " (the QoS profiles' max_instances): split "
                     "the fleet into runs of " +
                     std::to_string(kMaxVehiclesPerRun) +
                     " or fewer, each with its own --run-id (they may share the domain)");

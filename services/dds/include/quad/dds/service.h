@@ -62,11 +62,10 @@ void add_service_options(CLI::App& app, ServiceOptions& o);
 // "" when `id` is a valid run id (1 to 32 of A-Z a-z 0-9 _ -), else why not.
 std::string run_id_problem(const std::string& id);
 
-// The most vehicles a run takes: the largest fleet seen to fly here (256 in lock-step). The
-// QoS profiles would take 512 (max_instances), but a 512-vehicle lock-step run stalls at step
-// 157 (every vehicle outside one sample-set part waits for its estimate; the plant's stall
-// check names it); until that is found, a larger fleet is refused.
-inline constexpr std::size_t kMaxVehiclesPerRun = 256;
+// The most vehicles a run takes: the QoS profiles' max_instances (deploy/qos/quad_qos.xml),
+// also the largest fleet flown here (lock-step with and without the recorder, real time at
+// 250 Hz: docs/performance.md).
+inline constexpr std::size_t kMaxVehiclesPerRun = 512;
 // Throws ConfigError when `s` has more vehicles than a run takes, saying what to do instead.
 void check_fleet_size(const Scenario& s, const std::filesystem::path& file);
 
