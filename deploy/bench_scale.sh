@@ -144,14 +144,21 @@ done
 # role also feeds it, and the recorder shares the two cores).
 if [ $capacity -gt 0 ]; then
   echo "[c] real time 250 Hz, $capacity vehicles, 10 s, with the recorder"
-  # Exit 5 (steps missing from the recording) is a result here, not a failure of the bench.
+  # A run whose recording is incomplete (the recorder could not keep up) is a result here,
+  # not a failure of the bench: its row says so (within_limits no, the launcher's exit).
   rc=0
   "$bin/quad_launch" -o "$work/rt${capacity}r" -D $domain --no-figures -s "$work/rt$capacity.yaml" \
     -m realtime --http 0 > "$work/rt${capacity}r.log" 2>&1 || rc=$?
-  case $rc in 0) ;; 5) echo "    the recording has gaps (launcher exit 5)" ;;
-    *) grep -v RTPS_ "$work/rt${capacity}r.log" | tail -n 20 >&2; exit 1 ;; esac
   cp "$work/rt${capacity}r.log" "$work/rt${capacity}r/launch.log"
+  [ -f "$work/rt${capacity}r/logs/plant-0.status.json" ] ||
+    { grep -v RTPS_ "$work/rt${capacity}r.log" | tail -n 20 >&2; exit 1; }
   rt_row realtime_250hz_recorded $capacity "$work/rt${capacity}r"
+  if [ $rc != 0 ]; then
+    echo "    the launcher exited $rc: $(grep -c 'dropped$' "$work/rt${capacity}r.log") vehicle(s) with steps missing from the recording"
+    IFS=, read -ra f <<< "${rows[-1]}"
+    f[12]=no_exit_$rc
+    rows[-1]=$(IFS=,; echo "${f[*]}")
+  fi
 fi
 
 # (e) The cost of DDS Security (deploy/security): the 8-vehicle lock-step run and the
@@ -214,7 +221,8 @@ for r in rows:
               % (r["vehicles"], ", with the recorder" if r["kind"].endswith("recorded") else "",
                  r["deadline_miss_pct"], r["loop_latency_p99_us"], r["loop_latency_p99_outside_stalls_us"],
                  r["cpu_cores_per_vehicle"], r["peak_mem_mib"],
-                 "within the limits" if r["within_limits"] == "yes" else "over the limits"))
+                 "within the limits" if r["within_limits"] == "yes" else "over the limits" +
+                 ("" if r["within_limits"] == "no" else " (launcher exit %s: recording incomplete)" % r["within_limits"][8:])))
 rt = {int(r["vehicles"]): r for r in rows if r["kind"] == "realtime_250hz" and r["within_limits"] == "yes"}
 if len(rt) >= 2:
     lo, hi = min(rt), max(rt)
