@@ -157,6 +157,7 @@ if [ $capacity -gt 0 ]; then
     echo "    the launcher exited $rc: $(grep -c 'dropped$' "$work/rt${capacity}r.log") vehicle(s) with steps missing from the recording"
     IFS=, read -ra f <<< "${rows[-1]}"
     f[12]=no_exit_$rc
+    f[7]="" f[8]="" f[9]=""  # CPU and memory: the launcher logs them only for a process that ended well
     rows[-1]=$(IFS=,; echo "${f[*]}")
   fi
 fi
