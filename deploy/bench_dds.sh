@@ -42,6 +42,7 @@ pingpong() {  # prints the mean round trip [us] of N round trips
 }
 launch() {  # launch DIR ARGS...: one run, fails the benchmark with its log when it fails
   local dir=$1; shift
+  rm -rf "$dir"  # a run's folder must be new or empty (the pairs reuse theirs)
   "$bin/quad_launch" -o "$dir" -D $domain --no-figures -d 100 "$@" > "$work/launch.log" 2>&1 ||
     { cat "$work/launch.log" >&2; exit 1; }
 }
