@@ -52,7 +52,8 @@
   <profiles>
     <transport_descriptors>
       <!-- Shared memory within a host (a 2 MiB segment: the 512 KiB default overflows during
-           discovery bursts of a fleet) and UDP across hosts. -->
+           discovery bursts of a fleet; a role process enlarges it to 64 KiB per vehicle it
+           serves, ParticipantOptions::shm_segment_min) and UDP across hosts. -->
       <transport_descriptor>
         <transport_id>quad_shm</transport_id>
         <type>SHM</type>

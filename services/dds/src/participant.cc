@@ -124,6 +124,11 @@ Participant::Participant(const ParticipantOptions& options) : options_(options) 
     props.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
     spdlog::info("security: identity and permissions of '{}' from {}", r, d.string());
   }
+  if (options.shm_segment_min > 0)
+    for (auto& t : qos.transport().user_transports)
+      if (auto* shm = dynamic_cast<eprosima::fastdds::rtps::SharedMemTransportDescriptor*>(t.get()))
+        if (shm->segment_size() < options.shm_segment_min)
+          shm->segment_size(options.shm_segment_min);
   if (options.transport_loss >= 0.0 || options.transport_delay > 0.0) {
     // Seeded by the process's name: the same run drops the same datagrams' share.
     std::uint64_t seed = 1469598103934665603ULL;

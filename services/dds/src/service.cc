@@ -226,6 +226,10 @@ NodeOptions node_options(const ServiceOptions& o, const ServiceSetup& S, const c
   p.transport_loss = o.transport_loss;
   p.transport_delay = o.transport_delay;
   p.udp_only = o.udp_only;
+  // 64 KiB a vehicle served: a 256-vehicle plant with the recorder in real time overflowed the
+  // profile's 2 MiB (docs/performance.md); a small fleet keeps the profile's.
+  p.shm_segment_min =
+      static_cast<std::uint32_t>(std::min<std::size_t>(S.vehicles.size(), 512) * 65536);
   p.security_dir = o.security;
   p.security_role = role;
   p.run_id = o.run_id;

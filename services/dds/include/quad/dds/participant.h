@@ -52,6 +52,11 @@ struct ParticipantOptions {
   // Discovery and UDP on the loopback interface only (and shared memory): participants on
   // other machines are neither found nor reached. Off for a deployment across machines.
   bool localhost_only = false;
+  // At least this large a shared-memory segment [bytes] (0: the profile's). What a process
+  // writes waits there until every local reader took it: a writer of many vehicles' sets,
+  // read by a recorder that lags, overflows a small one (Fast DDS then invalidates buffers,
+  // and readers lose samples).
+  std::uint32_t shm_segment_min = 0;
 };
 
 // "quad.<run_id>": the partition of a run's endpoints.
