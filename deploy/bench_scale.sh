@@ -57,8 +57,9 @@ launch() {  # launch DIR ARGS...: one run; the benchmark fails with its log if i
   cp "$work/launch.log" "$dir/launch.log"
 }
 # Sums over a run's processes, from the launcher's log: CPU seconds and peak memory [MiB].
-cpu_of() { grep -o 'finished (cpu [0-9.]* s' "$1/launch.log" | awk '{s += $3} END {printf "%.2f", s}'; }
-mem_of() { grep -o 'peak memory [0-9.]* MiB' "$1/launch.log" | awk '{s += $3} END {printf "%.1f", s}'; }
+# (A failed run may have none: 0, not an error that would end the script under pipefail.)
+cpu_of() { { grep -o 'finished (cpu [0-9.]* s' "$1/launch.log" || true; } | awk '{s += $3} END {printf "%.2f", s}'; }
+mem_of() { { grep -o 'peak memory [0-9.]* MiB' "$1/launch.log" || true; } | awk '{s += $3} END {printf "%.1f", s}'; }
 
 # (a) The floor.
 echo "[a] Fast DDS ping-pong floor (3 x 10000 round trips)"
