@@ -193,23 +193,23 @@ int main(int argc, char** argv) {
         topics::kPlantStatus, profile(S.mode, "config", true));
 
     // The loop's sample first: truth goes only to the recorder, off the critical path.
-    roles::PlantService plant(role_setup(S), kRecordWindow,
-                              {[&](const roles::MeasurementSample& m, const roles::TruthSample& t) {
-                                 const quad_msgs::Measurement ms =
-                                     to_measurement(m.stamp, m.x, m.fresh);
-                                 measurement.write(ms);
-                                 measurement_feed.add(ms);
-                                 const quad_msgs::Truth tr = to_truth(t.stamp, t.x, t.plant);
-                                 truth.write(tr);
-                                 feed.add(tr);
-                               },
-                               [&](const roles::PlantStatusSample& st) {
-                                 plant_status.write(to_message(st, node.clock().now_ns()));
-                               },
-                               log_event,
-                               [&](std::int64_t from_ns, std::int64_t to_ns) {
-                                 return node.stalled_between(from_ns, to_ns);
-                               }});
+    roles::PlantService plant(
+        role_setup(S), kRecordWindow,
+        {[&](const roles::MeasurementSample& m, const roles::TruthSample& t) {
+           const quad_msgs::Measurement ms = to_measurement(m.stamp, m.x, m.fresh);
+           measurement.write(ms);
+           measurement_feed.add(ms);
+           const quad_msgs::Truth tr = to_truth(t.stamp, t.x, t.plant);
+           truth.write(tr);
+           feed.add(tr);
+         },
+         [&](const roles::PlantStatusSample& st) {
+           plant_status.write(to_message(st, node.clock().now_ns()));
+         },
+         log_event,
+         lockstep ? roles::PlantService::StallQuery()
+                  : [&](std::int64_t from_ns,
+                        std::int64_t to_ns) { return node.stalled_between(from_ns, to_ns); }});
     const auto take_commands = [&] {
       // One arrival time per take (a set's samples came together).
       actuator.take_each(

@@ -228,8 +228,8 @@ NodeOptions node_options(const ServiceOptions& o, const ServiceSetup& S, const c
   p.udp_only = o.udp_only;
   // 64 KiB a vehicle served: a 256-vehicle plant with the recorder in real time overflowed the
   // profile's 2 MiB (docs/performance.md); a small fleet keeps the profile's.
-  p.shm_segment_min =
-      static_cast<std::uint32_t>(std::min<std::size_t>(S.vehicles.size(), 512) * 65536);
+  // (At most kMaxVehiclesPerRun, 512: 32 MiB.)
+  p.shm_segment_min = static_cast<std::uint32_t>(S.vehicles.size() * 65536);
   p.security_dir = o.security;
   p.security_role = role;
   p.run_id = o.run_id;

@@ -62,9 +62,9 @@ class LinkHealth {
   // and the kRateSlots - 1 before it (a ring by slot number). rate_hz is their count over the
   // time they span, from the start of the oldest (or the first arrival, if later, which then
   // only opens the span) to now: at a steady rate it reads that rate, and it falls to 0 a
-  // window after the last arrival. A few
-  // counters per link, not every arrival time in the window: a ring of those (up to 8 KiB a
-  // link at 1 kHz, read a window after it was written) cost a cache miss per sample.
+  // window after the last arrival. A few counters per link, not every arrival time in the
+  // window: a ring of those (up to 8 KiB a link at 1 kHz, read a window after it was written)
+  // cost a cache miss per sample.
   static constexpr long kRateSlots = 20;
   static std::size_t ring(long long slot);  // the slot's place in arrivals_
   long long slot_ns_;                       // a slot's width [ns]

@@ -45,7 +45,7 @@ template <typename Msg, typename Batch>
 class RecordFeed {
  public:
   RecordFeed(Writer<Batch> w, long last_step, bool lockstep)
-      : w_(std::move(w)), on_(true), last_(last_step), lockstep_(lockstep) {}
+      : w_(std::move(w)), last_(last_step), lockstep_(lockstep) {}
   RecordFeed() = default;  // off: no writer, add() and finish() do nothing
 
   // Off in a run without a recorder (ServiceSetup::record_feeds).
@@ -59,7 +59,7 @@ class RecordFeed {
 
   // Call with every sample written on the loop topic, once per step (not with repeats).
   void add(const Msg& m) {
-    if (!on_) return;
+    if (!on()) return;
     Pending* p = pending_.find(m.vehicle_id());
     if (!p) {
       p = &pending_.emplace(m.vehicle_id(), Pending{});
@@ -82,7 +82,7 @@ class RecordFeed {
   // monitor silent for more (3 s) is no longer waited for by the plant either, and a dead one
   // stays matched (the participant lease is infinite: quad_qos.xml).
   void finish(bool finished) {
-    if (!on_) return;
+    if (!on()) return;
     for (auto& slot : pending_)
       if (!slot.value.batch.samples().empty()) flush(slot.value.batch);
     const auto timeout = lockstep_ && finished ? std::chrono::seconds(5) : std::chrono::seconds(2);
@@ -92,7 +92,7 @@ class RecordFeed {
   }
 
   // Monitors reading the feed.
-  int matched() const { return on_ ? w_.status().matched.load() : 0; }
+  int matched() const { return on() ? w_.status().matched.load() : 0; }
 
  private:
   void flush(Batch& b) {
@@ -103,8 +103,8 @@ class RecordFeed {
     Batch batch;
     unsigned size = kRecordBatch;  // the samples it goes out with
   };
+  bool on() const { return w_.raw() != nullptr; }  // made with a writer
   Writer<Batch> w_;
-  bool on_ = false;
   long last_ = 0;
   bool lockstep_ = true;
   VehicleSlots<Pending> pending_;  // by vehicle

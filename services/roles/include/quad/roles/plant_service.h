@@ -37,6 +37,7 @@ namespace quad::roles {
 
 class PlantService {
  public:
+  using StallQuery = std::function<bool(std::int64_t from_ns, std::int64_t to_ns)>;
   struct Outputs {
     // Both samples of one vehicle's step; the measurement first (the loop's), truth after.
     std::function<void(const MeasurementSample&, const TruthSample&)> publish;
@@ -44,7 +45,7 @@ class PlantService {
     EventSink event;
     // Real time: whether the machine stalled between two wall-clock times [ns] (the process's
     // stall watch); a loop latency whose way it stalled is also kept apart. None: never.
-    std::function<bool(std::int64_t from_ns, std::int64_t to_ns)> machine_stalled;
+    StallQuery machine_stalled;
   };
   // `record_window`: steps a vehicle may run ahead of the slowest recorder (lock-step).
   PlantService(const RoleSetup& setup, long record_window, Outputs out);
