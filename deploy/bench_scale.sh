@@ -122,9 +122,10 @@ rt_row() {
   # Slots: 6 reader links (measurement at the observer and the attitude controller, actuator
   # at the plant and the observer, estimate, attitude_setpoint) x vehicles x control steps.
   slots=$((6 * n * 2500))
-  # A DDS deadline miss names a sample set (sample_set.h): every vehicle in it (all of them
-  # here, up to 64 a set) missed that slot.
-  per_set=$((n < 64 ? n : 64))
+  # A DDS deadline miss names a part of a writer's sample sets: every vehicle in it missed
+  # that slot. Vehicles per part as services/dds/include/quad/dds/sample_set.h's
+  # set_part_vehicles makes them for a process serving all n.
+  per_set=$(python3 -c "n = $n; k = min(3, max(1, n // 16)); print(min(64, -(-n // k)))")
   misses=$((misses * per_set))
   miss_pct=$(python3 -c "print(round(100.0 * $misses / $slots, 4))")
   cpu=$(cpu_of "$dir"); mem=$(mem_of "$dir")

@@ -1,8 +1,12 @@
-// dds_pingpong: the hop-latency floor between two processes on this machine, through the same
-// participant, QoS profiles, transports and handler model as the services (quad::dds::Node).
-// `pong` echoes every sample of topic bench_ping on bench_pong; `ping` sends one, and on each
-// echo the next, N times, and prints round-trip p50/p99/mean. One lock-step step needs four
-// sequential hops (two round trips), so 1 / (2 RTT) is the floor of lock-step steps per second.
+// dds_pingpong: the hop-latency floor on this machine, through the same participant, QoS
+// profiles, transports and handler model as the services (quad::dds::Node), in a ring of
+// processes shaped like the lock-step loop. `ping` sends one sample on bench_hop0 and, on each
+// that comes back round the ring, the next, N times, and prints the loop time's p50/p99/mean;
+// `relay --hop I` (I = 1 .. hops-1) echoes every sample of bench_hop<I-1> on bench_hop<I>; ping
+// reads bench_hop<hops-1>. With --hops 4 (ping and three relays) a loop is what a lock-step
+// step needs at least: four sequential hops between four processes (plant, observer, position
+// and attitude), so 1 / loop time is the floor of lock-step steps per second. `pong` is
+// `relay --hop 1` of a two-process ring (a round trip).
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
@@ -13,28 +17,46 @@
 
 using namespace quad::dds;
 
+namespace {
+std::string hop_topic(int i) { return "bench_hop" + std::to_string(i); }
+}  // namespace
+
 int main(int argc, char** argv) {
-  CLI::App app{"dds_pingpong: round-trip latency between two processes (Fast DDS floor)."};
+  CLI::App app{"dds_pingpong: loop time of a ring of processes through Fast DDS (the hop floor)."};
   std::string role;
   int domain = 0;
   long n = 20000;
+  int hops = 2;
+  int hop = 1;
   std::string qos_profile = "lockstep_loop";
-  app.add_option("role", role, "ping or pong")->required()->check(CLI::IsMember({"ping", "pong"}));
+  app.add_option("role", role, "ping (sends and times), relay (echoes), pong (relay --hop 1)")
+      ->required()
+      ->check(CLI::IsMember({"ping", "pong", "relay"}));
   app.add_option("-D,--domain", domain, "DDS domain id")->check(CLI::Range(0, 232));
-  app.add_option("-n,--round-trips", n, "round trips to time (ping)")->check(CLI::PositiveNumber);
+  app.add_option("-n,--round-trips", n, "loops to time (ping)")->check(CLI::PositiveNumber);
+  app.add_option("--hops", hops, "hops in the ring (ping): ping and hops-1 relays")
+      ->check(CLI::Range(2, 16))
+      ->capture_default_str();
+  app.add_option("--hop", hop, "relay: the hop this process makes (1 .. hops-1)")
+      ->check(CLI::Range(1, 15))
+      ->capture_default_str();
+  bool localhost_only = false;
+  app.add_flag("--localhost-only", localhost_only, "discovery and UDP on loopback only");
   app.add_option("--profile", qos_profile, "QoS profile class: lockstep_loop or realtime_loop");
   CLI11_PARSE(app, argc, argv);
+  if (role == "pong") hop = 1;
   return run_process(role.c_str(), [&] {
     NodeOptions no;
     no.participant.domain = domain;
     no.participant.qos_file = default_qos_file();
-    no.participant.name = "bench-" + role;
+    no.participant.localhost_only = localhost_only;
+    no.participant.name = "bench-" + role + (role == "ping" ? "" : std::to_string(hop));
     Node node(no);
     const bool ping = role == "ping";
     auto out = node.writer<quad_msgs::Measurement, quad_msgs::MeasurementPubSubType>(
-        ping ? "bench_ping" : "bench_pong", qos_profile + "_writer");
+        hop_topic(ping ? 0 : hop), qos_profile + "_writer");
     auto in = node.reader<quad_msgs::Measurement, quad_msgs::MeasurementPubSubType>(
-        ping ? "bench_pong" : "bench_ping", qos_profile + "_reader");
+        hop_topic(ping ? hops - 1 : hop - 1), qos_profile + "_reader");
     if (!ping) {
       run_until_done(node, [&] {
         in.take_each([&](const quad_msgs::Measurement& m) { out.write(m); });
@@ -67,6 +89,12 @@ int main(int argc, char** argv) {
           rtt_us.push_back(1e-3 * static_cast<double>(node.clock().now_ns() - t_sent));
         if (k < warmup + n) send();
       });
+      // Until the first timed loop, a sample sent before every relay had matched its
+      // neighbours may be lost: sent again after 200 ms (a late echo is ignored).
+      if (t_start == 0 && node.clock().now_ns() - t_sent > 200'000'000LL) {
+        --sent;
+        send();
+      }
       return static_cast<long>(rtt_us.size()) >= n;
     });
     const double total_s = 1e-9 * static_cast<double>(node.clock().now_ns() - t_start);
@@ -74,8 +102,8 @@ int main(int argc, char** argv) {
     const auto q = [&](double f) {
       return rtt_us[static_cast<std::size_t>(f * (rtt_us.size() - 1))];
     };
-    std::printf("round_trips=%zu p50_us=%.1f p99_us=%.1f mean_us=%.1f\n", rtt_us.size(), q(0.5),
-                q(0.99), 1e6 * total_s / static_cast<double>(rtt_us.size()));
+    std::printf("round_trips=%zu hops=%d p50_us=%.1f p99_us=%.1f mean_us=%.1f\n", rtt_us.size(),
+                hops, q(0.5), q(0.99), 1e6 * total_s / static_cast<double>(rtt_us.size()));
     return 0;
   });
 }

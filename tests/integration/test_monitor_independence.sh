@@ -7,10 +7,12 @@
 # launcher), of consecutive steps from 0. The event log
 # (events.jsonl) names the processes that joined.
 source "$(dirname "$0")/../lib.sh" "$@"
-shortened "$src/deploy/scenarios/paper.yaml" 10.0 "$work/paper10.yaml"
+# 30 s simulated: the late monitor (1 s after the start) and the kill (0.7 s after the match)
+# must come while the plant still flies; lock-step flies 10 s in 0.6 s on a fast machine.
+shortened "$src/deploy/scenarios/paper.yaml" 30.0 "$work/paper30.yaml"
 run() {  # run NAME ARGS...: a lock-step run into $work/NAME; echoes the launcher's exit status
   local name=$1; shift
-  "$bin/quad_launch" -s "$work/paper10.yaml" -o "$work/$name" -D "$domain" --no-figures \
+  "$bin/quad_launch" -s "$work/paper30.yaml" -o "$work/$name" -D "$domain" --no-figures \
     --timeout 120 "$@" > "$work/$name.log" 2>&1
   echo $?
 }
@@ -18,7 +20,7 @@ run() {  # run NAME ARGS...: a lock-step run into $work/NAME; echoes the launche
 [ "$(run alone --no-recorder)" = 0 ] || fail "the run without a monitor failed"
 [ "$(run late --start-delay recorder=1)" = 0 ] || fail "the run with a late monitor failed"
 # Killed half-way: the launcher reports the failed monitor (exit 1) but the flight finishes.
-"$bin/quad_launch" -s "$work/paper10.yaml" -o "$work/killed" -D "$domain" --no-figures \
+"$bin/quad_launch" -s "$work/paper30.yaml" -o "$work/killed" -D "$domain" --no-figures \
   --timeout 120 > "$work/killed.log" 2>&1 &
 launcher=$!
 wait_log "matched;" "$work/killed/logs/plant-0.log" 30
@@ -27,7 +29,7 @@ pkill -KILL -f -- "quad_recorder .*--domain $domain( |$)" || fail "no recorder t
 wait_expect 1 $launcher "$work/killed.log"
 python3 "$src/tests/tools/check_whole_lines.py" "$work/killed/vehicle_0.csv" ||
   fail "the killed monitor left a torn CSV"
-[ "$(status "$work/killed" plant-0 finished)" = true ] && [ "$(status "$work/killed" plant-0 steps)" = 10000 ] ||
+[ "$(status "$work/killed" plant-0 finished)" = true ] && [ "$(status "$work/killed" plant-0 steps)" = 30000 ] ||
   fail "the flight did not finish after the monitor died: $(status "$work/killed" plant-0 steps) steps"
 d=$(digest "$work/full")
 [ -n "$d" ] || fail "no state digest in the plant's log"

@@ -1,10 +1,12 @@
 // Sample sets (quad/dds/sample_set.h) through a real Fast DDS participant in this process
-// (UDP only, so no shared-memory files are left; domains 120-122, one per test, used by no
-// other test): what a
+// (UDP only, so no shared-memory files are left; domains 120-122 and 125, one per test, used
+// by no other test): what a
 // Writer gathers goes out at flush(), each vehicle's sample reaches the Reader as its own,
 // in the order written; a second sample of a vehicle already gathered sends the first set
 // ahead of it; more vehicles than a set holds go out in parts, each vehicle always in its
-// own part; and on the wire a step of 3 vehicles is one DDS sample.
+// own part; a whole part goes out without waiting for flush(); a fleet's parts are two or
+// three of at least 15 vehicles up to 191 vehicles; and on the wire a step of 3 vehicles is
+// one DDS sample.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -34,7 +36,8 @@ struct Pair {
   Node node;
   Writer<quad_msgs::Measurement> writer;
   Reader<quad_msgs::Measurement> reader;
-  explicit Pair(int domain) : node(options(domain)) {
+  explicit Pair(int domain, std::size_t part_vehicles = kSampleSetMax)
+      : node(options(domain, part_vehicles)) {
     writer = node.writer<quad_msgs::Measurement, quad_msgs::MeasurementPubSubType>(
         topics::kMeasurement, profile(Mode::Lockstep, "loop", true));
     reader = node.reader<quad_msgs::Measurement, quad_msgs::MeasurementPubSubType>(
@@ -43,8 +46,9 @@ struct Pair {
     while ((writer.status().matched < 1 || reader.status().matched < 1) && Clock::now() < end)
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  static NodeOptions options(int domain) {
+  static NodeOptions options(int domain, std::size_t part_vehicles) {
     NodeOptions o;
+    o.set_part_vehicles = part_vehicles;
     o.participant.domain = domain;
     o.participant.qos_file = std::string(QUAD_BINARY_DIR) + "/bin/quad_qos.xml";
     o.participant.name = "test_sample_sets";
@@ -125,6 +129,55 @@ TEST(SampleSets, MoreVehiclesThanASetHoldsGoOutInParts) {
   p.reader.raw()->return_loan(sets, infos);
   // The sets come by instance (part 0's, then part 1's), each instance in the order written.
   EXPECT_EQ(parts, (std::vector<std::pair<unsigned, std::size_t>>{{0, 64}, {1, 6}}));
+}
+
+TEST(SampleSets, AWholePartGoesOutWithoutWaitingForFlush) {
+  Pair p(125, 2);  // parts of 2 vehicles: {0, 1}, {2}
+  ASSERT_GE(p.writer.status().matched, 1);
+  p.writer.write(measurement(0, 5));
+  EXPECT_EQ(p.take(std::chrono::milliseconds(200)), Got{}) << "half a part went out";
+  p.writer.write(measurement(1, 5));  // part 0 is whole
+  EXPECT_EQ(p.take(std::chrono::milliseconds(300)), (Got{{0, 5}, {1, 5}}));
+  p.writer.write(measurement(2, 5));  // part 1 (one vehicle of two) waits for flush()
+  EXPECT_EQ(p.take(std::chrono::milliseconds(200)), Got{});
+  p.writer.flush();
+  EXPECT_EQ(p.take(std::chrono::milliseconds(300)), (Got{{2, 5}}));
+  // The next step, flushed at once: the same parts, one set each.
+  for (unsigned id : {0u, 1u, 2u}) p.writer.write(measurement(id, 6));
+  p.writer.flush();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  fdds::LoanableSequence<quad_msgs::MeasurementSet> sets;
+  fdds::SampleInfoSeq infos;
+  ASSERT_EQ(p.reader.raw()->take(sets, infos), 0u);
+  std::vector<std::pair<unsigned, std::size_t>> parts;
+  for (fdds::LoanableCollection::size_type i = 0; i < sets.length(); ++i)
+    if (infos[i].valid_data) parts.emplace_back(sets[i].part(), sets[i].items().size());
+  p.reader.raw()->return_loan(sets, infos);
+  EXPECT_EQ(parts, (std::vector<std::pair<unsigned, std::size_t>>{{0, 2}, {1, 1}}));
+}
+
+TEST(SampleSets, AFleetGoesOutInTwoOrThreePartsOfAtLeast15VehiclesUpTo191) {
+  // served -> vehicles per part: one part below 32; then served / 16 parts (2 or 3), rounded
+  // up; from 192 on, parts of kSampleSetMax (64).
+  EXPECT_EQ(set_part_vehicles(1), 1u);
+  EXPECT_EQ(set_part_vehicles(8), 8u);
+  EXPECT_EQ(set_part_vehicles(31), 31u);   // 31 / 16 = 1 part
+  EXPECT_EQ(set_part_vehicles(32), 16u);   // 2 parts of 16
+  EXPECT_EQ(set_part_vehicles(47), 24u);   // 2 parts: 24 + 23
+  EXPECT_EQ(set_part_vehicles(48), 16u);   // 3 parts of 16
+  EXPECT_EQ(set_part_vehicles(64), 22u);   // 3 parts: 22 + 22 + 20
+  EXPECT_EQ(set_part_vehicles(128), 43u);  // 43 + 43 + 42
+  EXPECT_EQ(set_part_vehicles(190), 64u);  // ceil(190 / 3) = 64
+  EXPECT_EQ(set_part_vehicles(192), 64u);
+  EXPECT_EQ(set_part_vehicles(512), 64u);  // 8 parts
+  for (std::size_t n = 1; n <= 512; ++n) {
+    const std::size_t part = set_part_vehicles(n), parts = (n + part - 1) / part;
+    EXPECT_LE(part, kSampleSetMax) << n;
+    if (n < 192 && parts > 1) {
+      EXPECT_LE(parts, 3u) << n;
+      EXPECT_GE(n - (parts - 1) * part, 15u) << n << ": the last part";
+    }
+  }
 }
 
 }  // namespace

@@ -51,6 +51,9 @@ struct NodeOptions {
   // steps, and vehicles not in `known_vehicles` (the scenario's; empty: any). Unset: no checks.
   std::optional<InputGuardParams> input_guard;
   std::set<unsigned> known_vehicles;
+  // Vehicles per part of this process's sample sets (sample_set.h: set_part_vehicles of the
+  // vehicles it serves).
+  std::size_t set_part_vehicles = kSampleSetMax;
 };
 
 class Node {
@@ -150,7 +153,8 @@ class Node {
               w->dispose(&key, fdds::HANDLE_NIL);
               w->unregister_instance(&key, fdds::HANDLE_NIL);
             }
-          });
+          },
+          options_.set_part_vehicles);
       flushers_.push_back([out]() mutable { out.flush(); });
       return out;
     } else {

@@ -25,8 +25,10 @@ namespace quad::dds {
 // (a record feed's late reader gets the writer's history instead). It gathers
 // the samples written until flush() (Node::flush_sets) and sends them as sets; a second
 // sample of a vehicle already gathered sends the gathered ones first (a set holds one sample
-// per vehicle, in the order written). Each vehicle has a fixed part: the first kSampleSetMax
-// vehicles written go in part 0, the next in part 1, and so on, whichever of them a flush has.
+// per vehicle, in the order written). Each vehicle has a fixed part: the first `part_vehicles`
+// vehicles written (at most kSampleSetMax; set_part_vehicles) go in part 0, the next in part 1,
+// and so on, whichever of them a flush has; a part whose vehicles are all gathered goes out
+// then, without waiting for flush() (with what else was gathered).
 template <typename Msg>
 class Writer {
  public:
@@ -37,10 +39,12 @@ class Writer {
   Writer() = default;
   // `retire_sets`: disposes and unregisters every set instance written (retire()).
   Writer(fdds::DataWriter* w, std::shared_ptr<EndpointListener> l, const WallClock* clock,
-         SetSender send_set = nullptr, std::function<void()> retire_sets = nullptr)
+         SetSender send_set = nullptr, std::function<void()> retire_sets = nullptr,
+         std::size_t part_vehicles = kSampleSetMax)
       : w_(w), l_(std::move(l)), clock_(clock), gather_(std::make_shared<Gather>()) {
     gather_->send = std::move(send_set);
     gather_->retire = std::move(retire_sets);
+    gather_->part_vehicles = std::clamp<std::size_t>(part_vehicles, 1, kSampleSetMax);
   }
   // Throws DdsError when the sample cannot be written (e.g. a reliable reader stopped
   // acknowledging for longer than the profile's max_blocking_time): never a silent loss.
@@ -49,13 +53,15 @@ class Writer {
       Gather& g = *gather_;
       Place& place = g.place[m.vehicle_id()];
       if (!place.placed) {  // a vehicle keeps the part it is first given
-        place.part = static_cast<unsigned>(g.placed++ / kSampleSetMax);
+        place.part = static_cast<unsigned>(g.placed++ / g.part_vehicles);
         place.placed = true;
       }
       if (place.round == g.round) flush();  // the vehicle is in the set gathered already
       place.round = g.round;
       g.pending.push_back(m);
       remember(latest_[m.vehicle_id()], m);
+      if (g.filling.size() <= place.part) g.filling.resize(place.part + 1, 0);
+      if (++g.filling[place.part] == g.part_vehicles) flush();  // a whole part: out now
       return;
     }
     if (!w_->write(const_cast<Msg*>(&m))) fail();
@@ -65,6 +71,7 @@ class Writer {
     if constexpr (has_set<Msg>::value) {
       auto& p = gather_->pending;
       ++gather_->round;
+      std::fill(gather_->filling.begin(), gather_->filling.end(), 0);
       if (p.empty()) return;
       // One send time for the set (a sample written without one): when it goes out.
       if constexpr (is_stamped<Msg>::value)
@@ -74,12 +81,13 @@ class Writer {
             if (m.header().send_time_ns() == 0) m.header().send_time_ns(now);
         }
       // One set per part, in the order gathered (a run of samples of one part; a part holds at
-      // most kSampleSetMax vehicles).
+      // most part_vehicles).
       const auto part_of = [this](const Msg& m) { return gather_->place[m.vehicle_id()].part; };
       for (std::size_t first = 0; first < p.size();) {
         const unsigned part = part_of(p[first]);
         std::size_t end = first + 1;
-        while (end < p.size() && end - first < kSampleSetMax && part_of(p[end]) == part) ++end;
+        while (end < p.size() && end - first < gather_->part_vehicles && part_of(p[end]) == part)
+          ++end;
         if (!gather_->send(p, first, end - first, part)) fail();
         first = end;
       }
@@ -133,6 +141,8 @@ class Writer {
     unsigned long round = 1;    // sets gathered so far, this one included
     VehicleSlots<Place> place;  // by vehicle
     std::size_t placed = 0;     // vehicles given a part so far
+    std::size_t part_vehicles = kSampleSetMax;
+    std::vector<std::size_t> filling;  // by part: its vehicles gathered since the last flush
     SetSender send;
     std::function<void()> retire;
   };
