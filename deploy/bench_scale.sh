@@ -2,7 +2,11 @@
 # Scale benchmark: how big a fleet this machine flies, against what Fast DDS itself allows,
 # all measured in one run (about 4 minutes):
 #   (a) the Fast DDS hop floor: ping-pong between two processes (the services' participant,
-#       QoS and handler model), median of 3; a lock-step step needs 4 sequential hops;
+#       QoS and handler model), median of 3; a lock-step step needs 4 sequential hops; the
+#       targets' floor is 1 / (2 round trips). Beside it, the loop time of a ring of four
+#       processes placed on the cores as the launcher places the roles (two of the four hops
+#       within a core, which costs less than across: the two-process round trip has both
+#       across), median of 3: what a lock-step step of 4 processes costs with no work;
 #   (b) lock-step throughput for 1, 8, 32 and 64 vehicles, one process per role serving all
 #       of them, the loop alone (no recorder): steps/s, vehicle-steps/s, multiple of real time
 #       (dt 1 ms), CPU (all processes, user + system) and peak memory; three runs each, the
@@ -69,10 +73,24 @@ pingpong() {  # prints the mean round trip [us] of 10000 ping-pongs
   "$bin/dds_pingpong" ping --domain $domain -n 10000 2>/dev/null | grep round_trips | sed 's/.*mean_us=\([0-9.]*\).*/\1/'
   kill -INT $pong; wait $pong || true
 }
-rtts=""
-for i in 1 2 3; do rtts+=" $(pingpong)"; done
+ring() {  # prints the mean loop time [us] of 10000 loops round 4 processes
+  # Placed as the launcher pins the roles (plant and attitude on one core, observer and
+  # position on the other): ping the plant, relays 1-3 the observer, position, attitude.
+  local cpu=(0 1 1 0) pids=() i pin
+  for i in 1 2 3; do
+    pin=(); [ "$(nproc)" -ge 2 ] && pin=(taskset -c "${cpu[$i]}")
+    "${pin[@]}" "$bin/dds_pingpong" relay --hop $i --domain $domain > "$work/relay$i.log" 2>&1 &
+    pids+=($!)
+  done
+  pin=(); [ "$(nproc)" -ge 2 ] && pin=(taskset -c 0)
+  "${pin[@]}" "$bin/dds_pingpong" ping --hops 4 --domain $domain -n 10000 2>/dev/null | grep round_trips | sed 's/.*mean_us=\([0-9.]*\).*/\1/'
+  kill -INT "${pids[@]}"; wait "${pids[@]}" || true
+}
+rtts="" rings=""
+for i in 1 2 3; do rtts+=" $(pingpong)"; rings+=" $(ring)"; done
 rtt=$(echo "$rtts" | median)
 floor=$(python3 -c "print(round(1e6 / (2 * $rtt)))")
+ring_us=$(echo "$rings" | median)
 
 rows=()  # kind,vehicles,sim_s,wall_s,steps_per_s,vehicle_steps_per_s,x_real_time,cpu_s,cpu_cores_per_vehicle,peak_mem_mib,miss_pct,latency_p99_us,ok
 # (b) Lock-step, and (d) the reference runner on the same work.
@@ -182,22 +200,25 @@ csv="$out/bench_scale.csv"
   echo "kind,vehicles,sim_s,wall_s,steps_per_s,vehicle_steps_per_s,x_real_time,cpu_s,cpu_cores_per_vehicle,peak_mem_mib,deadline_miss_pct,loop_latency_p99_us,within_limits,loop_latency_p99_outside_stalls_us"
   printf '%s\n' "${rows[@]}"
 } > "$csv"
-python3 - "$csv" "$out/bench_scale.json" "$rtt" "$floor" "$capacity" "${pct_pairs:-nan}" <<'PY'
+python3 - "$csv" "$out/bench_scale.json" "$rtt" "$floor" "$capacity" "${pct_pairs:-nan}" "$ring_us" <<'PY'
 import csv, json, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 rtt, floor, capacity = float(sys.argv[3]), int(sys.argv[4]), int(sys.argv[5])
-pct_pairs = float(sys.argv[6])
+pct_pairs, ring_us = float(sys.argv[6]), float(sys.argv[7])
 ls = {int(r["vehicles"]): r for r in rows if r["kind"] == "lockstep"}
 one = float(ls[1]["steps_per_s"])
 res = {"pingpong_round_trip_us": rtt, "four_hop_floor_steps_per_s": floor,
        "lockstep_1_vehicle_pct_of_floor": round(100 * one / floor, 1),
        "lockstep_1_vehicle_pct_of_own_floor_median_of_3": pct_pairs,
-       "realtime_250hz_capacity_vehicles": capacity, "runs": rows}
+       "realtime_250hz_capacity_vehicles": capacity,
+       "four_process_ring_loop_us": ring_us,
+       "lockstep_1_vehicle_pct_of_ring": round(100 * one * ring_us * 1e-6, 1), "runs": rows}
 big = [n for n in ls if n > 1]
 for n in big:
     res["lockstep_%d_vehicles_aggregate_x_one" % n] = round(float(ls[n]["vehicle_steps_per_s"]) / one, 2)
 for n in ls:
     res["lockstep_%d_vehicle_steps_per_floor_step" % n] = round(float(ls[n]["vehicle_steps_per_s"]) / floor, 2)
+    res["lockstep_%d_vehicle_steps_per_ring_loop" % n] = round(float(ls[n]["vehicle_steps_per_s"]) * ring_us * 1e-6, 2)
 if len(ls) >= 2:
     lo, hi = min(ls), max(ls)
     res["memory_per_vehicle_mib"] = round((float(ls[hi]["peak_mem_mib"]) - float(ls[lo]["peak_mem_mib"])) / (hi - lo), 3)
@@ -206,13 +227,16 @@ print("| what | value |")
 print("|---|---|")
 print("| Fast DDS ping-pong round trip (median of 3) | %.1f us |" % rtt)
 print("| four-hop floor 1 / (2 round trips) | %d steps/s |" % floor)
+print("| four-process ring, placed as the launcher places the roles (median of 3) | loop %.1f us = %d steps/s |"
+      % (ring_us, round(1e6 / ring_us)))
 for n in sorted(ls):
     r = ls[n]
-    extra = ", %.2f vehicle-steps per floor step" % res["lockstep_%d_vehicle_steps_per_floor_step" % n]
+    extra = ", %.2f vehicle-steps per floor step (%.2f per ring loop)" % (
+        res["lockstep_%d_vehicle_steps_per_floor_step" % n], res["lockstep_%d_vehicle_steps_per_ring_loop" % n])
     if n > 1:
         extra += ", %.2f x the one-vehicle aggregate" % res["lockstep_%d_vehicles_aggregate_x_one" % n]
-    pct = (" (%.1f %% of the floor; %.1f %%: median of the 3 runs' shares of their own floor)"
-           % (res["lockstep_1_vehicle_pct_of_floor"], pct_pairs)) if n == 1 else ""
+    pct = (" (%.1f %% of the floor; %.1f %%: median of the 3 runs' shares of their own floor; %.1f %% of the ring's)"
+           % (res["lockstep_1_vehicle_pct_of_floor"], pct_pairs, res["lockstep_1_vehicle_pct_of_ring"])) if n == 1 else ""
     print("| lock-step, %d vehicle(s) | %s steps/s%s = %s vehicle-steps/s (%s x real time)%s; CPU %s s, peak memory %s MiB |"
           % (n, r["steps_per_s"], pct, r["vehicle_steps_per_s"], r["x_real_time"], extra, r["cpu_s"], r["peak_mem_mib"]))
 for r in rows:
