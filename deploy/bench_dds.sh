@@ -2,6 +2,8 @@
 # Distributed-system benchmark, all measured in one run on this machine:
 #   1. the Fast DDS hop floor: ping-pong between two processes (same QoS, transports and
 #      handler model as the services); a lock-step step needs 4 sequential hops = 2 round trips;
+#      beside it, the loop time of a ring of four processes placed as the launcher places the
+#      roles (deploy/bench_floor.sh), which is what four hops cost here with no work;
 #   2. lock-step throughput of the paper scenario (1 vehicle, 10 s, one process per role), with
 #      the recorder and without (the loop alone), each pair of runs right after a floor
 #      measurement: N pairs, medians of the figures and of the per-pair ratios;
@@ -33,13 +35,7 @@ work=$(mktemp -d); trap 'pkill -f -- "--domain 101( |$)" 2>/dev/null || true; rm
 domain=101
 
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(free -g | awk '/Mem:/{print $2}') GiB, $(uname -r)"
-pingpong() {  # prints the mean round trip [us] of N round trips
-  "$bin/dds_pingpong" pong --domain $domain > "$work/pong.log" 2>&1 &
-  local pong=$!
-  "$bin/dds_pingpong" ping --domain $domain -n "$1" 2>/dev/null | grep round_trips > "$work/pp.txt"
-  kill -INT $pong; wait $pong || true
-  sed 's/.*mean_us=\([0-9.]*\).*/\1/' "$work/pp.txt"
-}
+source "$here/deploy/bench_floor.sh"
 launch() {  # launch DIR ARGS...: one run, fails the benchmark with its log when it fails
   local dir=$1; shift
   rm -rf "$dir"  # a run's folder must be new or empty (the pairs reuse theirs)
@@ -57,22 +53,24 @@ sed "s/^duration: .*/duration: 20.0/" "$here/deploy/scenarios/fleet.yaml" > "$wo
 # 1-2. The floor and one-vehicle lock-step, interleaved: this machine's speed drifts by tens
 # of per cent within minutes (shared cores), so each lock-step run is compared with a floor
 # measured just before it, and the ratios' median is reported.
-echo "[1/4] $pairs x (ping-pong floor, lock-step paper 10 s with the recorder, and without)"
-echo "pair,rtt_mean_us,floor_steps_s,lockstep_steps_s,lockstep_pct,loop_alone_steps_s,loop_alone_pct" > "$out/bench_dds_pairs.csv"
+echo "[1/4] $pairs x (ping-pong and ring floors, lock-step paper 10 s with the recorder, and without)"
+echo "pair,rtt_mean_us,floor_steps_s,lockstep_steps_s,lockstep_pct,loop_alone_steps_s,loop_alone_pct,ring_loop_us,lockstep_pct_ring,loop_alone_pct_ring" > "$out/bench_dds_pairs.csv"
 for i in $(seq "$pairs"); do
-  rtt=$(pingpong 10000)
+  rtt=$(floor_pingpong 10000)
+  ring=$(floor_ring 10000)
   launch "$work/ls1" -s "$work/paper10.yaml"
   launch "$work/ls1n" -s "$work/paper10.yaml" --no-recorder
-  python3 - "$i" "$rtt" "$(steps_of "$work/ls1")" "$(steps_of "$work/ls1n")" >> "$out/bench_dds_pairs.csv" <<'PY'
+  python3 - "$i" "$rtt" "$(steps_of "$work/ls1")" "$(steps_of "$work/ls1n")" "$ring" >> "$out/bench_dds_pairs.csv" <<'PY'
 import sys
-i, rtt, s, sn = sys.argv[1], float(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4])
+i, rtt, s, sn, ring = sys.argv[1], float(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4]), float(sys.argv[5])
 floor = 1e6 / (2 * rtt)
-print(f"{i},{rtt},{floor:.0f},{s},{100 * s / floor:.1f},{sn},{100 * sn / floor:.1f}")
+print(f"{i},{rtt},{floor:.0f},{s},{100 * s / floor:.1f},{sn},{100 * sn / floor:.1f},{ring},{s * ring * 1e-4:.1f},{sn * ring * 1e-4:.1f}")
 PY
   echo "  pair $i: $(tail -1 "$out/bench_dds_pairs.csv")"
 done
 col() { tail -n +2 "$out/bench_dds_pairs.csv" | cut -d, -f"$1" | tr '\n' ' ' | median; }
 rtt=$(col 2); floor=$(col 3); s1=$(col 4); pct=$(col 5); s1n=$(col 6); pctn=$(col 7)
+ring=$(col 8); pct_ring=$(col 9); pctn_ring=$(col 10)
 echo "[2/4] lock-step, 8 vehicles (fleet, 5 s)"
 launch "$work/ls8" -s "$work/fleet5.yaml"
 s8=$(steps_of "$work/ls8")
@@ -88,6 +86,9 @@ launch "$work/rt8" -s "$work/fleet20.yaml" -m realtime
   echo "lock-step 1 vehicle with the recorder / floor [%] (median of pair ratios),$pct"
   echo "lock-step 1 vehicle loop alone [steps/s] (median),$s1n"
   echo "lock-step 1 vehicle loop alone / floor [%] (median of pair ratios),$pctn"
+  echo "four-process ring loop [us] (median; placed as the launcher places the roles),$ring"
+  echo "lock-step 1 vehicle with the recorder / ring [%] (median of pair ratios),$pct_ring"
+  echo "lock-step 1 vehicle loop alone / ring [%] (median of pair ratios),$pctn_ring"
   echo "lock-step 8 vehicles [steps/s],$s8"
   echo "lock-step 8 vehicles [vehicle-steps/s],$((s8 * 8))"
   echo "real time 1 vehicle loop latency,$(lat_of "$work/rt1")"

@@ -66,28 +66,10 @@ cpu_of() { { grep -o 'finished (cpu [0-9.]* s' "$1/launch.log" || true; } | awk 
 mem_of() { { grep -o 'peak memory [0-9.]* MiB' "$1/launch.log" || true; } | awk '{s += $3} END {printf "%.1f", s}'; }
 
 # (a) The floor.
-echo "[a] Fast DDS ping-pong floor (3 x 10000 round trips)"
-pingpong() {  # prints the mean round trip [us] of 10000 ping-pongs
-  "$bin/dds_pingpong" pong --domain $domain > "$work/pong.log" 2>&1 &
-  local pong=$!
-  "$bin/dds_pingpong" ping --domain $domain -n 10000 2>/dev/null | grep round_trips | sed 's/.*mean_us=\([0-9.]*\).*/\1/'
-  kill -INT $pong; wait $pong || true
-}
-ring() {  # prints the mean loop time [us] of 10000 loops round 4 processes
-  # Placed as the launcher pins the roles (plant and attitude on one core, observer and
-  # position on the other): ping the plant, relays 1-3 the observer, position, attitude.
-  local cpu=(0 1 1 0) pids=() i pin
-  for i in 1 2 3; do
-    pin=(); [ "$(nproc)" -ge 2 ] && pin=(taskset -c "${cpu[$i]}")
-    "${pin[@]}" "$bin/dds_pingpong" relay --hop $i --domain $domain > "$work/relay$i.log" 2>&1 &
-    pids+=($!)
-  done
-  pin=(); [ "$(nproc)" -ge 2 ] && pin=(taskset -c 0)
-  "${pin[@]}" "$bin/dds_pingpong" ping --hops 4 --domain $domain -n 10000 2>/dev/null | grep round_trips | sed 's/.*mean_us=\([0-9.]*\).*/\1/'
-  kill -INT "${pids[@]}"; wait "${pids[@]}" || true
-}
+echo "[a] Fast DDS floors: 3 x (10000 ping-pong round trips, 10000 loops of a four-process ring)"
+source "$here/deploy/bench_floor.sh"
 rtts="" rings=""
-for i in 1 2 3; do rtts+=" $(pingpong)"; rings+=" $(ring)"; done
+for i in 1 2 3; do rtts+=" $(floor_pingpong)"; rings+=" $(floor_ring)"; done
 rtt=$(echo "$rtts" | median)
 floor=$(python3 -c "print(round(1e6 / (2 * $rtt)))")
 ring_us=$(echo "$rings" | median)
@@ -105,7 +87,7 @@ for n in $lockstep_fleets; do
   # per cent within minutes; bench_dds.sh does the same).
   ratios=""
   for r in 1 2 3; do
-    [ "$n" = 1 ] && pair_floor=$(python3 -c "print(1e6 / (2 * $(pingpong)))")
+    [ "$n" = 1 ] && pair_floor=$(python3 -c "print(1e6 / (2 * $(floor_pingpong)))")
     launch "$work/ls$n.$r" -s "$work/ls$n.yaml" --no-recorder
     line=$(grep -o 'finished [0-9]* steps in [0-9.]* s ([0-9]* steps/s)' "$work/ls$n.$r/logs/plant-0.log")
     runs+="$(echo "$line" | grep -o '([0-9]*' | tr -d '(') $r"$'\n'
