@@ -11,7 +11,7 @@
 #   4. real-time end-to-end loop latency (measurement sent -> its actuator command in at the
 #      plant) at 500 Hz, 1 and 8 vehicles, 20 s each.
 # Usage: deploy/bench_dds.sh [--out DIR] [--pairs N]   (defaults out/bench, 5); prints a
-# table, writes DIR/bench_dds.csv and DIR/bench_dds_pairs.csv (every pair). Takes about 2
+# table, writes DIR/bench_dds.csv and DIR/bench_dds_pairs.csv (every pair). Takes about 3
 # minutes. Build first (deploy/setup.sh).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Scale benchmark: how big a fleet this machine flies, against what Fast DDS itself allows,
-# all measured in one run (about 4 minutes):
+# all measured in one run (about 6 minutes):
 #   (a) the Fast DDS hop floor: ping-pong between two processes (the services' participant,
 #       QoS and handler model), median of 3; a lock-step step needs 4 sequential hops; the
 #       targets' floor is 1 / (2 round trips). Beside it, the loop time of a ring of four
