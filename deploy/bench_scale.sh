@@ -229,7 +229,8 @@ for r in rows:
         print("| real time 250 Hz, %s vehicles%s | deadline misses %s %%, loop latency p99 %s us (%s us outside machine stalls), CPU %s cores per vehicle, peak memory %s MiB: %s |"
               % (r["vehicles"], ", with the recorder" if r["kind"].endswith("recorded") else "",
                  r["deadline_miss_pct"], r["loop_latency_p99_us"], r["loop_latency_p99_outside_stalls_us"],
-                 r["cpu_cores_per_vehicle"], r["peak_mem_mib"],
+                 # a failed run's processes log no CPU or memory: "n/a", not a blank
+                 r["cpu_cores_per_vehicle"] or "n/a", r["peak_mem_mib"] or "n/a",
                  "within the limits" if r["within_limits"] == "yes" else "over the limits" +
                  ("" if r["within_limits"] == "no" else " (launcher exit %s: recording incomplete)" % r["within_limits"][8:])))
 rt = {int(r["vehicles"]): r for r in rows if r["kind"] == "realtime_250hz" and r["within_limits"] == "yes"}
