@@ -60,6 +60,23 @@ launch() {  # launch DIR ARGS...: one run; the benchmark fails with its log if i
     { grep -v RTPS_ "$work/launch.log" | tail -n 20 >&2; exit 1; }
   cp "$work/launch.log" "$dir/launch.log"
 }
+# The same for a secured run, tried up to 3 times: Fast DDS 2.9's secure handshake sometimes
+# never completes, and the launcher's own 3 start-up attempts can all hit it (seen once in a
+# --quick run). Says when a run needed more than one try.
+launch_secure() {
+  local dir=$1 try; shift
+  for try in 1 2 3; do
+    rm -rf "$dir"
+    if "$bin/quad_launch" -o "$dir" -D $domain --no-figures "$@" > "$work/launch.log" 2>&1; then
+      [ $try = 1 ] || echo "    (the secured run's start-up failed $((try - 1)) time(s) before: Fast DDS's handshake)"
+      cp "$work/launch.log" "$dir/launch.log"
+      return 0
+    fi
+    pkill -KILL -f -- "bin/[a-z_]* .*--domain $domain( |$)" 2>/dev/null || true
+    sleep 0.2; shm_cleanup $domain "$work/.started"
+  done
+  grep -v RTPS_ "$work/launch.log" | tail -n 20 >&2; exit 1
+}
 # Sums over a run's processes, from the launcher's log: CPU seconds and peak memory [MiB].
 # (A failed run may have none: 0, not an error that would end the script under pipefail.)
 cpu_of() { { grep -o 'finished (cpu [0-9.]* s' "$1/launch.log" || true; } | awk '{s += $3} END {printf "%.2f", s}'; }
@@ -168,13 +185,13 @@ fi
 # 8-vehicle real-time run again, every participant authenticated, RTPS messages encrypted.
 "$here/deploy/security/make_security.sh" "$work/sec" > /dev/null
 echo "[e] security: lock-step, 8 vehicles, $(ls_duration 8) s simulated"
-launch "$work/ls8s" -s "$work/ls8.yaml" --no-recorder --security "$work/sec"
+launch_secure "$work/ls8s" -s "$work/ls8.yaml" --no-recorder --security "$work/sec"
 line=$(grep -o 'finished [0-9]* steps in [0-9.]* s ([0-9]* steps/s)' "$work/ls8s/logs/plant-0.log")
 wall=$(echo "$line" | awk '{print $5}'); sps=$(echo "$line" | grep -o '([0-9]*' | tr -d '(')
 cpu=$(cpu_of "$work/ls8s"); mem=$(mem_of "$work/ls8s")
 rows+=("lockstep_secure,8,$(ls_duration 8),$wall,$sps,$((sps * 8)),$(python3 -c "print(round($sps * 0.001, 2))"),$cpu,$(python3 -c "print(round($cpu / $wall / 8, 4))"),$mem,,,,")
 echo "[e] security: real time 250 Hz, 8 vehicles, 10 s"
-launch "$work/rt8s" -s "$work/rt8.yaml" -m realtime --no-recorder --security "$work/sec"
+launch_secure "$work/rt8s" -s "$work/rt8.yaml" -m realtime --no-recorder --security "$work/sec"
 rt_row realtime_250hz_secure 8 "$work/rt8s"
 
 csv="$out/bench_scale.csv"
