@@ -55,6 +55,19 @@ struct Pair {
     o.participant.udp_only = true;
     return o;
   }
+  // (part, samples) of every set on the wire after `wait`, as the reader's DDS history holds
+  // them (by instance: part 0's sets, then part 1's; each instance in the order written).
+  std::vector<std::pair<unsigned, std::size_t>> wire_sets(std::chrono::milliseconds wait) {
+    std::this_thread::sleep_for(wait);
+    fdds::LoanableSequence<quad_msgs::MeasurementSet> sets;
+    fdds::SampleInfoSeq infos;
+    std::vector<std::pair<unsigned, std::size_t>> parts;
+    if (reader.raw()->take(sets, infos) != 0) return parts;
+    for (fdds::LoanableCollection::size_type i = 0; i < sets.length(); ++i)
+      if (infos[i].valid_data) parts.emplace_back(sets[i].part(), sets[i].items().size());
+    reader.raw()->return_loan(sets, infos);
+    return parts;
+  }
   // (vehicle, step) of every sample taken within `wait`, in the order taken.
   std::vector<std::pair<unsigned, long>> take(std::chrono::milliseconds wait) {
     std::vector<std::pair<unsigned, long>> got;
@@ -70,6 +83,7 @@ struct Pair {
 };
 
 using Got = std::vector<std::pair<unsigned, long>>;
+using Parts = std::vector<std::pair<unsigned, std::size_t>>;
 
 TEST(SampleSets, WhatIsGatheredGoesOutAtFlushOneSamplePerVehicleInOrder) {
   Pair p(120);
@@ -82,13 +96,7 @@ TEST(SampleSets, WhatIsGatheredGoesOutAtFlushOneSamplePerVehicleInOrder) {
   // reader above counted three samples from it).
   for (unsigned id : {0u, 1u, 2u}) p.writer.write(measurement(id, 8));
   p.writer.flush();
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  fdds::LoanableSequence<quad_msgs::MeasurementSet> sets;
-  fdds::SampleInfoSeq infos;
-  ASSERT_EQ(p.reader.raw()->take(sets, infos), 0u);
-  ASSERT_EQ(sets.length(), 1);
-  EXPECT_EQ(sets[0].items().size(), 3u);
-  p.reader.raw()->return_loan(sets, infos);
+  EXPECT_EQ(p.wire_sets(std::chrono::milliseconds(300)), (Parts{{0, 3}}));
 }
 
 TEST(SampleSets, ASecondSampleOfAVehicleSendsTheGatheredOnesFirst) {
@@ -119,16 +127,7 @@ TEST(SampleSets, MoreVehiclesThanASetHoldsGoOutInParts) {
   p.writer.flush();
   for (unsigned id = 0; id < kSampleSetMax; ++id) p.writer.write(measurement(id, 4));
   p.writer.flush();
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  fdds::LoanableSequence<quad_msgs::MeasurementSet> sets;
-  fdds::SampleInfoSeq infos;
-  ASSERT_EQ(p.reader.raw()->take(sets, infos), 0u);
-  std::vector<std::pair<unsigned, std::size_t>> parts;  // (part, samples) of each set taken
-  for (fdds::LoanableCollection::size_type i = 0; i < sets.length(); ++i)
-    if (infos[i].valid_data) parts.emplace_back(sets[i].part(), sets[i].items().size());
-  p.reader.raw()->return_loan(sets, infos);
-  // The sets come by instance (part 0's, then part 1's), each instance in the order written.
-  EXPECT_EQ(parts, (std::vector<std::pair<unsigned, std::size_t>>{{0, 64}, {1, 6}}));
+  EXPECT_EQ(p.wire_sets(std::chrono::milliseconds(300)), (Parts{{0, 64}, {1, 6}}));
 }
 
 TEST(SampleSets, AWholePartGoesOutWithoutWaitingForFlush) {
@@ -145,15 +144,7 @@ TEST(SampleSets, AWholePartGoesOutWithoutWaitingForFlush) {
   // The next step, flushed at once: the same parts, one set each.
   for (unsigned id : {0u, 1u, 2u}) p.writer.write(measurement(id, 6));
   p.writer.flush();
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  fdds::LoanableSequence<quad_msgs::MeasurementSet> sets;
-  fdds::SampleInfoSeq infos;
-  ASSERT_EQ(p.reader.raw()->take(sets, infos), 0u);
-  std::vector<std::pair<unsigned, std::size_t>> parts;
-  for (fdds::LoanableCollection::size_type i = 0; i < sets.length(); ++i)
-    if (infos[i].valid_data) parts.emplace_back(sets[i].part(), sets[i].items().size());
-  p.reader.raw()->return_loan(sets, infos);
-  EXPECT_EQ(parts, (std::vector<std::pair<unsigned, std::size_t>>{{0, 2}, {1, 1}}));
+  EXPECT_EQ(p.wire_sets(std::chrono::milliseconds(300)), (Parts{{0, 2}, {1, 1}}));
 }
 
 TEST(SampleSets, AFleetGoesOutInTwoOrThreePartsOfAtLeast15VehiclesUpTo191) {
