@@ -166,7 +166,7 @@ int main(int argc, char** argv) {
   if (!o.replay.empty()) return exec_replay(o);
   return quad::dds::run_process("launch", [&]() -> int {
     spdlog::set_level(spdlog::level::from_str(o.log_level));
-    const LaunchConfig c = resolve(o);
+    LaunchConfig c = resolve(o);        // its match timeout grows with the start stagger, below
     if (quad::dds::stop_requested()) {  // a signal while the files were read: nothing started
       spdlog::info("stopped before the run started");
       return quad::dds::declare_exit(130);
@@ -195,6 +195,10 @@ int main(int argc, char** argv) {
       children.push_back(pc.child);
       group_of.push_back(pc.group);
     }
+    // Secured runs: the processes start a little apart (--start-stagger); the first then waits
+    // that much longer for the last, so a default match timeout grows by the span.
+    const double span = stagger_starts(children, c.start_stagger);
+    if (!c.match_timeout_given) c.match_timeout += span;
     add_common_arguments(children, o, c);
     const bool records_here = std::any_of(children.begin(), children.end(),
                                           [](const Child& ch) { return ch.role == "recorder"; });

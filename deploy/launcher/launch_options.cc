@@ -116,6 +116,12 @@ void add_launch_options(CLI::App& app, LaunchOptions& o) {
                  "later, up to N times (default: 3 with --security, where Fast DDS 2.9's "
                  "authentication between two participants sometimes never completes; else 0)")
       ->check(CLI::Range(0, 100));
+  app.add_option("--start-stagger", o.start_stagger,
+                 "seconds between two processes' starts, in start order, for those without a "
+                 "--start-delay; every process still waits for all the others (default: 0.5 "
+                 "with --security, where Fast DDS 2.9's authentication often never completes "
+                 "between participants that start at the same moment; else 0)")
+      ->check(quad::cli::range(0.0, 10.0));
   app.add_flag("--no-recorder", o.no_recorder,
                "fly without the recorder (nothing is recorded, no figures, and the roles write "
                "no recording feeds: the loop alone, e.g. for benchmarks; with a deployment, "
@@ -245,7 +251,9 @@ LaunchConfig resolve(const LaunchOptions& o) {
     if (::access((c.bin_dir / exe).c_str(), X_OK) != 0)
       throw ConfigError((c.bin_dir / exe).string() + ": not found or not executable (--bin)");
   c.match_timeout = o.match_timeout >= 0.0 ? o.match_timeout : (c.security.empty() ? 60.0 : 10.0);
+  c.match_timeout_given = o.match_timeout >= 0.0;
   c.startup_retries = o.startup_retries >= 0 ? o.startup_retries : (c.security.empty() ? 0 : 3);
+  c.start_stagger = o.start_stagger >= 0.0 ? o.start_stagger : (c.security.empty() ? 0.0 : 0.5);
   return c;
 }
 
@@ -279,6 +287,17 @@ PlanOptions plan_options(const LaunchOptions& o, const LaunchConfig& c, bool tty
   po.start_delay = c.start_delay;
   po.deployment = c.deployment ? &*c.deployment : nullptr;
   return po;
+}
+
+double stagger_starts(std::vector<Child>& children, double stagger_s) {
+  double span = 0.0;
+  std::size_t i = 0;
+  for (Child& ch : children) {
+    if (ch.start_delay_s > 0.0) continue;  // its own --start-delay
+    ch.start_delay_s = static_cast<double>(i++) * stagger_s;
+    span = ch.start_delay_s;
+  }
+  return span;
 }
 
 void add_common_arguments(std::vector<Child>& children, const LaunchOptions& o,

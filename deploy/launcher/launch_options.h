@@ -28,6 +28,7 @@ struct LaunchOptions {
   int respawn = 0;
   double match_timeout = -1.0;  // [s]; < 0: 10 with --security, else 60
   int startup_retries = -1;     // < 0: 3 with --security, else 0
+  double start_stagger = -1.0;  // [s]; < 0: 0.5 with --security, else 0
   double transport_loss = -1.0;
   double transport_delay = 0.0;
   bool standby = false;
@@ -58,7 +59,9 @@ struct LaunchConfig {
   std::filesystem::path security, bin_dir, qos, out_dir;
   std::map<std::string, double> start_delay;  // role -> s
   double match_timeout = 60.0;
+  bool match_timeout_given = false;  // --match-timeout, not its default
   int startup_retries = 0;
+  double start_stagger = 0.0;  // [s] between two processes' starts
   int rt_priority = 0;
   std::vector<int> vehicle_ids;
   std::string run_id;  // the run's identity (run_folder.h): its DDS partition, its folder's lock
@@ -73,6 +76,10 @@ std::map<std::string, double> parse_start_delays(const std::vector<std::string>&
 
 // The plan's options for this run (plan.h); `tty`: the launcher's stdout is a terminal.
 PlanOptions plan_options(const LaunchOptions& o, const LaunchConfig& c, bool tty);
+
+// Starts the children `stagger_s` apart, in their order, each not given a --start-delay of its
+// own; returns the span from the first start to the last [s].
+double stagger_starts(std::vector<Child>& children, double stagger_s);
 
 // The arguments every child gets besides the plan's: clock offset, security, start-up limit.
 void add_common_arguments(std::vector<Child>& children, const LaunchOptions& o,

@@ -38,6 +38,8 @@ TEST(LaunchOptions, ResolveFillsTheDefaultsOfTheMode) {
   EXPECT_EQ(c.rt_priority, 0);
   EXPECT_DOUBLE_EQ(c.match_timeout, 60.0);
   EXPECT_EQ(c.startup_retries, 0);
+  EXPECT_DOUBLE_EQ(c.start_stagger, 0.0);  // 0.5 s only with --security
+  EXPECT_FALSE(c.match_timeout_given);
   EXPECT_EQ(c.out_dir, std::filesystem::path("out") / c.scenario.name);
   EXPECT_EQ(c.vehicle_ids, std::vector<int>{0});
   EXPECT_TRUE(c.coordinator);
@@ -71,6 +73,20 @@ TEST(LaunchOptions, StartDelaysAreRoleEqualsSeconds) {
   EXPECT_THROW(parse_start_delays({"pilot=3"}), ConfigError);
   EXPECT_THROW(parse_start_delays({"plant"}), ConfigError);
   EXPECT_THROW(parse_start_delays({"plant=soon"}), ConfigError);
+}
+
+TEST(LaunchOptions, StaggeredStartsAreTheStaggerApartInOrderSkippingAnOwnStartDelay) {
+  std::vector<Child> cs(5);
+  cs[2].start_delay_s = 3.0;                       // --start-delay: kept, and not counted
+  EXPECT_DOUBLE_EQ(stagger_starts(cs, 0.5), 1.5);  // the last of four: 3 x 0.5 s
+  EXPECT_DOUBLE_EQ(cs[0].start_delay_s, 0.0);
+  EXPECT_DOUBLE_EQ(cs[1].start_delay_s, 0.5);
+  EXPECT_DOUBLE_EQ(cs[2].start_delay_s, 3.0);
+  EXPECT_DOUBLE_EQ(cs[3].start_delay_s, 1.0);
+  EXPECT_DOUBLE_EQ(cs[4].start_delay_s, 1.5);
+  std::vector<Child> none(3);
+  EXPECT_DOUBLE_EQ(stagger_starts(none, 0.0), 0.0);  // no stagger: all at once
+  for (const Child& c : none) EXPECT_DOUBLE_EQ(c.start_delay_s, 0.0);
 }
 
 TEST(LaunchOptions, PinsPlantAndAttitudeTogetherAndObserverAndPositionBeside) {
