@@ -54,21 +54,14 @@ ls_duration() { case $1 in 1) echo 10;; 8) echo 10;; 32) echo 5;; *) echo 3;; es
 
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(free -g | awk '/Mem:/{print $2}') GiB, $(uname -r)"
 median() { tr ' ' '\n' | grep . | sort -g | awk '{a[NR]=$1} END {print (NR%2 ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2)}'; }
-launch() {  # launch DIR ARGS...: one run; the benchmark fails with its log if it fails
-  local dir=$1; shift
-  "$bin/quad_launch" -o "$dir" -D $domain --no-figures "$@" > "$work/launch.log" 2>&1 ||
-    { grep -v RTPS_ "$work/launch.log" | tail -n 20 >&2; exit 1; }
-  cp "$work/launch.log" "$dir/launch.log"
-}
-# The same for a secured run, tried up to 3 times: Fast DDS 2.9's secure handshake sometimes
-# never completes, and the launcher's own 3 start-up attempts can all hit it (seen once in a
-# --quick run). Says when a run needed more than one try.
-launch_secure() {
-  local dir=$1 try; shift
-  for try in 1 2 3; do
+# launch_tries N DIR ARGS...: one run, tried up to N times; the benchmark fails with the last
+# try's log if none succeeds, and says when a run needed more than one.
+launch_tries() {
+  local tries=$1 dir=$2 try; shift 2
+  for try in $(seq "$tries"); do
     rm -rf "$dir"
     if "$bin/quad_launch" -o "$dir" -D $domain --no-figures "$@" > "$work/launch.log" 2>&1; then
-      [ $try = 1 ] || echo "    (the secured run's start-up failed $((try - 1)) time(s) before: Fast DDS's handshake)"
+      [ "$try" = 1 ] || echo "    (the run's start-up failed $((try - 1)) time(s) before)"
       cp "$work/launch.log" "$dir/launch.log"
       return 0
     fi
@@ -77,6 +70,11 @@ launch_secure() {
   done
   grep -v RTPS_ "$work/launch.log" | tail -n 20 >&2; exit 1
 }
+launch() { launch_tries 1 "$@"; }
+# A secured run, tried up to 3 times: Fast DDS 2.9's secure handshake sometimes never
+# completes, and the launcher's own 3 start-up attempts can all hit it (seen once in a
+# --quick run).
+launch_secure() { launch_tries 3 "$@"; }
 # Sums over a run's processes, from the launcher's log: CPU seconds and peak memory [MiB].
 # (A failed run may have none: 0, not an error that would end the script under pipefail.)
 cpu_of() { { grep -o 'finished (cpu [0-9.]* s' "$1/launch.log" || true; } | awk '{s += $3} END {printf "%.2f", s}'; }

@@ -198,7 +198,7 @@ int main(int argc, char** argv) {
     // Secured runs: the processes start a little apart (--start-stagger); the first then waits
     // that much longer for the last, so a default match timeout grows by the span.
     const double span = stagger_starts(children, c.start_stagger);
-    if (!c.match_timeout_given) c.match_timeout += span;
+    if (o.match_timeout < 0.0) c.match_timeout += span;  // the default, not --match-timeout
     add_common_arguments(children, o, c);
     const bool records_here = std::any_of(children.begin(), children.end(),
                                           [](const Child& ch) { return ch.role == "recorder"; });

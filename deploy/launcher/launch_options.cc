@@ -251,7 +251,6 @@ LaunchConfig resolve(const LaunchOptions& o) {
     if (::access((c.bin_dir / exe).c_str(), X_OK) != 0)
       throw ConfigError((c.bin_dir / exe).string() + ": not found or not executable (--bin)");
   c.match_timeout = o.match_timeout >= 0.0 ? o.match_timeout : (c.security.empty() ? 60.0 : 10.0);
-  c.match_timeout_given = o.match_timeout >= 0.0;
   c.startup_retries = o.startup_retries >= 0 ? o.startup_retries : (c.security.empty() ? 0 : 3);
   c.start_stagger = o.start_stagger >= 0.0 ? o.start_stagger : (c.security.empty() ? 0.0 : 0.5);
   return c;

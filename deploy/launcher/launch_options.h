@@ -59,7 +59,6 @@ struct LaunchConfig {
   std::filesystem::path security, bin_dir, qos, out_dir;
   std::map<std::string, double> start_delay;  // role -> s
   double match_timeout = 60.0;
-  bool match_timeout_given = false;  // --match-timeout, not its default
   int startup_retries = 0;
   double start_stagger = 0.0;  // [s] between two processes' starts
   int rt_priority = 0;

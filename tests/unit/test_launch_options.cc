@@ -39,7 +39,6 @@ TEST(LaunchOptions, ResolveFillsTheDefaultsOfTheMode) {
   EXPECT_DOUBLE_EQ(c.match_timeout, 60.0);
   EXPECT_EQ(c.startup_retries, 0);
   EXPECT_DOUBLE_EQ(c.start_stagger, 0.0);  // 0.5 s only with --security
-  EXPECT_FALSE(c.match_timeout_given);
   EXPECT_EQ(c.out_dir, std::filesystem::path("out") / c.scenario.name);
   EXPECT_EQ(c.vehicle_ids, std::vector<int>{0});
   EXPECT_TRUE(c.coordinator);
