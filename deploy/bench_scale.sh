@@ -21,7 +21,8 @@
 #       also of the samples on whose way the machine did not stall (the plant's stall watch),
 #       for comparison; then the largest fleet within the limits again, with the recorder;
 #   (d) the reference runner (the same loop in one process, no DDS) on the same work;
-#   (e) the cost of DDS Security: the 8-vehicle lock-step and real-time runs, secured.
+#   (e) the cost of DDS Security: the 8-vehicle lock-step and real-time runs, secured; the
+#       lock-step run also with make_security.sh --data-protection NONE.
 # Usage: deploy/bench_scale.sh [--out DIR] [--quick]   (default out/bench; --quick: only
 # 1 and 8 vehicles, for a test). Prints a table; writes DIR/bench_scale.csv and .json.
 # Build first (deploy/setup.sh).
@@ -180,14 +181,23 @@ if [ $capacity -gt 0 ]; then
 fi
 
 # (e) The cost of DDS Security (deploy/security): the 8-vehicle lock-step run and the
-# 8-vehicle real-time run again, every participant authenticated, RTPS messages encrypted.
+# 8-vehicle real-time run again, every participant authenticated, RTPS messages encrypted
+# whole and each topic's payload encrypted as well (make_security.sh's default); then the
+# lock-step run with the payloads left to the whole-message protection (--data-protection NONE).
 "$here/deploy/security/make_security.sh" "$work/sec" > /dev/null
+"$here/deploy/security/make_security.sh" "$work/sec_np" --data-protection NONE > /dev/null
+secure_ls_row() {  # secure_ls_row KIND SECURITY-DIR: the 8-vehicle lock-step run, secured
+  launch_secure "$work/$1" -s "$work/ls8.yaml" --no-recorder --security "$2"
+  local line wall sps cpu mem
+  line=$(grep -o 'finished [0-9]* steps in [0-9.]* s ([0-9]* steps/s)' "$work/$1/logs/plant-0.log")
+  wall=$(echo "$line" | awk '{print $5}'); sps=$(echo "$line" | grep -o '([0-9]*' | tr -d '(')
+  cpu=$(cpu_of "$work/$1"); mem=$(mem_of "$work/$1")
+  rows+=("$1,8,$(ls_duration 8),$wall,$sps,$((sps * 8)),$(python3 -c "print(round($sps * 0.001, 2))"),$cpu,$(python3 -c "print(round($cpu / $wall / 8, 4))"),$mem,,,,")
+}
 echo "[e] security: lock-step, 8 vehicles, $(ls_duration 8) s simulated"
-launch_secure "$work/ls8s" -s "$work/ls8.yaml" --no-recorder --security "$work/sec"
-line=$(grep -o 'finished [0-9]* steps in [0-9.]* s ([0-9]* steps/s)' "$work/ls8s/logs/plant-0.log")
-wall=$(echo "$line" | awk '{print $5}'); sps=$(echo "$line" | grep -o '([0-9]*' | tr -d '(')
-cpu=$(cpu_of "$work/ls8s"); mem=$(mem_of "$work/ls8s")
-rows+=("lockstep_secure,8,$(ls_duration 8),$wall,$sps,$((sps * 8)),$(python3 -c "print(round($sps * 0.001, 2))"),$cpu,$(python3 -c "print(round($cpu / $wall / 8, 4))"),$mem,,,,")
+secure_ls_row lockstep_secure "$work/sec"
+echo "[e] security, payloads left to the whole-message protection: lock-step, 8 vehicles"
+secure_ls_row lockstep_secure_payload_none "$work/sec_np"
 echo "[e] security: real time 250 Hz, 8 vehicles, 10 s"
 launch_secure "$work/rt8s" -s "$work/rt8.yaml" -m realtime --no-recorder --security "$work/sec"
 rt_row realtime_250hz_secure 8 "$work/rt8s"
@@ -263,6 +273,12 @@ if "lockstep_secure" in sec and 8 in ls:
     res["security_lockstep_8_throughput_ratio"] = round(float(b["steps_per_s"]) / float(a["steps_per_s"]), 3)
     print("| security, lock-step 8 vehicles | %s steps/s (%.0f %% of the open run's), CPU %s s (open: %s s) |"
           % (b["steps_per_s"], 100 * float(b["steps_per_s"]) / float(a["steps_per_s"]), b["cpu_s"], a["cpu_s"]))
+np = [r for r in rows if r["kind"] == "lockstep_secure_payload_none"]
+if np and 8 in ls:
+    a, b = ls[8], np[0]
+    res["security_payload_none_lockstep_8_throughput_ratio"] = round(float(b["steps_per_s"]) / float(a["steps_per_s"]), 3)
+    print("| security with --data-protection NONE, lock-step 8 vehicles | %s steps/s (%.0f %% of the open run's), CPU %s s |"
+          % (b["steps_per_s"], 100 * float(b["steps_per_s"]) / float(a["steps_per_s"]), b["cpu_s"]))
 if "realtime_250hz_secure" in sec and plain_rt:
     a, b = plain_rt[0], sec["realtime_250hz_secure"]
     print("| security, real time 250 Hz 8 vehicles | loop latency p99 %s us (open: %s us), %s cores per vehicle (open: %s), misses %s %% |"

@@ -2,7 +2,8 @@
 # A secure flight (deploy/security/make_security.sh, --security): a secure lock-step run of 4
 # vehicles flies 10 s with the plant state digest of an open one and converges; a participant
 # without an identity of the run's CA, beside it, never sees a sample and its actuator
-# commands never reach the plant. In about 1 secure start in 5 here two of Fast DDS 2.9's participants never
+# commands never reach the plant. With the topics' payloads left to the whole-message
+# protection (make_security.sh --data-protection NONE) the secure run gives the same digest. In about 1 secure start in 5 here two of Fast DDS 2.9's participants never
 # complete their authentication; the launcher then starts them again (--startup-retries, whose
 # mechanism test_startup_retry checks deterministically): the test reports how often.
 source "$(dirname "$0")/../lib.sh" "$@"
@@ -38,4 +39,8 @@ set +e; wait $intruder; rc=$?; set -e
 python3 "$src/tests/tools/status.py" "$work/intruder.status.json" startup_missing | grep -q "actuator 0/1" ||
   fail "the intruder's actuator writer matched someone: $(grep -v RTPS_ "$work/intruder.log" | tail -n 2)"
 retries=$(status "$work/secure" launch startup_restarts)
-pass "secure run, digest $d as the open run (start-up retries: $retries); the intruder matched nobody"
+"$src/deploy/security/make_security.sh" "$work/sec_np" --data-protection NONE > /dev/null || fail "make_security.sh --data-protection NONE failed"
+grep -q "<data_protection_kind>NONE</data_protection_kind>" "$work/sec_np/governance.xml" || fail "--data-protection NONE: not in the governance"
+run secure_np --security "$work/sec_np"
+[ "$(digest "$work/secure_np")" = "$d" ] || fail "secure (payload NONE) digest $(digest "$work/secure_np") != open $d"
+pass "secure run, digest $d as the open run (start-up retries: $retries; with --data-protection NONE: $(status "$work/secure_np" launch startup_restarts)); the intruder matched nobody"

@@ -7,7 +7,9 @@
 # - secure: no topic or type name anywhere, every message but the participant announcements
 #   and the authentication handshake (clear by design) protected, and most of them whole
 #   (SRTPS_PREFIX first; the rest is the key exchange, secured submessage by submessage, about
-#   1 150 messages whatever the flight; with rtps_protection_kind NONE none is whole).
+#   1 150 messages whatever the flight; with rtps_protection_kind NONE none is whole);
+# - secure with the payloads left to the whole-message protection (make_security.sh
+#   --data-protection NONE): the same, nothing readable.
 source "$(dirname "$0")/../lib.sh" "$@"
 [ "$(id -u)" = 0 ] || fail "needs root to capture the loopback interface (run the suite as root, as CI does)"
 sec="$work/sec"
@@ -38,5 +40,8 @@ capture() {  # capture NAME LAUNCH-ARGS...: runs the flight under the sniffer, l
 }
 capture open
 capture secure --security "$sec"
+"$src/deploy/security/make_security.sh" "$work/sec_np" --data-protection NONE > /dev/null || fail "make_security.sh --data-protection NONE failed"
+capture secure_np --security "$work/sec_np"
 python3 "$src/tests/tools/check_security_wire.py" "$work/open.json" "$work/secure.json" || fail "the wire check failed"
-pass "open: names readable; secure: nothing readable, every message protected"
+python3 "$src/tests/tools/check_security_wire.py" "$work/open.json" "$work/secure_np.json" || fail "the wire check failed with --data-protection NONE"
+pass "open: names readable; secure (also with --data-protection NONE): nothing readable, every message protected"
