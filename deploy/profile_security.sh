@@ -32,7 +32,8 @@ work=$(mktemp -d)
 group=quad_security_$$
 cleanup() {
   for e in "$tracing/events/$group"/*/enable; do [ -f "$e" ] && echo 0 > "$e"; done
-  grep "^p:$group/" "$tracing/uprobe_events" | sed 's/^p:\([^ ]*\).*/-:\1/' >> "$tracing/uprobe_events" || true
+  local ours; ours=$(grep "^p:$group/" "$tracing/uprobe_events" | sed 's/^p:\([^ ]*\).*/-:\1/' || true)
+  [ -z "$ours" ] || echo "$ours" >> "$tracing/uprobe_events"
   rm -rf "$work"
 }
 trap cleanup EXIT
