@@ -139,9 +139,9 @@ rt_row() {
   # at the plant and the observer, estimate, attitude_setpoint) x vehicles x control steps.
   slots=$((6 * n * 2500))
   # A DDS deadline miss names a part of a writer's sample sets: every vehicle in it missed
-  # that slot. Vehicles per part as services/dds/include/quad/dds/sample_set.h's
-  # set_part_vehicles makes them for a process serving all n.
-  per_set=$(python3 -c "n = $n; k = min(3, max(1, n // 16)); print(min(64, -(-n // k)))")
+  # that slot. Every process here serves all n vehicles, so each writer's parts hold as
+  # many as the plant's (its status: set_part_vehicles).
+  per_set=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['set_part_vehicles'])" "$dir/logs/plant-0.status.json")
   misses=$((misses * per_set))
   miss_pct=$(python3 -c "print(round(100.0 * $misses / $slots, 4))")
   cpu=$(cpu_of "$dir"); mem=$(mem_of "$dir")

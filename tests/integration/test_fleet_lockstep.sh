@@ -14,6 +14,10 @@ shortened "$src/deploy/scenarios/fleet.yaml" 3.0 "$work/fleet3.yaml"
 launch_expect 0 "$work/each.log" -s "$work/fleet3.yaml" -o "$work/each" -D "$domain" -d 10 \
   --vehicles-per-process 1 --no-figures --timeout 400
 [ "$(ls "$work/each/logs" | grep -c '^plant-[0-9]*\.status\.json$')" -eq 8 ] || fail "expected 8 plant processes"
+# Each process's status gives its sample sets' part size (sample_set.h, set_part_vehicles):
+# 8 vehicles go in one part, a process of one vehicle has parts of one.
+[ "$(status "$work/one" plant-0 set_part_vehicles)" = 8 ] || fail "one process per role: parts of $(status "$work/one" plant-0 set_part_vehicles), not 8"
+[ "$(status "$work/each" attitude-5 set_part_vehicles)" = 1 ] || fail "per vehicle: parts of $(status "$work/each" attitude-5 set_part_vehicles), not 1"
 n1=$(assert_same_csvs "$work/ref" "$work/one")
 [ "$n1" -eq 8 ] || fail "expected 8 vehicles, got $n1"
 mkdir -p "$work/one3"

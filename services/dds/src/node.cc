@@ -250,6 +250,7 @@ nlohmann::json Node::counters() const {
   const ParticipantOptions& p = options_.participant;
   j["udp_only"] = p.udp_only || p.transport_loss >= 0.0 || p.transport_delay > 0.0;
   j["security_role"] = p.security_dir.empty() ? nlohmann::json() : nlohmann::json(p.security_role);
+  j["set_part_vehicles"] = options_.set_part_vehicles;
   j["run_id"] = p.run_id;
   j["localhost_only"] = p.localhost_only;
   j["other_runs"] = participant_->other_runs();

@@ -80,7 +80,9 @@ class Node {
   // losses' times), "deadline_missed_ns" (the run's first 64 misses' times)}, "short_stalls"
   // (real time only: {"min_late_ms", "count", "at_ns", "late_ms"}, the stall watch's first 512
   // wake-ups that late), "udp_only" (no shared memory),
-  // "security_role" (the identity it runs with; null: no security), "faults": the table in force
+  // "security_role" (the identity it runs with; null: no security), "set_part_vehicles" (the
+  // vehicles per part of its sample sets: a deadline miss of a part is a miss for each of
+  // them), "faults": the table in force
   // {"version", "seed", "rules" (as quadctl prints them), "dropped", "delayed"} (a process
   // that reads loop samples)} (status.h).
   nlohmann::json counters() const;
