@@ -19,7 +19,8 @@
 #       names a sample set: it counts for every vehicle in it), and the plant's
 #       end-to-end loop latency p99 under one control period (4 ms); CPU per vehicle; the p99
 #       also of the samples on whose way the machine did not stall (the plant's stall watch),
-#       for comparison; then the largest fleet within the limits again, with the recorder;
+#       for comparison; the p99's growth per vehicle (least squares over the fleets within
+#       the limits); then the largest fleet within the limits again, with the recorder;
 #   (d) the reference runner (the same loop in one process, no DDS) on the same work;
 #   (e) the cost of DDS Security: the 8-vehicle lock-step and real-time runs, secured; the
 #       lock-step run also with make_security.sh --data-protection NONE.
@@ -265,6 +266,16 @@ if len(rt) >= 2:
         (float(rt[hi]["peak_mem_mib"]) - float(rt[lo]["peak_mem_mib"])) / (hi - lo), 3)
     print("| real-time memory per vehicle beyond the fixed cost (%d vs %d, within the limits) | %.2f MiB |"
           % (hi, lo, res["realtime_memory_per_vehicle_mib"]))
+if len(rt) >= 2:
+    # The loop latency p99's growth with the fleet: the least-squares slope over the fleets
+    # within the limits.
+    xs = sorted(rt)
+    ys = [float(rt[n]["loop_latency_p99_us"]) for n in xs]
+    mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
+    slope = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
+    res["realtime_latency_p99_growth_us_per_vehicle"] = round(slope, 2)
+    print("| real-time loop latency p99 growth (least squares, %d to %d vehicles, within the limits) | %.2f us per vehicle |"
+          % (xs[0], xs[-1], slope))
 print("| real-time capacity at 250 Hz | %d vehicles |" % capacity)
 sec = {r["kind"]: r for r in rows if r["kind"].endswith("_secure")}
 plain_rt = [r for r in rows if r["kind"] == "realtime_250hz" and r["vehicles"] == "8"]
