@@ -3,16 +3,17 @@
 # --scenario, one vehicle) in real time over a grid of injected latency and loss on one link
 # at a time, and tabulates the tracking error after the transient (RMS of |p_d - p| over
 # t >= 5 s), the worst error, the failsafe entries and whether the flight diverged.
-#   links: measurement->observer, estimate->position, attitude_setpoint->attitude,
-#          actuator->plant (the fault at that reader only: quad/link_fault.h)
+#   links: the loop's six: measurement->observer, measurement->attitude,
+#          estimate->position, attitude_setpoint->attitude, actuator->plant,
+#          actuator->observer (the fault at that reader only: quad/link_fault.h)
 #   latency: fixed delays; loss: independent, and bursty (Gilbert-Elliott, mean burst 5
 #          samples) at the same mean
 # Usage: deploy/fault_sweep.sh [--out DIR] [--duration S] [--delays "0 0.01 ..."]
 #        [--losses "0.1 0.3 ..."] [--links "measurement:observer ..."] [--domain N]
 #        [--scenario FILE] (default deploy/scenarios/paper.yaml; its vehicle 0 is judged)
 #        [--plot-only]   (redraws DIR/sweep.png from DIR/sweep.csv, no flights)
-# Defaults: out/sweep, 12 s flights, delays 0 5 10 20 50 100 ms, losses 10 30 50 %, the four
-# links: 4 x (6 + 2 x 3) = 48 flights, about 15 minutes. Writes DIR/sweep.csv and
+# Defaults: out/sweep, 12 s flights, delays 0 5 10 20 50 100 ms, losses 10 30 50 %, the six
+# links: 6 x (6 + 2 x 3) = 72 flights, about 22 minutes. Writes DIR/sweep.csv and
 # DIR/sweep.png and prints the table. Build first (deploy/setup.sh).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -20,13 +21,13 @@ out=$here/out/sweep
 duration=12
 delays="0 0.005 0.01 0.02 0.05 0.1"
 losses="0.1 0.3 0.5"
-links="measurement:observer estimate:position attitude_setpoint:attitude actuator:plant"
+links="measurement:observer measurement:attitude estimate:position attitude_setpoint:attitude actuator:plant actuator:observer"
 domain=103
 plot_only=0
 scenario=$here/deploy/scenarios/paper.yaml
 while [ $# -gt 0 ]; do
   case "$1" in
-    -h|--help) sed -n '2,16p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,17p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     --scenario) scenario=${2:?--scenario needs a file}; shift 2
       [ -r "$scenario" ] || { echo "fault_sweep.sh: --scenario '$scenario': no such readable file" >&2; exit 2; } ;;
     --out) out=${2:?--out needs a folder}; shift 2 ;;
@@ -128,6 +129,7 @@ python3 - "$csv" "$work" <<'PY'
 import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 links = sorted(set(r["link"] for r in rows), key=[r["link"] for r in rows].index)
+rows = [r for r in rows if r["diverged"] != "1"]  # as the titles say: no point for those
 for i, l in enumerate(links):
     with open("%s/delay_%d.dat" % (sys.argv[2], i), "w") as f:
         for r in rows:
@@ -153,7 +155,7 @@ losses_swept=$(awk -F, 'NR > 1 && $2 != "delay"' "$csv" | wc -l)
   echo "set output '$out/sweep.png'"
   echo "set multiplot layout 1,$([ "$losses_swept" -gt 0 ] && echo 2 || echo 1)"
   echo "set logscale y; set grid; set key top left; set ylabel 'RMS |p_d - p| after 5 s [m]'"
-  echo "set title 'injected latency (one link at a time; a diverged flight has no point)'; set xlabel 'delay [ms]'"
+  echo "set title 'injected latency (one link at a time; a diverged flight has no point, in either panel)'; set xlabel 'delay [ms]'"
   printf "plot "
   for ((i = 0; i < n; i++)); do
     printf "'%s/delay_%d.dat' w lp title '%s'%s" "$work" $i "$(sed -n "$((i + 1))p" "$work/links.txt")" "$([ $i -lt $((n - 1)) ] && echo ', ')"

@@ -191,7 +191,7 @@ def main():
                     help="turbulence sigma_u = sigma_v [m/s] (default '0 0.5 1.5')")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="flights at once")
     ap.add_argument("--no-delays", action="store_true",
-                    help="skip the delay margins (the real-time fault sweep, about 6 minutes)")
+                    help="skip the delay margins (the real-time fault sweep over the six links, about 9 minutes)")
     a = ap.parse_args()
     if not 0 <= a.after < a.duration:
         sys.exit(f"robustness_study: --after {a.after} must be in [0, --duration {a.duration})")
