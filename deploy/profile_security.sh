@@ -4,18 +4,22 @@
 # AES-GCM-GMAC transform calls (whole-message and payload encode and decode, and the session
 # key derivation, which Fast DDS 2.9 repeats for every message it decodes); prints each call's
 # count per lock-step step and the run's steps/s.
-#   deploy/profile_security.sh [N] [--data-protection KIND]   (default 8 vehicles; KIND as
-#   make_security.sh's, default ENCRYPT)
+#   deploy/profile_security.sh [N] [--data-protection KIND] [--domain D]   (default 8
+#   vehicles; KIND as make_security.sh's, default ENCRYPT; DDS domain D, default 103)
 # Needs root and the kernel's tracefs (/sys/kernel/tracing, uprobes). The probes count calls
 # in every process of the machine that uses the library: run nothing else secured meanwhile.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-n=8 protection=ENCRYPT
+n=8 protection=ENCRYPT domain=103
 while [ $# -gt 0 ]; do
   case "$1" in
     -h|--help) sed -n '2,10p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     --data-protection) [ $# -ge 2 ] || { echo "profile_security.sh: --data-protection needs a value" >&2; exit 2; }
-      protection=$2; shift 2 ;;
+      protection=$2; shift 2
+      [[ "$protection" =~ ^(ENCRYPT|SIGN|NONE)$ ]] || { echo "profile_security.sh: --data-protection '$protection': ENCRYPT, SIGN or NONE" >&2; exit 2; } ;;
+    --domain) [ $# -ge 2 ] || { echo "profile_security.sh: --domain needs a value" >&2; exit 2; }
+      domain=$2; shift 2
+      [[ "$domain" =~ ^[0-9]+$ ]] && [ "$domain" -le 232 ] || { echo "profile_security.sh: --domain '$domain': 0 to 232" >&2; exit 2; } ;;
     -*) echo "profile_security.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
     *) n=$1; shift
       [[ "$n" =~ ^[1-9][0-9]*$ ]] || { echo "profile_security.sh: N '$n': a positive whole number" >&2; exit 2; } ;;
@@ -28,12 +32,14 @@ tracing=/sys/kernel/tracing
 [ -w "$tracing/uprobe_events" ] || { echo "profile_security.sh: no writable $tracing/uprobe_events (tracefs with uprobes)" >&2; exit 2; }
 lib=$(ldd "$bin/quad_plant" | awk '/libfastrtps\.so/ {print $3}')
 [ -f "$lib" ] || { echo "profile_security.sh: libfastrtps not found from $bin/quad_plant" >&2; exit 2; }
-work=$(mktemp -d)
+source "$here/deploy/shm_cleanup.sh"
+work=$(mktemp -d); touch "$work/.started"
 group=quad_security_$$
-cleanup() {
+cleanup() {  # the probes, the run's shared-memory files (its processes have ended), the folder
   for e in "$tracing/events/$group"/*/enable; do [ -f "$e" ] && echo 0 > "$e"; done
   local ours; ours=$(grep "^p:$group/" "$tracing/uprobe_events" | sed 's/^p:\([^ ]*\).*/-:\1/' || true)
   [ -z "$ours" ] || echo "$ours" >> "$tracing/uprobe_events"
+  shm_cleanup "$domain" "$work/.started"
   rm -rf "$work"
 }
 trap cleanup EXIT
@@ -68,7 +74,7 @@ done <<< "$probes"
 echo 1 > "$tracing/events/$group/enable"
 python3 "$here/deploy/fleet_scenario.py" "$n" --duration 10 -o "$work/f.yaml"
 "$here/deploy/security/make_security.sh" "$work/sec" --data-protection "$protection" > /dev/null
-"$bin/quad_launch" -s "$work/f.yaml" -o "$work/run" -D 103 --no-figures --no-recorder \
+"$bin/quad_launch" -s "$work/f.yaml" -o "$work/run" -D "$domain" --no-figures --no-recorder \
   --security "$work/sec" > "$work/launch.log" 2>&1 || { tail "$work/launch.log" >&2; exit 1; }
 line=$(grep -o 'finished [0-9]* steps in [0-9.]* s ([0-9]* steps/s)' "$work/run/logs/plant-0.log")
 echo "$line (payload protection $protection, $n vehicles)"

@@ -1,10 +1,10 @@
 # Sourced by scripts that run flights on one DDS domain (tests/lib.sh,
-# deploy/fault_sweep.sh). shm_cleanup DOMAIN MARKER removes the Fast DDS shared-memory files
-# in /dev/shm that are surely that run's and dead: created since MARKER (a file touched when
-# the run started) and either a port file of DOMAIN's port range (7400 + 250 DOMAIN ...
-# + 249) or a participant segment no process maps; with either, its _el/_sl lock files and
-# the port semaphores (`fastdds shm clean` misses the _sl files). Never another run's live
-# files. (A killed process leaves its files behind.)
+# deploy/fault_sweep.sh, deploy/profile_security.sh). shm_cleanup DOMAIN MARKER removes the
+# Fast DDS shared-memory files in /dev/shm that are surely that run's and dead: created since
+# MARKER (a file touched when the run started) and either a port file of DOMAIN's port range
+# (7400 + 250 DOMAIN ... + 249) or a participant segment no process maps; with either, its
+# _el/_sl lock files and the port semaphores (`fastdds shm clean` misses the _sl files).
+# Never another run's live files. (A killed process leaves its files behind.)
 shm_cleanup() {
   local domain=$1 marker=$2 f base n
   local lo=$((7400 + 250 * domain)) hi=$((7400 + 250 * domain + 249))

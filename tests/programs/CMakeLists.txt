@@ -32,3 +32,9 @@ add_test(NAME fault_sweep_small_grid
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_fault_sweep.sh
           ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 set_tests_properties(fault_sweep_small_grid PROPERTIES LABELS programs TIMEOUT 300 RUN_SERIAL TRUE)
+# deploy/profile_security.sh's counts of Fast DDS's crypto calls (root: uprobes), two secured
+# lock-step runs: alone, as their start-ups are staggered and timed.
+add_test(NAME profile_security_counts_crypto_calls
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_profile_security.sh
+          ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+set_tests_properties(profile_security_counts_crypto_calls PROPERTIES LABELS programs TIMEOUT 300 RUN_SERIAL TRUE)

@@ -7,7 +7,7 @@
 # stalled (its processes' stall watch) is flown once more, the sweep again: a loop that loses
 # the CPU past its deadline rightly goes into the failsafe, and that is the machine's doing,
 # not a fault of the loop; a failure without a stall fails at once. A failed sweep keeps its
-# folder (the failed flights' logs in it). (The full grid, 48 flights: docs/operations.md.)
+# folder (the failed flights' logs in it). (The full grid, 72 flights: docs/operations.md.)
 set -euo pipefail
 bin=$1 src=$2
 out=$(mktemp -d "${TMPDIR:-/tmp}/quad_sweep.XXXXXX")
