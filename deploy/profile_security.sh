@@ -6,14 +6,15 @@
 # count per lock-step step and the run's steps/s.
 #   deploy/profile_security.sh [N] [--data-protection KIND] [--domain D]   (default 8
 #   vehicles; KIND as make_security.sh's, default ENCRYPT; DDS domain D, default 103)
-# Needs root and the kernel's tracefs (/sys/kernel/tracing, uprobes). The probes count calls
-# in every process of the machine that uses the library: run nothing else secured meanwhile.
+# Needs root and the kernel's tracefs (/sys/kernel/tracing, uprobes; mounted for the run if it
+# is not). The probes count calls in every process of the machine that uses the library: run
+# nothing else secured meanwhile.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 n=8 protection=ENCRYPT domain=103
 while [ $# -gt 0 ]; do
   case "$1" in
-    -h|--help) sed -n '2,10p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,11p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     --data-protection) [ $# -ge 2 ] || { echo "profile_security.sh: --data-protection needs a value" >&2; exit 2; }
       protection=$2; shift 2
       [[ "$protection" =~ ^(ENCRYPT|SIGN|NONE)$ ]] || { echo "profile_security.sh: --data-protection '$protection': ENCRYPT, SIGN or NONE" >&2; exit 2; } ;;
@@ -28,21 +29,30 @@ done
 bin=${BUILD_DIR:-$here/build}/bin
 [ -x "$bin/quad_launch" ] || { echo "profile_security.sh: build first (deploy/setup.sh)" >&2; exit 2; }
 [ "$(id -u)" = 0 ] || { echo "profile_security.sh: needs root (uprobes)" >&2; exit 2; }
-tracing=/sys/kernel/tracing
-[ -w "$tracing/uprobe_events" ] || { echo "profile_security.sh: no writable $tracing/uprobe_events (tracefs with uprobes)" >&2; exit 2; }
 lib=$(ldd "$bin/quad_plant" | awk '/libfastrtps\.so/ {print $3}')
 [ -f "$lib" ] || { echo "profile_security.sh: libfastrtps not found from $bin/quad_plant" >&2; exit 2; }
 source "$here/deploy/shm_cleanup.sh"
 work=$(mktemp -d); touch "$work/.started"
 group=quad_security_$$
+tracing=/sys/kernel/tracing mounted=0
 cleanup() {  # the probes, the run's shared-memory files (its processes have ended), the folder
-  for e in "$tracing/events/$group"/*/enable; do [ -f "$e" ] && echo 0 > "$e"; done
-  local ours; ours=$(grep "^p:$group/" "$tracing/uprobe_events" | sed 's/^p:\([^ ]*\).*/-:\1/' || true)
-  [ -z "$ours" ] || echo "$ours" >> "$tracing/uprobe_events"
+  if [ -w "$tracing/uprobe_events" ]; then
+    for e in "$tracing/events/$group"/*/enable; do [ -f "$e" ] && echo 0 > "$e"; done
+    local ours; ours=$(grep "^p:$group/" "$tracing/uprobe_events" | sed 's/^p:\([^ ]*\).*/-:\1/' || true)
+    [ -z "$ours" ] || echo "$ours" >> "$tracing/uprobe_events"
+  fi
+  [ $mounted = 0 ] || umount "$tracing" || true
   shm_cleanup "$domain" "$work/.started"
   rm -rf "$work"
 }
 trap cleanup EXIT
+# tracefs is where the kernel takes uprobes; systemd mounts it at boot, a chroot or a
+# container may not have it: then it is mounted for this run and unmounted after.
+if [ ! -e "$tracing/uprobe_events" ] && mount -t tracefs tracefs "$tracing" 2>/dev/null; then
+  mounted=1
+fi
+[ -w "$tracing/uprobe_events" ] ||
+  { echo "profile_security.sh: no writable $tracing/uprobe_events, and tracefs could not be mounted there (a kernel with tracefs and uprobes)" >&2; exit 2; }
 # name  the AESGCMGMAC_Transform method's mangled tail (nm -D), one per call counted
 probes="key_derivation 18compute_sessionkeyERSt5arrayIhLm32EEbRK
 message_encode 19encode_rtps_message
