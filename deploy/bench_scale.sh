@@ -81,6 +81,14 @@ launch_secure() { launch_tries 3 "$@"; }
 # (A failed run may have none: 0, not an error that would end the script under pipefail.)
 cpu_of() { { grep -o 'finished (cpu [0-9.]* s' "$1/launch.log" || true; } | awk '{s += $3} END {printf "%.2f", s}'; }
 mem_of() { { grep -o 'peak memory [0-9.]* MiB' "$1/launch.log" || true; } | awk '{s += $3} END {printf "%.1f", s}'; }
+# ls_row KIND N SIM_S DIR: the CSV row of the lock-step run of N vehicles in DIR.
+ls_row() {
+  local kind=$1 n=$2 sim=$3 dir=$4 line wall sps cpu
+  line=$(grep -o 'finished [0-9]* steps in [0-9.]* s ([0-9]* steps/s)' "$dir/logs/plant-0.log")
+  wall=$(echo "$line" | awk '{print $5}'); sps=$(echo "$line" | grep -o '([0-9]*' | tr -d '(')
+  cpu=$(cpu_of "$dir")
+  rows+=("$kind,$n,$sim,$wall,$sps,$((sps * n)),$(python3 -c "print(round($sps * 0.001, 2))"),$cpu,$(python3 -c "print(round($cpu / $wall / $n, 4))"),$(mem_of "$dir"),,,,")
+}
 
 # (a) The floor.
 echo "[a] Fast DDS floors: 3 x (10000 ping-pong round trips, 10000 loops of a four-process ring)"
@@ -113,11 +121,7 @@ for n in $lockstep_fleets; do
   [ "$n" = 1 ] && { pct_pairs=$(echo "$ratios" | median); echo "    per cent of each run's own floor: $(echo $ratios); median $pct_pairs"; }
   r=$(echo "$runs" | grep . | sort -n | sed -n 2p | awk '{print $2}')
   echo "    steps/s of the 3 runs: $(echo "$runs" | awk '{print $1}' | xargs); median: run $r"
-  line=$(grep -o 'finished [0-9]* steps in [0-9.]* s ([0-9]* steps/s)' "$work/ls$n.$r/logs/plant-0.log")
-  steps=$(echo "$line" | awk '{print $2}'); wall=$(echo "$line" | awk '{print $5}')
-  sps=$(echo "$line" | grep -o '([0-9]*' | tr -d '(')
-  cpu=$(cpu_of "$work/ls$n.$r"); mem=$(mem_of "$work/ls$n.$r")
-  rows+=("lockstep,$n,$d,$wall,$sps,$((sps * n)),$(python3 -c "print(round($sps * 0.001, 2))"),$cpu,$(python3 -c "print(round($cpu / $wall / $n, 4))"),$mem,,,,")
+  ls_row lockstep $n $d "$work/ls$n.$r"
   echo "[d] reference runner, $n vehicle(s), $d s simulated"
   # Timed for its speed: a fleet flown for a few seconds may not have converged yet (exit 4).
   "$bin/quad_reference" -s "$work/ls$n.yaml" -o "$work/ref$n" -d 1000 -l warn > /dev/null ||
@@ -189,11 +193,7 @@ fi
 "$here/deploy/security/make_security.sh" "$work/sec_np" --data-protection NONE > /dev/null
 secure_ls_row() {  # secure_ls_row KIND SECURITY-DIR: the 8-vehicle lock-step run, secured
   launch_secure "$work/$1" -s "$work/ls8.yaml" --no-recorder --security "$2"
-  local line wall sps cpu mem
-  line=$(grep -o 'finished [0-9]* steps in [0-9.]* s ([0-9]* steps/s)' "$work/$1/logs/plant-0.log")
-  wall=$(echo "$line" | awk '{print $5}'); sps=$(echo "$line" | grep -o '([0-9]*' | tr -d '(')
-  cpu=$(cpu_of "$work/$1"); mem=$(mem_of "$work/$1")
-  rows+=("$1,8,$(ls_duration 8),$wall,$sps,$((sps * 8)),$(python3 -c "print(round($sps * 0.001, 2))"),$cpu,$(python3 -c "print(round($cpu / $wall / 8, 4))"),$mem,,,,")
+  ls_row "$1" 8 "$(ls_duration 8)" "$work/$1"
 }
 echo "[e] security: lock-step, 8 vehicles, $(ls_duration 8) s simulated"
 secure_ls_row lockstep_secure "$work/sec"
