@@ -1,12 +1,13 @@
 // Sample sets (quad/dds/sample_set.h) through a real Fast DDS participant in this process
-// (UDP only, so no shared-memory files are left; domains 120-122 and 125, one per test, used
-// by no other test): what a
+// (UDP only, so no shared-memory files are left; domains 120-122, 125 and 126, one per test,
+// used by no other test): what a
 // Writer gathers goes out at flush(), each vehicle's sample reaches the Reader as its own,
 // in the order written; a second sample of a vehicle already gathered sends the first set
 // ahead of it; more vehicles than a set holds go out in parts, each vehicle always in its
 // own part; a whole part goes out without waiting for flush(); a fleet's parts are two or
-// three of at least 15 vehicles up to 191 vehicles; and on the wire a step of 3 vehicles is
-// one DDS sample.
+// three of at least 15 vehicles up to 191 vehicles; on the wire a step of 3 vehicles is
+// one DDS sample; and a writer no reader has matched yet sends nothing, and gives a reader
+// that matches later each vehicle's latest sample.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -145,6 +146,43 @@ TEST(SampleSets, AWholePartGoesOutWithoutWaitingForFlush) {
   for (unsigned id : {0u, 1u, 2u}) p.writer.write(measurement(id, 6));
   p.writer.flush();
   EXPECT_EQ(p.wire_sets(std::chrono::milliseconds(300)), (Parts{{0, 2}, {1, 1}}));
+}
+
+TEST(SampleSets, AWriterNoReaderMatchedSendsNothingAndGivesALateReaderTheLatest) {
+  Node node(Pair::options(126, kSampleSetMax));
+  auto writer = node.writer<quad_msgs::Measurement, quad_msgs::MeasurementPubSubType>(
+      topics::kMeasurement, profile(Mode::Lockstep, "loop", true));
+  ASSERT_EQ(writer.status().matched, 0);
+  for (long k = 1; k <= 5; ++k) {
+    for (unsigned id : {0u, 1u}) writer.write(measurement(id, k));
+    writer.flush();
+  }
+  // A reader matches. The history is TRANSIENT_LOCAL, so steps 1-5 would reach it had they
+  // gone into it; the next resend gives it step 5 of both vehicles, and only that.
+  auto reader = node.reader<quad_msgs::Measurement, quad_msgs::MeasurementPubSubType>(
+      topics::kMeasurement, profile(Mode::Lockstep, "loop", false));
+  const auto end = Clock::now() + std::chrono::seconds(10);
+  while ((writer.status().matched < 1 || reader.status().matched < 1) && Clock::now() < end)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_GE(writer.status().matched, 1) << "the writer and reader did not match in 10 s";
+  writer.resend_to_new_readers();
+  Got got;
+  const auto take_for = [&](std::chrono::milliseconds wait) {
+    got.clear();
+    const auto until = Clock::now() + wait;
+    while (Clock::now() < until) {
+      reader.take_each([&](const quad_msgs::Measurement& m) {
+        got.emplace_back(m.vehicle_id(), static_cast<long>(m.header().step()));
+      });
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return got;
+  };
+  EXPECT_EQ(take_for(std::chrono::milliseconds(300)), (Got{{0, 5}, {1, 5}}));
+  // From then on every write goes out.
+  for (unsigned id : {0u, 1u}) writer.write(measurement(id, 6));
+  writer.flush();
+  EXPECT_EQ(take_for(std::chrono::milliseconds(300)), (Got{{0, 6}, {1, 6}}));
 }
 
 TEST(SampleSets, AFleetGoesOutInTwoOrThreePartsOfAtLeast15VehiclesUpTo191) {

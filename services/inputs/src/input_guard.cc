@@ -1,5 +1,6 @@
 #include "quad/inputs/input_guard.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace quad {
@@ -45,7 +46,7 @@ std::string InputGuardParams::check() const {
 }
 
 InputGuard::InputGuard(InputGuardParams params, std::set<unsigned> known)
-    : params_(params), known_(std::move(known)) {}
+    : params_(params), known_(known.begin(), known.end()) {}
 
 bool InputGuard::refuse(unsigned vehicle, Rejection r, Rejection* why) {
   ++rejected_[vehicle][r];
@@ -59,7 +60,7 @@ bool InputGuard::accept(unsigned vehicle, unsigned long long step, const SampleC
   if (content.has_quaternion &&
       !(std::abs(content.quaternion_norm - 1.0) <= params_.quaternion_tolerance))
     return refuse(vehicle, Rejection::QuaternionNorm, why);
-  if (!known_.empty() && known_.count(vehicle) == 0)
+  if (!known_.empty() && !std::binary_search(known_.begin(), known_.end(), vehicle))
     return refuse(vehicle, Rejection::UnknownVehicle, why);
   // Beyond any real flight (2^62 steps): a future step, without overflow in what follows.
   constexpr unsigned long long kMaxStep = 1ull << 62;
@@ -103,8 +104,8 @@ const RejectCounts& InputGuard::rejected(unsigned vehicle) const {
 }
 
 long long InputGuard::anchor(unsigned vehicle) const {
-  auto it = tracks_.find(vehicle);
-  return it == tracks_.end() ? -1 : it->second.anchor;
+  const Track* t = tracks_.find(vehicle);
+  return t ? t->anchor : -1;
 }
 
 }  // namespace quad

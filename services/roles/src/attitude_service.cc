@@ -92,9 +92,9 @@ std::vector<AttitudeService::VehicleStatus> AttitudeService::vehicle_status() co
 
 void AttitudeService::on_measurement(const MeasurementSample& m, std::int64_t steady_ns) {
   const unsigned id = m.stamp.vehicle_id;
-  auto it = vehicles_.find(id);
-  if (it == vehicles_.end()) return;
-  Vehicle& v = it->second;
+  Vehicle* found = vehicles_.find(id);
+  if (!found) return;
+  Vehicle& v = *found;
   const long k = m.stamp.step;
   if (k <= v.meas_step || k < v.next) return;
   check_order(id, v, k, "measurement");
@@ -109,9 +109,9 @@ void AttitudeService::on_measurement(const MeasurementSample& m, std::int64_t st
 
 void AttitudeService::on_setpoint(const SetpointSample& sp, std::int64_t steady_ns) {
   const unsigned id = sp.stamp.vehicle_id;
-  auto it = vehicles_.find(id);
-  if (it == vehicles_.end()) return;
-  Vehicle& v = it->second;
+  Vehicle* found = vehicles_.find(id);
+  if (!found) return;
+  Vehicle& v = *found;
   const long k = sp.stamp.step;
   if (!setup_.lockstep() && k == v.last) {
     out_.actuator(v.last_out, false);  // a repeated step 0 while the loop closes

@@ -110,9 +110,9 @@ void ObserverService::check_order(unsigned id, const Vehicle& v, long k, const c
 
 void ObserverService::on_measurement(const MeasurementSample& m, std::int64_t steady_ns) {
   const unsigned id = m.stamp.vehicle_id;
-  auto it = vehicles_.find(id);
-  if (it == vehicles_.end()) return;
-  Vehicle& v = it->second;
+  Vehicle* found = vehicles_.find(id);
+  if (!found) return;
+  Vehicle& v = *found;
   const long k = m.stamp.step;
   if (setup_.lockstep()) {
     if (k < v.next || (k == v.next && v.pending)) return;  // replayed
@@ -155,9 +155,9 @@ void ObserverService::on_measurement(const MeasurementSample& m, std::int64_t st
 
 void ObserverService::on_actuator(const ActuatorSample& a, std::int64_t steady_ns) {
   const unsigned id = a.stamp.vehicle_id;
-  auto it = vehicles_.find(id);
-  if (it == vehicles_.end()) return;
-  Vehicle& v = it->second;
+  Vehicle* found = vehicles_.find(id);
+  if (!found) return;
+  Vehicle& v = *found;
   const long k = a.stamp.step;
   if (setup_.lockstep()) {
     if (k < v.next) return;  // replayed

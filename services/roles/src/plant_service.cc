@@ -81,9 +81,9 @@ void PlantService::integrate(unsigned id, Vehicle& v, const RigidBodyInput& u, d
 void PlantService::on_actuator(const ActuatorSample& a, std::int64_t steady_ns,
                                std::int64_t wall_ns) {
   const unsigned id = a.stamp.vehicle_id;
-  auto it = vehicles_.find(id);
-  if (it == vehicles_.end()) return;
-  Vehicle& v = it->second;
+  Vehicle* found = vehicles_.find(id);
+  if (!found) return;
+  Vehicle& v = *found;
   const long k = a.stamp.step;
   if (k <= v.u_step) return;  // replayed or late
   // Never a NaN in the state: a non-finite command is refused, the last good one held.

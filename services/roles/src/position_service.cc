@@ -46,9 +46,9 @@ void PositionService::compute(Vehicle& v, const EstimateSample& e) {
 
 void PositionService::on_mission(unsigned id, const std::optional<TrajectorySpec>& spec,
                                  unsigned kind) {
-  auto it = vehicles_.find(id);
-  if (it == vehicles_.end()) return;
-  Vehicle& v = it->second;
+  Vehicle* found = vehicles_.find(id);
+  if (!found) return;
+  Vehicle& v = *found;
   if (!spec) {
     say(Event::Level::Error, "vehicle " + std::to_string(id) + ": mission rejected (unknown kind " +
                                  std::to_string(kind) + " or invalid numbers)");
@@ -66,9 +66,9 @@ void PositionService::on_mission(unsigned id, const std::optional<TrajectorySpec
 
 void PositionService::on_estimate(const EstimateSample& e) {
   const unsigned id = e.stamp.vehicle_id;
-  auto it = vehicles_.find(id);
-  if (it == vehicles_.end()) return;
-  Vehicle& v = it->second;
+  Vehicle* found = vehicles_.find(id);
+  if (!found) return;
+  Vehicle& v = *found;
   const long k = e.stamp.step;
   if (!setup_.lockstep() && k == v.last) {
     out_.setpoint(v.last_out, false);  // a repeated step 0 while the loop closes

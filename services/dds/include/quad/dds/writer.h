@@ -50,6 +50,15 @@ class Writer {
   // acknowledging for longer than the profile's max_blocking_time): never a silent loss.
   void write(const Msg& m) {
     if constexpr (has_set<Msg>::value) {
+      // No reader has matched yet (the truth topic, in a run without a monitor of it): the
+      // sample is only remembered, not serialized into a history nobody reads; a reader that
+      // matches later gets each vehicle's latest (resend_to_new_readers), as one that matches
+      // after the writes would. Once a set went out, every write does (the instances keep their
+      // deadline).
+      if (!sent_any() && l_->status.matched.load() == 0) {
+        remember(latest_[m.vehicle_id()], m);
+        return;
+      }
       Gather& g = *gather_;
       Place& place = g.place[m.vehicle_id()];
       if (!place.placed) {  // a vehicle keeps the part it is first given
@@ -89,6 +98,7 @@ class Writer {
         while (end < p.size() && end - first < gather_->part_vehicles && part_of(p[end]) == part)
           ++end;
         if (!gather_->send(p, first, end - first, part)) fail();
+        gather_->sent = true;
         first = end;
       }
       p.clear();
@@ -145,7 +155,9 @@ class Writer {
     std::vector<std::size_t> filling;  // by part: its vehicles gathered since the last flush
     SetSender send;
     std::function<void()> retire;
+    bool sent = false;  // a set went out
   };
+  bool sent_any() const { return gather_->sent; }
   // Readers matched at the first write get it: only later ones need a resend.
   void remember(Msg& latest, const Msg& m) {
     if (!seen_) {

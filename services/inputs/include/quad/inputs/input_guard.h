@@ -13,13 +13,17 @@
 // resync_after 0 never moves it (lock-step, where a step jump is always an error). The
 // first sample of a vehicle sets the anchor (a reader that joined late).
 //
-// Pure: std only. Not thread-safe (its reader's meter lock guards it).
+// Pure: std only. Not thread-safe (its reader's meter lock guards it). Per-vehicle state in
+// VehicleSlots (a sample set's vehicles come in id order: no tree walk per sample).
 #pragma once
 
 #include <array>
 #include <map>
 #include <set>
 #include <string>
+#include <vector>
+
+#include "quad/common/vehicle_slots.h"
 
 namespace quad {
 
@@ -80,8 +84,8 @@ class InputGuard {
   };
   bool refuse(unsigned vehicle, Rejection r, Rejection* why);
   InputGuardParams params_;
-  std::set<unsigned> known_;
-  std::map<unsigned, Track> tracks_;
+  std::vector<unsigned> known_;  // sorted
+  VehicleSlots<Track> tracks_;
   std::map<unsigned, RejectCounts> rejected_;
   long resyncs_ = 0;
 };

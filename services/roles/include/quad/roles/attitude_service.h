@@ -19,10 +19,10 @@
 // Pure: Eigen and std only.
 #pragma once
 
-#include <map>
 #include <memory>
 
 #include "quad/attitude_controller/attitude_law.h"
+#include "quad/common/vehicle_slots.h"
 #include "quad/roles/samples.h"
 
 namespace quad::roles {
@@ -83,7 +83,7 @@ class AttitudeService {
   std::uint32_t strength_;
   Outputs out_;
   std::int64_t stale_after_ns_;
-  std::map<unsigned, Vehicle> vehicles_;
+  VehicleSlots<Vehicle> vehicles_;  // by id (quad/common/vehicle_slots.h)
   std::size_t done_ = 0;
   bool stepping_ = false;
   long stale_total_ = 0;

@@ -25,8 +25,8 @@
 #pragma once
 
 #include <array>
-#include <map>
 
+#include "quad/common/vehicle_slots.h"
 #include "quad/observer/velocity_estimator.h"
 #include "quad/roles/samples.h"
 
@@ -118,7 +118,7 @@ class ObserverService {
 
   RoleSetup setup_;
   Outputs out_;
-  std::map<unsigned, Vehicle> vehicles_;
+  VehicleSlots<Vehicle> vehicles_;  // by id (quad/common/vehicle_slots.h)
   std::size_t done_ = 0;
   bool stepping_ = false;
 };

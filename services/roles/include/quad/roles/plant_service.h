@@ -25,9 +25,9 @@
 #pragma once
 
 #include <array>
-#include <map>
 #include <optional>
 
+#include "quad/common/vehicle_slots.h"
 #include "quad/plant/plant_model.h"
 #include "quad/roles/latency_histogram.h"
 #include "quad/roles/record_flow.h"
@@ -156,7 +156,7 @@ class PlantService {
   RoleSetup setup_;
   Outputs out_;
   RecordFlow flow_;
-  std::map<unsigned, Vehicle> vehicles_;
+  VehicleSlots<Vehicle> vehicles_;  // by id (quad/common/vehicle_slots.h)
   std::size_t done_ = 0;
   long rejected_ = 0;
   long crashed_ = 0;

@@ -14,9 +14,9 @@
 // Pure: Eigen and std only.
 #pragma once
 
-#include <map>
 #include <optional>
 
+#include "quad/common/vehicle_slots.h"
 #include "quad/position_controller/position_controller.h"
 #include "quad/roles/samples.h"
 
@@ -65,7 +65,7 @@ class PositionService {
 
   RoleSetup setup_;
   Outputs out_;
-  std::map<unsigned, Vehicle> vehicles_;
+  VehicleSlots<Vehicle> vehicles_;  // by id (quad/common/vehicle_slots.h)
   std::size_t done_ = 0;
   bool stepping_ = false;
 };

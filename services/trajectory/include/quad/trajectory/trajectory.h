@@ -37,10 +37,10 @@ struct TrajectorySpec {
 TrajectorySpec paper_trajectory();
 
 struct TrajectorySample {
-  Vec3 p_W;  // [m]
-  Vec3 v_W;  // [m/s]
-  Vec3 a_W;  // [m/s^2]
-  Vec3 j_W;  // [m/s^3]
+  Vec3 p_W = Vec3::Zero();  // [m]
+  Vec3 v_W = Vec3::Zero();  // [m/s]
+  Vec3 a_W = Vec3::Zero();  // [m/s^2]
+  Vec3 j_W = Vec3::Zero();  // [m/s^3]
 };
 
 TrajectorySample evaluate(const TrajectorySpec& spec, double t);
