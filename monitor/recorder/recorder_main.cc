@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <csignal>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -26,6 +27,7 @@
 #include "quad/monitor/dashboard_json.h"
 #include "quad/monitor/recorder_service.h"
 #include "quad/monitor/recording.h"
+#include "quad/roles/startup_gate.h"
 #include "recorder_setup.h"
 
 using namespace quad;
@@ -34,12 +36,19 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// What the feeds did, for the status file.
+struct FeedCounts {
+  long renewed = 0;           // readers re-created on a stalled feed (lock-step)
+  double first_truth_s = -1;  // the first truth after start-up [s]; -1: never
+  long silence_notes = 0;     // warnings that nothing had come yet
+};
+
 // Closes the CSVs, writes summary.json (the reference runner's format) and the status file
 // (status.h), and logs what was recorded.
 void write_outputs(const monitor::RecorderService& recorder, const Node& node,
                    const ServiceSetup& S, const ServiceOptions& opt, const RecorderOptions& ro,
                    std::map<unsigned, std::unique_ptr<CsvWriter>>& csv, bool finished, double wall,
-                   bool event_log_complete, const Snapshot& last, long feeds_renewed) {
+                   bool event_log_complete, const Snapshot& last, const FeedCounts& feeds) {
   const bool lockstep = S.mode == Mode::Lockstep;
   std::vector<VehicleSummary> summaries;
   for (const auto& [id, v] : recorder.vehicles()) {
@@ -69,8 +78,13 @@ void write_outputs(const monitor::RecorderService& recorder, const Node& node,
   st["dropped_steps"] = recorder.dropped();
   st["wall_s"] = wall;
   st["event_log_complete"] = event_log_complete;
-  st["feeds_renewed"] = feeds_renewed;  // readers re-created on a stalled feed (lock-step)
-  st["fleet"] = fleet_json(last);       // what /api/fleet said last: errors, links, hosts
+  st["feeds_renewed"] = feeds.renewed;  // readers re-created on a stalled feed (lock-step)
+  // When the first truth came after start-up [s] (null: never), and the warnings that nothing
+  // had come yet.
+  st["first_truth_s"] =
+      feeds.first_truth_s < 0.0 ? nlohmann::json() : nlohmann::json(feeds.first_truth_s);
+  st["silence_warnings"] = feeds.silence_notes;
+  st["fleet"] = fleet_json(last);  // what /api/fleet said last: errors, links, hosts
   for (const auto& [id, v] : recorder.vehicles())
     st["vehicles"].push_back({{"id", id},
                               {"first_step", v.first_written},
@@ -198,6 +212,30 @@ int main(int argc, char** argv) {
     recorder.start();
     startup.announce();
     long long t_start = steady_ns();
+    // A recorder that hears nothing says so after 5 s, and every 10 s after (a process started
+    // by hand beside a run waits for it silently otherwise): when its first truth came, in the
+    // status file.
+    const long long t_listen = t_start;
+    double first_truth_s = -1.0;  // after start-up [s]; -1: none yet
+    long silence_notes = 0;
+    roles::StartupGate silence(std::numeric_limits<double>::infinity());
+    const auto note_silence = [&] {
+      if (first_truth_s >= 0.0) return;
+      const double waited = 1e-9 * static_cast<double>(steady_ns() - t_listen);
+      if (silence.check("truth", waited) != roles::StartupGate::Verdict::Note) return;
+      ++silence_notes;
+      std::string why = truth.matched() == 0
+                            ? "no writer of it matched: is a run flying on domain " +
+                                  std::to_string(opt.domain) + " with run id '" + opt.run_id + "'?"
+                            : std::to_string(truth.matched()) +
+                                  " writer(s) matched, but none of their samples came";
+      if (opt.udp_only && !opt.localhost_only)
+        why +=
+            " A run on this host is reached on UDP at 127.0.0.1 only: start this process "
+            "with --localhost-only too.";
+      spdlog::warn("nothing recorded after {:.0f} s: no sample on {} yet; {}", waited,
+                   truth.topic(), why);
+    };
     long long next_flush = 0;
     // Lock-step: a feed that holds a vehicle at one step for 1 s while newer steps come gets a
     // new reader (RecorderService::stalled_feeds); well within the plant's 3 s patience.
@@ -226,6 +264,8 @@ int main(int argc, char** argv) {
             events, live,
             {mcap ? &*mcap : nullptr, &links, log_time(sim_t), sim_t, desk ? &*desk : nullptr});
         truth.take_each([&](const quad_msgs::Truth& tr) {
+          if (first_truth_s < 0.0)
+            first_truth_s = 1e-9 * static_cast<double>(steady_ns() - t_listen);
           if (!recorder.started()) t_start = steady_ns();
           sim_t = std::max(sim_t, tr.header().t());
           record(tr);
@@ -251,6 +291,7 @@ int main(int argc, char** argv) {
           take_events();
           if (mcap) mcap->flush_if_due(steady_ns(), 1'000'000'000LL);  // chunks out within ~1 s
           renew_stalled();
+          note_silence();
           next_flush = steady_ns() + 100'000'000;
         }
         live.render();
@@ -275,7 +316,7 @@ int main(int argc, char** argv) {
     }
     const double wall = 1e-9 * static_cast<double>(steady_ns() - t_start);
     write_outputs(recorder, node, S, opt, ro, csv, finished, wall, !events.failed(),
-                  live.snapshot(), feeds_renewed);
+                  live.snapshot(), {feeds_renewed, first_truth_s, silence_notes});
     if (events.failed()) {
       spdlog::error("the event log could not be written completely");
       return declare_exit(1);

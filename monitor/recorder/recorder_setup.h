@@ -50,6 +50,7 @@ class Source {
         batches_(
             node.reader<Batch, BatchPubSub>(feed_topic, dds::profile(mode, topic_class, false))) {}
   const std::string& topic() const { return topic_; }
+  int matched() const { return batches_.status().matched.load(); }  // writers matched now
   // A new DDS reader in place of this one (Node::renew): for a feed that stopped delivering.
   void renew(dds::Node& node) { node.renew(batches_); }
   // Calls f on every sample that arrived, in order.

@@ -23,6 +23,7 @@ quad_integration_test(test_dashboard_browser 29 300 RUN_SERIAL TRUE)
 quad_integration_test(test_monitor_independence 30 400)
 quad_integration_test(test_link_events 31 200 RUN_SERIAL TRUE)
 quad_integration_test(test_two_monitors 32 200)
+quad_integration_test(test_recorder_silence 51 120)
 quad_integration_test(test_fault_injection 33 300 RUN_SERIAL TRUE)
 quad_integration_test(test_failsafe 34 300 RUN_SERIAL TRUE)
 # Kill and restart, hot standby: real time, alone. (They were out of the suite while Fast DDS
