@@ -142,8 +142,19 @@ for i, l in enumerate(links):
                     f.write("%g %s\n" % (100 * float(r["loss"]), r["rms_err_p_after_5s_m"]))
 with open(sys.argv[2] + "/links.txt", "w") as f:
     f.write("\n".join(links))
+# Points per panel: a panel whose flights all diverged gets a note instead of its lines.
+with open(sys.argv[2] + "/points.txt", "w") as f:
+    f.write("%d %d\n" % (sum(r["kind"] == "delay" for r in rows),
+                         sum(r["kind"] != "delay" for r in rows)))
 PY
 n=$(wc -l < "$work/links.txt"); n=$((n + 1))
+read -r delay_points loss_points < "$work/points.txt"
+# An empty panel (gnuplot refuses a plot with no point at all): the note, on fixed ranges.
+empty_panel() {
+  echo "set label 1 'every flight of this panel diverged' at graph 0.5,0.5 center"
+  echo "unset logscale y; set xrange [0:1]; set yrange [0:1]; plot NaN notitle"
+  echo "unset label 1; set autoscale; set logscale y"
+}
 # The loss panel only when the grid has losses (--losses "" sweeps the delays alone).
 losses_swept=$(awk -F, 'NR > 1 && $2 != "delay"' "$csv" | wc -l)
 {
@@ -156,19 +167,23 @@ losses_swept=$(awk -F, 'NR > 1 && $2 != "delay"' "$csv" | wc -l)
   echo "set multiplot layout 1,$([ "$losses_swept" -gt 0 ] && echo 2 || echo 1)"
   echo "set logscale y; set grid; set key top left; set ylabel 'RMS |p_d - p| after 5 s [m]'"
   echo "set title 'injected latency (one link at a time; a diverged flight has no point, in either panel)'; set xlabel 'delay [ms]'"
-  printf "plot "
-  for ((i = 0; i < n; i++)); do
-    printf "'%s/delay_%d.dat' w lp title '%s'%s" "$work" $i "$(sed -n "$((i + 1))p" "$work/links.txt")" "$([ $i -lt $((n - 1)) ] && echo ', ')"
-  done
-  echo
-  if [ "$losses_swept" -gt 0 ]; then
-    echo "set title 'injected loss: independent (solid), bursty with mean burst 5 (dashed)'; set xlabel 'mean loss [%]'"
+  if [ "$delay_points" = 0 ]; then empty_panel; else
     printf "plot "
     for ((i = 0; i < n; i++)); do
-      printf "'%s/independent_%d.dat' w lp lc %d dt 1 title '%s', '%s/bursty_%d.dat' w lp lc %d dt 2 notitle%s" \
-        "$work" $i $((i + 1)) "$(sed -n "$((i + 1))p" "$work/links.txt")" "$work" $i $((i + 1)) "$([ $i -lt $((n - 1)) ] && echo ', ')"
+      printf "'%s/delay_%d.dat' w lp title '%s'%s" "$work" $i "$(sed -n "$((i + 1))p" "$work/links.txt")" "$([ $i -lt $((n - 1)) ] && echo ', ')"
     done
     echo
+  fi
+  if [ "$losses_swept" -gt 0 ]; then
+    echo "set title 'injected loss: independent (solid), bursty with mean burst 5 (dashed)'; set xlabel 'mean loss [%]'"
+    if [ "$loss_points" = 0 ]; then empty_panel; else
+      printf "plot "
+      for ((i = 0; i < n; i++)); do
+        printf "'%s/independent_%d.dat' w lp lc %d dt 1 title '%s', '%s/bursty_%d.dat' w lp lc %d dt 2 notitle%s" \
+          "$work" $i $((i + 1)) "$(sed -n "$((i + 1))p" "$work/links.txt")" "$work" $i $((i + 1)) "$([ $i -lt $((n - 1)) ] && echo ', ')"
+      done
+      echo
+    fi
   fi
   echo "unset multiplot"
 } > "$work/plot.gp"

@@ -7,7 +7,8 @@
 # stalled (its processes' stall watch) is flown once more, the sweep again: a loop that loses
 # the CPU past its deadline rightly goes into the failsafe, and that is the machine's doing,
 # not a fault of the loop; a failure without a stall fails at once. A failed sweep keeps its
-# folder (the failed flights' logs in it). (The full grid, 72 flights: docs/operations.md.)
+# folder (the failed flights' logs in it). A panel whose flights all diverged is drawn with a
+# note. (The full grid, 72 flights: docs/operations.md.)
 set -euo pipefail
 bin=$1 src=$2
 out=$(mktemp -d "${TMPDIR:-/tmp}/quad_sweep.XXXXXX")
@@ -31,5 +32,14 @@ if [ $rc = 3 ]; then
   python3 "$src/tests/tools/check_fault_sweep.py" "$out/sweep.csv" || rc=$?
 fi
 [ $rc = 0 ] || { echo "FAIL: a flight of the sweep failed (kept: $out)" >&2; exit 1; }
+# A panel whose flights all diverged (here: the delay panel's one flight marked so) is drawn
+# with a note: gnuplot refuses a plot without a single point, which ended the sweep after its
+# CSV was written.
+awk -F, -v OFS=, 'NR > 1 && $2 == "delay" { $8 = 1 } { print }' "$out/sweep.csv" > "$out/div.csv"
+mv "$out/div.csv" "$out/sweep.csv"
+rm -f "$out/sweep.png"
+"$src/deploy/fault_sweep.sh" --out "$out" --plot-only > "$out/plot.log" 2>&1 ||
+  { cat "$out/plot.log" >&2; echo "FAIL: --plot-only with every delay flight diverged (kept: $out)" >&2; exit 1; }
+[ -s "$out/sweep.png" ] || { echo "FAIL: no plot with an empty panel (kept: $out)" >&2; exit 1; }
 rm -rf "$out"
-echo "ok: fault sweep on a small grid"
+echo "ok: fault sweep on a small grid; a panel whose flights all diverged is drawn with a note"
