@@ -1,5 +1,7 @@
 #include "quad/monitor/recorder_service.h"
 
+#include <algorithm>
+
 namespace quad::monitor {
 
 RecorderService::RecorderService(const roles::RoleSetup& setup, long window, long progress_every,
@@ -10,9 +12,14 @@ RecorderService::RecorderService(const roles::RoleSetup& setup, long window, lon
         SampleAssembler(setup_.lockstep() ? 0 : window);
 }
 
-RecorderService::VehicleRecord* RecorderService::find(unsigned id) {
+RecorderService::VehicleRecord* RecorderService::touch(unsigned id) {
   auto it = vehicles_.find(id);
-  return it == vehicles_.end() ? nullptr : &it->second;
+  if (it == vehicles_.end()) return nullptr;
+  if (!it->second.touched) {
+    it->second.touched = true;
+    touched_.emplace_back(id, &it->second);
+  }
+  return &it->second;
 }
 
 void RecorderService::start() {
@@ -21,30 +28,34 @@ void RecorderService::start() {
 }
 
 void RecorderService::on_truth(const roles::TruthSample& s) {
-  if (VehicleRecord* v = find(s.stamp.vehicle_id)) {
+  if (VehicleRecord* v = touch(s.stamp.vehicle_id)) {
     started_ = true;
     v->assembler.add_truth(s.stamp.step, s.stamp.t, s.x, s.plant);
   }
 }
 
 void RecorderService::on_estimate(const roles::EstimateSample& s) {
-  if (VehicleRecord* v = find(s.stamp.vehicle_id))
+  if (VehicleRecord* v = touch(s.stamp.vehicle_id))
     v->assembler.add_estimate(s.stamp.step, s.estimate);
 }
 
 void RecorderService::on_setpoint(const roles::SetpointSample& s) {
-  if (VehicleRecord* v = find(s.stamp.vehicle_id))
+  if (VehicleRecord* v = touch(s.stamp.vehicle_id))
     v->assembler.add_setpoint(s.stamp.step, s.setpoint, s.reference);
 }
 
 void RecorderService::on_actuator(const roles::ActuatorSample& s) {
-  if (VehicleRecord* v = find(s.stamp.vehicle_id))
+  if (VehicleRecord* v = touch(s.stamp.vehicle_id))
     v->assembler.add_actuator(s.stamp.step, s.output);
 }
 
 bool RecorderService::poll() {
   const long last = setup_.last_step;
-  for (auto& [id, v] : vehicles_) {
+  std::sort(touched_.begin(), touched_.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (auto& [id, record] : touched_) {
+    VehicleRecord& v = *record;
+    v.touched = false;
     for (const VehicleSample& s : v.assembler.pop_complete()) {
       out_.record(id, s);
       v.stats.add(s);
@@ -61,6 +72,7 @@ bool RecorderService::poll() {
       ++done_;
     }
   }
+  touched_.clear();
   return done();
 }
 

@@ -18,9 +18,12 @@ std::uint64_t mcap_time(double seconds) {
 
 McapRecording::McapRecording(const std::filesystem::path& path, const mcap::WriterOptions& options,
                              const mcap::Metadata& run)
-    : writer_(path, options) {
+    : writer_(path, options),
+      cdr_(std::make_unique<eprosima::fastrtps::rtps::SerializedPayload_t>()) {
   writer_.add_metadata("run", run);
 }
+
+McapRecording::~McapRecording() = default;
 
 std::uint16_t McapRecording::channel(const std::string& topic, const std::string& type,
                                      const std::string& encoding, const mcap::Metadata& metadata) {
@@ -39,14 +42,18 @@ std::uint16_t McapRecording::channel(const std::string& topic, const std::string
 
 namespace {
 
-// Calls f(bytes, size) with the sample's CDR as DDS sends it (encapsulation header first).
-// (SerializedPayload_t owns its buffer and has no safe copy: it stays in this scope.)
+// Calls f(bytes, size) with the sample's CDR as DDS sends it (encapsulation header first),
+// serialized by the type's own support into `payload` (grown when the sample needs more).
 template <typename PubSub, typename Msg, typename F>
-void with_cdr(const Msg& m, const char* type, F&& f) {
-  PubSub support;
-  Msg copy = m;  // the type support takes a mutable pointer
-  eprosima::fastrtps::rtps::SerializedPayload_t payload(support.getSerializedSizeProvider(&copy)());
-  if (!support.serialize(&copy, &payload))
+void with_cdr(eprosima::fastrtps::rtps::SerializedPayload_t& payload, const Msg& m,
+              const char* type, F&& f) {
+  static PubSub support;  // one per type: it keeps nothing of a sample
+  // The type support takes a mutable pointer; it only reads the sample.
+  void* data = const_cast<Msg*>(&m);
+  payload.reserve(support.getSerializedSizeProvider(data)());
+  payload.length = 0;
+  payload.pos = 0;
+  if (!support.serialize(data, &payload))
     throw std::runtime_error(std::string("cannot serialise a ") + type);
   f(payload.data, static_cast<std::size_t>(payload.length));
 }
@@ -58,7 +65,7 @@ void McapRecording::put(const std::string& topic, const char* type, const Msg& m
                         std::uint64_t log_time, std::uint64_t publish_time,
                         const mcap::Metadata& metadata) {
   const std::uint16_t ch = channel(topic, type, "cdr", metadata);
-  with_cdr<PubSub>(m, type, [&](const std::uint8_t* data, std::size_t size) {
+  with_cdr<PubSub>(*cdr_, m, type, [&](const std::uint8_t* data, std::size_t size) {
     writer_.write(ch, log_time, publish_time, data, size);
   });
 }
@@ -74,7 +81,7 @@ void McapRecording::put_vehicle(const char* topic, const char* type, const Msg& 
         channel("/vehicle_" + id + "/" + topic, type, "cdr", {{"vehicle_id", id}});
     it = vehicle_channels_.emplace(std::make_pair(vehicle, topic), ch).first;
   }
-  with_cdr<PubSub>(m, type, [&](const std::uint8_t* data, std::size_t size) {
+  with_cdr<PubSub>(*cdr_, m, type, [&](const std::uint8_t* data, std::size_t size) {
     writer_.write(it->second, log_time, publish_time, data, size);
   });
 }

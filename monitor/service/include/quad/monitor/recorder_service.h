@@ -18,6 +18,8 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <utility>
+#include <vector>
 
 #include "quad/monitor/metrics.h"
 #include "quad/monitor/sample_assembler.h"
@@ -41,7 +43,8 @@ class RecorderService {
   void on_setpoint(const roles::SetpointSample& s);
   void on_actuator(const roles::ActuatorSample& s);
   // Hands out every complete step, and reports progress; true once every vehicle is recorded
-  // to its last step.
+  // to its last step. Only the vehicles with a sample since the last call are looked at (a
+  // step completes, and an old one is given up, only when a sample comes), in id order.
   bool poll();
 
   // A first truth sample came (the recording's wall time starts then).
@@ -67,15 +70,18 @@ class RecorderService {
     bool done = false;
     long watched_step = -1;          // stalled_feeds: the step held up
     std::int64_t watched_since = 0;  // since when [steady ns]
+    bool touched = false;            // a sample since the last poll (in touched_)
   };
   const std::map<unsigned, VehicleRecord>& vehicles() const { return vehicles_; }
 
  private:
-  VehicleRecord* find(unsigned id);
+  // The vehicle's record, marked for the next poll (nullptr for a vehicle not here).
+  VehicleRecord* touch(unsigned id);
   roles::RoleSetup setup_;
   long progress_every_;
   Outputs out_;
   std::map<unsigned, VehicleRecord> vehicles_;
+  std::vector<std::pair<unsigned, VehicleRecord*>> touched_;  // since the last poll
   std::size_t done_ = 0;
   bool started_ = false;
 };

@@ -14,12 +14,17 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <string>
 #include <utility>
 
 #include "Quad.h"
 #include "quad/loop/vehicle_loop.h"
 #include "quad/monitor/mcap_writer.h"
+
+namespace eprosima::fastrtps::rtps {
+struct SerializedPayload_t;
+}
 
 namespace quad::dds {
 
@@ -29,6 +34,7 @@ class McapRecording {
   // record "run" (e.g. scenario, mode, dt, what the log time is).
   McapRecording(const std::filesystem::path& path, const mcap::WriterOptions& options,
                 const mcap::Metadata& run);
+  ~McapRecording();
 
   // A vehicle's sample on its loop topic (or truth), on /vehicle_<id>/<topic>; times in ns.
   void write(const quad_msgs::Measurement& m, std::uint64_t log_time, std::uint64_t publish_time);
@@ -72,6 +78,9 @@ class McapRecording {
   // (vehicle, topic name) -> channel id: the per-message lookup, without building the name.
   std::map<std::pair<unsigned, const char*>, std::uint16_t> vehicle_channels_;
   long long chunk_opened_ns_ = -1;  // steady time of the open chunk's first message
+  // Where each message is serialized: one buffer, grown to the largest (a buffer and a type
+  // support per message were a third of the recorder's allocations at 256 vehicles).
+  std::unique_ptr<eprosima::fastrtps::rtps::SerializedPayload_t> cdr_;
 };
 
 // A time in seconds as the nanoseconds of an MCAP log time (rounded; negative: 0).
