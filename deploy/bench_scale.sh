@@ -10,7 +10,8 @@
 #   (b) lock-step throughput for 1, 8, 32 and 64 vehicles, one process per role serving all
 #       of them, the loop alone (no recorder): steps/s, vehicle-steps/s, multiple of real time
 #       (dt 1 ms), CPU (all processes, user + system) and peak memory; three runs each, the
-#       median reported;
+#       median reported; each run right after a ping-pong floor measurement of its own, and
+#       the median of the three runs' ratios to their own floor beside the ratio to (a)'s;
 #   (c) real-time capacity at 250 Hz control and 1 kHz physics: fleets of 8, 16, 32, 64, 128,
 #       192, 256, 384, 512 (the most a run takes) for 10 s each; the capacity is the largest
 #       fleet up to which every one is within the limits: deadline
@@ -99,6 +100,7 @@ rtt=$(echo "$rtts" | median)
 floor=$(python3 -c "print(round(1e6 / (2 * $rtt)))")
 ring_us=$(echo "$rings" | median)
 
+declare -A per_floor_pairs  # vehicles -> median of the runs' vehicle-steps per own floor step
 rows=()  # kind,vehicles,sim_s,wall_s,steps_per_s,vehicle_steps_per_s,x_real_time,cpu_s,cpu_cores_per_vehicle,peak_mem_mib,miss_pct,latency_p99_us,ok
 # (b) Lock-step, and (d) the reference runner on the same work.
 for n in $lockstep_fleets; do
@@ -107,18 +109,22 @@ for n in $lockstep_fleets; do
   echo "[b] lock-step, $n vehicle(s), $d s simulated"
   # Three runs; the one with the median steps/s is reported (CPU and memory are its own).
   runs=""
-  # One vehicle: each run right after a floor measurement of its own, and the share of the
-  # floor as the median of the three pairs' ratios (this machine's speed drifts by tens of
-  # per cent within minutes; bench_dds.sh does the same).
+  # Each run right after a floor measurement of its own, and the run's ratio to that floor:
+  # the median of the three pairs' ratios is the fleet's figure against the floor (this
+  # machine's speed drifts by tens of per cent within minutes; bench_dds.sh does the same).
+  # One vehicle: its share of the floor [%]; more: vehicle-steps per floor step.
   ratios=""
   for r in 1 2 3; do
-    [ "$n" = 1 ] && pair_floor=$(python3 -c "print(1e6 / (2 * $(floor_pingpong)))")
+    pair_floor=$(python3 -c "print(1e6 / (2 * $(floor_pingpong)))")
     launch "$work/ls$n.$r" -s "$work/ls$n.yaml" --no-recorder
     line=$(grep -o 'finished [0-9]* steps in [0-9.]* s ([0-9]* steps/s)' "$work/ls$n.$r/logs/plant-0.log")
-    runs+="$(echo "$line" | grep -o '([0-9]*' | tr -d '(') $r"$'\n'
-    [ "$n" = 1 ] && ratios+=" $(python3 -c "print(round(100 * $(echo "$line" | grep -o '([0-9]*' | tr -d '(') / $pair_floor, 1))")"
+    sps=$(echo "$line" | grep -o '([0-9]*' | tr -d '(')
+    runs+="$sps $r"$'\n'
+    if [ "$n" = 1 ]; then ratios+=" $(python3 -c "print(round(100 * $sps / $pair_floor, 1))")"
+    else ratios+=" $(python3 -c "print(round($sps * $n / $pair_floor, 2))")"; fi
   done
-  [ "$n" = 1 ] && { pct_pairs=$(echo "$ratios" | median); echo "    per cent of each run's own floor: $(echo $ratios); median $pct_pairs"; }
+  if [ "$n" = 1 ]; then pct_pairs=$(echo "$ratios" | median); echo "    per cent of each run's own floor: $(echo $ratios); median $pct_pairs"
+  else per_floor_pairs[$n]=$(echo "$ratios" | median); echo "    vehicle-steps per each run's own floor step: $(echo $ratios); median ${per_floor_pairs[$n]}"; fi
   r=$(echo "$runs" | grep . | sort -n | sed -n 2p | awk '{print $2}')
   echo "    steps/s of the 3 runs: $(echo "$runs" | awk '{print $1}' | xargs); median: run $r"
   ls_row lockstep $n $d "$work/ls$n.$r"
@@ -208,11 +214,14 @@ csv="$out/bench_scale.csv"
   echo "kind,vehicles,sim_s,wall_s,steps_per_s,vehicle_steps_per_s,x_real_time,cpu_s,cpu_cores_per_vehicle,peak_mem_mib,deadline_miss_pct,loop_latency_p99_us,within_limits,loop_latency_p99_outside_stalls_us"
   printf '%s\n' "${rows[@]}"
 } > "$csv"
-python3 - "$csv" "$out/bench_scale.json" "$rtt" "$floor" "$capacity" "${pct_pairs:-nan}" "$ring_us" <<'PY'
+pairs=""; for n in "${!per_floor_pairs[@]}"; do pairs+="$n=${per_floor_pairs[$n]} "; done
+python3 - "$csv" "$out/bench_scale.json" "$rtt" "$floor" "$capacity" "${pct_pairs:-nan}" "$ring_us" "$pairs" <<'PY'
 import csv, json, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 rtt, floor, capacity = float(sys.argv[3]), int(sys.argv[4]), int(sys.argv[5])
 pct_pairs, ring_us = float(sys.argv[6]), float(sys.argv[7])
+# vehicles -> the median of its runs' vehicle-steps per own floor step
+own = {int(k): float(v) for k, v in (p.split("=") for p in sys.argv[8].split())}
 ls = {int(r["vehicles"]): r for r in rows if r["kind"] == "lockstep"}
 one = float(ls[1]["steps_per_s"])
 res = {"pingpong_round_trip_us": rtt, "four_hop_floor_steps_per_s": floor,
@@ -226,6 +235,8 @@ for n in big:
     res["lockstep_%d_vehicles_aggregate_x_one" % n] = round(float(ls[n]["vehicle_steps_per_s"]) / one, 2)
 for n in ls:
     res["lockstep_%d_vehicle_steps_per_floor_step" % n] = round(float(ls[n]["vehicle_steps_per_s"]) / floor, 2)
+    if n in own:
+        res["lockstep_%d_vehicle_steps_per_own_floor_step_median_of_3" % n] = own[n]
     res["lockstep_%d_vehicle_steps_per_ring_loop" % n] = round(float(ls[n]["vehicle_steps_per_s"]) * ring_us * 1e-6, 2)
 if len(ls) >= 2:
     lo, hi = min(ls), max(ls)
@@ -239,8 +250,10 @@ print("| four-process ring, placed as the launcher places the roles (median of 3
       % (ring_us, round(1e6 / ring_us)))
 for n in sorted(ls):
     r = ls[n]
-    extra = ", %.2f vehicle-steps per floor step (%.2f per ring loop)" % (
-        res["lockstep_%d_vehicle_steps_per_floor_step" % n], res["lockstep_%d_vehicle_steps_per_ring_loop" % n])
+    extra = ", %.2f vehicle-steps per floor step (%s%.2f per ring loop)" % (
+        res["lockstep_%d_vehicle_steps_per_floor_step" % n],
+        "%.2f: median of the 3 runs' ratios to their own floor; " % own[n] if n in own else "",
+        res["lockstep_%d_vehicle_steps_per_ring_loop" % n])
     if n > 1:
         extra += ", %.2f x the one-vehicle aggregate" % res["lockstep_%d_vehicles_aggregate_x_one" % n]
     pct = (" (%.1f %% of the floor; %.1f %%: median of the 3 runs' shares of their own floor; %.1f %% of the ring's)"
