@@ -33,6 +33,28 @@ quad_msgs::Measurement measurement(unsigned id, long step) {
   return to_measurement(Stamp{id, step, 0.001 * static_cast<double>(step)}, x);
 }
 
+// Waits up to 10 s for the writer and the reader to match.
+void wait_matched(const Writer<quad_msgs::Measurement>& writer,
+                  const Reader<quad_msgs::Measurement>& reader) {
+  const auto end = Clock::now() + std::chrono::seconds(10);
+  while ((writer.status().matched < 1 || reader.status().matched < 1) && Clock::now() < end)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+}
+
+// (vehicle, step) of every sample taken within `wait`, in the order taken.
+std::vector<std::pair<unsigned, long>> taken(Reader<quad_msgs::Measurement>& reader,
+                                             std::chrono::milliseconds wait) {
+  std::vector<std::pair<unsigned, long>> got;
+  const auto end = Clock::now() + wait;
+  while (Clock::now() < end) {
+    reader.take_each([&](const quad_msgs::Measurement& m) {
+      got.emplace_back(m.vehicle_id(), static_cast<long>(m.header().step()));
+    });
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return got;
+}
+
 struct Pair {
   Node node;
   Writer<quad_msgs::Measurement> writer;
@@ -43,9 +65,7 @@ struct Pair {
         topics::kMeasurement, profile(Mode::Lockstep, "loop", true));
     reader = node.reader<quad_msgs::Measurement, quad_msgs::MeasurementPubSubType>(
         topics::kMeasurement, profile(Mode::Lockstep, "loop", false));
-    const auto end = Clock::now() + std::chrono::seconds(10);
-    while ((writer.status().matched < 1 || reader.status().matched < 1) && Clock::now() < end)
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    wait_matched(writer, reader);
   }
   static NodeOptions options(int domain, std::size_t part_vehicles) {
     NodeOptions o;
@@ -69,17 +89,8 @@ struct Pair {
     reader.raw()->return_loan(sets, infos);
     return parts;
   }
-  // (vehicle, step) of every sample taken within `wait`, in the order taken.
   std::vector<std::pair<unsigned, long>> take(std::chrono::milliseconds wait) {
-    std::vector<std::pair<unsigned, long>> got;
-    const auto end = Clock::now() + wait;
-    while (Clock::now() < end) {
-      reader.take_each([&](const quad_msgs::Measurement& m) {
-        got.emplace_back(m.vehicle_id(), static_cast<long>(m.header().step()));
-      });
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    return got;
+    return taken(reader, wait);
   }
 };
 
@@ -161,28 +172,14 @@ TEST(SampleSets, AWriterNoReaderMatchedSendsNothingAndGivesALateReaderTheLatest)
   // gone into it; the next resend gives it step 5 of both vehicles, and only that.
   auto reader = node.reader<quad_msgs::Measurement, quad_msgs::MeasurementPubSubType>(
       topics::kMeasurement, profile(Mode::Lockstep, "loop", false));
-  const auto end = Clock::now() + std::chrono::seconds(10);
-  while ((writer.status().matched < 1 || reader.status().matched < 1) && Clock::now() < end)
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  wait_matched(writer, reader);
   ASSERT_GE(writer.status().matched, 1) << "the writer and reader did not match in 10 s";
   writer.resend_to_new_readers();
-  Got got;
-  const auto take_for = [&](std::chrono::milliseconds wait) {
-    got.clear();
-    const auto until = Clock::now() + wait;
-    while (Clock::now() < until) {
-      reader.take_each([&](const quad_msgs::Measurement& m) {
-        got.emplace_back(m.vehicle_id(), static_cast<long>(m.header().step()));
-      });
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    return got;
-  };
-  EXPECT_EQ(take_for(std::chrono::milliseconds(300)), (Got{{0, 5}, {1, 5}}));
+  EXPECT_EQ(taken(reader, std::chrono::milliseconds(300)), (Got{{0, 5}, {1, 5}}));
   // From then on every write goes out.
   for (unsigned id : {0u, 1u}) writer.write(measurement(id, 6));
   writer.flush();
-  EXPECT_EQ(take_for(std::chrono::milliseconds(300)), (Got{{0, 6}, {1, 6}}));
+  EXPECT_EQ(taken(reader, std::chrono::milliseconds(300)), (Got{{0, 6}, {1, 6}}));
 }
 
 TEST(SampleSets, AFleetGoesOutInTwoOrThreePartsOfAtLeast15VehiclesUpTo191) {
