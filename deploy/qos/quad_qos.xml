@@ -47,6 +47,15 @@
     a step it gets; with a standby running, it may be the standby's).
   max_instances 512 on every keyed topic (Fast DDS's default is 10). Data sharing off: samples
     go through the shared-memory or UDP transport.
+  Shared memory: healthy_check_timeout_ms 100 (Fast DDS's default 1000). A process that sends
+    to a peer's port for the first time checks that the port's listeners are alive, and when
+    an idle listener has not woken since the last check it sleeps a third of this timeout
+    (Fast DDS 2.9, upstream issue eProsima/Fast-DDS#6535), in the writing thread: 333 ms by
+    default. In secured real-time runs such a first send came after the loop had started in
+    5 of 8 runs and held the loop for 255 ms (the plant's loop latency p99), and 2 of them
+    crashed; with 100 ms the hold is 33 ms at most (test_security_realtime). An idle listener
+    wakes every third of it (33 ms) to show it is alive; a port whose listener cannot run for
+    100 ms while a peer opens it is taken for dead.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -58,6 +67,8 @@
         <transport_id>quad_shm</transport_id>
         <type>SHM</type>
         <segment_size>2097152</segment_size>
+        <!-- see the header: a first send to a port waits a third of this at most -->
+        <healthy_check_timeout_ms>100</healthy_check_timeout_ms>
       </transport_descriptor>
       <transport_descriptor>
         <transport_id>quad_udp</transport_id>

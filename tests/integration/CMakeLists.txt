@@ -45,6 +45,8 @@ quad_integration_test(test_bad_samples 45 300 RUN_SERIAL TRUE)
 # two participants sometimes never completes (about 1 secure start in 5 on 2 cores); the
 # launcher starts such a process again (--startup-retries), which the test reports.
 quad_integration_test(test_security_flight 44 300)
+# Real time: alone, like every real-time test.
+quad_integration_test(test_security_realtime 55 200 RUN_SERIAL TRUE)
 # What a secure run leaves readable on the wire (a capture on lo; root).
 quad_integration_test(test_security_wire 47 300)
 # Start-up retries made deterministic (a late attitude controller, a short match timeout).
