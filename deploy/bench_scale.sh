@@ -82,11 +82,13 @@ launch_secure() { launch_tries 3 "$@"; }
 # (A failed run may have none: 0, not an error that would end the script under pipefail.)
 cpu_of() { { grep -o 'finished (cpu [0-9.]* s' "$1/launch.log" || true; } | awk '{s += $3} END {printf "%.2f", s}'; }
 mem_of() { { grep -o 'peak memory [0-9.]* MiB' "$1/launch.log" || true; } | awk '{s += $3} END {printf "%.1f", s}'; }
+# finished_line DIR: the plant's "finished N steps in W s (S steps/s)" of the run in DIR.
+finished_line() { grep -o 'finished [0-9]* steps in [0-9.]* s ([0-9]* steps/s)' "$1/logs/plant-0.log"; }
+sps_of() { finished_line "$1" | grep -o '([0-9]*' | tr -d '('; }  # sps_of DIR: its steps/s
 # ls_row KIND N SIM_S DIR: the CSV row of the lock-step run of N vehicles in DIR.
 ls_row() {
-  local kind=$1 n=$2 sim=$3 dir=$4 line wall sps cpu
-  line=$(grep -o 'finished [0-9]* steps in [0-9.]* s ([0-9]* steps/s)' "$dir/logs/plant-0.log")
-  wall=$(echo "$line" | awk '{print $5}'); sps=$(echo "$line" | grep -o '([0-9]*' | tr -d '(')
+  local kind=$1 n=$2 sim=$3 dir=$4 wall sps cpu
+  wall=$(finished_line "$dir" | awk '{print $5}'); sps=$(sps_of "$dir")
   cpu=$(cpu_of "$dir")
   rows+=("$kind,$n,$sim,$wall,$sps,$((sps * n)),$(python3 -c "print(round($sps * 0.001, 2))"),$cpu,$(python3 -c "print(round($cpu / $wall / $n, 4))"),$(mem_of "$dir"),,,,")
 }
@@ -117,8 +119,7 @@ for n in $lockstep_fleets; do
   for r in 1 2 3; do
     pair_floor=$(python3 -c "print(1e6 / (2 * $(floor_pingpong)))")
     launch "$work/ls$n.$r" -s "$work/ls$n.yaml" --no-recorder
-    line=$(grep -o 'finished [0-9]* steps in [0-9.]* s ([0-9]* steps/s)' "$work/ls$n.$r/logs/plant-0.log")
-    sps=$(echo "$line" | grep -o '([0-9]*' | tr -d '(')
+    sps=$(sps_of "$work/ls$n.$r")
     runs+="$sps $r"$'\n'
     if [ "$n" = 1 ]; then ratios+=" $(python3 -c "print(round(100 * $sps / $pair_floor, 1))")"
     else ratios+=" $(python3 -c "print(round($sps * $n / $pair_floor, 2))")"; fi
