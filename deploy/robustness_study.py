@@ -7,8 +7,11 @@ the rotors saturated and whether it diverged or ended unconverged. Then, unless 
 the delay margin of each link with the rotor lag on (deploy/fault_sweep.sh on the study's
 vehicle with tau_m = 30 ms, real time).
 
+Each cell is flown with --seeds seeds (the scenario's `seed`: every draw of the sensors' noise
+and the turbulence), so that a cell's number is a mean with its spread, not one draw.
+
   deploy/robustness_study.py [--out DIR] [--duration S] [--after S] [--sources LIST]
-      [--noise LIST] [--tau LIST] [--wind LIST] [--jobs N] [--no-delays]
+      [--noise LIST] [--tau LIST] [--wind LIST] [--seeds N] [--jobs N] [--no-delays]
 
 Fixed for every flight: position at 100 Hz (its noise the grid's), attitude sigma 1 mrad and a
 gyro sigma 5 mrad/s at the loop rate, a velocity sensor at 100 Hz with sigma 0.02 m/s (read by
@@ -18,10 +21,11 @@ N s/m (turbulence 0: no drag either, the paper's vehicle); tau_m = 0 is the pape
 actuator (no rotors). The reference runner has no failsafe (it is the
 real-time plant's): the failsafe entries are the delay sweep's.
 
-Writes DIR/robustness.csv (every flight), DIR/robustness.md (the RMS |dp| table of docs/math.md:
-a row per noise x tau_m, a column per turbulence x source; "div." diverged, a dagger: ended
-farther than converge_within), DIR/robustness.png (RMS |dp| against position noise, a panel per
-source and turbulence, a line per tau_m) and prints each flight as it ends; exit 1 if a flight could not
+Writes DIR/robustness.csv (every flight, with its seed), DIR/robustness.md (the RMS |dp| table of
+docs/math.md: a row per noise x tau_m, a column per turbulence x source, each cell the mean over
+the seeds that flew and the range of them in brackets; "div. k/N": k of the N seeds diverged, a
+dagger: one ended farther than converge_within), DIR/robustness.png (the seeds' mean RMS |dp|
+against position noise, a panel per source and turbulence, a line per tau_m) and prints each flight as it ends; exit 1 if a flight could not
 be run at all (a diverged or unconverged flight is a result, not a failure).
 """
 import argparse
@@ -42,7 +46,7 @@ VEHICLE = """name: robustness
 dt: 0.002
 duration: {duration}
 gravity: 9.8
-seed: 1
+seed: {seed}
 converge_within: 0.5
 realtime: {{physics_dt: 0.001, control_dt: 0.002, deadline_periods: 8}}
 vehicles:
@@ -69,12 +73,12 @@ WIND = """    drag: [0.25, 0.25, 0.4]
       turbulence: {{intensity: [{s}, {s}, {w}], length_scale: [15.4, 15.4, 2.0], airspeed: 2.0}}
 """
 
-FIELDS = ["source", "noise_m", "tau_m_s", "turbulence_m_s", "exit", "rms_err_p_m", "max_err_p_m",
+FIELDS = ["source", "noise_m", "tau_m_s", "turbulence_m_s", "seed", "exit", "rms_err_p_m", "max_err_p_m",
           "rms_err_p_obs_m", "rms_err_v_obs_m_s", "saturated_steps", "outcome"]
 
 
-def scenario(duration, source, noise, tau, wind):
-    text = VEHICLE.format(duration=duration, source=source, noise=noise)
+def scenario(duration, source, noise, tau, wind, seed=1):
+    text = VEHICLE.format(duration=duration, source=source, noise=noise, seed=seed)
     if tau > 0:
         text += ROTORS.format(tau=tau)
     if wind > 0:
@@ -83,16 +87,16 @@ def scenario(duration, source, noise, tau, wind):
 
 
 def fly(case, work, after):
-    source, noise, tau, wind, duration = case
-    name = f"{source}_{noise}_{tau}_{wind}"
+    source, noise, tau, wind, seed, duration = case
+    name = f"{source}_{noise}_{tau}_{wind}_{seed}"
     yaml = work / f"{name}.yaml"
-    yaml.write_text(scenario(duration, source, noise, tau, wind))
+    yaml.write_text(scenario(duration, source, noise, tau, wind, seed))
     out = work / name
     rc = subprocess.run([str(BIN / "quad_reference"), "-s", str(yaml), "-o", str(out), "-l", "error"],
                         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    row = dict(zip(FIELDS[:5], [source, noise, tau, wind, rc.returncode]))
+    row = dict(zip(FIELDS[:6], [source, noise, tau, wind, seed, rc.returncode]))
     if rc.returncode == 1 and "diverged" in rc.stdout:
-        return {**row, "outcome": "diverged", **{f: "" for f in FIELDS[5:10]}}
+        return {**row, "outcome": "diverged", **{f: "" for f in FIELDS[6:11]}}
     if rc.returncode not in (0, 4):
         raise RuntimeError(f"{name}: quad_reference exited {rc.returncode}: {rc.stdout.strip()}")
     tail = subprocess.run([sys.executable, str(HERE / "deploy/tail_errors.py"), str(out), "--after",
@@ -123,27 +127,44 @@ def length(m):
     return f"{mm:.2g} mm" if mm < 10 else f"{mm:.0f} mm"
 
 
+def cells(rows):
+    """The flights of each (noise, tau, turbulence, source), in the order flown."""
+    by = {}
+    for r in rows:
+        by.setdefault((r["noise_m"], r["tau_m_s"], r["turbulence_m_s"], r["source"]), []).append(r)
+    return by
+
+
+def flown(group):
+    return [float(r["rms_err_p_m"]) for r in group if r["outcome"] != "diverged"]
+
+
 def markdown(rows):
     sources = list(dict.fromkeys(r["source"] for r in rows))
     winds = list(dict.fromkeys(r["turbulence_m_s"] for r in rows))
     keys = list(dict.fromkeys((r["noise_m"], r["tau_m_s"]) for r in rows))
-    by = {(r["noise_m"], r["tau_m_s"], r["turbulence_m_s"], r["source"]): r for r in rows}
+    by = cells(rows)
     air = lambda w: "still air" if w == 0 else f"turbulence {w:g} m/s"
     head = ["sigma", "tau_m"] + [f"{air(w)}: {s.replace('_', ' ')}" for w in winds for s in sources]
     lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     for noise, tau in keys:
-        cells = [length(noise) if noise > 0 else "0", f"{1e3 * tau:g} ms" if tau > 0 else "ideal"]
+        line = [length(noise) if noise > 0 else "0", f"{1e3 * tau:g} ms" if tau > 0 else "ideal"]
         for w in winds:
             for s in sources:
-                r = by.get((noise, tau, w, s))
-                if r is None:
-                    cells.append("")
-                elif r["outcome"] == "diverged":
-                    cells.append("div.")
-                else:
-                    cells.append(length(r["rms_err_p_m"]) +
-                                 (" †" if r["outcome"] != "converged" else ""))
-        lines.append("| " + " | ".join(cells) + " |")
+                group = by.get((noise, tau, w, s), [])
+                values = flown(group)
+                diverged = len(group) - len(values)
+                text = ""
+                if values:
+                    text = length(sum(values) / len(values))
+                    if len(values) > 1:
+                        text += f" [{length(min(values))}–{length(max(values))}]"
+                    if any(r["outcome"] == "not converged" for r in group):
+                        text += " †"
+                if diverged:
+                    text = (text + ", " if text else "") + f"div. {diverged}/{len(group)}"
+                line.append(text)
+        lines.append("| " + " | ".join(line) + " |")
     return "\n".join(lines) + "\n"
 
 
@@ -161,10 +182,10 @@ def plot(rows, out, work):
             for i, tau in enumerate(taus):
                 dat = work / f"plot_{s}_{w}_{i}.dat"
                 with open(dat, "w") as f:
-                    for r in rows:
-                        if (r["source"], r["turbulence_m_s"], r["tau_m_s"]) == (s, w, tau) and \
-                                r["outcome"] != "diverged":
-                            f.write(f"{1e3 * float(r['noise_m'])} {r['rms_err_p_m']}\n")
+                    for (noise, t, wind, source), group in cells(rows).items():
+                        values = flown(group)
+                        if (source, wind, t) == (s, w, tau) and values:
+                            f.write(f"{1e3 * float(noise)} {sum(values) / len(values)}\n")
                 label = "ideal actuator" if tau == 0 else f"tau_m {1e3 * tau:g} ms"
                 plots.append(f"'{dat}' w lp title '{label}'")
             script.append(f"set title '{s}, turbulence sigma {w:g} m/s (diverged: no point)'")
@@ -189,10 +210,14 @@ def main():
                     help="motor time constants [s]; 0: the ideal actuator (default '0 0.02 0.05 0.1')")
     ap.add_argument("--wind", default="0 0.5 1.5",
                     help="turbulence sigma_u = sigma_v [m/s] (default '0 0.5 1.5')")
+    ap.add_argument("--seeds", type=int, default=3,
+                    help="seeds flown per cell: 1 .. N (default 3)")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="flights at once")
     ap.add_argument("--no-delays", action="store_true",
                     help="skip the delay margins (the real-time fault sweep over the six links, about 9 minutes)")
     a = ap.parse_args()
+    if not 1 <= a.seeds <= 1000:
+        sys.exit(f"robustness_study: --seeds {a.seeds}: a whole number in [1, 1000]")
     if not 0 <= a.after < a.duration:
         sys.exit(f"robustness_study: --after {a.after} must be in [0, --duration {a.duration})")
     sources = a.sources.split()
@@ -201,8 +226,9 @@ def main():
             sys.exit(f"robustness_study: --sources: '{s}' is not observer, finite_difference or measured")
     if not (BIN / "quad_reference").exists():
         sys.exit(f"robustness_study: {BIN}/quad_reference missing: build first (deploy/setup.sh)")
-    cases = [(s, n, t, w, a.duration) for s in sources for n in numbers(a.noise, "noise")
-             for t in numbers(a.tau, "tau") for w in numbers(a.wind, "wind")]
+    cases = [(s, n, t, w, seed, a.duration) for s in sources for n in numbers(a.noise, "noise")
+             for t in numbers(a.tau, "tau") for w in numbers(a.wind, "wind")
+             for seed in range(1, a.seeds + 1)]
     a.out.mkdir(parents=True, exist_ok=True)
     rows = []
     with tempfile.TemporaryDirectory() as tmp, \
@@ -215,7 +241,8 @@ def main():
                 rows.append(row)
                 err = f"{row['rms_err_p_m']:.3g} m" if row["rms_err_p_m"] != "" else "-"
                 print(f"[{i}/{len(cases)}] {row['source']:17} noise {row['noise_m']:g} m, tau_m "
-                      f"{row['tau_m_s']:g} s, turbulence {row['turbulence_m_s']:g} m/s: "
+                      f"{row['tau_m_s']:g} s, turbulence {row['turbulence_m_s']:g} m/s, seed "
+                      f"{row['seed']}: "
                       f"{row['outcome']}, RMS |dp| {err}", flush=True)
         except (RuntimeError, subprocess.CalledProcessError) as e:
             print(f"robustness_study: {e}", file=sys.stderr)

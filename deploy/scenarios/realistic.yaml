@@ -21,7 +21,7 @@ realtime:
 wind:
   turbulence:
     intensity: [0.5, 0.5, 0.25]      # sigma_u, sigma_v, sigma_w [m/s]: light
-    length_scale: [15.4, 15.4, 2.0]  # [m]: MIL-HDBK-1797 at 2 m
+    length_scale: [15.4, 15.4, 2.0]  # [m]: MIL-F-8785C low altitude at 2 m
     airspeed: 2.0                    # [m/s]
 vehicles:
   - id: 0

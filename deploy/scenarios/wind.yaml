@@ -17,7 +17,7 @@ realtime:
   deadline_periods: 8
 wind:
   mean: [2.0, 0.0, 0.0]              # [m/s] along x
-  turbulence:                        # MIL-HDBK-1797 at 2 m, light (W20 = 7.7 m/s)
+  turbulence:                        # MIL-F-8785C low altitude at 2 m, light (W20 = 7.7 m/s)
     intensity: [1.52, 1.52, 0.77]    # sigma_u, sigma_v, sigma_w [m/s]
     length_scale: [15.4, 15.4, 2.0]  # L_u, L_v, L_w [m]
     airspeed: 2.0                    # [m/s]: carried past by the mean wind

@@ -56,6 +56,11 @@ EnvironmentModel::EnvironmentModel(const EnvironmentParams& p, double dt, int ve
     : p_(p), dt_(dt) {
   if (p_.wind.turbulence)
     turbulence_.emplace(*p_.wind.turbulence, dt, p_.seed, static_cast<std::uint32_t>(vehicle_id));
+  const double along = std::hypot(p_.wind.mean_W.x(), p_.wind.mean_W.y());
+  if (along > 0.0) {
+    const double c = p_.wind.mean_W.x() / along, s = p_.wind.mean_W.y() / along;
+    turbulence_axes_ << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
+  }
 }
 
 Environment EnvironmentModel::next() {
@@ -63,7 +68,7 @@ Environment EnvironmentModel::next() {
   ++n_;
   Environment e;
   e.wind_W = p_.wind.mean_W;
-  if (turbulence_) e.wind_W += turbulence_->next();
+  if (turbulence_) e.wind_W += turbulence_axes_ * turbulence_->next();
   for (const Gust& g : p_.wind.gusts) e.wind_W += gust_wind(g, t);
   for (const Disturbance& d : p_.disturbances) {
     if (d.target == Disturbance::Target::Force)

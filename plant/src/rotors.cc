@@ -51,55 +51,49 @@ Vec4 forces_of_wrench(const RotorParams& p, const Wrench& w) {
   return mixer_matrix(p).transpose() * scaled;
 }
 
-namespace {
-
-// The largest s in [0, 1] with lo <= base + s d <= hi in every component (base within).
-double largest_fit(const Vec4& base, const Vec4& d, double lo, double hi) {
-  double s = 1.0;
-  for (int i = 0; i < 4; ++i) {
-    if (d[i] > 0.0) s = std::min(s, (hi - base[i]) / d[i]);
-    if (d[i] < 0.0) s = std::min(s, (lo - base[i]) / d[i]);
-  }
-  return std::max(0.0, s);
-}
-
-bool within(const Vec4& f, double lo, double hi) {
-  return f.minCoeff() >= lo && f.maxCoeff() <= hi;
-}
-
-}  // namespace
-
 Allocation allocate(const RotorParams& p, const Wrench& command) {
-  const double lo = p.force_min(), hi = p.force_max();
   Allocation out;
   out.forces = forces_of_wrench(p, command);
-  if (within(out.forces, lo, hi)) return out;
+  const double lo = p.force_min(), hi = p.force_max();
+  if (out.forces.minCoeff() >= lo && out.forces.maxCoeff() <= hi) return out;
   out.saturated = true;
-  const Vec4 yaw = forces_of_wrench(p, {0.0, Vec3(0.0, 0.0, command.tau_B.z())});
-  Vec4 base = out.forces - yaw;  // thrust, roll and pitch
-  if (!within(base, lo, hi)) {
-    const double spread = base.maxCoeff() - base.minCoeff();
-    if (spread <= hi - lo) {
-      // (2) the smallest collective shift that fits roll and pitch.
-      const double shift = base.minCoeff() < lo ? lo - base.minCoeff() : hi - base.maxCoeff();
-      base.array() += shift;
-      out.thrust_shifted = true;
-    } else {
-      // (3) roll and pitch scaled around the collective thrust, clamped to the bounds.
-      const double collective = std::clamp(command.thrust / 4.0, lo, hi);
-      const Vec4 mean = Vec4::Constant(collective);
-      const Vec4 roll_pitch = base - Vec4::Constant(base.mean());
-      base = mean + largest_fit(mean, roll_pitch, lo, hi) * roll_pitch;
-      out.roll_pitch_reduced = true;
-      out.yaw_reduced = command.tau_B.z() != 0.0;
-      out.forces = base.cwiseMax(lo).cwiseMin(hi);
-      return out;
-    }
-  }
-  // (1) as much of the yaw torque as fits.
-  const double s = largest_fit(base, yaw, lo, hi);
-  out.yaw_reduced = s < 1.0;
-  out.forces = (base + s * yaw).cwiseMax(lo).cwiseMin(hi);  // rounding only
+  // In the X mixer's rows (forces_of_wrench) the forces are
+  //   f1 = c - u - y,  f2 = c + u - y,  f3 = c + v + y,  f4 = c - v + y,
+  // c = T / 4, u = (tau_x + tau_y) / 4a, v = (tau_x - tau_y) / 4a, y = tau_z / 4c_m: two pairs
+  // of rotors, each spread by roll and pitch about its own centre, the centres moved apart by
+  // yaw. With m and H the middle and half of [lo, hi], x = c - m, z the yaw delivered, and
+  // roll/pitch scaled by r, the bounds are |x - z| <= H - r|u| and |x + z| <= H - r|v|.
+  const double a = p.arm_length / std::sqrt(2.0);
+  const double cm = p.torque_coefficient / p.thrust_coefficient;
+  const double u = (command.tau_B.x() + command.tau_B.y()) / (4.0 * a);
+  const double v = (command.tau_B.x() - command.tau_B.y()) / (4.0 * a);
+  const double y = command.tau_B.z() / (4.0 * cm);
+  const double m = 0.5 * (lo + hi), H = 0.5 * (hi - lo);
+  // (3) Roll and pitch: whole if both pairs' spreads fit, else scaled along their direction
+  // until the wider pair spans the range. Yaw and collective cannot widen that room.
+  const double widest = std::max(std::abs(u), std::abs(v));
+  const double r = widest > H ? H / widest : 1.0;
+  out.roll_pitch_reduced = r < 1.0;
+  const double Hu = std::max(0.0, H - r * std::abs(u)), Hv = std::max(0.0, H - r * std::abs(v));
+  // (2) The collective nearest the command for which some yaw z between 0 and y fits: x lies
+  // within [max(z - Hu, -z - Hv), min(z + Hu, Hv - z)] for that z, so the collectives
+  // reachable span from the lowest of the first to the highest of the second over z.
+  const double z_lo = std::min(0.0, y), z_hi = std::max(0.0, y);
+  const double z_up = std::clamp(0.5 * (Hv - Hu), z_lo, z_hi);
+  const double z_down = std::clamp(0.5 * (Hu - Hv), z_lo, z_hi);
+  const double x_hi = std::min(z_up + Hu, Hv - z_up);
+  const double x_lo = std::max(z_down - Hu, -z_down - Hv);
+  const double x0 = command.thrust / 4.0 - m;
+  const double x = std::clamp(x0, x_lo, std::max(x_lo, x_hi));
+  out.thrust_shifted = x != x0;
+  // (1) As much of the yaw as fits with that collective.
+  const double z =
+      std::clamp(y, std::max({x - Hu, -x - Hv, z_lo}),
+                 std::max(std::max({x - Hu, -x - Hv, z_lo}), std::min({x + Hu, Hv - x, z_hi})));
+  out.yaw_reduced = z != y;
+  const double c = m + x;
+  out.forces = Vec4(c - r * u - z, c + r * u - z, c + r * v + z, c - r * v + z);
+  out.forces = out.forces.cwiseMax(lo).cwiseMin(hi);  // rounding only
   return out;
 }
 

@@ -1,27 +1,48 @@
 #!/usr/bin/env bash
 # The robustness study (deploy/robustness_study.py) on a small grid, without its real-time
 # delay sweep: the observer and the finite difference, 1 mm and 2 cm of position noise, the
-# ideal actuator and 50 ms motors, still air: a CSV row per flight with its numbers, the
-# figure written. The flights' results as the study finds them: at 1 mm both sources
-# converge, the observer within 1 cm after 10 s; the observer converges at 2 cm too; 2 cm costs
-# a source that still flies more than 1 mm does (the finite difference may diverge there: an
-# outcome the study reports, with no error numbers). (The full grid and its delays: docs/math.md, "Robustness".)
+# ideal actuator and 50 ms motors, still air, two seeds: a CSV row per flight with its numbers,
+# the seeds' draws different, the table's cells their mean and range, the figure written.
+# The flights' results as the study finds them: at 1 mm both sources converge, the observer
+# within 1 cm after 10 s; the observer converges at 2 cm too; 2 cm costs a source that still
+# flies more than 1 mm does (the finite difference may diverge there: an outcome the study
+# reports, with no error numbers). (The full grid and its delays: docs/math.md, "Robustness".)
 set -euo pipefail
 bin=$1 src=$2
 out=$(mktemp -d "${TMPDIR:-/tmp}/quad_robustness.XXXXXX")
 trap 'rm -rf "$out"' EXIT
 BUILD_DIR=$(cd "$bin/.." && pwd) "$src/deploy/robustness_study.py" --out "$out" --duration 14 \
   --sources "observer finite_difference" --noise "0.001 0.02" --tau "0 0.05" --wind 0 \
-  --no-delays > "$out/study.log" 2>&1 ||
+  --seeds 2 --no-delays > "$out/study.log" 2>&1 ||
   { cat "$out/study.log" >&2; echo "FAIL: the study failed" >&2; exit 1; }
 [ -s "$out/robustness.png" ] || { echo "FAIL: no figure" >&2; exit 1; }
-python3 - "$out/robustness.csv" <<'PY'
-import csv, sys
-rows = list(csv.DictReader(open(sys.argv[1])))
+python3 - "$out/robustness.csv" "$out/robustness.md" <<'PY'
+import csv, re, sys
+all_rows = list(csv.DictReader(open(sys.argv[1])))
 def fail(msg):
     sys.exit(f"FAIL: {msg}")
-if len(rows) != 8:
-    fail(f"{len(rows)} rows, expected 2 sources x 2 noise levels x 2 actuators = 8")
+if len(all_rows) != 16:
+    fail(f"{len(all_rows)} rows, expected 2 sources x 2 noise levels x 2 actuators x 2 seeds = 16")
+if sorted({r["seed"] for r in all_rows}) != ["1", "2"]:
+    fail(f"seeds {sorted({r['seed'] for r in all_rows})}, expected 1 and 2")
+# Another seed draws other noise: the same cell's two flights differ.
+for r in all_rows:
+    if r["seed"] == "1" and r["outcome"] == "converged":
+        (twin,) = [t for t in all_rows if t["seed"] == "2" and
+                   (t["source"], t["noise_m"], t["tau_m_s"]) == (r["source"], r["noise_m"], r["tau_m_s"])]
+        if twin["outcome"] == "converged" and twin["rms_err_p_m"] == r["rms_err_p_m"]:
+            fail(f"{r['source']} noise {r['noise_m']} tau {r['tau_m_s']}: seeds 1 and 2 gave the same flight")
+# The table: the observer at 1 mm with the ideal actuator is the mean of its two seeds, with
+# their range in brackets.
+obs = sorted(float(r["rms_err_p_m"]) for r in all_rows
+             if (r["source"], float(r["noise_m"]), float(r["tau_m_s"])) == ("observer", 0.001, 0.0))
+line = [l for l in open(sys.argv[2]) if l.startswith("| 1 mm | ideal |")]
+if len(line) != 1 or not re.search(r"\[[0-9.]+ mm–[0-9.]+ mm\]", line[0]):
+    fail(f"the table's row for 1 mm, ideal actuator has no range of the seeds: {line}")
+mean_mm = f"{1e3 * sum(obs) / 2:.2g} mm"
+if mean_mm not in line[0].split("|")[3]:
+    fail(f"the observer's cell {line[0].split('|')[3].strip()!r} is not the seeds' mean {mean_mm}")
+rows = [r for r in all_rows if r["seed"] == "1"]
 def row(source, noise, tau):
     (r,) = [r for r in rows if (r["source"], float(r["noise_m"]), float(r["tau_m_s"])) == (source, noise, tau)]
     return r

@@ -66,6 +66,23 @@ TEST(Drag, TheCoefficientsAreTheBodysAxes) {
   EXPECT_NEAR(fly(b, env, 60.0).v_W.x(), 2.0, 1e-6);
 }
 
+TEST(Drag, AYawedBodysDragIsRDRTransposeNotItsTranspose) {
+  // At 90 degrees R D R' and R' D R agree; at 30 they do not. The terminal velocity is
+  // (R D R')^-1 F = R D^-1 R' F: with F = (2, 0, 0) and D = diag(1, 4, 1),
+  //   v_x = 2 cos^2 + 0.5 sin^2 = 1.625,  v_y = 1.5 sin cos = +0.6495 m/s
+  // (the wrong frame, R' D R, gives v_y = -0.6495).
+  RigidBodyParams b;
+  b.drag = Vec3(1.0, 4.0, 1.0);
+  Environment env;
+  env.force_W = Vec3(2.0, 0.0, 0.0);
+  const double psi = kPi / 6.0;
+  const Quat yaw30{std::cos(psi / 2.0), Vec3(0.0, 0.0, std::sin(psi / 2.0))};
+  const RigidBodyState x = fly(b, env, 60.0, yaw30);
+  EXPECT_NEAR(x.v_W.x(), 2.0 * std::cos(psi) * std::cos(psi) + 0.5 * std::sin(psi) * std::sin(psi),
+              1e-6);
+  EXPECT_NEAR(x.v_W.y(), 1.5 * std::sin(psi) * std::cos(psi), 1e-6);
+}
+
 TEST(ExternalTorque, SpinsTheBodyAsJInverseTau) {
   RigidBodyParams b;  // J_z = 0.05 kg m^2
   Environment env;
@@ -216,6 +233,51 @@ TEST(Dryden, VarianceAndAutocorrelationAreTheSpecifications) {
       EXPECT_NEAR(s.correlation[l], expected, 0.04) << "component " << i << ", lag " << tau;
     }
   }
+}
+
+TEST(Dryden, TheStatisticsHoldAtCoarseStepsToo) {
+  // Discretised exactly, the samples have the variance and one-step correlation of the
+  // continuous process at any dt/T: at 0.05, 0.2 and 0.5 (an Euler step's noise gain is 2 %
+  // off at 0.04 and 25 % at 0.5). R_u(dt) = exp(-r), R_v(dt) = exp(-r)(1 - r/2), r = dt/T.
+  DrydenParams p;
+  p.intensity = Vec3(1.0, 2.0, 0.5);
+  p.length_scale = Vec3(4.0, 4.0, 4.0);
+  p.airspeed = 2.0;  // T = 2 s
+  for (const double r : {0.05, 0.2, 0.5}) {
+    DrydenTurbulence turbulence(p, r * 2.0, 11, 0);
+    const int n = 400'000;  // r n / 2 ... 100 000 correlation times
+    std::vector<double> c[3];
+    for (int k = 0; k < n; ++k) {
+      const Vec3 g = turbulence.next();
+      for (int i = 0; i < 3; ++i) c[i].push_back(g[i]);
+    }
+    for (int i = 0; i < 3; ++i) {
+      const Stats st = stats(c[i], {1});
+      EXPECT_NEAR(st.variance / (p.intensity[i] * p.intensity[i]), 1.0, 0.05)
+          << "dt/T " << r << ", component " << i;
+      const double expected = i == 0 ? std::exp(-r) : std::exp(-r) * (1.0 - r / 2.0);
+      EXPECT_NEAR(st.correlation[0], expected, 0.02) << "dt/T " << r << ", component " << i;
+    }
+  }
+}
+
+TEST(Dryden, UIsAlongTheMeanWindAndVAcrossIt) {
+  // The mean wind along +y_W: u (the only turbulence here) blows along y_W, none along x_W.
+  EnvironmentParams p;
+  p.wind.mean_W = Vec3(0.0, 3.0, 0.0);
+  DrydenParams d;
+  d.intensity = Vec3(1.5, 0.0, 0.0);
+  d.length_scale = Vec3(2.0, 2.0, 2.0);  // T = 0.4 s: 200 s are 500 of them
+  p.wind.turbulence = d;
+  EnvironmentModel model(p, 0.01, 0);
+  double sum_sq = 0.0;
+  const int n = 20000;
+  for (int k = 0; k < n; ++k) {
+    const Environment e = model.next();
+    EXPECT_EQ(e.wind_W.x(), 0.0);
+    sum_sq += (e.wind_W.y() - 3.0) * (e.wind_W.y() - 3.0);
+  }
+  EXPECT_NEAR(std::sqrt(sum_sq / n), 1.5, 0.1);
 }
 
 TEST(Dryden, TheSameSeedAndStreamRepeatAndOthersDiffer) {

@@ -83,6 +83,50 @@ std::vector<double> fly(double start, const std::vector<double>& at) {
   return errors;
 }
 
+// exp(S(w) t), by the axis and angle of w t.
+Mat3 expm(const Vec3& w, double t) {
+  const double a = w.norm() * t;
+  if (w.norm() == 0.0) return Mat3::Identity();
+  return rotation(from_axis_angle(w.normalized(), a));
+}
+
+TEST(GeometricAttitude, AwayFromTheDesiredMotionTheRateErrorObeysTheClosedForm) {
+  // With the law's J the true one, Lee et al.'s error dynamics are J e_Omega_dot = -k_R e_R
+  // - k_Omega e_Omega, for any R != R_d, Omega != Omega_d and a changing Omega_d. e_Omega_dot
+  // is taken here apart from the law: e_Omega(t) = Omega(t) - R(t)' R_d(t) Omega_d(t), with
+  // R(t) = R exp(S(Omega) t), Omega(t) = Omega + Omega_dot t (Omega_dot from Euler's equation
+  // with the law's torque), R_d(t) = R_d exp(S(Omega_d) t), Omega_d(t) = Omega_d + Omega_d_dot
+  // t, differenced centrally (the even terms of R(t) cancel: an error of O(h^2)).
+  GeometricAttitudeParams p;
+  p.inertia = Vec3(0.012, 0.05, 0.07);
+  p.k_R = Vec3(1.0, 4.0, 6.0).asDiagonal();
+  p.k_Omega = Vec3(0.2, 0.7, 0.9).asDiagonal();
+  const GeometricAttitude law(p);
+  AttitudeInput in;
+  in.Q_WB = from_axis_angle(Vec3(1.0, -2.0, 0.5).normalized(), 0.9);
+  in.Q_d = from_axis_angle(Vec3(0.3, 1.0, -1.0).normalized(), 0.4);
+  in.w_B = Vec3(0.7, -1.3, 2.1);
+  in.w_d_B = Vec3(-0.4, 0.9, 0.5);
+  in.w_d_dot_B = Vec3(1.5, -0.6, 2.2);
+  const Vec3 M = law.update(in, 0.0).tau_B;
+  const Vec3 J = p.inertia;
+  const Vec3 w_dot = (M - in.w_B.cross(J.cwiseProduct(in.w_B))).cwiseQuotient(J);
+  const Mat3 R = rotation(in.Q_WB), R_d = rotation(in.Q_d);
+  const auto e_Omega = [&](double t) {
+    const Mat3 R_t = R * expm(in.w_B, t), R_d_t = R_d * expm(in.w_d_B, t);
+    return Vec3((in.w_B + w_dot * t) - R_t.transpose() * R_d_t * (in.w_d_B + in.w_d_dot_B * t));
+  };
+  const double h = 1e-5;
+  const Vec3 e_dot = (e_Omega(h) - e_Omega(-h)) / (2.0 * h);
+  const GeometricErrors g = geometric_errors(in);
+  ASSERT_GT(g.e_R.norm(), 0.3);  // well away from the desired motion
+  ASSERT_GT(g.e_Omega.norm(), 1.0);
+  const Vec3 expected = -p.k_R * g.e_R - p.k_Omega * g.e_Omega;
+  EXPECT_LT((J.cwiseProduct(e_dot) - expected).norm(), 1e-7)
+      << "J e_dot " << J.cwiseProduct(e_dot).transpose() << ", closed form "
+      << expected.transpose();
+}
+
 TEST(GeometricAttitude, TheClosedLoopConvergesFromFarOff) {
   const std::vector<double> e = fly(150.0 * kPi / 180.0, {0.0, 5.0, 15.0});
   EXPECT_NEAR(e[0], 150.0 * kPi / 180.0, 1e-9);

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "quad/plant/plant_model.h"
 #include "quad/plant/rotor_body.h"
@@ -37,6 +39,16 @@ TEST(Rotors, ARotorsForceGivesTheWrenchOfItsPositionAndSpin) {
   EXPECT_NEAR(w3.tau_B.x(), a, 1e-15);
   EXPECT_NEAR(w3.tau_B.y(), -a, 1e-15);
   EXPECT_NEAR(w3.tau_B.z(), c, 1e-15);
+  // Rotor 2 at (-a, +a), counter-clockwise: tau_x = +a f, tau_y = +a f, tau_z = -c f.
+  const Wrench w2 = wrench_of_forces(p, Vec4(0.0, 1.0, 0.0, 0.0));
+  EXPECT_NEAR(w2.tau_B.x(), a, 1e-15);
+  EXPECT_NEAR(w2.tau_B.y(), a, 1e-15);
+  EXPECT_NEAR(w2.tau_B.z(), -c, 1e-15);
+  // Rotor 4 at (-a, -a), clockwise: tau_x = -a f, tau_y = +a f, tau_z = +c f.
+  const Wrench w4 = wrench_of_forces(p, Vec4(0.0, 0.0, 0.0, 1.0));
+  EXPECT_NEAR(w4.tau_B.x(), -a, 1e-15);
+  EXPECT_NEAR(w4.tau_B.y(), a, 1e-15);
+  EXPECT_NEAR(w4.tau_B.z(), c, 1e-15);
 }
 
 TEST(Rotors, TheClosedFormInverseIsTheMixersInverse) {
@@ -104,12 +116,98 @@ TEST(Rotors, RollAndPitchAreScaledInTheirDirectionWhenTheirSpreadExceedsTheRange
   const Allocation al = allocate(p, cmd);
   EXPECT_TRUE(al.roll_pitch_reduced);
   const Wrench got = wrench_of_forces(p, al.forces);
-  EXPECT_NEAR(got.thrust, 9.8, 1e-9);
   EXPECT_NEAR(got.tau_B.y() / got.tau_B.x(), -0.5, 1e-12);  // the direction kept
+  // The largest part that fits: pair (3, 4), spread by (tau_x - tau_y) / 4a, spans the whole
+  // range; the other pair has room left, which the yaw uses to keep the commanded thrust.
+  EXPECT_NEAR(std::abs(al.forces[2] - al.forces[3]), p.force_max() - p.force_min(), 1e-12);
+  EXPECT_NEAR(got.thrust, 9.8, 1e-9);
   EXPECT_LT(got.tau_B.x(), 3.0);
-  EXPECT_NEAR(got.tau_B.z(), 0.0, 1e-12);  // no yaw left
   EXPECT_GE(al.forces.minCoeff(), p.force_min() - 1e-12);
   EXPECT_LE(al.forces.maxCoeff(), p.force_max() + 1e-12);
+}
+
+// Roll alone gives the forces +-tau_x / (4 a) (rows of M^-1), a spread of tau_x / (2 a): it
+// fills the range 4.8 N at tau_x = 9.6 a = 1.3576 N m, the most roll these rotors can give.
+double roll_limit() { return 2.0 * (4.9 - 0.1) * 0.2 / std::sqrt(2.0); }
+
+TEST(Rotors, AtZeroThrustARollBeyondTheRangeGetsTheLargestRollThatFitsNotNone) {
+  const RotorParams p = params();
+  for (const double tau_x : {1.359, 2.0, 50.0}) {
+    const Wrench got = wrench_of_forces(p, allocate(p, {0.0, Vec3(tau_x, 0.0, 0.0)}).forces);
+    EXPECT_NEAR(got.tau_B.x(), roll_limit(), 1e-9) << "tau_x " << tau_x;
+    EXPECT_NEAR(got.tau_B.y(), 0.0, 1e-12);
+    EXPECT_NEAR(got.thrust, 10.0, 1e-9);
+  }
+  // Just inside the range the roll is delivered whole, the collective shifted up from 0.
+  const Wrench inside = wrench_of_forces(p, allocate(p, {0.0, Vec3(1.356, 0.0, 0.0)}).forces);
+  EXPECT_NEAR(inside.tau_B.x(), 1.356, 1e-12);
+}
+
+TEST(Rotors, TheThresholdGivesTheSameWrenchFromBothSides) {
+  const RotorParams p = params();
+  for (const double thrust : {0.0, 0.4, 10.0, 19.6, -3.0}) {
+    const Wrench below = wrench_of_forces(
+        p, allocate(p, {thrust, Vec3(roll_limit() * (1 - 1e-9), 0.0, 0.0)}).forces);
+    const Wrench above = wrench_of_forces(
+        p, allocate(p, {thrust, Vec3(roll_limit() * (1 + 1e-9), 0.0, 0.0)}).forces);
+    EXPECT_NEAR(below.tau_B.x(), above.tau_B.x(), 1e-8) << "T " << thrust;
+    EXPECT_NEAR(below.thrust, above.thrust, 1e-7) << "T " << thrust;
+    EXPECT_NEAR(below.thrust, 10.0, 1e-7);  // a full spread leaves one collective: mid-range
+  }
+}
+
+TEST(Rotors, ACollectiveOnEitherBoundKeepsRollWholeAndShiftsTheThrustInward) {
+  const RotorParams p = params();
+  const double tau_x = 0.5;  // +-0.88 N of spread: fits the range, not at a bound
+  for (const double per_rotor : {p.force_min(), p.force_max()}) {
+    const Allocation al = allocate(p, {4.0 * per_rotor, Vec3(tau_x, 0.0, 0.0)});
+    const Wrench got = wrench_of_forces(p, al.forces);
+    EXPECT_TRUE(al.thrust_shifted);
+    EXPECT_FALSE(al.roll_pitch_reduced);
+    EXPECT_NEAR(got.tau_B.x(), tau_x, 1e-12);
+    // Shifted by the half-spread tau_x / (4 a), inward from the bound.
+    const double half = tau_x / (4.0 * 0.2 / std::sqrt(2.0));
+    const double inward = per_rotor == p.force_min() ? +half : -half;
+    EXPECT_NEAR(got.thrust, 4.0 * (per_rotor + inward), 1e-9);
+  }
+}
+
+TEST(Rotors, AnInvertedVehiclesNegativeThrustIsRaisedToTheLeastThatCarriesItsTorque) {
+  // Upside down a controller may ask for T < 0; the rotors cannot pull, so the collective is
+  // the least that carries the roll and pitch: the smallest force at f_min.
+  const RotorParams p = params();
+  const Vec3 tau(0.3, -0.2, 0.0);
+  const Allocation al = allocate(p, {-5.0, tau});
+  const Wrench got = wrench_of_forces(p, al.forces);
+  EXPECT_NEAR(al.forces.minCoeff(), p.force_min(), 1e-12);
+  EXPECT_LT((got.tau_B - tau).norm(), 1e-12);
+}
+
+TEST(Rotors, TheDeliveredWrenchIsContinuousInTheCommand) {
+  // Along lines through the command space from inside the bounds to far outside, the wrench
+  // delivered never jumps: |dW| <= L |dC| between commands 1e-4 apart, with L = 20 (the
+  // collective's shift follows roll at 1 / a = 7 N per N m; a jump would give ~1e4).
+  const RotorParams p = params();
+  const double h = 1e-4;
+  const std::vector<std::pair<Vec4, Vec4>> lines = {
+      {Vec4(0.0, 0.0, 0.0, 0.0), Vec4(0.0, 1.0, 0.0, 0.0)},    // roll at T = 0
+      {Vec4(9.8, 0.0, 0.0, 0.0), Vec4(0.0, 0.7, -0.6, 0.0)},   // roll and pitch at hover
+      {Vec4(9.8, 0.2, 0.1, 0.0), Vec4(0.0, 0.0, 0.0, 0.05)},   // yaw beyond its room
+      {Vec4(-5.0, 0.3, 0.3, 0.02), Vec4(8.0, 0.1, 0.0, 0.0)},  // thrust across both bounds
+      {Vec4(19.0, 0.0, 0.0, 0.0), Vec4(0.5, 0.8, 0.8, 0.05)},  // all at once near full
+  };
+  for (const auto& [start, dir] : lines) {
+    Vec4 previous;
+    double worst = 0.0;
+    for (int k = 0; k <= 40000; ++k) {
+      const Vec4 c = start + (k * h) * dir;
+      const Wrench w = wrench_of_forces(p, allocate(p, {c[0], Vec3(c[1], c[2], c[3])}).forces);
+      const Vec4 now(w.thrust, w.tau_B.x(), w.tau_B.y(), w.tau_B.z());
+      if (k > 0) worst = std::max(worst, (now - previous).norm() / (h * dir.norm()));
+      previous = now;
+    }
+    EXPECT_LT(worst, 20.0) << "line from " << start.transpose() << " along " << dir.transpose();
+  }
 }
 
 TEST(Rotors, SpeedsAndForcesAreInverse) {

@@ -227,6 +227,19 @@ std::vector<BadCase> bad_cases() {
                "    rotors: {arm_length: 0.2, thrust_coefficient: 1e-5, torque_coefficient: 2e-7,"
                " speed_max: 700}\n    trajectory:"),
        R"(^bad\.yaml:20: vehicles\[0\]\.rotors.*time_constant.*$)"},
+      // RK4 on the lag: R(-3.33) = 2.3, so a 1 ms step on a 0.3 ms motor grows its error.
+      {"a motor lag too short for the step",
+       replace(g, "    trajectory:",
+               "    rotors: {arm_length: 0.2, thrust_coefficient: 1e-5, torque_coefficient: 2e-7,"
+               " time_constant: 0.0003, speed_max: 700}\n    trajectory:"),
+       R"(^bad\.yaml:20: vehicles\[0\]\.rotors\.time_constant: the motor lag's time_constant )"
+       R"(0\.0003 s is too short for dt = 0\.001 s: RK4 is unstable beyond a step of 2\.78529 )"
+       R"(times it \(0\.000835588 s\)$)"},
+      {"a linear drag too strong for the step",
+       replace(g, "    trajectory:", "    drag: [0, 0, 5000]\n    trajectory:"),
+       R"(^bad\.yaml:20: vehicles\[0\]\.drag: the drag's time constant mass / drag 0\.0002 s )"
+       R"(is too short for dt = 0\.001 s: RK4 is unstable beyond a step of 2\.78529 times it )"
+       R"(\(0\.000557059 s\)$)"},
       {"not a mapping", "- 1\n- 2\n",
        R"(^bad\.yaml:1: \(top level\): a scenario must be a mapping.*$)"},
       {"fault on an unknown topic", g + "faults:\n  - {topic: truth, delay: 0.01}\n",

@@ -69,6 +69,51 @@ TEST(Sensors, APositionAt100HzWithTwoStepsOfLatencyUnderA500HzLoop) {
   }
 }
 
+TEST(Sensors, TheAttitudeAndTheRateKeepTheirOwnRatesAndLatencies) {
+  // dt = 1 ms: the attitude at 250 Hz (every 4 steps), 3 ms late, delivered at k = 3, 7, ...;
+  // the gyro at 500 Hz (every 2 steps), 1 ms late, delivered at k = 1, 3, 5, ...
+  SensorParams p;
+  p.attitude.rate_hz = 250.0;
+  p.attitude.latency = 0.003;
+  p.gyro.rate_hz = 500.0;
+  p.gyro.latency = 0.001;
+  ASSERT_TRUE(p.check(0.001).empty());
+  SensorModel m(p, 0.001, 0);
+  for (long k = 0; k <= 20; ++k) {
+    const SensorReading r = m.sample(state_at(k));
+    EXPECT_EQ((r.fresh & kFreshAttitude) != 0, k >= 3 && (k - 3) % 4 == 0) << "step " << k;
+    EXPECT_EQ((r.fresh & kFreshRate) != 0, k >= 1 && (k - 1) % 2 == 0) << "step " << k;
+    const long attitude_at = k < 3 ? 0 : ((k - 3) / 4) * 4;
+    const long rate_at = k < 1 ? 0 : ((k - 1) / 2) * 2;
+    const Quat q = state_at(attitude_at).Q_WB;
+    EXPECT_NEAR(r.x.Q_WB.eps.z(), q.eps.z(), 1e-15) << "step " << k;
+    EXPECT_NEAR(r.x.w_B.z(), 0.1 * static_cast<double>(rate_at), 1e-15) << "step " << k;
+    EXPECT_EQ(r.x.p_W, state_at(k).p_W);  // the position channel is ideal: this step's
+  }
+}
+
+TEST(Sensors, TheGyrosWhiteNoiseHasItsStandardDeviationPerSample) {
+  // sigma is per sample (not a density): the same sigma at any rate; the spectrum's level
+  // then scales with the sample period (deploy/scenarios/README.md, "Sensors").
+  SensorParams p;
+  p.gyro.sigma = Vec3(0.005, 0.01, 0.02);  // [rad/s]
+  SensorModel m(p, 0.002, 2);
+  const RigidBodyState still;
+  std::vector<Vec3> w;
+  const int n = 40000;
+  for (int i = 0; i < n; ++i) w.push_back(m.sample(still).x.w_B);
+  for (int a = 0; a < 3; ++a) {
+    const auto [mean, sd] = mean_std(w, a);
+    EXPECT_NEAR(mean, 0.0, 4.0 * p.gyro.sigma[a] / std::sqrt(n));
+    EXPECT_NEAR(sd, p.gyro.sigma[a], 0.03 * p.gyro.sigma[a]);
+  }
+  // Independent samples: the one-step correlation is within 4 / sqrt(n) of 0.
+  double c = 0.0, v = 0.0;
+  for (int i = 1; i < n; ++i) c += w[i].x() * w[i - 1].x();
+  for (int i = 0; i < n; ++i) v += w[i].x() * w[i].x();
+  EXPECT_NEAR(c / v, 0.0, 4.0 / std::sqrt(n));
+}
+
 TEST(Sensors, PositionAndVelocityNoiseHaveTheirStandardDeviations) {
   SensorParams p;
   p.position.sigma = Vec3(0.001, 0.002, 0.004);

@@ -96,11 +96,13 @@ int main(int argc, char** argv) {
     st["standby"] = standby;
     st["vehicles_done"] = service.vehicles_done();
     st["stale_inputs_skipped"] = service.stale_skipped();
+    st["held_setpoint_steps"] = service.held_setpoint();
     for (const auto& v : service.vehicle_status())
       st["vehicles"].push_back({{"id", v.id},
                                 {"stale_inputs_skipped", v.stale_skipped},
                                 {"stale_episodes", v.stale_episodes},
                                 {"stale_longest_steps", v.stale_longest},
+                                {"held_setpoint_steps", v.held_setpoint},
                                 {"non_finite_held_back", v.non_finite}});
     write_status(opt.status, st);
     return declare_exit(0);

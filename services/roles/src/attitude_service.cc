@@ -27,8 +27,7 @@ void AttitudeService::check_order(unsigned id, const Vehicle& v, long k, const c
                              std::to_string(k) + ", expected " + std::to_string(v.next));
 }
 
-void AttitudeService::compute(unsigned id, Vehicle& v, std::int64_t steady_ns) {
-  const long k = v.sp_step;
+void AttitudeService::compute(unsigned id, Vehicle& v, long k, std::int64_t steady_ns) {
   const bool meas_stale = steady_ns - v.meas_ns > stale_after_ns_;
   const bool sp_stale = steady_ns - v.sp_ns > stale_after_ns_;
   if (!setup_.lockstep() && v.last >= 0 && (meas_stale || sp_stale)) {
@@ -59,6 +58,11 @@ void AttitudeService::compute(unsigned id, Vehicle& v, std::int64_t steady_ns) {
       v.controller->update({v.meas.Q_WB, v.meas.w_B, sp.Q_d, sp.w_d_B, sp.w_d_dot_B}, dt);
   v.last = k;
   v.next = k + 1;
+  v.last_held = k != v.sp_step;
+  if (v.last_held) {
+    ++v.held_setpoint;
+    ++held_total_;
+  }
   if (!out.tau_B.allFinite() || !std::isfinite(sp.thrust)) {
     // Never send a non-finite command; say what came in, once per vehicle.
     if (!v.reported_non_finite) {
@@ -86,7 +90,8 @@ void AttitudeService::compute(unsigned id, Vehicle& v, std::int64_t steady_ns) {
 std::vector<AttitudeService::VehicleStatus> AttitudeService::vehicle_status() const {
   std::vector<VehicleStatus> out;
   for (const auto& [id, v] : vehicles_)
-    out.push_back({id, v.stale_total, v.stale_episodes, v.stale_longest, v.reported_non_finite});
+    out.push_back({id, v.stale_total, v.stale_episodes, v.stale_longest, v.held_setpoint,
+                   v.reported_non_finite});
   return out;
 }
 
@@ -101,10 +106,19 @@ void AttitudeService::on_measurement(const MeasurementSample& m, std::int64_t st
   v.meas = m.x;
   v.meas_step = k;
   v.meas_ns = steady_ns;
-  // A setpoint waiting for its first measurement is computed now (real time: the setpoint of
-  // step 0 may come first, and its repeats are ignored as old).
-  if (setup_.lockstep() ? v.sp_step == k : (v.sp_step >= 0 && v.last < v.sp_step))
-    compute(id, v, steady_ns);
+  if (setup_.lockstep()) {
+    if (v.sp_step == k) compute(id, v, k, steady_ns);
+    return;
+  }
+  // Real time: a setpoint waiting for its first measurement is computed now (the setpoint of
+  // step 0 may come first, and its repeats are ignored as old). Else, when the step before
+  // this one was never computed (its setpoint lost or late), it is now, with this attitude and
+  // the newest setpoint: the inner loop then needs only its own two links, not the outer
+  // chain's three, for a command to reach the plant.
+  if (v.sp_step >= 0 && v.last < v.sp_step)
+    compute(id, v, v.sp_step, steady_ns);
+  else if (v.last >= 0 && v.sp_step >= 0 && v.last < k - 1)
+    compute(id, v, k - 1, steady_ns);
 }
 
 void AttitudeService::on_setpoint(const SetpointSample& sp, std::int64_t steady_ns) {
@@ -113,16 +127,26 @@ void AttitudeService::on_setpoint(const SetpointSample& sp, std::int64_t steady_
   if (!found) return;
   Vehicle& v = *found;
   const long k = sp.stamp.step;
-  if (!setup_.lockstep() && k == v.last) {
+  if (!setup_.lockstep() && k == v.last && !v.last_held) {
     out_.actuator(v.last_out, false);  // a repeated step 0 while the loop closes
     return;
   }
-  if (k <= v.sp_step || k < v.next) return;
+  if (k <= v.sp_step) return;
+  if (k < v.next) {
+    // Real time: a setpoint that comes after its step was computed without it is still the
+    // newest one, for the next step that must do without its own.
+    if (!setup_.lockstep()) {
+      v.sp = sp;
+      v.sp_step = k;
+      v.sp_ns = steady_ns;
+    }
+    return;
+  }
   check_order(id, v, k, "setpoint");
   v.sp = sp;
   v.sp_step = k;
   v.sp_ns = steady_ns;
-  if (setup_.lockstep() ? v.meas_step == k : v.meas_step >= 0) compute(id, v, steady_ns);
+  if (setup_.lockstep() ? v.meas_step == k : v.meas_step >= 0) compute(id, v, k, steady_ns);
 }
 
 }  // namespace quad::roles

@@ -6,8 +6,11 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "field.h"
+#include "quad/common/checks.h"
 #include "scenario_environment.h"
 #include "scenario_faults.h"
 #include "scenario_laws.h"
@@ -100,6 +103,34 @@ RotorParams parse_rotors(const Field& f, const RigidBodyParams& body) {
            std::to_string(4.0 * r.force_max()) +
            " N is not above m g = " + std::to_string(body.mass * body.gravity) + " N");
   return r;
+}
+
+// The plant integrates the motor lag and the linear drag with RK4; a step beyond its stability
+// bound (quad/common/checks.h) would grow their errors without bound, so such a vehicle is
+// refused, naming the bound. Each step the plant takes (lock-step dt, real-time physics_dt).
+void check_stable_steps(const Field& f, const VehicleConfig& v,
+                        const std::vector<std::pair<double, const char*>>& steps) {
+  const auto format_number = [](double x) {
+    std::ostringstream o;
+    o << x;  // six significant digits
+    return o.str();
+  };
+  const auto refuse = [&](const Field& at, const std::string& what, double tau, double dt,
+                          const char* step) {
+    at.fail(what + " " + format_number(tau) + " s is too short for " + step + " = " +
+            format_number(dt) + " s: RK4 is unstable beyond a step of " +
+            format_number(kRk4StableStepPerTimeConstant) + " times it (" +
+            format_number(kRk4StableStepPerTimeConstant * tau) + " s)");
+  };
+  for (const auto& [dt, step] : steps) {
+    if (v.rotors && dt > kRk4StableStepPerTimeConstant * v.rotors->time_constant)
+      refuse(f.child("rotors").child("time_constant"), "the motor lag's time_constant",
+             v.rotors->time_constant, dt, step);
+    const double drag = v.plant.drag.maxCoeff();
+    if (drag > 0.0 && dt > kRk4StableStepPerTimeConstant * v.plant.mass / drag)
+      refuse(f.child("drag"), "the drag's time constant mass / drag", v.plant.mass / drag, dt,
+             step);
+  }
 }
 
 // `wind`: the scenario's (top level), which a vehicle's own `wind` replaces whole.
@@ -294,6 +325,7 @@ Scenario parse_checked(const std::string& text, const std::string& origin) {
       scenario_detail::check_sensor_timing(vehicle.child("sensors"), v.sensors,
                                            s.realtime.control_dt, "real time: control_dt");
     }
+    check_stable_steps(vehicle, v, {{s.dt, "dt"}, {s.realtime.physics_dt, "realtime.physics_dt"}});
     if (!ids.insert(v.id).second)
       vehicle["id"].fail("duplicate vehicle id " + std::to_string(v.id));
     s.vehicles.push_back(v);

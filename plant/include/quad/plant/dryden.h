@@ -1,6 +1,6 @@
-// Dryden turbulence (MIL-F-8785C; MIL-HDBK-1797 gives the same form): three independent
-// stationary Gaussian processes, the gust velocities u (along x_W), v (along y_W) and
-// w (along z_W, vertical), of standard deviations sigma_i and time scales T_i = L_i / V, with
+// Dryden turbulence (the form of MIL-F-8785C, which MIL-HDBK-1797 repeats): three independent
+// stationary Gaussian processes, the gust velocities u (along the mean wind), v (across it)
+// and w (vertical), of standard deviations sigma_i and time scales T_i = L_i / V, with
 // L_i the length scales and V the airspeed that carries the frozen turbulence past the vehicle.
 // Their spectra are those of white noise through
 //   H_u(s) = sigma_u sqrt(2 T_u) / (1 + T_u s),
@@ -47,7 +47,8 @@ class DrydenTurbulence {
   // neighbouring seeds or streams give unrelated sequences.
   DrydenTurbulence(const DrydenParams& p, double dt, std::uint64_t seed, std::uint32_t stream);
 
-  // The gust velocity at the current sample [m/s, world frame], then one sample on.
+  // The gust velocity at the current sample [m/s: u, v, w], then one sample on. The
+  // environment (environment.h) turns u and v into the mean wind's direction.
   Vec3 next();
 
  private:

@@ -87,6 +87,9 @@ class EnvironmentModel {
   double dt_;
   long n_ = 0;
   std::optional<DrydenTurbulence> turbulence_;
+  // The turbulence's axes in the world frame: u along the mean wind's horizontal direction, v
+  // across it, w vertical (MIL-F-8785C); x_W, y_W, z_W when the mean wind is vertical or 0.
+  Mat3 turbulence_axes_ = Mat3::Identity();
 };
 
 }  // namespace quad

@@ -12,12 +12,16 @@
 // The rows are orthogonal, M M' = diag(4, 4 a^2, 4 a^2, 4 c^2), hence M^-1 = M' diag(...)^-1.
 // Each motor is a first-order lag, w_dot_i = (w_cmd_i - w_i) / tau_m.
 //
-// Saturation (allocate): each force is bounded to [k_f w_min^2, k_f w_max^2]. As PX4's
-// multirotor mixer does, roll and pitch are kept first, then the collective thrust, and yaw is
-// given up first: (1) the yaw torque is scaled down until the forces fit; (2) if roll and pitch
-// alone do not fit, the collective thrust is shifted (all four forces alike) as little as fits;
-// (3) if even their spread exceeds the bounds' range, roll and pitch are scaled down around the
-// clamped collective thrust, with no yaw.
+// Saturation (allocate): each force is bounded to [k_f w_min^2, k_f w_max^2]. The priority is
+// roll and pitch, then the collective thrust, then yaw, for the reason PX4's control allocator
+// gives for its desaturation: roll and pitch point the thrust where the position loop wants
+// it (a vehicle without them cannot level, whatever its thrust), the collective comes next,
+// and yaw costs only heading. (3) Roll and pitch are kept whole when they fit, else scaled
+// along their commanded direction to the largest part that fits (never to none); (2) the
+// collective is the nearest to the command for which they fit with some part of the yaw;
+// (1) as much of the yaw as then fits. Each step is the solution of a one-dimensional bound
+// (the X pattern of allocate's comment), so the delivered wrench is continuous in the command:
+// it never jumps as the command crosses a bound.
 //
 // Units: l [m], k_f [N s^2/rad^2], k_m [N m s^2/rad^2], tau_m [s], w [rad/s], f [N].
 // Pure math: Eigen and std only.
@@ -65,9 +69,9 @@ Vec4 forces_of_wrench(const RotorParams& p, const Wrench& w);
 struct Allocation {
   Vec4 forces = Vec4::Zero();       // within [force_min, force_max]
   bool saturated = false;           // the command was changed to fit
-  bool yaw_reduced = false;         // step (1) of the header
-  bool thrust_shifted = false;      // step (2)
-  bool roll_pitch_reduced = false;  // step (3)
+  bool yaw_reduced = false;         // step (1) of the header: less yaw than commanded
+  bool thrust_shifted = false;      // step (2): another collective than commanded
+  bool roll_pitch_reduced = false;  // step (3): roll and pitch scaled down
 };
 
 // The forces that give the command, or the nearest the bounds allow in the header's order.

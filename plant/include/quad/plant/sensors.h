@@ -44,7 +44,10 @@ constexpr std::uint32_t kFreshIdeal = kFreshPosition | kFreshAttitude | kFreshRa
 struct SensorChannel {
   double rate_hz = 0.0;       // samples per second; 0: every control step
   double latency = 0.0;       // [s], >= 0, a whole number of control steps
-  Vec3 sigma = Vec3::Zero();  // white noise per axis, >= 0 (units of the channel)
+  // White noise per axis, >= 0 (units of the channel): the standard deviation of each sample,
+  // not a density, so the noise's spectral level (sigma^2 times the sample period) falls as
+  // the rate rises; a datasheet's density N [unit/sqrt(Hz)] is sigma = N sqrt(rate).
+  Vec3 sigma = Vec3::Zero();
   bool ideal() const { return rate_hz == 0.0 && latency == 0.0 && sigma.isZero(0.0); }
 };
 

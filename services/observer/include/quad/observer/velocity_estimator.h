@@ -7,6 +7,11 @@
 //                      = the difference of the last two position samples over their interval,
 //                      through a first-order low-pass of cutoff f_c,
 //                        v_hat_{k+1} = v_hat_k + a (v_fd - v_hat_k),  a = 1 - exp(-2 pi f_c dt);
+//                      as the observer's v_hat of step k is its state before step k's sample
+//                      (the step order's output-then-update), step k's v_hat is the filter of
+//                      the differences up to step k - 1: one control step later than a filter
+//                      that took this step's sample first (besides the difference's own half
+//                      sample period and the filter's 1 / (2 pi f_c));
 //   measured           the velocity sensor (quad/plant/sensors.h), the case the paper avoids:
 //                      p_hat, v_hat the measured ones held between samples.
 // For both, v_hat_dot is the thrust model's (T/m) b3 - g z0 (b3 from the measured attitude):

@@ -10,7 +10,10 @@
 // Lock-step: actuator_k once both inputs of step k are in; an input ahead of the step
 // expected is a broken loop (std::runtime_error).
 // Real time: on each setpoint, with the newest measurement; a measurement that comes after a
-// setpoint still waiting for its first one computes it. The stale-input rule: an input whose
+// setpoint still waiting for its first one computes it. A measurement of step k that finds
+// step k - 1 never computed (its setpoint lost or late) computes step k - 1 with itself and
+// the newest setpoint, as PX4's rate controller runs on each gyro sample with the newest
+// setpoint it has (counted per vehicle: held_setpoint). The stale-input rule: an input whose
 // link has been silent for more than a deadline (dead, not merely late: a delayed link still
 // delivers at the full rate) is not combined with the other one; no command then, so that the
 // plant's failsafe takes over rather than a command computed on old data. A repeated setpoint
@@ -45,12 +48,16 @@ class AttitudeService {
   bool done() const { return done_ == vehicles_.size(); }
   // Steps not commanded because an input was stale (real time).
   long stale_skipped() const { return stale_total_; }
+  // Steps computed with an older step's setpoint, theirs never come (real time).
+  long held_setpoint() const { return held_total_; }
   bool stale(unsigned id) const { return vehicles_.at(id).stale; }
   // Per vehicle, for the status file: steps not commanded on a stale input, times an input
-  // went stale, and whether a non-finite command was held back.
+  // went stale, steps computed with an older setpoint, and whether a non-finite command was
+  // held back.
   struct VehicleStatus {
     unsigned id;
     long stale_skipped, stale_episodes, stale_longest;  // steps; episodes; steps
+    long held_setpoint;                                 // steps
     bool non_finite;
   };
   std::vector<VehicleStatus> vehicle_status() const;
@@ -73,9 +80,12 @@ class AttitudeService {
     long stale_total = 0;    // over the run
     long stale_episodes = 0;
     long stale_longest = 0;               // steps of the longest episode
+    long held_setpoint = 0;               // steps computed with an older step's setpoint
+    bool last_held = false;               // the last step computed was one of them
     std::int64_t meas_ns = 0, sp_ns = 0;  // arrival of the latest ones (steady)
   };
-  void compute(unsigned id, Vehicle& v, std::int64_t steady_ns);
+  // Computes step k with the newest measurement and setpoint.
+  void compute(unsigned id, Vehicle& v, long k, std::int64_t steady_ns);
   void check_order(unsigned id, const Vehicle& v, long k, const char* what) const;
   void say(Event::Level level, const std::string& text) const;
 
@@ -87,6 +97,7 @@ class AttitudeService {
   std::size_t done_ = 0;
   bool stepping_ = false;
   long stale_total_ = 0;
+  long held_total_ = 0;
 };
 
 }  // namespace quad::roles
