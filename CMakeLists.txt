@@ -73,28 +73,14 @@ function(quad_io_target name)
   target_compile_options(${name} PRIVATE ${QUAD_WARNINGS})
 endfunction()
 
-add_subdirectory(idl)
-add_subdirectory(services)           # pure control and estimation libraries
-add_subdirectory(services/cli)       # command-line conventions (header only)
-add_subdirectory(plant)              # rigid-body plant (pure)
-add_subdirectory(services/loop)      # one vehicle's loop in one process (pure)
-add_subdirectory(services/scenario)  # scenario files (yaml-cpp)
-add_subdirectory(services/roles)     # each role's decisions (pure)
-add_subdirectory(monitor)            # metrics (pure), assembly (pure), recording, figures
-add_subdirectory(services/reference) # the reference runner
-add_subdirectory(monitor/service)    # the recorder's decisions (pure)
-# The distributed system: DDS plumbing, then one thin process per role, and the launcher.
-add_subdirectory(services/dds)
-add_subdirectory(plant/process)
-add_subdirectory(services/observer/process)
-add_subdirectory(services/position_controller/process)
-add_subdirectory(services/attitude_controller/process)
-add_subdirectory(monitor/recorder)
-add_subdirectory(monitor/export)     # quad_mcap_csv
-add_subdirectory(monitor/replay)     # quad_replay
-add_subdirectory(deploy/launcher)
-add_subdirectory(deploy/quadctl)
-
+# The folders in their one order (docs/design.md, "The map"): each includes only folders
+# before it, here and in each folder's own add_subdirectory() lines (quad_check_folders below).
+add_subdirectory(idl)       # the messages (fastddsgen)
+add_subdirectory(core)      # the math and the control laws (pure)
+add_subdirectory(plant)     # the vehicle's physics (pure)
+add_subdirectory(services)  # loop, scenario, role services, DDS, the role processes
+add_subdirectory(monitor)   # metrics, aggregation, recording, the recorder, replay
+add_subdirectory(deploy)    # the reference runner, the launcher, quadctl
 include(deploy/package.cmake)  # install() and the Debian package
 
 quad_layer(0 quad_math)
@@ -102,11 +88,14 @@ quad_layer(1 quad_plant quad_trajectory quad_observer quad_position_controller
   quad_attitude_controller quad_faults quad_input_guard)
 quad_layer(2 quad_loop quad_metrics quad_assembly quad_link_health quad_aggregation)
 quad_layer(3 quad_roles quad_recorder_service)
-quad_layer(4 quad_cli quad_yaml_field quad_scenario quad_deployment quad_recording quad_mcap quad_views quad_web quad_msgs)
-quad_layer(5 quad_dds)
-quad_layer(6 quad_launcher quad_replay)
+quad_layer(4 quad_cli quad_yaml_field quad_scenario quad_deployment quad_recording quad_mcap
+  quad_views quad_web quad_msgs quad_process_base)
+quad_layer(5 quad_codec quad_dds quad_mcap_recording)
+quad_layer(6 quad_runtime quad_launcher quad_replay)
 quad_check_layers(NAMES math models loop roles files communication processes
   EXCLUDE_DIRS ${PROJECT_SOURCE_DIR}/tests)
+quad_folder_order(folder_order)
+quad_check_folders(ROOT ${PROJECT_SOURCE_DIR} ORDER ${folder_order})
 
 enable_testing()
 if(QUAD_BUILD_TESTS)

@@ -2,7 +2,7 @@
 #   cmake --install build --prefix /opt/quad-dds      programs in bin/, data in share/quad-dds/
 #   (cd build && cpack -G DEB)                        quad-dds_<version>_<arch>.deb
 # Installed programs find their data from their own folder: PREFIX/bin/quad_plant reads
-# PREFIX/share/quad-dds/quad_qos.xml (data_dir() in services/dds/include/quad/dds/service.h);
+# PREFIX/share/quad-dds/quad_qos.xml (data_dir() in services/runtime/include/quad/runtime/service.h);
 # quad_launch starts the role processes from its own folder. In a build tree the same files sit
 # beside the programs in build/bin.
 include(GNUInstallDirs)

@@ -42,7 +42,7 @@ quad_unit_test(test_aggregation SOURCES unit/test_aggregation.cc LIBS quad_aggre
 quad_unit_test(test_timeline SOURCES unit/test_timeline.cc LIBS quad_aggregation)
 quad_unit_test(test_terminal_view SOURCES unit/test_terminal_view.cc LIBS quad_views)
 quad_unit_test(test_dashboard_server SOURCES unit/test_dashboard_server.cc LIBS quad_web)
-quad_unit_test(test_fault_request SOURCES unit/test_fault_request.cc LIBS quad_dds)
+quad_unit_test(test_fault_request SOURCES unit/test_fault_request.cc LIBS quad_runtime)
 quad_unit_test(test_record_flow SOURCES unit/test_record_flow.cc LIBS quad_roles)
 # The role services: each process's decisions, without DDS.
 quad_unit_test(test_plant_service SOURCES unit/test_plant_service.cc LIBS quad_roles)
@@ -69,11 +69,11 @@ quad_unit_test(test_launch_options SOURCES unit/test_launch_options.cc LIBS quad
 quad_unit_test(test_supervise SOURCES unit/test_supervise.cc LIBS quad_launcher)
 quad_unit_test(test_run_folder SOURCES unit/test_run_folder.cc LIBS quad_launcher)
 # Through a real participant (UDP on loopback): the loop topics' sample sets.
-quad_unit_test(test_sample_sets SOURCES unit/test_sample_sets.cc LIBS quad_dds)
-quad_unit_test(test_reader_renew SOURCES unit/test_reader_renew.cc LIBS quad_dds)
+quad_unit_test(test_sample_sets SOURCES unit/test_sample_sets.cc LIBS quad_runtime)
+quad_unit_test(test_reader_renew SOURCES unit/test_reader_renew.cc LIBS quad_runtime)
 quad_unit_test(test_participant_shm SOURCES unit/test_participant_shm.cc LIBS quad_dds)
-quad_unit_test(test_status SOURCES unit/test_status.cc LIBS quad_dds)
-quad_unit_test(test_teardown SOURCES unit/test_teardown.cc LIBS quad_dds)
+quad_unit_test(test_status SOURCES unit/test_status.cc LIBS quad_runtime)
+quad_unit_test(test_teardown SOURCES unit/test_teardown.cc LIBS quad_process_base)
 quad_unit_test(test_stall_watch SOURCES unit/test_stall_watch.cc LIBS quad_dds)
 quad_unit_test(test_qos_profiles SOURCES unit/test_qos_profiles.cc LIBS fastrtps fastcdr)
 
@@ -94,6 +94,29 @@ set_tests_properties(layer_check_upward_ON PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "low \\(layer 0, base\\) depends on high \\(layer 1, top\\): a dependency that points up")
 set_tests_properties(layer_check_upward_OFF PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "library layers: 2 libraries, no dependency points up")
+# The folder check refuses a file that includes a header of a folder after its own.
+foreach(upward ON OFF)
+  add_test(NAME folder_check_upward_${upward}
+    COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/layers_fixture
+            -B ${CMAKE_CURRENT_BINARY_DIR}/folders_fixture_${upward} -DFOLDER_UPWARD=${upward})
+endforeach()
+set_tests_properties(folder_check_upward_ON PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "low/src/a.cc \\(in low\\) includes quad/high/b.h of high, a folder after it")
+set_tests_properties(folder_check_upward_OFF PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "folder order: 2 folders, 3 files, no include points up")
+
+# Every tracked file speaks of the product, not of how it was made (dates, commits, commands;
+# upstream reports as owner/repo#N); the check itself flags the two planted lines of its probe
+# and keeps the two others.
+add_test(NAME repository_speaks_of_the_product
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_product_words.py ${PROJECT_SOURCE_DIR})
+add_test(NAME product_words_check_flags_its_probe
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_product_words.py
+          --text ${CMAKE_CURRENT_SOURCE_DIR}/tools/product_words_probe.txt)
+set_tests_properties(product_words_check_flags_its_probe PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "\\.txt:2: flag: measured[^\n]*\n[^\n]*\\.txt:3: flag: the target"
+  FAIL_REGULAR_EXPRESSION "keep:")
+set_tests_properties(repository_speaks_of_the_product PROPERTIES LABELS unit)
 
 # The real-time test's deadline check (tests/tools/check_deadline_misses.py), on made-up
 # status files: which misses a machine stall explains and which it does not.

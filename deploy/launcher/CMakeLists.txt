@@ -3,6 +3,6 @@
 add_library(quad_launcher STATIC launch_options.cc coordinator.cc children.cc fault_service.cc
             plan.cc deploy_host.cc supervise.cc run_folder.cc verdict.cc)
 target_include_directories(quad_launcher PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(quad_launcher PUBLIC quad_dds quad_deployment quad_recording)
+target_link_libraries(quad_launcher PUBLIC quad_runtime quad_deployment quad_recording)
 quad_io_target(quad_launcher)
 quad_process(quad_launch SOURCES launch_main.cc LIBS quad_launcher quad_web)

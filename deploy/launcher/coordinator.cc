@@ -2,7 +2,7 @@
 
 #include "QuadPubSubTypes.h"
 #include "quad/dds/codec.h"
-#include "quad/dds/service.h"
+#include "quad/runtime/service.h"
 #include "quad/dds/topics.h"
 
 namespace quad::launch {

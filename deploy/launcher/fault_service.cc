@@ -4,7 +4,7 @@
 
 #include "QuadPubSubTypes.h"
 #include "quad/dds/fault_codec.h"
-#include "quad/dds/service.h"
+#include "quad/runtime/service.h"
 #include "quad/dds/topics.h"
 
 namespace quad {

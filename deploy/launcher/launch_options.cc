@@ -7,7 +7,7 @@
 
 #include "deploy_host.h"
 #include "quad/cli/cli.h"
-#include "quad/dds/service.h"
+#include "quad/runtime/service.h"
 #include "quad/scenario/scenario_loader.h"
 #include "run_folder.h"
 

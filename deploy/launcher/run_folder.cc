@@ -10,7 +10,7 @@
 #include <random>
 #include <thread>
 
-#include "quad/dds/service.h"
+#include "quad/runtime/service.h"
 
 namespace fs = std::filesystem;
 

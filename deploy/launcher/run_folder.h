@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <string>
 
-#include "quad/dds/service.h"
+#include "quad/runtime/service.h"
 
 namespace quad::launch {
 
@@ -39,6 +39,6 @@ std::string fresh_run_id();
 // The run id launchers started apart agree on: "d" and 12 hexadecimal digits of a hash of
 // `text` (a deployment file's contents).
 std::string derived_run_id(const std::string& text);
-using dds::run_id_problem;  // quad/dds/service.h
+using dds::run_id_problem;  // quad/runtime/service.h
 
 }  // namespace quad::launch

@@ -7,7 +7,7 @@
 #include <string>
 #include <thread>
 
-#include "quad/dds/service.h"
+#include "quad/runtime/service.h"
 #include "quad/monitor/recording.h"
 
 namespace quad::launch {

@@ -33,7 +33,7 @@ struct SuperviseResult {
 SuperviseResult supervise(std::vector<Child>& children, const SupervisePolicy& p,
                           const std::function<void()>& poll);
 
-// The launcher's status file (quad/dds/status.h): {"exit_code", "elapsed_s", "monitor_failed",
+// The launcher's status file (quad/runtime/status.h): {"exit_code", "elapsed_s", "monitor_failed",
 // "failed_over", "startup_restarts" (all children's), "children": [{"name", "role", "started",
 // "exited", "exit_code" (null when killed), "signal" (null when it exited), "restarts",
 // "startup_restarts", "started_s" (since the launch), "cpu_s", "max_rss_kb"}]}.

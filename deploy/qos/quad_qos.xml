@@ -176,7 +176,7 @@
       </qos>
     </data_reader>
     <!-- the recorder: outside the loop, so it may lag; a deep reader history absorbs that -->
-    <!-- Lock-step recording feeds record_* (quad/dds/record_feed.h): a sample is a batch of 32
+    <!-- Lock-step recording feeds record_* (quad/runtime/record_feed.h): a sample is a batch of 32
          steps of one vehicle; 16 batches (512 steps) of history, far more than the 96 steps
          the plant's flow control lets the recorder lag. -->
     <data_writer profile_name="lockstep_record_writer">
@@ -359,7 +359,7 @@
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
     </data_reader>
-    <!-- Real-time recording feeds record_* (quad/dds/record_feed.h): batches of 32 steps of
+    <!-- Real-time recording feeds record_* (quad/runtime/record_feed.h): batches of 32 steps of
          one vehicle, RELIABLE but KEEP_LAST 8 (a write never waits for the monitor: a monitor
          that lags 8 batches loses the oldest, and counts those steps as incomplete), VOLATILE
          (a monitor that joins late records from then on), no liveliness lease. -->

@@ -10,9 +10,9 @@
 #include "QuadPubSubTypes.h"
 #include "quad/cli/cli.h"
 #include "quad/dds/fault_codec.h"
-#include "quad/dds/fault_request.h"
+#include "quad/runtime/fault_request.h"
 #include "quad/dds/node.h"
-#include "quad/dds/service.h"
+#include "quad/runtime/service.h"
 #include "quad/dds/topics.h"
 
 namespace quad::faultctl {

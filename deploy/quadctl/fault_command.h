@@ -7,13 +7,13 @@
 #include <filesystem>
 #include <string>
 
-#include "quad/dds/fault_request.h"
+#include "quad/runtime/fault_request.h"
 #include "quad/faults/link_fault.h"
 #include "tool_node.h"
 
 namespace quad::faultctl {
 
-// The options of `fault set` and `fault clear`, as given (quad/dds/fault_request.h: the same
+// The options of `fault set` and `fault clear`, as given (quad/runtime/fault_request.h: the same
 // fields as the dashboard's POST /api/faults, and checked by the same rule_of).
 using Options = dds::FaultRequest;
 void add_set_options(CLI::App* set, Options& o);

@@ -13,7 +13,7 @@
 #include "fault_command.h"
 #include "inject.h"
 #include "quad/cli/cli.h"
-#include "quad/dds/process_log.h"
+#include "quad/process/process_log.h"
 
 using namespace quad;
 

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "quad/dds/node.h"
-#include "quad/dds/service.h"
+#include "quad/runtime/service.h"
 
 namespace quad::quadctl {
 

@@ -19,7 +19,7 @@
 
 #include "quad/dds/clock.h"
 #include "quad/dds/node.h"
-#include "quad/dds/service.h"
+#include "quad/runtime/service.h"
 
 namespace quad {
 

@@ -7,8 +7,8 @@
 
 #include "QuadPubSubTypes.h"
 #include "quad/dds/fault_codec.h"
-#include "quad/dds/fault_request.h"
-#include "quad/dds/service.h"
+#include "quad/runtime/fault_request.h"
+#include "quad/runtime/service.h"
 #include "quad/dds/topics.h"
 
 namespace quad {

@@ -26,7 +26,7 @@ class FaultDesk {
   FaultDesk(dds::Node& node, Mode mode, std::string from, double answer_timeout_s = 5.0);
 
   // A command from the page: op "set" or "clear", `body` the request's JSON
-  // (quad/dds/fault_request.h). 200 with the new table; 400 for a request that is not a fault
+  // (quad/runtime/fault_request.h). 200 with the new table; 400 for a request that is not a fault
   // or one the launcher refused, with {"error"}; 503 when no launcher is there to hold the
   // faults; 504 when it did not answer in time.
   DashboardServer::Answer submit(const std::string& op, const std::string& body);

@@ -1,10 +1,10 @@
 // quad_recorder: the recorder role (quad/monitor/recorder_service.h) as a DDS process, with
 // the monitor's live views (terminal, web). It reads the loop topics in batches
-// (record_<topic>: quad/dds/record_feed.h; never a loop topic itself) and the run's control
+// (record_<topic>: quad/runtime/record_feed.h; never a loop topic itself) and the run's control
 // topics (recorder_setup.h), and writes, for a distributed run, the reference runner's
 // per-vehicle CSV and summary JSON (so the two compare with cmp, and quad_figures renders
 // both), <out>/run.mcap (every sample as it came, the control topics and the events:
-// quad/dds/mcap_recording.h) and <out>/events.jsonl (event_log.h); lock-step,
+// quad/monitor/mcap_recording.h) and <out>/events.jsonl (event_log.h); lock-step,
 // recorder_progress for the plant's flow control.
 #include <spdlog/spdlog.h>
 
@@ -18,11 +18,11 @@
 #include "QuadPubSubTypes.h"
 #include "quad/cli/cli.h"
 #include "quad/dds/codec.h"
-#include "quad/dds/main_loop.h"
-#include "quad/dds/mcap_recording.h"
-#include "quad/dds/record_feed.h"
-#include "quad/dds/startup.h"
-#include "quad/dds/status.h"
+#include "quad/runtime/main_loop.h"
+#include "quad/monitor/mcap_recording.h"
+#include "quad/runtime/record_feed.h"
+#include "quad/runtime/startup.h"
+#include "quad/runtime/status.h"
 #include "quad/dds/topics.h"
 #include "quad/monitor/dashboard_json.h"
 #include "quad/monitor/recorder_service.h"

@@ -5,6 +5,7 @@
 
 #include "quad/cli/cli.h"
 #include "quad/dds/codec.h"
+#include "quad/monitor/link_row.h"
 #include "quad/dds/fault_codec.h"
 #include "quad/dds/topics.h"
 #include "quad/monitor/dashboard_token.h"

@@ -14,9 +14,9 @@
 #include "event_log.h"
 #include "fault_desk.h"
 #include "live_view.h"
-#include "quad/dds/mcap_recording.h"
+#include "quad/monitor/mcap_recording.h"
 #include "quad/dds/node.h"
-#include "quad/dds/service.h"
+#include "quad/runtime/service.h"
 #include "quad/monitor/dashboard_server.h"
 #include "quad/monitor/links_csv.h"
 
@@ -26,7 +26,7 @@ struct RecorderOptions {
   std::filesystem::path out_dir;
   long decimate = 1;
   bool no_csv = false;                    // no vehicle_<id>.csv
-  bool no_mcap = false;                   // no run.mcap (quad/dds/mcap_recording.h)
+  bool no_mcap = false;                   // no run.mcap (quad/monitor/mcap_recording.h)
   std::string mcap_compression = "zstd";  // zstd, lz4, none
   long window = 50;
   std::string view = "auto";

@@ -10,8 +10,8 @@
 #include <thread>
 
 #include "quad/cli/cli.h"
-#include "quad/dds/process_log.h"
-#include "quad/dds/service.h"
+#include "quad/process/process_log.h"
+#include "quad/runtime/service.h"
 #include "quad/monitor/dashboard_server.h"
 #include "quad/monitor/mcap_reader.h"
 #include "replay_model.h"

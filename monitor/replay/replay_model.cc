@@ -7,7 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "quad/dds/mcap_playback.h"
+#include "quad/monitor/mcap_playback.h"
 
 namespace quad {
 namespace fs = std::filesystem;

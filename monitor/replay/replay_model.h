@@ -1,4 +1,4 @@
-// A finished run in the dashboard: its run.mcap read whole (quad/dds/mcap_playback.h) and shown
+// A finished run in the dashboard: its run.mcap read whole (quad/monitor/mcap_playback.h) and shown
 // up to a time cursor, the monitor's aggregation (fleet_monitor.h) fed with the run in time
 // order — the samples, the link reports at their simulation time (links.csv's t) and the events
 // at the simulation time of their wall stamp (interpolated between the link reports'). At the

@@ -60,6 +60,11 @@ RigidBodyInput failsafe_command(const FailsafeConfig& c, const RigidBodyParams& 
   return u;
 }
 
+double tilt_deg(const Quat& Q_WB) {
+  const double c = std::clamp((rotation(Q_WB) * z0()).z(), -1.0, 1.0);
+  return std::acos(c) * 180.0 / 3.14159265358979323846;
+}
+
 double thrust_scale(double b3_z) {
   if (b3_z >= 0.5) return 1.0 / b3_z;
   return b3_z > 0.0 ? 4.0 * b3_z : 0.0;

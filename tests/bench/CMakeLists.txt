@@ -6,5 +6,5 @@ target_compile_definitions(bench_reference PRIVATE QUAD_SOURCE_DIR="${PROJECT_SO
 
 # The DDS hop floor (two processes), for deploy/bench_dds.sh.
 add_executable(dds_pingpong dds_pingpong.cc)
-target_link_libraries(dds_pingpong PRIVATE quad_dds)
+target_link_libraries(dds_pingpong PRIVATE quad_runtime)
 target_compile_options(dds_pingpong PRIVATE ${QUAD_WARNINGS})

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "QuadPubSubTypes.h"
-#include "quad/dds/main_loop.h"
+#include "quad/runtime/main_loop.h"
 
 using namespace quad::dds;
 

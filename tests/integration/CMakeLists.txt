@@ -26,6 +26,8 @@ quad_integration_test(test_two_monitors 32 200)
 quad_integration_test(test_recorder_silence 51 120)
 quad_integration_test(test_fault_injection 33 300 RUN_SERIAL TRUE)
 quad_integration_test(test_failsafe 34 300 RUN_SERIAL TRUE)
+# The failsafe through the rotors from 170 deg of tilt (real time, alone).
+quad_integration_test(test_failsafe_tilted 61 200 RUN_SERIAL TRUE)
 # Kill and restart, hot standby: real time, alone. (They were out of the suite while Fast DDS
 # 2.9's EXCLUSIVE ownership sometimes kept a vehicle with a SIGKILLed writer; the readers
 # arbitrate now, owner_arbiter.h.)

@@ -63,7 +63,7 @@ netns_down() {
 # discovery`) is a participant of domain 0 whatever the run's domain: its files too.
 trap 'rc=$?; netns_down; sleep 0.2; shm_cleanup 0 "$marker"; (exit $rc); cleanup' EXIT
 
-# The three hosts of the issue, as a deployment: plant-host (the plants), control-host (the
+# Three hosts, as a deployment: plant-host (the plants), control-host (the
 # three controllers), monitor-host (the recorder), UDP only, flying the fleet's first 4
 # vehicles for SECONDS in real time. netns_deployment SECONDS DISCOVERY writes
 # $work/hosts.yaml (DISCOVERY: the file's discovery value).

@@ -26,7 +26,7 @@ done
 # The observer does not integrate a stale thrust past the plant's failsafe timeout: it uses
 # the failsafe law's thrust on its estimate (what that does to its error: the unit test
 # ObserverInTheFailsafe; from this test's recording it was 3.6e-4 m against 2.0e-3 m with the
-# stale thrust, but the recording does not always go on after the freeze, see issue notes).
+# stale thrust, but the recording does not always go on after the freeze).
 obs="$work/rt/logs/observer-0.log"
 for v in 0 1 2 3; do
   [ "$(status "$work/rt" observer-0 vehicles.id=$v.failsafe_thrust_entries)" -ge 1 ] ||

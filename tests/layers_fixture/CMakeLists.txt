@@ -1,9 +1,12 @@
-# A small project for the layer check's own test: `low` (layer 0) and `high` (layer 1); with
-# -DUPWARD=ON `low` depends on `high`, which quad_check_layers must refuse.
+# A small project for the layer and folder checks' own tests: `low` (layer 0) and `high`
+# (layer 1); with -DUPWARD=ON `low` depends on `high`, which quad_check_layers must refuse.
+# The folders `low` and `high` (in that order) under the build folder: with -DFOLDER_UPWARD=ON
+# a file of `low` includes a header of `high`, which quad_check_folders must refuse.
 cmake_minimum_required(VERSION 3.22)
 project(layers_fixture LANGUAGES CXX)
 include(${CMAKE_CURRENT_LIST_DIR}/../check_layers.cmake)
 option(UPWARD "make the low library depend on the high one" OFF)
+option(FOLDER_UPWARD "make a file of the low folder include a header of the high one" OFF)
 file(WRITE ${CMAKE_BINARY_DIR}/empty.cc "")
 add_library(low STATIC ${CMAKE_BINARY_DIR}/empty.cc)
 add_library(high STATIC ${CMAKE_BINARY_DIR}/empty.cc)
@@ -15,3 +18,14 @@ endif()
 quad_layer(0 low)
 quad_layer(1 high)
 quad_check_layers(NAMES base top)
+
+set(tree ${CMAKE_BINARY_DIR}/tree)
+file(REMOVE_RECURSE ${tree})
+file(WRITE ${tree}/low/include/quad/low/a.h "#pragma once\n")
+file(WRITE ${tree}/high/include/quad/high/b.h "#pragma once\n#include \"quad/low/a.h\"\n")
+if(FOLDER_UPWARD)
+  file(WRITE ${tree}/low/src/a.cc "#include \"quad/low/a.h\"\n#include \"quad/high/b.h\"\n")
+else()
+  file(WRITE ${tree}/low/src/a.cc "#include \"quad/low/a.h\"\n")
+endif()
+quad_check_folders(ROOT ${tree} ORDER low high)

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Prints one field of a process's status file (<out>/logs/<name>.status.json, written at exit:
-services/dds/include/quad/dds/status.h), for the integration tests.
+services/runtime/include/quad/runtime/status.h), for the integration tests.
 
   status.py FILE PATH     PATH: keys joined by dots; in a list, an index or KEY=VALUE picks the
                           element, e.g. digest, loop_latency.p99_us, vehicles.id=2.failsafe_entries

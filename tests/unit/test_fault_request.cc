@@ -1,11 +1,11 @@
-// A fault change as a user words it (quad/dds/fault_request.h), from quadctl's options and from
+// A fault change as a user words it (quad/runtime/fault_request.h), from quadctl's options and from
 // the dashboard's JSON alike: durations with their units, vehicles, the loss models; every
 // wrong field refused by its name as the user wrote it.
 #include <gtest/gtest.h>
 
 #include "quad/dds/fault_codec.h"
-#include "quad/dds/fault_request.h"
-#include "quad/dds/service.h"
+#include "quad/runtime/fault_request.h"
+#include "quad/runtime/service.h"
 
 using quad::dds::ConfigError;
 using quad::dds::fault_request_of;

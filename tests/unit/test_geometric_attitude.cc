@@ -1,4 +1,4 @@
-// The geometric attitude law on SO(3) (services/attitude_controller/include/quad/
+// The geometric attitude law on SO(3) (core/attitude_controller/include/quad/
 // attitude_controller/geometric_attitude.h): its attitude error against the closed form
 // -sin(a) n, its torque on the desired motion against Euler's equation, and the closed loop
 // with the rigid body (plant/include/quad/plant/rigid_body.h) from far off, up to near the

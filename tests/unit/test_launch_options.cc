@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "launch_options.h"
-#include "quad/dds/service.h"
+#include "quad/runtime/service.h"
 
 using namespace quad;
 using namespace quad::launch;

@@ -11,7 +11,7 @@
 
 #include "QuadPubSubTypes.h"
 #include "quad/dds/node.h"
-#include "quad/dds/service.h"
+#include "quad/runtime/service.h"
 #include "quad/dds/topics.h"
 
 namespace {

@@ -1,4 +1,4 @@
-// Recording: the CSV has the columns, keeps every N-th step, and its numbers read back
+// Recording: the CSV has its documented columns, keeps every N-th step, and its numbers read back
 // bit for bit; the summary statistics are right for a known signal.
 #include <gtest/gtest.h>
 #include <signal.h>

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "quad/dds/service.h"
+#include "quad/runtime/service.h"
 #include "run_folder.h"
 #include "verdict.h"
 

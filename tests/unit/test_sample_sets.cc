@@ -18,7 +18,7 @@
 #include "quad/dds/codec.h"
 #include "quad/dds/node.h"
 #include "quad/dds/sample_set.h"
-#include "quad/dds/service.h"
+#include "quad/runtime/service.h"
 #include "quad/dds/topics.h"
 
 namespace {

@@ -1,4 +1,4 @@
-// The status file (quad/dds/status.h): written whole, read back as it was; the latency
+// The status file (quad/runtime/status.h): written whole, read back as it was; the latency
 // percentiles it reports, by hand.
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "quad/dds/status.h"
+#include "quad/runtime/status.h"
 
 namespace fs = std::filesystem;
 using quad::dds::percentiles;

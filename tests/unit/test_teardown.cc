@@ -11,7 +11,7 @@
 #include <cstdlib>
 #include <thread>
 
-#include "quad/dds/teardown.h"
+#include "quad/process/teardown.h"
 
 using namespace quad::dds;
 using namespace std::chrono_literals;

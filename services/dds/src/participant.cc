@@ -14,8 +14,8 @@
 
 #include "quad/dds/endpoint.h"
 #include "quad/dds/lossy_transport.h"
-#include "quad/dds/process_log.h"
-#include "quad/dds/teardown.h"
+#include "quad/process/process_log.h"
+#include "quad/process/teardown.h"
 
 namespace quad::dds {
 

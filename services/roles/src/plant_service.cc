@@ -156,7 +156,10 @@ void PlantService::physics_tick(std::int64_t steady_ns) {
     if (p != v.failsafe) {
       if (v.failsafe == FailsafePhase::Off) {
         ++v.failsafe_entries;
-        if (v.first_failsafe_age_s < 0) v.first_failsafe_age_s = age;
+        if (v.first_failsafe_age_s < 0) {
+          v.first_failsafe_age_s = age;
+          v.first_failsafe_tilt_deg = tilt_deg(v.x.Q_WB);
+        }
         v.failsafe_since_ns = steady_ns;
         say(Event::Level::Warn, vehicle(id) + ": failsafe: " + to_string(p) +
                                     " (no fresh actuator command for " + fixed(age, 3) + " s)");
@@ -205,8 +208,8 @@ std::vector<PlantService::VehicleStatus> PlantService::vehicle_status() const {
   std::vector<VehicleStatus> out;
   for (const auto& [id, v] : vehicles_)
     out.push_back({id, v.k, v.failsafe_entries, v.failsafe_descents, v.failsafe_exits,
-                   v.first_failsafe_age_s, v.failsafe, v.crashed, v.done, v.model.has_rotors(),
-                   v.saturated_steps});
+                   v.first_failsafe_age_s, v.first_failsafe_tilt_deg, v.failsafe, v.crashed,
+                   v.done, v.model.has_rotors(), v.saturated_steps, v.x});
   return out;
 }
 

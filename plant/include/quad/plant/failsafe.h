@@ -42,6 +42,9 @@ struct FailsafeOutput {
   RigidBodyInput command;  // meaningful when phase != Off
 };
 
+// The angle between the body's z axis b3 and the world's z0 [deg]: 0 level, 180 upside down.
+double tilt_deg(const Quat& Q_WB);
+
 // The phase for a command `age_s` old.
 FailsafePhase failsafe_phase(const FailsafeConfig& c, double age_s);
 // The failsafe's command for state x in phase p (p != Off).

@@ -14,7 +14,7 @@
 
 #include "quad/loop/vehicle_loop.h"
 #include "quad/monitor/host_links.h"
-#include "quad/monitor/link_health.h"
+#include "quad/inputs/link_health.h"
 #include "quad/monitor/metrics.h"
 #include "quad/monitor/series_buffer.h"
 #include "quad/monitor/signal_window.h"

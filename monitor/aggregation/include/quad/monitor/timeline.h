@@ -11,7 +11,7 @@
 #include <tuple>
 #include <vector>
 
-#include "quad/monitor/link_health.h"
+#include "quad/inputs/link_health.h"
 
 namespace quad {
 

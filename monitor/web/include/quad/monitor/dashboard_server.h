@@ -16,7 +16,7 @@
 //   GET /events                       text/event-stream: the fleet summary every 100 ms
 //   GET /api/faults                   the run's fault table (dashboard faults source)
 //   POST /api/faults                  set a fault: a JSON object of quadctl fault set's fields
-//                                     (quad/dds/fault_request.h); answers the new table
+//                                     (quad/runtime/fault_request.h); answers the new table
 //   POST /api/faults/clear            clear: {} every rule, or {topic[, reader, vehicle]}
 // A write (POST) needs "Authorization: Bearer <token>" (dashboard_token.h) and, when the
 // request has an Origin, the page's own; otherwise 401 or 403 and nothing changes. Reads are

@@ -7,7 +7,6 @@
 
 #include "Quad.h"
 #include "quad/loop/vehicle_loop.h"
-#include "quad/monitor/links_csv.h"
 #include "quad/roles/samples.h"
 
 namespace quad::dds {
@@ -54,9 +53,5 @@ quad_msgs::Estimate to_message(const roles::EstimateSample& s);
 quad_msgs::AttitudeSetpoint to_message(const roles::SetpointSample& s);
 quad_msgs::Actuator to_message(const roles::ActuatorSample& s);
 quad_msgs::PlantStatus to_message(const roles::PlantStatusSample& s, long long send_ns);
-
-// One row of links.csv: link `e` of report `r`, which came when the run's newest step was at
-// `t` [s] (its refused samples summed over the reasons).
-LinkRow link_row(const quad_msgs::LinkReport& r, const quad_msgs::LinkEntry& e, double t);
 
 }  // namespace quad::dds

@@ -1,4 +1,4 @@
-// What a reader sees of its input link, per vehicle (quad/monitor/link_health.h): every sample it
+// What a reader sees of its input link, per vehicle (quad/inputs/link_health.h): every sample it
 // takes (step gaps, send-to-take latency, rate, age) and its DDS status events, which name an
 // instance or a writer and are mapped to vehicles here (a deadline miss names the instance,
 // a sample set (sample_set.h), and counts on every vehicle whose latest sample came in it;
@@ -20,7 +20,7 @@
 
 #include "quad/common/vehicle_slots.h"
 #include "quad/inputs/input_guard.h"
-#include "quad/monitor/link_health.h"
+#include "quad/inputs/link_health.h"
 
 namespace quad::dds {
 

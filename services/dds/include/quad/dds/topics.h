@@ -11,7 +11,7 @@ inline constexpr const char* kAttitudeSetpoint =
     "attitude_setpoint";                              // position -> attitude, monitor
 inline constexpr const char* kActuator = "actuator";  // attitude -> plant, observer, monitor
 inline constexpr const char* kMission = "mission";    // launcher -> position, monitor
-// Lock-step recording feeds (quad/dds/record_feed.h): batches of the loop topics above.
+// Lock-step recording feeds (quad/runtime/record_feed.h): batches of the loop topics above.
 inline constexpr const char* kRecordTruth = "record_truth";              // plant -> monitor only
 inline constexpr const char* kRecordMeasurement = "record_measurement";  // plant -> monitor (MCAP)
 inline constexpr const char* kRecordEstimate = "record_estimate";        // observer -> monitor

@@ -88,16 +88,19 @@ class PlantService {
   long step_of(unsigned id) const { return vehicles_.at(id).k; }
   FailsafePhase failsafe(unsigned id) const { return vehicles_.at(id).failsafe; }
   // Per vehicle, for the status file: its step, failsafe entries, descents and exits, the
-  // command's age when it first entered it (-1: never), its phase now, crashed, done.
+  // command's age and the vehicle's tilt when it first entered it (-1: never), its phase now,
+  // crashed, done, and its state now.
   struct VehicleStatus {
     unsigned id;
     long step;
     long failsafe_entries, failsafe_descents, failsafe_exits;
     double first_failsafe_age_s;
+    double first_failsafe_tilt_deg;  // angle of b3 from z0 [deg]
     FailsafePhase failsafe;
     bool crashed, done;
     bool rotors;           // flown with rotors (quad/plant/rotors.h)
     long saturated_steps;  // integrations whose command did not fit the rotor bounds
+    RigidBodyState state;  // now
   };
   std::vector<VehicleStatus> vehicle_status() const;
   // Lock-step: what the vehicles not yet done wait for ("vehicle 3 waits for its actuator
@@ -146,6 +149,7 @@ class PlantService {
     long failsafe_descents = 0;
     long failsafe_exits = 0;
     double first_failsafe_age_s = -1.0;
+    double first_failsafe_tilt_deg = -1.0;
     bool crashed = false;
     std::string crash;  // "at step K: why"
   };

@@ -1,4 +1,4 @@
-// The start-up gate of every process (quad/dds/startup.h waits on it): what it still misses
+// The start-up gate of every process (quad/runtime/startup.h waits on it): what it still misses
 // (its matches, the ready processes, the missions, ...) against the time it has waited. It is
 // open once nothing is missing; while something is, it says so after 5 s and every 10 s
 // after; past the timeout it gives up (the process exits 3, StartupIncomplete, and the

@@ -1,1 +1,0 @@
-quad_process(quad_observer SOURCES observer_main.cc)
