@@ -2,8 +2,8 @@
 
 #include "QuadPubSubTypes.h"
 #include "quad/dds/codec.h"
-#include "quad/runtime/service.h"
 #include "quad/dds/topics.h"
+#include "quad/runtime/service.h"
 
 namespace quad::launch {
 namespace {

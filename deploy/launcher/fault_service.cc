@@ -4,8 +4,8 @@
 
 #include "QuadPubSubTypes.h"
 #include "quad/dds/fault_codec.h"
-#include "quad/runtime/service.h"
 #include "quad/dds/topics.h"
+#include "quad/runtime/service.h"
 
 namespace quad {
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <thread>
 
-#include "quad/runtime/service.h"
 #include "quad/monitor/recording.h"
+#include "quad/runtime/service.h"
 
 namespace quad::launch {
 

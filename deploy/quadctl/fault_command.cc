@@ -10,10 +10,10 @@
 #include "QuadPubSubTypes.h"
 #include "quad/cli/cli.h"
 #include "quad/dds/fault_codec.h"
-#include "quad/runtime/fault_request.h"
 #include "quad/dds/node.h"
-#include "quad/runtime/service.h"
 #include "quad/dds/topics.h"
+#include "quad/runtime/fault_request.h"
+#include "quad/runtime/service.h"
 
 namespace quad::faultctl {
 

@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <string>
 
-#include "quad/runtime/fault_request.h"
 #include "quad/faults/link_fault.h"
+#include "quad/runtime/fault_request.h"
 #include "tool_node.h"
 
 namespace quad::faultctl {

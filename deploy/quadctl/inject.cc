@@ -9,8 +9,8 @@
 #include "QuadPubSubTypes.h"
 #include "quad/cli/cli.h"
 #include "quad/dds/node.h"
-#include "quad/runtime/service.h"
 #include "quad/dds/topics.h"
+#include "quad/runtime/service.h"
 
 namespace quad::inject {
 namespace {

@@ -12,10 +12,10 @@
 #include <vector>
 
 #include "quad/cli/cli.h"
-#include "quad/monitor/mcap_recording.h"
-#include "quad/process/process_log.h"
 #include "quad/loop/vehicle_loop.h"
+#include "quad/monitor/mcap_recording.h"
 #include "quad/monitor/recording.h"
+#include "quad/process/process_log.h"
 #include "quad/scenario/scenario_loader.h"
 
 namespace fs = std::filesystem;

@@ -1,7 +1,8 @@
-// quad_mcap_csv: the CSVs of a run made again from its run.mcap alone (quad/monitor/mcap_playback.h):
-// OUT/vehicle_<id>.csv (the recorder's columns, quad/monitor/recording.h), OUT/links.csv
-// (quad/monitor/links_csv.h) and OUT/events.jsonl (the event log), so that quad_figures can draw a
-// run of which only the MCAP is left, also one whose recorder was killed (every whole chunk of it).
+// quad_mcap_csv: the CSVs of a run made again from its run.mcap alone
+// (quad/monitor/mcap_playback.h): OUT/vehicle_<id>.csv (the recorder's columns,
+// quad/monitor/recording.h), OUT/links.csv (quad/monitor/links_csv.h) and OUT/events.jsonl (the
+// event log), so that quad_figures can draw a run of which only the MCAP is left, also one whose
+// recorder was killed (every whole chunk of it).
 #include <spdlog/spdlog.h>
 
 #include <filesystem>
@@ -10,11 +11,11 @@
 #include <system_error>
 
 #include "quad/cli/cli.h"
-#include "quad/monitor/mcap_playback.h"
-#include "quad/process/process_log.h"
 #include "quad/monitor/line_file.h"
 #include "quad/monitor/links_csv.h"
+#include "quad/monitor/mcap_playback.h"
 #include "quad/monitor/recording.h"
+#include "quad/process/process_log.h"
 
 namespace fs = std::filesystem;
 

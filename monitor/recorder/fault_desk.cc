@@ -7,9 +7,9 @@
 
 #include "QuadPubSubTypes.h"
 #include "quad/dds/fault_codec.h"
+#include "quad/dds/topics.h"
 #include "quad/runtime/fault_request.h"
 #include "quad/runtime/service.h"
-#include "quad/dds/topics.h"
 
 namespace quad {
 namespace {

@@ -5,10 +5,10 @@
 
 #include "quad/cli/cli.h"
 #include "quad/dds/codec.h"
-#include "quad/monitor/link_row.h"
 #include "quad/dds/fault_codec.h"
 #include "quad/dds/topics.h"
 #include "quad/monitor/dashboard_token.h"
+#include "quad/monitor/link_row.h"
 #include "quad/scenario/deployment.h"
 
 namespace quad {

@@ -14,11 +14,11 @@
 #include "event_log.h"
 #include "fault_desk.h"
 #include "live_view.h"
-#include "quad/monitor/mcap_recording.h"
 #include "quad/dds/node.h"
-#include "quad/runtime/service.h"
 #include "quad/monitor/dashboard_server.h"
 #include "quad/monitor/links_csv.h"
+#include "quad/monitor/mcap_recording.h"
+#include "quad/runtime/service.h"
 
 namespace quad {
 

@@ -10,10 +10,10 @@
 #include <thread>
 
 #include "quad/cli/cli.h"
-#include "quad/process/process_log.h"
-#include "quad/runtime/service.h"
 #include "quad/monitor/dashboard_server.h"
 #include "quad/monitor/mcap_reader.h"
+#include "quad/process/process_log.h"
+#include "quad/runtime/service.h"
 #include "replay_model.h"
 
 namespace fs = std::filesystem;

@@ -7,12 +7,12 @@
 #include "QuadPubSubTypes.h"
 #include "quad/cli/cli.h"
 #include "quad/dds/codec.h"
+#include "quad/dds/topics.h"
+#include "quad/roles/observer_service.h"
 #include "quad/runtime/main_loop.h"
 #include "quad/runtime/record_feed.h"
 #include "quad/runtime/startup.h"
 #include "quad/runtime/status.h"
-#include "quad/dds/topics.h"
-#include "quad/roles/observer_service.h"
 
 using namespace quad;
 using namespace quad::dds;

@@ -11,8 +11,8 @@
 
 #include "QuadPubSubTypes.h"
 #include "quad/dds/node.h"
-#include "quad/runtime/service.h"
 #include "quad/dds/topics.h"
+#include "quad/runtime/service.h"
 
 namespace {
 

@@ -18,8 +18,8 @@
 #include "quad/dds/codec.h"
 #include "quad/dds/node.h"
 #include "quad/dds/sample_set.h"
-#include "quad/runtime/service.h"
 #include "quad/dds/topics.h"
+#include "quad/runtime/service.h"
 
 namespace {
 

@@ -7,8 +7,8 @@
 
 #include "QuadPubSubTypes.h"
 #include "quad/dds/codec.h"
-#include "quad/monitor/link_row.h"
 #include "quad/dds/topics.h"
+#include "quad/monitor/link_row.h"
 #include "quad/monitor/sample_assembler.h"
 
 namespace quad::dds {

@@ -208,8 +208,8 @@ std::vector<PlantService::VehicleStatus> PlantService::vehicle_status() const {
   std::vector<VehicleStatus> out;
   for (const auto& [id, v] : vehicles_)
     out.push_back({id, v.k, v.failsafe_entries, v.failsafe_descents, v.failsafe_exits,
-                   v.first_failsafe_age_s, v.first_failsafe_tilt_deg, v.failsafe, v.crashed,
-                   v.done, v.model.has_rotors(), v.saturated_steps, v.x});
+                   v.first_failsafe_age_s, v.first_failsafe_tilt_deg, v.failsafe, v.crashed, v.done,
+                   v.model.has_rotors(), v.saturated_steps, v.x});
   return out;
 }
 

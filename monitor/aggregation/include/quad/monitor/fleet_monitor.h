@@ -12,9 +12,9 @@
 #include <utility>
 #include <vector>
 
+#include "quad/inputs/link_health.h"
 #include "quad/loop/vehicle_loop.h"
 #include "quad/monitor/host_links.h"
-#include "quad/inputs/link_health.h"
 #include "quad/monitor/metrics.h"
 #include "quad/monitor/series_buffer.h"
 #include "quad/monitor/signal_window.h"

@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "quad/dds/node.h"
-#include "quad/process/teardown.h"
 #include "quad/loop/scenario.h"
+#include "quad/process/teardown.h"
 #include "quad/roles/samples.h"
 
 namespace quad::dds {

@@ -28,10 +28,10 @@
 
 #include "QuadPubSubTypes.h"
 #include "quad/dds/node.h"
-#include "quad/runtime/service.h"
-#include "quad/runtime/status.h"
 #include "quad/dds/topics.h"
 #include "quad/roles/startup_gate.h"
+#include "quad/runtime/service.h"
+#include "quad/runtime/status.h"
 
 namespace quad::dds {
 
