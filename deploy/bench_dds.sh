@@ -31,8 +31,10 @@ for exe in dds_pingpong quad_launch; do
   [ -x "$bin/$exe" ] || { echo "bench_dds.sh: $bin/$exe missing: build first (deploy/setup.sh)" >&2; exit 2; }
 done
 mkdir -p "$out"
-work=$(mktemp -d); trap 'pkill -f -- "--domain 101( |$)" 2>/dev/null || true; rm -rf "$work"' EXIT
 domain=101
+source "$here/deploy/shm_cleanup.sh"
+work=$(mktemp -d); touch "$work/.started"
+trap 'stop_domain $domain "$work/.started"; rm -rf "$work"' EXIT
 
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(free -g | awk '/Mem:/{print $2}') GiB, $(uname -r)"
 source "$here/deploy/bench_floor.sh"

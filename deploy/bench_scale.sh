@@ -48,7 +48,7 @@ domain=102
 source "$here/deploy/shm_cleanup.sh"
 mkdir -p "$out"
 work=$(mktemp -d); touch "$work/.started"
-trap 'pkill -KILL -f -- "bin/[a-z_]* .*--domain $domain( |$)" 2>/dev/null || true; sleep 0.2; shm_cleanup $domain "$work/.started"; rm -rf "$work"' EXIT
+trap 'stop_domain $domain "$work/.started"; rm -rf "$work"' EXIT
 
 if [ $quick = 1 ]; then lockstep_fleets="1 8"; realtime_fleets="8"; else
   lockstep_fleets="1 8 32 64"; realtime_fleets="8 16 32 64 128 192 256 384 512"; fi
@@ -68,8 +68,7 @@ launch_tries() {
       cp "$work/launch.log" "$dir/launch.log"
       return 0
     fi
-    pkill -KILL -f -- "bin/[a-z_]* .*--domain $domain( |$)" 2>/dev/null || true
-    sleep 0.2; shm_cleanup $domain "$work/.started"
+    stop_domain $domain "$work/.started"
   done
   grep -v RTPS_ "$work/launch.log" | tail -n 20 >&2; exit 1
 }

@@ -50,11 +50,11 @@ bin=${BUILD_DIR:-$here/build}/bin
 [ -x "$bin/quad_launch" ] || { echo "fault_sweep.sh: $bin/quad_launch missing: build first (deploy/setup.sh)" >&2; exit 2; }
 command -v gnuplot > /dev/null || { echo "fault_sweep.sh: gnuplot missing (deploy/setup.sh installs it)" >&2; exit 2; }
 mkdir -p "$out"
-# On exit: stop this sweep's flight processes (not this script, whose own arguments may
-# name the domain too), remove the shared-memory files they left and the work folder.
+# On exit: stop this sweep's flight processes (stop_domain spares this script, whose own
+# arguments name the domain too), remove the shared-memory files they left and the work folder.
 source "$here/deploy/shm_cleanup.sh"
 work=$(mktemp -d); touch "$work/.started"
-trap 'pkill -KILL -f -- "bin/quad_[a-z]* .*--domain $domain( |$)" 2>/dev/null || true; sleep 0.2; shm_cleanup $domain "$work/.started"; rm -rf "$work"' EXIT
+trap 'stop_domain $domain "$work/.started"; rm -rf "$work"' EXIT
 base="$work/base.yaml"
 sed "s/^duration: .*/duration: $duration/" "$scenario" > "$base"
 csv="$out/sweep.csv"

@@ -3,7 +3,7 @@
 # the test suite. Idempotent: when every package is present it only (re)builds.
 #
 #   deploy/setup.sh            install the packages to build and fly (as root) and build
-#                              (with the tests if their packages are there)
+#                              (with the tests if every test package is there)
 #   deploy/setup.sh run [DIR]  ... then run the main job into DIR (default out/fleet): the
 #                              8-vehicle fleet over Fast DDS in lock-step (one process per
 #                              role, and the recorder), with its figures; no test package
@@ -78,12 +78,23 @@ else
   echo "setup.sh: all ${#packages[@]} packages present"
 fi
 
-# `test` builds the tests; `run` and a plain build do too when their packages are there (a
-# developer's machine), and leave them out on a machine set up only to fly.
+# `test` builds the tests; `run` and a plain build do too when every test package is there (a
+# developer's machine), and leave them out otherwise: a machine set up to fly, or one with
+# some of them only (libgtest-dev alone would configure, then fail on Cyclone DDS).
 tests=OFF
-if [ "$action" = test ] ||
-   dpkg-query -W -f='${Status}' libgtest-dev 2>/dev/null | grep -q "install ok installed"; then
+if [ "$action" = test ]; then
   tests=ON
+else
+  absent=()
+  for p in "${test_packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || absent+=("$p")
+  done
+  if [ ${#absent[@]} -eq 0 ]; then
+    tests=ON
+  elif [ ${#absent[@]} -lt ${#test_packages[@]} ]; then
+    echo "setup.sh: building without the tests: ${#absent[@]} of the test packages missing" \
+         "(${absent[*]}); './deploy/setup.sh test' installs them"
+  fi
 fi
 echo "setup.sh: configuring ($build_type, tests $tests) in $build_dir"
 cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE="$build_type" -DQUAD_WERROR=ON \

@@ -1,3 +1,16 @@
+# Every multi-process test's own DDS domain id, handed out in order from 21 as the tests are
+# declared (quad_test_domain); a test gets it as an argument and never picks one itself.
+set_property(GLOBAL PROPERTY QUAD_NEXT_TEST_DOMAIN 21)
+function(quad_test_domain out)
+  get_property(d GLOBAL PROPERTY QUAD_NEXT_TEST_DOMAIN)
+  if(d GREATER 232)
+    message(FATAL_ERROR "more multi-process tests than DDS domain ids (21-232)")
+  endif()
+  math(EXPR next "${d} + 1")
+  set_property(GLOBAL PROPERTY QUAD_NEXT_TEST_DOMAIN ${next})
+  set(${out} ${d} PARENT_SCOPE)
+endfunction()
+
 include(GoogleTest)
 
 # Unit tests of the pure libraries and the file I/O; one executable per idea.

@@ -8,6 +8,13 @@
 # - a failed test keeps its work folder and prints the tail of every process log in it.
 set -euo pipefail
 bin=${1:-} src=${2:-$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)} domain=${3:-}
+# The programs' exit codes as EXIT_OK, EXIT_BAD_INPUT, EXIT_RECORDING_GAPS, ... from the one
+# table the programs use (services/cli/include/quad/cli/exit_code.h).
+eval "$(sed -nE 's/^  ([A-Za-z]+) = ([0-9]+),.*/\1 \2/p' "$src/services/cli/include/quad/cli/exit_code.h" |
+  while read -r name value; do
+    printf 'EXIT_%s=%s\n' "$(echo "$name" | sed -E 's/([a-z])([A-Z])/\1_\2/g' | tr a-z A-Z)" "$value"
+  done)"
+[ -n "${EXIT_RECORDING_GAPS:-}" ] && [ -n "${EXIT_OK:-}" ] || { echo "FAIL: lib.sh could not read the exit codes" >&2; exit 1; }
 fail() { echo "FAIL: $*" >&2; exit 1; }
 pass() { echo "ok: $*"; }
 work=$(mktemp -d "${TMPDIR:-/tmp}/quad_it.XXXXXX")
@@ -18,12 +25,7 @@ touch "$marker"
 cleanup() {
   local rc=$?
   if [ -n "$domain" ]; then
-    pkill -KILL -f -- "--domain $domain( |$)" 2>/dev/null || true
-    # Gone before the clean-up: a killed process keeps its segments mapped while it exits
-    # (0.2 s was too short for the 34 processes of a failed 64-vehicle start).
-    local i
-    for i in $(seq 50); do pgrep -f -- "--domain $domain( |$)" > /dev/null || break; sleep 0.1; done
-    shm_cleanup "$domain" "$marker"
+    stop_domain "$domain" "$marker"
   fi
   if [ $rc -ne 0 ] && [ -d "$work" ]; then
     echo "--- logs of the failed run (kept in $work) ---" >&2

@@ -102,7 +102,7 @@ bool exited_ok(const Child& c) {
   if (!c.exited || !WIFEXITED(c.status)) return false;
   const int code = WEXITSTATUS(c.status);
   // Another host's launcher that flew its share whole reports its verdict (verdict.h).
-  return code == 0 || (c.role == "launcher" && (code == 4 || code == 5));
+  return code == 0 || (c.role == Role::Launcher && (code == 4 || code == 5));
 }
 
 void send_term(Child& c) {

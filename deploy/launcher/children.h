@@ -10,11 +10,13 @@
 #include <string>
 #include <vector>
 
+#include "quad/scenario/role.h"
+
 namespace quad::launch {
 
 struct Child {
   std::string name;               // e.g. "observer-0"
-  std::string role;               // plant, observer, position, attitude, recorder
+  Role role = Role::Plant;        // what the child is (quad/scenario/role.h)
   std::vector<std::string> argv;  // argv[0] is the executable path
   std::filesystem::path log;
   double start_delay_s = 0.0;  // start this long after the launch

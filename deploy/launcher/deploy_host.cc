@@ -38,7 +38,7 @@ void add_discovery_server(const Deployment& d, const std::string& host,
                           std::vector<int>& group_of) {
   if (d.discovery != Deployment::Discovery::Server || d.server_host != host) return;
   Child c;
-  c.role = "discovery";
+  c.role = Role::Discovery;
   c.name = "discovery";
   c.argv = {"fastdds", "discovery",           "-i", "0",
             "-l",      d.host(host)->address, "-p", std::to_string(d.server_port)};
@@ -59,7 +59,7 @@ std::vector<Child> remote_launchers(const Deployment& d, const std::string& host
       for (std::size_t at; (at = prefix.find(key)) != std::string::npos;)
         prefix.replace(at, key.size(), value);
     Child c;
-    c.role = "launcher";
+    c.role = Role::Launcher;
     c.name = "launcher-" + h.name;
     std::istringstream words(prefix);
     for (std::string w; words >> w;) c.argv.push_back(w);

@@ -60,7 +60,7 @@ bool render_figures(const fs::path& bin_dir, const fs::path& out_dir) {
 void repair_recording(const std::vector<Child>& children, const fs::path& out_dir) {
   bool killed = false;
   for (const auto& ch : children)
-    killed |= ch.role == "recorder" && ch.exited && WIFSIGNALED(ch.status);
+    killed |= ch.role == Role::Recorder && ch.exited && WIFSIGNALED(ch.status);
   if (!killed) return;
   for (const auto& e : fs::directory_iterator(out_dir)) {
     const std::string name = e.path().filename().string();
@@ -79,44 +79,44 @@ Verdict finish(const SuperviseResult& run, const std::vector<Child>& children,
   bool recorded_here = false;
   std::vector<fs::path> plants;
   for (const auto& ch : children) {
-    recorded_here |= ch.role == "recorder";
-    if (ch.role == "plant") plants.push_back(c.out_dir / "logs" / (ch.name + ".status.json"));
+    recorded_here |= ch.role == Role::Recorder;
+    if (ch.role == Role::Plant) plants.push_back(c.out_dir / "logs" / (ch.name + ".status.json"));
   }
-  int code = run.exit_code >= 0 ? run.exit_code : 0;
+  int supervised = run.exit_code >= 0 ? run.exit_code : code(Exit::Ok);
   if (run.exit_code < 0) {
     if (run.monitor_failed) {
       spdlog::error(
           "run finished in {:.2f} s, but the monitor failed: the recording in {} is "
           "incomplete",
           run.elapsed_s, c.out_dir.string());
-      code = 1;
+      supervised = code(Exit::Failed);
     } else {
       spdlog::info("run finished in {:.2f} s; recording in {}", run.elapsed_s, c.out_dir.string());
     }
     if (!run.failed_over.empty()) {
       spdlog::error("{} died during the run; the hot standby flew on (exit 1)", run.failed_over);
-      code = 1;
+      supervised = code(Exit::Failed);
     }
   }
   const bool summary_here = recorded_here && !o.no_recorder && !run.monitor_failed;
-  Verdict v = judge(code, plants, summary_here ? c.out_dir / "summary.json" : fs::path());
+  Verdict v = judge(supervised, plants, summary_here ? c.out_dir / "summary.json" : fs::path());
   // The other hosts' launchers (--all) judged their shares: the worst verdict is the run's.
   for (const auto& ch : children)
-    if (ch.role == "launcher" && ch.exited && WIFEXITED(ch.status))
+    if (ch.role == Role::Launcher && ch.exited && WIFEXITED(ch.status))
       v.merge_remote(ch.name, WEXITSTATUS(ch.status));
   for (const auto& f : v.failures) spdlog::error("{}", f);
   for (const auto& g : v.gaps) spdlog::error("{}", g);
   for (const auto& u : v.unsettled) spdlog::warn("{}", u);
-  if (v.exit_code == kExitRecordingGaps)
+  if (v.exit_code == code(Exit::RecordingGaps))
     spdlog::error("flown to the end, but the recording of {} vehicle(s) has gaps (exit {})",
-                  v.gaps.size(), kExitRecordingGaps);
-  if (v.exit_code == kExitNotConverged)
+                  v.gaps.size(), code(Exit::RecordingGaps));
+  if (v.exit_code == code(Exit::NotConverged))
     spdlog::warn("flown and recorded whole, but {} vehicle(s) did not converge (exit {})",
-                 v.unsettled.size(), kExitNotConverged);
+                 v.unsettled.size(), code(Exit::NotConverged));
   if (run.exit_code < 0 && !o.no_figures && recorded_here && !run.monitor_failed &&
-      !render_figures(c.bin_dir, c.out_dir) && v.exit_code != 1) {
+      !render_figures(c.bin_dir, c.out_dir) && v.exit_code != code(Exit::Failed)) {
     v.failures.push_back("the figures failed");
-    v.exit_code = 1;
+    v.exit_code = code(Exit::Failed);
   }
   return v;
 }
@@ -149,7 +149,7 @@ int exec_replay(const LaunchOptions& o) {
   argv.push_back(nullptr);
   ::execv(exe.c_str(), argv.data());
   std::fprintf(stderr, "quad_launch: cannot start %s: %s\n", exe.c_str(), std::strerror(errno));
-  return 2;
+  return code(Exit::BadInput);
 }
 
 }  // namespace
@@ -169,7 +169,7 @@ int main(int argc, char** argv) {
     LaunchConfig c = resolve(o);        // its match timeout grows with the start stagger, below
     if (quad::dds::stop_requested()) {  // a signal while the files were read: nothing started
       spdlog::info("stopped before the run started");
-      return quad::dds::declare_exit(130);
+      return quad::dds::declare_exit(Exit::Interrupted);
     }
     if (o.http_port > 0)
       if (const std::string w = dashboard_exposure(o.http_bind, o.http_port); !w.empty())
@@ -200,8 +200,9 @@ int main(int argc, char** argv) {
     const double span = stagger_starts(children, c.start_stagger);
     if (o.match_timeout < 0.0) c.match_timeout += span;  // the default, not --match-timeout
     add_common_arguments(children, o, c);
-    const bool records_here = std::any_of(children.begin(), children.end(),
-                                          [](const Child& ch) { return ch.role == "recorder"; });
+    const bool records_here = std::any_of(children.begin(), children.end(), [](const Child& ch) {
+      return ch.role == Role::Recorder;
+    });
     if (o.http_port > 0 && records_here) announce_dashboard(o, c);
     if (c.deployment) {
       const auto peers = peer_arguments(*c.deployment);

@@ -54,13 +54,10 @@ void add_launch_options(CLI::App& app, LaunchOptions& o) {
                  "the run's identity (1 to 32 of A-Z a-z 0-9 _ -): processes of other runs on "
                  "the same domain are ignored (default: a fresh one; with --deploy, one derived "
                  "from the deployment file, so that its hosts' launchers agree)");
-  app.add_option("-m,--mode", o.mode, "lockstep or realtime")
-      ->check(CLI::IsMember({"lockstep", "realtime"}))
-      ->capture_default_str();
-  app.add_option("-D,--domain", o.domain,
-                 "DDS domain id (runs may share one: each is in the partition of its --run-id)")
-      ->check(CLI::Range(0, 232))
-      ->capture_default_str();
+  cli::add_mode_option(app, o.mode);
+  cli::add_domain_option(
+      app, o.domain,
+      "DDS domain id (runs may share one: each is in the partition of its --run-id)");
   app.add_option("-n,--vehicles-per-process", o.per_process,
                  "vehicles each role process serves (0: all in one process per role)")
       ->check(CLI::NonNegativeNumber)
@@ -72,13 +69,11 @@ void add_launch_options(CLI::App& app, LaunchOptions& o) {
   app.add_option("--mcap-compression", o.mcap_compression, "run.mcap's chunks: zstd, lz4, none")
       ->check(CLI::IsMember({"zstd", "lz4", "none"}))
       ->capture_default_str();
-  app.add_option("-q,--qos", o.qos,
-                 "Fast DDS XML QoS profiles (default: quad_qos.xml beside the executables, or in "
-                 "PREFIX/share/quad-dds once installed)");
+  cli::add_qos_option(app, o.qos,
+                      "Fast DDS XML QoS profiles (default: quad_qos.xml beside the executables, "
+                      "or in PREFIX/share/quad-dds once installed)");
   app.add_option("--bin", o.bin_dir, "folder of the quad_* executables (default: this one's)");
-  app.add_option("-l,--log-level", o.log_level, "log level of the launcher and its children")
-      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}))
-      ->capture_default_str();
+  cli::add_log_level_option(app, o.log_level, "log level of the launcher and its children");
   app.add_option("--timeout", o.timeout, "wall seconds before the run is stopped as failed")
       ->check(quad::cli::positive())
       ->capture_default_str();
@@ -157,18 +152,17 @@ void add_launch_options(CLI::App& app, LaunchOptions& o) {
       ->check(CLI::Range(0, 99));
 }
 
-std::map<std::string, double> parse_start_delays(const std::vector<std::string>& items) {
-  std::map<std::string, double> delay;
+std::map<Role, double> parse_start_delays(const std::vector<std::string>& items) {
+  std::map<Role, double> delay;
   for (const auto& d : items) {
     const auto eq = d.find('=');
-    const std::string role = d.substr(0, eq);
-    if (eq == std::string::npos || !(role == "plant" || role == "observer" || role == "position" ||
-                                     role == "attitude" || role == "recorder"))
-      throw ConfigError("--start-delay '" + d +
-                        "': expected ROLE=SECONDS with ROLE one of "
-                        "plant, observer, position, attitude, recorder");
+    const std::optional<Role> role = parse_role(d.substr(0, eq));
+    if (eq == std::string::npos || !role ||
+        std::find(kHostRoles.begin(), kHostRoles.end(), *role) == kHostRoles.end())
+      throw ConfigError("--start-delay '" + d + "': expected ROLE=SECONDS with ROLE one of " +
+                        host_roles_list());
     try {
-      delay[role] = std::stod(d.substr(eq + 1));
+      delay[*role] = std::stod(d.substr(eq + 1));
     } catch (const std::exception&) {
       throw ConfigError("--start-delay '" + d + "': SECONDS is not a number");
     }
@@ -305,10 +299,10 @@ void add_common_arguments(std::vector<Child>& children, const LaunchOptions& o,
     if (o.clock_offset != 0.0)
       ch.argv.insert(ch.argv.end(), {"--clock-offset", std::to_string(o.clock_offset)});
     if (!c.security.empty()) ch.argv.insert(ch.argv.end(), {"--security", c.security.string()});
-    if (ch.role != "discovery")
+    if (ch.role != Role::Discovery)
       ch.argv.insert(ch.argv.end(), {"--match-timeout", std::to_string(c.match_timeout)});
-    if (ch.role != "discovery") ch.argv.insert(ch.argv.end(), {"--run-id", c.run_id});
-    if (c.localhost_only && ch.role != "discovery" && ch.role != "launcher")
+    if (ch.role != Role::Discovery) ch.argv.insert(ch.argv.end(), {"--run-id", c.run_id});
+    if (c.localhost_only && ch.role != Role::Discovery && ch.role != Role::Launcher)
       ch.argv.push_back("--localhost-only");
   }
 }
@@ -338,9 +332,9 @@ std::string pin_children(std::vector<Child>& children, const std::vector<int>& g
   if (cpus.size() < 2) return placement;
   for (std::size_t i = 0; i < children.size(); ++i) {
     Child& c = children[i];
-    if (c.role == "recorder" || c.role == "discovery") continue;
+    if (c.role == Role::Recorder || c.role == Role::Discovery) continue;
     const std::size_t g = static_cast<std::size_t>(group_of[i]);
-    const bool first = c.role == "plant" || c.role == "attitude";
+    const bool first = c.role == Role::Plant || c.role == Role::Attitude;
     c.cpu = cpus[(2 * g + (first ? 0 : 1)) % cpus.size()];
     placement += (placement.empty() ? "" : ", ") + c.name + "@" + std::to_string(c.cpu);
   }

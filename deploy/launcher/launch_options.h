@@ -57,7 +57,7 @@ struct LaunchConfig {
   Mode mode = Mode::Lockstep;
   bool coordinator = true;  // this launcher publishes the missions and the faults
   std::filesystem::path security, bin_dir, qos, out_dir;
-  std::map<std::string, double> start_delay;  // role -> s
+  std::map<Role, double> start_delay;  // role -> s
   double match_timeout = 60.0;
   int startup_retries = 0;
   double start_stagger = 0.0;  // [s] between two processes' starts
@@ -71,7 +71,7 @@ struct LaunchConfig {
 LaunchConfig resolve(const LaunchOptions& o);
 
 // "ROLE=SECONDS" items of --start-delay; throws dds::ConfigError naming a bad one.
-std::map<std::string, double> parse_start_delays(const std::vector<std::string>& items);
+std::map<Role, double> parse_start_delays(const std::vector<std::string>& items);
 
 // The plan's options for this run (plan.h); `tty`: the launcher's stdout is a terminal.
 PlanOptions plan_options(const LaunchOptions& o, const LaunchConfig& c, bool tty);

@@ -14,7 +14,8 @@ std::string join_ids(const std::vector<int>& ids) {
 }
 
 struct Process {
-  std::string role, suffix, host;  // name: role-suffix (the recorder: "recorder")
+  Role role;
+  std::string suffix, host;  // name: role-suffix (the recorder: "recorder")
   std::vector<int> vehicles;
   int group = 0;
 };
@@ -30,8 +31,8 @@ std::vector<PlannedChild> plan_run(const PlanOptions& o, const std::vector<int>&
     int g = 0;
     for (const auto& h : d.hosts) {
       const auto vs = vehicle_ids(h.vehicles, ids, d.file.string() + ": " + h.name);
-      for (const auto& r : h.roles) {
-        if (r == "recorder") {
+      for (Role r : h.roles) {
+        if (r == Role::Recorder) {
           have_recorder = !o.no_recorder;
           if (have_recorder) procs.push_back({r, "", h.name, ids, 0});
         } else {
@@ -43,55 +44,51 @@ std::vector<PlannedChild> plan_run(const PlanOptions& o, const std::vector<int>&
   } else {
     const std::size_t n = o.per_process > 0 ? o.per_process : ids.size();
     have_recorder = !o.no_recorder;
-    if (have_recorder) procs.push_back({"recorder", "", "", ids, 0});
+    if (have_recorder) procs.push_back({Role::Recorder, "", "", ids, 0});
     int g = 0;
     for (std::size_t i = 0; i < ids.size(); i += n, ++g) {
       const std::vector<int> vs(ids.begin() + static_cast<long>(i),
                                 ids.begin() + static_cast<long>(std::min(ids.size(), i + n)));
-      for (const char* r : {"observer", "position", "attitude", "plant"})
-        procs.push_back({r, std::to_string(g), "", vs, g});
+      for (Role r : kLoopRoles) procs.push_back({r, std::to_string(g), "", vs, g});
     }
   }
   // Start order: recorder, services, plants (the plants start step 0 once all are ready).
   std::stable_sort(procs.begin(), procs.end(), [](const Process& a, const Process& b) {
-    const auto rank = [](const std::string& r) {
-      return r == "recorder" ? 0 : r == "plant" ? 2 : 1;
-    };
+    const auto rank = [](Role r) { return r == Role::Recorder ? 0 : r == Role::Plant ? 2 : 1; };
     return rank(a.role) < rank(b.role);
   });
 
   // What each process waits for: every endpoint matched with every process of the run that
   // starts on time (a role started late is not waited for: it catches up from the durable
   // history).
-  std::map<std::string, int> count;
+  std::map<Role, int> count;
   for (const auto& p : procs) ++count[p.role];
-  const auto on = [&](const std::string& role) {
-    return o.start_delay.count(role) ? 0 : count[role];
-  };
-  const int rec = have_recorder && !o.start_delay.count("recorder") ? 1 : 0;
+  const auto on = [&](Role role) { return o.start_delay.count(role) ? 0 : count[role]; };
+  const int rec = have_recorder && !o.start_delay.count(Role::Recorder) ? 1 : 0;
   const auto e = [](const std::string& topic, int n) {
     return "--expect=" + topic + "=" + std::to_string(n);
   };
   // The recorder reads the loop topics' batched feeds (record_feed.h), never the loop topics.
-  const int ready = on("observer") + on("position") + on("attitude") * (o.standby ? 2 : 1) + rec;
-  std::map<std::string, std::vector<std::string>> expect = {
-      {"recorder",
-       {e("record_truth", on("plant")), e("record_measurement", on("plant")),
-        e("record_estimate", on("observer")), e("record_attitude_setpoint", on("position")),
-        e("record_actuator", on("attitude"))}},
-      {"observer",
-       {e("measurement", on("plant")), e("actuator", on("attitude")), e("estimate", on("position")),
-        e("record_estimate", rec)}},
-      {"position",
-       {e("estimate", on("observer")), e("mission", 1), e("attitude_setpoint", on("attitude")),
-        e("record_attitude_setpoint", rec)}},
-      {"attitude",
-       {e("measurement", on("plant")), e("attitude_setpoint", on("position")),
-        e("actuator", on("plant") + on("observer")), e("record_actuator", rec)}},
-      {"plant",
-       {e("measurement", on("observer") + on("attitude")), e("actuator", on("attitude")),
-        e("record_truth", rec), e("record_measurement", rec), "--expect-ready",
-        std::to_string(ready)}}};
+  const int ready =
+      on(Role::Observer) + on(Role::Position) + on(Role::Attitude) * (o.standby ? 2 : 1) + rec;
+  std::map<Role, std::vector<std::string>> expect = {
+      {Role::Recorder,
+       {e("record_truth", on(Role::Plant)), e("record_measurement", on(Role::Plant)),
+        e("record_estimate", on(Role::Observer)), e("record_attitude_setpoint", on(Role::Position)),
+        e("record_actuator", on(Role::Attitude))}},
+      {Role::Observer,
+       {e("measurement", on(Role::Plant)), e("actuator", on(Role::Attitude)),
+        e("estimate", on(Role::Position)), e("record_estimate", rec)}},
+      {Role::Position,
+       {e("estimate", on(Role::Observer)), e("mission", 1),
+        e("attitude_setpoint", on(Role::Attitude)), e("record_attitude_setpoint", rec)}},
+      {Role::Attitude,
+       {e("measurement", on(Role::Plant)), e("attitude_setpoint", on(Role::Position)),
+        e("actuator", on(Role::Plant) + on(Role::Observer)), e("record_actuator", rec)}},
+      {Role::Plant,
+       {e("measurement", on(Role::Observer) + on(Role::Attitude)),
+        e("actuator", on(Role::Attitude)), e("record_truth", rec), e("record_measurement", rec),
+        "--expect-ready", std::to_string(ready)}}};
   // Without a recorder the roles write no recording feeds (--no-record-feeds), so they have
   // no endpoint to expect matches on there.
   if (!have_recorder)
@@ -101,26 +98,28 @@ std::vector<PlannedChild> plan_run(const PlanOptions& o, const std::vector<int>&
                          [](const std::string& a) { return a.rfind("--expect=record_", 0) == 0; }),
           args.end());
   if (o.deployment)
-    expect["recorder"].insert(expect["recorder"].end(), {"--deploy", o.deployment->file.string()});
-  expect["recorder"].insert(
-      expect["recorder"].begin(),
+    expect[Role::Recorder].insert(expect[Role::Recorder].end(),
+                                  {"--deploy", o.deployment->file.string()});
+  expect[Role::Recorder].insert(
+      expect[Role::Recorder].begin(),
       {"--out", o.out_dir.string(), "--decimate", std::to_string(o.decimate), "--mcap-compression",
        o.mcap_compression, "--view", o.recorder_view, "--view-fd", o.view_fd, "--http",
        std::to_string(o.http_port), "--http-bind", o.http_bind});
-  if (o.no_mcap) expect["recorder"].push_back("--no-mcap");
+  if (o.no_mcap) expect[Role::Recorder].push_back("--no-mcap");
   if (!o.http_token_file.empty())
-    expect["recorder"].insert(expect["recorder"].end(),
-                              {"--http-token-file", o.http_token_file.string()});
+    expect[Role::Recorder].insert(expect[Role::Recorder].end(),
+                                  {"--http-token-file", o.http_token_file.string()});
 
   std::vector<PlannedChild> out;
   const auto add = [&](const Process& p, const std::string& name, std::vector<std::string> extra) {
     Child c;
     c.role = p.role;
     c.name = name;
-    const int prio = p.role == "recorder" || o.rt_priority == 0
-                         ? 0
-                         : (p.role == "plant" ? std::min(99, o.rt_priority + 10) : o.rt_priority);
-    c.argv = {(o.bin_dir / ("quad_" + p.role)).string(),
+    const int prio =
+        p.role == Role::Recorder || o.rt_priority == 0
+            ? 0
+            : (p.role == Role::Plant ? std::min(99, o.rt_priority + 10) : o.rt_priority);
+    c.argv = {(o.bin_dir / ("quad_" + std::string(to_string(p.role)))).string(),
               "--scenario",
               o.scenario.string(),
               "--vehicles",
@@ -146,31 +145,31 @@ std::vector<PlannedChild> plan_run(const PlanOptions& o, const std::vector<int>&
       c.argv.push_back(std::to_string(o.transport_delay));
     }
     if (o.udp_only) c.argv.push_back("--udp-only");
-    if (!have_recorder && p.role != "recorder") c.argv.push_back("--no-record-feeds");
+    if (!have_recorder && p.role != Role::Recorder) c.argv.push_back("--no-record-feeds");
     c.argv.insert(c.argv.end(), extra.begin(), extra.end());
     c.log = o.out_dir / "logs" / (c.name + ".log");
     c.argv.insert(c.argv.end(),
                   {"--status", (o.out_dir / "logs" / (c.name + ".status.json")).string()});
-    if (p.role == "recorder" && o.recorder_view == "table") c.fd3 = STDOUT_FILENO;
+    if (p.role == Role::Recorder && o.recorder_view == "table") c.fd3 = STDOUT_FILENO;
     c.start_delay_s = o.start_delay.count(p.role) ? o.start_delay.at(p.role) : 0.0;
     out.push_back({c, p.host, p.group});
   };
   for (const auto& p : procs) {
-    const std::string name = p.suffix.empty() ? p.role : p.role + "-" + p.suffix;
+    const std::string role = to_string(p.role);
+    const std::string name = p.suffix.empty() ? role : role + "-" + p.suffix;
     std::vector<std::string> extra = expect.at(p.role);
     // With a standby, both attitude controllers on UDP only: a primary SIGKILLed while it
     // held the lock of the plant's shared-memory port froze the standby's writes for ~1 s.
-    if (p.role == "attitude" && o.standby && !o.udp_only) extra.push_back("--udp-only");
+    if (p.role == Role::Attitude && o.standby && !o.udp_only) extra.push_back("--udp-only");
     // With --respawn, the processes it restarts on UDP only too. A process SIGKILLed while it
     // held shared-memory ports leaves them behind; its successor took the same port numbers
     // (the lowest free UDP ports), reset them as dead, and the other processes, still writing
     // into the old ports, never reached it: in the chaos soak a restarted observer or position
     // controller was never matched again.
-    else if (o.respawn && !o.udp_only &&
-             (p.role == "observer" || p.role == "position" || p.role == "attitude"))
+    else if (o.respawn && !o.udp_only && is_controller(p.role))
       extra.push_back("--udp-only");
     add(p, name, extra);
-    if (p.role == "attitude" && o.standby) {
+    if (p.role == Role::Attitude && o.standby) {
       extra.push_back("--standby");
       add(p, "attitude-standby-" + p.suffix, extra);
     }

@@ -36,7 +36,7 @@ struct PlanOptions {
   int http_port = 0;
   std::string http_bind = "127.0.0.1";
   std::filesystem::path http_token_file;  // the dashboard's write token ("": the recorder's own)
-  std::map<std::string, double> start_delay;  // role -> s
+  std::map<Role, double> start_delay;     // role -> s
   const Deployment* deployment = nullptr;
 };
 

@@ -12,7 +12,6 @@
 
 namespace quad::launch {
 
-using quad::dds::kExitStartupIncomplete;
 using quad::dds::stop_requested;
 
 SuperviseResult supervise(std::vector<Child>& children, const SupervisePolicy& p,
@@ -26,10 +25,10 @@ SuperviseResult supervise(std::vector<Child>& children, const SupervisePolicy& p
   double plants_done_at = -1.0;
   // Exit status 3: the child's start-up did not complete (quad::dds::StartupIncomplete).
   const auto startup_incomplete = [](const Child& c) {
-    return WIFEXITED(c.status) && WEXITSTATUS(c.status) == kExitStartupIncomplete;
+    return WIFEXITED(c.status) && WEXITSTATUS(c.status) == code(Exit::StartupIncomplete);
   };
   bool have_plants = false;
-  for (const auto& c : children) have_plants |= c.role == "plant";
+  for (const auto& c : children) have_plants |= c.role == Role::Plant;
   while (true) {
     poll();
     if (stop_requested()) {
@@ -47,7 +46,7 @@ SuperviseResult supervise(std::vector<Child>& children, const SupervisePolicy& p
         spdlog::debug("{}: {}", c.name, cmd);
       }
     for (Child* c : reap(children)) {
-      if (c->role == "discovery" && c->term_sent) {
+      if (c->role == Role::Discovery && c->term_sent) {
         spdlog::info("discovery server stopped");
       } else if (exited_ok(*c)) {
         spdlog::info("{} finished (cpu {:.2f} s, peak memory {:.1f} MiB)", c->name, c->cpu_s,
@@ -62,20 +61,21 @@ SuperviseResult supervise(std::vector<Child>& children, const SupervisePolicy& p
         c->started = c->exited = false;
         c->start_delay_s = elapsed() + 0.5;
       } else if (p.respawn > 0 && c->restarts < p.respawn && !c->term_sent &&
-                 (c->role == "observer" || c->role == "position" || c->role == "attitude")) {
+                 is_controller(c->role)) {
         ++c->restarts;
         spdlog::error("{} {} (log: {}): restarting it in 0.5 s ({} of {})", c->name,
                       describe_exit(c->status), c->log.string(), c->restarts, p.respawn);
         c->started = c->exited = false;
         c->start_delay_s = elapsed() + 0.5;
-      } else if (p.standby && c->role == "attitude" && !c->term_sent &&
+      } else if (p.standby && c->role == Role::Attitude && !c->term_sent &&
                  c->name.find("standby") == std::string::npos) {
         spdlog::error("{} {} (log: {}): its hot standby flies on", c->name,
                       describe_exit(c->status), c->log.string());
         failed_over += (failed_over.empty() ? "" : ", ") + c->name;
-      } else if (c->role == "recorder" && !c->term_sent &&
-                 !(WIFEXITED(c->status) && (WEXITSTATUS(c->status) == 2 ||
-                                            WEXITSTATUS(c->status) == kExitRecordingFailed))) {
+      } else if (c->role == Role::Recorder && !c->term_sent &&
+                 !(WIFEXITED(c->status) &&
+                   (WEXITSTATUS(c->status) == 2 ||
+                    WEXITSTATUS(c->status) == code(Exit::RecordingFailed)))) {
         // The monitor is outside the loop: the flight goes on without it (the plants stop
         // waiting for it once it has been silent for 3 s: record_flow.h), but the run reports
         // failure. A monitor that exits 2 (bad configuration, e.g. a --http port in use) or 6
@@ -97,15 +97,15 @@ SuperviseResult supervise(std::vector<Child>& children, const SupervisePolicy& p
     // processes finished by itself. The discovery server runs until the others are done.
     bool all_done = true, plants_done = have_plants, one_done = false;
     for (const auto& c : children) {
-      if (c.role == "discovery") continue;
+      if (c.role == Role::Discovery) continue;
       all_done &= c.exited;
-      if (c.role == "plant") plants_done &= c.exited;
-      one_done |= c.exited && exited_ok(c) && c.role != "launcher";
+      if (c.role == Role::Plant) plants_done &= c.exited;
+      one_done |= c.exited && exited_ok(c) && c.role != Role::Launcher;
     }
     if (!have_plants) plants_done = one_done;
     if (all_done) {
       for (auto& c : children)
-        if (c.role == "discovery") send_term(c);
+        if (c.role == Role::Discovery) send_term(c);
       stop_all(children, std::chrono::milliseconds(2000));
       break;
     }
@@ -120,10 +120,10 @@ SuperviseResult supervise(std::vector<Child>& children, const SupervisePolicy& p
     // Other hosts' launchers (--all) end by themselves, within their own limits.
     if (plants_done && elapsed() - plants_done_at > 3.0)
       for (auto& c : children)
-        if (c.role != "recorder" && c.role != "launcher") send_term(c);
+        if (c.role != Role::Recorder && c.role != Role::Launcher) send_term(c);
     if (plants_done && elapsed() - plants_done_at > 6.0)
       for (auto& c : children)
-        if (c.role != "launcher") send_term(c);
+        if (c.role != Role::Launcher) send_term(c);
     if (elapsed() > p.timeout_s) {
       spdlog::error("run not finished after {} s (--timeout): stopping", p.timeout_s);
       stop_all(children, std::chrono::milliseconds(3000));
@@ -143,7 +143,7 @@ nlohmann::json launch_status(const std::vector<Child>& children, const Supervise
     const bool code = c.exited && WIFEXITED(c.status);
     const bool killed = c.exited && WIFSIGNALED(c.status);
     cs.push_back({{"name", c.name},
-                  {"role", c.role},
+                  {"role", to_string(c.role)},
                   {"started", c.started},
                   {"exited", c.exited},
                   {"exit_code", code ? nlohmann::json(WEXITSTATUS(c.status)) : nlohmann::json()},

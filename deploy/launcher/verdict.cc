@@ -29,14 +29,19 @@ nlohmann::json Verdict::json() const {
       {"exit_code", exit_code}, {"failures", failures}, {"gaps", gaps}, {"unsettled", unsettled}};
 }
 
-void Verdict::merge_remote(const std::string& name, int code) {
-  if (code == kExitRecordingGaps) gaps.push_back(name + ": its share of the recording has gaps");
-  if (code == kExitNotConverged) unsettled.push_back(name + ": a vehicle did not converge");
-  // 0 < 4 (not converged) < 5 (gaps); a failure (1, 130) stays.
+void Verdict::merge_remote(const std::string& name, int remote) {
+  if (remote == code(Exit::RecordingGaps))
+    gaps.push_back(name + ": its share of the recording has gaps");
+  if (remote == code(Exit::NotConverged))
+    unsettled.push_back(name + ": a vehicle did not converge");
+  // Ok < NotConverged < RecordingGaps; a failure (Failed, Interrupted, ...) stays.
   const auto rank = [](int c) {
-    return c == 0 ? 0 : c == kExitNotConverged ? 1 : c == kExitRecordingGaps ? 2 : 3;
+    return c == code(Exit::Ok)              ? 0
+           : c == code(Exit::NotConverged)  ? 1
+           : c == code(Exit::RecordingGaps) ? 2
+                                            : 3;
   };
-  if (rank(code) < 3 && rank(code) > rank(exit_code)) exit_code = code;
+  if (rank(remote) < 3 && rank(remote) > rank(exit_code)) exit_code = remote;
 }
 
 Verdict judge(int exit_code, const std::vector<std::filesystem::path>& plants,
@@ -88,8 +93,8 @@ Verdict judge(int exit_code, const std::vector<std::filesystem::path>& plants,
       }
     }
   }
-  if (v.exit_code == 0 && !v.gaps.empty()) v.exit_code = kExitRecordingGaps;
-  if (v.exit_code == 0 && !v.unsettled.empty()) v.exit_code = kExitNotConverged;
+  if (v.exit_code == 0 && !v.gaps.empty()) v.exit_code = code(Exit::RecordingGaps);
+  if (v.exit_code == 0 && !v.unsettled.empty()) v.exit_code = code(Exit::NotConverged);
   return v;
 }
 

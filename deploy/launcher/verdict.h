@@ -16,10 +16,9 @@
 #include <string>
 #include <vector>
 
-namespace quad::launch {
+#include "quad/cli/exit_code.h"
 
-constexpr int kExitNotConverged = 4;
-constexpr int kExitRecordingGaps = 5;
+namespace quad::launch {
 
 struct Verdict {
   int exit_code = 0;
@@ -28,7 +27,7 @@ struct Verdict {
   std::vector<std::string> unsettled;  // vehicles that did not converge
   nlohmann::json json() const;
   // Another host's launcher ended with `code` (0, 4 or 5; others are failures already).
-  void merge_remote(const std::string& name, int code);
+  void merge_remote(const std::string& name, int remote);
 };
 
 // `exit_code`: what supervision ended with (0: the run completed); `plants`: the plants'

@@ -97,16 +97,16 @@ int send(Op op, const FaultRule& rule, const Run& run) {
     });
     if (got && listing) {
       print(latest);
-      return 0;
+      return code(Exit::Ok);
     }
     if (got && sent && latest.last_from() == cmd.from() && latest.last_id() == cmd.id()) {
       if (latest.last_error().size() > 0) {
         std::cerr << "quadctl: refused by the launcher: " << latest.last_error().to_string()
                   << "\n";
-        return 2;
+        return code(Exit::BadInput);
       }
       print(latest);
-      return 0;
+      return code(Exit::Ok);
     }
     if (!listing && !sent && commands.status().matched > 0) {
       commands.write(cmd);
@@ -117,7 +117,7 @@ int send(Op op, const FaultRule& rule, const Run& run) {
   std::cerr << "quadctl: no answer from a launcher on domain " << run.domain << " after "
             << run.timeout_s
             << " s (the run's quad_launch holds the faults; is it running, on this domain?)\n";
-  return 1;
+  return code(Exit::Failed);
 }
 
 }  // namespace quad::faultctl

@@ -75,7 +75,7 @@ int inject(dds::Node& node, const Options& o, const std::string& topic_class) {
     if (elapsed() > o.timeout_s) {
       std::cerr << "quadctl inject: no reader of '" << o.topic << "' matched within " << o.timeout_s
                 << " s (is a fleet flying on this domain and mode?)\n";
-      return 1;
+      return code(Exit::Failed);
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
@@ -97,7 +97,7 @@ int inject(dds::Node& node, const Options& o, const std::string& topic_class) {
         std::cerr << "quadctl inject: no '" << o.topic << "' sample of vehicle " << o.vehicle
                   << " within " << o.timeout_s
                   << " s (is a fleet flying on this domain and mode?)\n";
-        return 1;
+        return code(Exit::Failed);
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
       continue;
@@ -118,7 +118,7 @@ int inject(dds::Node& node, const Options& o, const std::string& topic_class) {
             << o.vehicle << " to " << writer.status().matched << " reader(s)"
             << " with "
             << (o.kind == Kind::UnknownVehicle ? "an unknown vehicle id" : "a bad field") << "\n";
-  return 0;
+  return code(Exit::Ok);
 }
 
 }  // namespace

@@ -28,9 +28,7 @@ int main(int argc, char** argv) {
   app.add_option("--security", run.security,
                  "DDS Security folder of the run (deploy/security/make_security.sh): quadctl "
                  "authenticates with its own identity");
-  app.add_option("-D,--domain", run.domain, "DDS domain id of the run")
-      ->check(CLI::Range(0, 232))
-      ->capture_default_str();
+  cli::add_domain_option(app, run.domain, "DDS domain id of the run");
   app.add_option("--run-id", run.run_id,
                  "the run addressed (quad_launch prints it; logs/launch.status.json run_id); "
                  "*: every run on the domain")
@@ -40,14 +38,11 @@ int main(int argc, char** argv) {
                  "127.0.0.1; network, on every network of the machine (a run across machines)")
       ->check(CLI::IsMember({"localhost", "network"}))
       ->capture_default_str();
-  app.add_option("-q,--qos", run.qos,
-                 "Fast DDS XML QoS profiles (default: quad_qos.xml beside the executable, or "
-                 "PREFIX/share/quad-dds/quad_qos.xml once installed)");
+  cli::add_qos_option(app, run.qos);
   app.add_option("--timeout", run.timeout_s, "seconds to wait for the launcher's answer")
       ->check(quad::cli::positive())
       ->capture_default_str();
-  app.add_option("-l,--log-level", log_level, "trace, debug, info, warn, error, off")
-      ->capture_default_str();
+  cli::add_log_level_option(app, log_level);
   auto* fault = app.add_subcommand("fault", "the faults injected into the loop's links");
   fault->require_subcommand(1);
   faultctl::Options fo;
@@ -77,6 +72,6 @@ int main(int argc, char** argv) {
                           quad::dds::rule_of(fo, setting), run);
   } catch (const std::exception& e) {
     std::cerr << "quadctl: " << e.what() << "\n";
-    return 2;
+    return code(Exit::BadInput);
   }
 }

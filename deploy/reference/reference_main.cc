@@ -18,12 +18,14 @@
 #include "quad/process/process_log.h"
 #include "quad/scenario/scenario_loader.h"
 
+using quad::code;
+using quad::Exit;
+
 namespace fs = std::filesystem;
 
 // Exit statuses: 0 every vehicle converged; 1 a vehicle diverged (a state that is not finite) or
 // a file could not be written; 2 a bad scenario or option; 4 flown to the end, but a vehicle
 // ended farther from its reference than the scenario's converge_within (as quad_launch).
-constexpr int kExitNotConverged = 4;
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -46,8 +48,7 @@ int main(int argc, char** argv) {
   app.add_flag("--no-mcap", no_mcap, "write no run.mcap");
   app.add_option("--mcap-compression", compression, "run.mcap's chunks: zstd (default), lz4, none")
       ->check(CLI::IsMember({"zstd", "lz4", "none"}));
-  app.add_option("-l,--log-level", log_level, "trace, debug, info, warn, error, off")
-      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  quad::cli::add_log_level_option(app, log_level);
   if (const auto rc = quad::cli::parse(app, argc, argv)) return *rc;
   quad::dds::setup_process_log("reference");  // the project's log format; NO_COLOR
   spdlog::set_level(spdlog::level::from_str(log_level));
@@ -57,13 +58,13 @@ int main(int argc, char** argv) {
     scenario = quad::load_scenario(scenario_path);
   } catch (const quad::ScenarioError& e) {
     spdlog::error("{}", e.what());
-    return 2;
+    return code(Exit::BadInput);
   }
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (ec) {
     spdlog::error("{}: cannot create output folder: {}", out_dir.string(), ec.message());
-    return 2;
+    return code(Exit::BadInput);
   }
 
   try {
@@ -97,7 +98,7 @@ int main(int argc, char** argv) {
             !s.actuator.tau_B.allFinite()) {
           spdlog::error("vehicle {} diverged (non-finite state) at t = {} s",
                         scenario.vehicles[i].id, s.t);
-          return 1;
+          return code(Exit::Failed);
         }
         stats[i].add(s);
         if (!no_csv) csv[i]->write(s);
@@ -136,11 +137,11 @@ int main(int argc, char** argv) {
     if (!unsettled.empty()) {
       spdlog::error("vehicle(s) {} ended farther than converge_within = {} m from the reference",
                     unsettled, scenario.converge_within);
-      return kExitNotConverged;
+      return code(Exit::NotConverged);
     }
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
-    return 1;
+    return code(Exit::Failed);
   }
-  return 0;
+  return code(Exit::Ok);
 }

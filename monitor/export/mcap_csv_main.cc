@@ -17,12 +17,14 @@
 #include "quad/monitor/recording.h"
 #include "quad/process/process_log.h"
 
+using quad::code;
+using quad::Exit;
+
 namespace fs = std::filesystem;
 
 // Exit statuses: 0 the whole file exported; 1 a damaged file or a CSV that could not be
 // written; 2 bad input (options, no such file, an output folder in use); 5 the file stops
 // early (its writer was killed): everything whole in it exported.
-constexpr int kExitFileStopsEarly = 5;
 
 namespace {
 
@@ -65,18 +67,17 @@ int main(int argc, char** argv) {
   app.add_option("mcap", mcap_path, "the run.mcap to read")->required();
   app.add_option("-o,--out", out_dir, "output folder (default: csv_from_mcap beside the file)");
   app.add_flag("--force", force, "replace the CSVs already in the output folder");
-  app.add_option("-l,--log-level", log_level, "trace, debug, info, warn, error, off")
-      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+  quad::cli::add_log_level_option(app, log_level);
   if (const auto rc = quad::cli::parse(app, argc, argv)) return *rc;
   quad::dds::setup_process_log("mcap_csv");
   spdlog::set_level(spdlog::level::from_str(log_level));
 
   if (!fs::is_regular_file(mcap_path)) {
     spdlog::error("{}: no such file", mcap_path.string());
-    return 2;
+    return code(Exit::BadInput);
   }
   if (out_dir.empty()) out_dir = fs::absolute(mcap_path).parent_path() / "csv_from_mcap";
-  if (!prepare_out(out_dir, force)) return 2;
+  if (!prepare_out(out_dir, force)) return code(Exit::BadInput);
 
   try {
     std::map<unsigned, std::unique_ptr<quad::CsvWriter>> csv;
@@ -106,9 +107,9 @@ int main(int argc, char** argv) {
           "{}: the file stops at byte {} without its footer (its writer was killed?): "
           "everything whole before it exported",
           mcap_path.string(), r.read.whole_bytes);
-      return kExitFileStopsEarly;
+      return code(Exit::RecordingGaps);
     }
-    return 0;
+    return code(Exit::Ok);
   } catch (const quad::mcap::ReadError& e) {
     spdlog::error("{}", e.what());
   } catch (const quad::RecordingWriteError& e) {
@@ -116,5 +117,5 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {  // e.g. a file system error in the output folder
     spdlog::error("{}: {}", out_dir.string(), e.what());
   }
-  return 1;
+  return code(Exit::Failed);
 }

@@ -208,7 +208,7 @@ int main(int argc, char** argv) {
     spdlog::info("recording {} vehicle(s) into {}", S.vehicles.size(), ro.out_dir.string());
 
     // Every writer it records matched (startup.h): the plant may start, and waits for it.
-    if (!startup.wait_matched(S)) return declare_exit(0);
+    if (!startup.wait_matched(S)) return declare_exit(Exit::Ok);
     recorder.start();
     startup.announce();
     long long t_start = steady_ns();
@@ -301,7 +301,7 @@ int main(int argc, char** argv) {
       // A full disk: reported now, and the run ended (the launcher stops it on this status);
       // what was written is whole lines (recording.h).
       spdlog::error("{}: the recording stops here", e.what());
-      return declare_exit(kExitRecordingFailed);
+      return declare_exit(Exit::RecordingFailed);
     }
     live.render(true);
     log_host_links(live.snapshot());
@@ -312,20 +312,20 @@ int main(int argc, char** argv) {
       if (mcap) mcap->close();
     } catch (const RecordingWriteError& e) {
       spdlog::error("{}: the recording stops here", e.what());
-      return declare_exit(kExitRecordingFailed);
+      return declare_exit(Exit::RecordingFailed);
     }
     const double wall = 1e-9 * static_cast<double>(steady_ns() - t_start);
     write_outputs(recorder, node, S, opt, ro, csv, finished, wall, !events.failed(),
                   live.snapshot(), {feeds_renewed, first_truth_s, silence_notes});
     if (events.failed()) {
       spdlog::error("the event log could not be written completely");
-      return declare_exit(1);
+      return declare_exit(Exit::Failed);
     }
     if (lockstep && !recorder.done()) {
       spdlog::error("lock-step recording incomplete: {} of {} vehicle(s) recorded to the end",
                     recorder.vehicles_done(), S.vehicles.size());
-      return declare_exit(1);
+      return declare_exit(Exit::Failed);
     }
-    return declare_exit(0);
+    return declare_exit(Exit::Ok);
   });
 }

@@ -114,10 +114,10 @@ std::map<std::pair<std::string, int>, std::string> hosts_of(const std::filesyste
   try {
     const launch::Deployment d = launch::load_deployment(deploy);
     for (const auto& h : d.hosts)
-      for (const auto& role : h.roles)
-        if (role != "recorder")
+      for (Role role : h.roles)
+        if (role != Role::Recorder)
           for (int id : launch::vehicle_ids(h.vehicles, ids, deploy.string() + ": " + h.name))
-            host_of[{role, id}] = h.name;
+            host_of[{to_string(role), id}] = h.name;
   } catch (const launch::DeploymentError& e) {
     throw dds::ConfigError(e.what());
   }

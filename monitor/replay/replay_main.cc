@@ -53,9 +53,7 @@ int main(int argc, char** argv) {
   app.add_option("--http-bind", dc.bind,
                  "address the page listens on (default localhost only; 0.0.0.0: all)")
       ->capture_default_str();
-  app.add_option("-l,--log-level", log_level, "trace, debug, info, warn, error, off")
-      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}))
-      ->capture_default_str();
+  quad::cli::add_log_level_option(app, log_level);
   if (const auto rc = quad::cli::parse(app, argc, argv)) return *rc;
   quad::dds::setup_process_log("replay");
   spdlog::set_level(spdlog::level::from_str(log_level));
@@ -76,10 +74,10 @@ int main(int argc, char** argv) {
                                                 "killed?): what is whole in it");
   } catch (const mcap::ReadError& e) {
     spdlog::error("{}", e.what());
-    return 1;
+    return code(Exit::Failed);
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
-    return 2;
+    return code(Exit::BadInput);
   }
   dc.web_dir = quad::dds::data_dir() / "web";
   if (const std::string w = dashboard_exposure(dc.bind, dc.port); !w.empty()) spdlog::warn("{}", w);
@@ -92,8 +90,8 @@ int main(int argc, char** argv) {
     server.stop();
   } catch (const std::runtime_error& e) {
     spdlog::error("{}", e.what());
-    return 2;
+    return code(Exit::BadInput);
   }
   spdlog::info("stopped");
-  return 0;
+  return code(Exit::Ok);
 }

@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
           strength);
     // Fan-out order (startup.h): the measurement goes to the observers first, so this reader
     // is created once the actuator writer has matched every reader.
-    if (!startup.wait_matched(S, {topics::kActuator})) return declare_exit(0);
+    if (!startup.wait_matched(S, {topics::kActuator})) return declare_exit(Exit::Ok);
     auto measurement = node.reader<quad_msgs::Measurement, quad_msgs::MeasurementPubSubType>(
         topics::kMeasurement, profile(S.mode, "loop", false), S.deadline_s);
 
@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
                                     log_event});
     spdlog::info("serving {} vehicle(s), {} mode, dt {} s", S.vehicles.size(),
                  S.mode == Mode::Lockstep ? "lock-step" : "real-time", S.control_dt);
-    if (!startup.wait_matched(S)) return declare_exit(0);
+    if (!startup.wait_matched(S)) return declare_exit(Exit::Ok);
     startup.announce();
     const bool finished = run_until_done(node, [&] {
       actuator.resend_to_new_readers();  // a reader that matched late gets the latest
@@ -105,6 +105,6 @@ int main(int argc, char** argv) {
                                 {"held_setpoint_steps", v.held_setpoint},
                                 {"non_finite_held_back", v.non_finite}});
     write_status(opt.status, st);
-    return declare_exit(0);
+    return declare_exit(Exit::Ok);
   });
 }

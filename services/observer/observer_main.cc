@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
         topics::kMeasurement, profile(S.mode, "loop", false), S.deadline_s);
     // Fan-out order (startup.h): the actuator goes to the plants first, so this reader is
     // created once the plants are up.
-    if (!startup.wait_matched(S, {topics::kMeasurement})) return declare_exit(0);
+    if (!startup.wait_matched(S, {topics::kMeasurement})) return declare_exit(Exit::Ok);
     auto actuator = node.reader<quad_msgs::Actuator, quad_msgs::ActuatorPubSubType>(
         topics::kActuator, profile(S.mode, "actuator", false), S.deadline_s);
     auto estimate = node.writer<quad_msgs::Estimate, quad_msgs::EstimatePubSubType>(
@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
                                                    log_event});
     spdlog::info("serving {} vehicle(s), {} mode, dt {} s", S.vehicles.size(),
                  S.mode == Mode::Lockstep ? "lock-step" : "real-time", S.control_dt);
-    if (!startup.wait_matched(S)) return declare_exit(0);
+    if (!startup.wait_matched(S)) return declare_exit(Exit::Ok);
     startup.announce();
     const bool finished = run_until_done(node, [&] {
       estimate.resend_to_new_readers();  // a reader that matched late gets the latest
@@ -78,6 +78,6 @@ int main(int argc, char** argv) {
                                 {"failsafe_thrust_entries", v.failsafe_entries},
                                 {"joined_at_step", v.joined_at}});
     write_status(opt.status, st);
-    return declare_exit(0);
+    return declare_exit(Exit::Ok);
   });
 }

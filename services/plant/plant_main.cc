@@ -230,7 +230,8 @@ int main(int argc, char** argv) {
     };
     spdlog::info("serving {} vehicle(s); waiting for matches and {} ready process(es)",
                  S.vehicles.size(), expect_ready);
-    if (!startup.wait_matched(S) || !startup.wait_ready(expect_ready, S)) return declare_exit(0);
+    if (!startup.wait_matched(S) || !startup.wait_ready(expect_ready, S))
+      return declare_exit(Exit::Ok);
     spdlog::info("matched; {} mode, {} steps of {} s", lockstep ? "lock-step" : "real-time",
                  S.last_step, S.control_dt);
     const long long t_run = steady_ns();
@@ -285,11 +286,11 @@ int main(int argc, char** argv) {
     report(plant, node, opt, finished, lockstep, wall, status, rt, stall);
     if (!stall.empty()) {
       spdlog::error("{}", stall);
-      return declare_exit(1);
+      return declare_exit(Exit::Failed);
     }
     // A crashed vehicle fails the run, as a diverged one fails the reference runner's.
     const auto crashes = plant.crashes();
     for (const auto& c : crashes) spdlog::error("{} (the run failed)", c);
-    return declare_exit(crashes.empty() ? 0 : 1);
+    return declare_exit(crashes.empty() ? Exit::Ok : Exit::Failed);
   });
 }

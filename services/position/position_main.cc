@@ -55,13 +55,13 @@ int main(int argc, char** argv) {
                  S.mode == Mode::Lockstep ? "lock-step" : "real-time", S.control_dt);
     // Every endpoint matched and every vehicle's mission in (startup.h: a durable sample
     // reaches a reader some tens of ms after the match), then tell the plant.
-    if (!startup.wait_matched(S)) return declare_exit(0);
+    if (!startup.wait_matched(S)) return declare_exit(Exit::Ok);
     if (!startup.wait_for("missions", S, [&] {
           take_missions();
           const std::string missing = service.missing_missions();
           return missing.empty() ? missing : "no valid mission for vehicle(s) " + missing;
         }))
-      return declare_exit(0);
+      return declare_exit(Exit::Ok);
     startup.announce();
     const bool finished = run_until_done(node, [&] {
       setpoint.resend_to_new_readers();  // a reader that matched late gets the latest
@@ -81,6 +81,6 @@ int main(int argc, char** argv) {
     for (const auto& v : service.vehicle_status())
       st["vehicles"].push_back({{"id", v.id}, {"mission", v.mission}, {"last_step", v.last_step}});
     write_status(opt.status, st);
-    return declare_exit(0);
+    return declare_exit(Exit::Ok);
   });
 }

@@ -7,7 +7,7 @@ sed 's/k_eps: 2/k_eps: -2/' "$src/deploy/scenarios/paper.yaml" > "$work/bad.yaml
 check() {  # check WHAT PATTERN COMMAND...
   local what=$1 pattern=$2; shift 2
   set +e; "$@" > "$work/out.txt" 2>&1; local rc=$?; set -e
-  [ $rc -eq 2 ] || { cat "$work/out.txt" >&2; fail "$what: exit status $rc (expected 2)"; }
+  [ $rc -eq $EXIT_BAD_INPUT ] || { cat "$work/out.txt" >&2; fail "$what: exit status $rc (expected 2)"; }
   grep -qE -- "$pattern" "$work/out.txt" || { cat "$work/out.txt" >&2; fail "$what: no '$pattern'"; }
   # One error of ours (Fast DDS's own lines, "Fast DDS <category>: ...", may come before it).
   [ "$(grep -E 'error' "$work/out.txt" | grep -vcE '\] Fast DDS [A-Z_]+: ')" -eq 1 ] || { cat "$work/out.txt" >&2; fail "$what: not one message"; }
@@ -40,7 +40,7 @@ check "quad_plant, broken QoS XML" "broken.xml: not a valid Fast DDS XML profile
 usage() {  # usage WHAT PATTERN COMMAND...
   local what=$1 pattern=$2; shift 2
   set +e; "$@" > "$work/out.txt" 2>&1; local rc=$?; set -e
-  [ $rc -eq 2 ] || { cat "$work/out.txt" >&2; fail "$what: exit status $rc (expected 2)"; }
+  [ $rc -eq $EXIT_BAD_INPUT ] || { cat "$work/out.txt" >&2; fail "$what: exit status $rc (expected 2)"; }
   grep -qE -- "$pattern" "$work/out.txt" || { cat "$work/out.txt" >&2; fail "$what: no '$pattern'"; }
 }
 for exe in quad_plant quad_observer quad_position quad_attitude quad_recorder quad_launch \

@@ -14,7 +14,7 @@ export CYCLONEDDS_URI="file://$src/deploy/interop/cyclonedds_localhost.xml"
 "$bin/cyclone_truth" "$domain" lab1 400 8 > "$work/truth.txt" 2> "$work/cyclone.log" ||
   fail "the Cyclone reader got too few samples: $(tail -n 2 "$work/cyclone.log")"
 set +e; "$bin/cyclone_truth" "$domain" other 1 3 > "$work/other.txt" 2> "$work/other.log"; rc=$?; set -e
-[ $rc = 1 ] && [ ! -s "$work/other.txt" ] && grep -q "0 of 1 samples" "$work/other.log" ||
+[ $rc = $EXIT_FAILED ] && [ ! -s "$work/other.txt" ] && grep -q "0 of 1 samples" "$work/other.log" ||
   fail "a reader in another run's partition: exit $rc, $(wc -l < "$work/other.txt") samples: $(tail -n 1 "$work/other.log")"
 wait_realtime $launcher "$work/launch.log" "$work/rt"
 python3 "$src/tests/tools/check_cyclone_truth.py" "$work/truth.txt" "$work/rt" 400 4 ||

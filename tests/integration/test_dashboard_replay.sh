@@ -10,7 +10,7 @@ port=$((18000 + domain))
 artefacts="$bin/../test-artefacts"
 mkdir -p "$artefacts"
 fleet4 10 "$work/fleet4.yaml"
-launch_expect 0 "$work/ls.log" -s "$work/fleet4.yaml" -o "$work/ls" -D "$domain" --no-figures
+launch_expect $EXIT_OK "$work/ls.log" -s "$work/fleet4.yaml" -o "$work/ls" -D "$domain" --no-figures
 "$bin/quad_launch" --replay "$work/ls" --http "$port" > "$work/replay.log" 2>&1 &
 replay=$!
 wait_log "replay on http://127.0.0.1:$port/" "$work/replay.log" 30

@@ -104,7 +104,7 @@ in_root /bin/bash -c "cd /tmp && quad_launch -s /usr/share/quad-dds/scenarios/pa
   --out /tmp/paper -D $domain --http $port" > "$work/flight.log" 2>&1
 rc=$?
 set -e
-[ $rc = 0 ] || fail "quad_launch in the root exited $rc: $(grep -v RTPS_ "$work/flight.log" | tail -n 8)"
+[ $rc = $EXIT_OK ] || fail "quad_launch in the root exited $rc: $(grep -v RTPS_ "$work/flight.log" | tail -n 8)"
 run=$root/tmp/paper
 converged "$run" 1 0.01 --err-p-obs 1e-3
 for f in vehicle_0.csv run.mcap links.csv; do [ -s "$run/$f" ] || fail "the installed run left no $f"; done

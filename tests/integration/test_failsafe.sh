@@ -16,7 +16,7 @@ fleet_json "$port" > "$work/during.json" || true
 sleep 1.1
 kill -CONT $attitude
 # The steps the frozen link left incomplete are gaps in the recording (exit 5).
-wait_expect 5 $launcher "$work/launch.log"
+wait_expect $EXIT_RECORDING_GAPS $launcher "$work/launch.log"
 for v in 0 1 2 3; do
   assert_failsafe_and_back "$work/rt" plant-0 $v
   [ "$(status "$work/rt" plant-0 vehicles.id=$v.failsafe_descents)" -ge 1 ] || fail "vehicle $v did not descend"

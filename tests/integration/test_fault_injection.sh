@@ -16,8 +16,8 @@ shortened "$src/deploy/scenarios/paper.yaml" 2.0 "$work/paper2.yaml"
 { cat "$work/paper2.yaml"; printf 'faults:\n  - {topic: actuator, reader: plant, delay: 0.001}\n'; } > "$work/delayed.yaml"
 { cat "$work/paper2.yaml"; printf 'faults:\n  - {topic: measurement, loss: 0.1}\n'; } > "$work/lossy.yaml"
 # 2 s of the paper's flight: flown and recorded whole, still converging (exit 4).
-launch_expect 4 "$work/clean.log" -s "$work/paper2.yaml" -o "$work/clean" -D "$domain" --no-figures --timeout 60
-launch_expect 4 "$work/delayed.log" -s "$work/delayed.yaml" -o "$work/delayed" -D "$domain" --no-figures --timeout 60
+launch_expect $EXIT_NOT_CONVERGED "$work/clean.log" -s "$work/paper2.yaml" -o "$work/clean" -D "$domain" --no-figures --timeout 60
+launch_expect $EXIT_NOT_CONVERGED "$work/delayed.log" -s "$work/delayed.yaml" -o "$work/delayed" -D "$domain" --no-figures --timeout 60
 [ -n "$(digest "$work/clean")" ] && [ "$(digest "$work/clean")" = "$(digest "$work/delayed")" ] ||
   fail "(a) a delay changed the lock-step numbers: digest $(digest "$work/delayed") != $(digest "$work/clean")"
 at_least "$(secs "$work/delayed")" "$(awk -v c="$(secs "$work/clean")" 'BEGIN {print c + 1.5}')" ||
@@ -30,7 +30,7 @@ set +e
 "$bin/quad_launch" -s "$work/lossy.yaml" -o "$work/lossy" -D "$domain" --no-figures --timeout 60 > "$work/lossy.log" 2>&1
 rc=$?
 set -e
-[ $rc = 2 ] || fail "(b) lock-step with loss: exit $rc, expected 2"
+[ $rc = $EXIT_BAD_INPUT ] || fail "(b) lock-step with loss: exit $rc, expected 2"
 grep -q "faults\[0\].*loss needs real time" "$work/lossy.log" || fail "(b) no clear message: $(tail -n 2 "$work/lossy.log")"
 [ ! -e "$work/lossy/logs/plant-0.log" ] || fail "(b) processes were started"
 echo "(b) ok: $(grep -o 'scenario faults.*' "$work/lossy.log" | head -n 1)"

@@ -11,7 +11,7 @@ shortened "$src/deploy/scenarios/fleet.yaml" 3.0 "$work/fleet3.yaml"
 "$bin/quad_launch" -s "$work/fleet10.yaml" -o "$work/one" -D "$domain" -d 10 \
   --no-figures --timeout 300 || fail "one process per role: quad_launch exited $?"
 # 3 s: flown and recorded whole, every vehicle within 0.5 m of its reference (exit 0).
-launch_expect 0 "$work/each.log" -s "$work/fleet3.yaml" -o "$work/each" -D "$domain" -d 10 \
+launch_expect $EXIT_OK "$work/each.log" -s "$work/fleet3.yaml" -o "$work/each" -D "$domain" -d 10 \
   --vehicles-per-process 1 --no-figures --timeout 400
 [ "$(ls "$work/each/logs" | grep -c '^plant-[0-9]*\.status\.json$')" -eq 8 ] || fail "expected 8 plant processes"
 # Each process's status gives its sample sets' part size (sample_set.h, set_part_vehicles):

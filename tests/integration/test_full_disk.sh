@@ -16,7 +16,7 @@ wait_log "recording 1 vehicle" "$work/run/logs/recorder.log" 30
 prlimit --fsize=2000000 --pid "$(pgrep -f -- "quad_recorder .*--domain $domain( |$)")" ||
   fail "could not set the recorder's file-size limit"
 set +e; wait $launcher; rc=$?; set -e
-[ $rc = 1 ] || fail "the launcher exited $rc, expected 1: $(grep -v RTPS_ "$work/launch.log" | tail -n 3)"
+[ $rc = $EXIT_FAILED ] || fail "the launcher exited $rc, expected 1: $(grep -v RTPS_ "$work/launch.log" | tail -n 3)"
 grep -q "error writing $work/run/vehicle_0.csv: File too large" "$work/run/logs/recorder.log" ||
   fail "the recorder did not name the failed write: $(grep -v RTPS_ "$work/run/logs/recorder.log" | tail -n 2)"
 [ "$(status "$work/run" launch children.name=recorder.exit_code)" = 6 ] ||

@@ -13,7 +13,7 @@ sleep 6
 netns_link 2 down
 sleep 1
 netns_link 2 up
-wait_expect 5 $launcher "$work/launch.log"
+wait_expect $EXIT_RECORDING_GAPS $launcher "$work/launch.log"
 for v in 0 1 2 3; do assert_failsafe_and_back "$work/rt" plant-plant-host $v; done
 netns_assert_converged
 pass "controllers' host cut off 1 s: failsafe after 0.25 s, recovered, converged"

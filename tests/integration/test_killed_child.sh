@@ -10,7 +10,7 @@ wait_log "matched;" "$work/kill/logs/plant-0.log" 30
 sleep 0.5
 pkill -KILL -f -- "quad_observer .*--domain $domain( |$)" || fail "no observer to kill"
 set +e; wait $launcher; rc=$?; set -e
-[ $rc -eq 1 ] || fail "launcher exit status $rc after a child was killed (expected 1)"
+[ $rc -eq $EXIT_FAILED ] || fail "launcher exit status $rc after a child was killed (expected 1)"
 [ "$(status "$work/kill" launch children.name=observer-0.signal)" = 9 ] ||
   fail "launcher did not report the killed child: $(grep observer-0 "$work/launch1.log" | tail -n 1)"
 for c in plant-0 position-0 attitude-0 recorder; do
@@ -28,7 +28,7 @@ wait_log "matched;" "$work/int/logs/plant-0.log" 30
 sleep 0.5
 kill -INT $launcher
 set +e; wait $launcher; rc=$?; set -e
-[ $rc -eq 130 ] || fail "launcher exit status $rc after SIGINT (expected 130)"
+[ $rc -eq $EXIT_INTERRUPTED ] || fail "launcher exit status $rc after SIGINT (expected 130)"
 assert_none_left
 for c in plant-0 observer-0 position-0 attitude-0 recorder; do
   status "$work/int" $c finished > /dev/null || fail "$c did not stop cleanly (no status written at its exit)"

@@ -26,7 +26,7 @@ launcher=$!
 wait_log "matched;" "$work/killed/logs/plant-0.log" 30
 sleep 0.7
 pkill -KILL -f -- "quad_recorder .*--domain $domain( |$)" || fail "no recorder to kill"
-wait_expect 1 $launcher "$work/killed.log"
+wait_expect $EXIT_FAILED $launcher "$work/killed.log"
 python3 "$src/tests/tools/check_whole_lines.py" "$work/killed/vehicle_0.csv" ||
   fail "the killed monitor left a torn CSV"
 [ "$(status "$work/killed" plant-0 finished)" = true ] && [ "$(status "$work/killed" plant-0 steps)" = 30000 ] ||

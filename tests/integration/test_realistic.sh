@@ -9,7 +9,7 @@ shortened "$src/deploy/scenarios/realistic.yaml" 16.0 "$work/realistic.yaml"
 n=$(lockstep_vs_reference lockstep "$work/realistic.yaml")
 [ "$(status "$work/lockstep" plant-0 vehicles.id=0.rotors)" = true ] || fail "the plant flew no rotors"
 pass "$n vehicle, 16 s: lock-step == reference, bit for bit"
-launch_expect 0 "$work/realtime.log" -s "$work/realistic.yaml" -o "$work/rt" -D "$domain" \
+launch_expect $EXIT_OK "$work/realtime.log" -s "$work/realistic.yaml" -o "$work/rt" -D "$domain" \
   -m realtime --no-figures --timeout 120
 converged "$work/rt" 1 0.1
 python3 "$src/deploy/tail_errors.py" "$work/rt" --after 8 --json > "$work/tail.json"

@@ -32,7 +32,7 @@ open(sys.argv[2], "w").write(text)
 PY
 }
 short "$src/deploy/scenarios/fleet.yaml" "$work/two.yaml"
-launch_expect 0 "$work/ls.log" -s "$work/two.yaml" -o "$work/ls" -D "$domain" --no-figures \
+launch_expect $EXIT_OK "$work/ls.log" -s "$work/two.yaml" -o "$work/ls" -D "$domain" --no-figures \
   --view none --timeout 120
 report=$(check "$work/ls/run.mcap" --csv "$work/ls") || fail "check_mcap refused the lock-step run.mcap"
 echo "$report"

@@ -16,7 +16,7 @@ for role in observer position attitude; do
   wait_log "$role-0 killed by signal 9 .*restarting it in 0.5 s" "$work/launch.log" 10
   wait_log "started $role-0" "$work/launch.log" 10
 done
-wait_expect 5 $launcher "$work/launch.log"
+wait_expect $EXIT_RECORDING_GAPS $launcher "$work/launch.log"
 [ "$(status "$work/rt" launch verdict.gaps | python3 -c 'import json,sys; print(len(json.load(sys.stdin)))')" -ge 1 ] ||
   fail "no gap named in the verdict: $(status "$work/rt" launch verdict)"
 [ "$(status "$work/rt" observer-0 vehicles.id=0.joined_at_step)" -ge 1 ] ||

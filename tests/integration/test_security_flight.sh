@@ -35,7 +35,7 @@ converged "$work/secure" 4 0.01 --err-p-obs 1e-3
 kill -0 $intruder 2>/dev/null || fail "the intruder ended by itself: $(tail -n 2 "$work/intruder.log")"
 kill -TERM $intruder
 set +e; wait $intruder; rc=$?; set -e
-[ $rc = 0 ] || fail "the intruder exited with status $rc on SIGTERM"
+[ $rc = $EXIT_OK ] || fail "the intruder exited with status $rc on SIGTERM"
 python3 "$src/tests/tools/status.py" "$work/intruder.status.json" startup_missing | grep -q "actuator 0/1" ||
   fail "the intruder's actuator writer matched someone: $(grep -v RTPS_ "$work/intruder.log" | tail -n 2)"
 retries=$(status "$work/secure" launch startup_restarts)

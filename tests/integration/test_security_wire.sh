@@ -33,7 +33,7 @@ capture() {  # capture NAME LAUNCH-ARGS...: runs the flight under the sniffer, l
   for _ in $(seq 100); do [ -f "$work/$name.ready" ] && break; kill -0 $sniffer 2>/dev/null || break; sleep 0.1; done
   [ -f "$work/$name.ready" ] || fail "the sniffer did not start: $(cat "$work/$name.sniff.log")"
   # A 1 s flight: flown and recorded whole, not converged yet (exit 4).
-  launch_expect 4 "$work/$name.log" --deploy "$work/udp.yaml" --host a --domain "$domain" \
+  launch_expect $EXIT_NOT_CONVERGED "$work/$name.log" --deploy "$work/udp.yaml" --host a --domain "$domain" \
     -o "$work/$name" --no-figures --timeout 120 "$@"
   kill -TERM $sniffer
   wait $sniffer || fail "the sniffer failed: $(cat "$work/$name.sniff.log")"

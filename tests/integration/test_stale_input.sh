@@ -15,7 +15,7 @@ sleep 6
 sleep 1.5
 "$bin/quadctl" -D "$domain" fault clear > /dev/null || fail "quadctl fault clear failed"
 # The steps the frozen link left incomplete are gaps in the recording (exit 5).
-wait_expect 5 $launcher "$work/launch.log"
+wait_expect $EXIT_RECORDING_GAPS $launcher "$work/launch.log"
 att="$work/rt/logs/attitude-0.log"
 att1() { status "$work/rt" attitude-0 "vehicles.id=1.$1"; }
 plant() { status "$work/rt" plant-0 "vehicles.id=$1.$2"; }

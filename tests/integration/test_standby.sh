@@ -21,7 +21,7 @@ kill -KILL $primary
 sleep 3
 fleet_json "$port" > "$work/after.json"
 set +e; wait $launcher; rc=$?; set -e
-[ $rc = 1 ] || fail "launcher exit $rc, expected 1 (a child died, the standby flew on)"
+[ $rc = $EXIT_FAILED ] || fail "launcher exit $rc, expected 1 (a child died, the standby flew on)"
 [ "$(status "$work/rt" launch failed_over)" = attitude-0 ] && [ "$(status "$work/rt" launch children.name=attitude-0.signal)" = 9 ] ||
   fail "no failover in the launcher's status: $(grep attitude-0 "$work/launch.log" | tail -n 1)"
 [ "$(status "$work/rt" plant-0 failsafe_entries)" = 0 ] ||

@@ -54,7 +54,7 @@ starts=$((restarts + 1))
   fail "the plant's log does not show its $starts starts (it is appended to)"
 
 # The same flight on one host, undisturbed: the same plant state digest.
-launch_expect 4 "$work/plain.log" -s "$work/s.yaml" --domain "$domain" --no-figures --timeout 60 \
+launch_expect $EXIT_NOT_CONVERGED "$work/plain.log" -s "$work/s.yaml" --domain "$domain" --no-figures --timeout 60 \
   -o "$work/plain"
 d=$(digest "$work/plain")
 [ -n "$d" ] && [ "$(status "$work/a" plant-a digest)" = "$d" ] ||

@@ -14,7 +14,7 @@ sed -e 's|<heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPe
 grep -q "<nanosec>5000000</nanosec></heartbeatPeriod>" "$work/lossy_qos.xml" || fail "the QoS file changed: no lock-step heartbeat to shorten"
 run() {  # run NAME ARGS...: 2 s of the paper's flight, flown whole, not converged yet (exit 4)
   local name=$1; shift
-  launch_expect 4 "$work/$name.log" -s "$work/paper2.yaml" -o "$work/$name" -D "$domain" \
+  launch_expect $EXIT_NOT_CONVERGED "$work/$name.log" -s "$work/paper2.yaml" -o "$work/$name" -D "$domain" \
     --no-figures --timeout 200 "$@"
 }
 run shm

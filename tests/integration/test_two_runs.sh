@@ -17,8 +17,8 @@ launch() {  # launch NAME SCENARIO ARGS...: in the background, on the same domai
 }
 launch paper "$work/paper.yaml"; a=$!
 launch fleet "$work/fleet4.yaml"; b=$!
-wait_expect 0 $a "$work/paper.log"
-wait_expect 0 $b "$work/fleet.log"
+wait_expect $EXIT_OK $a "$work/paper.log"
+wait_expect $EXIT_OK $b "$work/fleet.log"
 assert_same_csvs "$work/ref_paper" "$work/paper" > /dev/null
 assert_same_csvs "$work/ref_fleet" "$work/fleet" > /dev/null
 heard() { status "$work/$1" plant-0 other_runs; }
@@ -29,7 +29,7 @@ heard() { status "$work/$1" plant-0 other_runs; }
 
 launch rt "$work/fleet4rt.yaml" -m realtime; c=$!
 launch paper2 "$work/paper.yaml"; d=$!
-wait_expect 0 $d "$work/paper2.log"
+wait_expect $EXIT_OK $d "$work/paper2.log"
 wait_realtime $c "$work/rt.log" "$work/rt"
 assert_same_csvs "$work/ref_paper" "$work/paper2" > /dev/null
 converged "$work/rt" 4 0.05

@@ -42,7 +42,7 @@ set +e
 "$bin/quad_reference" --scenario "$work/short.yaml" --out "$work/short" -l error > "$work/short.txt" 2>&1
 rc=$?
 set -e
-[ $rc = 4 ] || fail "a flight that did not converge: exit $rc, not 4"
+[ $rc = $EXIT_NOT_CONVERGED ] || fail "a flight that did not converge: exit $rc, not 4"
 grep -q "vehicle(s) 0 ended farther than converge_within" "$work/short.txt" || fail "no message naming the vehicle"
 python3 -c "import json, sys; sys.exit(json.load(open('$work/short/summary.json'))['converged'] is not False)" ||
   fail "summary.json does not say converged: false"

@@ -10,12 +10,12 @@
 # folder (the failed flights' logs in it). A panel whose flights all diverged is drawn with a
 # note. (The full grid, 72 flights: docs/operations.md.)
 set -euo pipefail
-bin=$1 src=$2
+bin=$1 src=$2 domain=$3
 out=$(mktemp -d "${TMPDIR:-/tmp}/quad_sweep.XXXXXX")
 sweep() {
   rm -rf "$out/sweep.csv" "$out/sweep.png"
   BUILD_DIR=$(cd "$bin/.." && pwd) "$src/deploy/fault_sweep.sh" --out "$out" --duration 8 \
-    --links measurement:observer --delays 0 --losses 0.3 --domain 39 > "$out/sweep.log" 2>&1 ||
+    --links measurement:observer --delays 0 --losses 0.3 --domain "$domain" > "$out/sweep.log" 2>&1 ||
     { cat "$out/sweep.log" >&2; echo "FAIL: the sweep failed (kept: $out)" >&2; exit 1; }
   [ -s "$out/sweep.png" ] || { echo "FAIL: no plot (kept: $out)" >&2; exit 1; }
 }

@@ -7,12 +7,12 @@
 # payload is encoded or decoded and the derivations follow the message decodes alone.
 # Needs root and uprobes (tracefs), as CI runs the suite: it fails, and says so, without them.
 set -euo pipefail
-bin=$1 src=$2
+bin=$1 src=$2 domain=$3
 [ "$(id -u)" = 0 ] || { echo "FAIL: needs root (uprobes; run the suite as root, as CI does)" >&2; exit 1; }
 out=$(mktemp -d "${TMPDIR:-/tmp}/quad_profsec.XXXXXX")
 profile() {  # profile NAME ARGS...: the table in NAME.txt
   local name=$1; shift
-  BUILD_DIR=$(cd "$bin/.." && pwd) "$src/deploy/profile_security.sh" 8 --domain 61 "$@" \
+  BUILD_DIR=$(cd "$bin/.." && pwd) "$src/deploy/profile_security.sh" 8 --domain "$domain" "$@" \
     > "$out/$name.txt" 2> "$out/$name.err" ||
     { cat "$out/$name.txt" "$out/$name.err" >&2; echo "FAIL: profile_security.sh $* failed (kept: $out)" >&2; exit 1; }
   cat "$out/$name.txt"

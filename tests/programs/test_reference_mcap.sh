@@ -20,7 +20,7 @@ fly() {  # fly OUT [quad_reference options]
   local out=$1 rc=0
   shift
   "$bin/quad_reference" -s "$work/s.yaml" -o "$out" -l warn "$@" > "$out.log" 2>&1 || rc=$?
-  [ $rc = 0 ] || { cat "$out.log" >&2; fail "quad_reference $* exited $rc"; }
+  [ $rc = $EXIT_OK ] || { cat "$out.log" >&2; fail "quad_reference $* exited $rc"; }
 }
 
 # 2 s at 500 Hz: steps 0..1000, 1001 of them; 4 vehicles x 5 topics.

@@ -6,7 +6,7 @@
 #     errors, which appear as our lines ("[time] [launch] [error] Fast DDS XMLPARSER: ..."),
 #     before our error that points to them, never in Fast DDS's own format ("[XMLPARSER Error]");
 # (3) every program answers --version with the project's version, exit 0.
-bin=$1 src=$2
+bin=$1 src=$2 domain=$3
 source "$(dirname "$0")/../lib.sh"
 esc=$'\033['
 run() {  # run OUT COMMAND...: its output (stdout and stderr) in OUT, whatever its exit
@@ -26,7 +26,7 @@ run "$work/pipe.txt" "$bin/quad_reference" -s "$work/missing.yaml" -o "$work/x"
 pass "(1) colour when forced, none with NO_COLOR, none into a pipe"
 
 printf '<?xml version="1.0"?>\n<dds><profiles><participant profile_name="x"><rtps><bad_tag>\n' > "$work/broken.xml"
-run "$work/fastdds.txt" "$bin/quad_launch" -s "$src/deploy/scenarios/paper.yaml" -o "$work/run" -D 99 \
+run "$work/fastdds.txt" "$bin/quad_launch" -s "$src/deploy/scenarios/paper.yaml" -o "$work/run" -D "$domain" \
   -q "$work/broken.xml" --no-figures --view none --timeout 30
 grep -q "\[launch\] \[error\] Fast DDS XMLPARSER" "$work/fastdds.txt" ||
   fail "(2) Fast DDS's parser errors not in our log: $(head -c 600 "$work/fastdds.txt")"

@@ -114,11 +114,12 @@ TEST(AttitudeService, RealtimeStepAfterAGapIsAtMostADeadline) {
   Harness h(paper_setup(Mode::Realtime));
   h.service.on_measurement(meas(0, 0.002), 0);
   h.service.on_setpoint(sp(0, 0.002), 0);
-  // Steps 1 and 2 lost on both links: measurement 3 computes step 2 (its setpoint never came)
-  // with the newest setpoint, over 2 steps: dt = 4 ms.
+  // Steps 1 and 2 lost on both links: measurement 3 computes step 3 with the newest setpoint,
+  // over 3 steps: dt = 6 ms, which is also the most a gap counts (one deadline).
   h.service.on_measurement(meas(3, 0.002), 6 * kMs);
   ASSERT_EQ(h.commands.size(), 2u);
-  EXPECT_EQ(h.commands[1].stamp.step, 2);
+  EXPECT_EQ(h.commands[1].stamp.step, 3);
+  EXPECT_DOUBLE_EQ(control_step(h.setup, 3, 0), 0.006);
   EXPECT_DOUBLE_EQ(control_step(h.setup, 2, 0), 0.004);
   EXPECT_DOUBLE_EQ(control_step(h.setup, 50, 0), 0.006);  // 100 ms of steps: one deadline
 
@@ -127,52 +128,49 @@ TEST(AttitudeService, RealtimeStepAfterAGapIsAtMostADeadline) {
     return AttitudeInput{m.x.Q_WB, m.x.w_B, s.setpoint.Q_d, s.setpoint.w_d_B, s.setpoint.w_d_dot_B};
   };
   ref.update(in(meas(0, 0.002), sp(0, 0.002)), 0.002);
-  const AttitudeOutput second = ref.update(in(meas(3, 0.002), sp(0, 0.002)), 0.004);
+  const AttitudeOutput second = ref.update(in(meas(3, 0.002), sp(0, 0.002)), 0.006);
   EXPECT_EQ(h.commands[1].output.tau_B, second.tau_B);
   EXPECT_EQ(h.commands[1].output.theta_hat, second.theta_hat);
 }
 
-TEST(AttitudeService, RealtimeAStepWhoseSetpointNeverCameIsComputedOnTheNextMeasurement) {
+TEST(AttitudeService, RealtimeEachStepIsComputedOnItsMeasurementWithTheNewestSetpoint) {
   Harness h(paper_setup(Mode::Realtime));
   const auto in = [](const MeasurementSample& m, const SetpointSample& s) {
     return AttitudeInput{m.x.Q_WB, m.x.w_B, s.setpoint.Q_d, s.setpoint.w_d_B, s.setpoint.w_d_dot_B};
   };
   AttitudeController ref(h.setup.vehicles[0].attitude, h.setup.vehicles[0].attitude_initial);
+  // Step 0: the measurement first, then its setpoint (the loop closing): computed on the
+  // setpoint.
   h.service.on_measurement(meas(0, 0.002), 0);
+  EXPECT_TRUE(h.commands.empty());
   h.service.on_setpoint(sp(0, 0.002), 0);
+  ASSERT_EQ(h.commands.size(), 1u);
   ref.update(in(meas(0, 0.002), sp(0, 0.002)), 0.002);
-  h.service.on_measurement(meas(1, 0.002), 2 * kMs);  // setpoint 1 lost
-  EXPECT_EQ(h.commands.size(), 1u);                   // it may still come: nothing yet
-  h.service.on_measurement(meas(2, 0.002), 4 * kMs);  // it did not: step 1 now
+  // Step 1 on its measurement, with setpoint 0; setpoint 1 comes after, kept for step 2.
+  h.service.on_measurement(meas(1, 0.002), 2 * kMs);
   ASSERT_EQ(h.commands.size(), 2u);
   EXPECT_EQ(h.commands[1].stamp.step, 1);
-  EXPECT_EQ(h.commands[1].thrust, 9.8);  // setpoint 0's
-  EXPECT_EQ(h.commands[1].output.tau_B,
-            ref.update(in(meas(2, 0.002), sp(0, 0.002)), 0.002).tau_B);  // newest attitude
-  EXPECT_EQ(h.service.held_setpoint(), 1);
-  EXPECT_EQ(h.service.vehicle_status().at(0).held_setpoint, 1);
-  // Setpoint 1 late: the newest, but its step is done; no command, no repeat.
-  h.service.on_setpoint(sp(1, 0.002, 9.0), 4 * kMs);
-  EXPECT_EQ(h.commands.size(), 2u);
+  EXPECT_EQ(h.commands[1].thrust, 9.8);
+  EXPECT_EQ(h.commands[1].output.tau_B, ref.update(in(meas(1, 0.002), sp(0, 0.002)), 0.002).tau_B);
+  h.service.on_setpoint(sp(1, 0.002, 9.5), 2 * kMs + 300000);
+  EXPECT_EQ(h.commands.size(), 2u);  // step 1 is done: no command, no repeat
   EXPECT_TRUE(h.repeats.empty());
-  // Setpoint 2 as usual: step 2 on its own setpoint, not counted.
-  h.service.on_setpoint(sp(2, 0.002, 9.5), 5 * kMs);
+  h.service.on_measurement(meas(2, 0.002), 4 * kMs);
   ASSERT_EQ(h.commands.size(), 3u);
-  EXPECT_EQ(h.commands[2].stamp.step, 2);
-  EXPECT_EQ(h.commands[2].thrust, 9.5);
-  EXPECT_EQ(h.service.held_setpoint(), 1);
-  // Setpoint 3 lost, then late after measurement 4 computed step 3 with setpoint 2: setpoint
-  // 3 is kept as the newest, for step 4 if its own is lost too.
+  EXPECT_EQ(h.commands[2].thrust, 9.5);     // setpoint 1's
+  EXPECT_EQ(h.service.held_setpoint(), 0);  // each step had the previous step's setpoint
+  // Setpoint 2 lost: step 3 flies with setpoint 1, counted.
   h.service.on_measurement(meas(3, 0.002), 6 * kMs);
-  h.service.on_measurement(meas(4, 0.002), 8 * kMs);
   ASSERT_EQ(h.commands.size(), 4u);
   EXPECT_EQ(h.commands[3].thrust, 9.5);
-  h.service.on_setpoint(sp(3, 0.002, 8.5), 8 * kMs);
-  h.service.on_measurement(meas(5, 0.002), 10 * kMs);
+  EXPECT_EQ(h.service.held_setpoint(), 1);
+  EXPECT_EQ(h.service.vehicle_status().at(0).held_setpoint, 1);
+  // Measurement 4 lost: its setpoint computes step 4, with measurement 3.
+  h.service.on_setpoint(sp(3, 0.002, 9.0), 6 * kMs + 300000);
+  h.service.on_setpoint(sp(4, 0.002, 8.5), 8 * kMs + 300000);
   ASSERT_EQ(h.commands.size(), 5u);
   EXPECT_EQ(h.commands[4].stamp.step, 4);
   EXPECT_EQ(h.commands[4].thrust, 8.5);
-  EXPECT_EQ(h.service.held_setpoint(), 3);
 }
 
 TEST(AttitudeService, LockstepNeverComputesWithoutTheStepsOwnSetpoint) {

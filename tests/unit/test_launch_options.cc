@@ -67,8 +67,8 @@ TEST(LaunchOptions, RefusesWhatCannotRunNamingIt) {
 
 TEST(LaunchOptions, StartDelaysAreRoleEqualsSeconds) {
   const auto d = parse_start_delays({"position=3", "recorder=0.5"});
-  EXPECT_DOUBLE_EQ(d.at("position"), 3.0);
-  EXPECT_DOUBLE_EQ(d.at("recorder"), 0.5);
+  EXPECT_DOUBLE_EQ(d.at(quad::Role::Position), 3.0);
+  EXPECT_DOUBLE_EQ(d.at(quad::Role::Recorder), 0.5);
   EXPECT_THROW(parse_start_delays({"pilot=3"}), ConfigError);
   EXPECT_THROW(parse_start_delays({"plant"}), ConfigError);
   EXPECT_THROW(parse_start_delays({"plant=soon"}), ConfigError);
@@ -92,7 +92,7 @@ TEST(LaunchOptions, PinsPlantAndAttitudeTogetherAndObserverAndPositionBeside) {
   std::vector<Child> cs(6);
   const char* roles[] = {"recorder", "observer", "position", "attitude", "plant", "plant"};
   for (int i = 0; i < 6; ++i) {
-    cs[i].role = roles[i];
+    cs[i].role = quad::parse_role(roles[i]).value();
     cs[i].name = std::string(roles[i]) + (i == 5 ? "-1" : "-0");
   }
   const std::string placed = pin_children(cs, {0, 0, 0, 0, 0, 1}, {0, 1, 2, 3});
@@ -104,7 +104,7 @@ TEST(LaunchOptions, PinsPlantAndAttitudeTogetherAndObserverAndPositionBeside) {
   EXPECT_EQ(cs[5].cpu, 2);  // group 1: CPUs 2 and 3
   EXPECT_EQ(placed, "observer-0@1, position-0@1, attitude-0@0, plant-0@0, plant-1@2");
   std::vector<Child> one(1);
-  one[0].role = "plant";
+  one[0].role = quad::Role::Plant;
   EXPECT_EQ(pin_children(one, {0}, {0}), "");  // one CPU: nothing to place
   EXPECT_EQ(one[0].cpu, -1);
 }

@@ -73,7 +73,7 @@ TEST(Plan, EachProcessWaitsForEveryProcessOfTheRolesItTalksTo) {
 
 TEST(Plan, ARoleStartedLateIsNotWaitedFor) {
   PlanOptions o = options();
-  o.start_delay["position"] = 3.0;
+  o.start_delay[quad::Role::Position] = 3.0;
   const auto plan = plan_run(o, {0, 1});
   EXPECT_TRUE(has(child(plan, "observer-0"), "--expect=estimate=0"));
   EXPECT_EQ(after(child(plan, "plant-0"), "--expect-ready"), "3");  // 1 + 1 + recorder

@@ -147,7 +147,7 @@ TEST(Verdict, AWholeConvergedRunIsZeroAndEachFailureIsNamed) {
   text.replace(text.find("\"converged\": true"), 17, "\"converged\": false");
   write(d / "summary.json", text);
   Verdict v = judge(0, {d / "plant.json"}, d / "summary.json");
-  EXPECT_EQ(v.exit_code, kExitNotConverged);
+  EXPECT_EQ(v.exit_code, code(Exit::NotConverged));
   ASSERT_EQ(v.unsettled.size(), 1u);
   EXPECT_EQ(v.unsettled[0],
             "vehicle 0: ended 0.01 m from its reference, more than converge_within 0.005 m");
@@ -157,7 +157,7 @@ TEST(Verdict, AWholeConvergedRunIsZeroAndEachFailureIsNamed) {
   text.replace(text.find("\"steps_dropped\": 0"), 18, "\"steps_dropped\": 12");
   write(d / "summary.json", text);
   v = judge(0, {d / "plant.json"}, d / "summary.json");
-  EXPECT_EQ(v.exit_code, kExitRecordingGaps);
+  EXPECT_EQ(v.exit_code, code(Exit::RecordingGaps));
   ASSERT_EQ(v.gaps.size(), 1u);
   EXPECT_EQ(v.gaps[0], "vehicle 0: recorded steps 0 to 100 of 0 to 100, 12 dropped");
   // A crash and a stall in a plant's status: 1, both named.

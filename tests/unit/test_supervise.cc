@@ -25,7 +25,7 @@ class Supervise : public ::testing::Test {
   // A child of `role` running the shell script `script`.
   Child sh(const std::string& role, const std::string& name, const std::string& script) {
     Child c;
-    c.role = role;
+    c.role = quad::parse_role(role).value();
     c.name = name;
     c.argv = {"/bin/sh", "-c", script};
     c.log = dir_ / (name + ".log");

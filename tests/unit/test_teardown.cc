@@ -48,9 +48,9 @@ TEST(TeardownWatch, AHungTeardownExitsWithTheDeclaredCode) {
 
 TEST(TeardownWatch, AHungTeardownWithoutADeclaredCodeIsAFailure) {
   GTEST_FLAG_SET(death_test_style, "threadsafe");
-  EXPECT_EXIT(hang_under_watch(100ms), testing::ExitedWithCode(kExitUndeclared),
+  EXPECT_EXIT(hang_under_watch(100ms), testing::ExitedWithCode(quad::code(quad::Exit::Failed)),
               "\\(none declared\\)");
-  EXPECT_NE(kExitUndeclared, 0);
+  EXPECT_NE(quad::code(quad::Exit::Failed), 0);
 }
 
 TEST(TeardownWatch, ATeardownThatReturnsInTimeLeavesTheProcessAlone) {

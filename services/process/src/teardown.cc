@@ -68,7 +68,7 @@ int declare_exit(int code) {
 
 int declared_exit() {
   const int c = g_declared.load();
-  return c < 0 ? kExitUndeclared : c;
+  return c < 0 ? code(Exit::Failed) : c;
 }
 
 TeardownWatch::TeardownWatch(const char* what, std::chrono::milliseconds limit)

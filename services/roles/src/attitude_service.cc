@@ -12,7 +12,8 @@ AttitudeService::AttitudeService(const RoleSetup& setup, std::uint32_t strength,
     : setup_(setup),
       strength_(strength),
       out_(std::move(out)),
-      stale_after_ns_(static_cast<std::int64_t>(setup.deadline_s * 1e9)) {
+      stale_after_ns_(static_cast<std::int64_t>(setup.deadline_s * 1e9)),
+      sp_period_ns_(setup.lockstep() ? 0 : static_cast<std::int64_t>(setup.control_dt * 1e9)) {
   for (const VehicleConfig& c : setup_.vehicles)
     vehicles_.emplace(static_cast<unsigned>(c.id), Vehicle(c));
 }
@@ -29,7 +30,9 @@ void AttitudeService::check_order(unsigned id, const Vehicle& v, long k, const c
 
 void AttitudeService::compute(unsigned id, Vehicle& v, long k, std::int64_t steady_ns) {
   const bool meas_stale = steady_ns - v.meas_ns > stale_after_ns_;
-  const bool sp_stale = steady_ns - v.sp_ns > stale_after_ns_;
+  // Real time computes on the measurement, before its own step's setpoint comes: the newest
+  // setpoint is then a period older than the measurement, which the rule allows for.
+  const bool sp_stale = steady_ns - v.sp_ns > stale_after_ns_ + sp_period_ns_;
   if (!setup_.lockstep() && v.last >= 0 && (meas_stale || sp_stale)) {
     if (!v.stale) {
       ++v.stale_episodes;
@@ -59,7 +62,7 @@ void AttitudeService::compute(unsigned id, Vehicle& v, long k, std::int64_t stea
   v.last = k;
   v.next = k + 1;
   v.last_held = k != v.sp_step;
-  if (v.last_held) {
+  if (k - v.sp_step > 1) {  // the previous step's setpoint never came
     ++v.held_setpoint;
     ++held_total_;
   }
@@ -110,15 +113,13 @@ void AttitudeService::on_measurement(const MeasurementSample& m, std::int64_t st
     if (v.sp_step == k) compute(id, v, k, steady_ns);
     return;
   }
-  // Real time: a setpoint waiting for its first measurement is computed now (the setpoint of
-  // step 0 may come first, and its repeats are ignored as old). Else, when the step before
-  // this one was never computed (its setpoint lost or late), it is now, with this attitude and
-  // the newest setpoint: the inner loop then needs only its own two links, not the outer
-  // chain's three, for a command to reach the plant.
+  // Real time: a setpoint still waiting for a measurement is computed now (the setpoint of
+  // step 0 comes after the measurement of step 0, and its repeats are ignored as old); else
+  // this step, with the newest setpoint (the previous step's, or older if it was lost).
   if (v.sp_step >= 0 && v.last < v.sp_step)
     compute(id, v, v.sp_step, steady_ns);
-  else if (v.last >= 0 && v.sp_step >= 0 && v.last < k - 1)
-    compute(id, v, k - 1, steady_ns);
+  else if (v.sp_step >= 0 && v.last < k)
+    compute(id, v, k, steady_ns);
 }
 
 void AttitudeService::on_setpoint(const SetpointSample& sp, std::int64_t steady_ns) {
@@ -133,8 +134,8 @@ void AttitudeService::on_setpoint(const SetpointSample& sp, std::int64_t steady_
   }
   if (k <= v.sp_step) return;
   if (k < v.next) {
-    // Real time: a setpoint that comes after its step was computed without it is still the
-    // newest one, for the next step that must do without its own.
+    // Real time: a setpoint that comes after its step was computed (on the step's
+    // measurement) is the newest one, for the steps to come.
     if (!setup_.lockstep()) {
       v.sp = sp;
       v.sp_step = k;

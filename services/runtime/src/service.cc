@@ -30,18 +30,10 @@ void add_service_options(CLI::App& app, ServiceOptions& o) {
   app.add_option("-v,--vehicles", o.vehicles,
                  "vehicles this process serves: all, or ids and ranges like 0,2,4-7")
       ->capture_default_str();
-  app.add_option("-D,--domain", o.domain, "DDS domain id")
-      ->check(CLI::Range(0, 232))
-      ->capture_default_str();
-  app.add_option("-q,--qos", o.qos,
-                 "Fast DDS XML QoS profiles (default: quad_qos.xml beside the executable, or "
-                 "PREFIX/share/quad-dds/quad_qos.xml once installed)");
-  app.add_option("-m,--mode", o.mode, "lockstep or realtime")
-      ->check(CLI::IsMember({"lockstep", "realtime"}))
-      ->capture_default_str();
-  app.add_option("-l,--log-level", o.log_level, "trace, debug, info, warn, error, off")
-      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}))
-      ->capture_default_str();
+  cli::add_domain_option(app, o.domain);
+  cli::add_qos_option(app, o.qos);
+  cli::add_mode_option(app, o.mode);
+  cli::add_log_level_option(app, o.log_level);
   app.add_option("--rt-priority", o.rt_priority,
                  "run under SCHED_FIFO at this priority (1-99, needs root or CAP_SYS_NICE); "
                  "0: normal scheduling")
@@ -299,7 +291,7 @@ int run_process(const char* name, const std::function<int()>& body) {
     failed("", e);
   } catch (const StartupIncomplete& e) {
     failed("", e);
-    rc = kExitStartupIncomplete;
+    rc = code(Exit::StartupIncomplete);
   } catch (const std::exception& e) {
     failed("failed: ", e);
     rc = 1;

@@ -16,8 +16,6 @@
 namespace quad::launch {
 namespace {
 
-const std::set<std::string> kRoles = {"plant", "observer", "position", "attitude", "recorder"};
-
 class Loader {
  public:
   explicit Loader(std::filesystem::path f) : file_(std::move(f)) {}
@@ -158,15 +156,16 @@ Deployment parse_checked(const std::string& text, const std::filesystem::path& f
       L.fail(h["address"], key + ".address", "'" + s.address + "' is not an IPv4 address");
     if (!h["run"] || !h["run"].IsSequence())
       L.fail(h["run"] ? h["run"] : h, key + ".run",
-             "must be a list of roles (plant, observer, position, attitude, recorder)");
+             "must be a list of roles (" + host_roles_list() + ")");
     for (std::size_t r = 0; r < h["run"].size(); ++r) {
-      const std::string role = L.text(h["run"][r], key + ".run[" + std::to_string(r) + "]");
-      if (!kRoles.count(role))
+      const std::string name = L.text(h["run"][r], key + ".run[" + std::to_string(r) + "]");
+      const std::optional<Role> role = parse_role(name);
+      if (!role || std::find(kHostRoles.begin(), kHostRoles.end(), *role) == kHostRoles.end())
         L.fail(h["run"][r], key + ".run[" + std::to_string(r) + "]",
-               "unknown role '" + role + "' (plant, observer, position, attitude, recorder)");
-      if (std::find(s.roles.begin(), s.roles.end(), role) != s.roles.end())
-        L.fail(h["run"][r], key + ".run", "role '" + role + "' given twice");
-      s.roles.push_back(role);
+               "unknown role '" + name + "' (" + host_roles_list() + ")");
+      if (std::find(s.roles.begin(), s.roles.end(), *role) != s.roles.end())
+        L.fail(h["run"][r], key + ".run", "role '" + name + "' given twice");
+      s.roles.push_back(*role);
     }
     if (h["vehicles"]) s.vehicles = L.text(h["vehicles"], key + ".vehicles");
     d.hosts.push_back(s);
@@ -222,15 +221,15 @@ Deployment parse_checked(const std::string& text, const std::filesystem::path& f
     d.udp_only = t == "udp";
   }
 
-  std::map<std::string, int> role_count;
+  std::map<Role, int> role_count;
   for (const auto& h : d.hosts)
-    for (const auto& r : h.roles) ++role_count[r];
-  for (const char* r : {"plant", "observer", "position", "attitude"})
-    if (!role_count[r]) L.fail(hosts, "hosts", std::string("no host runs the ") + r);
-  if (role_count["recorder"] > 1)
+    for (Role r : h.roles) ++role_count[r];
+  for (Role r : {Role::Plant, Role::Observer, Role::Position, Role::Attitude})
+    if (!role_count[r]) L.fail(hosts, "hosts", std::string("no host runs the ") + to_string(r));
+  if (role_count[Role::Recorder] > 1)
     L.fail(hosts, "hosts", "one recorder at most (more monitors: start quad_recorder by hand)");
   for (const auto& h : d.hosts)
-    if (h.vehicles != "all" && h.roles.size() == 1 && h.roles[0] == "recorder")
+    if (h.vehicles != "all" && h.roles.size() == 1 && h.roles[0] == Role::Recorder)
       throw DeploymentError(
           file.string() + ":" + std::to_string(h.line) + ": hosts: " + h.name +
           ": the recorder records every vehicle ('vehicles' is for the loop's roles)");
@@ -242,7 +241,7 @@ Deployment parse_checked(const std::string& text, const std::filesystem::path& f
       L.fail(root["coordinator"], "coordinator", "unknown host '" + d.coordinator + "'");
   } else {
     for (const auto& h : d.hosts)
-      if (std::find(h.roles.begin(), h.roles.end(), "plant") != h.roles.end()) {
+      if (std::find(h.roles.begin(), h.roles.end(), Role::Plant) != h.roles.end()) {
         d.coordinator = h.name;
         break;
       }
@@ -252,7 +251,7 @@ Deployment parse_checked(const std::string& text, const std::filesystem::path& f
 }  // namespace
 
 void check_vehicles(const Deployment& d, const std::vector<int>& scenario_ids) {
-  for (const char* role : {"plant", "observer", "position", "attitude"}) {
+  for (Role role : {Role::Plant, Role::Observer, Role::Position, Role::Attitude}) {
     std::map<int, std::string> served_by;
     for (const auto& h : d.hosts) {
       if (std::find(h.roles.begin(), h.roles.end(), role) == h.roles.end()) continue;
@@ -261,14 +260,14 @@ void check_vehicles(const Deployment& d, const std::vector<int>& scenario_ids) {
       for (int id : vehicle_ids(h.vehicles, scenario_ids, what)) {
         auto [it, fresh] = served_by.emplace(id, h.name);
         if (!fresh)
-          throw DeploymentError(what + ": vehicle " + std::to_string(id) + "'s " + role +
+          throw DeploymentError(what + ": vehicle " + std::to_string(id) + "'s " + to_string(role) +
                                 " is run on both " + it->second + " and " + h.name);
       }
     }
     for (int id : scenario_ids)
       if (!served_by.count(id))
         throw DeploymentError(d.file.string() + ": hosts: no host runs vehicle " +
-                              std::to_string(id) + "'s " + role);
+                              std::to_string(id) + "'s " + to_string(role));
   }
 }
 

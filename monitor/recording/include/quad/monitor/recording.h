@@ -16,7 +16,6 @@
 namespace quad {
 
 // The recorder's exit status when it stopped on one: its launcher ends the run (exit 1).
-inline constexpr int kExitRecordingFailed = 6;
 
 // Header of the per-vehicle CSV, in column order.
 const std::vector<std::string>& csv_columns();

@@ -15,17 +15,46 @@
 #include <sstream>
 #include <string>
 
+#include "quad/cli/exit_code.h"
 #include "quad/cli/version.h"
 
 namespace quad::cli {
-
-constexpr int kUsageError = 2;
 
 inline std::string version() { return QUAD_VERSION; }
 
 inline void add_version(CLI::App& app) {
   app.set_version_flag("--version", version(),
                        "print the version (and the commit it was built from) and exit");
+}
+
+// The options every DDS program names alike, defined once: -D/--domain, -q/--qos, -m/--mode,
+// -l/--log-level (the help text may say more for a program).
+inline const char* kQosHelp =
+    "Fast DDS XML QoS profiles (default: quad_qos.xml beside the executable, or "
+    "PREFIX/share/quad-dds/quad_qos.xml once installed)";
+template <class T>
+CLI::Option* add_domain_option(CLI::App& app, T& domain,
+                               const std::string& help = "DDS domain id") {
+  return app.add_option("-D,--domain", domain, help)
+      ->check(CLI::Range(0, 232))
+      ->capture_default_str();
+}
+template <class T>
+CLI::Option* add_qos_option(CLI::App& app, T& qos, const std::string& help = kQosHelp) {
+  return app.add_option("-q,--qos", qos, help);
+}
+template <class T>
+CLI::Option* add_mode_option(CLI::App& app, T& mode) {
+  return app.add_option("-m,--mode", mode, "lockstep or realtime")
+      ->check(CLI::IsMember({"lockstep", "realtime"}))
+      ->capture_default_str();
+}
+template <class T>
+CLI::Option* add_log_level_option(
+    CLI::App& app, T& level, const std::string& help = "trace, debug, info, warn, error, off") {
+  return app.add_option("-l,--log-level", level, help)
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}))
+      ->capture_default_str();
 }
 
 // Validators for real-valued options. CLI11's Range and PositiveNumber let "nan" through (every
@@ -66,7 +95,7 @@ inline std::optional<int> parse(CLI::App& app, int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
-    return rc == 0 ? 0 : kUsageError;
+    return rc == 0 ? code(Exit::Ok) : code(Exit::BadInput);
   }
   return std::nullopt;
 }

@@ -7,17 +7,18 @@
 // process reports is written before its participant goes, so such a hang must not turn a
 // finished run into a hang or a kill: ~Participant arms a TeardownWatch, and if the teardown
 // takes longer than its limit the watch logs it and ends the process at once (_exit) with the
-// code the process declared with declare_exit, or kExitUndeclared when it declared none (an
+// code the process declared with declare_exit, or Exit::Failed when it declared none (an
 // exception, or a path that forgot: never reported as success).
 #include <chrono>
 #include <condition_variable>
 #include <mutex>
 #include <thread>
 
+#include "quad/cli/exit_code.h"
+
 namespace quad::dds {
 
 // Returned by a hung teardown when the process declared no exit code.
-inline constexpr int kExitUndeclared = 1;
 
 // How long a participant's deletion may take before the process ends without it.
 inline constexpr std::chrono::milliseconds kTeardownLimit{10000};
@@ -25,8 +26,9 @@ inline constexpr std::chrono::milliseconds kTeardownLimit{10000};
 // Records the code the process will exit with and returns it: `return declare_exit(rc);` at the
 // end of run_process's body, before its locals (and so its DDS entities) are destroyed.
 int declare_exit(int code);
+inline int declare_exit(Exit e) { return declare_exit(code(e)); }
 
-// The code declared last, or kExitUndeclared.
+// The code declared last, or Exit::Failed.
 int declared_exit();
 
 // Fatal signals (SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT) write the signal and a backtrace to

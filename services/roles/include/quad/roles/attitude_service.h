@@ -9,13 +9,18 @@
 //
 // Lock-step: actuator_k once both inputs of step k are in; an input ahead of the step
 // expected is a broken loop (std::runtime_error).
-// Real time: on each setpoint, with the newest measurement; a measurement that comes after a
-// setpoint still waiting for its first one computes it. A measurement of step k that finds
-// step k - 1 never computed (its setpoint lost or late) computes step k - 1 with itself and
-// the newest setpoint, as PX4's rate controller runs on each gyro sample with the newest
-// setpoint it has (counted per vehicle: held_setpoint). The stale-input rule: an input whose
+// Real time: a step is computed as soon as the first of its inputs comes, with the newest of
+// the other: on its measurement, with the newest setpoint, as PX4's rate controller runs on
+// each gyro sample with the newest setpoint it has (the previous step's, as a step's setpoint
+// needs its measurement to pass the observer and the position controller first), or on its
+// setpoint if its measurement never came, with the newest measurement. So the inner loop
+// needs only its own two links for a command to reach the plant, not the outer chain's
+// three. Each step once; a setpoint that comes after its step was computed is kept as the
+// newest. Steps computed with a setpoint older than the previous step's (one lost or late on
+// the outer chain) are counted per vehicle (held_setpoint). The stale-input rule: an input whose
 // link has been silent for more than a deadline (dead, not merely late: a delayed link still
-// delivers at the full rate) is not combined with the other one; no command then, so that the
+// delivers at the full rate; the setpoint's, a step older by design, for a deadline and a
+// period) is not combined with the other one; no command then, so that the
 // plant's failsafe takes over rather than a command computed on old data. A repeated setpoint
 // (step 0 while the loop closes) is answered with the same command. A command that is not
 // finite is never sent (said once per vehicle).
@@ -48,7 +53,7 @@ class AttitudeService {
   bool done() const { return done_ == vehicles_.size(); }
   // Steps not commanded because an input was stale (real time).
   long stale_skipped() const { return stale_total_; }
-  // Steps computed with an older step's setpoint, theirs never come (real time).
+  // Steps computed with a setpoint older than the previous step's (real time).
   long held_setpoint() const { return held_total_; }
   bool stale(unsigned id) const { return vehicles_.at(id).stale; }
   // Per vehicle, for the status file: steps not commanded on a stale input, times an input
@@ -80,8 +85,8 @@ class AttitudeService {
     long stale_total = 0;    // over the run
     long stale_episodes = 0;
     long stale_longest = 0;               // steps of the longest episode
-    long held_setpoint = 0;               // steps computed with an older step's setpoint
-    bool last_held = false;               // the last step computed was one of them
+    long held_setpoint = 0;               // steps computed with a setpoint 2+ steps old
+    bool last_held = false;               // the last step computed without its own setpoint
     std::int64_t meas_ns = 0, sp_ns = 0;  // arrival of the latest ones (steady)
   };
   // Computes step k with the newest measurement and setpoint.
@@ -93,6 +98,7 @@ class AttitudeService {
   std::uint32_t strength_;
   Outputs out_;
   std::int64_t stale_after_ns_;
+  std::int64_t sp_period_ns_;       // real time: a control period, the setpoint's expected age
   VehicleSlots<Vehicle> vehicles_;  // by id (quad/common/vehicle_slots.h)
   std::size_t done_ = 0;
   bool stepping_ = false;

@@ -24,13 +24,12 @@ class ConfigError : public std::runtime_error {
 };
 
 // The start-up did not complete within --match-timeout: a peer never matched, no mission or
-// no first command came. run_process exits with kExitStartupIncomplete for it, which the
+// no first command came. run_process exits with Exit::StartupIncomplete for it, which the
 // launcher may answer by starting the process again (quad_launch --startup-retries).
 class StartupIncomplete : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
-inline constexpr int kExitStartupIncomplete = 3;
 
 struct ServiceOptions {
   std::filesystem::path scenario;

@@ -27,6 +27,8 @@
 #include <string>
 #include <vector>
 
+#include "quad/scenario/role.h"
+
 namespace quad::launch {
 
 class DeploymentError : public std::runtime_error {
@@ -36,10 +38,10 @@ class DeploymentError : public std::runtime_error {
 
 struct HostShare {
   std::string name;
-  std::string address;             // dotted IPv4
-  std::vector<std::string> roles;  // in the file's order
-  std::string vehicles = "all";    // a --vehicles list
-  int line = 0;                    // 1-based, for messages
+  std::string address;           // dotted IPv4
+  std::vector<Role> roles;       // in the file's order
+  std::string vehicles = "all";  // a --vehicles list
+  int line = 0;                  // 1-based, for messages
 };
 
 struct Deployment {
