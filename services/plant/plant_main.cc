@@ -8,164 +8,21 @@
 // What it decides lives in PlantService; this file wires it and keeps the clock.
 #include <spdlog/spdlog.h>
 
-#include <algorithm>
 #include <chrono>
-#include <cstdio>
 
 #include "QuadPubSubTypes.h"
+#include "plant_loop.h"
+#include "plant_report.h"
 #include "quad/cli/cli.h"
 #include "quad/dds/codec.h"
 #include "quad/dds/topics.h"
 #include "quad/roles/plant_service.h"
-#include "quad/runtime/main_loop.h"
 #include "quad/runtime/record_feed.h"
 #include "quad/runtime/startup.h"
 #include "quad/runtime/status.h"
 
 using namespace quad;
 using namespace quad::dds;
-
-namespace {
-
-// p50, p99 and max of the loop latencies [us], as a log line.
-std::string latency_report(const roles::LatencyHistogram& h) {
-  if (h.count() == 0) return "no samples";
-  char buf[160];
-  std::snprintf(buf, sizeof buf, "p50 %.0f us, p99 %.0f us, max %.0f us over %ld", h.quantile(0.5),
-                h.quantile(0.99), h.max(), h.count());
-  return buf;
-}
-
-// A vehicle's state for the status file: position, velocity, tilt and body rate.
-nlohmann::json final_state(const RigidBodyState& x) {
-  const auto v3 = [](const Vec3& v) { return nlohmann::json{v.x(), v.y(), v.z()}; };
-  return {{"position_m", v3(x.p_W)},
-          {"velocity_m_s", v3(x.v_W)},
-          {"tilt_deg", tilt_deg(x.Q_WB)},
-          {"rate_rad_s", x.w_B.norm()}};
-}
-
-std::string fixed_s(double s) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f", s);
-  return buf;
-}
-
-std::chrono::microseconds micros(double s) {
-  return std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::duration<double>(s));
-}
-
-// Real time: close the loop, then keep the physics clock.
-struct RealtimeRun {
-  bool finished = false;  // false: stopped
-  long late_ticks = 0;    // physics steps started more than a step late
-  double latest_ms = 0;   // the latest start of a physics step [ms late]
-};
-template <typename TakeCommands>
-RealtimeRun run_realtime(Node& node, roles::PlantService& plant, const ServiceSetup& S,
-                         TakeCommands&& take_commands) {
-  // Close the loop before the clock starts: step 0 goes out every control period until every
-  // vehicle's command for it is in (a reader that matched late gets a repeat), so no
-  // controller runs against a plant that is not yet listening.
-  const long long t_close = steady_ns();
-  while (true) {
-    take_commands();
-    if (plant.loop_closed() || stop_requested()) break;
-    if (steady_ns() - t_close > static_cast<long long>(S.match_timeout * 1e9))
-      throw StartupIncomplete("start-up: no actuator command for step 0 after " +
-                              std::to_string(S.match_timeout) + " s");
-    plant.publish_all(node.clock().now_ns());
-    node.flush_sets();
-    node.wakeup().wait_for(micros(S.control_dt));
-  }
-  spdlog::info("loop closed after {:.3f} s; clock started",
-               1e-9 * static_cast<double>(steady_ns() - t_close));
-  const roles::RoleSetup R = role_setup(S);
-  node.start_link_reports();  // not in the first physics step
-  roles::TickClock ticks(steady_ns(), static_cast<long long>(R.realtime.physics_dt * 1e9));
-  node.set_running(true);
-  for (long k = 1; k <= S.last_step && !stop_requested(); ++k) {
-    for (long i = 0; i < roles::physics_substeps(R); ++i) {
-      ticks.advance();
-      // Wait for the tick, taking commands the moment they arrive (their latency is measured
-      // on arrival); they act from this tick on (zero-order hold).
-      while (true) {
-        take_commands();
-        const long long now = steady_ns();
-        if (now >= ticks.next()) {
-          ticks.taken(now);
-          break;
-        }
-        node.wakeup().wait_for(std::chrono::microseconds((ticks.next() - now) / 1000));
-      }
-      plant.physics_tick(steady_ns());
-    }
-    plant.publish_step(k, node.clock().now_ns());
-    node.flush_sets();
-    node.report_links();
-  }
-  const RealtimeRun r{!stop_requested(), ticks.overruns(),
-                      1e-6 * static_cast<double>(ticks.worst_ns())};
-  if (r.late_ticks > 0)
-    spdlog::warn("{} physics step(s) started more than a step late (the latest by {:.1f} ms)",
-                 r.late_ticks, r.latest_ms);
-  return r;
-}
-
-// The final log lines and the status file (status.h).
-void report(const roles::PlantService& plant, const Node& node, const ServiceOptions& opt,
-            bool finished, bool lockstep, double wall, const std::string& status,
-            const RealtimeRun& rt, const std::string& stall) {
-  if (plant.deferred() > 0)
-    spdlog::info("vehicles waited {} time(s) for the recorder", plant.deferred());
-  spdlog::info(
-      "state digest {:016x} (FNV-1a of every state published); rejected_commands={} "
-      "failsafe_entries={} crashed_vehicles={}",
-      plant.digest(), plant.rejected_commands(), plant.failsafe_entries(),
-      plant.crashed_vehicles());
-  spdlog::info("{} {} steps in {:.3f} s ({:.0f} steps/s); loop latency {}; status: {}",
-               finished ? "finished" : "stopped", plant.steps(), wall,
-               static_cast<double>(plant.steps()) / wall, latency_report(plant.latencies_us()),
-               status);
-  if (!lockstep)
-    spdlog::info("loop latency outside the machine's stalls: {}",
-                 latency_report(plant.latencies_outside_stalls_us()));
-  nlohmann::json st = status_of(node, "plant", opt.name_or("plant"), finished);
-  char digest[17];
-  std::snprintf(digest, sizeof digest, "%016llx", static_cast<unsigned long long>(plant.digest()));
-  st["digest"] = digest;
-  st["steps"] = plant.steps();
-  st["wall_s"] = wall;
-  st["steps_per_s"] = static_cast<double>(plant.steps()) / wall;
-  st["loop_latency"] = percentiles(plant.latencies_us());
-  if (!lockstep)
-    st["loop_latency_outside_stalls"] = percentiles(plant.latencies_outside_stalls_us());
-  st["rejected_commands"] = plant.rejected_commands();
-  st["failsafe_entries"] = plant.failsafe_entries();
-  st["crashed_vehicles"] = plant.crashed_vehicles();
-  st["crashes"] = plant.crashes();
-  st["stall"] = stall.empty() ? nlohmann::json() : nlohmann::json(stall);
-  st["recorder_waits"] = plant.deferred();
-  st["recorders_dropped"] = plant.recorders_dropped();
-  if (!lockstep) st["physics_ticks"] = {{"late", rt.late_ticks}, {"latest_ms", rt.latest_ms}};
-  for (const auto& v : plant.vehicle_status())
-    st["vehicles"].push_back({{"id", v.id},
-                              {"step", v.step},
-                              {"failsafe_entries", v.failsafe_entries},
-                              {"failsafe_descents", v.failsafe_descents},
-                              {"failsafe_exits", v.failsafe_exits},
-                              {"first_failsafe_age_s", v.first_failsafe_age_s},
-                              {"failsafe", to_string(v.failsafe)},
-                              {"crashed", v.crashed},
-                              {"done", v.done},
-                              {"first_failsafe_tilt_deg", v.first_failsafe_tilt_deg},
-                              {"rotors", v.rotors},
-                              {"saturated_steps", v.saturated_steps},
-                              {"final", final_state(v.state)}});
-  write_status(opt.status, st);
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -239,35 +96,18 @@ int main(int argc, char** argv) {
     std::string stall;  // lock-step: why the loop stalled
     RealtimeRun rt;
     if (lockstep) {
-      node.set_running(true);
-      plant.publish_all(node.clock().now_ns());
-      node.flush_sets();  // step 0 of every vehicle, in one sample per topic (sample_set.h)
-      // A stall: no vehicle stepped for the scenario's stall_timeout.
-      long last_steps = -1;
-      long long last_progress = steady_ns();
-      finished = run_until_done(node, [&] {
-        measurement.resend_to_new_readers();  // a reader that matched late gets the latest
-        truth.resend_to_new_readers();
-        take_commands();
-        const double flow_s = 1e-9 * static_cast<double>(steady_ns() - t_run);
-        progress.take_each([&](const quad_msgs::RecorderProgress& p) {
-          plant.on_progress(p.monitor().to_string(), p.vehicle_id(), static_cast<long>(p.step()),
-                            flow_s);
-        });
-        const bool done = plant.step(feed.matched(), flow_s, node.clock().now_ns());
-        const long steps = plant.total_steps();
-        const long long now = steady_ns();
-        if (steps != last_steps) {
-          last_steps = steps;
-          last_progress = now;
-        } else if (!done &&
-                   now - last_progress > static_cast<long long>(S.scenario.stall_timeout * 1e9)) {
-          stall = "the loop stalled: no step for " + fixed_s(S.scenario.stall_timeout) +
-                  " s (stall_timeout): " + plant.waiting_for();
-          return true;
-        }
-        return done;
-      });
+      finished = run_lockstep(
+          node, plant, S, t_run,
+          [&](double flow_s) {
+            measurement.resend_to_new_readers();  // a reader that matched late gets the latest
+            truth.resend_to_new_readers();
+            take_commands();
+            progress.take_each([&](const quad_msgs::RecorderProgress& p) {
+              plant.on_progress(p.monitor().to_string(), p.vehicle_id(),
+                                static_cast<long>(p.step()), flow_s);
+            });
+          },
+          [&] { return feed.matched(); }, stall);
     } else {
       rt = run_realtime(node, plant, S, take_commands);
       finished = rt.finished;
