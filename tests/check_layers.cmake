@@ -31,6 +31,15 @@ function(_quad_libraries dir out)
   set(${out} ${libs} PARENT_SCOPE)
 endfunction()
 
+# A check's end: the configure fails listing `errors` under `what`, or says `ok`.
+function(_quad_check_report errors what ok)
+  if(errors)
+    string(REPLACE ";" "\n  " errors "${errors}")
+    message(FATAL_ERROR "${what}:\n  ${errors}")
+  endif()
+  message(STATUS "${ok}")
+endfunction()
+
 # `names`: the layers' names, lowest first, for the messages.
 function(quad_check_layers)
   cmake_parse_arguments(ARG "" "" "NAMES;EXCLUDE_DIRS" ${ARGN})
@@ -73,12 +82,9 @@ function(quad_check_layers)
       endif()
     endforeach()
   endforeach()
-  if(errors)
-    string(REPLACE ";" "\n  " errors "${errors}")
-    message(FATAL_ERROR "library layers (docs/design.md, \"Layers\"):\n  ${errors}")
-  endif()
   list(LENGTH libs n)
-  message(STATUS "library layers: ${n} libraries, no dependency points up")
+  _quad_check_report("${errors}" "library layers (docs/design.md, \"Layers\")"
+                     "library layers: ${n} libraries, no dependency points up")
 endfunction()
 
 # The folders' order: quad_check_folders(ROOT dir ORDER folder...) fails the configure when a
@@ -156,10 +162,7 @@ function(quad_check_folders)
     endforeach()
     math(EXPR index "${index} + 1")
   endforeach()
-  if(errors)
-    string(REPLACE ";" "\n  " errors "${errors}")
-    message(FATAL_ERROR "folder order (docs/design.md, \"The map\"):\n  ${errors}")
-  endif()
   list(LENGTH ARG_ORDER n)
-  message(STATUS "folder order: ${n} folders, ${files_checked} files, no include points up")
+  _quad_check_report("${errors}" "folder order (docs/design.md, \"The map\")"
+                     "folder order: ${n} folders, ${files_checked} files, no include points up")
 endfunction()

@@ -73,8 +73,7 @@ int main(int argc, char** argv) {
                  S.mode == Mode::Lockstep ? "lock-step" : "real-time", S.control_dt);
     if (!startup.wait_matched(S)) return declare_exit(Exit::Ok);
     startup.announce();
-    const bool finished = run_until_done(node, [&] {
-      actuator.resend_to_new_readers();  // a reader that matched late gets the latest
+    const bool finished = serve(node, service, actuator, [&] {
       // One arrival time per take (a set's samples came together): a clock read per sample
       // was a measurable share of a step at 64 vehicles.
       measurement.take_each([&, now = steady_ns()](const quad_msgs::Measurement& m) {
@@ -83,18 +82,11 @@ int main(int argc, char** argv) {
       setpoint.take_each([&, now = steady_ns()](const quad_msgs::AttitudeSetpoint& sp) {
         service.on_setpoint(setpoint_sample(sp), now);
       });
-      // Deadline misses count from step 1 (the loop is closed) until this process is done.
-      node.set_running(service.stepping() && !service.done());
-      return service.done();
     });
-    feed.finish(finished);
-    actuator.wait_for_acks(std::chrono::milliseconds(2000));
-    spdlog::info("{} ({} vehicle(s) done); stale_inputs_skipped={}; status: {}",
-                 finished ? "finished" : "stopped", service.vehicles_done(),
-                 service.stale_skipped(), node.status_report());
-    nlohmann::json st = status_of(node, "attitude", opt.name_or("attitude"), finished);
+    nlohmann::json st =
+        finish_role(node, service, feed, actuator, finished, "attitude", opt,
+                    "stale_inputs_skipped=" + std::to_string(service.stale_skipped()) + "; ");
     st["standby"] = standby;
-    st["vehicles_done"] = service.vehicles_done();
     st["stale_inputs_skipped"] = service.stale_skipped();
     st["held_setpoint_steps"] = service.held_setpoint();
     for (const auto& v : service.vehicle_status())

@@ -52,8 +52,7 @@ int main(int argc, char** argv) {
                  S.mode == Mode::Lockstep ? "lock-step" : "real-time", S.control_dt);
     if (!startup.wait_matched(S)) return declare_exit(Exit::Ok);
     startup.announce();
-    const bool finished = run_until_done(node, [&] {
-      estimate.resend_to_new_readers();  // a reader that matched late gets the latest
+    const bool finished = serve(node, service, estimate, [&] {
       // One arrival time per take (a set's samples came together).
       measurement.take_each([&, now = steady_ns()](const quad_msgs::Measurement& m) {
         service.on_measurement(measurement_sample(m), now);
@@ -61,17 +60,10 @@ int main(int argc, char** argv) {
       actuator.take_each([&, now = steady_ns()](const quad_msgs::Actuator& a) {
         service.on_actuator(actuator_sample(a), now);
       });
-      // Deadline misses count from step 1 (the loop is closed) until this process is done.
-      node.set_running(service.stepping() && !service.done());
-      return service.done();
     });
-    feed.finish(finished);
-    estimate.wait_for_acks(std::chrono::milliseconds(2000));
-    spdlog::info("{} ({} vehicle(s) done); failsafe_thrust_entries={}; status: {}",
-                 finished ? "finished" : "stopped", service.vehicles_done(),
-                 service.failsafe_entries(), node.status_report());
-    nlohmann::json st = status_of(node, "observer", opt.name_or("observer"), finished);
-    st["vehicles_done"] = service.vehicles_done();
+    nlohmann::json st =
+        finish_role(node, service, feed, estimate, finished, "observer", opt,
+                    "failsafe_thrust_entries=" + std::to_string(service.failsafe_entries()) + "; ");
     st["failsafe_thrust_entries"] = service.failsafe_entries();
     for (const auto& v : service.vehicle_status())
       st["vehicles"].push_back({{"id", v.id},

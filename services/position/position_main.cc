@@ -63,21 +63,12 @@ int main(int argc, char** argv) {
         }))
       return declare_exit(Exit::Ok);
     startup.announce();
-    const bool finished = run_until_done(node, [&] {
-      setpoint.resend_to_new_readers();  // a reader that matched late gets the latest
-      take_missions();                   // a new mission replaces the trajectory
+    const bool finished = serve(node, service, setpoint, [&] {
+      take_missions();  // a new mission replaces the trajectory
       estimate.take_each(
           [&](const quad_msgs::Estimate& e) { service.on_estimate(estimate_sample(e)); });
-      // Deadline misses count from step 1 (the loop is closed) until this process is done.
-      node.set_running(service.stepping() && !service.done());
-      return service.done();
     });
-    feed.finish(finished);
-    setpoint.wait_for_acks(std::chrono::milliseconds(2000));
-    spdlog::info("{} ({} vehicle(s) done); status: {}", finished ? "finished" : "stopped",
-                 service.vehicles_done(), node.status_report());
-    nlohmann::json st = status_of(node, "position", opt.name_or("position"), finished);
-    st["vehicles_done"] = service.vehicles_done();
+    nlohmann::json st = finish_role(node, service, feed, setpoint, finished, "position", opt);
     for (const auto& v : service.vehicle_status())
       st["vehicles"].push_back({{"id", v.id}, {"mission", v.mission}, {"last_step", v.last_step}});
     write_status(opt.status, st);
