@@ -143,8 +143,11 @@ if (csvDir) {
             ["applied_wrench", ["applied_thrust", "applied_tau_x", "applied_tau_y", "applied_tau_z"]],
             ["wind_W", ["wind_x", "wind_y", "wind_z"]]],
     estimate: [["p_hat_W", ["p_hat_x", "p_hat_y", "p_hat_z"]], ["v_hat_W", ["v_hat_x", "v_hat_y", "v_hat_z"]]],
-    attitude_setpoint: [["q_d", ["qd_eta", "qd_x", "qd_y", "qd_z"]], ["p_d_W", ["pd_x", "pd_y", "pd_z"]]],
-    actuator: [["tau_B", ["tau_x", "tau_y", "tau_z"]], ["thrust", ["thrust"]],
+    // The CSV's thrust is the position loop's T of the step (its setpoint's); in real time the
+    // actuator command of a step carries the newest setpoint's T, the previous step's.
+    attitude_setpoint: [["q_d", ["qd_eta", "qd_x", "qd_y", "qd_z"]], ["p_d_W", ["pd_x", "pd_y", "pd_z"]],
+                        ["thrust", ["thrust"]]],
+    actuator: [["tau_B", ["tau_x", "tau_y", "tau_z"]],
                ["theta_hat", ["theta_hat_1", "theta_hat_2", "theta_hat_3"]]],
   };
   for (const v of vehicles) {
