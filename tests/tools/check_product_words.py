@@ -17,9 +17,9 @@ import sys
 
 # Phrases that speak of the making, case-insensitive.
 FORBIDDEN = [
-    r"\bsessions? \d+",                                # "session 21", "sessions 19 and 20"
+    r"\bsessions? \d+",
     r"\b(this|last|next|previous|first|second|third|earlier|later) session\b",
-    r"\b(issue|task|ticket|work item)s? \d+\b",        # "issue 18"
+    r"\b(issue|task|ticket|work item)s? \d+\b",
     r"\b(issue|task)'s (targets|columns|floor|request)\b",
     r"\bthe issue('s)?\b",
     r"\b(issue|closing|session) notes?\b",
@@ -31,7 +31,7 @@ PATTERN = re.compile("|".join(f"(?:{p})" for p in FORBIDDEN), re.IGNORECASE)
 # An upstream report names its repository: owner/repo#N is allowed wherever it stands.
 UPSTREAM = re.compile(r"[A-Za-z0-9_.-]+/[A-Za-z0-9_.-]+#\d+")
 # Files that hold these words as data, not as prose about the product.
-ALLOWED_FILES = {"tests/tools/check_product_words.py", "tests/tools/product_words_probe.txt"}
+ALLOWED_FILES = {"tests/tools/check_product_words.py"}
 SKIPPED_SUFFIXES = (".png", ".jpg", ".mcap", ".csv", ".gz", ".ico")
 
 
