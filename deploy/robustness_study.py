@@ -214,7 +214,7 @@ def main():
                     help="seeds flown per cell: 1 .. N (default 3)")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="flights at once")
     ap.add_argument("--no-delays", action="store_true",
-                    help="skip the delay margins (the real-time fault sweep over the six links, about 9 minutes)")
+                    help="skip the delay margins (the real-time fault sweep over the six links, about 11 minutes)")
     a = ap.parse_args()
     if not 1 <= a.seeds <= 1000:
         sys.exit(f"robustness_study: --seeds {a.seeds}: a whole number in [1, 1000]")
