@@ -64,6 +64,7 @@ quad_unit_test(test_observer_service SOURCES unit/test_observer_service.cc LIBS 
 quad_unit_test(test_position_service SOURCES unit/test_position_service.cc LIBS quad_roles)
 quad_unit_test(test_attitude_service SOURCES unit/test_attitude_service.cc LIBS quad_roles)
 quad_unit_test(test_recorder_service SOURCES unit/test_recorder_service.cc LIBS quad_recorder_service)
+quad_unit_test(test_recorder_rules SOURCES unit/test_recorder_rules.cc LIBS quad_recorder_rules)
 quad_unit_test(test_startup_gate SOURCES unit/test_startup_gate.cc LIBS quad_roles)
 quad_unit_test(test_sample_assembler SOURCES unit/test_sample_assembler.cc LIBS quad_assembly)
 quad_unit_test(test_link_fault SOURCES unit/test_link_fault.cc LIBS quad_faults)

@@ -25,9 +25,12 @@ namespace quad {
 
 class EventLog {
  public:
-  // `clock`: the wall clock of the stamps (the process's, clock.h).
-  EventLog(const std::filesystem::path& file, const dds::WallClock& clock)
-      : out_(file), path_(file), clock_(clock) {
+  using Listener = std::function<void(const std::string& topic, const std::string& event)>;
+  // `clock`: the wall clock of the stamps (the process's, clock.h). `keep`: keep_lines() from
+  // the first event on; `listener`: set_listener(), before the first event.
+  EventLog(const std::filesystem::path& file, const dds::WallClock& clock, bool keep = false,
+           Listener listener = {})
+      : keep_(keep), out_(file), path_(file), clock_(clock), listener_(std::move(listener)) {
     if (!out_) throw dds::ConfigError(file.string() + ": cannot write the event log");
   }
 
@@ -36,9 +39,7 @@ class EventLog {
   }
   // Called with every event written, after the log's lock is released (the dashboard's
   // marks: LiveView::add_event). Set before the first event.
-  void set_listener(std::function<void(const std::string&, const std::string&)> f) {
-    listener_ = std::move(f);
-  }
+  void set_listener(Listener f) { listener_ = std::move(f); }
   // Keep each line written from now on for take_lines() (the MCAP recording's /events).
   void keep_lines() {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -100,7 +101,7 @@ class EventLog {
   std::filesystem::path path_;
   dds::WallClock clock_;
   std::map<std::string, Burst> bursts_;
-  std::function<void(const std::string&, const std::string&)> listener_;
+  Listener listener_;
 };
 
 }  // namespace quad

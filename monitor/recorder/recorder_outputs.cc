@@ -1,0 +1,74 @@
+// The recorder's end: the CSVs closed, summary.json (the reference runner's format), the
+// status file (status.h) and the exit code.
+#include <spdlog/spdlog.h>
+
+#include "quad/monitor/dashboard_json.h"
+#include "quad/runtime/status.h"
+#include "recorder.h"
+
+namespace quad {
+
+using namespace quad::dds;
+
+void Recorder::write_outputs(bool finished, double wall) {
+  const bool lockstep = S_.mode == Mode::Lockstep;
+  std::vector<VehicleSummary> summaries;
+  for (const auto& [id, v] : recorder_.vehicles()) {
+    if (const auto w = csv_.find(id); w != csv_.end()) w->second->close();
+    summaries.push_back({static_cast<int>(id), v.stats.summary(), v.first_written, v.last_written,
+                         v.assembler.dropped(), v.done});
+    if (v.assembler.skipped_at_start() > 0)
+      spdlog::info(
+          "vehicle {}: joined late: recording from step {} ({} older step(s) were no "
+          "longer in every feed's history)",
+          id, v.first_written, v.assembler.skipped_at_start());
+    if (!v.done)
+      spdlog::warn("vehicle {}: recorded up to step {} of {} ({})", id, v.last_written,
+                   S_.last_step, v.assembler.waiting_for());
+  }
+  write_summary(ro_.out_dir / "summary.json",
+                {S_.scenario.name, lockstep ? "lockstep" : "realtime", S_.control_dt, S_.last_step,
+                 wall, S_.scenario.converge_within},
+                summaries);
+  spdlog::info(
+      "{}: {} vehicle(s) complete, {} incomplete step(s) dropped, {:.2f} s; wrote {}; "
+      "status: {}",
+      finished ? "finished" : "stopped", recorder_.vehicles_done(), recorder_.dropped(), wall,
+      ro_.out_dir.string(), node_.status_report());
+  nlohmann::json st = status_of(node_, "recorder", opt_.name_or("recorder"), finished);
+  st["vehicles_complete"] = recorder_.vehicles_done();
+  st["dropped_steps"] = recorder_.dropped();
+  st["wall_s"] = wall;
+  st["event_log_complete"] = !events_.failed();
+  st["feeds_renewed"] = feeds_.renewed;
+  // When the first truth came after start-up [s] (null: never), and the warnings that nothing
+  // had come yet.
+  st["first_truth_s"] =
+      silence_.first_truth_s() < 0.0 ? nlohmann::json() : nlohmann::json(silence_.first_truth_s());
+  st["silence_warnings"] = silence_.notes();
+  st["fleet"] = fleet_json(live_.snapshot());  // what /api/fleet said last: errors, links, hosts
+  for (const auto& [id, v] : recorder_.vehicles())
+    st["vehicles"].push_back({{"id", id},
+                              {"first_step", v.first_written},
+                              {"last_step", v.last_written},
+                              {"complete", v.done},
+                              {"dropped_steps", v.assembler.dropped()},
+                              {"skipped_at_start", v.assembler.skipped_at_start()}});
+  write_status(opt_.status, st);
+}
+
+Exit Recorder::finish(bool finished) {
+  write_outputs(finished, 1e-9 * static_cast<double>(steady_ns() - t_start_));
+  if (events_.failed()) {
+    spdlog::error("the event log could not be written completely");
+    return Exit::Failed;
+  }
+  if (S_.mode == Mode::Lockstep && !recorder_.done()) {
+    spdlog::error("lock-step recording incomplete: {} of {} vehicle(s) recorded to the end",
+                  recorder_.vehicles_done(), S_.vehicles.size());
+    return Exit::Failed;
+  }
+  return Exit::Ok;
+}
+
+}  // namespace quad
