@@ -142,6 +142,20 @@ set_tests_properties(product_words_check_flags_its_probe PROPERTIES LABELS unit
   FAIL_REGULAR_EXPRESSION "keep:")
 set_tests_properties(repository_speaks_of_the_product PROPERTIES LABELS unit)
 
+# A program's main parses its options and wires a class that decides: every *_main.cc at most
+# 120 lines; the check fails on a fixture's 121-line main.
+add_test(NAME mains_are_short
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_mains.py ${PROJECT_SOURCE_DIR} 120)
+string(REPEAT "//\n" 121 long_main)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/mains_fixture/long_main.cc "${long_main}")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/mains_fixture/short_main.cc "int main() {}\n")
+add_test(NAME mains_check_flags_a_long_main
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_mains.py ${CMAKE_CURRENT_BINARY_DIR}/mains_fixture 120)
+set_tests_properties(mains_check_flags_a_long_main PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "long_main.cc: 121 lines \\(at most 120\\)\n2 main file\\(s\\), 1 longer"
+  FAIL_REGULAR_EXPRESSION "short_main")
+set_tests_properties(mains_are_short PROPERTIES LABELS unit)
+
 # The real-time test's deadline check (tests/tools/check_deadline_misses.py), on made-up
 # status files: which misses a machine stall explains and which it does not.
 add_test(NAME deadline_misses_matched_with_stalls

@@ -5,4 +5,4 @@ add_library(quad_launcher STATIC launch_options.cc coordinator.cc children.cc fa
 target_include_directories(quad_launcher PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(quad_launcher PUBLIC quad_runtime quad_deployment quad_recording)
 quad_io_target(quad_launcher)
-quad_process(quad_launch SOURCES launch_main.cc LIBS quad_launcher quad_web)
+quad_process(quad_launch SOURCES launch_main.cc launch_run.cc run_end.cc LIBS quad_launcher quad_web)

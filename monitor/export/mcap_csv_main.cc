@@ -22,10 +22,6 @@ using quad::Exit;
 
 namespace fs = std::filesystem;
 
-// Exit statuses: 0 the whole file exported; 1 a damaged file or a CSV that could not be
-// written; 2 bad input (options, no such file, an output folder in use); 5 the file stops
-// early (its writer was killed): everything whole in it exported.
-
 namespace {
 
 // OUT must be new or hold no CSV; --force removes the CSVs a run leaves there first.
@@ -57,9 +53,8 @@ int main(int argc, char** argv) {
   CLI::App app{
       "The CSVs of a run made again from its run.mcap: OUT/vehicle_<id>.csv, OUT/links.csv and "
       "OUT/events.jsonl, as the recorder writes them.\nExit 0: the whole file exported; 1: a "
-      "damaged file or a "
-      "write error; 2: bad input; 5: the file stops early (its recorder was killed): every "
-      "whole chunk exported."};
+      "damaged file or a write error; 2: bad input (options, no such file, an output folder "
+      "in use); 5: the file stops early (its recorder was killed): every whole chunk exported."};
   quad::cli::add_version(app);
   fs::path mcap_path, out_dir;
   bool force = false;

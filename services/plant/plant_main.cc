@@ -5,32 +5,17 @@
 // plant_status (the failsafe's phase changes), and reports its links. It starts the loop: it
 // waits until its endpoints have matched (--expect) and the other processes are ready
 // (--expect-ready, startup.h), so that every sample of step 0 reaches its readers at once.
-// What it decides lives in PlantService; this file wires it and keeps the clock.
-#include <spdlog/spdlog.h>
-
-#include <chrono>
-
-#include "QuadPubSubTypes.h"
-#include "plant_loop.h"
-#include "plant_report.h"
+// What it decides lives in PlantService; plant_process.h wires it, plant_loop.h keeps the clock.
+#include "plant_process.h"
 #include "quad/cli/cli.h"
-#include "quad/dds/codec.h"
-#include "quad/dds/topics.h"
-#include "quad/roles/plant_service.h"
-#include "quad/runtime/record_feed.h"
-#include "quad/runtime/startup.h"
-#include "quad/runtime/status.h"
-
-using namespace quad;
-using namespace quad::dds;
 
 int main(int argc, char** argv) {
   CLI::App app{
       "quad_plant: rigid-body quadrotor plant of eqs. (1)-(2) over DDS (measurement "
       "and truth from actuator)."};
   quad::cli::add_version(app);
-  ServiceOptions opt;
-  add_service_options(app, opt);
+  quad::dds::ServiceOptions opt;
+  quad::dds::add_service_options(app, opt);
   int expect_ready = 0;
   app.add_option("--expect-ready", expect_ready,
                  "before step 0, wait until this many processes (services, monitors) have "
@@ -38,99 +23,5 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   if (const auto rc = quad::cli::parse(app, argc, argv)) return *rc;
-  return run_process("plant", [&] {
-    const ServiceSetup S = load_setup(opt);
-    const bool lockstep = S.mode == Mode::Lockstep;
-    Node node(node_options(opt, S, "plant"));
-    if (!lockstep) node.watch_stalls(stall_threshold_s(S));  // stall_watch.h
-    Startup startup(node, Startup::Role::Waits, opt.name_or("plant"), opt.status);
-    auto actuator = node.reader<quad_msgs::Actuator, quad_msgs::ActuatorPubSubType>(
-        topics::kActuator, profile(S.mode, "actuator", false), S.deadline_s);
-    auto measurement = node.writer<quad_msgs::Measurement, quad_msgs::MeasurementPubSubType>(
-        topics::kMeasurement, profile(S.mode, "loop", true), S.deadline_s);
-    auto truth = node.writer<quad_msgs::Truth, quad_msgs::TruthPubSubType>(
-        topics::kTruth, profile(S.mode, "loop", true), S.deadline_s);
-    auto feed =
-        RecordFeed<quad_msgs::Truth, quad_msgs::TruthBatch>::make<quad_msgs::TruthBatchPubSubType>(
-            node, topics::kRecordTruth, S);
-    auto measurement_feed = RecordFeed<quad_msgs::Measurement, quad_msgs::MeasurementBatch>::make<
-        quad_msgs::MeasurementBatchPubSubType>(node, topics::kRecordMeasurement, S);
-    auto progress = node.reader<quad_msgs::RecorderProgress, quad_msgs::RecorderProgressPubSubType>(
-        topics::kRecorderProgress, profile(S.mode, "config", false));
-    auto plant_status = node.writer<quad_msgs::PlantStatus, quad_msgs::PlantStatusPubSubType>(
-        topics::kPlantStatus, profile(S.mode, "config", true));
-
-    // The loop's sample first: truth goes only to the recorder, off the critical path.
-    roles::PlantService plant(
-        role_setup(S), kRecordWindow,
-        {[&](const roles::MeasurementSample& m, const roles::TruthSample& t) {
-           const quad_msgs::Measurement ms = to_measurement(m.stamp, m.x, m.fresh);
-           measurement.write(ms);
-           measurement_feed.add(ms);
-           const quad_msgs::Truth tr = to_truth(t.stamp, t.x, t.plant);
-           truth.write(tr);
-           feed.add(tr);
-         },
-         [&](const roles::PlantStatusSample& st) {
-           plant_status.write(to_message(st, node.clock().now_ns()));
-         },
-         log_event,
-         lockstep ? roles::PlantService::StallQuery()
-                  : [&](std::int64_t from_ns,
-                        std::int64_t to_ns) { return node.stalled_between(from_ns, to_ns); }});
-    const auto take_commands = [&] {
-      // One arrival time per take (a set's samples came together).
-      actuator.take_each(
-          [&, now = steady_ns(), wall = node.clock().now_ns()](const quad_msgs::Actuator& a) {
-            plant.on_actuator(actuator_sample(a), now, wall);
-          });
-    };
-    spdlog::info("serving {} vehicle(s); waiting for matches and {} ready process(es)",
-                 S.vehicles.size(), expect_ready);
-    if (!startup.wait_matched(S) || !startup.wait_ready(expect_ready, S))
-      return declare_exit(Exit::Ok);
-    spdlog::info("matched; {} mode, {} steps of {} s", lockstep ? "lock-step" : "real-time",
-                 S.last_step, S.control_dt);
-    const long long t_run = steady_ns();
-    bool finished = false;
-    std::string stall;  // lock-step: why the loop stalled
-    RealtimeRun rt;
-    if (lockstep) {
-      finished = run_lockstep(
-          node, plant, S, t_run,
-          [&](double flow_s) {
-            measurement.resend_to_new_readers();  // a reader that matched late gets the latest
-            truth.resend_to_new_readers();
-            take_commands();
-            progress.take_each([&](const quad_msgs::RecorderProgress& p) {
-              plant.on_progress(p.monitor().to_string(), p.vehicle_id(),
-                                static_cast<long>(p.step()), flow_s);
-            });
-          },
-          [&] { return feed.matched(); }, stall);
-    } else {
-      rt = run_realtime(node, plant, S, take_commands);
-      finished = rt.finished;
-    }
-    node.set_running(false);
-    // The loop's own time: from matched to the last step (not the wait for the others below).
-    const double wall = 1e-9 * static_cast<double>(steady_ns() - t_run);
-    const std::string status = node.status_report();  // before the others stop
-    feed.finish(finished);
-    measurement_feed.finish(finished);
-    if (!lockstep) {  // in lock-step every sample was answered before the loop ended
-      measurement.wait_for_acks(std::chrono::milliseconds(500));
-      node.report_links(true);  // the final counts
-    }
-    if (!stall.empty()) finished = false;
-    report(plant, node, opt, finished, lockstep, wall, status, rt, stall);
-    if (!stall.empty()) {
-      spdlog::error("{}", stall);
-      return declare_exit(Exit::Failed);
-    }
-    // A crashed vehicle fails the run, as a diverged one fails the reference runner's.
-    const auto crashes = plant.crashes();
-    for (const auto& c : crashes) spdlog::error("{} (the run failed)", c);
-    return declare_exit(crashes.empty() ? Exit::Ok : Exit::Failed);
-  });
+  return quad::dds::run_process("plant", [&] { return quad::dds::run_plant(opt, expect_ready); });
 }

@@ -1,0 +1,161 @@
+#include "launch_run.h"
+
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <limits>
+#include <optional>
+#include <thread>
+
+#include "coordinator.h"
+#include "deploy_host.h"
+#include "plan.h"
+#include "quad/monitor/dashboard_server.h"
+#include "quad/monitor/dashboard_token.h"
+#include "quad/runtime/service.h"
+#include "quad/runtime/status.h"
+#include "run_end.h"
+#include "run_folder.h"
+#include "supervise.h"
+
+namespace quad::launch {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// The dashboard's write token (dashboard_token.h): made here, in OUT/dashboard.token (0600) for
+// the recorder (--http-token-file); the page's address with it goes to a terminal only, never
+// into a log file.
+void announce_dashboard(const LaunchOptions& o, const LaunchConfig& c) {
+  const std::string token = make_dashboard_token();
+  write_dashboard_token(c.out_dir / "dashboard.token", token);
+  const std::string host =
+      o.http_bind == "0.0.0.0" || o.http_bind == "::" ? "localhost" : o.http_bind;
+  const std::string page = "http://" + host + ":" + std::to_string(o.http_port) + "/";
+  if (::isatty(STDOUT_FILENO)) std::printf("dashboard: %s#token=%s\n", page.c_str(), token.c_str());
+  spdlog::info(
+      "dashboard on {} (to change faults from it: the address with #token=<the token in "
+      "{}>)",
+      page, (c.out_dir / "dashboard.token").string());
+}
+
+// The processes this host starts, with their vehicle groups (for pinning).
+struct Share {
+  std::vector<Child> children;
+  std::vector<int> group_of;
+};
+
+// This host's share of the run's processes (plan.h), with their arguments, discovery, the
+// other hosts' launchers (--all) and CPU placement; grows c.match_timeout by the start stagger.
+Share host_share(const LaunchOptions& o, LaunchConfig& c, const std::vector<std::string>& args) {
+  Share s;
+  for (auto& pc : plan_run(plan_options(o, c, ::isatty(STDOUT_FILENO)), c.vehicle_ids)) {
+    if (c.deployment && pc.host != o.host) continue;
+    s.children.push_back(pc.child);
+    s.group_of.push_back(pc.group);
+  }
+  // Secured runs: the processes start a little apart (--start-stagger); the first then waits
+  // that much longer for the last, so a default match timeout grows by the span.
+  const double span = stagger_starts(s.children, c.start_stagger);
+  if (o.match_timeout < 0.0) c.match_timeout += span;  // the default, not --match-timeout
+  add_common_arguments(s.children, o, c);
+  if (c.deployment) {
+    const auto peers = peer_arguments(*c.deployment);
+    for (auto& ch : s.children) ch.argv.insert(ch.argv.end(), peers.begin(), peers.end());
+    add_discovery_server(*c.deployment, o.host, c.out_dir, s.children, s.group_of);
+    if (o.all_hosts)  // the repository and files at the same place on every machine
+      for (auto& r :
+           remote_launchers(*c.deployment, o.host, o.remote,
+                            forwarded_arguments(args, c.bin_dir / "quad_launch"), c.out_dir)) {
+        s.children.push_back(r);
+        s.group_of.push_back(0);
+      }
+  }
+  if (o.pin == "on" || (o.pin == "auto" && c.mode == Mode::Lockstep)) {
+    const std::string placement = pin_children(s.children, s.group_of, allowed_cpus());
+    if (!placement.empty()) spdlog::info("pinned (--pin {}): {}", o.pin, placement);
+  }
+  return s;
+}
+
+// logs/launch[-HOST].status.json: the children, the run, the verdict.
+void write_launch_status(const LaunchOptions& o, const LaunchConfig& c,
+                         const std::vector<Child>& children, const SuperviseResult& run,
+                         const Verdict& verdict) {
+  const std::string me = c.deployment ? "launch-" + o.host : "launch";
+  nlohmann::json st = launch_status(children, run, verdict.exit_code);
+  st["run_id"] = c.run_id;
+  st["verdict"] = verdict.json();
+  // The discovery server every child was told of (deploy_host.h), if any.
+  const char* server = std::getenv("ROS_DISCOVERY_SERVER");
+  st["discovery_server"] = server ? nlohmann::json(server) : nlohmann::json();
+  dds::write_status(c.out_dir / "logs" / (me + ".status.json"), st);
+}
+
+}  // namespace
+
+int launch(const LaunchOptions& o, const std::vector<std::string>& args) {
+  spdlog::set_level(spdlog::level::from_str(o.log_level));
+  LaunchConfig c = resolve(o);  // its match timeout grows with the start stagger (host_share)
+  if (dds::stop_requested()) {  // a signal while the files were read: nothing started
+    spdlog::info("stopped before the run started");
+    return code(Exit::Interrupted);
+  }
+  if (o.http_port > 0)
+    if (const std::string w = dashboard_exposure(o.http_bind, o.http_port); !w.empty())
+      spdlog::warn("{}", w);
+  if (o.stop_on_eof)  // the parent launcher (--all) is gone when its pipe closes
+    std::thread([] {
+      std::cin.ignore(std::numeric_limits<std::streamsize>::max());
+      std::raise(SIGTERM);
+    }).detach();
+  if (c.deployment) set_discovery_environment(*c.deployment);
+  const RunFolder folder(c.out_dir, c.run_id, o.force);  // run_folder.h: empty, locked
+  if (folder.cleared() > 0)
+    spdlog::info("--force: cleared {} entries of {}", folder.cleared(), c.out_dir.string());
+  fs::create_directories(c.out_dir / "logs");
+  std::optional<Coordinator> coordinator;
+  if (c.coordinator) coordinator.emplace(o, c);
+
+  Share share = host_share(o, c, args);
+  std::vector<Child>& children = share.children;
+  const bool records_here = std::any_of(children.begin(), children.end(),
+                                        [](const Child& ch) { return ch.role == Role::Recorder; });
+  if (o.http_port > 0 && records_here) announce_dashboard(o, c);
+  spdlog::info("scenario '{}': {} vehicle(s), {} mode, domain {}; {}{} processes{}",
+               c.scenario.name, c.vehicle_ids.size(), o.mode, o.domain,
+               c.deployment ? "host " + o.host + " of " + c.deployment->file.string() + ": " : "",
+               children.size(),
+               c.deployment && c.coordinator ? " (and the missions and faults)" : "");
+
+  const SuperviseResult run = supervise(
+      children, {o.timeout, o.respawn, c.startup_retries, c.match_timeout, o.standby}, [&] {
+        if (coordinator) coordinator->poll();
+      });
+  const Verdict verdict = finish_run(run, children, o, c);
+  write_launch_status(o, c, children, run, verdict);
+  return verdict.exit_code;
+}
+
+int exec_replay(const LaunchOptions& o) {
+  const fs::path exe = (o.bin_dir.empty() ? dds::program_dir() : o.bin_dir) / "quad_replay";
+  const std::string port = std::to_string(o.http_port > 0 ? o.http_port : 8080);
+  std::vector<std::string> args = {exe.string(),  o.replay.string(), "--http", port,
+                                   "--http-bind", o.http_bind,       "-l",     o.log_level};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  ::execv(exe.c_str(), argv.data());
+  std::fprintf(stderr, "quad_launch: cannot start %s: %s\n", exe.c_str(), std::strerror(errno));
+  return code(Exit::BadInput);
+}
+
+}  // namespace quad::launch
