@@ -4,7 +4,7 @@ off the reference: rotors.yaml's start) in the reference runner over a grid of v
 x position noise x motor time constant x turbulence, and tabulates for each flight the RMS and
 worst |p_d - p| after the transient, the observer's position and velocity errors, the steps
 the rotors saturated and whether it diverged or ended unconverged. Then, unless --no-delays,
-the delay margin of each link with the rotor lag on (deploy/fault_sweep.sh on the study's
+the delay margin of each link with the rotor lag on (deploy/fault_sweep.py on the study's
 vehicle with tau_m = 30 ms, real time).
 
 Each cell is flown with --seeds seeds (the scenario's `seed`: every draw of the sensors' noise
@@ -258,7 +258,7 @@ def main():
         if not a.no_delays:
             base = work / "delays.yaml"
             base.write_text(scenario(12, "observer", 0.001, 0.03, 0.0))
-            rc = subprocess.run([str(HERE / "deploy/fault_sweep.sh"), "--scenario", str(base),
+            rc = subprocess.run([str(HERE / "deploy/fault_sweep.py"), "--scenario", str(base),
                                  "--out", str(a.out / "delays"), "--losses", "",
                                  "--delays", "0 0.002 0.005 0.01 0.02 0.05"]).returncode
             if rc != 0:

@@ -1,5 +1,5 @@
-# Sourced by scripts that run flights on one DDS domain (tests/lib.sh, deploy/fault_sweep.sh,
-# deploy/bench_scale.sh, deploy/bench_dds.sh, deploy/profile_security.sh). shm_cleanup DOMAIN MARKER removes the
+# Sourced by scripts that run flights on one DDS domain (tests/lib.sh, deploy/profile_security.sh,
+# deploy/chaos.sh; the measurement tools through deploy/benchlib.py). shm_cleanup DOMAIN MARKER removes the
 # Fast DDS shared-memory files in /dev/shm that are surely that run's and dead: created since
 # MARKER (a file touched when the run started) and either a port file of DOMAIN's port range
 # (7400 + 250 DOMAIN ... + 249) or a participant segment no process maps; with either, its
@@ -22,7 +22,7 @@ shm_cleanup() {
 }
 
 # domain_pids DOMAIN: the processes started with `--domain DOMAIN`, less this shell, its
-# ancestors and its own forks (a script given --domain itself, as fault_sweep.sh is, would
+# ancestors and its own forks (a script given --domain itself, as fault_sweep.py is, would
 # otherwise stop itself).
 domain_pids() {
   local me p q keep=" "

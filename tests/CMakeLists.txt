@@ -156,6 +156,12 @@ set_tests_properties(mains_check_flags_a_long_main PROPERTIES LABELS unit
   FAIL_REGULAR_EXPRESSION "short_main")
 set_tests_properties(mains_are_short PROPERTIES LABELS unit)
 
+# The bench's arithmetic (deploy/bench_scale.py) on made-up status files: miss share, limits,
+# throughput, CPU and memory.
+add_test(NAME bench_scale_reads_status_files
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_bench_scale.py)
+set_tests_properties(bench_scale_reads_status_files PROPERTIES LABELS unit)
+
 # The real-time test's deadline check (tests/tools/check_deadline_misses.py), on made-up
 # status files: which misses a machine stall explains and which it does not.
 add_test(NAME deadline_misses_matched_with_stalls

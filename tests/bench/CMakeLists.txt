@@ -4,7 +4,7 @@ target_link_libraries(bench_reference PRIVATE quad_loop quad_scenario benchmark:
 target_compile_options(bench_reference PRIVATE ${QUAD_WARNINGS})
 target_compile_definitions(bench_reference PRIVATE QUAD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# The DDS hop floor (two processes), for deploy/bench_dds.sh.
+# The DDS hop floor (two processes), for deploy/bench_dds.py and deploy/bench_scale.py.
 add_executable(dds_pingpong dds_pingpong.cc)
 target_link_libraries(dds_pingpong PRIVATE quad_runtime)
 target_compile_options(dds_pingpong PRIVATE ${QUAD_WARNINGS})

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The fault sweep command (deploy/fault_sweep.sh) on a small grid: the measurement ->
+# The fault sweep command (deploy/fault_sweep.py) on a small grid: the measurement ->
 # observer link fault-free and with 30 % loss (independent, bursty): a CSV row per flight,
 # the plot written, and every flight tracking (RMS |dp| after 5 s under 5 cm, no failsafe,
 # not diverged). With 30 % loss on this link the observer once fell a step behind for good
@@ -14,7 +14,7 @@ bin=$1 src=$2 domain=$3
 out=$(mktemp -d "${TMPDIR:-/tmp}/quad_sweep.XXXXXX")
 sweep() {
   rm -rf "$out/sweep.csv" "$out/sweep.png"
-  BUILD_DIR=$(cd "$bin/.." && pwd) "$src/deploy/fault_sweep.sh" --out "$out" --duration 8 \
+  BUILD_DIR=$(cd "$bin/.." && pwd) "$src/deploy/fault_sweep.py" --out "$out" --duration 8 \
     --links measurement:observer --delays 0 --losses 0.3 --domain "$domain" > "$out/sweep.log" 2>&1 ||
     { cat "$out/sweep.log" >&2; echo "FAIL: the sweep failed (kept: $out)" >&2; exit 1; }
   [ -s "$out/sweep.png" ] || { echo "FAIL: no plot (kept: $out)" >&2; exit 1; }
@@ -38,7 +38,7 @@ fi
 awk -F, -v OFS=, 'NR > 1 && $2 == "delay" { $8 = 1 } { print }' "$out/sweep.csv" > "$out/div.csv"
 mv "$out/div.csv" "$out/sweep.csv"
 rm -f "$out/sweep.png"
-"$src/deploy/fault_sweep.sh" --out "$out" --plot-only > "$out/plot.log" 2>&1 ||
+"$src/deploy/fault_sweep.py" --out "$out" --plot-only > "$out/plot.log" 2>&1 ||
   { cat "$out/plot.log" >&2; echo "FAIL: --plot-only with every delay flight diverged (kept: $out)" >&2; exit 1; }
 [ -s "$out/sweep.png" ] || { echo "FAIL: no plot with an empty panel (kept: $out)" >&2; exit 1; }
 rm -rf "$out"
