@@ -176,7 +176,7 @@ add_subdirectory(bench)
 
 # Test tools: real DDS participants that observe a run.
 add_executable(dds_probe tools/dds_probe.cc)
-target_link_libraries(dds_probe PRIVATE fastrtps fastcdr CLI11::CLI11)
+target_link_libraries(dds_probe PRIVATE fastrtps fastcdr CLI11::CLI11 quad_cli)
 target_compile_options(dds_probe PRIVATE ${QUAD_WARNINGS})
 
 # Multi-process tests over DDS: each on its own domain id, cleaning up after itself.

@@ -60,7 +60,7 @@ void add_launch_options(CLI::App& app, LaunchOptions& o) {
       "DDS domain id (runs may share one: each is in the partition of its --run-id)");
   app.add_option("-n,--vehicles-per-process", o.per_process,
                  "vehicles each role process serves (0: all in one process per role)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(CLI::Range(0L, 100000L))
       ->capture_default_str();
   app.add_option("-d,--decimate", o.decimate, "keep every N-th step in the CSV and the MCAP")
       ->check(CLI::Range(1L, 1000000L))
@@ -145,7 +145,12 @@ void add_launch_options(CLI::App& app, LaunchOptions& o) {
       ->excludes("--deploy");
   app.add_option("--http-bind", o.http_bind,
                  "address the dashboard listens on (default localhost only; 0.0.0.0: all)")
+      ->check(cli::ip_address())
       ->capture_default_str();
+  app.add_option(
+      "--http-host", o.http_hosts,
+      "a host name the page may be reached by (besides IP addresses, localhost and this machine's "
+      "name; any other Host header is refused, against DNS rebinding); repeatable");
   app.add_option("--rt-priority", o.rt_priority,
                  "SCHED_FIFO priority of the services (0: normal; default: 20 in real time, "
                  "0 in lock-step); the plant gets 10 more, the recorder (off the loop) none")
@@ -276,6 +281,7 @@ PlanOptions plan_options(const LaunchOptions& o, const LaunchConfig& c, bool tty
   po.view_fd = table ? "3" : "1";
   po.http_port = o.http_port;
   po.http_bind = o.http_bind;
+  po.http_hosts = o.http_hosts;
   if (o.http_port > 0) po.http_token_file = c.out_dir / "dashboard.token";
   po.start_delay = c.start_delay;
   po.deployment = c.deployment ? &*c.deployment : nullptr;

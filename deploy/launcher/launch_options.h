@@ -36,8 +36,9 @@ struct LaunchOptions {
   std::string view = "auto";
   int http_port = 0;
   std::string http_bind = "127.0.0.1";
-  std::filesystem::path replay;  // --replay RUN: quad_replay serves it, nothing flies
-  int rt_priority = -1;          // < 0: 20 in real time, else 0
+  std::vector<std::string> http_hosts;  // --http-host
+  std::filesystem::path replay;         // --replay RUN: quad_replay serves it, nothing flies
+  int rt_priority = -1;                 // < 0: 20 in real time, else 0
   std::vector<std::string> delays;
   std::filesystem::path deploy_path;
   std::string host, remote = "ssh -o BatchMode=yes {address}";

@@ -104,7 +104,10 @@ void write_launch_status(const LaunchOptions& o, const LaunchConfig& c,
 
 int launch(const LaunchOptions& o, const std::vector<std::string>& args) {
   spdlog::set_level(spdlog::level::from_str(o.log_level));
-  LaunchConfig c = resolve(o);  // its match timeout grows with the start stagger (host_share)
+  LaunchConfig c = [&] {
+    const dds::LoadingPhase loading;  // a signal while the files are read ends it at once
+    return resolve(o);                // its match timeout grows with the start stagger (host_share)
+  }();
   if (dds::stop_requested()) {  // a signal while the files were read: nothing started
     spdlog::info("stopped before the run started");
     return code(Exit::Interrupted);
@@ -150,6 +153,7 @@ int exec_replay(const LaunchOptions& o) {
   const std::string port = std::to_string(o.http_port > 0 ? o.http_port : 8080);
   std::vector<std::string> args = {exe.string(),  o.replay.string(), "--http", port,
                                    "--http-bind", o.http_bind,       "-l",     o.log_level};
+  for (const std::string& h : o.http_hosts) args.insert(args.end(), {"--http-host", h});
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

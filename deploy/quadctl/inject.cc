@@ -182,7 +182,7 @@ void add_options(CLI::App* inj, Options& o) {
   inj->add_option("--as-vehicle", o.unknown_id, "unknown-vehicle: the id written instead")
       ->capture_default_str();
   inj->add_option("--steps", o.steps, "past, future: steps the step number moves")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(1L, 1000000000L))
       ->capture_default_str();
   inj->add_option("--count", o.count, "samples written")
       ->check(CLI::Range(1, 100000))

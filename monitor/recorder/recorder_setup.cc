@@ -38,7 +38,7 @@ void add_recorder_options(CLI::App& app, RecorderOptions& o) {
       ->check(CLI::IsMember({"auto", "table", "log", "none"}))
       ->capture_default_str();
   app.add_option("--view-fd", o.view_fd, "file descriptor the table goes to (default 1, stdout)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(CLI::Range(0, 1048576))
       ->capture_default_str();
   app.add_option("--view-period", o.view_period,
                  "seconds between refreshes (default 0.2 for the table, 2 for log lines)")
@@ -54,7 +54,12 @@ void add_recorder_options(CLI::App& app, RecorderOptions& o) {
                  "written to OUT/dashboard.token (mode 0600)");
   app.add_option("--http-bind", o.http_bind,
                  "address the dashboard listens on (default localhost only; 0.0.0.0: all)")
+      ->check(cli::ip_address())
       ->capture_default_str();
+  app.add_option(
+      "--http-host", o.http_hosts,
+      "a host name the page may be reached by (besides IP addresses, localhost and this machine's "
+      "name; any other Host header is refused, against DNS rebinding); repeatable");
   app.add_option("--deploy", o.deploy_path,
                  "the run's deployment file: the monitor then reports the latency between hosts "
                  "and flags clock offsets (quad_launch --deploy sets it)");
@@ -130,6 +135,7 @@ std::unique_ptr<DashboardServer> start_dashboard(const RecorderOptions& o, LiveV
   DashboardServer::Config dc;
   dc.bind = o.http_bind;
   dc.port = o.http_port;
+  dc.hosts = o.http_hosts;
   dc.web_dir = dds::data_dir() / "web";
   // The write token: the launcher's (--http-token-file), else one of our own in the run folder.
   const std::filesystem::path token_file =

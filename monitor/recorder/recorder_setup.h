@@ -34,6 +34,7 @@ struct RecorderOptions {
   double view_period = 0.0;
   int http_port = 0;
   std::string http_bind = "127.0.0.1";
+  std::vector<std::string> http_hosts;    // --http-host: names the page may be reached by
   std::filesystem::path http_token_file;  // "": make one, in OUT/dashboard.token
   std::filesystem::path deploy_path;
   // The live view's refresh period: --view-period, or 0.2 s for the table and 2 s for lines.

@@ -52,7 +52,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--http-bind", dc.bind,
                  "address the page listens on (default localhost only; 0.0.0.0: all)")
+      ->check(quad::cli::ip_address())
       ->capture_default_str();
+  app.add_option(
+      "--http-host", dc.hosts,
+      "a host name the page may be reached by (besides IP addresses, localhost and this machine's "
+      "name; any other Host header is refused, against DNS rebinding); repeatable");
   quad::cli::add_log_level_option(app, log_level);
   if (const auto rc = quad::cli::parse(app, argc, argv)) return *rc;
   quad::dds::setup_process_log("replay");

@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
   app.add_option("--expect-ready", expect_ready,
                  "before step 0, wait until this many processes (services, monitors) have "
                  "announced on process_ready that all their endpoints matched")
-      ->check(CLI::NonNegativeNumber)
+      ->check(CLI::Range(0, 100000))
       ->capture_default_str();
   if (const auto rc = quad::cli::parse(app, argc, argv)) return *rc;
   return quad::dds::run_process("plant", [&] { return quad::dds::run_plant(opt, expect_ready); });

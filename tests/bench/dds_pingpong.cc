@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "QuadPubSubTypes.h"
+#include "quad/cli/cli.h"
 #include "quad/runtime/main_loop.h"
 
 using namespace quad::dds;
@@ -33,7 +34,7 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::IsMember({"ping", "pong", "relay"}));
   app.add_option("-D,--domain", domain, "DDS domain id")->check(CLI::Range(0, 232));
-  app.add_option("-n,--round-trips", n, "loops to time (ping)")->check(CLI::PositiveNumber);
+  app.add_option("-n,--round-trips", n, "loops to time (ping)")->check(CLI::Range(1L, 100000000L));
   app.add_option("--hops", hops, "hops in the ring (ping): ping and hops-1 relays")
       ->check(CLI::Range(2, 16))
       ->capture_default_str();
@@ -43,7 +44,8 @@ int main(int argc, char** argv) {
   bool localhost_only = false;
   app.add_flag("--localhost-only", localhost_only, "discovery and UDP on loopback only");
   app.add_option("--profile", qos_profile, "QoS profile class: lockstep_loop or realtime_loop");
-  CLI11_PARSE(app, argc, argv);
+  quad::cli::add_version(app);
+  if (const auto rc = quad::cli::parse(app, argc, argv)) return *rc;
   if (role == "pong") hop = 1;
   return run_process(role.c_str(), [&] {
     NodeOptions no;

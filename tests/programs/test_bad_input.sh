@@ -50,3 +50,54 @@ pass "a flight that did not converge exits 4"
 "$bin/quad_reference" --help | grep -q -- "--decimate" || fail "--help does not document --decimate"
 "$bin/quad_figures" --help | grep -q -- "--out" || fail "quad_figures --help does not document --out"
 pass "help texts"
+
+# A duration whose step count overflows long: refused (it once flew "complete" with exit 0 and
+# a negative step count).
+sed 's/^duration: .*/duration: 1e19/' "$src/deploy/scenarios/paper.yaml" > "$work/huge.yaml"
+expect_error "a duration beyond 1e8 steps" "huge.yaml:[0-9]+: duration: more than 1e8 steps" \
+  "$bin/quad_reference" --scenario "$work/huge.yaml" --out "$work/huge"
+[ ! -e "$work/huge/summary.json" ] || fail "a summary was written for a duration beyond bounds"
+expect_error "a vehicle count per process beyond its bound" "vehicles-per-process: Value -1 not in range 0 to 100000" \
+  "$bin/quad_launch" --scenario "$src/deploy/scenarios/paper.yaml" -n -1
+expect_error "a listening address that is not one" "http-bind: 'not-an-address' is not an IP address" \
+  "$bin/quad_launch" --scenario "$src/deploy/scenarios/paper.yaml" -o "$work/bind" --http 8088 --http-bind not-an-address
+[ ! -e "$work/bind" ] || fail "a bad --http-bind made the out folder before it was refused"
+
+# Nested aliases ("billion laughs": 10^9 nodes in 9 lines) are refused at once, not after
+# minutes at 100 % CPU.
+{
+  echo "a: &a [x, x, x, x, x, x, x, x, x, x]"
+  prev=a
+  for c in b c d e f g h i; do
+    printf '%s: &%s [' $c $c; for k in 1 2 3 4 5 6 7 8 9; do printf '*%s, ' $prev; done; echo "*$prev]"
+    prev=$c
+  done
+  cat "$src/deploy/scenarios/paper.yaml"
+} > "$work/bomb.yaml"
+t0=$(date +%s%N)
+expect_error "an alias bomb" "bomb.yaml:[0-9]+: the document expands to more than 1000000 nodes" \
+  "$bin/quad_reference" --scenario "$work/bomb.yaml" --out "$work/bomb"
+ms=$(( ($(date +%s%N) - t0) / 1000000 ))
+[ $ms -lt 2000 ] || fail "the alias bomb took $ms ms to refuse (at most 2 s)"
+pass "the alias bomb refused in $ms ms"
+
+# A load that does not end (a scenario read from a FIFO no one writes) stops on SIGINT within
+# 1 s with exit 130, in the launcher and in a role process, which handle signals themselves.
+mkfifo "$work/endless.yaml"
+for prog in quad_launch quad_plant; do
+  args=(-s "$work/endless.yaml")
+  [ $prog = quad_launch ] && args+=(-o "$work/endless_out")
+  "$bin/$prog" "${args[@]}" > "$work/endless.txt" 2>&1 &
+  pid=$!
+  sleep 0.5
+  kill -0 $pid 2>/dev/null || { cat "$work/endless.txt" >&2; fail "$prog ended before the signal"; }
+  t0=$(date +%s%N)
+  kill -INT $pid
+  for _ in $(seq 20); do kill -0 $pid 2>/dev/null || break; sleep 0.05; done
+  ms=$(( ($(date +%s%N) - t0) / 1000000 ))
+  if kill -0 $pid 2>/dev/null; then kill -KILL $pid; fail "$prog still loading 1 s after SIGINT"; fi
+  set +e; wait $pid; rc=$?; set -e
+  [ $rc = $EXIT_INTERRUPTED ] || fail "$prog stopped while loading: exit $rc, not $EXIT_INTERRUPTED"
+  grep -q "stopped while loading its files" "$work/endless.txt" || fail "$prog: no message"
+  pass "$prog stopped while loading in $ms ms (exit $rc)"
+done

@@ -34,5 +34,23 @@ for l in b["links"]:
 assert b"/chart.js" in get("/") and b"EventSource" in get("/app.js")
 chart = get("/chart.js")
 assert len(chart) > 100000 and b"Chart" in chart[:5000], len(chart)
+# DNS rebinding: a request whose Host is another site's name reads nothing (403); the
+# dashboard's own names and IP literals are served.
+import socket
+def status_with_host(host, path="/api/fleet"):
+    with socket.create_connection(("127.0.0.1", int(sys.argv[1])), timeout=5) as s:
+        s.sendall(f"GET {path} HTTP/1.1\r\nHost: {host}\r\nConnection: close\r\n\r\n".encode())
+        data = b""
+        while chunk := s.recv(65536):
+            data += chunk
+    head, _, body = data.partition(b"\r\n\r\n")
+    return int(head.split()[1]), body
+for host in ("attacker.example", "attacker.example:%s" % sys.argv[1], "localhost.attacker.example"):
+    st, body = status_with_host(host)
+    assert st == 403 and b"vehicles" not in body and b"is not this dashboard" in body, (host, st, body[:200])
+for host in ("127.0.0.1:%s" % sys.argv[1], "localhost:%s" % sys.argv[1], "[::1]:%s" % sys.argv[1],
+             "LOCALHOST", socket.gethostname()):
+    st, body = status_with_host(host)
+    assert st == 200 and b"vehicles" in body, (host, st, body[:200])
 print("ok: 4 vehicles; fleet RMS |dp| %.3g -> %.3g m; vehicle 1 series %d -> %d points; "
       "%d links" % (ea, eb, len(sa["t"]), len(sb["t"]), len(b["links"])))

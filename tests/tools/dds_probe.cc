@@ -20,6 +20,8 @@
 #include <string>
 #include <thread>
 
+#include "quad/cli/cli.h"
+
 namespace fdds = eprosima::fastdds::dds;
 namespace rtps = eprosima::fastrtps::rtps;
 
@@ -72,8 +74,10 @@ int main(int argc, char** argv) {
   int domain = 0;
   double seconds = 3.0;
   app.add_option("-D,--domain", domain, "DDS domain id")->check(CLI::Range(0, 232));
-  app.add_option("-t,--seconds", seconds, "how long to listen")->check(CLI::PositiveNumber);
-  CLI11_PARSE(app, argc, argv);
+  app.add_option("-t,--seconds", seconds, "how long to listen")
+      ->check(quad::cli::range(0.001, 86400.0));
+  quad::cli::add_version(app);
+  if (const auto rc = quad::cli::parse(app, argc, argv)) return *rc;
   Probe probe;
   fdds::DomainParticipantQos qos;
   qos.name("dds_probe");

@@ -62,6 +62,21 @@ TEST(DashboardWrites, AreOffWithoutAToken) {
   EXPECT_EQ(write_refusal("", "", "", "localhost:8080"), 403);
 }
 
+// Against DNS rebinding: a page of another site whose name is made to resolve to this
+// address sends its own name as Host; IP literals cannot be rebound.
+TEST(DashboardHost, IpLiteralsLocalhostAndTheGivenNamesPassAndNoOtherName) {
+  const std::vector<std::string> names = {"pilot-box", "Ground.Example.org"};
+  for (const char* ok : {"127.0.0.1", "127.0.0.1:8080", "198.18.0.7:80", "[::1]:8080", "[::1]",
+                         "localhost", "LocalHost:8080", "app.localhost:9", "pilot-box",
+                         "pilot-box:8080", "ground.example.org", ""})
+    EXPECT_TRUE(host_allowed(ok, names)) << ok;
+  for (const char* bad : {"attacker.example", "attacker.example:8080", "localhost.attacker.example",
+                          "pilot-box.attacker.example", "127.0.0.1.nip.io", "[::1", "[nothost]:80",
+                          "localhost:80x", "localhost:", "pilot-box:8080:1"})
+    EXPECT_FALSE(host_allowed(bad, names)) << bad;
+  EXPECT_FALSE(host_allowed("pilot-box", {}));  // a name passes only when given
+}
+
 TEST(DashboardToken, Is64HexDigitsNewEachTimeAndKeptPrivate) {
   const std::string a = make_dashboard_token(), b = make_dashboard_token();
   EXPECT_EQ(a.size(), 64u);

@@ -153,6 +153,17 @@ struct BadCase {
   const char* expected;  // regex the message must match
 };
 
+// A "billion laughs" file: 9 levels of 10 aliases each expand to 10^9 nodes in a few lines.
+std::string alias_bomb() {
+  std::string t = "a: &a [x, x, x, x, x, x, x, x, x, x]\n";
+  for (char c = 'b'; c <= 'i'; ++c) {
+    t += std::string(1, c) + ": &" + c + " [";
+    for (int i = 0; i < 10; ++i) t += std::string(i ? ", *" : "*") + static_cast<char>(c - 1);
+    t += "]\n";
+  }
+  return t;
+}
+
 std::vector<BadCase> bad_cases() {
   const std::string g = kGood;
   return {
@@ -240,6 +251,32 @@ std::vector<BadCase> bad_cases() {
        R"(^bad\.yaml:20: vehicles\[0\]\.drag: the drag's time constant mass / drag 0\.0002 s )"
        R"(is too short for dt = 0\.001 s: RK4 is unstable beyond a step of 2\.78529 times it )"
        R"(\(0\.000557059 s\)$)"},
+      // A count beyond long's range: 1e19 s / 1 ms once rounded to a negative step count that
+      // passed the check and flew "complete" with exit 0.
+      {"a duration whose step count overflows", replace(g, "duration: 1.0", "duration: 1e19"),
+       R"(^bad\.yaml:3: duration: more than 1e8 steps: dt too small\?$)"},
+      {"a duration of more than 1e8 steps", replace(g, "duration: 1.0", "duration: 100000.001"),
+       R"(^bad\.yaml:3: duration: more than 1e8 steps: dt too small\?$)"},
+      {"an infinite duration", replace(g, "duration: 1.0", "duration: .inf"),
+       R"(^bad\.yaml:3: duration: must be a finite number$)"},
+      {"a NaN duration", replace(g, "duration: 1.0", "duration: .nan"),
+       R"(^bad\.yaml:3: duration: must be a finite number$)"},
+      {"a negative duration", replace(g, "duration: 1.0", "duration: -5"),
+       R"(^bad\.yaml:3: duration: must be > 0$)"},
+      {"a seed beyond its bound", replace(g, "duration: 1.0", "duration: 1.0\nseed: 1e30"),
+       R"(^bad\.yaml:4: seed: must be a whole number in \[0, 1e9\]$)"},
+      {"a negative seed", replace(g, "duration: 1.0", "duration: 1.0\nfault_seed: -1"),
+       R"(^bad\.yaml:4: fault_seed: must be a whole number in \[0, 1e9\]$)"},
+      {"real-time physics steps beyond 1e9",
+       replace(g, "duration: 1.0",
+               "duration: 90000\nrealtime: {physics_dt: 0.00001, control_dt: 0.00001}"),
+       R"(^bad\.yaml:4: realtime\.physics_dt: more than 1e9 real-time physics steps over the )"
+       R"(duration$)"},
+      {"nested aliases that expand beyond the bound", alias_bomb() + g,
+       R"(^bad\.yaml:\d+: the document expands to more than 1000000 nodes \(nested aliases\?\): )"
+       R"(refused$)"},
+      {"nesting deeper than 64 levels", g + "name: " + std::string(70, '[') + std::string(70, ']'),
+       R"(^bad\.yaml:\d+: nested deeper than 64 levels: refused$)"},
       {"not a mapping", "- 1\n- 2\n",
        R"(^bad\.yaml:1: \(top level\): a scenario must be a mapping.*$)"},
       {"fault on an unknown topic", g + "faults:\n  - {topic: truth, delay: 0.01}\n",

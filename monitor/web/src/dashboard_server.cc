@@ -2,6 +2,7 @@
 
 #include <httplib.h>
 #include <spdlog/spdlog.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <chrono>
@@ -121,9 +122,21 @@ void DashboardServer::start() {
   });
   // Every request in the log at debug level (`-l debug`), with the time it took to serve.
   static thread_local std::chrono::steady_clock::time_point t_request;
-  svr.set_pre_routing_handler([](const httplib::Request&, httplib::Response&) {
+  std::vector<std::string> names = cfg_.hosts;
+  char me[256] = {};
+  if (::gethostname(me, sizeof me - 1) == 0 && me[0]) names.emplace_back(me);
+  if (cfg_.bind != "0.0.0.0" && cfg_.bind != "::") names.push_back(cfg_.bind);
+  svr.set_pre_routing_handler([names](const httplib::Request& req, httplib::Response& res) {
     t_request = std::chrono::steady_clock::now();
-    return httplib::Server::HandlerResponse::Unhandled;
+    if (host_allowed(req.get_header_value("Host"), names))
+      return httplib::Server::HandlerResponse::Unhandled;
+    res.status = 403;
+    res.set_content(nlohmann::json{{"error", "Host '" + req.get_header_value("Host") +
+                                                 "' is not this dashboard's name (to reach it "
+                                                 "by that name: --http-host NAME)"}}
+                        .dump(),
+                    kJson);
+    return httplib::Server::HandlerResponse::Handled;
   });
   svr.set_logger([](const httplib::Request& req, const httplib::Response& res) {
     const double ms =

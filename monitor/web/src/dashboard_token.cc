@@ -1,11 +1,13 @@
 #include "quad/monitor/dashboard_token.h"
 
+#include <arpa/inet.h>
 #include <fcntl.h>
 #include <openssl/crypto.h>
 #include <openssl/rand.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -61,6 +63,36 @@ int write_refusal(const std::string& token, const std::string& authorization,
   const std::string scheme = "Bearer ";
   if (authorization.compare(0, scheme.size(), scheme) != 0) return 401;
   return same_token(authorization.substr(scheme.size()), token) ? 0 : 401;
+}
+
+bool host_allowed(const std::string& host_header, const std::vector<std::string>& names) {
+  if (host_header.empty()) return true;
+  std::string host = host_header;
+  for (char& c : host) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (host.front() == '[') {  // [v6] or [v6]:port
+    const auto end = host.find(']');
+    if (end == std::string::npos) return false;
+    const std::string v6 = host.substr(1, end - 1);
+    in6_addr a6{};
+    return ::inet_pton(AF_INET6, v6.c_str(), &a6) == 1 &&
+           (end + 1 == host.size() || host[end + 1] == ':');
+  }
+  if (const auto colon = host.find(':'); colon != std::string::npos) {
+    const std::string port = host.substr(colon + 1);
+    if (port.empty() || port.find_first_not_of("0123456789") != std::string::npos) return false;
+    host.resize(colon);
+  }
+  in_addr a4{};
+  if (::inet_pton(AF_INET, host.c_str(), &a4) == 1) return true;
+  const std::string local = ".localhost";
+  if (host == "localhost" || (host.size() > local.size() &&
+                              host.compare(host.size() - local.size(), local.size(), local) == 0))
+    return true;
+  for (std::string n : names) {
+    for (char& c : n) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (!n.empty() && n == host) return true;
+  }
+  return false;
 }
 
 }  // namespace quad

@@ -21,7 +21,15 @@ namespace quad::dds {
 namespace {
 
 std::atomic<bool> g_stop{false};
-extern "C" void on_stop_signal(int) { g_stop = true; }
+std::atomic<bool> g_loading{false};  // a LoadingPhase lives
+extern "C" void on_stop_signal(int) {
+  if (g_loading) {
+    static const char msg[] = "stopped while loading its files: nothing started\n";
+    [[maybe_unused]] const auto n = ::write(STDERR_FILENO, msg, sizeof msg - 1);
+    ::_exit(code(Exit::Interrupted));
+  }
+  g_stop = true;
+}
 
 }  // namespace
 
@@ -189,7 +197,10 @@ void check_fleet_size(const Scenario& s, const std::filesystem::path& file) {
 ServiceSetup load_setup(const ServiceOptions& o) {
   spdlog::set_level(spdlog::level::from_str(o.log_level));
   ServiceSetup s;
-  s.scenario = load_scenario(o.scenario);
+  {
+    const LoadingPhase loading;
+    s.scenario = load_scenario(o.scenario);
+  }
   check_fleet_size(s.scenario, o.scenario);
   s.mode = o.mode == "realtime" ? Mode::Realtime : Mode::Lockstep;
   for (int id : parse_vehicle_list(o.vehicles, s.scenario))
@@ -269,6 +280,9 @@ void install_stop_handlers() {
 }
 
 bool stop_requested() { return g_stop.load(); }
+
+LoadingPhase::LoadingPhase() { g_loading = true; }
+LoadingPhase::~LoadingPhase() { g_loading = false; }
 
 int run_process(const char* name, const std::function<int()>& body) {
   setup_process_log(name);  // process_log.h

@@ -126,6 +126,8 @@ Deployment parse_checked(const std::string& text, const std::filesystem::path& f
     throw DeploymentError(file.string() + ":" + std::to_string(e.mark.line + 1) +
                           ": not valid YAML: " + e.msg);
   }
+  if (const auto d = scenario_detail::exceeds_bounds(root))
+    throw DeploymentError(file.string() + ":" + std::to_string(d->line) + ": " + d->message);
   if (const auto d = scenario_detail::find_duplicate_key(root))
     throw DeploymentError(file.string() + ":" + std::to_string(d->line) + ": " + d->message);
   L.only(root, "", {"scenario", "discovery", "transport", "security", "coordinator", "hosts"});

@@ -26,4 +26,34 @@ std::optional<DuplicateKey> find_duplicate_key(const YAML::Node& root) {
   return std::nullopt;
 }
 
+namespace {
+
+// Counts the nodes under `n` (aliases expanded) into `count`; the first node past a bound.
+std::optional<DuplicateKey> walk(const YAML::Node& n, int depth, std::size_t& count) {
+  if (++count > kMaxNodes)
+    return DuplicateKey{n.Mark().line + 1, "the document expands to more than " +
+                                               std::to_string(kMaxNodes) +
+                                               " nodes (nested aliases?): refused"};
+  if (depth > kMaxDepth)
+    return DuplicateKey{n.Mark().line + 1,
+                        "nested deeper than " + std::to_string(kMaxDepth) + " levels: refused"};
+  if (n.IsSequence()) {
+    for (const auto& item : n)
+      if (auto d = walk(item, depth + 1, count)) return d;
+  } else if (n.IsMap()) {
+    for (const auto& kv : n) {
+      if (auto d = walk(kv.first, depth + 1, count)) return d;
+      if (auto d = walk(kv.second, depth + 1, count)) return d;
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<DuplicateKey> exceeds_bounds(const YAML::Node& root) {
+  std::size_t count = 0;
+  return walk(root, 0, count);
+}
+
 }  // namespace quad::scenario_detail

@@ -22,6 +22,15 @@ struct DuplicateKey {
 };
 std::optional<DuplicateKey> find_duplicate_key(const YAML::Node& root);
 
+// The bounds of a document as its readers see it, aliases expanded: yaml-cpp shares an
+// aliased node, but every walk over the document visits it once per reference, so a few lines
+// of nested aliases cost exponential time (a "billion laughs" file took 105 s to refuse).
+// A scenario of 512 vehicles has about 40 000 nodes.
+constexpr std::size_t kMaxNodes = 1'000'000;
+constexpr int kMaxDepth = 64;
+// The first bound `root` exceeds: its 1-based line and a message; none when within both.
+std::optional<DuplicateKey> exceeds_bounds(const YAML::Node& root);
+
 // A YAML node with the key path that led to it, for messages; optionally laid over a mapping
 // of defaults (a vehicle over vehicle_defaults): a key the node lacks is read from the
 // defaults, mappings present in both are overlaid key by key, anything else is the node's.

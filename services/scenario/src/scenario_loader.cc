@@ -255,6 +255,8 @@ Scenario parse_checked(const std::string& text, const std::string& origin) {
     throw ScenarioError(origin + ":" + std::to_string(e.mark.line + 1) +
                         ": YAML syntax error: " + e.msg);
   }
+  if (const auto d = scenario_detail::exceeds_bounds(root))
+    throw ScenarioError(origin + ":" + std::to_string(d->line) + ": " + d->message);
   if (const auto d = find_duplicate_key(root))
     throw ScenarioError(origin + ":" + std::to_string(d->line) + ": " + d->message);
   const Field top(root, "", &origin);
@@ -267,7 +269,9 @@ Scenario parse_checked(const std::string& text, const std::string& origin) {
   s.dt = top["dt"].positive();
   s.duration = top["duration"].positive();
   if (s.duration < s.dt) top["duration"].fail("must be at least one step (dt)");
-  if (s.steps() > 100'000'000) top["duration"].fail("more than 1e8 steps: dt too small?");
+  // The count as a double first: lround of a count beyond long's range is undefined (1e19 s
+  // gave a negative count that passed a check on the rounded value).
+  if (!(s.duration / s.dt <= 1e8)) top["duration"].fail("more than 1e8 steps: dt too small?");
   s.realtime.physics_dt = s.realtime.control_dt = s.dt;
   if (top.has("realtime")) {
     const Field rt = top.child("realtime");
@@ -292,6 +296,8 @@ Scenario parse_checked(const std::string& text, const std::string& origin) {
     if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || std::round(ratio) < 1)
       rt.fail("control_dt must be a whole multiple (>= 1) of physics_dt");
     if (s.realtime.physics_dt < 1e-5) rt.child("physics_dt").fail("must be >= 1e-5 s");
+    if (!(s.duration / s.realtime.physics_dt <= 1e9))
+      rt.child("physics_dt").fail("more than 1e9 real-time physics steps over the duration");
   }
   const double gravity = top.has("gravity") ? top.child("gravity").number() : 9.8;
   if (!(gravity >= 0.0 && gravity < 1e3)) top.child("gravity").fail("must be in [0, 1000)");

@@ -18,6 +18,9 @@
 //   POST /api/faults                  set a fault: a JSON object of quadctl fault set's fields
 //                                     (quad/runtime/fault_request.h); answers the new table
 //   POST /api/faults/clear            clear: {} every rule, or {topic[, reader, vehicle]}
+// Every request's Host header must name this dashboard (host_allowed in dashboard_token.h:
+// an IP literal, localhost, this machine's name, Config::hosts), or it gets 403 and nothing:
+// a page of another site rebound to this address reads nothing.
 // A write (POST) needs "Authorization: Bearer <token>" (dashboard_token.h) and, when the
 // request has an Origin, the page's own; otherwise 401 or 403 and nothing changes. Reads are
 // open to whoever reaches the bound address.
@@ -66,6 +69,9 @@ class DashboardServer {
     int max_threads = 512;        // connections served at once
     double io_timeout_s = 2.0;    // [s] a read or write that waits longer drops the client
     std::string token;            // the write token; "" turns every write off (403)
+    // Host names the page may be reached by besides IP literals, localhost and this
+    // machine's host name (host_allowed, dashboard_token.h); any other Host: 403.
+    std::vector<std::string> hosts;
   };
   // A write's answer: HTTP status and JSON body.
   struct Answer {

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace quad {
 
@@ -30,5 +31,13 @@ bool same_token(const std::string& given, const std::string& secret);
 // http://<Host>), 401 when its Authorization is not "Bearer <token>".
 int write_refusal(const std::string& token, const std::string& authorization,
                   const std::string& origin, const std::string& host);
+
+// Whether a request's Host header names this dashboard, against DNS rebinding (a page of
+// another site whose name is made to resolve to this address would read the live state):
+// an IP literal (a.b.c.d or [v6]; a name cannot be rebound when none is used), "localhost" or
+// a name under .localhost, or one of `names` (this machine's host name, --http-host), each
+// with or without ":port". An empty header (HTTP/1.0, no browser) passes. Names compare
+// case-insensitively.
+bool host_allowed(const std::string& host_header, const std::vector<std::string>& names);
 
 }  // namespace quad

@@ -9,6 +9,8 @@
 //   if (const auto rc = quad::cli::parse(app, argc, argv)) return *rc;
 #pragma once
 
+#include <arpa/inet.h>
+
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <optional>
@@ -75,6 +77,21 @@ inline CLI::Validator range(double lo, double hi) {
         return "";
       },
       desc.str());
+}
+
+// An address to listen on: an IPv4 or IPv6 literal, or "localhost" (checked when the command
+// line is read, before anything is made).
+inline CLI::Validator ip_address() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        in_addr a4{};
+        in6_addr a6{};
+        if (text == "localhost" || ::inet_pton(AF_INET, text.c_str(), &a4) == 1 ||
+            ::inet_pton(AF_INET6, text.c_str(), &a6) == 1)
+          return "";
+        return "'" + text + "' is not an IP address (e.g. 127.0.0.1, 0.0.0.0, ::1) or localhost";
+      },
+      "ADDRESS");
 }
 
 inline CLI::Validator positive() {

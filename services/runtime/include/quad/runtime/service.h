@@ -129,6 +129,17 @@ void set_realtime_priority(int priority);
 void install_stop_handlers();
 bool stop_requested();
 
+// While one lives, SIGINT/SIGTERM end the process at once with exit 130 (Exit::Interrupted):
+// for the loading of its files, before anything is started (no child, no participant, no file
+// of the run), so that a long load (a huge file) stops on the signal instead of after it.
+class LoadingPhase {
+ public:
+  LoadingPhase();
+  ~LoadingPhase();
+  LoadingPhase(const LoadingPhase&) = delete;
+  LoadingPhase& operator=(const LoadingPhase&) = delete;
+};
+
 // Runs body() with the exit convention above: logs the one message of a ConfigError,
 // ScenarioError or DdsError and returns 2; any other exception, 1. The body ends with
 // `return declare_exit(code);` so that a hung DDS teardown still exits with it (teardown.h).
