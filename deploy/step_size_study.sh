@@ -13,7 +13,7 @@ printf '| dt [s] | final ‖Δp‖ [m] | final ‖p̃‖ [m] | RMS ‖Δp‖ ove
 for dt in "${dts[@]}"; do
   sed "s/^dt: 0.001 /dt: $dt /" "$here/deploy/scenarios/paper.yaml" > "$work/p.yaml"
   # quad_reference: 0 converged, 4 flown but not within converge_within, 1 diverged.
-  rc=0; "$bin/quad_reference" -s "$work/p.yaml" -o "$work/r" -d 1000000 -l off || rc=$?
+  rc=0; "$bin/quad_reference" -s "$work/p.yaml" -o "$work/r" -d 1000000 -l off --force || rc=$?
   if [ "$rc" = 0 ] || [ "$rc" = 4 ]; then
     python3 - "$work/r/summary.json" "$dt" <<'PY'
 import json, sys

@@ -9,7 +9,7 @@
 #include "quad/cli/cli.h"
 #include "quad/runtime/service.h"
 #include "quad/scenario/scenario_loader.h"
-#include "run_folder.h"
+#include "quad/monitor/run_folder.h"
 
 namespace quad::launch {
 
@@ -232,7 +232,7 @@ LaunchConfig resolve(const LaunchOptions& o) {
   c.qos = o.qos.empty() ? dds::default_qos_file() : o.qos;
   c.out_dir = o.out_dir.empty() ? fs::path("out") / c.scenario.name : o.out_dir;
   if (!o.run_id.empty()) {
-    if (const std::string why = run_id_problem(o.run_id); !why.empty())
+    if (const std::string why = dds::run_id_problem(o.run_id); !why.empty())
       throw ConfigError("--run-id '" + o.run_id + "': " + why);
     c.run_id = o.run_id;
   } else if (c.deployment) {

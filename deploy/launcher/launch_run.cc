@@ -22,7 +22,7 @@
 #include "quad/runtime/service.h"
 #include "quad/runtime/status.h"
 #include "run_end.h"
-#include "run_folder.h"
+#include "quad/monitor/run_folder.h"
 #include "supervise.h"
 
 namespace quad::launch {

@@ -2,7 +2,7 @@
 // (plan.h: recorder, then per group of vehicles an observer, a position and an attitude
 // controller, then the plants), publishes the missions and the faults in force
 // (coordinator.h), watches the run to its end (supervise.h), and leaves the recording, the logs
-// and the figures in the output folder (run_folder.h: one it owns).
+// and the figures in the output folder (quad/monitor/run_folder.h: one it owns).
 #pragma once
 
 #include <string>

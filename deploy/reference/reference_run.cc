@@ -8,9 +8,11 @@
 #include <vector>
 
 #include "quad/cli/cli.h"
+#include "quad/cli/config_error.h"
 #include "quad/loop/vehicle_loop.h"
 #include "quad/monitor/mcap_recording.h"
 #include "quad/monitor/recording.h"
+#include "quad/monitor/run_folder.h"
 #include "quad/scenario/scenario_loader.h"
 
 namespace quad {
@@ -25,6 +27,9 @@ void add_reference_options(CLI::App& app, ReferenceOptions& o) {
       ->check(CLI::Range(1L, 1000000L));
   app.add_flag("--no-csv", o.no_csv, "write no vehicle_<id>.csv (quad_figures needs them)");
   app.add_flag("--no-mcap", o.no_mcap, "write no run.mcap");
+  app.add_flag("--force", o.force,
+               "replace an earlier run's files in the output folder (never a folder that holds "
+               "no run)");
   app.add_option("--mcap-compression", o.compression,
                  "run.mcap's chunks: zstd (default), lz4, none")
       ->check(CLI::IsMember({"zstd", "lz4", "none"}));
@@ -116,12 +121,15 @@ Exit run_reference(const ReferenceOptions& o) {
     spdlog::error("{}", e.what());
     return Exit::BadInput;
   }
-  std::error_code ec;
-  fs::create_directories(o.out_dir, ec);
-  if (ec) {
-    spdlog::error("{}: cannot create output folder: {}", o.out_dir.string(), ec.message());
+  std::optional<RunFolder> folder;  // held to the end: no other run writes into it meanwhile
+  try {
+    folder.emplace(o.out_dir, "reference-" + fresh_run_id(), o.force);
+  } catch (const ConfigError& e) {
+    spdlog::error("{}", e.what());
     return Exit::BadInput;
   }
+  if (folder->cleared() > 0)
+    spdlog::info("--force: cleared {} entries of {}", folder->cleared(), o.out_dir.string());
   try {
     ReferenceRun run(scenario, o);
     const long steps = scenario.steps();

@@ -20,13 +20,16 @@ struct ReferenceOptions {
   std::string compression = "zstd";  // run.mcap's chunks: zstd, lz4, none
   bool no_csv = false;
   bool no_mcap = false;
+  bool force = false;  // replace an earlier run's files in out_dir (quad/monitor/run_folder.h)
 };
 void add_reference_options(CLI::App& app, ReferenceOptions& o);
 
 // Flies the scenario and writes the outputs. Exit: Ok every vehicle converged; Failed a
 // vehicle diverged (a state that is not finite) or a file could not be written; BadInput a bad
-// scenario or folder; NotConverged flown to the end, but a vehicle ended farther from its
-// reference than the scenario's converge_within (quad_launch's verdict).
+// scenario or folder (one in use by another run, or not empty without force: it takes the
+// folder as quad_launch does, quad/monitor/run_folder.h); NotConverged flown to the end, but a
+// vehicle ended farther from its reference than the scenario's converge_within (quad_launch's
+// verdict).
 Exit run_reference(const ReferenceOptions& o);
 
 }  // namespace quad

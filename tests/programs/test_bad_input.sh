@@ -101,3 +101,32 @@ for prog in quad_launch quad_plant; do
   grep -q "stopped while loading its files" "$work/endless.txt" || fail "$prog: no message"
   pass "$prog stopped while loading in $ms ms (exit $rc)"
 done
+
+# A folder is one run's: quad_reference into a folder a live run holds is refused, naming
+# that run (both once exited 0, with one CSV written by both); --force never clears a folder
+# of someone's files (no .quad.lock), in either program.
+mkdir -p "$work/busy"
+echo other-run > "$work/busy/.quad.lock"
+python3 -c 'import fcntl, sys, time; f = open(sys.argv[1], "a"); fcntl.flock(f, fcntl.LOCK_EX); time.sleep(30)' \
+  "$work/busy/.quad.lock" > /dev/null 2>&1 &
+holder=$!
+sleep 0.2
+expect_error "a folder in use by another run" "is in use by run 'other-run'" \
+  "$bin/quad_reference" --scenario "$src/deploy/scenarios/paper.yaml" --out "$work/busy" --force
+[ ! -e "$work/busy/vehicle_0.csv" ] || fail "quad_reference wrote into a folder another run holds"
+kill $holder; wait $holder 2>/dev/null || true
+mkdir -p "$work/mine"
+echo "keep" > "$work/mine/thesis.tex"
+for prog in quad_reference quad_launch; do
+  expect_error "$prog --force on a folder that holds no run" \
+    "holds 1 entries \(e.g. thesis.tex\) but no earlier run" \
+    "$bin/$prog" --scenario "$src/deploy/scenarios/paper.yaml" --out "$work/mine" --force
+  [ -e "$work/mine/thesis.tex" ] || fail "$prog --force removed a file of a folder that held no run"
+done
+# An earlier run's folder is replaced with --force, and refused without it.
+"$bin/quad_reference" -s "$work/short.yaml" -o "$work/again" -l off || [ $? = $EXIT_NOT_CONVERGED ]
+expect_error "a second run into a run's folder without --force" "is not empty .*give --force" \
+  "$bin/quad_reference" -s "$work/short.yaml" -o "$work/again" -l warn
+set +e; "$bin/quad_reference" -s "$work/short.yaml" -o "$work/again" -l off --force; rc=$?; set -e
+[ $rc = $EXIT_NOT_CONVERGED ] || fail "quad_reference --force on its own earlier run: exit $rc"
+pass "--force replaces a run's folder"

@@ -1,4 +1,4 @@
-// The output folder a run owns (deploy/launcher/run_folder.h) and the verdict the launcher
+// The output folder a run owns (quad/monitor/run_folder.h) and the verdict the launcher
 // draws from what the run left there (verdict.h), on real files.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "quad/monitor/run_folder.h"
 #include "quad/runtime/service.h"
-#include "run_folder.h"
 #include "verdict.h"
 
 namespace quad::launch {
@@ -52,6 +52,7 @@ TEST(RunFolder, ANonEmptyFolderIsRefusedUnlessForcedWhichClearsIt) {
   const fs::path d = fresh_dir();
   fs::create_directories(d / "logs");
   std::ofstream(d / "vehicle_7.csv") << "old\n";
+  std::ofstream(d / ".quad.lock") << "old\n";  // an earlier run's folder
   EXPECT_NE(error_of(d, "run1", false).find("is not empty (2 entries"), std::string::npos)
       << error_of(d, "run1", false);
   EXPECT_TRUE(fs::exists(d / "vehicle_7.csv"));
@@ -64,9 +65,27 @@ TEST(RunFolder, ANonEmptyFolderIsRefusedUnlessForcedWhichClearsIt) {
   fs::remove_all(d);
 }
 
+// --force replaces a run's folder, never a folder of someone's files (no .quad.lock): it is
+// refused as it was, the lock it would have taken not left behind.
+TEST(RunFolder, ForceRefusesAFolderThatHoldsNoRun) {
+  const fs::path d = fresh_dir();
+  fs::create_directories(d / "thesis");
+  std::ofstream(d / "notes.txt") << "mine\n";
+  const std::string why = error_of(d, "run1", true);
+  EXPECT_NE(why.find("holds 2 entries"), std::string::npos) << why;
+  EXPECT_NE(why.find("but no earlier run (no .quad.lock): --force replaces only a run's folder"),
+            std::string::npos)
+      << why;
+  EXPECT_TRUE(fs::exists(d / "notes.txt"));
+  EXPECT_TRUE(fs::exists(d / "thesis"));
+  EXPECT_FALSE(fs::exists(d / ".quad.lock"));
+  fs::remove_all(d);
+}
+
 TEST(RunFolder, ForceRemovesASymlinkWithoutFollowingIt) {
   const fs::path d = fresh_dir(), target = d.string() + "_target";
   fs::create_directories(d);
+  std::ofstream(d / ".quad.lock") << "old\n";
   fs::create_directories(target);
   std::ofstream(target / "precious.txt") << "keep\n";
   fs::create_directory_symlink(target, d / "logs");
@@ -123,10 +142,10 @@ TEST(RunId, FreshOnesDifferAndDerivedOnesAgree) {
   EXPECT_EQ(fresh_run_id().size(), 12u);
   EXPECT_EQ(derived_run_id("hosts: [a]"), derived_run_id("hosts: [a]"));
   EXPECT_NE(derived_run_id("hosts: [a]"), derived_run_id("hosts: [b]"));
-  EXPECT_EQ(run_id_problem("lab-3_a"), "");
-  EXPECT_NE(run_id_problem(""), "");
-  EXPECT_NE(run_id_problem("a/b"), "");
-  EXPECT_NE(run_id_problem(std::string(33, 'a')), "");
+  EXPECT_EQ(dds::run_id_problem("lab-3_a"), "");
+  EXPECT_NE(dds::run_id_problem(""), "");
+  EXPECT_NE(dds::run_id_problem("a/b"), "");
+  EXPECT_NE(dds::run_id_problem(std::string(33, 'a')), "");
 }
 
 void write(const fs::path& p, const std::string& text) {

@@ -12,16 +12,14 @@
 #include <vector>
 
 #include "quad/dds/node.h"
+#include "quad/cli/config_error.h"
 #include "quad/loop/scenario.h"
 #include "quad/process/teardown.h"
 #include "quad/roles/samples.h"
 
 namespace quad::dds {
 
-class ConfigError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using quad::ConfigError;  // quad/cli/config_error.h
 
 // The start-up did not complete within --match-timeout: a peer never matched, no mission or
 // no first command came. run_process exits with Exit::StartupIncomplete for it, which the

@@ -1,22 +1,22 @@
-// The output folder a run owns. A run takes <out>/.quad.lock (flock, shared by the launchers
-// of one run: a deployment's hosts may write into one folder on a shared file system) and
-// writes its run id in it; a launcher of another run is refused while a launcher of the run
-// in it lives. The first launcher of a run into a folder needs it empty (but for the lock of
-// a run that is over): with `force` it clears it first, else it is refused with what is in
-// it. Files are not followed through symlinks: a symlink in the way of the lock is refused.
+// The output folder a run owns (quad_launch's, quad_reference's). A run takes <out>/.quad.lock
+// (flock, shared by the launchers of one run: a deployment's hosts may write into one folder
+// on a shared file system) and writes its run id in it; a program of another run is refused
+// while one of the run in it lives. The first of a run into a folder needs it empty (but for
+// the lock of a run that is over). `force` clears a folder that holds an earlier run, the one
+// marked by its .quad.lock: a folder of other files (no .quad.lock) is never cleared, and is
+// refused with the reason. Files are not followed through symlinks: a symlink in the way of
+// the lock is refused.
 #pragma once
 
 #include <filesystem>
 #include <string>
 
-#include "quad/runtime/service.h"
-
-namespace quad::launch {
+namespace quad {
 
 class RunFolder {
  public:
-  // Takes `dir` (created if missing) for run `run_id`; throws dds::ConfigError naming the
-  // folder and what stops it.
+  // Takes `dir` (created if missing) for run `run_id`; throws ConfigError
+  // (quad/cli/config_error.h) naming the folder and what stops it.
   RunFolder(const std::filesystem::path& dir, const std::string& run_id, bool force);
   ~RunFolder();
   RunFolder(const RunFolder&) = delete;
@@ -39,6 +39,5 @@ std::string fresh_run_id();
 // The run id launchers started apart agree on: "d" and 12 hexadecimal digits of a hash of
 // `text` (a deployment file's contents).
 std::string derived_run_id(const std::string& text);
-using dds::run_id_problem;  // quad/runtime/service.h
 
-}  // namespace quad::launch
+}  // namespace quad
