@@ -164,9 +164,10 @@ def main():
                                                   "realtime", "--http", "0"], must_succeed=False)
             row = rt_row("realtime_250hz_recorded", capacity, run)
             if run.rc != 0:
-                gaps = run.status("launch").get("verdict", {}).get("gaps", [])
-                B.say(f"    the launcher exited {run.rc}: {len(gaps)} vehicle(s) with steps "
-                      "missing from the recording")
+                verdict = run.status("launch").get("verdict", {})
+                why = (verdict.get("failures") or [])[:1] + (verdict.get("gaps") or [])[:1]
+                B.say(f"    the launcher exited {run.rc}: {len(verdict.get('gaps', []))} "
+                      f"vehicle(s) with steps missing from the recording; {'; '.join(why)}")
                 row["within_limits"] = f"no_exit_{run.rc}"
             rows.append(row)
 
@@ -241,7 +242,7 @@ def report(rows, rtt, floor, ring_us, capacity, own):
         if r["kind"] in ("realtime_250hz", "realtime_250hz_recorded"):
             lim = r["within_limits"]
             verdict = ("within the limits" if lim == "yes" else "over the limits" +
-                       ("" if lim == "no" else f" (launcher exit {lim[8:]}: recording incomplete)"))
+                       ("" if lim == "no" else f" (launcher exit {lim[8:]})"))
             rec = (f", the recorder {r['recorder_cpu_cores']} cores"
                    if r["kind"].endswith("recorded") else "")
             p(f"| real time 250 Hz, {r['vehicles']} vehicles"
