@@ -17,6 +17,9 @@ class Coordinator {
   Coordinator(const LaunchOptions& o, const LaunchConfig& c);
   // quadctl's fault commands that arrived (call from the supervision loop).
   void poll() { faults_->poll(); }
+  // Other processes of this run id on the domain, heard by the launcher's participant
+  // (Participant::same_run_participants).
+  std::vector<std::string> same_run() const { return node_.participant().same_run_participants(); }
 
  private:
   dds::Node node_;

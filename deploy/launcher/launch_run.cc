@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -19,10 +20,10 @@
 #include "plan.h"
 #include "quad/monitor/dashboard_server.h"
 #include "quad/monitor/dashboard_token.h"
+#include "quad/monitor/run_folder.h"
 #include "quad/runtime/service.h"
 #include "quad/runtime/status.h"
 #include "run_end.h"
-#include "quad/monitor/run_folder.h"
 #include "supervise.h"
 
 namespace quad::launch {
@@ -86,6 +87,27 @@ Share host_share(const LaunchOptions& o, LaunchConfig& c, const std::vector<std:
   return s;
 }
 
+// A run id given with --run-id (not a fresh one, not a deployment's whose hosts share it) that
+// another run on the domain already uses: its processes would read each other's samples (one
+// run's recording silently differed from its reference; the other's plant aborted in Fast
+// DDS). Before any child starts, every participant of this id heard within `listen_s` is
+// another run's; throws ConfigError naming the first.
+void refuse_run_id_in_use(const LaunchOptions& o, const LaunchConfig& c, const Coordinator& co,
+                          double listen_s = 1.5) {
+  if (o.run_id.empty() || c.deployment) return;
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(listen_s);
+  while (std::chrono::steady_clock::now() < until && !dds::stop_requested()) {
+    const std::vector<std::string> others = co.same_run();
+    if (!others.empty())
+      throw dds::ConfigError(
+          "run id '" + c.run_id + "' is in use on domain " + std::to_string(o.domain) +
+          " by another run: participant " + others.front() +
+          (others.size() > 1 ? " and " + std::to_string(others.size() - 1) + " more" : "") +
+          "; give another --run-id, or none (a fresh one)");
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+}
+
 // logs/launch[-HOST].status.json: the children, the run, the verdict.
 void write_launch_status(const LaunchOptions& o, const LaunchConfig& c,
                          const std::vector<Child>& children, const SuperviseResult& run,
@@ -127,6 +149,7 @@ int launch(const LaunchOptions& o, const std::vector<std::string>& args) {
   fs::create_directories(c.out_dir / "logs");
   std::optional<Coordinator> coordinator;
   if (c.coordinator) coordinator.emplace(o, c);
+  if (coordinator) refuse_run_id_in_use(o, c, *coordinator);
 
   Share share = host_share(o, c, args);
   std::vector<Child>& children = share.children;

@@ -3,7 +3,9 @@
 # its own partition, quad.<run id>): a lock-step paper flight and a lock-step 4-vehicle fleet,
 # started together, each equal their reference bit for bit; then a real-time fleet and a
 # lock-step paper flight together: both converge, the lock-step one still bit for bit. Each
-# heard the other run (logged once, counted in its status) and carried on.
+# heard the other run (logged once, counted in its status) and carried on. A third launcher
+# given the real-time run's --run-id while it flies is refused before it starts anything,
+# naming a process of that run, and the run flies on undisturbed.
 source "$(dirname "$0")/../lib.sh" "$@"
 shortened "$src/deploy/scenarios/paper.yaml" 6.0 "$work/paper.yaml"
 fleet4 6 "$work/fleet4.yaml"
@@ -29,6 +31,16 @@ heard() { status "$work/$1" plant-0 other_runs; }
 
 launch rt "$work/fleet4rt.yaml" -m realtime; c=$!
 launch paper2 "$work/paper.yaml"; d=$!
+sleep 3
+set +e
+"$bin/quad_launch" -s "$work/paper.yaml" -o "$work/rt_again" -D "$domain" --no-figures \
+  --run-id rt > "$work/rt_again.log" 2>&1
+rc=$?
+set -e
+[ $rc = $EXIT_BAD_INPUT ] || { cat "$work/rt_again.log" >&2; fail "a second run with a run id in use: exit $rc, not $EXIT_BAD_INPUT"; }
+grep -qE "run id 'rt' is in use on domain $domain by another run: participant '[a-z-]+[0-9]*' \(pid [0-9]+ on host " "$work/rt_again.log" ||
+  { cat "$work/rt_again.log" >&2; fail "the refusal does not name the other run's process"; }
+[ ! -e "$work/rt_again/logs/plant-0.log" ] || fail "the refused run started processes"
 wait_expect $EXIT_OK $d "$work/paper2.log"
 wait_realtime $c "$work/rt.log" "$work/rt"
 assert_same_csvs "$work/ref_paper" "$work/paper2" > /dev/null

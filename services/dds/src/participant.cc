@@ -4,6 +4,7 @@
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 #include <spdlog/spdlog.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -43,8 +44,17 @@ class OtherRunsListener : public fdds::DomainParticipantListener {
       eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
     using Status = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo::DISCOVERY_STATUS;
     if (info.status != Status::DISCOVERED_PARTICIPANT || run_id_ == "*") return;
+    std::string origin;
+    for (auto it = info.info.m_properties.begin(); it != info.info.m_properties.end(); ++it)
+      if (it->first() == "quad.origin") origin = it->second();
     for (auto it = info.info.m_properties.begin(); it != info.info.m_properties.end(); ++it) {
-      if (it->first() != "quad.run_id" || it->second() == run_id_) continue;
+      if (it->first() != "quad.run_id") continue;
+      if (it->second() == run_id_) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        same_run_.push_back("'" + info.info.m_participantName.to_string() + "'" +
+                            (origin.empty() ? std::string() : " (" + origin + ")"));
+        continue;
+      }
       const std::string other = it->second();
       std::lock_guard<std::mutex> lock(mutex_);
       ++participants_;
@@ -66,6 +76,10 @@ class OtherRunsListener : public fdds::DomainParticipantListener {
     std::lock_guard<std::mutex> lock(mutex_);
     return participants_;
   }
+  std::vector<std::string> same_run() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return same_run_;
+  }
 
  private:
   const std::string run_id_;
@@ -73,10 +87,14 @@ class OtherRunsListener : public fdds::DomainParticipantListener {
   mutable std::mutex mutex_;
   std::vector<std::string> runs_;
   long participants_ = 0;
+  std::vector<std::string> same_run_;  // participants of this run id heard, as named in messages
 };
 
 std::vector<std::string> Participant::other_runs() const { return other_runs_->runs(); }
 long Participant::other_run_participants() const { return other_runs_->participants(); }
+std::vector<std::string> Participant::same_run_participants() const {
+  return other_runs_->same_run();
+}
 
 Participant::Participant(const ParticipantOptions& options) : options_(options) {
   // Fast DDS's own log goes to stderr at warning level; ours is spdlog. With security, the
@@ -185,6 +203,11 @@ Participant::Participant(const ParticipantOptions& options) : options_(options) 
     }
   }
   qos.properties().properties().emplace_back("quad.run_id", options.run_id, true);
+  // Who it is, for the message of a run that finds its id in use: "pid P on host H".
+  char host[256] = {};
+  ::gethostname(host, sizeof host - 1);
+  qos.properties().properties().emplace_back(
+      "quad.origin", "pid " + std::to_string(::getpid()) + " on host " + host, true);
   other_runs_ = std::make_unique<OtherRunsListener>(options.run_id, options.domain);
   participant_ =
       factory->create_participant(options.domain, qos, other_runs_.get(), fdds::StatusMask::none());

@@ -72,6 +72,7 @@ class Node {
   // "deadline_missed=N liveliness_lost=N incompatible_qos=N (outside the run: deadline_missed=N)",
   // summed over every endpoint: the line each process logs at exit, which tests read.
   std::string status_report() const;
+  const Participant& participant() const { return *participant_; }
   // The same counters as JSON: {"deadline_missed", "deadline_missed_outside", "liveliness_lost",
   // "incompatible_qos", "samples_lost", "machine_stalls" (real time only), "transport":
   // {"received", "dropped", "delayed"} (a lossy or delayed transport only), "readers": per

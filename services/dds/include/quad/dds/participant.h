@@ -99,6 +99,9 @@ class Participant {
   // The other runs heard on the domain (their ids, in the order heard) and their participants.
   std::vector<std::string> other_runs() const;
   long other_run_participants() const;
+  // The participants of this run id heard on the domain, each as "'<name>' (pid P on host H)"
+  // (participant property quad.origin), in the order heard.
+  std::vector<std::string> same_run_participants() const;
 
  private:
   ParticipantOptions options_;
