@@ -30,6 +30,11 @@ install(PROGRAMS ${PROJECT_SOURCE_DIR}/deploy/security/make_security.sh
 install(FILES ${PROJECT_SOURCE_DIR}/deploy/security/roles.txt DESTINATION ${quad_data}/security)
 install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${quad_doc})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${quad_doc}/docs)  # README links docs/
+# The images README.md and docs/ show, at the same relative place (monitor/figures/...).
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/monitor/figures/ DESTINATION ${quad_doc}/monitor/figures
+        FILES_MATCHING PATTERN "*.png")
+# Debian's copyright file (DEP-5) in the package's doc folder.
+install(FILES ${PROJECT_SOURCE_DIR}/deploy/debian/copyright DESTINATION ${quad_doc})
 
 # The Debian package. Its Depends: the shared libraries' packages as dpkg-shlibdeps finds them
 # (Fast DDS, Fast CDR, spdlog, yaml-cpp, cpp-httplib, zstd, lz4, zlib, ...), and what the

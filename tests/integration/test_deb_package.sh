@@ -46,9 +46,25 @@ contents=$(dpkg-deb -c "$deb")
 for f in ./usr/bin/quad_launch ./usr/bin/quad_plant ./usr/bin/quad_figures \
   ./usr/share/quad-dds/quad_qos.xml ./usr/share/quad-dds/web/index.html \
   ./usr/share/quad-dds/scenarios/paper.yaml ./usr/share/quad-dds/figures/figures.gp \
-  ./usr/share/quad-dds/security/make_security.sh ./usr/share/doc/quad-dds/README.md; do
+  ./usr/share/quad-dds/security/make_security.sh ./usr/share/doc/quad-dds/README.md \
+  ./usr/share/doc/quad-dds/copyright; do
   grep -q " $f\$" <<< "$contents" || fail "the package has no $f"
 done
+# Every image README.md and docs/*.md show is in the package where their links point.
+mkdir -p "$work/unpacked" && dpkg-deb -x "$deb" "$work/unpacked"
+doc=$work/unpacked/usr/share/doc/quad-dds
+missing=$(python3 - "$doc" <<'PY'
+import pathlib, re, sys
+doc = pathlib.Path(sys.argv[1])
+for md in [doc / "README.md", *sorted((doc / "docs").glob("*.md"))]:
+    for link in re.findall(r"!\[[^\]]*\]\(([^)\s]+)\)", md.read_text()):
+        if "://" not in link and not (md.parent / link).is_file():
+            print(f"{md.relative_to(doc)} -> {link}")
+PY
+)
+[ -z "$missing" ] || fail "images the package's docs link to are missing: $missing"
+head -1 "$doc/copyright" | grep -q "^Format: https://www.debian.org/doc/packaging-manuals/copyright-format/1.0/" ||
+  fail "the copyright file is not DEP-5"
 if grep -q "/usr/bin/test_" <<< "$contents"; then fail "the package carries test programs"; fi
 pass "$(basename "$deb"): Depends: $depends"
 
