@@ -19,6 +19,7 @@
 #include "quad/dds/node.h"
 #include "quad/monitor/fleet_monitor.h"
 #include "quad/monitor/terminal_view.h"
+#include "quad/process/process_log.h"
 
 namespace quad {
 
@@ -38,7 +39,8 @@ class LiveView {
       mode_ = Mode::Table;
     else
       mode_ = Mode::Log;
-    colour_ = ::isatty(fd);
+    refresh_ = ::isatty(fd);
+    colour_ = dds::colour_wanted(fd);  // NO_COLOR: the table's cells plain, still redrawn
   }
 
   void expect_vehicle(int id) {
@@ -118,7 +120,7 @@ class LiveView {
     }
     TerminalViewOptions o;
     o.colour = colour_;
-    const std::string text = (colour_ ? "\033[H\033[2J" : "") + render_table(s, o);
+    const std::string text = (refresh_ ? "\033[H\033[2J" : "") + render_table(s, o);
     (void)!::write(fd_, text.data(), text.size());
   }
 
@@ -161,7 +163,8 @@ class LiveView {
   dds::WallClock clock_;
   int fd_;
   double period_;
-  bool colour_ = false;
+  bool colour_ = false;   // colours in the cells (colour_wanted)
+  bool refresh_ = false;  // a terminal: each frame drawn over the last
   std::chrono::steady_clock::time_point last_{};
 };
 

@@ -3,6 +3,8 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include <unistd.h>
+
 #include <atomic>
 #include <cstdlib>
 #include <fastdds/dds/log/Log.hpp>
@@ -48,6 +50,11 @@ bool set(const char* name) {  // set and not empty (and not "0")
 }
 
 }  // namespace
+
+bool colour_wanted(int fd) {
+  if (set("NO_COLOR")) return false;
+  return set("CLICOLOR_FORCE") || ::isatty(fd);
+}
 
 void setup_process_log(const std::string& name) {
   if (set("NO_COLOR") || set("CLICOLOR_FORCE")) {

@@ -12,6 +12,10 @@
 namespace quad::dds {
 
 // Sets the process's log up as above; `name` goes in every line. Call once, first.
+// Whether what goes to `fd` is coloured: never when NO_COLOR is set, always when CLICOLOR_FORCE
+// is (NO_COLOR wins), else when `fd` is a terminal.
+bool colour_wanted(int fd);
+
 void setup_process_log(const std::string& name);
 
 // Fast DDS log entries seen so far: {"errors": n, "warnings": n, "infos": n}.
