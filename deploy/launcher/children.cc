@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <cstring>
+#include <fstream>
 #include <stdexcept>
 #include <thread>
 
@@ -90,6 +91,21 @@ std::vector<Child*> reap(std::vector<Child>& children) {
     }
   }
   return now;
+}
+
+std::string last_error(const std::filesystem::path& log) {
+  std::ifstream in(log, std::ios::binary);
+  if (!in) return "";
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  const std::streamoff from = size > 65536 ? size - 65536 : 0;  // the end of a long log
+  in.seekg(from);
+  std::string line, last;
+  const std::string tag = "] [error] ";
+  while (std::getline(in, line))
+    if (const auto at = line.find(tag); at != std::string::npos)
+      last = line.substr(at + tag.size());
+  return last;
 }
 
 std::string describe_exit(int status) {

@@ -48,6 +48,9 @@ std::vector<Child*> reap(std::vector<Child>& children);
 
 // "exited with status 3", "killed by signal 9".
 std::string describe_exit(int status);
+// The last error a child logged (its "[error]" line without the time and the process's name),
+// from the end of its log; "" for none: the cause of its exit, for the console.
+std::string last_error(const std::filesystem::path& log);
 // Exited 0; for another host's launcher also 4 or 5, a verdict on a run flown to the end.
 bool exited_ok(const Child& c);
 

@@ -84,7 +84,9 @@ SuperviseResult supervise(std::vector<Child>& children, const SupervisePolicy& p
                       describe_exit(c->status), c->log.string());
         monitor_failed = true;
       } else {
-        spdlog::error("{} {} (log: {})", c->name, describe_exit(c->status), c->log.string());
+        const std::string why = last_error(c->log);
+        spdlog::error("{} {} (log: {}){}{}", c->name, describe_exit(c->status), c->log.string(),
+                      why.empty() ? "" : ": ", why);
         failed = true;
       }
     }

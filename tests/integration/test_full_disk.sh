@@ -19,6 +19,10 @@ set +e; wait $launcher; rc=$?; set -e
 [ $rc = $EXIT_FAILED ] || fail "the launcher exited $rc, expected 1: $(grep -v RTPS_ "$work/launch.log" | tail -n 3)"
 grep -q "error writing $work/run/vehicle_0.csv: File too large" "$work/run/logs/recorder.log" ||
   fail "the recorder did not name the failed write: $(grep -v RTPS_ "$work/run/logs/recorder.log" | tail -n 2)"
+# The console says why, naming the file (not only "exited with status 6").
+grep -q "recorder exited with status 6 (log: .*): error writing $work/run/vehicle_0.csv: File too large" "$work/launch.log" ||
+  fail "the launcher's console does not give the recorder's cause: $(grep -v RTPS_ "$work/launch.log" | grep error | head -n 3)"
+! ls "$work/run/logs/"*.tmp > /dev/null 2>&1 || fail "part files left: $(ls "$work/run/logs/"*.tmp)"
 [ "$(status "$work/run" launch children.name=recorder.exit_code)" = 6 ] ||
   fail "the recorder's exit status: $(status "$work/run" launch children.name=recorder.exit_code)"
 steps=$(status "$work/run" plant-0 steps)

@@ -27,14 +27,21 @@ void write_status(const std::filesystem::path& path, const nlohmann::json& statu
   {
     std::ofstream out(tmp);
     out << status.dump(2) << "\n";
+    out.close();  // the write's last bytes go out here: a full disk shows now
     if (!out) {
-      spdlog::error("{}: cannot write the status file", tmp.string());
+      std::error_code rm;
+      std::filesystem::remove(tmp, rm);  // no part file left behind
+      spdlog::error("{}: cannot write the status file (disk full?)", path.string());
       return;
     }
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
-  if (ec) spdlog::error("{}: cannot write the status file: {}", path.string(), ec.message());
+  if (ec) {
+    std::error_code rm;
+    std::filesystem::remove(tmp, rm);
+    spdlog::error("{}: cannot write the status file: {}", path.string(), ec.message());
+  }
 }
 
 nlohmann::json percentiles(std::vector<double> us) {
