@@ -87,14 +87,17 @@ Share host_share(const LaunchOptions& o, LaunchConfig& c, const std::vector<std:
   return s;
 }
 
-// A run id given with --run-id (not a fresh one, not a deployment's whose hosts share it) that
+// A run id given with --run-id (not a fresh one, not a deployment's whose hosts share it, not
+// a secured run's) that
 // another run on the domain already uses: its processes would read each other's samples (one
 // run's recording silently differed from its reference; the other's plant aborted in Fast
 // DDS). Before any child starts, every participant of this id heard within `listen_s` is
 // another run's; throws ConfigError naming the first.
 void refuse_run_id_in_use(const LaunchOptions& o, const LaunchConfig& c, const Coordinator& co,
                           double listen_s = 1.5) {
-  if (o.run_id.empty() || c.deployment) return;
+  // A secured run is closed to a process without its credentials (whose discovery is still
+  // heard, before its authentication fails: test_security_flight's intruder).
+  if (o.run_id.empty() || c.deployment || !c.security.empty()) return;
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(listen_s);
   while (std::chrono::steady_clock::now() < until && !dds::stop_requested()) {
     const std::vector<std::string> others = co.same_run();

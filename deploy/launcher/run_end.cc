@@ -3,7 +3,10 @@
 #include <spdlog/spdlog.h>
 #include <sys/wait.h>
 
+#include <chrono>
+#include <cstdio>
 #include <cstdlib>
+#include <fstream>
 
 #include "quad/monitor/recording.h"
 
@@ -13,12 +16,36 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The figures of the recording (quad_figures); false when they failed.
+// The figures of the recording (quad_figures), its output in logs/figures.log and its
+// progress on the console every 2 s (a fleet's figures take minutes); false when they failed.
 bool render_figures(const fs::path& bin_dir, const fs::path& out_dir) {
   const fs::path log = out_dir / "logs" / "figures.log";
-  const std::string cmd = "'" + (bin_dir / "quad_figures").string() + "' '" + out_dir.string() +
-                          "' > '" + log.string() + "' 2>&1";
-  if (std::system(cmd.c_str()) != 0) {
+  const std::string cmd =
+      "'" + (bin_dir / "quad_figures").string() + "' '" + out_dir.string() + "' 2>&1";
+  std::ofstream out(log);
+  FILE* p = ::popen(cmd.c_str(), "r");
+  if (!p) {
+    spdlog::error("figures: cannot start {}", (bin_dir / "quad_figures").string());
+    return false;
+  }
+  spdlog::info("drawing the figures into {} (log: {})", (out_dir / "figures").string(),
+               log.string());
+  auto last = std::chrono::steady_clock::now();
+  std::string progress;  // the newest progress line not yet shown
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, p)) {
+    out << buf;
+    const std::string line(buf);
+    if (line.find("] vehicle ") == std::string::npos) continue;
+    progress = line.substr(0, line.find_last_not_of('\n') + 1);
+    if (std::chrono::steady_clock::now() - last >= std::chrono::seconds(2)) {
+      spdlog::info("{}", progress);
+      progress.clear();
+      last = std::chrono::steady_clock::now();
+    }
+  }
+  const int rc = ::pclose(p);
+  if (rc != 0) {
     spdlog::error("figures failed (log: {})", log.string());
     return false;
   }

@@ -60,10 +60,14 @@ shopt -s nullglob
 files=("$run_dir"/vehicle_*.csv)
 [ ${#files[@]} -gt 0 ] || { echo "quad_figures: $run_dir: no vehicle_*.csv recordings" >&2; exit 2; }
 count=0
+total=${#files[@]}
+[ -z "$only" ] || total=1
 for csv in "${files[@]}"; do
   name=$(basename "$csv" .csv)
   id=${name#vehicle_}
   [ -z "$only" ] || [ "$id" = "$only" ] || continue
+  # Progress, a line per vehicle (quad_launch shows one every 2 s while it waits).
+  echo "quad_figures: [$((count + 1))/$total] vehicle $id: Figures 2-6"
   head -n 1 "$csv" | grep -q '\berr_p_obs\b' || { echo "quad_figures: $csv: not a recording (no err_p_obs column)" >&2; exit 2; }
   [ "$(wc -l < "$csv")" -ge 3 ] || { echo "quad_figures: $csv: fewer than 2 samples" >&2; exit 2; }
   gnuplot -e "csv='$csv'; out='$out_dir/$name'; title_tag='vehicle $id'" "$script"

@@ -49,7 +49,13 @@ ReplayModel::ReplayModel(const fs::path& path)
     ids_.push_back(id);
     dropped_ += v.dropped;
   }
-  if (steps_.empty()) throw std::runtime_error(file_.string() + ": no vehicle's steps in it");
+  if (steps_.empty())
+    throw std::runtime_error(
+        file_.string() + ": no vehicle's steps in it" +
+        (res.read.finished ? std::string()
+                           : " (the file stops at byte " + std::to_string(res.read.whole_bytes) +
+                                 " of " + std::to_string(std::filesystem::file_size(file_)) +
+                                 ", before its first whole chunk: cut, or its writer killed)"));
   std::stable_sort(steps_.begin(), steps_.end(), [](const Step& a, const Step& b) {
     return a.t < b.t || (a.t == b.t && a.id < b.id);
   });

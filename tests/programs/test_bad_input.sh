@@ -107,10 +107,11 @@ done
 # of someone's files (no .quad.lock), in either program.
 mkdir -p "$work/busy"
 echo other-run > "$work/busy/.quad.lock"
-python3 -c 'import fcntl, sys, time; f = open(sys.argv[1], "a"); fcntl.flock(f, fcntl.LOCK_EX); time.sleep(30)' \
-  "$work/busy/.quad.lock" > /dev/null 2>&1 &
+python3 -c 'import fcntl, sys, time; f = open(sys.argv[1], "a"); fcntl.flock(f, fcntl.LOCK_EX); open(sys.argv[2], "w").close(); time.sleep(30)' \
+  "$work/busy/.quad.lock" "$work/busy.held" > /dev/null 2>&1 &
 holder=$!
-sleep 0.2
+for _ in $(seq 100); do [ -e "$work/busy.held" ] && break; sleep 0.05; done
+[ -e "$work/busy.held" ] || fail "the lock holder did not take the lock"
 expect_error "a folder in use by another run" "is in use by run 'other-run'" \
   "$bin/quad_reference" --scenario "$src/deploy/scenarios/paper.yaml" --out "$work/busy" --force
 [ ! -e "$work/busy/vehicle_0.csv" ] || fail "quad_reference wrote into a folder another run holds"

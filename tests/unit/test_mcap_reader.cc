@@ -161,3 +161,65 @@ TEST(McapReader, DamageIsRefusedNamingTheFileAndTheByte) {
   }
   fs::remove(f);
 }
+
+// A finished file with any one byte changed is refused, naming the byte, or reads the same:
+// never fewer messages as if its writer had been killed (a flipped length once read as a torn
+// last record), never a footer taken on trust (a flipped summary offset once passed).
+TEST(McapReader, AnyOneFlippedByteOfAFinishedFileIsNamedOrHarmless) {
+  const fs::path f = temp_file("reader_flips"), g = temp_file("reader_flipped");
+  write_file(f, Compression::None, 30);
+  std::string bytes;
+  {
+    std::ifstream in(f, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    bytes = s.str();
+  }
+  Reader whole(f);
+  const auto want = read_all(whole);
+  ASSERT_EQ(want.size(), 30u);
+  long refused = 0;
+  for (std::size_t i = 0; i < bytes.size(); ++i) {
+    std::string b = bytes;
+    b[i] = static_cast<char>(b[i] ^ 0x01);
+    std::ofstream(g, std::ios::binary | std::ios::trunc) << b;
+    try {
+      Reader r(g);
+      quad::mcap::ReadResult res;
+      const auto got = read_all(r, &res);
+      ASSERT_TRUE(res.finished) << "byte " << i << ": read as a file that stops early";
+      ASSERT_EQ(got.size(), want.size()) << "byte " << i;
+      for (std::size_t k = 0; k < got.size(); ++k) {
+        ASSERT_EQ(got[k].data, want[k].data) << "byte " << i << ", message " << k;
+        ASSERT_EQ(got[k].log_time, want[k].log_time) << "byte " << i << ", message " << k;
+      }
+    } catch (const ReadError& e) {
+      ++refused;
+      ASSERT_NE(std::string(e.what()).find(g.string() + ": at byte "), std::string::npos)
+          << "byte " << i << ": " << e.what();
+    }
+  }
+  // Every byte of our files is covered by a CRC, the magic or a length: all are refused.
+  EXPECT_EQ(refused, static_cast<long>(bytes.size()));
+  fs::remove(f);
+  fs::remove(g);
+}
+
+// A file cut anywhere (a copy that stopped) reads as one that stops early, up to its last
+// whole record, never as damaged: only a file that ends with the magic claims to be whole.
+TEST(McapReader, AFileCutAnywhereStopsEarlyWithItsWholeRecords) {
+  const fs::path f = temp_file("reader_cuts"), g = temp_file("reader_cut");
+  write_file(f, Compression::None, 30);
+  const auto size = fs::file_size(f);
+  for (std::uintmax_t cut = 40; cut + 8 < size; cut += 7) {  // after the Header
+    fs::copy_file(f, g, fs::copy_options::overwrite_existing);
+    fs::resize_file(g, cut);
+    Reader r(g);
+    quad::mcap::ReadResult res;
+    read_all(r, &res);
+    EXPECT_FALSE(res.finished) << cut;
+    EXPECT_LE(res.whole_bytes, cut) << cut;
+  }
+  fs::remove(f);
+  fs::remove(g);
+}

@@ -138,6 +138,13 @@ Reader::Reader(const std::filesystem::path& path) : path_(path) {
   library_ = c.str();
   data_crc_ = crc32_of(crc32_of(data_crc_, head, 9), content.data(), content.size());
   offset_ += 9 + len;
+  if (size_ >= offset_ + kMagicSize) {
+    char tail[kMagicSize];
+    in_.seekg(static_cast<std::streamoff>(size_ - kMagicSize));
+    closed_ = in_.read(tail, kMagicSize) && std::memcmp(tail, kMagic, kMagicSize) == 0;
+    in_.clear();
+    in_.seekg(static_cast<std::streamoff>(offset_));
+  }
 }
 
 void Reader::fail(std::uint64_t offset, const std::string& what) const {
@@ -148,15 +155,46 @@ ReadResult Reader::read(const std::function<void(const Message&)>& on_message) {
   ReadResult r;
   r.whole_bytes = offset_;
   std::string content;
+  // A file that ends with the magic is whole: stopping early in it is damage (a cut or a
+  // flipped length), named at its byte; one without is a killed writer's, read to its end.
+  const auto stops = [&](const char* what) {
+    if (closed_)
+      fail(offset_, std::string(what) + ", in a file that ends with the MCAP magic: it is damaged");
+  };
+  bool after_data_end = false;
   while (true) {
     unsigned char head[9];
-    if (size_ - offset_ < 9 || !in_.read(reinterpret_cast<char*>(head), 9)) break;  // stops early
+    if (size_ - offset_ < 9 || !in_.read(reinterpret_cast<char*>(head), 9)) {
+      stops("no whole record here");
+      break;
+    }
     std::uint64_t len = 0;
     for (int i = 0; i < 8; ++i) len |= std::uint64_t{head[1 + i]} << (8 * i);
-    if (len > size_ - offset_ - 9) break;  // a torn last record
+    if (len > size_ - offset_ - 9) {  // a torn last record
+      stops(("a record of " + std::to_string(len) + " bytes runs past the end").c_str());
+      break;
+    }
     content.resize(len);
     if (!in_.read(content.data(), static_cast<std::streamsize>(len))) break;
     const std::uint64_t at = offset_;
+    if (after_data_end && head[0] != kFooter) {
+      if (summary_start_ == 0) summary_start_ = at;
+      summary_crc_ = crc32_of(crc32_of(summary_crc_, head, 9), content.data(), content.size());
+    }
+    if (head[0] == kFooter) {
+      // summary_start, summary_offset_start, and the CRC-32 of the summary section through
+      // the footer's first two fields (the spec's Footer).
+      Cursor f(content, [&](const std::string& what) { fail(at, "Footer: " + what); });
+      const std::uint64_t summary_start = f.u64();
+      f.u64();
+      const std::uint32_t want = f.u32();
+      if (summary_start != summary_start_)
+        fail(at, "the footer puts the summary at byte " + std::to_string(summary_start) +
+                     ", but it starts at byte " + std::to_string(summary_start_));
+      const std::uint32_t got = crc32_of(crc32_of(summary_crc_, head, 9), content.data(), 16);
+      if (want != 0 && want != got) fail(at, "the summary section does not match its CRC-32");
+    }
+    if (head[0] == kDataEnd) after_data_end = true;
     if (head[0] == kDataEnd) {
       Cursor c(content, [&](const std::string& what) { fail(at, "Data End: " + what); });
       const std::uint32_t want = c.u32();

@@ -44,12 +44,19 @@ class OtherRunsListener : public fdds::DomainParticipantListener {
       eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
     using Status = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo::DISCOVERY_STATUS;
     if (info.status != Status::DISCOVERED_PARTICIPANT || run_id_ == "*") return;
-    std::string origin;
-    for (auto it = info.info.m_properties.begin(); it != info.info.m_properties.end(); ++it)
+    std::string origin, role;
+    for (auto it = info.info.m_properties.begin(); it != info.info.m_properties.end(); ++it) {
       if (it->first() == "quad.origin") origin = it->second();
+      if (it->first() == "quad.role") role = it->second();
+    }
     for (auto it = info.info.m_properties.begin(); it != info.info.m_properties.end(); ++it) {
       if (it->first() != "quad.run_id") continue;
       if (it->second() == run_id_) {
+        // A monitor (recorder, quadctl) joins a run by its id on purpose; a launcher or a
+        // loop role of this id is a run of its own.
+        if (role != "launcher" && role != "plant" && role != "observer" && role != "position" &&
+            role != "attitude")
+          continue;
         std::lock_guard<std::mutex> lock(mutex_);
         same_run_.push_back("'" + info.info.m_participantName.to_string() + "'" +
                             (origin.empty() ? std::string() : " (" + origin + ")"));
@@ -208,6 +215,7 @@ Participant::Participant(const ParticipantOptions& options) : options_(options) 
   ::gethostname(host, sizeof host - 1);
   qos.properties().properties().emplace_back(
       "quad.origin", "pid " + std::to_string(::getpid()) + " on host " + host, true);
+  qos.properties().properties().emplace_back("quad.role", options.security_role, true);
   other_runs_ = std::make_unique<OtherRunsListener>(options.run_id, options.domain);
   participant_ =
       factory->create_participant(options.domain, qos, other_runs_.get(), fdds::StatusMask::none());

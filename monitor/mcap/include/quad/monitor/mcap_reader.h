@@ -84,6 +84,11 @@ class Reader {
   std::uint64_t size_ = 0;      // of the file when opened
   std::uint64_t offset_ = 0;    // of the next record
   std::uint32_t data_crc_ = 0;  // CRC-32 of the bytes before the next record
+  // The file ends with the MCAP magic: it claims to be whole, so a record that runs past its
+  // end is damage, not a writer killed mid-record.
+  bool closed_ = false;
+  std::uint64_t summary_start_ = 0;  // offset of the first record after Data End; 0: none yet
+  std::uint32_t summary_crc_ = 0;    // CRC-32 of the summary section's bytes read so far
   std::string profile_, library_;
   std::map<std::uint16_t, Schema> schemas_;
   std::map<std::uint16_t, Channel> channels_;

@@ -99,8 +99,9 @@ class Participant {
   // The other runs heard on the domain (their ids, in the order heard) and their participants.
   std::vector<std::string> other_runs() const;
   long other_run_participants() const;
-  // The participants of this run id heard on the domain, each as "'<name>' (pid P on host H)"
-  // (participant property quad.origin), in the order heard.
+  // The launchers and loop roles (plant, observer, position, attitude; participant property
+  // quad.role) of this run id heard on the domain, each as "'<name>' (pid P on host H)"
+  // (property quad.origin), in the order heard. Monitors, which join a run by its id, are not.
   std::vector<std::string> same_run_participants() const;
 
  private:
