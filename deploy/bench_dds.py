@@ -127,10 +127,4 @@ def main():
 
 
 if __name__ == "__main__":
-    try:
-        main()
-    except B.BenchError as e:
-        print(f"bench_dds.py: {e}", file=sys.stderr)
-        sys.exit(e.code)
-    except KeyboardInterrupt:
-        sys.exit(130)
+    B.run_tool(main)

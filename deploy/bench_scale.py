@@ -298,10 +298,4 @@ def report(rows, rtt, floor, ring_us, capacity, own):
 
 
 if __name__ == "__main__":
-    try:
-        main()
-    except B.BenchError as e:
-        print(f"bench_scale.py: {e}", file=sys.stderr)
-        sys.exit(e.code)
-    except KeyboardInterrupt:
-        sys.exit(130)
+    B.run_tool(main)

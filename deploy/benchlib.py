@@ -195,6 +195,18 @@ def machine():
             "kernel": os.uname().release}
 
 
+def run_tool(main):
+    """Runs a tool's main(): a BenchError ends it with its message and code, Ctrl-C with 130."""
+    name = pathlib.Path(sys.argv[0]).name
+    try:
+        sys.exit(main() or 0)
+    except BenchError as e:
+        print(f"{name}: {e}", file=sys.stderr)
+        sys.exit(e.code)
+    except KeyboardInterrupt:
+        sys.exit(130)
+
+
 def say(*a):
     print(*a, flush=True)
 

@@ -209,10 +209,4 @@ def fly(a, links, d, csv_path):
 
 
 if __name__ == "__main__":
-    try:
-        main()
-    except B.BenchError as e:
-        print(f"fault_sweep.py: {e}", file=sys.stderr)
-        sys.exit(e.code)
-    except KeyboardInterrupt:
-        sys.exit(130)
+    B.run_tool(main)
