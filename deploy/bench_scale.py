@@ -198,6 +198,13 @@ def main():
     B.say(f"\nbench_scale.py: {out / 'bench_scale.csv'}, {out / 'bench_scale.json'}")
 
 
+def memory_per_vehicle(by_n):
+    """[MiB] per vehicle beyond the fixed cost: the peak memory's growth from the smallest to
+    the largest fleet of `by_n` (vehicles -> row), and the two fleets."""
+    lo, hi = min(by_n), max(by_n)
+    return round((by_n[hi]["peak_mem_mib"] - by_n[lo]["peak_mem_mib"]) / (hi - lo), 3), lo, hi
+
+
 def report(rows, rtt, floor, ring_us, capacity, own):
     """Prints the table; the figures of bench_scale.json."""
     ls = {r["vehicles"]: r for r in rows if r["kind"] == "lockstep"}
@@ -254,9 +261,7 @@ def report(rows, rtt, floor, ring_us, capacity, own):
     rt = {r["vehicles"]: r for r in rows
           if r["kind"] == "realtime_250hz" and r["within_limits"] == "yes"}
     if len(rt) >= 2:
-        lo, hi = min(rt), max(rt)
-        res["realtime_memory_per_vehicle_mib"] = round(
-            (rt[hi]["peak_mem_mib"] - rt[lo]["peak_mem_mib"]) / (hi - lo), 3)
+        res["realtime_memory_per_vehicle_mib"], lo, hi = memory_per_vehicle(rt)
         p(f"| real-time memory per vehicle beyond the fixed cost ({hi} vs {lo}, within the "
           f"limits) | {res['realtime_memory_per_vehicle_mib']:.2f} MiB |")
         xs = sorted(rt)
@@ -289,9 +294,7 @@ def report(rows, rtt, floor, ring_us, capacity, own):
           f" us (open: {a['loop_latency_p99_us']} us), {b['cpu_cores_per_vehicle']} cores per "
           f"vehicle (open: {a['cpu_cores_per_vehicle']}), misses {b['deadline_miss_pct']} % |")
     if len(ls) >= 2:
-        lo, hi = min(ls), max(ls)
-        res["memory_per_vehicle_mib"] = round(
-            (ls[hi]["peak_mem_mib"] - ls[lo]["peak_mem_mib"]) / (hi - lo), 3)
+        res["memory_per_vehicle_mib"], lo, hi = memory_per_vehicle(ls)
         p(f"| memory per vehicle beyond the fixed cost (lock-step, {hi} vs {lo}) | "
           f"{res['memory_per_vehicle_mib']:.2f} MiB |")
     return res

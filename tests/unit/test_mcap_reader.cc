@@ -69,6 +69,13 @@ void write_file(const fs::path& path, Compression c, int n, int flush_after = -1
   w.close();
 }
 
+std::string file_bytes(const fs::path& f) {
+  std::ifstream in(f, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
 }  // namespace
 
 TEST(McapReader, EveryMessageComesBackWithEachCompression) {
@@ -132,13 +139,7 @@ TEST(McapReader, DamageIsRefusedNamingTheFileAndTheByte) {
   const fs::path f = temp_file("reader_damage");
   write_file(f, Compression::None, 100);
   // A byte inside the first chunk's records: its CRC-32 no longer matches.
-  std::string bytes;
-  {
-    std::ifstream in(f, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    bytes = s.str();
-  }
+  std::string bytes = file_bytes(f);
   const auto at = bytes.find(payload(10));
   ASSERT_NE(at, std::string::npos);
   bytes[at] ^= 0x20;
@@ -168,13 +169,7 @@ TEST(McapReader, DamageIsRefusedNamingTheFileAndTheByte) {
 TEST(McapReader, AnyOneFlippedByteOfAFinishedFileIsNamedOrHarmless) {
   const fs::path f = temp_file("reader_flips"), g = temp_file("reader_flipped");
   write_file(f, Compression::None, 30);
-  std::string bytes;
-  {
-    std::ifstream in(f, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    bytes = s.str();
-  }
+  std::string bytes = file_bytes(f);
   Reader whole(f);
   const auto want = read_all(whole);
   ASSERT_EQ(want.size(), 30u);
