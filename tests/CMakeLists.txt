@@ -59,6 +59,7 @@ quad_unit_test(test_fault_request SOURCES unit/test_fault_request.cc LIBS quad_r
 quad_unit_test(test_record_flow SOURCES unit/test_record_flow.cc LIBS quad_roles)
 # The role services: each process's decisions, without DDS.
 quad_unit_test(test_plant_service SOURCES unit/test_plant_service.cc LIBS quad_roles)
+quad_unit_test(test_loop_keeping SOURCES unit/test_loop_keeping.cc LIBS quad_roles)
 quad_unit_test(test_failsafe_rotors SOURCES unit/test_failsafe_rotors.cc LIBS quad_roles)
 quad_unit_test(test_observer_service SOURCES unit/test_observer_service.cc LIBS quad_roles)
 quad_unit_test(test_position_service SOURCES unit/test_position_service.cc LIBS quad_roles)

@@ -63,7 +63,8 @@ Verdict judge(int exit_code, const std::vector<std::filesystem::path>& plants,
     }
     for (const auto& c : st.value("crashes", nlohmann::json::array()))
       fail(c.get<std::string>() + " (crashed)");
-    if (st.contains("stall") && st["stall"].is_string()) fail(st["stall"].get<std::string>());
+    for (const char* key : {"stall", "behind"})  // the loop stalled; it could not keep real time
+      if (st.contains(key) && st[key].is_string()) fail(st[key].get<std::string>());
   }
   if (!summary.empty()) {
     std::string why;

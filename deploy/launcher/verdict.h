@@ -3,7 +3,8 @@
 // (every vehicle recorded to the end, nothing dropped; every vehicle settled). The
 // launcher's exit status follows from it (docs/operations.md, "Exit status"):
 //   0  every vehicle flew to the end, was recorded whole and converged;
-//   1  a failure: a process failed, a vehicle crashed, the loop stalled, the run timed out;
+//   1  a failure: a process failed, a vehicle crashed, the loop stalled, the machine could
+//      not keep real time (the plant's loop keeping), the run timed out;
 //   4  flown and recorded whole, but a vehicle ended farther from its reference than the
 //      scenario's converge_within (summary.json: converged false);
 //   5  flown to the end, but the recording has gaps: steps missing or dropped (real time:

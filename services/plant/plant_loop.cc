@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 #include "quad/runtime/main_loop.h"
@@ -44,6 +45,7 @@ RealtimeRun run_realtime(Node& node, roles::PlantService& plant, const ServiceSe
   node.start_link_reports();  // not in the first physics step
   roles::TickClock ticks(steady_ns(), static_cast<long long>(R.realtime.physics_dt * 1e9));
   node.set_running(true);
+  const long level_steps = std::lround(R.realtime.failsafe.level_s / R.control_dt);
   for (long k = 1; k <= S.last_step && !stop_requested(); ++k) {
     for (long i = 0; i < roles::physics_substeps(R); ++i) {
       ticks.advance();
@@ -63,9 +65,10 @@ RealtimeRun run_realtime(Node& node, roles::PlantService& plant, const ServiceSe
     plant.publish_step(k, node.clock().now_ns());
     node.flush_sets();
     node.report_links();
+    if (!plant.behind().empty() && k >= plant.behind_step() + level_steps) break;
   }
-  const RealtimeRun r{!stop_requested(), ticks.overruns(),
-                      1e-6 * static_cast<double>(ticks.worst_ns())};
+  const RealtimeRun r{!stop_requested() && plant.behind().empty(), ticks.overruns(),
+                      1e-6 * static_cast<double>(ticks.worst_ns()), plant.behind()};
   if (r.late_ticks > 0)
     spdlog::warn("{} physics step(s) started more than a step late (the latest by {:.1f} ms)",
                  r.late_ticks, r.latest_ms);

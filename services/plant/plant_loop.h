@@ -18,10 +18,12 @@ struct RealtimeRun {
   bool finished = false;  // false: stopped
   long late_ticks = 0;    // physics steps started more than a step late
   double latest_ms = 0;   // the latest start of a physics step [ms late]
+  std::string behind;     // the loop could not keep real time: why (PlantService::behind())
 };
 // Real time: closes the loop (step 0 again every control period until every vehicle's command
 // for it is in; StartupIncomplete after the match timeout), then runs the physics clock to the
-// last step. `take_commands` hands the commands that came to the plant.
+// last step; a loop that fell behind ends it once the failsafe has flown the vehicles level
+// for its `level` time. `take_commands` hands the commands that came to the plant.
 RealtimeRun run_realtime(Node& node, roles::PlantService& plant, const ServiceSetup& S,
                          const std::function<void()>& take_commands);
 

@@ -15,6 +15,34 @@
 #include "quad/runtime/status.h"
 
 namespace quad::dds {
+namespace {
+
+// The delay faults put on purpose on a vehicle's inner loop: the rules on its measurement to
+// the attitude controller and its command to the plant, and the transport delay of both hops
+// (the launcher gives every process the same). The rules are read again when they change.
+class InjectedDelay {
+ public:
+  InjectedDelay(const FaultGate& gate, double transport_delay_s)
+      : gate_(gate), transport_s_(2.0 * transport_delay_s) {}
+  double delay_s(unsigned vehicle) {
+    if (!gate_.active()) return transport_s_;
+    if (const unsigned long c = gate_.changes(); c != seen_) {
+      seen_ = c;
+      rules_ = gate_.table().rules;
+    }
+    const int v = static_cast<int>(vehicle);
+    return transport_s_ + injected_delay_bound_s(rules_, topics::kMeasurement, "attitude", v) +
+           injected_delay_bound_s(rules_, topics::kActuator, "plant", v);
+  }
+
+ private:
+  const FaultGate& gate_;
+  double transport_s_;
+  unsigned long seen_ = ~0UL;
+  std::vector<FaultRule> rules_;
+};
+
+}  // namespace
 
 int run_plant(const ServiceOptions& opt, int expect_ready) {
   const ServiceSetup S = load_setup(opt);
@@ -38,6 +66,7 @@ int run_plant(const ServiceOptions& opt, int expect_ready) {
   auto plant_status = node.writer<quad_msgs::PlantStatus, quad_msgs::PlantStatusPubSubType>(
       topics::kPlantStatus, profile(S.mode, "config", true));
 
+  InjectedDelay injected(node.faults(), opt.transport_delay);
   // The loop's sample first: truth goes only to the recorder, off the critical path.
   roles::PlantService plant(
       role_setup(S), kRecordWindow,
@@ -55,7 +84,8 @@ int run_plant(const ServiceOptions& opt, int expect_ready) {
        log_event,
        lockstep ? roles::PlantService::StallQuery()
                 : [&](std::int64_t from_ns,
-                      std::int64_t to_ns) { return node.stalled_between(from_ns, to_ns); }});
+                      std::int64_t to_ns) { return node.stalled_between(from_ns, to_ns); },
+       [&](unsigned id) { return injected.delay_s(id); }});
   const auto take_commands = [&] {
     // One arrival time per take (a set's samples came together).
     actuator.take_each(
@@ -102,8 +132,8 @@ int run_plant(const ServiceOptions& opt, int expect_ready) {
   }
   if (!stall.empty()) finished = false;
   report(plant, node, opt, finished, lockstep, wall, status, rt, stall);
-  if (!stall.empty()) {
-    spdlog::error("{}", stall);
+  if (!stall.empty() || !rt.behind.empty()) {
+    spdlog::error("{}", stall.empty() ? rt.behind : stall);
     return declare_exit(Exit::Failed);
   }
   // A crashed vehicle fails the run, as a diverged one fails the reference runner's.

@@ -61,6 +61,14 @@ void report(const roles::PlantService& plant, const Node& node, const ServiceOpt
   st["crashed_vehicles"] = plant.crashed_vehicles();
   st["crashes"] = plant.crashes();
   st["stall"] = stall.empty() ? nlohmann::json() : nlohmann::json(stall);
+  st["behind"] = rt.behind.empty() ? nlohmann::json() : nlohmann::json(rt.behind);
+  if (!lockstep) {
+    const roles::LoopKeeping& k = plant.keeping();
+    st["loop_keeping"] = {
+        {"bound_s", k.params().bound_s},
+        {"window_s", static_cast<double>(k.params().window_periods) * k.params().control_dt},
+        {"worst_late_share", k.worst_late_share()}};
+  }
   st["recorder_waits"] = plant.deferred();
   st["recorders_dropped"] = plant.recorders_dropped();
   if (!lockstep) st["physics_ticks"] = {{"late", rt.late_ticks}, {"latest_ms", rt.latest_ms}};

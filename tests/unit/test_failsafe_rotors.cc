@@ -51,7 +51,7 @@ Landing fly_failsafe(const Vec3& axis, double tilt, double start_z, double secon
   s.vehicles[0].initial.Q_WB = Quat{std::cos(tilt / 2), std::sin(tilt / 2) * a};
   PlantService plant(s, 96,
                      {[](const MeasurementSample&, const TruthSample&) {},
-                      [](const PlantStatusSample&) {}, [](const Event&) {}, nullptr});
+                      [](const PlantStatusSample&) {}, [](const Event&) {}, nullptr, nullptr});
   ActuatorSample hover;
   hover.stamp = {0, 0, 0.0};
   hover.thrust = 9.8;

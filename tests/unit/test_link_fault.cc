@@ -144,3 +144,21 @@ TEST(FaultInjector, ALinkKeepsItsSequenceUnlessItsRuleOrTheSeedChanges) {
   EXPECT_EQ(first(a, 32), seq.substr(0, 32));
   EXPECT_TRUE(changed.fault != r.fault);
 }
+
+TEST(InjectedDelayBound, IsTheDelayPlusTheJittersBoundOfTheRuleThatApplies) {
+  FaultRule all{"actuator", "", -1, {}};
+  all.fault.delay_s = 0.010;
+  all.fault.jitter_s = 0.002;  // uniform on [0, 2 ms]: at most 12 ms
+  FaultRule three{"actuator", "plant", 3, {}};
+  three.fault.delay_s = 0.020;
+  three.fault.jitter_s = 0.001;
+  three.fault.jitter = LinkFault::Jitter::Normal;  // |N(0, 1 ms)|: 3 sigma, 23 ms
+  FaultRule observer{"actuator", "observer", -1, {}};
+  observer.fault.delay_s = 0.5;
+  const std::vector<FaultRule> rules{all, three, observer};
+  EXPECT_DOUBLE_EQ(quad::injected_delay_bound_s(rules, "actuator", "plant", 0), 0.012);
+  EXPECT_DOUBLE_EQ(quad::injected_delay_bound_s(rules, "actuator", "plant", 3), 0.023);
+  // The observer's rule is for its own reading of the link only; no rule on another topic.
+  EXPECT_DOUBLE_EQ(quad::injected_delay_bound_s({observer}, "actuator", "plant", 0), 0.0);
+  EXPECT_DOUBLE_EQ(quad::injected_delay_bound_s(rules, "measurement", "plant", 0), 0.0);
+}

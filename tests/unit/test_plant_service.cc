@@ -20,7 +20,8 @@ namespace {
 using Stalled = std::function<bool(std::int64_t, std::int64_t)>;
 
 struct Harness {
-  explicit Harness(const RoleSetup& s, long window = 96, Stalled stalled = nullptr)
+  explicit Harness(const RoleSetup& s, long window = 96, Stalled stalled = nullptr,
+                   std::function<double(unsigned)> injected = nullptr)
       : setup(s),
         service(s, window,
                 {[this](const MeasurementSample& m, const TruthSample& t) {
@@ -28,7 +29,7 @@ struct Harness {
                    truths.push_back(t);
                  },
                  [this](const PlantStatusSample& st) { status.push_back(st); }, log.sink(),
-                 std::move(stalled)}) {}
+                 std::move(stalled), std::move(injected)}) {}
   RoleSetup setup;
   std::vector<MeasurementSample> measurements;
   std::vector<TruthSample> truths;
@@ -206,6 +207,68 @@ TEST(PlantService, RealtimeFailsafeLevelsThenDescendsAndEndsOnAFreshCommand) {
   EXPECT_EQ(st.failsafe_exits, 1);
   EXPECT_NEAR(st.first_failsafe_age_s, 0.251, 1e-12);
   EXPECT_EQ(st.failsafe, FailsafePhase::Off);
+}
+
+namespace {
+
+// Flies 2 real-time vehicles through control periods `from` to `to` (2 ticks of 1 ms each),
+// the command of step j arriving 5 ms after its measurement (after tick 2 j + 5): over the
+// default bound of 3.177 ms (three quarters of the paper vehicle's 4.236 ms margin).
+void fly_commands_5ms_late(Harness& h, long from, long to) {
+  if (from == 1)
+    for (unsigned id = 0; id < 2; ++id) h.service.on_actuator(act(0, 9.8, id), 0, 0);
+  for (long tick = 2 * from - 1; tick <= 2 * to; ++tick) {
+    h.service.physics_tick(tick * kMs);
+    if (tick % 2 == 1 && tick >= 5)
+      for (unsigned id = 0; id < 2; ++id)
+        h.service.on_actuator(act((tick - 5) / 2, 9.8, id), tick * kMs, 0);
+    if (tick % 2 == 0) h.service.publish_step(tick / 2, 0);
+  }
+}
+
+}  // namespace
+
+TEST(PlantService, ALoopThatFellBehindHandsEveryVehicleToTheFailsafeForGood) {
+  Harness h(paper_setup(Mode::Realtime, 2, 1000));
+  fly_commands_5ms_late(h, 1, 49);  // a window of 0.1 s is 50 periods
+  EXPECT_EQ(h.service.behind(), "");
+  fly_commands_5ms_late(h, 50, 50);
+  ASSERT_NE(h.service.behind(), "");
+  EXPECT_EQ(h.service.behind_step(), 50);
+  h.service.physics_tick(101 * kMs);  // the failsafe levels both, at once
+  EXPECT_EQ(h.service.failsafe(0), FailsafePhase::Level);
+  EXPECT_EQ(h.service.failsafe(1), FailsafePhase::Level);
+  // A fresh command no longer takes a vehicle back: the failsafe keeps it.
+  h.service.on_actuator(act(60, 9.8, 0), 101 * kMs, 0);
+  h.service.physics_tick(102 * kMs);
+  EXPECT_EQ(h.service.failsafe(0), FailsafePhase::Level);
+  // Level for failsafe.level (1 s of ticks), then the descent.
+  for (long tick = 103; tick <= 1103; ++tick) h.service.physics_tick(tick * kMs);
+  EXPECT_EQ(h.service.failsafe(1), FailsafePhase::Descend);
+}
+
+TEST(PlantService, ADelayInjectedOnPurposeIsNotTheLoopFallingBehind) {
+  // The same 5 ms, all of it put on the inner loop's links by a fault rule.
+  Harness h(paper_setup(Mode::Realtime, 2, 1000), 96, nullptr, [](unsigned) { return 0.005; });
+  fly_commands_5ms_late(h, 1, 100);
+  EXPECT_EQ(h.service.behind(), "");
+  EXPECT_EQ(h.service.failsafe(0), FailsafePhase::Off);
+}
+
+TEST(PlantService, ACommandOlderThanTheFailsafesTimeoutIsNotTheMachinesPace) {
+  // A controller frozen and let go sends its backlog: commands 300 ms after their
+  // measurement, past the failsafe's 0.25 s timeout, which handles that vehicle by itself.
+  Harness h(paper_setup(Mode::Realtime, 1, 1000));
+  h.service.on_actuator(act(0, 9.8), 0, 0);
+  for (long k = 1; k <= 300; ++k) {
+    h.service.physics_tick((2 * k - 1) * kMs);
+    h.service.physics_tick(2 * k * kMs);
+    if (k > 150)
+      h.service.on_actuator(act(k - 150, 9.8), 2 * k * kMs, 0);  // 2 k ms - 2 (k - 150) ms
+    h.service.publish_step(k, 0);
+  }
+  EXPECT_EQ(h.service.behind(), "");
+  EXPECT_EQ(h.service.keeping().worst_late_share(), 0.0);
 }
 
 TEST(PlantService, ACrashedVehicleIsHeldAtItsLastPlausibleState) {

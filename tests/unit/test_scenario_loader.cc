@@ -100,6 +100,7 @@ TEST(ScenarioLoader, MinimalFileLoadsWithDocumentedDefaults) {
   EXPECT_EQ(s.vehicles[0].id, 3);
   EXPECT_EQ(s.vehicles[0].initial.v_W, Vec3::Zero());
   EXPECT_EQ(s.vehicles[0].observer.mass, 1.0);  // controller mass defaults to the plant's
+  EXPECT_EQ(s.realtime.lateness_bound_s, 0.0);  // 0: half the inner loop's delay margin
 }
 
 TEST(ScenarioLoader, VehicleDefaultsAreMergedUnderEachVehicle) {
@@ -272,6 +273,12 @@ std::vector<BadCase> bad_cases() {
                "duration: 90000\nrealtime: {physics_dt: 0.00001, control_dt: 0.00001}"),
        R"(^bad\.yaml:4: realtime\.physics_dt: more than 1e9 real-time physics steps over the )"
        R"(duration$)"},
+      {"a lateness bound beyond 1 s",
+       replace(g, "duration: 1.0", "duration: 1.0\nrealtime: {lateness_bound: 5}"),
+       R"(^bad\.yaml:4: realtime\.lateness_bound: must be <= 1 s$)"},
+      {"a lateness bound of 0",
+       replace(g, "duration: 1.0", "duration: 1.0\nrealtime: {lateness_bound: 0}"),
+       R"(^bad\.yaml:4: realtime\.lateness_bound: must be > 0$)"},
       {"nested aliases that expand beyond the bound", alias_bomb() + g,
        R"(^bad\.yaml:\d+: the document expands to more than 1000000 nodes \(nested aliases\?\): )"
        R"(refused$)"},

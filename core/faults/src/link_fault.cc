@@ -152,6 +152,16 @@ FaultDecision FaultInjector::decide(const std::string& topic, int vehicle) {
   return d;
 }
 
+double injected_delay_bound_s(const std::vector<FaultRule>& rules, const std::string& topic,
+                              const std::string& reader, int vehicle) {
+  std::vector<FaultRule> read_there;
+  for (const FaultRule& r : rules)
+    if (r.reader.empty() || r.reader == reader) read_there.push_back(r);
+  const LinkFault* f = FaultInjector::find_rule(read_there, topic, vehicle);
+  if (!f) return 0.0;
+  return f->delay_s + (f->jitter == LinkFault::Jitter::Uniform ? 1.0 : 3.0) * f->jitter_s;
+}
+
 bool LinkFault::operator==(const LinkFault& o) const {
   return delay_s == o.delay_s && jitter_s == o.jitter_s && jitter == o.jitter && loss == o.loss &&
          burst_enter == o.burst_enter && burst_exit == o.burst_exit && loss_good == o.loss_good &&

@@ -35,7 +35,10 @@ long physics_substeps(const RoleSetup& s) {
 }
 
 PlantService::PlantService(const RoleSetup& setup, long record_window, Outputs out)
-    : setup_(setup), out_(std::move(out)), flow_(record_window, 3.0) {
+    : setup_(setup),
+      out_(std::move(out)),
+      flow_(record_window, 3.0),
+      keeping_(LoopKeeping::from(setup)) {
   const double dt = setup_.mode == Mode::Lockstep ? setup_.control_dt : setup_.realtime.physics_dt;
   for (const VehicleConfig& c : setup_.vehicles)
     vehicles_.emplace(static_cast<unsigned>(c.id), Vehicle(c, dt, setup_.control_dt));
@@ -98,6 +101,16 @@ void PlantService::on_actuator(const ActuatorSample& a, std::int64_t steady_ns,
   if (setup_.lockstep() && k != v.k)
     throw std::runtime_error(vehicle(id) + ": actuator step " + std::to_string(k) +
                              " at plant step " + std::to_string(v.k));
+  if (!setup_.lockstep()) {
+    if (!behind_.empty()) return;  // the failsafe flies every vehicle now
+    // It acts from the next tick on, which starts at ticks_ physics_dt.
+    const double delay = static_cast<double>(ticks_) * setup_.realtime.physics_dt -
+                         static_cast<double>(k) * setup_.control_dt;
+    const double lateness = delay - (out_.injected_delay ? out_.injected_delay(id) : 0.0);
+    // One older than the failsafe's timeout comes from a link or process that was silent
+    // (frozen, cut): the failsafe's case, vehicle by vehicle, not the machine's pace.
+    if (lateness <= setup_.realtime.failsafe.timeout_s) keeping_.add(lateness);
+  }
   v.u = {a.thrust, a.output.tau_B};
   if (v.k - k < 64) {
     const std::int64_t sent_ns = v.sent_ns[static_cast<std::size_t>(k % 64)];
@@ -151,7 +164,10 @@ void PlantService::physics_tick(std::int64_t steady_ns) {
   const FailsafeConfig& fs = setup_.realtime.failsafe;
   for (auto& [id, v] : vehicles_) {
     if (!v.commanded) continue;
-    const double age = seconds(steady_ns - v.last_command_ns);
+    // Fallen behind: the failsafe's phases from then on, as if the commands had stopped.
+    const double age = behind_.empty() ? seconds(steady_ns - v.last_command_ns)
+                                       : fs.timeout_s + static_cast<double>(ticks_ - behind_tick_) *
+                                                            setup_.realtime.physics_dt;
     const FailsafePhase p = failsafe_phase(fs, age);
     if (p != v.failsafe) {
       if (v.failsafe == FailsafePhase::Off) {
@@ -161,8 +177,10 @@ void PlantService::physics_tick(std::int64_t steady_ns) {
           v.first_failsafe_tilt_deg = tilt_deg(v.x.Q_WB);
         }
         v.failsafe_since_ns = steady_ns;
-        say(Event::Level::Warn, vehicle(id) + ": failsafe: " + to_string(p) +
-                                    " (no fresh actuator command for " + fixed(age, 3) + " s)");
+        say(Event::Level::Warn,
+            vehicle(id) + ": failsafe: " + to_string(p) +
+                (behind_.empty() ? " (no fresh actuator command for " + fixed(age, 3) + " s)"
+                                 : " (the loop could not keep real time)"));
       } else if (p == FailsafePhase::Off) {
         ++v.failsafe_exits;
         say(Event::Level::Warn, vehicle(id) + ": failsafe left after " +
@@ -179,6 +197,7 @@ void PlantService::physics_tick(std::int64_t steady_ns) {
               p == FailsafePhase::Off ? v.u : failsafe_command(fs, v.model.body_params(), v.x, p),
               setup_.realtime.physics_dt);
   }
+  ++ticks_;
 }
 
 void PlantService::publish_step(long k, std::int64_t wall_ns) {
@@ -188,6 +207,12 @@ void PlantService::publish_step(long k, std::int64_t wall_ns) {
       v.read();
     }
     publish(id, v, wall_ns);
+  }
+  if (keeping_.end_period(k)) {
+    behind_ = "could not keep real time " + keeping_.reason();
+    behind_step_ = k;
+    behind_tick_ = ticks_;
+    say(Event::Level::Error, behind_ + ": every vehicle goes into the failsafe");
   }
 }
 

@@ -275,7 +275,7 @@ Scenario parse_checked(const std::string& text, const std::string& origin) {
   s.realtime.physics_dt = s.realtime.control_dt = s.dt;
   if (top.has("realtime")) {
     const Field rt = top.child("realtime");
-    rt.require_map({"physics_dt", "control_dt", "deadline_periods", "failsafe"});
+    rt.require_map({"physics_dt", "control_dt", "deadline_periods", "lateness_bound", "failsafe"});
     if (rt.has("failsafe")) {
       const Field fs = rt.child("failsafe");
       fs.require_map({"timeout", "level", "descent_rate"});
@@ -291,6 +291,10 @@ Scenario parse_checked(const std::string& text, const std::string& origin) {
     if (rt.has("deadline_periods")) {
       s.realtime.deadline_periods = rt.child("deadline_periods").integer();
       if (s.realtime.deadline_periods < 1) rt.child("deadline_periods").fail("must be >= 1");
+    }
+    if (rt.has("lateness_bound")) {
+      s.realtime.lateness_bound_s = rt.child("lateness_bound").positive();
+      if (s.realtime.lateness_bound_s > 1.0) rt.child("lateness_bound").fail("must be <= 1 s");
     }
     const double ratio = s.realtime.control_dt / s.realtime.physics_dt;
     if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || std::round(ratio) < 1)

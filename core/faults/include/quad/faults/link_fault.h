@@ -53,6 +53,12 @@ bool fault_topic_read_by(const std::string& topic, const std::string& reader);
 // whether r.vehicle (>= 0) is one of the run's.
 std::string fault_rule_invalid(const FaultRule& r, bool lockstep, bool vehicle_known);
 
+// The most delay the rule in force (as FaultInjector chooses it) puts on a sample of `topic`
+// read by `reader` for `vehicle`: its fixed delay plus its jitter's bound (uniform: jitter_s;
+// normal: 3 jitter_s, beyond which 0.3 % of the samples fall) [s]; 0 without a rule.
+double injected_delay_bound_s(const std::vector<FaultRule>& rules, const std::string& topic,
+                              const std::string& reader, int vehicle);
+
 // What happens to one sample.
 struct FaultDecision {
   bool drop = false;

@@ -30,7 +30,10 @@ class FaultGate {
     injector_.set_rules(rules, seed);
     active_ = injector_.any();
     table_ = {version, seed, rules};
+    ++changes_;
   }
+  // Times the rules were set: a reader of table() may keep a copy until this moves.
+  unsigned long changes() const { return changes_; }
   // The table in force (for the status file).
   struct Table {
     unsigned long long version = 0;
@@ -90,6 +93,7 @@ class FaultGate {
   mutable std::mutex mutex_;
   FaultInjector injector_;
   std::atomic<bool> active_{false};
+  std::atomic<unsigned long> changes_{0};
   std::function<void()> wake_;
   std::atomic<long long> next_due_ns_{LLONG_MAX};
   std::atomic<long long> planned_ns_{LLONG_MAX};  // when the main loop plans to wake

@@ -52,7 +52,12 @@ struct RealtimeConfig {
   double physics_dt = 0.001;  // plant integration step on the wall clock [s], > 0
   double control_dt = 0.002;  // sensor/control period [s], a whole multiple of physics_dt
   int deadline_periods = 3;   // DDS deadline of the loop topics, in control periods, >= 1
-  FailsafeConfig failsafe;    // the plant's, on stale actuator commands (quad/plant/failsafe.h)
+  // A command later than this (measurement to its first effect, faults injected on purpose
+  // excluded) is late; when most are, the loop could not keep real time and the plant ends the
+  // run in the failsafe [s], in (0, 1]; 0: three quarters of the inner loop's delay margin (the plant's
+  // loop keeping, quad/roles/loop_keeping.h).
+  double lateness_bound_s = 0.0;
+  FailsafeConfig failsafe;  // the plant's, on stale actuator commands (quad/plant/failsafe.h)
 };
 
 enum class Mode { Lockstep, Realtime };

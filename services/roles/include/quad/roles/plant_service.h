@@ -16,7 +16,10 @@
 // on); every control period the plant publishes. A vehicle stays at its initial state until
 // its first command arrives. A command older than the failsafe's timeout hands the vehicle to
 // the failsafe (quad/plant/failsafe.h: level at hover, then a slow descent) until a fresh one
-// arrives; each phase change goes out on plant status.
+// arrives; each phase change goes out on plant status. Each command's lateness on the plant's
+// own clock goes to the loop keeping (quad/roles/loop_keeping.h): once the loop has fallen
+// behind, every vehicle is in the failsafe for good (commands are no longer applied) and
+// behind() says why; the process then ends the run.
 // Both: a non-finite command is refused (the last good one held); a state beyond any flight's
 // bounds (quad/plant/crash.h) is not taken: the vehicle has crashed and its last plausible state is
 // held. The digest folds every published state bit for bit (FNV-1a over its 64-bit words): two
@@ -30,6 +33,7 @@
 #include "quad/common/vehicle_slots.h"
 #include "quad/plant/plant_model.h"
 #include "quad/roles/latency_histogram.h"
+#include "quad/roles/loop_keeping.h"
 #include "quad/roles/record_flow.h"
 #include "quad/roles/samples.h"
 
@@ -46,6 +50,10 @@ class PlantService {
     // Real time: whether the machine stalled between two wall-clock times [ns] (the process's
     // stall watch); a loop latency whose way it stalled is also kept apart. None: never.
     StallQuery machine_stalled;
+    // Real time: the delay [s] faults put on purpose on the way of a vehicle's commands (its
+    // measurement to the attitude controller, its command to the plant), which its lateness
+    // does not count (loop_keeping.h). None: 0.
+    std::function<double(unsigned vehicle)> injected_delay;
   };
   // `record_window`: steps a vehicle may run ahead of the slowest recorder (lock-step).
   PlantService(const RoleSetup& setup, long record_window, Outputs out);
@@ -69,6 +77,11 @@ class PlantService {
   void physics_tick(std::int64_t steady_ns);
   // Real time: the control period of step k is over: every vehicle is at step k, published.
   void publish_step(long k, std::int64_t wall_ns);
+  // Real time: "" while the loop keeps up; once it fell behind, why ("could not keep real
+  // time from step 51 ..."), and the step it did at.
+  const std::string& behind() const { return behind_; }
+  long behind_step() const { return behind_step_; }
+  const LoopKeeping& keeping() const { return keeping_; }
 
   // The digest of every vehicle's digest, in id order.
   std::uint64_t digest() const;
@@ -166,6 +179,10 @@ class PlantService {
   long crashed_ = 0;
   long deferred_ = 0;
   LatencyHistogram latency_us_, latency_calm_us_;
+  LoopKeeping keeping_;
+  long ticks_ = 0;  // real time: physics ticks done (the plant's simulated clock)
+  std::string behind_;
+  long behind_step_ = -1, behind_tick_ = 0;
 };
 
 // Real time: the physics ticks of the plant's clock, period `period_ns` from `start_ns`, and
