@@ -157,9 +157,11 @@ need_browser() {
   /usr/bin/python3 -c "import websocket" 2> /dev/null || fail "python3-websocket not installed (deploy/setup.sh installs it)"
 }
 
-fleet4() {  # fleet4 SECONDS OUT
+fleet4() {  # fleet4 SECONDS OUT   (QUAD_FLEET4_DEADLINE_PERIODS: another deadline)
   sed -n '1,55p' "$src/deploy/scenarios/fleet.yaml" |
-    sed "s/^duration: .*/duration: $1/; s/^name: .*/name: fleet4/" > "$2"
+    sed "s/^duration: .*/duration: $1/; s/^name: .*/name: fleet4/" |
+    sed "s/^  deadline_periods: .*/  deadline_periods: ${QUAD_FLEET4_DEADLINE_PERIODS:-8}/" > "$2"
+  grep -q "^  deadline_periods: ${QUAD_FLEET4_DEADLINE_PERIODS:-8}\$" "$2" || fail "fleet.yaml changed: no realtime.deadline_periods"
   [ "$(grep -c '^  - id:' "$2")" = 4 ] || fail "fleet.yaml changed: its first 55 lines are not 4 vehicles"
 }
 

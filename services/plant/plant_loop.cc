@@ -44,6 +44,7 @@ RealtimeRun run_realtime(Node& node, roles::PlantService& plant, const ServiceSe
   const roles::RoleSetup R = role_setup(S);
   node.start_link_reports();  // not in the first physics step
   roles::TickClock ticks(steady_ns(), static_cast<long long>(R.realtime.physics_dt * 1e9));
+  const long long start_wall_ns = node.clock().now_ns();
   node.set_running(true);
   const long level_steps = std::lround(R.realtime.failsafe.level_s / R.control_dt);
   for (long k = 1; k <= S.last_step && !stop_requested(); ++k) {
@@ -68,7 +69,7 @@ RealtimeRun run_realtime(Node& node, roles::PlantService& plant, const ServiceSe
     if (!plant.behind().empty() && k >= plant.behind_step() + level_steps) break;
   }
   const RealtimeRun r{!stop_requested() && plant.behind().empty(), ticks.overruns(),
-                      1e-6 * static_cast<double>(ticks.worst_ns()), plant.behind()};
+                      1e-6 * static_cast<double>(ticks.worst_ns()), plant.behind(), start_wall_ns};
   if (r.late_ticks > 0)
     spdlog::warn("{} physics step(s) started more than a step late (the latest by {:.1f} ms)",
                  r.late_ticks, r.latest_ms);

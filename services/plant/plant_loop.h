@@ -15,10 +15,11 @@ namespace quad::dds {
 
 // What a real-time run gives its report: finished or stopped, and its late ticks.
 struct RealtimeRun {
-  bool finished = false;  // false: stopped
-  long late_ticks = 0;    // physics steps started more than a step late
-  double latest_ms = 0;   // the latest start of a physics step [ms late]
-  std::string behind;     // the loop could not keep real time: why (PlantService::behind())
+  bool finished = false;        // false: stopped
+  long late_ticks = 0;          // physics steps started more than a step late
+  double latest_ms = 0;         // the latest start of a physics step [ms late]
+  std::string behind;           // the loop could not keep real time: why (PlantService::behind())
+  long long start_wall_ns = 0;  // the wall clock when the physics clock started (step 0)
 };
 // Real time: closes the loop (step 0 again every control period until every vehicle's command
 // for it is in; StartupIncomplete after the match timeout), then runs the physics clock to the

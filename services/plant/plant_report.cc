@@ -71,7 +71,10 @@ void report(const roles::PlantService& plant, const Node& node, const ServiceOpt
   }
   st["recorder_waits"] = plant.deferred();
   st["recorders_dropped"] = plant.recorders_dropped();
-  if (!lockstep) st["physics_ticks"] = {{"late", rt.late_ticks}, {"latest_ms", rt.latest_ms}};
+  if (!lockstep) {
+    st["physics_ticks"] = {{"late", rt.late_ticks}, {"latest_ms", rt.latest_ms}};
+    st["clock_start_wall_ns"] = rt.start_wall_ns;  // step k is due at this + k control_dt
+  }
   for (const auto& v : plant.vehicle_status())
     st["vehicles"].push_back({{"id", v.id},
                               {"step", v.step},

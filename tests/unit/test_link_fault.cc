@@ -161,4 +161,7 @@ TEST(InjectedDelayBound, IsTheDelayPlusTheJittersBoundOfTheRuleThatApplies) {
   // The observer's rule is for its own reading of the link only; no rule on another topic.
   EXPECT_DOUBLE_EQ(quad::injected_delay_bound_s({observer}, "actuator", "plant", 0), 0.0);
   EXPECT_DOUBLE_EQ(quad::injected_delay_bound_s(rules, "measurement", "plant", 0), 0.0);
+  // The reordering a rule allows its own samples is its jitter's bound, whatever was drawn.
+  EXPECT_DOUBLE_EQ(LinkFaultState(three.fault, 7).next().reorder_s, 0.003);
+  EXPECT_DOUBLE_EQ(LinkFaultState(all.fault, 7).next().reorder_s, 0.002);
 }

@@ -91,6 +91,7 @@ FaultDecision LinkFaultState::next() {
   const double j = f_.jitter == LinkFault::Jitter::Uniform ? r_jitter * f_.jitter_s
                                                            : std::fabs(r_normal) * f_.jitter_s;
   d.delay_s = f_.delay_s + j;
+  d.reorder_s = (f_.jitter == LinkFault::Jitter::Uniform ? 1.0 : 3.0) * f_.jitter_s;
   return d;
 }
 
@@ -159,7 +160,7 @@ double injected_delay_bound_s(const std::vector<FaultRule>& rules, const std::st
     if (r.reader.empty() || r.reader == reader) read_there.push_back(r);
   const LinkFault* f = FaultInjector::find_rule(read_there, topic, vehicle);
   if (!f) return 0.0;
-  return f->delay_s + (f->jitter == LinkFault::Jitter::Uniform ? 1.0 : 3.0) * f->jitter_s;
+  return f->delay_s + LinkFaultState(*f, 0).next().reorder_s;
 }
 
 bool LinkFault::operator==(const LinkFault& o) const {

@@ -63,6 +63,10 @@ double injected_delay_bound_s(const std::vector<FaultRule>& rules, const std::st
 struct FaultDecision {
   bool drop = false;
   double delay_s = 0.0;
+  // The rule's jitter bound (uniform: jitter_s; normal: 3 jitter_s) [s]: how far its own
+  // samples may overtake each other. A sample is never let overtake one held longer by an
+  // earlier rule (a delay cleared or lowered): the link keeps its order, as DDS delivers it.
+  double reorder_s = 0.0;
 };
 
 // The decisions for one link's samples, in order.

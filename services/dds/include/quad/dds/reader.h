@@ -9,6 +9,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <unordered_map>
 #include <vector>
 
 #include "quad/dds/clock.h"
@@ -39,6 +40,18 @@ class Reader {
   template <typename F>
   std::size_t take_each(F&& f) {
     std::size_t n = 0;
+    // Held samples that fell due go first: they came before anything taken now.
+    if constexpr (is_stamped<Msg>::value) {
+      if (!held_->empty()) {
+        const long long now = FaultGate::steady_ns();
+        while (!held_->empty() && held_->begin()->first <= now) {
+          const HeldSample h = held_->begin()->second;
+          held_->erase(held_->begin());
+          const Msg* m = &h.m;
+          n += deliver(&m, 1, h.instance, h.writer, f);
+        }
+      }
+    }
     using Wire = typename wire_type<Msg>::type;  // Msg, or its sample set
     fdds::LoanableSequence<Wire> data;
     fdds::SampleInfoSeq infos;
@@ -57,18 +70,8 @@ class Reader {
       }
       r_->return_loan(data, infos);
     }
-    if constexpr (is_stamped<Msg>::value) {
-      if (!held_->empty()) {
-        const long long now = FaultGate::steady_ns();
-        while (!held_->empty() && held_->begin()->first <= now) {
-          const HeldSample h = held_->begin()->second;
-          held_->erase(held_->begin());
-          const Msg* m = &h.m;
-          n += deliver(&m, 1, h.instance, h.writer, f);
-        }
-        if (!held_->empty() && faults_) faults_->note_due(held_->begin()->first);
-      }
-    }
+    if constexpr (is_stamped<Msg>::value)
+      if (!held_->empty() && faults_) faults_->note_due(held_->begin()->first);
     return n;
   }
   const EndpointStatus& status() const { return l_->status; }
@@ -87,9 +90,11 @@ class Reader {
     unsigned long long step;
     Rejection why;
   };
-  // Samples held by the fault injection, by release time (steady ns); and the scratch lists of
-  // one set's way through the chain (kept to spare an allocation per set).
+  // Samples held by the fault injection, by release time (steady ns; equal times in arrival
+  // order), the latest release time held per vehicle; and the scratch lists of one set's way
+  // through the chain (kept to spare an allocation per set).
   struct Held : std::multimap<long long, HeldSample> {
+    std::unordered_map<unsigned, long long> latest;
     std::vector<const Msg*> go, pass;
     std::vector<Refusal> refused;
   };
@@ -100,16 +105,30 @@ class Reader {
     auto& go = held_->go;
     go.clear();
     const bool faults = faults_ && faults_->active();
+    // Held samples also hold back the ones behind them after the rules were cleared.
+    if (!faults && held_->empty()) {
+      for (std::size_t i = 0; i < count; ++i) go.push_back(&items[i]);
+      return deliver(go.data(), go.size(), info.instance_handle, info.publication_handle, f);
+    }
+    const long long now = FaultGate::steady_ns();
     for (std::size_t i = 0; i < count; ++i) {
+      const Msg& m = items[i];
+      FaultDecision d;
       if (faults) {
-        const Msg& m = items[i];
-        const FaultDecision d = faults_->decide(l_->topic(), static_cast<int>(m.vehicle_id()));
+        d = faults_->decide(l_->topic(), static_cast<int>(m.vehicle_id()));
         if (d.drop) continue;
-        if (d.delay_s > 0.0) {
-          held_->emplace(FaultGate::steady_ns() + static_cast<long long>(d.delay_s * 1e9),
-                         HeldSample{m, info.instance_handle, info.publication_handle});
-          continue;
-        }
+      }
+      long long due = now + static_cast<long long>(d.delay_s * 1e9);
+      // Not ahead of a sample of its link held longer (a delay cleared or lowered since; the
+      // rule's own jitter may reorder within its bound): a late sample stays late, never
+      // overtaken and then refused as old by the service.
+      if (const auto it = held_->latest.find(m.vehicle_id()); it != held_->latest.end())
+        due = std::max(due, it->second - static_cast<long long>(d.reorder_s * 1e9));
+      if (due > now) {
+        held_->emplace(due, HeldSample{m, info.instance_handle, info.publication_handle});
+        long long& latest = held_->latest[m.vehicle_id()];
+        latest = std::max(latest, due);
+        continue;
       }
       go.push_back(&items[i]);
     }

@@ -1,0 +1,45 @@
+#!/usr/bin/env python3
+"""Checks that delays set and cleared in flight cost the recording no step: for every change
+of the fault table the monitor logged (events.jsonl, topic "faults", with its wall time),
+no vehicle's CSV misses a step from 0.1 s before it to 0.4 s after it (a delay of 20 ms is
+10 steps at 500 Hz; a cleared delay whose held samples were overtaken used to lose them all).
+The step of a wall time comes from the plant's status: clock_start_wall_ns + k control_dt.
+Gaps elsewhere (a machine stall) are printed, not judged here.
+
+  check_delay_recording.py RUN CONTROL_DT      RUN: the run's output folder
+
+Exit 1 naming the vehicle, the change and the steps missing."""
+import csv
+import json
+import sys
+from pathlib import Path
+
+
+def main() -> int:
+    run, dt = Path(sys.argv[1]), float(sys.argv[2])
+    start = json.loads((run / "logs" / "plant-0.status.json").read_text())["clock_start_wall_ns"]
+    changes = []
+    for line in (run / "events.jsonl").read_text().splitlines():
+        e = json.loads(line)
+        if e.get("topic") == "faults" and "version" in e["event"]:
+            changes.append((round((e["wall_ns"] - start) * 1e-9 / dt), e["event"]))
+    changes = [c for c in changes if c[0] > 0]  # the table at the start came before step 0
+    if len(changes) < 2:
+        return f"events.jsonl: {len(changes)} fault change(s) in flight, expected the test's"
+    bad = []
+    for f in sorted(run.glob("vehicle_*.csv")):
+        with f.open() as fh:
+            steps = {int(row["step"]) for row in csv.DictReader(fh)}
+        missing = sorted(set(range(max(steps) + 1)) - steps)
+        print(f"{f.name}: {len(missing)} step(s) missing")
+        for at, what in changes:
+            near = [k for k in missing if at - round(0.1 / dt) <= k <= at + round(0.4 / dt)]
+            if near:
+                bad.append(f"{f.name}: steps {near[:10]} missing around step {at} ({what})")
+    for b in bad:
+        print(b)
+    return 1 if bad else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
