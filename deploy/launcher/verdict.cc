@@ -1,5 +1,6 @@
 #include "verdict.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -54,6 +55,7 @@ Verdict judge(int exit_code, const std::vector<std::filesystem::path>& plants,
     v.failures.push_back(why);
     if (exit_code == 0) v.exit_code = 1;
   };
+  std::vector<long> crashed;  // vehicles whose recording ends at their crash, by design
   for (const auto& p : plants) {
     std::string why;
     const nlohmann::json st = read_json(p, why);
@@ -63,6 +65,8 @@ Verdict judge(int exit_code, const std::vector<std::filesystem::path>& plants,
     }
     for (const auto& c : st.value("crashes", nlohmann::json::array()))
       fail(c.get<std::string>() + " (crashed)");
+    for (const auto& veh : st.value("vehicles", nlohmann::json::array()))
+      if (veh.value("crashed", false)) crashed.push_back(veh.value("id", -1L));
     for (const char* key : {"stall", "behind"})  // the loop stalled; it could not keep real time
       if (st.contains(key) && st[key].is_string()) fail(st[key].get<std::string>());
   }
@@ -75,6 +79,9 @@ Verdict judge(int exit_code, const std::vector<std::filesystem::path>& plants,
       const long last = s.value("steps", 0L);
       for (const auto& veh : s.value("vehicles", nlohmann::json::array())) {
         const std::string name = "vehicle " + std::to_string(veh.value("id", -1));
+        const bool was_crashed =
+            std::find(crashed.begin(), crashed.end(), veh.value("id", -1L)) != crashed.end();
+        if (was_crashed) continue;  // its failure is the crash, said above
         if (!veh.value("complete", false)) {
           v.gaps.push_back(
               name + ": recorded steps " + std::to_string(veh.value("first_step", -1L)) + " to " +

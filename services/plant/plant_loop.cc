@@ -67,6 +67,7 @@ RealtimeRun run_realtime(Node& node, roles::PlantService& plant, const ServiceSe
     node.flush_sets();
     node.report_links();
     if (!plant.behind().empty() && k >= plant.behind_step() + level_steps) break;
+    if (plant.crashed_vehicles() == static_cast<long>(S.vehicles.size())) break;  // none flies
   }
   const RealtimeRun r{!stop_requested() && plant.behind().empty(), ticks.overruns(),
                       1e-6 * static_cast<double>(ticks.worst_ns()), plant.behind(), start_wall_ns};

@@ -288,6 +288,46 @@ TEST(PlantService, ACrashedVehicleIsHeldAtItsLastPlausibleState) {
       << h.service.crashes()[0];
 }
 
+TEST(PlantService, LockstepACrashedVehicleIsDoneAndTheOthersFlyToTheEnd) {
+  RoleSetup s = paper_setup(Mode::Lockstep, 2, 3);
+  s.vehicles[0].initial.w_B = Vec3(999.0, 0.0, 0.0);
+  Harness h(s);
+  h.service.publish_all(0);
+  ActuatorSample spin = act(0, 9.8, 0);
+  spin.output.tau_B = Vec3(1e5, 0.0, 0.0);  // 1e7 rad/s^2 over 1 ms: past the bound
+  h.service.on_actuator(spin, 0, 0);
+  h.service.on_actuator(act(0, 9.8, 1), 0, 0);
+  EXPECT_FALSE(h.service.step(0, 0.0, 0));
+  EXPECT_EQ(h.service.crashed_vehicles(), 1);
+  EXPECT_EQ(h.service.step_of(0), 0);    // done at the step it crashed from
+  ASSERT_EQ(h.measurements.size(), 3u);  // step 0 of both, step 1 of vehicle 1 only
+  EXPECT_EQ(h.measurements[2].stamp.vehicle_id, 1u);
+  // The loop waits for vehicle 1 alone: its commands of steps 1 to 3 end the run.
+  for (long k = 1; k <= 3; ++k) {
+    h.service.on_actuator(act(k, 9.8, 1), 0, 0);
+    EXPECT_EQ(h.service.step(0, 0.0, 0), k == 3) << k;
+  }
+  EXPECT_EQ(h.service.waiting_for(), "nothing (every vehicle is done)");
+}
+
+TEST(PlantService, RealtimeACrashedVehicleIsPublishedNoMoreAndHasNoFailsafe) {
+  RoleSetup s = paper_setup(Mode::Realtime, 2);
+  s.vehicles[0].initial.w_B = Vec3(999.0, 0.0, 0.0);
+  Harness h(s);
+  ActuatorSample spin = act(0, 9.8, 0);
+  spin.output.tau_B = Vec3(1e5, 0.0, 0.0);
+  h.service.on_actuator(spin, 0, 0);
+  h.service.on_actuator(act(0, 9.8, 1), 0, 0);
+  h.service.physics_tick(1 * kMs);
+  h.service.physics_tick(2 * kMs);
+  h.service.publish_step(1, 0);
+  ASSERT_EQ(h.measurements.size(), 1u);
+  EXPECT_EQ(h.measurements[0].stamp.vehicle_id, 1u);
+  h.service.physics_tick(300 * kMs);  // no command for 0.3 s: vehicle 1's failsafe only
+  EXPECT_EQ(h.service.failsafe(0), FailsafePhase::Off);
+  EXPECT_EQ(h.service.failsafe(1), FailsafePhase::Level);
+}
+
 TEST(PlantService, LockstepSaysWhatEachVehicleWaitsFor) {
   Harness h(paper_setup(Mode::Lockstep, 3, 1000), 2);
   h.service.on_progress("recorder", 0, -1, 0.0);

@@ -186,6 +186,19 @@ TEST(Verdict, AWholeConvergedRunIsZeroAndEachFailureIsNamed) {
   v = judge(0, {d / "plant.json"}, d / "summary.json");
   EXPECT_EQ(v.exit_code, 1);
   EXPECT_EQ(v.failures.size(), 2u);
+  // A crashed vehicle's recording ends at its crash: the crash is its one failure, no gap.
+  text = good;
+  text.replace(text.find("\"complete\": true"), 16, "\"complete\": false");
+  write(d / "summary.json", text);
+  write(d / "plant.json", R"({"crashes": ["vehicle 0 at step 1: body rate 2.9e+03 rad/s"],
+                              "vehicles": [{"id": 0, "crashed": true}]})");
+  v = judge(0, {d / "plant.json"}, d / "summary.json");
+  EXPECT_EQ(v.exit_code, 1);
+  ASSERT_EQ(v.failures.size(), 1u);
+  EXPECT_EQ(v.failures[0], "vehicle 0 at step 1: body rate 2.9e+03 rad/s (crashed)");
+  EXPECT_TRUE(v.gaps.empty());
+  write(d / "plant.json", R"({"crashes": ["vehicle 3 at step 0: a state that is not finite"],
+                              "stall": "the loop stalled: no step for 10.0 s"})");
   // A missing summary is a failure; an interrupted run keeps its 130.
   v = judge(0, {}, d / "nope.json");
   EXPECT_EQ(v.exit_code, 1);

@@ -66,7 +66,8 @@ void AttitudeService::compute(unsigned id, Vehicle& v, long k, std::int64_t stea
     ++v.held_setpoint;
     ++held_total_;
   }
-  if (!out.tau_B.allFinite() || !std::isfinite(sp.thrust)) {
+  // The whole sample, as its readers' input guard checks it (theta_hat can overflow first).
+  if (!out.tau_B.allFinite() || !out.theta_hat.allFinite() || !std::isfinite(sp.thrust)) {
     // Never send a non-finite command; say what came in, once per vehicle.
     if (!v.reported_non_finite) {
       const auto n = [](double x) { return fixed(x, 6); };

@@ -74,11 +74,17 @@ void PlantService::integrate(unsigned id, Vehicle& v, const RigidBodyInput& u, d
     v.saturated_steps += step.saturated ? 1 : 0;
     return;
   }
+  // Crashed is done: its last plausible state is held and published no more in lock-step, and
+  // the loop no longer waits for its commands; the run's verdict is the crash.
   v.crashed = true;
   v.crash = "at step " + std::to_string(v.k) + ": " + why;
   ++crashed_;
+  if (!v.done) {
+    v.done = true;
+    ++done_;
+  }
   say(Event::Level::Error, vehicle(id) + ": crashed at step " + std::to_string(v.k) + " (" + why +
-                               "): its state is held from now on");
+                               "): its state is held from now on, the vehicle is done");
 }
 
 void PlantService::on_actuator(const ActuatorSample& a, std::int64_t steady_ns,
@@ -88,7 +94,7 @@ void PlantService::on_actuator(const ActuatorSample& a, std::int64_t steady_ns,
   if (!found) return;
   Vehicle& v = *found;
   const long k = a.stamp.step;
-  if (k <= v.u_step) return;  // replayed or late
+  if (k <= v.u_step || v.crashed) return;  // replayed or late; or for a vehicle that is done
   // Never a NaN in the state: a non-finite command is refused, the last good one held.
   if (!std::isfinite(a.thrust) || !a.output.tau_B.allFinite()) {
     if (rejected_++ == 0)
@@ -145,6 +151,7 @@ bool PlantService::step(int monitors, double flow_s, std::int64_t wall_ns) {
       continue;
     }
     integrate(id, v, v.u, setup_.control_dt);
+    if (v.crashed) continue;  // done at its step k, the last it published
     ++v.k;
     v.read();
     publish(id, v, wall_ns);
@@ -163,7 +170,7 @@ bool PlantService::loop_closed() const {
 void PlantService::physics_tick(std::int64_t steady_ns) {
   const FailsafeConfig& fs = setup_.realtime.failsafe;
   for (auto& [id, v] : vehicles_) {
-    if (!v.commanded) continue;
+    if (!v.commanded || v.crashed) continue;  // a crashed vehicle has no failsafe to flap
     // Fallen behind: the failsafe's phases from then on, as if the commands had stopped.
     const double age = behind_.empty() ? seconds(steady_ns - v.last_command_ns)
                                        : fs.timeout_s + static_cast<double>(ticks_ - behind_tick_) *
@@ -202,6 +209,7 @@ void PlantService::physics_tick(std::int64_t steady_ns) {
 
 void PlantService::publish_step(long k, std::int64_t wall_ns) {
   for (auto& [id, v] : vehicles_) {
+    if (v.crashed) continue;  // done: its last state was published at its crash
     if (k != v.k) {
       v.k = k;
       v.read();

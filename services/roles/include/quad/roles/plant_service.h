@@ -21,10 +21,11 @@
 // behind, every vehicle is in the failsafe for good (commands are no longer applied) and
 // behind() says why; the process then ends the run.
 // Both: a non-finite command is refused (the last good one held); a state beyond any flight's
-// bounds (quad/plant/crash.h) is not taken: the vehicle has crashed and its last plausible state is
-// held. The digest folds every published state bit for bit (FNV-1a over its 64-bit words): two
-// lock-step runs flew the same trajectories exactly when their digests agree. Pure: Eigen and std
-// only.
+// bounds (quad/plant/crash.h) is not taken: the vehicle has crashed, its last plausible state is
+// held and it is done (published no more, its commands ignored, no failsafe; real time ends
+// once every vehicle has crashed): the run's verdict is the crash. The digest folds every published
+// state bit for bit (FNV-1a over its 64-bit words): two lock-step runs flew the same trajectories
+// exactly when their digests agree. Pure: Eigen and std only.
 #pragma once
 
 #include <array>
