@@ -21,6 +21,7 @@
 #include "quad/monitor/dashboard_server.h"
 #include "quad/monitor/dashboard_token.h"
 #include "quad/monitor/run_folder.h"
+#include "quad/process/process_log.h"
 #include "quad/runtime/service.h"
 #include "quad/runtime/status.h"
 #include "run_end.h"
@@ -119,6 +120,7 @@ void write_launch_status(const LaunchOptions& o, const LaunchConfig& c,
   nlohmann::json st = launch_status(children, run, verdict.exit_code);
   st["run_id"] = c.run_id;
   st["verdict"] = verdict.json();
+  st["fastdds_log"] = dds::fastdds_log_counts();  // its own participant's (process_log.h)
   // The discovery server every child was told of (deploy_host.h), if any.
   const char* server = std::getenv("ROS_DISCOVERY_SERVER");
   st["discovery_server"] = server ? nlohmann::json(server) : nlohmann::json();

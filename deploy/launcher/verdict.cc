@@ -74,7 +74,9 @@ Verdict judge(int exit_code, const std::vector<std::filesystem::path>& plants,
     std::string why;
     const nlohmann::json s = read_json(summary, why);
     if (s.is_null()) {
-      fail(why);
+      // A run that already failed (the recorder itself, often) may leave none: its cause is
+      // the failure said, not the file.
+      if (exit_code == 0 || std::filesystem::exists(summary)) fail(why);
     } else {
       const long last = s.value("steps", 0L);
       for (const auto& veh : s.value("vehicles", nlohmann::json::array())) {

@@ -22,6 +22,8 @@ grep -q "error writing $work/run/vehicle_0.csv: File too large" "$work/run/logs/
 # The console says why, naming the file (not only "exited with status 6").
 grep -q "recorder exited with status 6 (log: .*): error writing $work/run/vehicle_0.csv: File too large" "$work/launch.log" ||
   fail "the launcher's console does not give the recorder's cause: $(grep -v RTPS_ "$work/launch.log" | grep error | head -n 3)"
+! grep -q "summary.json: missing" "$work/launch.log" ||
+  fail "the console names a consequence beside the cause: $(grep "summary.json" "$work/launch.log")"
 ! ls "$work/run/logs/"*.tmp > /dev/null 2>&1 || fail "part files left: $(ls "$work/run/logs/"*.tmp)"
 [ "$(status "$work/run" launch children.name=recorder.exit_code)" = 6 ] ||
   fail "the recorder's exit status: $(status "$work/run" launch children.name=recorder.exit_code)"

@@ -10,7 +10,17 @@
 source "$(dirname "$0")/../lib.sh" "$@"
 "$bin/quad_reference" -s "$src/deploy/scenarios/paper.yaml" -o "$work/ref" -l warn
 "$bin/quad_launch" -s "$src/deploy/scenarios/paper.yaml" -o "$work/dist" -D "$domain" \
-  --no-figures --timeout 240 || fail "quad_launch exited $?"
+  --no-figures --timeout 240 > "$work/dist.log" 2>&1 || fail "quad_launch exited $?: $(tail -n 3 "$work/dist.log")"
+# A normal run prints no Fast DDS warning on the console and no transport warning in any
+# process's log: the shared-memory transport's one start-up warning per participant
+# (quad/process/process_log.h) is counted, at debug level, not shown.
+! grep -h "warning\] Fast DDS" "$work/dist.log" || fail "Fast DDS warnings on the console (above)"
+! grep -h "warning\] Fast DDS RTPS_TRANSPORT" "$work/dist/logs/"*.log ||
+  fail "transport warnings in a normal run's logs (above)"
+for p in launch plant-0 observer-0 position-0 attitude-0 recorder; do
+  [ "$(status "$work/dist" $p fastdds_log.shm_startup_warnings)" -ge 1 ] ||
+    fail "$p: the shared-memory transport's start-up warning was not seen (Fast DDS changed?)"
+done
 n=$(assert_same_csvs "$work/ref" "$work/dist")
 rows=$(($(wc -l < "$work/dist/vehicle_0.csv") - 1))
 [ "$rows" -eq 40001 ] || fail "expected 40001 samples, got $rows"

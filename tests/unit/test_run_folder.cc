@@ -204,6 +204,15 @@ TEST(Verdict, AWholeConvergedRunIsZeroAndEachFailureIsNamed) {
   EXPECT_EQ(v.exit_code, 1);
   EXPECT_NE(v.failures[0].find("nope.json: missing"), std::string::npos);
   EXPECT_EQ(judge(130, {d / "plant.json"}, d / "summary.json").exit_code, 130);
+  // ... and a run that failed already (the recorder on a full disk) is not also "missing"
+  // its summary; an unreadable one still is named.
+  v = judge(1, {}, d / "nope.json");
+  EXPECT_EQ(v.exit_code, 1);
+  EXPECT_TRUE(v.failures.empty());
+  write(d / "torn.json", "{\"steps\": 1");
+  v = judge(1, {}, d / "torn.json");
+  ASSERT_EQ(v.failures.size(), 1u);
+  EXPECT_NE(v.failures[0].find("torn.json: not readable JSON"), std::string::npos);
   fs::remove_all(d);
 }
 

@@ -217,6 +217,11 @@ Participant::Participant(const ParticipantOptions& options) : options_(options) 
       "quad.origin", "pid " + std::to_string(::getpid()) + " on host " + host, true);
   qos.properties().properties().emplace_back("quad.role", options.security_role, true);
   other_runs_ = std::make_unique<OtherRunsListener>(options.run_id, options.domain);
+  int shm_transports = qos.transport().use_builtin_transports ? 1 : 0;  // the builtin set has one
+  for (const auto& t : qos.transport().user_transports)
+    if (dynamic_cast<const eprosima::fastdds::rtps::SharedMemTransportDescriptor*>(t.get()))
+      ++shm_transports;
+  expect_shm_startup_warnings(shm_transports);
   participant_ =
       factory->create_participant(options.domain, qos, other_runs_.get(), fdds::StatusMask::none());
   if (!participant_)

@@ -2,7 +2,6 @@
 
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
-
 #include <unistd.h>
 
 #include <atomic>
@@ -16,7 +15,8 @@ namespace {
 
 namespace fdds = eprosima::fastdds::dds;
 
-std::atomic<long> errors{0}, warnings{0}, infos{0};
+std::atomic<long> errors{0}, warnings{0}, infos{0}, shm_startup{0};
+std::atomic<int> shm_startup_expected{0};
 
 // Called on Fast DDS's log thread. Holds the logger, so that it outlives the static teardown.
 class Consumer : public fdds::LogConsumer {
@@ -31,6 +31,12 @@ class Consumer : public fdds::LogConsumer {
         break;
       case fdds::Log::Warning:
         ++warnings;
+        if (e.message.rfind("Buffer is being invalidated", 0) == 0 && take_expected()) {
+          ++shm_startup;
+          log_->debug("Fast DDS {}: {} (the shared-memory transport's start-up, expected once)",
+                      category, e.message);
+          break;
+        }
         log_->warn("Fast DDS {}: {}", category, e.message);
         break;
       default:
@@ -41,6 +47,12 @@ class Consumer : public fdds::LogConsumer {
   }
 
  private:
+  static bool take_expected() {
+    int n = shm_startup_expected.load();
+    while (n > 0 && !shm_startup_expected.compare_exchange_weak(n, n - 1)) {
+    }
+    return n > 0;
+  }
   std::shared_ptr<spdlog::logger> log_;
 };
 
@@ -69,8 +81,13 @@ void setup_process_log(const std::string& name) {
 }
 
 nlohmann::json fastdds_log_counts() {
-  return {{"errors", errors.load()}, {"warnings", warnings.load()}, {"infos", infos.load()}};
+  return {{"errors", errors.load()},
+          {"warnings", warnings.load()},
+          {"infos", infos.load()},
+          {"shm_startup_warnings", shm_startup.load()}};
 }
+
+void expect_shm_startup_warnings(int n) { shm_startup_expected += n; }
 
 void flush_fastdds_log() { fdds::Log::Flush(); }
 
