@@ -1,7 +1,5 @@
 #include "coordinator.h"
 
-#include <algorithm>
-
 #include "QuadPubSubTypes.h"
 #include "quad/dds/codec.h"
 #include "quad/dds/topics.h"
@@ -23,10 +21,8 @@ dds::NodeOptions coordinator_node(const LaunchOptions& o, const LaunchConfig& c)
   p.run_id = c.run_id;
   p.localhost_only = c.localhost_only;
   // Sized as the role processes' (node_options in quad/runtime/service.h): it sends every
-  // vehicle's mission at once, and the recorders' fault-table readers read it; a smaller
-  // segment overflowed ("Buffer is being invalidated" on the main job's console).
-  p.shm_segment_min = static_cast<std::uint32_t>(
-      std::max<std::size_t>(8u << 20, c.scenario.vehicles.size() * 65536));
+  // vehicle's mission at once to every mission reader.
+  p.shm_segment_min = static_cast<std::uint32_t>(c.scenario.vehicles.size() * 65536);
   if (c.deployment) {
     p.udp_only = c.deployment->udp_only;
     if (c.deployment->discovery == Deployment::Discovery::Peers)
