@@ -33,7 +33,8 @@ esac
 
 # Debian packages to build and fly: build tools, libraries (Boost for its normal distribution
 # only, header-only; zstd, lz4 and zlib for the MCAP recordings), the code generator, plotting,
-# the dashboard's server, chart library and write token (OpenSSL), ssh for quad_launch
+# the dashboard's server, chart library and write token (OpenSSL), the Foxglove WebSocket
+# server's library (websocketpp over standalone Asio), ssh for quad_launch
 # --all, openssl for deploy/security, procps (pgrep, pkill) for the sweeps, file (cpack's Debian package: it
 # finds the programs whose libraries dpkg-shlibdeps turns into Depends).
 packages=(
@@ -41,7 +42,7 @@ packages=(
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libeigen3-dev libboost-dev libspdlog-dev libfmt-dev libyaml-cpp-dev libcli11-dev
   nlohmann-json3-dev libzstd-dev liblz4-dev zlib1g-dev libssl-dev
-  gnuplot-nox libcpp-httplib-dev libjs-chart.js
+  gnuplot-nox libcpp-httplib-dev libjs-chart.js libwebsocketpp-dev libasio-dev
   openssh-client openssl procps
 )
 # ... and for the tests only (`test`): Google Test and Benchmark, a browser and its protocol's

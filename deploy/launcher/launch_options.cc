@@ -7,9 +7,9 @@
 
 #include "deploy_host.h"
 #include "quad/cli/cli.h"
+#include "quad/monitor/run_folder.h"
 #include "quad/runtime/service.h"
 #include "quad/scenario/scenario_loader.h"
-#include "quad/monitor/run_folder.h"
 
 namespace quad::launch {
 
@@ -151,6 +151,18 @@ void add_launch_options(CLI::App& app, LaunchOptions& o) {
       "--http-host", o.http_hosts,
       "a host name the page may be reached by (besides IP addresses, localhost and this machine's "
       "name; any other Host header is refused, against DNS rebinding); repeatable");
+  app.add_option("--foxglove", o.foxglove_port,
+                 "the monitor serves the run live to Foxglove Studio or Lichtblick (Foxglove "
+                 "WebSocket protocol: the channels of run.mcap) on this port (0: off)")
+      ->check(CLI::Range(0, 65535))
+      ->excludes("--no-mcap")
+      ->excludes("--no-recorder")
+      ->capture_default_str();
+  app.add_option("--foxglove-bind", o.foxglove_bind,
+                 "address the Foxglove server listens on (default localhost only; any other: "
+                 "every client that reaches it sees the run)")
+      ->check(cli::ip_address())
+      ->capture_default_str();
   app.add_option("--rt-priority", o.rt_priority,
                  "SCHED_FIFO priority of the services (0: normal; default: 20 in real time, "
                  "0 in lock-step); the plant gets 10 more, the recorder (off the loop) none")
@@ -282,6 +294,8 @@ PlanOptions plan_options(const LaunchOptions& o, const LaunchConfig& c, bool tty
   po.http_port = o.http_port;
   po.http_bind = o.http_bind;
   po.http_hosts = o.http_hosts;
+  po.foxglove_port = o.foxglove_port;
+  po.foxglove_bind = o.foxglove_bind;
   if (o.http_port > 0) po.http_token_file = c.out_dir / "dashboard.token";
   po.start_delay = c.start_delay;
   po.deployment = c.deployment ? &*c.deployment : nullptr;

@@ -106,6 +106,10 @@ std::vector<PlannedChild> plan_run(const PlanOptions& o, const std::vector<int>&
        o.mcap_compression, "--view", o.recorder_view, "--view-fd", o.view_fd, "--http",
        std::to_string(o.http_port), "--http-bind", o.http_bind});
   if (o.no_mcap) expect[Role::Recorder].push_back("--no-mcap");
+  if (o.foxglove_port > 0)
+    expect[Role::Recorder].insert(
+        expect[Role::Recorder].end(),
+        {"--foxglove", std::to_string(o.foxglove_port), "--foxglove-bind", o.foxglove_bind});
   for (const std::string& h : o.http_hosts)
     expect[Role::Recorder].insert(expect[Role::Recorder].end(), {"--http-host", h});
   if (!o.http_token_file.empty())

@@ -97,6 +97,28 @@ Recorder::Recorder(const ServiceOptions& opt, const RecorderOptions& ro)
   // The dashboard's fault panel: commands to the launcher, as quadctl's (fault_desk.h).
   if (ro.http_port > 0) desk_.emplace(node_, S_.mode, me_);
   dashboard_ = start_dashboard(ro, live_, desk_ ? &*desk_ : nullptr);
+  if (ro.foxglove_port > 0 && mcap_) {
+    monitor::FoxgloveServer::Options fo;
+    fo.bind = ro.foxglove_bind;
+    fo.port = ro.foxglove_port;
+    fo.simulated_time = S_.mode == Mode::Lockstep;
+    fo.name = "quad-dds " + quad::cli::version() + ": " + S_.scenario.name;
+    fo.session = opt.run_id;
+    try {
+      foxglove_ = std::make_unique<monitor::FoxgloveServer>(fo);
+    } catch (const std::runtime_error& e) {
+      throw ConfigError(e.what());
+    }
+    foxglove_tap_ = std::make_unique<FoxgloveTap>(*foxglove_, fo.simulated_time);
+    mcap_->set_tap(foxglove_tap_.get());
+    spdlog::info("Foxglove WebSocket server on ws://{}:{} (Open connection, Foxglove WebSocket)",
+                 fo.bind, foxglove_->port());
+    if (fo.bind != "127.0.0.1" && fo.bind != "::1")
+      spdlog::warn(
+          "the Foxglove server listens on {}: whoever reaches it sees the run (it has "
+          "no authentication)",
+          fo.bind);
+  }
   spdlog::info("recording {} vehicle(s) into {}", S_.vehicles.size(), ro.out_dir.string());
 }
 

@@ -3,8 +3,8 @@
 // (quad/monitor/recorder_service.h) that joins them into steps, and what it writes: the
 // per-vehicle CSVs and summary.json in the reference runner's format, run.mcap (every sample
 // as it came, the control topics and the events), events.jsonl, links.csv, the status file;
-// the live views (terminal, web) and, lock-step, recorder_progress for the plant's flow
-// control.
+// the live views (terminal, web, Foxglove: run.mcap's channels as they are written) and,
+// lock-step, recorder_progress for the plant's flow control.
 //
 // Lock-step, a feed that holds a vehicle at one step for 1 s while newer steps come gets a
 // new reader (RecorderService::stalled_feeds), well within the plant's 3 s patience.
@@ -16,7 +16,9 @@
 #include <string>
 
 #include "QuadPubSubTypes.h"
+#include "foxglove_tap.h"
 #include "quad/cli/exit_code.h"
+#include "quad/monitor/foxglove_server.h"
 #include "quad/monitor/mcap_recording.h"
 #include "quad/monitor/recorder_service.h"
 #include "quad/monitor/recording.h"
@@ -72,6 +74,9 @@ class Recorder {
   Source<quad_msgs::Measurement, quad_msgs::MeasurementBatch, quad_msgs::MeasurementBatchPubSubType>
       measurement_;
   std::map<unsigned, std::unique_ptr<CsvWriter>> csv_;
+  // The Foxglove server and run.mcap's tap into it (before the recording: they outlive it).
+  std::unique_ptr<monitor::FoxgloveServer> foxglove_;
+  std::unique_ptr<FoxgloveTap> foxglove_tap_;
   std::optional<dds::McapRecording> mcap_;
   LinksCsvWriter links_;
   const std::string me_;  // this monitor's name on recorder_progress

@@ -46,6 +46,14 @@ void Recorder::write_outputs(bool finished, double wall) {
   st["first_truth_s"] =
       silence_.first_truth_s() < 0.0 ? nlohmann::json() : nlohmann::json(silence_.first_truth_s());
   st["silence_warnings"] = silence_.notes();
+  if (foxglove_) {
+    const auto f = foxglove_->counts();
+    st["foxglove"] = {{"port", foxglove_->port()},
+                      {"connections", f.connections},
+                      {"sent", f.sent},
+                      {"dropped", f.dropped},
+                      {"bad_requests", f.bad_requests}};
+  }
   st["fleet"] = fleet_json(live_.snapshot());  // what /api/fleet said last: errors, links, hosts
   for (const auto& [id, v] : recorder_.vehicles())
     st["vehicles"].push_back({{"id", id},

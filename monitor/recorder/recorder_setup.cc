@@ -60,6 +60,17 @@ void add_recorder_options(CLI::App& app, RecorderOptions& o) {
       "--http-host", o.http_hosts,
       "a host name the page may be reached by (besides IP addresses, localhost and this machine's "
       "name; any other Host header is refused, against DNS rebinding); repeatable");
+  app.add_option("--foxglove", o.foxglove_port,
+                 "serve the run to Foxglove Studio or Lichtblick on this TCP port (Foxglove "
+                 "WebSocket protocol v1: run.mcap's channels, live; 0: off)")
+      ->check(CLI::Range(0, 65535))
+      ->excludes("--no-mcap")
+      ->capture_default_str();
+  app.add_option("--foxglove-bind", o.foxglove_bind,
+                 "address the Foxglove server listens on (default localhost only; any other is "
+                 "warned about: every client that reaches it sees the run)")
+      ->check(cli::ip_address())
+      ->capture_default_str();
   app.add_option("--deploy", o.deploy_path,
                  "the run's deployment file: the monitor then reports the latency between hosts "
                  "and flags clock offsets (quad_launch --deploy sets it)");

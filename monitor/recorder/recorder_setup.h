@@ -37,6 +37,8 @@ struct RecorderOptions {
   std::vector<std::string> http_hosts;    // --http-host: names the page may be reached by
   std::filesystem::path http_token_file;  // "": make one, in OUT/dashboard.token
   std::filesystem::path deploy_path;
+  int foxglove_port = 0;  // the Foxglove WebSocket server (0: none)
+  std::string foxglove_bind = "127.0.0.1";
   // The live view's refresh period: --view-period, or 0.2 s for the table and 2 s for lines.
   double period() const;
 };

@@ -29,7 +29,7 @@ TEST(LoopKeeping, TheBoundIsThreeQuartersOfTheMarginUnlessTheScenarioGivesOneAnd
   RoleSetup s = paper_setup(Mode::Realtime);
   LoopKeeping::Params p = LoopKeeping::from(s);
   EXPECT_NEAR(p.bound_s, 0.75 * (M_PI / 600.0 - 0.001), 1e-12);  // 3.177 ms
-  EXPECT_EQ(p.window_periods, 50);                              // 0.1 s of 2 ms periods
+  EXPECT_EQ(p.window_periods, 50);                               // 0.1 s of 2 ms periods
   s.realtime.lateness_bound_s = 0.004;
   s.control_dt = 0.02;
   p = LoopKeeping::from(s);
@@ -46,7 +46,7 @@ bool behind_after(int late) {
   bool said = false;
   for (long k = 1; k <= 50; ++k) {
     for (int v = 0; v < 8; ++v) keeping.add(k <= late ? 0.030 : 0.0005);
-    said = keeping.end_period(k) || said;
+    said = keeping.end_period(k, 8) || said;
   }
   return said;
 }
@@ -59,7 +59,7 @@ TEST(LoopKeeping, FallenBehindWhenMoreThanHalfTheWindowsCommandsCameLate) {
   LoopKeeping keeping({0.002, 50, 0.002, "test"});
   for (long k = 1; k <= 60; ++k) {
     keeping.add(k <= 25 ? 0.030 : 0.0005);
-    keeping.end_period(k);
+    keeping.end_period(k, 1);
   }
   EXPECT_EQ(keeping.worst_late_share(), 0.5);  // periods 1 to 50: 25 of 50
   EXPECT_TRUE(behind_after(26));               // 208 of 400
@@ -70,16 +70,16 @@ TEST(LoopKeeping, SaysItOnceAfterAWholeWindowWithTheMedian) {
   LoopKeeping keeping({0.002, 50, 0.002, "test"});
   for (long k = 1; k <= 49; ++k) {
     keeping.add(0.0032);  // every command 3.2 ms late, but not yet a window of them
-    EXPECT_FALSE(keeping.end_period(k));
+    EXPECT_FALSE(keeping.end_period(k, 1));
   }
   keeping.add(0.0032);
-  EXPECT_TRUE(keeping.end_period(50));
+  EXPECT_TRUE(keeping.end_period(50, 1));
   EXPECT_TRUE(keeping.behind());
   // The median's bin of 0.5 ms: 3.0 to 3.5 ms; the step and time it was found at.
   EXPECT_NE(keeping.reason().find("the median 3.0 to 3.5 ms"), std::string::npos);
   EXPECT_NE(keeping.reason().find("from step 50 (0.100 s)"), std::string::npos);
   keeping.add(0.0032);
-  EXPECT_FALSE(keeping.end_period(51));  // once
+  EXPECT_FALSE(keeping.end_period(51, 1));  // once
   EXPECT_TRUE(keeping.behind());
 }
 
@@ -87,5 +87,22 @@ TEST(LoopKeeping, AWindowWithoutCommandsIsNotBehind) {
   // The failsafe's timeout takes vehicles whose commands stopped; no command says nothing
   // about lateness.
   LoopKeeping keeping({0.002, 10, 0.002, "test"});
-  for (long k = 1; k <= 30; ++k) EXPECT_FALSE(keeping.end_period(k));
+  for (long k = 1; k <= 30; ++k) EXPECT_FALSE(keeping.end_period(k, 8));
+}
+
+TEST(LoopKeeping, AWindowWithFewerThanAQuarterOfItsCommandsIsSilentNotSlow) {
+  // A restarted controller: of 8 vehicles' 50 periods (400 commands due), 99 came, all 12 ms
+  // late: silent (the failsafe's case). 100 of them (a quarter) is a loop that is slow.
+  const auto behind = [](int came) {
+    LoopKeeping keeping({0.002, 50, 0.002, "test"});
+    bool said = false;
+    for (long k = 1; k <= 50; ++k) {
+      for (int i = 0; i < 8; ++i)
+        if ((k - 1) * 8 + i < came) keeping.add(0.012);
+      said = keeping.end_period(k, 8) || said;
+    }
+    return said;
+  };
+  EXPECT_FALSE(behind(99));
+  EXPECT_TRUE(behind(100));
 }

@@ -36,8 +36,12 @@ std::uint16_t McapRecording::channel(const std::string& topic, const std::string
       s = schemas_.emplace(type, writer_.add_schema(type, "omgidl", quad_msgs::idl_text())).first;
     schema = s->second;
   }
-  return channels_.emplace(topic, writer_.add_channel(schema, topic, encoding, metadata))
-      .first->second;
+  const std::uint16_t id = writer_.add_channel(schema, topic, encoding, metadata);
+  if (tap_)
+    tap_->channel(id, {topic, encoding, type.empty() ? "quad.Event" : type,
+                       type.empty() ? "jsonschema" : "omgidl",
+                       type.empty() ? R"({"type": "object"})" : quad_msgs::idl_text()});
+  return channels_.emplace(topic, id).first->second;
 }
 
 namespace {
@@ -67,6 +71,7 @@ void McapRecording::put(const std::string& topic, const char* type, const Msg& m
   const std::uint16_t ch = channel(topic, type, "cdr", metadata);
   with_cdr<PubSub>(*cdr_, m, type, [&](const std::uint8_t* data, std::size_t size) {
     writer_.write(ch, log_time, publish_time, data, size);
+    tapped(ch, log_time, data, size);
   });
 }
 
@@ -83,6 +88,7 @@ void McapRecording::put_vehicle(const char* topic, const char* type, const Msg& 
   }
   with_cdr<PubSub>(*cdr_, m, type, [&](const std::uint8_t* data, std::size_t size) {
     writer_.write(it->second, log_time, publish_time, data, size);
+    tapped(it->second, log_time, data, size);
   });
 }
 
@@ -128,8 +134,10 @@ void McapRecording::write(const quad_msgs::ProcessReady& m, std::uint64_t log_ti
 }
 
 void McapRecording::write_event(const std::string& json, std::uint64_t log_time) {
-  writer_.write(channel("/events", "", "json", {}), log_time, log_time,
-                reinterpret_cast<const std::uint8_t*>(json.data()), json.size());
+  const std::uint16_t ch = channel("/events", "", "json", {});
+  const auto* data = reinterpret_cast<const std::uint8_t*>(json.data());
+  writer_.write(ch, log_time, log_time, data, json.size());
+  tapped(ch, log_time, data, json.size());
 }
 
 void McapRecording::write_step(unsigned id, const VehicleSample& s) {

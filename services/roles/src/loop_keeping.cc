@@ -28,7 +28,8 @@ LoopKeeping::Params LoopKeeping::from(const RoleSetup& setup) {
     // No margin left: any delay is too much; the smallest bin still lets a command in time
     // through (a period already too long for the gains is the scenario's, not the machine's).
     p.bound_s = std::max(0.75 * margin, kBin);
-    p.bound_from = "three quarters of the inner loop's delay margin of " + fixed(margin * 1e3, 2) + " ms";
+    p.bound_from =
+        "three quarters of the inner loop's delay margin of " + fixed(margin * 1e3, 2) + " ms";
   }
   return p;
 }
@@ -41,17 +42,19 @@ void LoopKeeping::add(double lateness_s) {
   ++now_.bins[static_cast<std::size_t>(std::min<long>(bin, kBins - 1))];
 }
 
-bool LoopKeeping::end_period(long k) {
+bool LoopKeeping::end_period(long k, long due) {
+  now_.due = due;
   window_.push_back(std::move(now_));
   now_ = Period{};
   if (static_cast<long>(window_.size()) > p_.window_periods) window_.pop_front();
   if (behind_ || static_cast<long>(window_.size()) < p_.window_periods) return false;
-  long commands = 0, late = 0;
+  long commands = 0, late = 0, due_in_window = 0;
   for (const Period& q : window_) {
     commands += q.commands;
     late += q.late;
+    due_in_window += q.due;
   }
-  if (commands == 0) return false;
+  if (commands == 0 || 4 * commands < due_in_window) return false;  // silent, not slow
   const double share = static_cast<double>(late) / static_cast<double>(commands);
   worst_share_ = std::max(worst_share_, share);
   if (2 * late <= commands) return false;

@@ -216,7 +216,9 @@ void PlantService::publish_step(long k, std::int64_t wall_ns) {
     }
     publish(id, v, wall_ns);
   }
-  if (keeping_.end_period(k)) {
+  long flying = 0;  // the commands due in this period: one per vehicle flying
+  for (const auto& [id, v] : vehicles_) flying += v.commanded && !v.crashed ? 1 : 0;
+  if (keeping_.end_period(k, flying)) {
     behind_ = "could not keep real time " + keeping_.reason();
     behind_step_ = k;
     behind_tick_ = ticks_;

@@ -30,6 +30,21 @@ namespace quad::dds {
 
 class McapRecording {
  public:
+  // What is written, as it is written (the Foxglove server streams the recording's channels:
+  // quad/monitor/foxglove_server.h): each channel when it is added, then the messages of the
+  // channels the tap wants, with their log time and bytes. Called on the writer's thread.
+  struct ChannelInfo {
+    std::string topic, message_encoding, schema_name, schema_encoding, schema;
+  };
+  class Tap {
+   public:
+    virtual ~Tap() = default;
+    virtual void channel(std::uint16_t id, const ChannelInfo& c) = 0;
+    virtual bool wants(std::uint16_t id) const = 0;
+    virtual void message(std::uint16_t id, std::uint64_t log_time, const std::uint8_t* data,
+                         std::size_t size) = 0;
+  };
+
   // Creates `path` (RecordingWriteError naming it when it cannot) with `run` as the metadata
   // record "run" (e.g. scenario, mode, dt, what the log time is).
   McapRecording(const std::filesystem::path& path, const mcap::WriterOptions& options,
@@ -60,6 +75,8 @@ class McapRecording {
   void flush_if_due(long long now_ns, long long max_age_ns);
   void flush();
   void close() { writer_.close(); }
+  // The tap (none: nullptr); set before the first write.
+  void set_tap(Tap* tap) { tap_ = tap; }
   const mcap::Writer& writer() const { return writer_; }
 
  private:
@@ -78,6 +95,11 @@ class McapRecording {
   // (vehicle, topic name) -> channel id: the per-message lookup, without building the name.
   std::map<std::pair<unsigned, const char*>, std::uint16_t> vehicle_channels_;
   long long chunk_opened_ns_ = -1;  // steady time of the open chunk's first message
+  Tap* tap_ = nullptr;
+  void tapped(std::uint16_t ch, std::uint64_t log_time, const std::uint8_t* data,
+              std::size_t size) {
+    if (tap_ && tap_->wants(ch)) tap_->message(ch, log_time, data, size);
+  }
   // Where each message is serialized: one buffer, grown to the largest (a buffer and a type
   // support per message were a third of the recorder's allocations at 256 vehicles).
   std::unique_ptr<eprosima::fastrtps::rtps::SerializedPayload_t> cdr_;

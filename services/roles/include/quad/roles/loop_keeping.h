@@ -5,7 +5,10 @@
 // faults in force put on its way on purpose (fault rules on the inner loop's links, transport
 // delay): an experiment's delay is the experiment, not the machine. A command later than the
 // failsafe's timeout is not counted (the plant's choice): it comes from a link or a process
-// that was silent (frozen, cut), which the failsafe handles vehicle by vehicle.
+// that was silent (frozen, cut), which the failsafe handles vehicle by vehicle. Nor is a
+// window in which fewer than a quarter of the commands due came: that loop is silent, not
+// slow (a process restarting: its first commands come late, and few), the failsafe's case
+// too; a loop that cannot keep up still delivers most of them (40 % and more, measured).
 //
 // The loop falls behind when, over the latest window of control periods, more than half of
 // the commands came later than the bound (their median lateness passed it), with at least a
@@ -43,29 +46,29 @@ class LoopKeeping {
     double control_dt = 0.0;  // [s], for the reason's times
     std::string bound_from;   // where the bound comes from, for the reason
   };
-  // The scenario's bound (realtime.lateness_bound) or, when 0, three quarters of the margin; the window:
-  // 0.1 s, at least 10 periods.
+  // The scenario's bound (realtime.lateness_bound) or, when 0, three quarters of the margin; the
+  // window: 0.1 s, at least 10 periods.
   static Params from(const RoleSetup& setup);
 
   explicit LoopKeeping(const Params& p) : p_(p) {}
   // A command of step k arrived; `lateness_s`: its delay less the injected one.
   void add(double lateness_s);
-  // Control period k ended. True once, at the period the window first says the loop fell
-  // behind; reason() then says how far.
-  bool end_period(long k);
+  // Control period k ended, `due` commands were due in it (the vehicles flying). True once, at
+  // the period the window first says the loop fell behind; reason() then says how far.
+  bool end_period(long k, long due);
   bool behind() const { return behind_; }
   // The largest share of late commands in a whole window so far (how close the loop came to
   // the verdict: behind past 0.5).
   double worst_late_share() const { return worst_share_; }
   // "from step 51 (0.102 s): 100 % of the 25 600 commands of the last 0.100 s acted 3.0 ms or
-  // more after their measurement (the median), beyond the bound of 3.18 ms (three quarters of the inner
-  // loop's delay margin)"; empty while the loop keeps up.
+  // more after their measurement (the median), beyond the bound of 3.18 ms (three quarters of the
+  // inner loop's delay margin)"; empty while the loop keeps up.
   const std::string& reason() const { return reason_; }
   const Params& params() const { return p_; }
 
  private:
   struct Period {
-    long commands = 0, late = 0;
+    long commands = 0, late = 0, due = 0;
     std::vector<long> bins;  // commands by lateness, kBin wide (the last: all beyond)
   };
   static constexpr double kBin = 0.0005;  // [s]

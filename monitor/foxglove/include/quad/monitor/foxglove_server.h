@@ -1,0 +1,78 @@
+// A Foxglove WebSocket server (protocol foxglove.websocket.v1: docs/spec.md of
+// foxglove/ws-protocol): Foxglove Studio and Lichtblick connect to it and see the channels it
+// advertises. The recorder advertises the channels of its run.mcap, as they appear, and
+// publishes each message it records (quad/monitor/mcap_recording.h's Tap), so a client sees
+// the recording's channels, schemas and CDR bytes live.
+//
+// What it speaks: serverInfo (capabilities: "time" when the run's clock is simulated),
+// advertise on connection and for each new channel, subscribe/unsubscribe, message data
+// (opcode 0x01) for subscribed channels only, time (0x02), status (level 0/1/2) for the run's
+// events and for a client's bad request (bad JSON, an unknown op, an unknown channel or
+// subscription, a binary frame: this server takes no client data). A frame over 64 KiB
+// closes the connection (1009).
+//
+// Never in the recorder's way: publish() returns at once; each client's frames wait in its
+// own queue, bounded by `client_queue_bytes`: a client that does not read loses its messages
+// beyond it (counted in dropped()), the others and the recorder go on. A server thread runs
+// the network (Boost.Asio through websocketpp); every method is thread-safe.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+namespace quad::monitor {
+
+struct FoxgloveChannel {
+  std::string topic;            // "/vehicle_0/truth"
+  std::string encoding;         // "cdr", "json"
+  std::string schema_name;      // "quad_msgs::Truth"
+  std::string schema_encoding;  // "omgidl", "jsonschema"
+  std::string schema;           // its text
+};
+
+class FoxgloveServer {
+ public:
+  struct Options {
+    std::string bind = "127.0.0.1";
+    int port = 0;                 // 0: any free port (port() says which)
+    bool simulated_time = false;  // lock-step: the "time" capability, time frames
+    std::size_t client_queue_bytes = 8u << 20;
+    std::string name = "quad-dds";  // serverInfo's name
+    std::string session;            // serverInfo's sessionId (the run id)
+  };
+  // Listens at once (throws std::runtime_error naming the address when it cannot).
+  explicit FoxgloveServer(const Options& o);
+  ~FoxgloveServer();
+  FoxgloveServer(const FoxgloveServer&) = delete;
+  FoxgloveServer& operator=(const FoxgloveServer&) = delete;
+
+  int port() const;
+  // A channel under `id` (unique, kept for good): advertised to every client now and later.
+  void advertise(std::uint32_t id, const FoxgloveChannel& c);
+  // Whether a client subscribes to channel `id` now (a cheap check before serialising).
+  bool wanted(std::uint32_t id) const;
+  // A message on channel `id` at `log_time_ns`, to each client subscribed to it.
+  void publish(std::uint32_t id, std::uint64_t log_time_ns, const std::uint8_t* data,
+               std::size_t size);
+  // The run's time (simulated time only): a time frame to every client.
+  void time(std::uint64_t ns);
+  // A status message to every client: level 0 info, 1 warning, 2 error.
+  void status(int level, const std::string& message);
+
+  struct Counts {
+    long clients = 0;       // connected now
+    long connections = 0;   // ever
+    long sent = 0;          // message frames queued to clients
+    long dropped = 0;       // message frames a full client queue did not take
+    long bad_requests = 0;  // client frames refused with an error status
+  };
+  Counts counts() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace quad::monitor
