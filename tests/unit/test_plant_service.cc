@@ -271,6 +271,23 @@ TEST(PlantService, ACommandOlderThanTheFailsafesTimeoutIsNotTheMachinesPace) {
   EXPECT_EQ(h.service.keeping().worst_late_share(), 0.0);
 }
 
+TEST(PlantService, TheCommandsAfterASilencePastTheFailsafesTimeoutAreNotTheMachinesPace) {
+  // A controller restarted after 0.3 s of silence catches up: 40 periods of commands 4 ms
+  // late (over the 3.18 ms bound), then on time. Counted, they would be 80 % of a window.
+  Harness h(paper_setup(Mode::Realtime, 2, 1000));
+  fly_commands_5ms_late(h, 1, 1);                                               // in flight
+  for (long tick = 3; tick <= 300; ++tick) h.service.physics_tick(tick * kMs);  // silent 0.3 s
+  for (long k = 150; k <= 260; ++k) {
+    const long step = k < 190 ? k - 2 : k;  // 2 ticks * 1 ms = 4 ms late, then on time
+    for (unsigned id = 0; id < 2; ++id) h.service.on_actuator(act(step, 9.8, id), (2 * k) * kMs, 0);
+    h.service.physics_tick((2 * k + 1) * kMs);
+    h.service.physics_tick((2 * k + 2) * kMs);
+    h.service.publish_step(k, 0);
+  }
+  EXPECT_EQ(h.service.behind(), "");
+  EXPECT_EQ(h.service.keeping().worst_late_share(), 0.0);
+}
+
 TEST(PlantService, ACrashedVehicleIsHeldAtItsLastPlausibleState) {
   RoleSetup s = paper_setup(Mode::Realtime);
   s.vehicles[0].initial.w_B = Vec3(999.0, 0.0, 0.0);  // just inside the 1e3 rad/s bound

@@ -114,8 +114,13 @@ void PlantService::on_actuator(const ActuatorSample& a, std::int64_t steady_ns,
                          static_cast<double>(k) * setup_.control_dt;
     const double lateness = delay - (out_.injected_delay ? out_.injected_delay(id) : 0.0);
     // One older than the failsafe's timeout comes from a link or process that was silent
-    // (frozen, cut): the failsafe's case, vehicle by vehicle, not the machine's pace.
-    if (lateness <= setup_.realtime.failsafe.timeout_s) keeping_.add(lateness);
+    // (frozen, cut): the failsafe's case, vehicle by vehicle, not the machine's pace. So do
+    // the first ones after such a silence (a restarted controller catching up): a window's
+    // worth of them is not counted either.
+    const double timeout = setup_.realtime.failsafe.timeout_s;
+    if (v.commanded && seconds(steady_ns - v.last_command_ns) > timeout)
+      v.counted_from = k + keeping_.params().window_periods;
+    if (lateness <= timeout && k >= v.counted_from) keeping_.add(lateness);
   }
   v.u = {a.thrust, a.output.tau_B};
   if (v.k - k < 64) {

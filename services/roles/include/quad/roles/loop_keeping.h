@@ -7,8 +7,9 @@
 // failsafe's timeout is not counted (the plant's choice): it comes from a link or a process
 // that was silent (frozen, cut), which the failsafe handles vehicle by vehicle. Nor is a
 // window in which fewer than a quarter of the commands due came: that loop is silent, not
-// slow (a process restarting: its first commands come late, and few), the failsafe's case
-// too; a loop that cannot keep up still delivers most of them (40 % and more, measured).
+// slow, the failsafe's case too; a loop that cannot keep up still delivers most of them
+// (40 % and more, measured). The plant also leaves out a vehicle's commands for a window
+// after a silence longer than the failsafe's timeout (a restarted controller catching up).
 //
 // The loop falls behind when, over the latest window of control periods, more than half of
 // the commands came later than the bound (their median lateness passed it), with at least a
