@@ -272,13 +272,15 @@ TEST(PlantService, ACommandOlderThanTheFailsafesTimeoutIsNotTheMachinesPace) {
 }
 
 TEST(PlantService, TheCommandsAfterASilencePastTheFailsafesTimeoutAreNotTheMachinesPace) {
-  // A controller restarted after 0.3 s of silence catches up: 40 periods of commands 4 ms
-  // late (over the 3.18 ms bound), then on time. Counted, they would be 80 % of a window.
+  // A controller restarted after 0.3 s of silence (or a cut link's backlog) catches up: 120
+  // periods of commands 4 ms late (over the 3.18 ms bound, longer than a 50-period window),
+  // then on time. Counted, they would be whole windows of late commands; they are not counted
+  // until one is on time again.
   Harness h(paper_setup(Mode::Realtime, 2, 1000));
   fly_commands_5ms_late(h, 1, 1);                                               // in flight
   for (long tick = 3; tick <= 300; ++tick) h.service.physics_tick(tick * kMs);  // silent 0.3 s
-  for (long k = 150; k <= 260; ++k) {
-    const long step = k < 190 ? k - 2 : k;  // 2 ticks * 1 ms = 4 ms late, then on time
+  for (long k = 150; k <= 340; ++k) {
+    const long step = k < 270 ? k - 2 : k;  // 2 ticks * 1 ms = 4 ms late, then on time
     for (unsigned id = 0; id < 2; ++id) h.service.on_actuator(act(step, 9.8, id), (2 * k) * kMs, 0);
     h.service.physics_tick((2 * k + 1) * kMs);
     h.service.physics_tick((2 * k + 2) * kMs);

@@ -115,12 +115,12 @@ void PlantService::on_actuator(const ActuatorSample& a, std::int64_t steady_ns,
     const double lateness = delay - (out_.injected_delay ? out_.injected_delay(id) : 0.0);
     // One older than the failsafe's timeout comes from a link or process that was silent
     // (frozen, cut): the failsafe's case, vehicle by vehicle, not the machine's pace. So do
-    // the first ones after such a silence (a restarted controller catching up): a window's
-    // worth of them is not counted either.
+    // the ones after such a silence until one is on time again (a restarted controller
+    // catching up, a link's backlog draining).
     const double timeout = setup_.realtime.failsafe.timeout_s;
-    if (v.commanded && seconds(steady_ns - v.last_command_ns) > timeout)
-      v.counted_from = k + keeping_.params().window_periods;
-    if (lateness <= timeout && k >= v.counted_from) keeping_.add(lateness);
+    if (v.commanded && seconds(steady_ns - v.last_command_ns) > timeout) v.catching_up = true;
+    if (v.catching_up && lateness <= keeping_.params().bound_s) v.catching_up = false;
+    if (lateness <= timeout && !v.catching_up) keeping_.add(lateness);
   }
   v.u = {a.thrust, a.output.tau_B};
   if (v.k - k < 64) {

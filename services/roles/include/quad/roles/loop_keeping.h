@@ -8,8 +8,9 @@
 // that was silent (frozen, cut), which the failsafe handles vehicle by vehicle. Nor is a
 // window in which fewer than a quarter of the commands due came: that loop is silent, not
 // slow, the failsafe's case too; a loop that cannot keep up still delivers most of them
-// (40 % and more, measured). The plant also leaves out a vehicle's commands for a window
-// after a silence longer than the failsafe's timeout (a restarted controller catching up).
+// (40 % and more, measured). The plant also leaves out a vehicle's commands after a silence
+// longer than the failsafe's timeout until one is on time again (a restarted controller
+// catching up, a cut link's backlog draining).
 //
 // The loop falls behind when, over the latest window of control periods, more than half of
 // the commands came later than the bound (their median lateness passed it), with at least a

@@ -157,7 +157,7 @@ class PlantService {
     std::array<std::int64_t, 64> sent_ns{};  // send time of the measurement of step k, at k % 64
     std::uint64_t digest = 1469598103934665603ULL;  // FNV-1a over the states published
     std::int64_t last_command_ns = 0;  // real time: steady arrival of the latest command
-    long counted_from = 0;  // real time: its commands count for the loop keeping from this step
+    bool catching_up = false;  // real time: after a silence, until a command is on time again
     FailsafePhase failsafe = FailsafePhase::Off;
     std::int64_t failsafe_since_ns = 0;
     long failsafe_entries = 0;
