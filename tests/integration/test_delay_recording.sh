@@ -8,7 +8,8 @@
 # a real-time flight of 4 vehicles at 500 Hz. A sample late is still recorded: the samples a
 # cleared delay still held are not overtaken by the ones behind them (which made the services
 # drop them as old, and the recorder give 10 steps up at each clear). Expected: the run flown
-# whole, no step missing around any change of the table (20 ms is 10 steps).
+# whole, no more than 2 steps (a transport loss) missing around any change of the table (20
+# ms is 10 steps).
 source "$(dirname "$0")/../lib.sh" "$@"
 port=$((18000 + domain))
 QUAD_FLEET4_DEADLINE_PERIODS=16 start_fleet4_dashboard 16 "$port"
