@@ -89,7 +89,7 @@ quad_layer(1 quad_plant quad_trajectory quad_observer quad_position_controller
 quad_layer(2 quad_loop quad_metrics quad_assembly quad_link_health quad_aggregation)
 quad_layer(3 quad_roles quad_recorder_service)
 quad_layer(4 quad_cli quad_yaml_field quad_scenario quad_deployment quad_recording quad_mcap
-  quad_views quad_web quad_foxglove quad_msgs quad_process_base)
+  quad_views quad_web quad_scene quad_foxglove quad_msgs quad_process_base)
 quad_layer(5 quad_codec quad_dds quad_mcap_recording quad_run_folder)
 quad_layer(6 quad_runtime quad_launcher quad_replay quad_recorder_rules)
 quad_check_layers(NAMES math models loop roles files communication processes

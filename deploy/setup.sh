@@ -119,7 +119,7 @@ case "$action" in
     FUZZ_BUILD_DIR="$build_dir-fuzz" JOBS="$jobs" "$here/deploy/fuzz.sh" build
     # The ecosystem's own MCAP readers, as the lock file pins them.
     echo "setup.sh: installing the test tools of tests/node (npm ci)"
-    npm ci --prefix "$here/tests/node" --no-audit --no-fund --loglevel=error
+    npm ci --prefix "$here/tests/node" --no-audit --no-fund --ignore-scripts --loglevel=error
     cd "$build_dir"
     ctest -j2 --output-on-failure --timeout 600
     ;;

@@ -8,6 +8,7 @@ add_subdirectory(mcap)         # MCAP writer and reader, record and playback
 add_subdirectory(service)      # the recorder's decisions (pure)
 add_subdirectory(views)        # the terminal table
 add_subdirectory(web)          # the dashboard
+add_subdirectory(scene)        # the fleet's 3D scene for Foxglove
 add_subdirectory(foxglove)     # the Foxglove WebSocket server
 add_subdirectory(recorder)     # quad_recorder
 add_subdirectory(export)       # quad_mcap_csv

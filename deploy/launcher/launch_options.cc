@@ -163,6 +163,12 @@ void add_launch_options(CLI::App& app, LaunchOptions& o) {
                  "every client that reaches it sees the run)")
       ->check(cli::ip_address())
       ->capture_default_str();
+  app.add_option("--scene-hz", o.scene_hz,
+                 "the 3D scene the monitor records and serves to Foxglove (/scene/transforms, "
+                 "/scene/entities): each vehicle's pose this many times a second of flight "
+                 "(0: none)")
+      ->check(CLI::Range(0.0, 1000.0))
+      ->capture_default_str();
   app.add_option("--rt-priority", o.rt_priority,
                  "SCHED_FIFO priority of the services (0: normal; default: 20 in real time, "
                  "0 in lock-step); the plant gets 10 more, the recorder (off the loop) none")
@@ -296,6 +302,7 @@ PlanOptions plan_options(const LaunchOptions& o, const LaunchConfig& c, bool tty
   po.http_hosts = o.http_hosts;
   po.foxglove_port = o.foxglove_port;
   po.foxglove_bind = o.foxglove_bind;
+  po.scene_hz = o.scene_hz;
   if (o.http_port > 0) po.http_token_file = c.out_dir / "dashboard.token";
   po.start_delay = c.start_delay;
   po.deployment = c.deployment ? &*c.deployment : nullptr;

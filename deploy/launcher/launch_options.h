@@ -38,6 +38,7 @@ struct LaunchOptions {
   std::string http_bind = "127.0.0.1";
   int foxglove_port = 0;  // --foxglove: the recorder's Foxglove server
   std::string foxglove_bind = "127.0.0.1";
+  double scene_hz = 30.0;               // --scene-hz: the recorder's 3D scene
   std::vector<std::string> http_hosts;  // --http-host
   std::filesystem::path replay;         // --replay RUN: quad_replay serves it, nothing flies
   int rt_priority = -1;                 // < 0: 20 in real time, else 0

@@ -106,6 +106,9 @@ std::vector<PlannedChild> plan_run(const PlanOptions& o, const std::vector<int>&
        o.mcap_compression, "--view", o.recorder_view, "--view-fd", o.view_fd, "--http",
        std::to_string(o.http_port), "--http-bind", o.http_bind});
   if (o.no_mcap) expect[Role::Recorder].push_back("--no-mcap");
+  if (!o.no_mcap)
+    expect[Role::Recorder].insert(expect[Role::Recorder].end(),
+                                  {"--scene-hz", std::to_string(o.scene_hz)});
   if (o.foxglove_port > 0)
     expect[Role::Recorder].insert(
         expect[Role::Recorder].end(),

@@ -37,6 +37,7 @@ struct PlanOptions {
   std::string http_bind = "127.0.0.1";
   int foxglove_port = 0;
   std::string foxglove_bind = "127.0.0.1";
+  double scene_hz = 30.0;
   std::vector<std::string> http_hosts;    // the recorder's --http-host
   std::filesystem::path http_token_file;  // the dashboard's write token ("": the recorder's own)
   std::map<Role, double> start_delay;     // role -> s

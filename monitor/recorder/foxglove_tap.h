@@ -22,14 +22,14 @@ class FoxgloveTap : public dds::McapRecording::Tap {
   }
   // The events always (for the status messages), the rest when a client subscribes.
   bool wants(std::uint16_t id) const override { return id == events_ || server_.wanted(id); }
-  void message(std::uint16_t id, std::uint64_t log_time, const std::uint8_t* data,
-               std::size_t size) override {
+  void message(std::uint16_t id, std::uint64_t log_time, const std::uint8_t* data, std::size_t size,
+               const std::string& standing) override {
     if (simulated_ && log_time >= next_time_) {  // Foxglove's clock, every 10 ms of the run
       server_.time(log_time);
       next_time_ = log_time + 10'000'000;
     }
     if (id == events_) status(data, size);
-    server_.publish(id, log_time, data, size);
+    server_.publish(id, log_time, data, size, standing);
   }
 
  private:

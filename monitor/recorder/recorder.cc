@@ -42,6 +42,12 @@ constexpr long long kHousekeepingNs = 100'000'000;  // CSV lines out within kFlu
 constexpr long long kStalledFeedNs = 1'000'000'000;
 constexpr long long kMcapChunkAgeNs = 1'000'000'000;  // chunks out within ~1 s
 
+// The node's options with its endpoints' status events sent to `log`, from the first match on.
+dds::NodeOptions with_events(dds::NodeOptions o, EventLog& log) {
+  o.events = [&log](const std::string& topic, const std::string& e) { log.add(topic, e); };
+  return o;
+}
+
 }  // namespace
 
 Recorder::Recorder(const ServiceOptions& opt, const RecorderOptions& ro)
@@ -57,7 +63,7 @@ Recorder::Recorder(const ServiceOptions& opt, const RecorderOptions& ro)
                 live_.add_event(topic, e);  // constructed before the node, whose events come first
               }),
       live_(ro.view, ro.view_fd, ro.period(), clock_),
-      node_(node_options(opt, S_, "recorder")),
+      node_(with_events(node_options(opt, S_, "recorder"), events_)),
       control_(node_, S_.mode),
       startup_(node_, Startup::Role::Announces, opt.name_or("recorder"), opt.status),
       estimate_(node_, S_.mode, topics::kRecordEstimate, "record"),
@@ -85,8 +91,6 @@ Recorder::Recorder(const ServiceOptions& opt, const RecorderOptions& ro)
                  }}),
       silence_(0) {
   if (S_.mode != Mode::Lockstep) node_.watch_stalls(stall_threshold_s(S_));  // stall_watch.h
-  node_.set_event_sink(
-      [this](const std::string& topic, const std::string& e) { events_.add(topic, e); });
   if (!ro.deploy_path.empty()) live_.set_hosts(hosts_of(ro.deploy_path, S_));
   for (const auto& v : S_.vehicles) {
     live_.expect_vehicle(v.id);
@@ -97,6 +101,7 @@ Recorder::Recorder(const ServiceOptions& opt, const RecorderOptions& ro)
   // The dashboard's fault panel: commands to the launcher, as quadctl's (fault_desk.h).
   if (ro.http_port > 0) desk_.emplace(node_, S_.mode, me_);
   dashboard_ = start_dashboard(ro, live_, desk_ ? &*desk_ : nullptr);
+  if (mcap_ && ro.scene_hz > 0) scene_.emplace(S_, ro.scene_hz, *mcap_);
   if (ro.foxglove_port > 0 && mcap_) {
     monitor::FoxgloveServer::Options fo;
     fo.bind = ro.foxglove_bind;
@@ -127,6 +132,8 @@ void Recorder::record(const Msg& m) {
   if (!mcap_ || !times_.records(m.header().step())) return;
   const std::uint64_t at = times_.log_time(m.header().t(), clock_.now_ns());
   mcap_->write(m, at, McapTimes::publish_time(m.header().send_time_ns(), at));
+  if constexpr (std::is_same_v<Msg, quad_msgs::Truth>)
+    if (scene_) scene_->truth(m, at);
 }
 
 void Recorder::take_events() {
@@ -165,7 +172,7 @@ void Recorder::housekeep() {
 bool Recorder::step() {
   control_.take(events_, live_,
                 {mcap_ ? &*mcap_ : nullptr, &links_, times_.log_time(sim_t_, clock_.now_ns()),
-                 sim_t_, desk_ ? &*desk_ : nullptr});
+                 sim_t_, desk_ ? &*desk_ : nullptr, scene_ ? &*scene_ : nullptr});
   truth_.take_each([&](const quad_msgs::Truth& tr) {
     silence_.on_truth(steady_ns());
     if (!recorder_.started()) t_start_ = steady_ns();

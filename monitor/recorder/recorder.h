@@ -78,6 +78,7 @@ class Recorder {
   std::unique_ptr<monitor::FoxgloveServer> foxglove_;
   std::unique_ptr<FoxgloveTap> foxglove_tap_;
   std::optional<dds::McapRecording> mcap_;
+  std::optional<SceneFeed> scene_;  // in run.mcap (none without it, or with --scene-hz 0)
   LinksCsvWriter links_;
   const std::string me_;  // this monitor's name on recorder_progress
   monitor::RecorderService recorder_;

@@ -71,6 +71,12 @@ void add_recorder_options(CLI::App& app, RecorderOptions& o) {
                  "warned about: every client that reaches it sees the run)")
       ->check(cli::ip_address())
       ->capture_default_str();
+  app.add_option("--scene-hz", o.scene_hz,
+                 "the 3D scene in run.mcap and on the Foxglove server (/scene/transforms, "
+                 "/scene/entities): each vehicle's pose this many times a second of flight "
+                 "(0: no scene)")
+      ->check(CLI::Range(0.0, 1000.0))
+      ->capture_default_str();
   app.add_option("--deploy", o.deploy_path,
                  "the run's deployment file: the monitor then reports the latency between hosts "
                  "and flags clock offsets (quad_launch --deploy sets it)");
@@ -103,6 +109,7 @@ void ControlFeeds::take(EventLog& events, LiveView& live, const Sinks& sinks) {
   });
   plant_status_.take_each([&](const quad_msgs::PlantStatus& p) {
     if (mcap) mcap->write(p, log_time);
+    if (sinks.scene) sinks.scene->failsafe(p.vehicle_id(), p.failsafe() != 0, log_time);
     static const char* phases[] = {"off", "level", "descend"};
     const std::string phase = p.failsafe() < 3 ? phases[p.failsafe()] : "?";
     live.set_failsafe(static_cast<int>(p.vehicle_id()), phase,

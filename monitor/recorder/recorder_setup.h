@@ -19,6 +19,7 @@
 #include "quad/monitor/links_csv.h"
 #include "quad/monitor/mcap_recording.h"
 #include "quad/runtime/service.h"
+#include "scene_feed.h"
 
 namespace quad {
 
@@ -39,6 +40,7 @@ struct RecorderOptions {
   std::filesystem::path deploy_path;
   int foxglove_port = 0;  // the Foxglove WebSocket server (0: none)
   std::string foxglove_bind = "127.0.0.1";
+  double scene_hz = 30.0;  // the 3D scene's transforms per vehicle and second of flight (0: none)
   // The live view's refresh period: --view-period, or 0.2 s for the table and 2 s for lines.
   double period() const;
 };
@@ -80,6 +82,7 @@ class ControlFeeds {
     std::uint64_t log_time = 0;          // [ns] their MCAP log time
     double t = 0.0;                      // [s] the newest step's simulation time (links.csv)
     FaultDesk* desk = nullptr;           // the dashboard's fault panel, if served
+    SceneFeed* scene = nullptr;          // the 3D scene, if drawn (the failsafe's colour)
   };
   ControlFeeds(dds::Node& node, Mode mode);
   // Takes what arrived into the event log, the live view and the sinks.

@@ -4,8 +4,9 @@
 # every message against the file's IDL schema):
 # - lock-step, the fleet for 3 s: every step of measurement, truth, estimate, setpoint and
 #   actuator of each vehicle, at simulation time, the numbers equal to the recorder's CSVs
-#   (and so to the reference runner's), and the control topics (/links, /process_ready) and
-#   /events recorded;
+#   (and so to the reference runner's), the control topics (/links, /process_ready) and
+#   /events recorded, and the 3D scene (/scene/transforms, /scene/entities) valid against
+#   Foxglove's published schemas, each transform equal to its vehicle's truth;
 # - real time, the paper scenario for 8 s, 20 ms set on the estimate link and cleared: read
 #   whole, numbers equal to the CSV, each fault table on /faults, the link reports on /links,
 #   and links.csv (and its figure) showing the latency rise and fall;
@@ -34,7 +35,7 @@ PY
 short "$src/deploy/scenarios/fleet.yaml" "$work/two.yaml"
 launch_expect $EXIT_OK "$work/ls.log" -s "$work/two.yaml" -o "$work/ls" -D "$domain" --no-figures \
   --view none --timeout 120
-report=$(check "$work/ls/run.mcap" --csv "$work/ls") || fail "check_mcap refused the lock-step run.mcap"
+report=$(check "$work/ls/run.mcap" --csv "$work/ls" --scene) || fail "check_mcap refused the lock-step run.mcap"
 echo "$report"
 vehicles=$(ls "$work/ls"/vehicle_*.csv | wc -l)
 rows=$(($(wc -l < "$work/ls/vehicle_0.csv") - 1))
@@ -48,7 +49,8 @@ rows=$(($(wc -l < "$work/ls/vehicle_0.csv") - 1))
 for t in /links /process_ready /events; do
   [ "$(echo "$report" | field "['topics'].get('$t', 0)")" -gt 0 ] || fail "nothing on $t"
 done
-pass "lock-step: $vehicles vehicles x $rows steps, every number equal to the CSVs; control topics and events in"
+[ "$(echo "$report" | field "['scene']['transforms']")" -gt 0 ] || fail "no 3D scene in the MCAP"
+pass "lock-step: $vehicles vehicles x $rows steps, every number equal to the CSVs; control topics, events and the 3D scene (each transform its truth's) in"
 # The recorder's CSVs made again from its run.mcap alone (quad_mcap_csv): byte for byte.
 "$bin/quad_mcap_csv" "$work/ls/run.mcap" --out "$work/ls_again" > "$work/again.log" 2>&1 ||
   fail "quad_mcap_csv on the lock-step run.mcap: $(tail -n 2 "$work/again.log")"

@@ -3,7 +3,9 @@
 // `ws` package) connects with the foxglove.websocket.v1 subprotocol, takes serverInfo and every
 // channel advertised (also those advertised later), subscribes to all of them, and decodes
 // each message: CDR with @foxglove/omgidl-serialization against the schema the channel
-// advertised (@foxglove/omgidl-parser reads its IDL), JSON parsed. With --bad-frames it also
+// advertised (@foxglove/omgidl-parser reads its IDL), JSON parsed; the 3D scene's messages
+// checked as scene_check.mjs does (Foxglove's published schemas; each transform equal to the
+// truth of its vehicle received with the same timestamp). With --bad-frames it also
 // sends what a broken client would (text that is not JSON, an unknown op, a subscription to a
 // channel that does not exist, a binary frame) and expects an error status for each.
 //
@@ -18,6 +20,7 @@ import { MessageReader } from "@foxglove/omgidl-serialization";
 import wsProtocol from "@foxglove/ws-protocol"; // CommonJS: its default export
 import { writeFileSync } from "node:fs";
 import WebSocket from "ws";
+import { SceneCheck } from "./scene_check.mjs";
 
 const { FoxgloveClient } = wsProtocol;
 
@@ -47,6 +50,7 @@ const ws = new WebSocket(url, [FoxgloveClient.SUPPORTED_SUBPROTOCOL]);
 const client = new FoxgloveClient({ ws });
 const result = { serverInfo: null, channels: [], messages: {}, truth: {}, statuses: [], time_frames: 0, time_forward: true };
 const bySubscription = new Map(); // subscription id -> { channel, reader }
+const scene = new SceneCheck();
 let lastTime = -1n;
 
 client.on("error", (e) => fail(`connection: ${e.message ?? e}`));
@@ -74,7 +78,7 @@ client.on("advertise", (channels) => {
     bySubscription.set(client.subscribe(channel.id), { channel, reader });
   }
 });
-client.on("message", ({ subscriptionId, data }) => {
+client.on("message", ({ subscriptionId, timestamp, data }) => {
   const sub = bySubscription.get(subscriptionId);
   if (!sub) fail(`a message for subscription ${subscriptionId}, which was never made`);
   const { channel, reader } = sub;
@@ -86,8 +90,13 @@ client.on("message", ({ subscriptionId, data }) => {
     fail(`${channel.topic}: a message that does not decode: ${e.message}`);
   }
   result.messages[channel.topic] = (result.messages[channel.topic] ?? 0) + 1;
+  if (channel.schemaEncoding === "jsonschema" && channel.schemaName.startsWith("foxglove.")) {
+    const why = scene.add(channel.schemaName, timestamp, msg);
+    if (why) fail(`${channel.topic}: ${why}`);
+  }
   const m = /^\/vehicle_(\d+)\/truth$/.exec(channel.topic);
   if (m) {
+    scene.addTruth(m[1], timestamp, msg);
     if (String(msg.vehicle_id) !== m[1]) fail(`${channel.topic}: a message of vehicle ${msg.vehicle_id}`);
     (result.truth[m[1]] ??= {})[String(msg.header.step)] = Array.from(msg.p_W);
   }
@@ -102,11 +111,14 @@ client.on("open", () => {
 
 await new Promise((resolve) => setTimeout(resolve, seconds * 1000));
 client.close();
+result.scene_error = scene.finish(20);
+result.scene = scene.counts;
 writeFileSync(out, JSON.stringify(result, (k, v) => (typeof v === "bigint" ? Number(v) : v), 1));
 if (!result.serverInfo) fail("no serverInfo");
+if (result.scene_error) fail(`the 3D scene: ${result.scene_error}`);
 if (badFrames) {
   const errors = result.statuses.filter((s) => s.level === 2).length;
   if (errors < 4) fail(`${errors} error status(es) for the 4 bad frames: ${JSON.stringify(result.statuses.slice(0, 6))}`);
 }
-process.stdout.write(JSON.stringify({ channels: result.channels.length, messages: result.messages, time_frames: result.time_frames }) + "\n");
+process.stdout.write(JSON.stringify({ channels: result.channels.length, messages: result.messages, time_frames: result.time_frames, scene: result.scene }) + "\n");
 process.exit(0);

@@ -7,9 +7,11 @@
 //     (@foxglove/omgidl-parser reads the IDL text), a vehicle channel's messages of its vehicle;
 //     every JSON message (the events) parsed.
 // With --csv DIR, each vehicle's decoded truth, estimate, setpoint and actuator numbers are
-// compared, step by step and exactly, with DIR/vehicle_<id>.csv.
+// compared, step by step and exactly, with DIR/vehicle_<id>.csv. With --scene, the 3D scene's
+// channels must be there and hold (scene_check.mjs): every message valid against Foxglove's
+// published schema, every transform equal to its vehicle's truth of the same log time.
 //
-//   node tests/node/check_mcap.mjs FILE [--csv DIR] [--topics N]
+//   node tests/node/check_mcap.mjs FILE [--csv DIR] [--topics N] [--scene]
 //
 // Prints a JSON summary on stdout; exit 0 when every check holds, 1 (with the reason on
 // stderr) when one does not, 2 on bad arguments.
@@ -20,6 +22,7 @@ import { McapIndexedReader, McapStreamReader } from "@mcap/core";
 import { loadDecompressHandlers } from "@mcap/support";
 import { existsSync, readFileSync } from "node:fs";
 import path from "node:path";
+import { SceneCheck } from "./scene_check.mjs";
 
 function fail(why) {
   process.stderr.write(`check_mcap: ${why}\n`);
@@ -27,9 +30,10 @@ function fail(why) {
 }
 
 const args = process.argv.slice(2);
-let file, csvDir, topicsPerVehicle;
+let file, csvDir, topicsPerVehicle, sceneWanted = false;
 for (let i = 0; i < args.length; ++i) {
   if (args[i] === "--csv") csvDir = args[++i];
+  else if (args[i] === "--scene") sceneWanted = true;
   else if (args[i] === "--topics") topicsPerVehicle = Number(args[++i]);
   else if (!file && !args[i].startsWith("-")) file = args[i];
   else {
@@ -38,7 +42,7 @@ for (let i = 0; i < args.length; ++i) {
   }
 }
 if (!file) {
-  process.stderr.write("usage: node check_mcap.mjs FILE [--csv DIR] [--topics N]\n");
+  process.stderr.write("usage: node check_mcap.mjs FILE [--csv DIR] [--topics N] [--scene]\n");
   process.exit(2);
 }
 if (!existsSync(file)) fail(`${file}: no such file`);
@@ -101,6 +105,7 @@ function readerOf(channel) {
   }
   return readers.get(channel.schemaId);
 }
+const scene = new SceneCheck();
 const perChannel = new Map();
 const decoded = new Map(); // topic -> Map(step -> message)
 let lastLogTime = -1n;
@@ -117,11 +122,23 @@ for await (const m of indexed.readMessages({ validateCrcs: true })) {
     fail(`${channel.topic}, sequence ${m.sequence}: cannot decode: ${e.message}`);
   }
   perChannel.set(m.channelId, (perChannel.get(m.channelId) ?? 0n) + 1n);
+  const schema = indexed.schemasById.get(channel.schemaId);
+  if (schema?.encoding === "jsonschema") {
+    const why = scene.add(schema.name, m.logTime, msg);
+    if (why) fail(`${channel.topic}, sequence ${m.sequence}: ${why}`);
+  }
   const vehicle = channel.metadata.get("vehicle_id");
   if (vehicle === undefined) continue;
   if (String(msg.vehicle_id) !== vehicle) fail(`${channel.topic}: a message of vehicle ${msg.vehicle_id}`);
   if (!decoded.has(channel.topic)) decoded.set(channel.topic, new Map());
   decoded.get(channel.topic).set(Number(msg.header.step), msg);
+  if (channel.topic.endsWith("/truth")) scene.addTruth(vehicle, m.logTime, msg);
+}
+{
+  const why = scene.finish(sceneWanted ? 1 : 0);
+  if (why) fail(`the 3D scene: ${why}`);
+  if (sceneWanted && scene.counts.compared !== scene.counts.transforms)
+    fail(`the 3D scene: ${scene.counts.transforms} transforms, ${scene.counts.compared} with a truth of their log time`);
 }
 for (const [id, n] of stats.channelMessageCounts)
   if ((perChannel.get(id) ?? 0n) !== n)
@@ -180,6 +197,6 @@ process.stdout.write(JSON.stringify({
   file, records: counts, messages: Number(messages), chunks: stats.chunkCount,
   channels: indexed.channelsById.size, schemas: indexed.schemasById.size,
   vehicles: vehicles.size, decoded: [...perChannel.values()].reduce((a, b) => a + Number(b), 0),
-  compared_numbers: compared, data_section_crc: dataEndCrc,
+  compared_numbers: compared, data_section_crc: dataEndCrc, scene: scene.counts,
   topics: Object.fromEntries([...perChannel].map(([id, n]) => [indexed.channelsById.get(id).topic, Number(n)])), compressions: [...new Set(indexed.chunkIndexes.map((c) => c.compression))],
 }) + "\n");

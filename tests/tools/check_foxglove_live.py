@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Compares what a Foxglove client got live (tests/node/check_foxglove.mjs's JSON) with the
 run's recording: serverInfo (the "time" capability exactly in lock-step), the channels (each
-vehicle's five per-vehicle channels of run.mcap and the run's /events), messages decoded on
+vehicle's five per-vehicle channels of run.mcap, the run's /events and the 3D scene's two,
+whose transforms the client compared with the truth), messages decoded on
 every vehicle channel, each vehicle's truth position equal, to the bit, to its CSV row of the
 same step, and (lock-step) time frames that only went forward.
 
@@ -33,6 +34,11 @@ def main() -> int:
                 return f"{topic}: no message decoded"
     if "/events" not in topics:
         return "/events: not advertised"
+    for t in ("/scene/transforms", "/scene/entities"):  # the 3D scene (checked by the client)
+        if live["messages"].get(t, 0) == 0:
+            return f"{t}: no message decoded"
+    if live["scene"]["compared"] < 20:
+        return f"only {live['scene']['compared']} transforms compared with their truth"
     compared = 0
     for v in vehicles:
         got = live["truth"].get(str(v), {})
@@ -51,6 +57,7 @@ def main() -> int:
     if mode == "lockstep" and (live["time_frames"] == 0 or not live["time_forward"]):
         return f"time frames: {live['time_frames']}, forward: {live['time_forward']}"
     print(f"ok: {len(topics)} channels, {compared} truth positions equal to the CSVs, "
+          f"{live['scene']['compared']} 3D transforms equal to the truth, "
           f"{live['time_frames']} time frames")
     return 0
 

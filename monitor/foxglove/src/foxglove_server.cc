@@ -1,6 +1,8 @@
 #include "quad/monitor/foxglove_server.h"
 
+#include <chrono>
 #include <cstring>
+#include <future>
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -46,12 +48,34 @@ struct FoxgloveServer::Impl {
   Options options;
   Server server;
   std::thread thread;
+  std::promise<void> ran;  // set when server.run() returned
   int port = 0;
   mutable std::mutex mutex;  // everything below
   std::map<std::uint32_t, FoxgloveChannel> channels;
   std::map<Handle, Client, std::owner_less<Handle>> clients;
   std::map<std::uint32_t, int> subscribers;  // channel -> clients subscribed
+  // channel -> key -> (log time, bytes): its standing messages
+  std::map<std::uint32_t, std::map<std::string, std::pair<std::uint64_t, std::string>>> standing;
   Counts counts;
+
+  // A message frame (opcode 0x01) of subscription `sub`.
+  static void message_frame(std::string& frame, std::uint32_t sub, std::uint64_t log_time_ns,
+                            const char* data, std::size_t size) {
+    frame.clear();
+    frame.reserve(13 + size);
+    frame.push_back('\x01');
+    put_u32(frame, sub);
+    put_u64(frame, log_time_ns);
+    frame.append(data, size);
+  }
+  void send_message(Client& c, std::uint32_t sub, std::uint64_t log_time_ns, const char* data,
+                    std::size_t size, std::string& frame) {
+    message_frame(frame, sub, log_time_ns, data, size);
+    if (send(c, frame, websocketpp::frame::opcode::binary))
+      ++counts.sent;
+    else
+      ++counts.dropped;
+  }
 
   // Sends `text` to one client; false when its queue is full (the frame is dropped).
   bool send(Client& c, const std::string& frame, websocketpp::frame::opcode::value op) {
@@ -118,6 +142,9 @@ struct FoxgloveServer::Impl {
             c.by_subscription[sub] = ch;
             c.by_channel[ch] = sub;
             ++subscribers[ch];
+            std::string frame;
+            for (const auto& [key, m] : standing[ch])
+              send_message(c, sub, m.first, m.second.data(), m.second.size(), frame);
           }
         }
       } else if (op == "unsubscribe") {
@@ -149,6 +176,7 @@ FoxgloveServer::FoxgloveServer(const Options& o) : impl_(std::make_unique<Impl>(
   m.server.init_asio();
   m.server.set_reuse_addr(true);
   m.server.set_max_message_size(kMaxClientFrame);
+  m.server.set_close_handshake_timeout(1000);  // [ms]: a client gone quiet holds no shutdown up
   m.server.set_validate_handler([this](Handle h) {
     const Server::connection_ptr con = impl_->server.get_con_from_hdl(h);
     for (const std::string& p : con->get_requested_subprotocols())
@@ -176,18 +204,30 @@ FoxgloveServer::FoxgloveServer(const Options& o) : impl_(std::make_unique<Impl>(
   if (ec) throw std::runtime_error("Foxglove server: cannot accept: " + ec.message());
   websocketpp::lib::asio::error_code no_endpoint;
   m.port = m.server.get_local_endpoint(no_endpoint).port();
-  m.thread = std::thread([this] { impl_->server.run(); });
+  m.thread = std::thread([this] {
+    impl_->server.run();
+    impl_->ran.set_value();
+  });
 }
 
 FoxgloveServer::~FoxgloveServer() {
   Impl& m = *impl_;
-  websocketpp::lib::error_code ec;
-  m.server.stop_listening(ec);
-  {
-    std::lock_guard<std::mutex> lock(m.mutex);
-    for (auto& [h, c] : m.clients) c.con->close(websocketpp::close::status::going_away, "", ec);
-  }
-  m.server.stop();
+  // The shutdown runs on the server's own thread (an endpoint stopped from another thread
+  // while it serves crashed at teardown: zaphoyd/websocketpp#711): no new connections, every
+  // client closed; run() returns once their close handshakes are done or timed out. Past 3 s
+  // (a handshake never finished) the loop is stopped.
+  std::future<void> ran = m.ran.get_future();
+  m.server.get_io_service().post([&m] {
+    websocketpp::lib::error_code ec;
+    m.server.stop_listening(ec);
+    std::vector<Server::connection_ptr> open;  // closed outside the lock: close() may call
+    {                                          // on_close, which takes it
+      std::lock_guard<std::mutex> lock(m.mutex);
+      for (auto& [h, c] : m.clients) open.push_back(c.con);
+    }
+    for (const auto& con : open) con->close(websocketpp::close::status::going_away, "", ec);
+  });
+  if (ran.wait_for(std::chrono::seconds(3)) != std::future_status::ready) m.server.stop();
   if (m.thread.joinable()) m.thread.join();
 }
 
@@ -207,22 +247,15 @@ bool FoxgloveServer::wanted(std::uint32_t id) const {
 }
 
 void FoxgloveServer::publish(std::uint32_t id, std::uint64_t log_time_ns, const std::uint8_t* data,
-                             std::size_t size) {
+                             std::size_t size, const std::string& standing) {
   std::lock_guard<std::mutex> lock(impl_->mutex);
+  const char* bytes = reinterpret_cast<const char*>(data);
+  if (!standing.empty()) impl_->standing[id][standing] = {log_time_ns, std::string(bytes, size)};
   std::string frame;
   for (auto& [h, c] : impl_->clients) {
     const auto sub = c.by_channel.find(id);
-    if (sub == c.by_channel.end()) continue;
-    frame.clear();
-    frame.reserve(13 + size);
-    frame.push_back('\x01');
-    put_u32(frame, sub->second);
-    put_u64(frame, log_time_ns);
-    frame.append(reinterpret_cast<const char*>(data), size);
-    if (impl_->send(c, frame, websocketpp::frame::opcode::binary))
-      ++impl_->counts.sent;
-    else
-      ++impl_->counts.dropped;
+    if (sub != c.by_channel.end())
+      impl_->send_message(c, sub->second, log_time_ns, bytes, size, frame);
   }
 }
 

@@ -27,20 +27,30 @@ McapRecording::~McapRecording() = default;
 
 std::uint16_t McapRecording::channel(const std::string& topic, const std::string& type,
                                      const std::string& encoding, const mcap::Metadata& metadata) {
+  if (type.empty()) return channel(topic, {"", "", ""}, encoding, metadata);  // JSON lines
+  return channel(topic, {type, "omgidl", quad_msgs::idl_text()}, encoding, metadata);
+}
+
+std::uint16_t McapRecording::channel(const std::string& topic, const Schema& schema,
+                                     const std::string& encoding, const mcap::Metadata& metadata) {
   const auto known = channels_.find(topic);
   if (known != channels_.end()) return known->second;
-  std::uint16_t schema = 0;  // none: JSON lines
-  if (!type.empty()) {
-    auto s = schemas_.find(type);
+  std::uint16_t schema_id = 0;  // none
+  if (!schema.name.empty()) {
+    auto s = schemas_.find(schema.name);
     if (s == schemas_.end())
-      s = schemas_.emplace(type, writer_.add_schema(type, "omgidl", quad_msgs::idl_text())).first;
-    schema = s->second;
+      s = schemas_
+              .emplace(schema.name, writer_.add_schema(schema.name, schema.encoding, schema.text))
+              .first;
+    schema_id = s->second;
   }
-  const std::uint16_t id = writer_.add_channel(schema, topic, encoding, metadata);
-  if (tap_)
-    tap_->channel(id, {topic, encoding, type.empty() ? "quad.Event" : type,
-                       type.empty() ? "jsonschema" : "omgidl",
-                       type.empty() ? R"({"type": "object"})" : quad_msgs::idl_text()});
+  const std::uint16_t id = writer_.add_channel(schema_id, topic, encoding, metadata);
+  if (tap_) {
+    if (schema.name.empty())  // Foxglove wants a schema: any JSON object
+      tap_->channel(id, {topic, encoding, "quad.Event", "jsonschema", R"({"type": "object"})"});
+    else
+      tap_->channel(id, {topic, encoding, schema.name, schema.encoding, schema.text});
+  }
   return channels_.emplace(topic, id).first->second;
 }
 
@@ -138,6 +148,15 @@ void McapRecording::write_event(const std::string& json, std::uint64_t log_time)
   const auto* data = reinterpret_cast<const std::uint8_t*>(json.data());
   writer_.write(ch, log_time, log_time, data, json.size());
   tapped(ch, log_time, data, json.size());
+}
+
+void McapRecording::write_json(const std::string& topic, const Schema& schema,
+                               const std::string& json, std::uint64_t log_time,
+                               const std::string& standing) {
+  const std::uint16_t ch = channel(topic, schema, "json", {});
+  const auto* data = reinterpret_cast<const std::uint8_t*>(json.data());
+  writer_.write(ch, log_time, log_time, data, json.size());
+  tapped(ch, log_time, data, json.size(), standing);
 }
 
 void McapRecording::write_step(unsigned id, const VehicleSample& s) {

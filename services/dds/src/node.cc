@@ -13,6 +13,7 @@ namespace quad::dds {
 Node::Node(const NodeOptions& options)
     : options_(options),
       clock_(options.clock_offset),
+      events_(options.events),
       // Fault rules name reading roles ("observer"): the name without its group ("-0").
       faults_(std::make_shared<FaultGate>(
           options.participant.name.substr(0, options.participant.name.find('-')),

@@ -53,9 +53,12 @@ class FoxgloveServer {
   void advertise(std::uint32_t id, const FoxgloveChannel& c);
   // Whether a client subscribes to channel `id` now (a cheap check before serialising).
   bool wanted(std::uint32_t id) const;
-  // A message on channel `id` at `log_time_ns`, to each client subscribed to it.
+  // A message on channel `id` at `log_time_ns`, to each client subscribed to it. With a
+  // `standing` key it also stands, until the next of its channel and key: a client that
+  // subscribes later gets the channel's standing messages first (the 3D scene's entities,
+  // sent once per vehicle and change).
   void publish(std::uint32_t id, std::uint64_t log_time_ns, const std::uint8_t* data,
-               std::size_t size);
+               std::size_t size, const std::string& standing = {});
   // The run's time (simulated time only): a time frame to every client.
   void time(std::uint64_t ns);
   // A status message to every client: level 0 info, 1 warning, 2 error.

@@ -5,7 +5,8 @@
 //   /vehicle_<id>/<topic>  per vehicle, each loop topic and truth (topics.h's names), with the
 //                          channel metadata vehicle_id;
 //   /links, /faults, /plant_status, /process_ready: the run's control topics, as they came;
-//   /events                the event log's lines (JSON, no schema).
+//   /events                the event log's lines (JSON, no schema);
+//   JSON channels with a JSON Schema (write_json): the 3D scene (quad/monitor/fleet_scene.h).
 // A channel is added with its first message. Times are the caller's (docs/operations.md,
 // "Recordings": simulation time in the reference runner and in lock-step, receive time in
 // real time).
@@ -32,7 +33,8 @@ class McapRecording {
  public:
   // What is written, as it is written (the Foxglove server streams the recording's channels:
   // quad/monitor/foxglove_server.h): each channel when it is added, then the messages of the
-  // channels the tap wants, with their log time and bytes. Called on the writer's thread.
+  // channels the tap wants, with their log time and bytes, and those that stand until the next
+  // of their key (write_json's `standing`) whether wanted or not. Called on the writer's thread.
   struct ChannelInfo {
     std::string topic, message_encoding, schema_name, schema_encoding, schema;
   };
@@ -42,7 +44,7 @@ class McapRecording {
     virtual void channel(std::uint16_t id, const ChannelInfo& c) = 0;
     virtual bool wants(std::uint16_t id) const = 0;
     virtual void message(std::uint16_t id, std::uint64_t log_time, const std::uint8_t* data,
-                         std::size_t size) = 0;
+                         std::size_t size, const std::string& standing) = 0;
   };
 
   // Creates `path` (RecordingWriteError naming it when it cannot) with `run` as the metadata
@@ -65,6 +67,13 @@ class McapRecording {
   void write(const quad_msgs::ProcessReady& m, std::uint64_t log_time);
   // One line of the event log (a JSON object) on /events.
   void write_event(const std::string& json, std::uint64_t log_time);
+  // A JSON message on `topic`, whose channel has `schema` (added with its first message);
+  // `standing`: the key it stands for on the tap until the next of that key ("": none).
+  struct Schema {
+    std::string name, encoding, text;  // e.g. "foxglove.SceneUpdate", "jsonschema", its text
+  };
+  void write_json(const std::string& topic, const Schema& schema, const std::string& json,
+                  std::uint64_t log_time, const std::string& standing = {});
 
   // The five messages of one step of the reference runner's vehicle `id`, logged and
   // published at the step's simulation time t (the send stamps stay 0: nothing was sent).
@@ -88,6 +97,8 @@ class McapRecording {
                    std::uint64_t publish_time);
   std::uint16_t channel(const std::string& topic, const std::string& type,
                         const std::string& encoding, const mcap::Metadata& metadata);
+  std::uint16_t channel(const std::string& topic, const Schema& schema, const std::string& encoding,
+                        const mcap::Metadata& metadata);
 
   mcap::Writer writer_;
   std::map<std::string, std::uint16_t> schemas_;   // type name -> schema id
@@ -96,9 +107,10 @@ class McapRecording {
   std::map<std::pair<unsigned, const char*>, std::uint16_t> vehicle_channels_;
   long long chunk_opened_ns_ = -1;  // steady time of the open chunk's first message
   Tap* tap_ = nullptr;
-  void tapped(std::uint16_t ch, std::uint64_t log_time, const std::uint8_t* data,
-              std::size_t size) {
-    if (tap_ && tap_->wants(ch)) tap_->message(ch, log_time, data, size);
+  void tapped(std::uint16_t ch, std::uint64_t log_time, const std::uint8_t* data, std::size_t size,
+              const std::string& standing = {}) {
+    if (tap_ && (!standing.empty() || tap_->wants(ch)))
+      tap_->message(ch, log_time, data, size, standing);
   }
   // Where each message is serialized: one buffer, grown to the largest (a buffer and a type
   // support per message were a third of the recorder's allocations at 256 vehicles).

@@ -108,7 +108,7 @@ class Dispatcher {
 };
 
 // Receives an endpoint's status events as text ("reader matched 2 writer(s)", "deadline
-// missed", ...), from DDS threads: for an event log. Set before the endpoints are created.
+// missed", ...), from DDS threads: for an event log (NodeOptions::events).
 using EventSink = std::function<void(const std::string& topic, const std::string& event)>;
 
 class EndpointListener : public fdds::DataReaderListener, public fdds::DataWriterListener {

@@ -54,6 +54,9 @@ struct NodeOptions {
   // Vehicles per part of this process's sample sets (sample_set.h: set_part_vehicles of the
   // vehicles it serves).
   std::size_t set_part_vehicles = kSampleSetMax;
+  // Receives every endpoint's status events (matches, deadline misses, ...) from DDS threads
+  // (an event log). Here, not set later: a match can come while an endpoint is being created.
+  EventSink events;
 };
 
 class Node {
@@ -114,8 +117,6 @@ class Node {
   // The fault injection on this process's inputs (fault_gate.h), following the launcher's
   // `faults` table once a reader of loop samples exists.
   FaultGate& faults() { return *faults_; }
-  // Every endpoint created after this reports its status events to `sink`.
-  void set_event_sink(EventSink sink) { events_ = std::move(sink); }
 
   // `deadline_s` > 0 replaces the profile's deadline period [s]: it is a number of control
   // periods, and the control period is scenario data, so it cannot live in the XML.
