@@ -50,6 +50,7 @@ void Recorder::write_outputs(bool finished, double wall) {
     const auto f = foxglove_->counts();
     st["foxglove"] = {{"port", foxglove_->port()},
                       {"connections", f.connections},
+                      {"clients", f.clients},
                       {"sent", f.sent},
                       {"dropped", f.dropped},
                       {"bad_requests", f.bad_requests}};
