@@ -54,6 +54,8 @@ quad_unit_test(test_messages SOURCES unit/test_messages.cc LIBS quad_msgs quad_d
 quad_unit_test(test_aggregation SOURCES unit/test_aggregation.cc LIBS quad_aggregation)
 quad_unit_test(test_timeline SOURCES unit/test_timeline.cc LIBS quad_aggregation)
 quad_unit_test(test_fleet_scene SOURCES unit/test_fleet_scene.cc LIBS quad_scene nlohmann_json::nlohmann_json)
+quad_unit_test(test_foxglove_frames SOURCES unit/test_foxglove_frames.cc LIBS quad_foxglove)
+target_include_directories(test_foxglove_frames PRIVATE ${PROJECT_SOURCE_DIR}/monitor/foxglove/src)
 quad_unit_test(test_terminal_view SOURCES unit/test_terminal_view.cc LIBS quad_views)
 quad_unit_test(test_dashboard_server SOURCES unit/test_dashboard_server.cc LIBS quad_web)
 quad_unit_test(test_fault_request SOURCES unit/test_fault_request.cc LIBS quad_runtime)

@@ -3,7 +3,7 @@
 # text frames.
 find_package(Threads REQUIRED)
 find_package(websocketpp REQUIRED)
-add_library(quad_foxglove STATIC src/foxglove_server.cc)
+add_library(quad_foxglove STATIC src/foxglove_server.cc src/frames.cc)
 target_include_directories(quad_foxglove PUBLIC include)
 target_link_libraries(quad_foxglove PUBLIC Threads::Threads
   PRIVATE websocketpp::websocketpp nlohmann_json::nlohmann_json)

@@ -53,6 +53,7 @@ void Recorder::write_outputs(bool finished, double wall) {
                       {"clients", f.clients},
                       {"sent", f.sent},
                       {"dropped", f.dropped},
+                      {"behind", f.behind},
                       {"bad_requests", f.bad_requests}};
   }
   st["fleet"] = fleet_json(live_.snapshot());  // what /api/fleet said last: errors, links, hosts

@@ -3,7 +3,11 @@
 //                           never reads (its socket paused) for S seconds, then closes;
 //   churn URL --count N     N clients one after another, each taking serverInfo and the
 //                           channels, subscribing to every one and dropping its connection
-//                           without a close handshake (the socket destroyed).
+//                           without a close handshake (the socket destroyed);
+//   read URL --count N --seconds S
+//                           N clients at once, each subscribed to every channel (also those
+//                           advertised later) and reading for S seconds: the messages and
+//                           bytes each got (deploy/bench_foxglove.py).
 // Foxglove's own FoxgloveClient (@foxglove/ws-protocol) over `ws` makes each connection.
 // Prints a JSON line (what was done); exit 0 when it was, 1 naming what failed, 2 on bad
 // arguments.
@@ -27,8 +31,8 @@ for (let i = 0; i < rest.length; ++i) {
     process.exit(2);
   }
 }
-if (!["stall", "churn"].includes(mode) || !url || !(seconds > 0) || !(count > 0)) {
-  process.stderr.write("usage: node foxglove_clients.mjs stall|churn URL [--seconds S] [--count N]\n");
+if (!["stall", "churn", "read"].includes(mode) || !url || !(seconds > 0) || !(count > 0)) {
+  process.stderr.write("usage: node foxglove_clients.mjs stall|churn|read URL [--seconds S] [--count N]\n");
   process.exit(2);
 }
 
@@ -42,11 +46,16 @@ function connect() {
     const timer = setTimeout(() => reject(new Error("no serverInfo and advertise within 10 s")), 10000);
     client.on("error", (e) => reject(new Error(`connection: ${e.message ?? e}`)));
     client.on("serverInfo", () => { info = true; });
+    const got = { messages: 0, bytes: 0 };
+    client.on("message", ({ data }) => {
+      ++got.messages;
+      got.bytes += data.byteLength;
+    });
     client.on("advertise", (channels) => {
       for (const c of channels) client.subscribe(c.id);
       if (!info) return;
       clearTimeout(timer);
-      resolve({ client, ws, channels: channels.length });
+      resolve({ client, ws, channels: channels.length, got });
     });
   });
 }
@@ -58,6 +67,12 @@ if (mode === "stall") {
   ws._socket.resume();
   client.close();
   process.stdout.write(JSON.stringify({ mode, channels, seconds }) + "\n");
+} else if (mode === "read") {
+  const clients = await Promise.all(Array.from({ length: count }, connect)).catch((e) => fail(e.message));
+  await new Promise((r) => setTimeout(r, seconds * 1000));
+  for (const c of clients) c.client.close();
+  const messages = clients.map((c) => c.got.messages), bytes = clients.map((c) => c.got.bytes);
+  process.stdout.write(JSON.stringify({ mode, clients: count, seconds, messages, bytes }) + "\n");
 } else {
   let subscribed = 0;
   for (let i = 0; i < count; ++i) {

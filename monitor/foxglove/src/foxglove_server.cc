@@ -1,5 +1,9 @@
 #include "quad/monitor/foxglove_server.h"
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 #include <chrono>
 #include <cstring>
 #include <future>
@@ -12,6 +16,8 @@
 #include <websocketpp/config/asio_no_tls.hpp>
 #include <websocketpp/server.hpp>
 
+#include "frames.h"
+
 namespace quad::monitor {
 namespace {
 
@@ -19,13 +25,6 @@ using Server = websocketpp::server<websocketpp::config::asio>;
 using Handle = websocketpp::connection_hdl;
 constexpr const char* kSubprotocol = "foxglove.websocket.v1";
 constexpr std::size_t kMaxClientFrame = 64 * 1024;
-
-void put_u32(std::string& out, std::uint32_t v) {
-  for (int i = 0; i < 4; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
-}
-void put_u64(std::string& out, std::uint64_t v) {
-  for (int i = 0; i < 8; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
-}
 
 nlohmann::json channel_json(std::uint32_t id, const FoxgloveChannel& c) {
   return {{"id", id},
@@ -51,32 +50,108 @@ struct FoxgloveServer::Impl {
   std::promise<void> ran;  // set when server.run() returned
   int port = 0;
   mutable std::mutex mutex;  // everything below
-  std::map<std::uint32_t, FoxgloveChannel> channels;
+  std::map<std::uint32_t, std::string> channels;  // id -> its advertise entry (JSON text)
   std::map<Handle, Client, std::owner_less<Handle>> clients;
-  std::map<std::uint32_t, int> subscribers;  // channel -> clients subscribed
+  // channel -> clients subscribed, read by wanted() without the lock (MCAP ids: 16 bits)
+  static constexpr std::uint32_t kChannels = 1u << 16;
+  std::unique_ptr<std::atomic<int>[]> subscribers{new std::atomic<int>[kChannels]()};
   // channel -> key -> (log time, bytes): its standing messages
   std::map<std::uint32_t, std::map<std::string, std::pair<std::uint64_t, std::string>>> standing;
   Counts counts;
 
-  // A message frame (opcode 0x01) of subscription `sub`.
-  static void message_frame(std::string& frame, std::uint32_t sub, std::uint64_t log_time_ns,
-                            const char* data, std::size_t size) {
-    frame.clear();
-    frame.reserve(13 + size);
-    frame.push_back('\x01');
-    put_u32(frame, sub);
-    put_u64(frame, log_time_ns);
-    frame.append(data, size);
+  // What publish(), time() and status() hand the server's thread, in order.
+  struct Item {
+    enum class Kind { Message, Time, Status, Advertise } kind;
+    std::uint32_t channel = 0;
+    std::uint64_t t = 0;
+    std::string bytes;     // the message, the status text, or the channel's advertise entry
+    std::string standing;  // its key, if it stands
+    int level = 0;
+  };
+  std::mutex out_mutex;  // the outbox
+  std::vector<Item> outbox;
+  std::size_t outbox_bytes = 0;
+  bool drain_posted = false;
+  long outbox_dropped = 0;
+
+  void enqueue(Item item) {
+    std::lock_guard<std::mutex> lock(out_mutex);
+    const bool droppable = item.kind == Item::Kind::Message || item.kind == Item::Kind::Time;
+    if (droppable && outbox_bytes + item.bytes.size() > options.outbox_bytes) {
+      ++outbox_dropped;  // the server's thread is behind: the newest message gives way
+      return;
+    }
+    outbox_bytes += item.bytes.size();
+    outbox.push_back(std::move(item));
+    if (drain_posted) return;
+    drain_posted = true;
+    server.get_io_service().post([this] { drain(); });
   }
-  void send_message(Client& c, std::uint32_t sub, std::uint64_t log_time_ns, const char* data,
-                    std::size_t size, std::string& frame) {
-    message_frame(frame, sub, log_time_ns, data, size);
-    if (send(c, frame, websocketpp::frame::opcode::binary))
-      ++counts.sent;
-    else
+  // On the server's thread: everything enqueued so far, to the clients.
+  void drain() {
+    std::vector<Item> items;
+    {
+      std::lock_guard<std::mutex> lock(out_mutex);
+      items.swap(outbox);
+      outbox_bytes = 0;
+      drain_posted = false;
+    }
+    std::lock_guard<std::mutex> lock(mutex);
+    for (Item& it : items) {
+      if (it.kind == Item::Kind::Message) {
+        if (!it.standing.empty()) standing[it.channel][it.standing] = {it.t, it.bytes};
+        fan_out(it.channel, it.t, it.bytes);
+      } else if (it.kind == Item::Kind::Advertise) {
+        const std::string ad = advertise_text({&it.bytes});
+        channels[it.channel] = std::move(it.bytes);
+        for (auto& [h, c] : clients) send(c, ad, websocketpp::frame::opcode::text);
+      } else if (it.kind == Item::Kind::Time) {
+        const std::string frame = frames::time_frame(it.t);
+        for (auto& [h, c] : clients) send(c, frame, websocketpp::frame::opcode::binary);
+      } else {
+        const nlohmann::json j = {{"op", "status"}, {"level", it.level}, {"message", it.bytes}};
+        for (auto& [h, c] : clients) send_text(c, j);
+      }
+    }
+  }
+  // A prepared message frame of subscription `sub`: header and payload made once, sent as
+  // they are to every client whose subscription to the channel has that id.
+  Server::message_ptr prepared(Client& c, std::uint32_t sub, std::uint64_t t,
+                               const std::string& bytes) {
+    Server::message_ptr m = c.con->get_message(websocketpp::frame::opcode::binary, 0);
+    std::string payload = frames::message_prefix(sub, t);
+    payload += bytes;
+    m->set_header(frames::binary_frame_header(payload.size()));
+    m->set_payload(std::move(payload));
+    m->set_prepared(true);
+    return m;
+  }
+  void send_prepared(Client& c, const Server::message_ptr& m) {
+    if (c.con->get_buffered_amount() > options.client_queue_bytes || c.con->send(m))
       ++counts.dropped;
+    else
+      ++counts.sent;
+  }
+  void fan_out(std::uint32_t channel, std::uint64_t t, const std::string& bytes) {
+    std::map<std::uint32_t, Server::message_ptr> by_subscription;
+    for (auto& [h, c] : clients) {
+      const auto sub = c.by_channel.find(channel);
+      if (sub == c.by_channel.end()) continue;
+      Server::message_ptr& m = by_subscription[sub->second];
+      if (!m) m = prepared(c, sub->second, t, bytes);
+      send_prepared(c, m);
+    }
   }
 
+  // {"op": "advertise", "channels": [the entries]}, joined as text (each entry made once).
+  static std::string advertise_text(const std::vector<const std::string*>& entries) {
+    std::string out = R"({"op":"advertise","channels":[)";
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      if (i > 0) out += ',';
+      out += *entries[i];
+    }
+    return out + "]}";
+  }
   // Sends `text` to one client; false when its queue is full (the frame is dropped).
   bool send(Client& c, const std::string& frame, websocketpp::frame::opcode::value op) {
     if (c.con->get_buffered_amount() > options.client_queue_bytes) return false;
@@ -102,9 +177,9 @@ struct FoxgloveServer::Impl {
                            {"sessionId", options.session}};
     if (options.simulated_time) info["capabilities"].push_back("time");
     send_text(c, info);
-    nlohmann::json ad = {{"op", "advertise"}, {"channels", nlohmann::json::array()}};
-    for (const auto& [id, ch] : channels) ad["channels"].push_back(channel_json(id, ch));
-    send_text(c, ad);
+    std::vector<const std::string*> all;
+    for (const auto& [id, entry] : channels) all.push_back(&entry);
+    send(c, advertise_text(all), websocketpp::frame::opcode::text);
   }
   void on_close(Handle h) {
     std::lock_guard<std::mutex> lock(mutex);
@@ -132,7 +207,7 @@ struct FoxgloveServer::Impl {
         for (const auto& s : j.at("subscriptions")) {
           const auto sub = s.at("id").get<std::uint32_t>();
           const auto ch = s.at("channelId").get<std::uint32_t>();
-          if (!channels.count(ch)) {
+          if (!channels.count(ch) || ch >= kChannels) {
             error(c, "subscribe: no channel " + std::to_string(ch));
           } else if (c.by_subscription.count(sub)) {
             error(c, "subscribe: subscription id " + std::to_string(sub) + " in use");
@@ -142,9 +217,8 @@ struct FoxgloveServer::Impl {
             c.by_subscription[sub] = ch;
             c.by_channel[ch] = sub;
             ++subscribers[ch];
-            std::string frame;
             for (const auto& [key, m] : standing[ch])
-              send_message(c, sub, m.first, m.second.data(), m.second.size(), frame);
+              send_prepared(c, prepared(c, sub, m.first, m.second));
           }
         }
       } else if (op == "unsubscribe") {
@@ -205,6 +279,8 @@ FoxgloveServer::FoxgloveServer(const Options& o) : impl_(std::make_unique<Impl>(
   websocketpp::lib::asio::error_code no_endpoint;
   m.port = m.server.get_local_endpoint(no_endpoint).port();
   m.thread = std::thread([this] {
+    // Below the recorder's own thread: with many clients this one can take a core.
+    setpriority(PRIO_PROCESS, static_cast<id_t>(::syscall(SYS_gettid)), 10);
     impl_->server.run();
     impl_->ran.set_value();
   });
@@ -234,49 +310,37 @@ FoxgloveServer::~FoxgloveServer() {
 int FoxgloveServer::port() const { return impl_->port; }
 
 void FoxgloveServer::advertise(std::uint32_t id, const FoxgloveChannel& c) {
-  std::lock_guard<std::mutex> lock(impl_->mutex);
-  impl_->channels[id] = c;
-  const nlohmann::json ad = {{"op", "advertise"}, {"channels", {channel_json(id, c)}}};
-  for (auto& [h, client] : impl_->clients) impl_->send_text(client, ad);
+  if (id >= Impl::kChannels)
+    throw std::invalid_argument("Foxglove server: channel id " + std::to_string(id) +
+                                " beyond 16 bits");
+  impl_->enqueue({Impl::Item::Kind::Advertise, id, 0, channel_json(id, c).dump(), {}, 0});
 }
 
 bool FoxgloveServer::wanted(std::uint32_t id) const {
-  std::lock_guard<std::mutex> lock(impl_->mutex);
-  const auto it = impl_->subscribers.find(id);
-  return it != impl_->subscribers.end() && it->second > 0;
+  return id < Impl::kChannels && impl_->subscribers[id].load(std::memory_order_relaxed) > 0;
 }
 
 void FoxgloveServer::publish(std::uint32_t id, std::uint64_t log_time_ns, const std::uint8_t* data,
                              std::size_t size, const std::string& standing) {
-  std::lock_guard<std::mutex> lock(impl_->mutex);
-  const char* bytes = reinterpret_cast<const char*>(data);
-  if (!standing.empty()) impl_->standing[id][standing] = {log_time_ns, std::string(bytes, size)};
-  std::string frame;
-  for (auto& [h, c] : impl_->clients) {
-    const auto sub = c.by_channel.find(id);
-    if (sub != c.by_channel.end())
-      impl_->send_message(c, sub->second, log_time_ns, bytes, size, frame);
-  }
+  Impl::Item it{Impl::Item::Kind::Message, id, log_time_ns,
+                std::string(reinterpret_cast<const char*>(data), size), standing, 0};
+  impl_->enqueue(std::move(it));
 }
 
 void FoxgloveServer::time(std::uint64_t ns) {
-  if (!impl_->options.simulated_time) return;
-  std::string frame(1, '\x02');
-  put_u64(frame, ns);
-  std::lock_guard<std::mutex> lock(impl_->mutex);
-  for (auto& [h, c] : impl_->clients) impl_->send(c, frame, websocketpp::frame::opcode::binary);
+  if (impl_->options.simulated_time) impl_->enqueue({Impl::Item::Kind::Time, 0, ns, {}, {}, 0});
 }
 
 void FoxgloveServer::status(int level, const std::string& message) {
-  std::lock_guard<std::mutex> lock(impl_->mutex);
-  const nlohmann::json j = {{"op", "status"}, {"level", level}, {"message", message}};
-  for (auto& [h, c] : impl_->clients) impl_->send_text(c, j);
+  impl_->enqueue({Impl::Item::Kind::Status, 0, 0, message, {}, level});
 }
 
 FoxgloveServer::Counts FoxgloveServer::counts() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
   Counts c = impl_->counts;
   c.clients = static_cast<long>(impl_->clients.size());
+  std::lock_guard<std::mutex> out(impl_->out_mutex);
+  c.behind = impl_->outbox_dropped;
   return c;
 }
 

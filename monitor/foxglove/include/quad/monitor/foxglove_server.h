@@ -11,10 +11,13 @@
 // subscription, a binary frame: this server takes no client data). A frame over 64 KiB
 // closes the connection (1009).
 //
-// Never in the recorder's way: publish() returns at once; each client's frames wait in its
-// own queue, bounded by `client_queue_bytes`: a client that does not read loses its messages
-// beyond it (counted in dropped()), the others and the recorder go on. A server thread runs
-// the network (Boost.Asio through websocketpp); every method is thread-safe.
+// Never in the recorder's way: publish(), time() and status() copy what they are given into
+// an outbox (bounded by `outbox_bytes`) and return; the server's own thread (Boost.Asio
+// through websocketpp, at nice 10: below the recorder's) frames each message once per
+// subscription id and queues it to the clients subscribed. Each client's queue is bounded by
+// `client_queue_bytes`: a client that does not read loses its messages beyond it (counted:
+// dropped; the outbox's overflow: behind), the others and the recorder go on. Every method is
+// thread-safe.
 #pragma once
 
 #include <atomic>
@@ -39,6 +42,7 @@ class FoxgloveServer {
     int port = 0;                 // 0: any free port (port() says which)
     bool simulated_time = false;  // lock-step: the "time" capability, time frames
     std::size_t client_queue_bytes = 8u << 20;
+    std::size_t outbox_bytes = 32u << 20;  // what the callers hand the server's thread
     std::string name = "quad-dds";  // serverInfo's name
     std::string session;            // serverInfo's sessionId (the run id)
   };
@@ -69,6 +73,7 @@ class FoxgloveServer {
     long connections = 0;   // ever
     long sent = 0;          // message frames queued to clients
     long dropped = 0;       // message frames a full client queue did not take
+    long behind = 0;        // messages the full outbox did not take (the server's thread behind)
     long bad_requests = 0;  // client frames refused with an error status
   };
   Counts counts() const;
