@@ -28,6 +28,7 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/deploy/deployments/ DESTINATION ${quad_d
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/deploy/security/make_security.sh
         DESTINATION ${quad_data}/security)
 install(FILES ${PROJECT_SOURCE_DIR}/deploy/security/roles.txt DESTINATION ${quad_data}/security)
+install(FILES ${PROJECT_SOURCE_DIR}/deploy/foxglove/layout.json DESTINATION ${quad_data}/foxglove)
 install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${quad_doc})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${quad_doc}/docs)  # README links docs/
 # The images README.md and docs/ show, at the same relative place (monitor/figures/...).

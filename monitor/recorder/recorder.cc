@@ -81,6 +81,7 @@ Recorder::Recorder(const ServiceOptions& opt, const RecorderOptions& ro)
                 {[this](unsigned id, const VehicleSample& s) {
                    if (!ro_.no_csv) csv_.at(id)->write(s);
                    live_.add(static_cast<int>(id), s);
+                   if (scene_) scene_->sample(id, s, times_.log_time(s.t, clock_.now_ns()));
                  },
                  [this](unsigned id, long step) {
                    quad_msgs::RecorderProgress p;

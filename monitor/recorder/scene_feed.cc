@@ -1,6 +1,10 @@
 #include "scene_feed.h"
 
+#include <cmath>
 #include <cstring>
+#include <nlohmann/json.hpp>
+
+#include "quad/monitor/metrics.h"
 
 namespace quad {
 
@@ -15,7 +19,7 @@ monitor::SceneParams params(double hz) {
 }  // namespace
 
 SceneFeed::SceneFeed(const dds::ServiceSetup& S, double hz, dds::McapRecording& mcap)
-    : scene_(params(hz)), mcap_(mcap) {
+    : scene_(params(hz)), mcap_(mcap), period_s_(1.0 / hz) {
   for (const VehicleConfig& v : S.vehicles) {
     monitor::VehicleLook look;
     if (v.rotors) look.arm_length = v.rotors->arm_length;
@@ -44,6 +48,20 @@ void SceneFeed::truth(const quad_msgs::Truth& m, std::uint64_t log_time) {
   scene_.truth(m.vehicle_id(), m.header().t(), log_time, Vec3(p[0], p[1], p[2]),
                Vec3(v[0], v[1], v[2]), q_WB,
                [&](const monitor::FleetScene::Message& out) { write(out, log_time); });
+}
+
+void SceneFeed::sample(unsigned vehicle, const VehicleSample& s, std::uint64_t log_time) {
+  double& next = next_errors_t_.try_emplace(vehicle, -1e300).first->second;
+  if (s.t < next) return;
+  next = (std::floor(s.t / period_s_ + 1e-9) + 1.0) * period_s_ - 1e-9;  // as the frames'
+  const SampleErrors e = errors(s);
+  const nlohmann::json j = {{"vehicle_id", vehicle}, {"step", s.step},
+                            {"t", s.t},             {"err_p", e.err_p},
+                            {"err_p_obs", e.err_p_obs}, {"err_v_obs", e.err_v_obs},
+                            {"dq_eps", e.dq_eps}};
+  static const dds::McapRecording::Schema schema{"quad.SampleErrors", "jsonschema",
+                                                 monitor::sample_errors_schema()};
+  mcap_.write_json("/vehicle_" + std::to_string(vehicle) + "/errors", schema, j.dump(), log_time);
 }
 
 void SceneFeed::failsafe(unsigned vehicle, bool on, std::uint64_t log_time) {

@@ -1,6 +1,7 @@
 # The fleet's 3D scene for Foxglove (fleet_scene.h): JSON messages against the JSON Schemas in
-# schemas/, which are compiled in (read at configure time; an edit configures again).
-set(scene_schemas foxglove.FrameTransform foxglove.SceneUpdate)
+# schemas/ (also the recorder's per-vehicle errors), which are compiled in (read at configure
+# time; an edit configures again).
+set(scene_schemas foxglove.FrameTransform foxglove.SceneUpdate quad.SampleErrors)
 foreach(s IN LISTS scene_schemas)
   set(file ${CMAKE_CURRENT_SOURCE_DIR}/schemas/${s}.json)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})

@@ -8,7 +8,9 @@
 #   vehicle's channels, the truth positions equal to the CSVs bit for bit; bad client frames
 #   (not JSON, an unknown op, an unknown channel, a binary frame) answered with error statuses,
 #   counted in the recorder's status, and the run unharmed (exit 0);
-# - real time, the same fleet: no time capability, the same channels and values.
+# - real time, the same fleet: no time capability, the same channels and values;
+# - both: the 3D scene's messages valid against Foxglove's published schemas, each transform
+#   equal to its truth; deploy/foxglove/layout.json's topics and plotted fields all there.
 source "$(dirname "$0")/../lib.sh" "$@"
 command -v node > /dev/null || fail "node not found (deploy/setup.sh test installs Node.js)"
 [ -d "$src/tests/node/node_modules/@foxglove/ws-protocol" ] ||
@@ -30,7 +32,8 @@ for mode in lockstep realtime; do
   else
     wait_realtime $launcher "$work/$mode.log" "$work/$mode"
   fi
-  python3 "$src/tests/tools/check_foxglove_live.py" "$work/$mode.json" "$work/$mode" $mode ||
+  python3 "$src/tests/tools/check_foxglove_live.py" "$work/$mode.json" "$work/$mode" $mode \
+    "$src/deploy/foxglove/layout.json" ||
     fail "$mode: what Foxglove got is not the recording"
 done
 pass "Foxglove's client decoded every channel live, equal to the recording, in lock-step and real time"

@@ -6,7 +6,8 @@
 #   actuator of each vehicle, at simulation time, the numbers equal to the recorder's CSVs
 #   (and so to the reference runner's), the control topics (/links, /process_ready) and
 #   /events recorded, and the 3D scene (/scene/transforms, /scene/entities) valid against
-#   Foxglove's published schemas, each transform equal to its vehicle's truth;
+#   Foxglove's published schemas, each transform equal to its vehicle's truth, and each
+#   vehicle's errors (/vehicle_<id>/errors) equal to its CSV's;
 # - real time, the paper scenario for 8 s, 20 ms set on the estimate link and cleared: read
 #   whole, numbers equal to the CSV, each fault table on /faults, the link reports on /links,
 #   and links.csv (and its figure) showing the latency rise and fall;
@@ -50,6 +51,7 @@ for t in /links /process_ready /events; do
   [ "$(echo "$report" | field "['topics'].get('$t', 0)")" -gt 0 ] || fail "nothing on $t"
 done
 [ "$(echo "$report" | field "['scene']['transforms']")" -gt 0 ] || fail "no 3D scene in the MCAP"
+[ "$(echo "$report" | field "['compared_errors']")" -gt 0 ] || fail "no /vehicle_<id>/errors compared with the CSVs"
 pass "lock-step: $vehicles vehicles x $rows steps, every number equal to the CSVs; control topics, events and the 3D scene (each transform its truth's) in"
 # The recorder's CSVs made again from its run.mcap alone (quad_mcap_csv): byte for byte.
 "$bin/quad_mcap_csv" "$work/ls/run.mcap" --out "$work/ls_again" > "$work/again.log" 2>&1 ||

@@ -63,7 +63,9 @@ client.on("time", ({ timestamp }) => {
 });
 client.on("advertise", (channels) => {
   for (const channel of channels) {
-    result.channels.push({ id: channel.id, topic: channel.topic, encoding: channel.encoding, schemaName: channel.schemaName, schemaEncoding: channel.schemaEncoding });
+    // A JSON Schema's top-level fields (what a plot's message path names).
+    const fields = channel.schemaEncoding === "jsonschema" ? Object.keys(JSON.parse(channel.schema).properties ?? {}) : [];
+    result.channels.push({ id: channel.id, topic: channel.topic, encoding: channel.encoding, schemaName: channel.schemaName, schemaEncoding: channel.schemaEncoding, fields });
     let reader = null;
     if (channel.encoding === "cdr") {
       if (channel.schemaEncoding !== "omgidl") fail(`${channel.topic}: schema encoding ${channel.schemaEncoding}`);

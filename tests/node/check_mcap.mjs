@@ -7,7 +7,8 @@
 //     (@foxglove/omgidl-parser reads the IDL text), a vehicle channel's messages of its vehicle;
 //     every JSON message (the events) parsed.
 // With --csv DIR, each vehicle's decoded truth, estimate, setpoint and actuator numbers are
-// compared, step by step and exactly, with DIR/vehicle_<id>.csv. With --scene, the 3D scene's
+// compared, step by step and exactly, with DIR/vehicle_<id>.csv, and so are the errors on
+// /vehicle_<id>/errors (JSON, a step now and then) with the CSV's. With --scene, the 3D scene's
 // channels must be there and hold (scene_check.mjs): every message valid against Foxglove's
 // published schema, every transform equal to its vehicle's truth of the same log time.
 //
@@ -106,6 +107,7 @@ function readerOf(channel) {
   return readers.get(channel.schemaId);
 }
 const scene = new SceneCheck();
+const errorRows = new Map(); // vehicle -> its /vehicle_<id>/errors messages
 const perChannel = new Map();
 const decoded = new Map(); // topic -> Map(step -> message)
 let lastLogTime = -1n;
@@ -123,6 +125,13 @@ for await (const m of indexed.readMessages({ validateCrcs: true })) {
   }
   perChannel.set(m.channelId, (perChannel.get(m.channelId) ?? 0n) + 1n);
   const schema = indexed.schemasById.get(channel.schemaId);
+  const errorsOf = /^\/vehicle_(\d+)\/errors$/.exec(channel.topic);
+  if (errorsOf) {
+    if (String(msg.vehicle_id) !== errorsOf[1]) fail(`${channel.topic}: errors of vehicle ${msg.vehicle_id}`);
+    if (!errorRows.has(errorsOf[1])) errorRows.set(errorsOf[1], []);
+    errorRows.get(errorsOf[1]).push(msg);
+    continue;
+  }
   if (schema?.encoding === "jsonschema") {
     const why = scene.add(schema.name, m.logTime, msg);
     if (why) fail(`${channel.topic}, sequence ${m.sequence}: ${why}`);
@@ -151,7 +160,7 @@ if (topicsPerVehicle !== undefined)
   }
 
 // 4. The numbers against the CSVs.
-let compared = 0;
+let compared = 0, comparedErrors = 0;
 if (csvDir) {
   const columns = {
     truth: [["p_W", ["p_x", "p_y", "p_z"]], ["v_W", ["v_x", "v_y", "v_z"]],
@@ -171,11 +180,13 @@ if (csvDir) {
     const csv = path.join(csvDir, `vehicle_${v}.csv`);
     if (!existsSync(csv)) fail(`${csv}: no such file for vehicle ${v} of the MCAP`);
     const lines = readFileSync(csv, "utf8").trim().split("\n");
+    const rowsByStep = new Map();
     const head = lines[0].split(",");
     const col = Object.fromEntries(head.map((c, i) => [c, i]));
     for (const line of lines.slice(1)) {
       const row = line.split(",");
       const step = Number(row[col.step]);
+      rowsByStep.set(step, row);
       for (const [topic, fields] of Object.entries(columns)) {
         const msg = decoded.get(`/vehicle_${v}/${topic}`)?.get(step);
         if (!msg) fail(`/vehicle_${v}/${topic}: no message of step ${step} (in ${csv})`);
@@ -190,6 +201,15 @@ if (csvDir) {
         }
       }
     }
+    for (const e of errorRows.get(v) ?? []) {
+      const row = rowsByStep.get(Number(e.step));
+      if (!row) fail(`/vehicle_${v}/errors: step ${e.step}, which ${csv} does not have`);
+      for (const name of ["err_p", "err_p_obs", "err_v_obs", "dq_eps"]) {
+        if (e[name] !== Number(row[col[name]]))
+          fail(`/vehicle_${v}/errors step ${e.step}: ${name} = ${e[name]}, ${csv} ${name} = ${row[col[name]]}`);
+        ++comparedErrors;
+      }
+    }
   }
 }
 
@@ -197,6 +217,7 @@ process.stdout.write(JSON.stringify({
   file, records: counts, messages: Number(messages), chunks: stats.chunkCount,
   channels: indexed.channelsById.size, schemas: indexed.schemasById.size,
   vehicles: vehicles.size, decoded: [...perChannel.values()].reduce((a, b) => a + Number(b), 0),
-  compared_numbers: compared, data_section_crc: dataEndCrc, scene: scene.counts,
+  compared_numbers: compared, compared_errors: comparedErrors, data_section_crc: dataEndCrc,
+  scene: scene.counts,
   topics: Object.fromEntries([...perChannel].map(([id, n]) => [indexed.channelsById.get(id).topic, Number(n)])), compressions: [...new Set(indexed.chunkIndexes.map((c) => c.compression))],
 }) + "\n");

@@ -6,15 +6,43 @@ whose transforms the client compared with the truth), messages decoded on
 every vehicle channel, each vehicle's truth position equal, to the bit, to its CSV row of the
 same step, and (lock-step) time frames that only went forward.
 
-  check_foxglove_live.py LIVE_JSON RUN lockstep|realtime
+  check_foxglove_live.py LIVE_JSON RUN lockstep|realtime [LAYOUT]
+
+With LAYOUT (deploy/foxglove/layout.json), every topic its 3D panel shows and every plot's
+message path names a channel the client was given and, for the plots, a field of that
+channel's JSON Schema.
 
 Exit 1 naming the first difference."""
 import csv
 import json
+import re
 import sys
 from pathlib import Path
 
 TOPICS = ("measurement", "truth", "estimate", "attitude_setpoint", "actuator")
+
+
+def check_layout(layout, channels, vehicles) -> str:
+    """The layout's topics and plotted fields against the channels (a plot of a vehicle the
+    run does not have, e.g. vehicle 7 of a 4-vehicle fleet, is left out)."""
+    by_topic = {c["topic"]: c for c in channels}
+    checked = 0
+    for panel, config in layout["configById"].items():
+        for topic in config.get("topics", {}):
+            if topic not in by_topic:
+                return f"{panel} shows {topic}, which the run does not have"
+        for path in config.get("paths", []):
+            topic, _, field = path["value"].partition(".")
+            m = re.match(r"^/vehicle_(\d+)/", topic)
+            if m and int(m.group(1)) not in vehicles:
+                continue
+            checked += 1
+            channel = by_topic.get(topic)
+            if channel is None:
+                return f"{panel} plots {path['value']}: no channel {topic}"
+            if field not in channel.get("fields", []):
+                return f"{panel} plots {path['value']}: {topic} has no field '{field}'"
+    return "" if checked > 0 else "no plot of this run's vehicles"
 
 
 def main() -> int:
@@ -56,6 +84,10 @@ def main() -> int:
         return f"only {compared} truth samples compared"
     if mode == "lockstep" and (live["time_frames"] == 0 or not live["time_forward"]):
         return f"time frames: {live['time_frames']}, forward: {live['time_forward']}"
+    if len(sys.argv) > 4:
+        why = check_layout(json.loads(Path(sys.argv[4]).read_text()), live["channels"], vehicles)
+        if why:
+            return f"{sys.argv[4]}: {why}"
     print(f"ok: {len(topics)} channels, {compared} truth positions equal to the CSVs, "
           f"{live['scene']['compared']} 3D transforms equal to the truth, "
           f"{live['time_frames']} time frames")

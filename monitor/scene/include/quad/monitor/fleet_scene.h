@@ -34,6 +34,8 @@ namespace quad::monitor {
 // The JSON Schema texts of the two channels' messages (compiled in from schemas/).
 const std::string& frame_transform_schema();
 const std::string& scene_update_schema();
+// The JSON Schema of the recorder's /vehicle_<id>/errors (quad.SampleErrors: a plot's data).
+const std::string& sample_errors_schema();
 inline constexpr const char* kSceneTransforms = "/scene/transforms";
 inline constexpr const char* kSceneEntities = "/scene/entities";
 
