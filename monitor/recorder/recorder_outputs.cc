@@ -48,12 +48,9 @@ void Recorder::write_outputs(bool finished, double wall) {
   st["silence_warnings"] = silence_.notes();
   if (foxglove_) {
     const auto f = foxglove_->counts();
-    st["foxglove"] = {{"port", foxglove_->port()},
-                      {"connections", f.connections},
-                      {"clients", f.clients},
-                      {"sent", f.sent},
-                      {"dropped", f.dropped},
-                      {"behind", f.behind},
+    st["foxglove"] = {{"port", foxglove_->port()},     {"connections", f.connections},
+                      {"clients", f.clients},          {"sent", f.sent},
+                      {"dropped", f.dropped},          {"behind", f.behind},
                       {"bad_requests", f.bad_requests}};
   }
   st["fleet"] = fleet_json(live_.snapshot());  // what /api/fleet said last: errors, links, hosts

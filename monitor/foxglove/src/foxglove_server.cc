@@ -49,12 +49,12 @@ struct FoxgloveServer::Impl {
   std::thread thread;
   std::promise<void> ran;  // set when server.run() returned
   int port = 0;
-  mutable std::mutex mutex;  // everything below
+  mutable std::mutex mutex;                       // everything below
   std::map<std::uint32_t, std::string> channels;  // id -> its advertise entry (JSON text)
   std::map<Handle, Client, std::owner_less<Handle>> clients;
   // channel -> clients subscribed, read by wanted() without the lock (MCAP ids: 16 bits)
   static constexpr std::uint32_t kChannels = 1u << 16;
-  std::unique_ptr<std::atomic<int>[]> subscribers{new std::atomic<int>[kChannels]()};
+  std::unique_ptr<std::atomic<int>[]> subscribers { new std::atomic<int>[ kChannels ]() };
   // channel -> key -> (log time, bytes): its standing messages
   std::map<std::uint32_t, std::map<std::string, std::pair<std::uint64_t, std::string>>> standing;
   Counts counts;
@@ -322,8 +322,12 @@ bool FoxgloveServer::wanted(std::uint32_t id) const {
 
 void FoxgloveServer::publish(std::uint32_t id, std::uint64_t log_time_ns, const std::uint8_t* data,
                              std::size_t size, const std::string& standing) {
-  Impl::Item it{Impl::Item::Kind::Message, id, log_time_ns,
-                std::string(reinterpret_cast<const char*>(data), size), standing, 0};
+  Impl::Item it{Impl::Item::Kind::Message,
+                id,
+                log_time_ns,
+                std::string(reinterpret_cast<const char*>(data), size),
+                standing,
+                0};
   impl_->enqueue(std::move(it));
 }
 

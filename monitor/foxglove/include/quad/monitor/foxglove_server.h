@@ -43,8 +43,8 @@ class FoxgloveServer {
     bool simulated_time = false;  // lock-step: the "time" capability, time frames
     std::size_t client_queue_bytes = 8u << 20;
     std::size_t outbox_bytes = 32u << 20;  // what the callers hand the server's thread
-    std::string name = "quad-dds";  // serverInfo's name
-    std::string session;            // serverInfo's sessionId (the run id)
+    std::string name = "quad-dds";         // serverInfo's name
+    std::string session;                   // serverInfo's sessionId (the run id)
   };
   // Listens at once (throws std::runtime_error naming the address when it cannot).
   explicit FoxgloveServer(const Options& o);
