@@ -33,7 +33,7 @@ quad_integration_test(test_overload 120 RUN_SERIAL TRUE)
 quad_integration_test(test_delay_recording 200 RUN_SERIAL TRUE)
 quad_integration_test(test_crashed_vehicle 120)
 quad_integration_test(test_foxglove_live 200 RUN_SERIAL TRUE)
-quad_integration_test(test_foxglove_clients 200 RUN_SERIAL TRUE)
+quad_integration_test(test_foxglove_clients 200)  # its checks hold under load: not serial
 # Kill and restart, hot standby: real time, alone. (They were out of the suite while Fast DDS
 # 2.9's EXCLUSIVE ownership sometimes kept a vehicle with a SIGKILLed writer; the readers
 # arbitrate now, owner_arbiter.h.)
