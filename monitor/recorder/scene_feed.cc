@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstring>
-#include <nlohmann/json.hpp>
 
 #include "quad/monitor/metrics.h"
 
@@ -55,13 +54,11 @@ void SceneFeed::sample(unsigned vehicle, const VehicleSample& s, std::uint64_t l
   if (s.t < next) return;
   next = (std::floor(s.t / period_s_ + 1e-9) + 1.0) * period_s_ - 1e-9;  // as the frames'
   const SampleErrors e = errors(s);
-  const nlohmann::json j = {
-      {"vehicle_id", vehicle}, {"step", s.step},           {"t", s.t},
-      {"err_p", e.err_p},      {"err_p_obs", e.err_p_obs}, {"err_v_obs", e.err_v_obs},
-      {"dq_eps", e.dq_eps}};
+  const std::string j = monitor::sample_errors_json(vehicle, s.step, s.t, e.err_p, e.err_p_obs,
+                                                    e.err_v_obs, e.dq_eps);
   static const dds::McapRecording::Schema schema{"quad.SampleErrors", "jsonschema",
                                                  monitor::sample_errors_schema()};
-  mcap_.write_json("/vehicle_" + std::to_string(vehicle) + "/errors", schema, j.dump(), log_time);
+  mcap_.write_json("/vehicle_" + std::to_string(vehicle) + "/errors", schema, j, log_time);
 }
 
 void SceneFeed::failsafe(unsigned vehicle, bool on, std::uint64_t log_time) {

@@ -180,5 +180,24 @@ TEST(FleetScene, EveryMessageHoldsExactlyTheFieldsOfItsSchema) {
   expect_declared(h.on(kSceneEntities).at(0), update_schema, "SceneUpdate");
 }
 
+TEST(FleetScene, NumbersAreWrittenSoThatTheyReadBackToTheBit) {
+  // 0.1 + 0.2 and its neighbours need 17 digits; 5e-324 is the least double.
+  const Vec3 p(0.1 + 0.2, 5e-324, -1.0 / 3.0);
+  const json f = json::parse(frame_transform_json(0, 0, p, Quat{}));
+  EXPECT_EQ(f["translation"]["x"].get<double>(), 0.1 + 0.2);
+  EXPECT_EQ(f["translation"]["y"].get<double>(), 5e-324);
+  EXPECT_EQ(f["translation"]["z"].get<double>(), -1.0 / 3.0);
+  const json e = json::parse(sample_errors_json(4, 2500, 10.0, 0.1 + 0.2, 1e-17, 2.5, 1.0 / 7.0));
+  EXPECT_EQ(e["vehicle_id"], 4);
+  EXPECT_EQ(e["step"], 2500);
+  EXPECT_EQ(e["err_p"].get<double>(), 0.1 + 0.2);
+  EXPECT_EQ(e["err_p_obs"].get<double>(), 1e-17);
+  EXPECT_EQ(e["dq_eps"].get<double>(), 1.0 / 7.0);
+  expect_declared(e, json::parse(sample_errors_schema()), "SampleErrors");
+  // JSON has no NaN: a number that is not finite is null, and the line still parses.
+  const json bad = json::parse(sample_errors_json(4, 1, 0.0, NAN, 0, 0, 0));
+  EXPECT_TRUE(bad["err_p"].is_null());
+}
+
 }  // namespace
 }  // namespace quad::monitor

@@ -1,6 +1,7 @@
 #include "quad/monitor/fleet_scene.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -55,17 +56,65 @@ bool finite(const Vec3& v) { return v.allFinite(); }
 
 }  // namespace
 
+// The two messages written per vehicle and frame are formatted here directly (a third of
+// the cost of building them as nlohmann::json trees); the rare entities are trees.
+namespace {
+
+// `"name":value` and a comma unless last: for a double the shortest decimal that reads back
+// as the same double (std::to_chars), null for one that is not finite (JSON has none).
+void key(std::string& out, const char* name) {
+  out += '"';
+  out += name;
+  out += "\":";
+}
+void field(std::string& out, const char* name, double v, bool last = false) {
+  key(out, name);
+  if (std::isfinite(v)) {
+    char buf[32];
+    out.append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+  } else {
+    out += "null";
+  }
+  if (!last) out += ',';
+}
+void count_field(std::string& out, const char* name, unsigned long long v, bool last = false) {
+  key(out, name);
+  out += std::to_string(v);
+  if (!last) out += ',';
+}
+
+}  // namespace
+
 std::string frame_transform_json(unsigned id, std::uint64_t stamp_ns, const Vec3& p_W,
                                  const Quat& q_WB) {
+  std::string out = R"({"timestamp":{)";
+  count_field(out, "sec", stamp_ns / 1'000'000'000ULL);
+  count_field(out, "nsec", stamp_ns % 1'000'000'000ULL, true);
+  out += R"(},"parent_frame_id":"world","child_frame_id":"vehicle_)" + std::to_string(id);
+  out += R"(","translation":{)";
+  field(out, "x", p_W.x());
+  field(out, "y", p_W.y());
+  field(out, "z", p_W.z(), true);
   // q_WB is scalar first (eta, eps); Foxglove's quaternion is {x, y, z, w}, w the scalar.
-  const json j = {
-      {"timestamp", stamp(stamp_ns)},
-      {"parent_frame_id", "world"},
-      {"child_frame_id", "vehicle_" + std::to_string(id)},
-      {"translation", vec(p_W)},
-      {"rotation",
-       {{"x", q_WB.eps.x()}, {"y", q_WB.eps.y()}, {"z", q_WB.eps.z()}, {"w", q_WB.eta}}}};
-  return j.dump();
+  out += R"(},"rotation":{)";
+  field(out, "x", q_WB.eps.x());
+  field(out, "y", q_WB.eps.y());
+  field(out, "z", q_WB.eps.z());
+  field(out, "w", q_WB.eta, true);
+  return out + "}}";
+}
+
+std::string sample_errors_json(unsigned id, long step, double t, double err_p, double err_p_obs,
+                               double err_v_obs, double dq_eps) {
+  std::string out = "{";
+  count_field(out, "vehicle_id", id);
+  count_field(out, "step", static_cast<unsigned long long>(step < 0 ? 0 : step));
+  field(out, "t", t);
+  field(out, "err_p", err_p);
+  field(out, "err_p_obs", err_p_obs);
+  field(out, "err_v_obs", err_v_obs);
+  field(out, "dq_eps", dq_eps, true);
+  return out + "}";
 }
 
 std::string vehicle_entities_json(unsigned id, std::uint64_t stamp_ns, double l, VehicleState state,

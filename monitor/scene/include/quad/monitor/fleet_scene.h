@@ -98,5 +98,9 @@ std::string frame_transform_json(unsigned id, std::uint64_t stamp_ns, const Vec3
                                  const Quat& q_WB);
 std::string vehicle_entities_json(unsigned id, std::uint64_t stamp_ns, double arm_length,
                                   VehicleState state, const std::vector<Vec3>& reference);
+// A quad.SampleErrors message (the recorder's /vehicle_<id>/errors): errors as metrics.h has
+// them [m, m, m/s, 1].
+std::string sample_errors_json(unsigned id, long step, double t, double err_p, double err_p_obs,
+                               double err_v_obs, double dq_eps);
 
 }  // namespace quad::monitor
