@@ -6,7 +6,8 @@
 # - lock-step, the 4-vehicle fleet (the plant started 3 s late, so that the client is there
 #   before the first step): the "time" capability and time frames that only go forward, every
 #   vehicle's channels, the truth positions equal to the CSVs bit for bit; bad client frames
-#   (not JSON, an unknown op, an unknown channel, a binary frame) answered with error statuses,
+#   (not JSON, an unknown op, an unknown channel, a binary frame) answered with error statuses
+#   and a 100 KiB frame with a close (1009),
 #   counted in the recorder's status, and the run unharmed (exit 0);
 # - real time, the same fleet: no time capability, the same channels and values;
 # - both: the 3D scene's messages valid against Foxglove's published schemas, each transform

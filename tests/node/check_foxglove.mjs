@@ -7,7 +7,8 @@
 // checked as scene_check.mjs does (Foxglove's published schemas; each transform equal to the
 // truth of its vehicle received with the same timestamp). With --bad-frames it also
 // sends what a broken client would (text that is not JSON, an unknown op, a subscription to a
-// channel that does not exist, a binary frame) and expects an error status for each.
+// channel that does not exist, a binary frame) and expects an error status for each, and on a
+// second connection a 100 KiB frame, which the server closes with 1009 (message too big).
 //
 //   node tests/node/check_foxglove.mjs URL --seconds S --out FILE [--bad-frames]
 //
@@ -109,6 +110,11 @@ client.on("open", () => {
   ws.send(JSON.stringify({ op: "noSuchOp" }));
   ws.send(JSON.stringify({ op: "subscribe", subscriptions: [{ id: 99999, channelId: 65000 }] }));
   ws.send(Buffer.from([0x01, 0, 0, 0, 0]));
+  // And on a second connection, a frame over the server's 64 KiB: closed with 1009 (too big).
+  const big = new WebSocket(url, [FoxgloveClient.SUPPORTED_SUBPROTOCOL]);
+  big.on("open", () => big.send("x".repeat(100 * 1024)));
+  big.on("close", (code) => { result.huge_frame_close = code; });
+  big.on("error", () => {});
 });
 
 await new Promise((resolve) => setTimeout(resolve, seconds * 1000));
@@ -121,6 +127,7 @@ if (result.scene_error) fail(`the 3D scene: ${result.scene_error}`);
 if (badFrames) {
   const errors = result.statuses.filter((s) => s.level === 2).length;
   if (errors < 4) fail(`${errors} error status(es) for the 4 bad frames: ${JSON.stringify(result.statuses.slice(0, 6))}`);
+  if (result.huge_frame_close !== 1009) fail(`a 100 KiB frame: connection closed with ${result.huge_frame_close}, not 1009`);
 }
 process.stdout.write(JSON.stringify({ channels: result.channels.length, messages: result.messages, time_frames: result.time_frames, scene: result.scene }) + "\n");
 process.exit(0);
