@@ -167,7 +167,7 @@ void add_launch_options(CLI::App& app, LaunchOptions& o) {
                  "the 3D scene the monitor records and serves to Foxglove (/scene/transforms, "
                  "/scene/entities): each vehicle's pose this many times a second of flight "
                  "(0: none)")
-      ->check(CLI::Range(0.0, 1000.0))
+      ->check(cli::range(0.0, 1000.0))
       ->capture_default_str();
   app.add_option("--rt-priority", o.rt_priority,
                  "SCHED_FIFO priority of the services (0: normal; default: 20 in real time, "

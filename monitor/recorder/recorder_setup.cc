@@ -75,7 +75,7 @@ void add_recorder_options(CLI::App& app, RecorderOptions& o) {
                  "the 3D scene in run.mcap and on the Foxglove server (/scene/transforms, "
                  "/scene/entities): each vehicle's pose this many times a second of flight "
                  "(0: no scene)")
-      ->check(CLI::Range(0.0, 1000.0))
+      ->check(cli::range(0.0, 1000.0))
       ->capture_default_str();
   app.add_option("--deploy", o.deploy_path,
                  "the run's deployment file: the monitor then reports the latency between hosts "

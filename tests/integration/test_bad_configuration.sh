@@ -54,6 +54,10 @@ for exe in quad_plant quad_observer quad_position quad_attitude quad_recorder qu
 done
 usage "quad_launch --timeout nan" "--timeout: must be a finite number > 0, got 'nan'" \
   "$bin/quad_launch" --scenario "$src/deploy/scenarios/paper.yaml" --timeout nan --domain "$domain"
+usage "quad_launch --scene-hz nan" "--scene-hz: must be a finite number, got 'nan'" \
+  "$bin/quad_launch" --scenario "$src/deploy/scenarios/paper.yaml" --scene-hz nan --domain "$domain"
+usage "quad_recorder --scene-hz nan" "--scene-hz: must be a finite number, got 'nan'" \
+  "$bin/quad_recorder" --scenario "$src/deploy/scenarios/paper.yaml" --scene-hz nan --domain "$domain"
 usage "quad_launch --timeout abc" "--timeout" \
   "$bin/quad_launch" --scenario "$src/deploy/scenarios/paper.yaml" --timeout abc --domain "$domain"
 usage "quad_plant --transport-loss inf" "--transport-loss: must be a finite number, got 'inf'" \

@@ -26,16 +26,28 @@ plant() { status "$work/rt" plant-0 "vehicles.id=$1.$2"; }
 [ "$(plant 1 failsafe)" = off ] || fail "vehicle 1 never left the failsafe ($(plant 1 failsafe) at the end)"
 # The other vehicles: no failsafe, and no stale input either, but for what a machine stall
 # explains: one the attitude controller's stall watch counted (machine_stalls > 0), which
-# leaves every vehicle's measurement late by a deadline at once and costs each at most a
-# deadline of steps (8). (Seen: a 15.8 ms stall, every vehicle stale for 1 step.)
+# leaves every vehicle's input late at once and costs each at most the stall's length in
+# steps: the longest stall any process of the run noted (its status's short_stalls), over
+# the control period. (Seen: a 15.8 ms stall, every vehicle stale for 1 step; a 35.6 ms one,
+# 10 steps at 2 ms.)
 att_stalls=$(status "$work/rt" attitude-0 machine_stalls)
+explained=$(python3 - "$work/rt" <<'PY'
+import glob, json, math, sys
+run = sys.argv[1]
+dt_ms = 1e3 * json.load(open(f"{run}/summary.json"))["dt"]
+late = [ms for f in glob.glob(f"{run}/logs/*.status.json")
+        for ms in (json.load(open(f)).get("short_stalls") or {}).get("late_ms", [])]
+print(math.ceil(max(late, default=0.0) / dt_ms))
+PY
+)
 for v in 0 2 3; do
   [ "$(plant $v failsafe_entries)" = 0 ] || fail "vehicle $v went into the failsafe too"
   if [ "$(status "$work/rt" attitude-0 vehicles.id=$v.stale_episodes)" -gt 0 ]; then
     [ "$att_stalls" -gt 0 ] || fail "vehicle $v had stale inputs too, and the machine did not stall"
     worst=$(status "$work/rt" attitude-0 vehicles.id=$v.stale_longest_steps)
-    [ "$worst" -le 8 ] || fail "vehicle $v had stale inputs for $worst steps (a machine stall explains at most 8)"
-    echo "vehicle $v: stale for at most $worst step(s) during a machine stall ($att_stalls counted)"
+    [ "$worst" -le "$explained" ] ||
+      fail "vehicle $v had stale inputs for $worst steps (the longest machine stall explains $explained)"
+    echo "vehicle $v: stale for at most $worst step(s) during a machine stall ($att_stalls counted; the longest explains $explained)"
   fi
 done
 converged "$work/rt" 4 0.05
