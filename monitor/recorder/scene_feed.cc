@@ -1,6 +1,5 @@
 #include "scene_feed.h"
 
-#include <cmath>
 #include <cstring>
 
 #include "quad/monitor/metrics.h"
@@ -52,7 +51,7 @@ void SceneFeed::truth(const quad_msgs::Truth& m, std::uint64_t log_time) {
 void SceneFeed::sample(unsigned vehicle, const VehicleSample& s, std::uint64_t log_time) {
   double& next = next_errors_t_.try_emplace(vehicle, -1e300).first->second;
   if (s.t < next) return;
-  next = (std::floor(s.t / period_s_ + 1e-9) + 1.0) * period_s_ - 1e-9;  // as the frames'
+  next = monitor::next_frame_slot(s.t, period_s_);
   const SampleErrors e = errors(s);
   const std::string j = monitor::sample_errors_json(vehicle, s.step, s.t, e.err_p, e.err_p_obs,
                                                     e.err_v_obs, e.dq_eps);

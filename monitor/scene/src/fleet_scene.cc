@@ -184,6 +184,10 @@ std::string vehicle_entities_json(unsigned id, std::uint64_t stamp_ns, double l,
   return json{{"deletions", json::array()}, {"entities", json::array({body, line})}}.dump();
 }
 
+double next_frame_slot(double t, double period) {
+  return (std::floor(t / period + 1e-9) + 1.0) * period - 1e-9;
+}
+
 void FleetScene::add_vehicle(unsigned id, const VehicleLook& look) {
   Vehicle v;
   v.look = look;
@@ -236,9 +240,7 @@ void FleetScene::truth(unsigned id, double t, std::uint64_t stamp_ns, const Vec3
   redraw_if_changed(id, v, stamp_ns, emit);
   if (!ok || t < v.next_frame_t) return;
   emit({kSceneTransforms, frame_transform_json(id, stamp_ns, p_W, q_WB), ""});
-  // The next frame one period after this one's slot (not after t: no drift with the step).
-  const double k = std::floor(t / p_.frame_period_s + 1e-9) + 1.0;
-  v.next_frame_t = k * p_.frame_period_s - 1e-9;
+  v.next_frame_t = next_frame_slot(t, p_.frame_period_s);
 }
 
 }  // namespace quad::monitor

@@ -39,6 +39,11 @@ const std::string& sample_errors_schema();
 inline constexpr const char* kSceneTransforms = "/scene/transforms";
 inline constexpr const char* kSceneEntities = "/scene/entities";
 
+// The sample time from which the frame after the one at `t` is due: one `period` after t's
+// slot (k period <= t), not after t, so that frames do not drift with the step; a hair early
+// against rounding.
+double next_frame_slot(double t, double period);
+
 enum class VehicleState { Flying, Failsafe, Crashed };
 const char* to_string(VehicleState s);
 
