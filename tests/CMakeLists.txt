@@ -49,6 +49,7 @@ quad_unit_test(test_scenario_laws SOURCES unit/test_scenario_laws.cc LIBS quad_s
 quad_unit_test(test_scenario_sensors SOURCES unit/test_scenario_sensors.cc LIBS quad_scenario)
 quad_unit_test(test_recording SOURCES unit/test_recording.cc LIBS quad_recording)
 quad_unit_test(test_mcap_writer SOURCES unit/test_mcap_writer.cc LIBS quad_mcap PkgConfig::ZSTD ZLIB::ZLIB)
+quad_unit_test(test_replay_model SOURCES unit/test_replay_model.cc LIBS quad_replay)
 quad_unit_test(test_mcap_reader SOURCES unit/test_mcap_reader.cc LIBS quad_mcap)
 quad_unit_test(test_messages SOURCES unit/test_messages.cc LIBS quad_msgs quad_dds)
 quad_unit_test(test_aggregation SOURCES unit/test_aggregation.cc LIBS quad_aggregation)

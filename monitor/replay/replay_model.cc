@@ -7,8 +7,6 @@
 #include <limits>
 #include <stdexcept>
 
-#include "quad/monitor/mcap_playback.h"
-
 namespace quad {
 namespace fs = std::filesystem;
 
@@ -26,18 +24,44 @@ double sim_time_at(const std::vector<LinkRow>& by_wall, long long wall_ns) {
   return a.t + f * (b.t - a.t);
 }
 
+namespace {
+
+// Below the heap's earliest step, a margin for the rounding of (newest - lateness) [s].
+constexpr double kLatenessMargin = 1e-6;
+
+}  // namespace
+
 ReplayModel::ReplayModel(const fs::path& path)
     : file_(fs::is_directory(path) ? path / "run.mcap" : path) {
   if (!fs::is_regular_file(file_))
     throw std::runtime_error(file_.string() +
                              ": no such file (a run folder holds run.mcap unless its recorder "
                              "ran with --no-mcap)");
+  // The first reading: what the run is, and how the steps are ordered in the file.
   std::vector<std::string> lines;
+  std::vector<LinkRow> by_wall;  // (wall_ns, t) of each link report: the events' clock
+  double newest = -std::numeric_limits<double>::infinity();
   dds::PlaybackSinks sinks;
-  sinks.sample = [&](unsigned id, const VehicleSample& s) { steps_.push_back({s.t, id, s}); };
-  sinks.link = [&](const LinkRow& r) { links_.push_back(r); };
+  sinks.sample = [&](unsigned id, const VehicleSample& s) {
+    if (!std::isfinite(s.t))
+      throw mcap::ReadError(file_.string() + ": vehicle " + std::to_string(id) + "'s step " +
+                            std::to_string(s.step) + " has a non-finite time");
+    ++steps_;
+    newest = std::max(newest, s.t);
+    lateness_ = std::max(lateness_, newest - s.t);
+  };
+  sinks.link = [&](const LinkRow& r) {
+    if (!by_wall.empty() && by_wall.back().wall_ns == r.wall_ns && by_wall.back().t == r.t) return;
+    LinkRow k;
+    k.wall_ns = r.wall_ns;
+    k.t = r.t;
+    by_wall.push_back(k);
+  };
   sinks.event = [&](const std::string& j) { lines.push_back(j); };
-  const dds::PlaybackResult res = dds::play_mcap(file_, sinks);
+  dds::McapPlayback playback(file_, sinks);
+  while (playback.next()) {
+  }
+  const dds::PlaybackResult& res = playback.result();
   complete_ = res.read.finished;
   const auto meta = [&](const char* k) {
     const auto it = res.run.find(k);
@@ -49,19 +73,14 @@ ReplayModel::ReplayModel(const fs::path& path)
     ids_.push_back(id);
     dropped_ += v.dropped;
   }
-  if (steps_.empty())
+  if (steps_ == 0)
     throw std::runtime_error(
         file_.string() + ": no vehicle's steps in it" +
         (res.read.finished ? std::string()
                            : " (the file stops at byte " + std::to_string(res.read.whole_bytes) +
                                  " of " + std::to_string(std::filesystem::file_size(file_)) +
                                  ", before its first whole chunk: cut, or its writer killed)"));
-  std::stable_sort(steps_.begin(), steps_.end(), [](const Step& a, const Step& b) {
-    return a.t < b.t || (a.t == b.t && a.id < b.id);
-  });
-  std::stable_sort(links_.begin(), links_.end(),
-                   [](const LinkRow& a, const LinkRow& b) { return a.t < b.t; });
-  std::vector<LinkRow> by_wall = links_;
+  t_end_ = newest;
   std::stable_sort(by_wall.begin(), by_wall.end(),
                    [](const LinkRow& a, const LinkRow& b) { return a.wall_ns < b.wall_ns; });
   for (std::size_t i = 0; i < lines.size(); ++i) {
@@ -84,32 +103,53 @@ ReplayModel::ReplayModel(const fs::path& path)
   }
   std::stable_sort(events_.begin(), events_.end(),
                    [](const Event& a, const Event& b) { return a.t < b.t; });
-  t_end_ = steps_.back().t;
   rebuild_to(t_end_);
 }
 
+void ReplayModel::restart() {
+  monitor_ = std::make_unique<FleetMonitor>();
+  for (unsigned id : ids_) monitor_->expect_vehicle(static_cast<int>(id));
+  held_ = {};
+  links_.clear();
+  next_event_ = 0;
+  wall_ns_ = 0;
+  frontier_ = -std::numeric_limits<double>::infinity();
+  file_done_ = false;
+  dds::PlaybackSinks sinks;
+  sinks.sample = [this](unsigned id, const VehicleSample& s) {
+    held_.push({s.t, id, s});
+    held_max_ = std::max(held_max_, held_.size());
+    frontier_ = std::max(frontier_, s.t);
+  };
+  sinks.link = [this](const LinkRow& r) { links_.push_back(r); };
+  playback_ = std::make_unique<dds::McapPlayback>(file_, sinks);
+}
+
 void ReplayModel::rebuild_to(double t) {
-  if (!monitor_ || t < at_) {
-    monitor_ = std::make_unique<FleetMonitor>();
-    for (unsigned id : ids_) monitor_->expect_vehicle(static_cast<int>(id));
-    next_step_ = next_link_ = next_event_ = 0;
-    wall_ns_ = 0;
+  if (restart_ || t < at_) {
+    restart_ = true;  // until this rebuild has read what it needs without an error
+    restart();
   }
   at_ = t;
   const double inf = std::numeric_limits<double>::infinity();
   for (;;) {
     // The next of the three in time; at equal times the steps first (a report or event at a
-    // step's time came after it).
-    const double ts = next_step_ < steps_.size() ? steps_[next_step_].t : inf;
-    const double tl = next_link_ < links_.size() ? links_[next_link_].t : inf;
+    // step's time came after it). A step earlier than every one held can still be in the file
+    // ahead down to (newest read - lateness): read on until the next one is before that.
+    const double ts = held_.empty() ? inf : held_.top().t;
+    const double tl = links_.empty() ? inf : links_.front().t;
     const double te = next_event_ < events_.size() ? events_[next_event_].t : inf;
     const double next = std::min({ts, tl, te});
+    if (!file_done_ && next >= frontier_ - lateness_ - kLatenessMargin) {
+      file_done_ = !playback_->next();
+      continue;
+    }
     if (next > t) break;
     if (ts == next) {
-      const Step& s = steps_[next_step_++];
-      monitor_->add(static_cast<int>(s.id), s.sample);
+      monitor_->add(static_cast<int>(held_.top().id), held_.top().sample);
+      held_.pop();
     } else if (tl == next) {
-      const LinkRow& r = links_[next_link_++];
+      const LinkRow& r = links_.front();
       LinkStats st;
       st.samples = r.samples;
       st.rate_hz = r.rate_hz;
@@ -124,6 +164,7 @@ void ReplayModel::rebuild_to(double t) {
       st.gap_max_s = r.gap_max_s;
       monitor_->report_link(r.topic, r.reader, static_cast<int>(r.vehicle), st, r.wall_ns);
       wall_ns_ = std::max(wall_ns_, r.wall_ns);
+      links_.pop_front();
     } else {
       const Event& e = events_[next_event_++];
       monitor_->add_event(e.topic, e.text);
@@ -140,6 +181,7 @@ void ReplayModel::rebuild_to(double t) {
       }
     }
   }
+  restart_ = false;
 }
 
 double ReplayModel::seek(double t) {
@@ -182,9 +224,11 @@ nlohmann::json ReplayModel::info() const {
           {"t_end", t_end_},
           {"at", at_},
           {"vehicles", ids_.size()},
-          {"steps", steps_.size()},
+          {"steps", steps_},
           {"complete", complete_},
-          {"dropped_steps", dropped_}};
+          {"dropped_steps", dropped_},
+          {"lateness_s", lateness_},
+          {"held_steps_max", held_max_}};
 }
 
 }  // namespace quad

@@ -24,10 +24,15 @@ quad_test_domain(domain)
 add_test(NAME programs_terminal_output
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_terminal_output.sh
           ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${domain})
+# quad_replay streams a recording larger than its data limit (prlimit); the port from a domain.
+quad_test_domain(domain)
+add_test(NAME replay_streams_a_recording_larger_than_its_memory
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_replay_memory.sh
+          ${CMAKE_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} ${domain})
 set_tests_properties(reference_run_and_figures programs_reject_bad_input
   fleet_trajectories_do_not_collide robustness_study_small_grid
   reference_mcap_read_by_foxglove_libraries programs_terminal_output mcap_csv_equals_the_recording
-  PROPERTIES LABELS programs TIMEOUT 300)
+  replay_streams_a_recording_larger_than_its_memory PROPERTIES LABELS programs TIMEOUT 300)
 # Real-time flights (3 of 8 s): alone, like the other real-time tests.
 quad_test_domain(domain)
 add_test(NAME fault_sweep_small_grid

@@ -48,20 +48,24 @@ std::string vehicle_topic(const std::string& channel) {
 
 }  // namespace
 
-PlaybackResult play_mcap(const std::filesystem::path& path, const PlaybackSinks& sinks) {
-  mcap::Reader reader(path);
+struct McapPlayback::State {
+  State(const std::filesystem::path& p, PlaybackSinks s)
+      : path(p), sinks(std::move(s)), reader(p) {}
+  std::filesystem::path path;
+  PlaybackSinks sinks;
+  mcap::Reader reader;
   PlaybackResult result;
   std::map<unsigned, SampleAssembler> vehicles;
-  const auto at = [&](unsigned id) -> SampleAssembler& {
-    return vehicles.try_emplace(id, kWindowSteps).first->second;
-  };
-  const auto hand_out = [&](unsigned id, std::vector<VehicleSample> samples) {
+  double sim_t = 0.0;  // the newest step's time so far, as the recorder's links.csv has it
+  bool finished = false;
+
+  SampleAssembler& at(unsigned id) { return vehicles.try_emplace(id, kWindowSteps).first->second; }
+  void hand_out(unsigned id, std::vector<VehicleSample> samples) {
     result.vehicles[id].steps += static_cast<long>(samples.size());
     if (sinks.sample)
       for (const VehicleSample& s : samples) sinks.sample(id, s);
-  };
-  double sim_t = 0.0;  // the newest step's time so far, as the recorder's links.csv has it
-  result.read = reader.read([&](const mcap::Message& m) {
+  }
+  void message(const mcap::Message& m) {
     const std::string topic = vehicle_topic(m.channel->topic);
     if (topic == topics::kTruth) {
       const auto tr = decode<quad_msgs::TruthPubSubType, quad_msgs::Truth>(m, path);
@@ -95,14 +99,36 @@ PlaybackResult play_mcap(const std::filesystem::path& path, const PlaybackSinks&
       if (sinks.event) sinks.event(std::string(reinterpret_cast<const char*>(m.data), m.size));
     }
     // measurement and the other control topics: not in the CSVs.
-  });
-  for (auto& [id, a] : vehicles) {
-    hand_out(id, a.pop_remaining());
-    result.vehicles[id].dropped = a.dropped();
   }
-  for (const auto& [name, pairs] : reader.metadata())
-    if (name == "run") result.run = pairs;
-  return result;
+};
+
+McapPlayback::McapPlayback(const std::filesystem::path& path, PlaybackSinks sinks)
+    : s_(std::make_unique<State>(path, std::move(sinks))) {}
+
+McapPlayback::~McapPlayback() = default;
+
+bool McapPlayback::next() {
+  if (s_->finished) return false;
+  if (s_->reader.next([this](const mcap::Message& m) { s_->message(m); })) return true;
+  // The end: the steps still incomplete, then what the file said of the run.
+  s_->finished = true;
+  s_->result.read = s_->reader.result();
+  for (auto& [id, a] : s_->vehicles) {
+    s_->hand_out(id, a.pop_remaining());
+    s_->result.vehicles[id].dropped = a.dropped();
+  }
+  for (const auto& [name, pairs] : s_->reader.metadata())
+    if (name == "run") s_->result.run = pairs;
+  return false;
+}
+
+const PlaybackResult& McapPlayback::result() const { return s_->result; }
+
+PlaybackResult play_mcap(const std::filesystem::path& path, const PlaybackSinks& sinks) {
+  McapPlayback playback(path, sinks);
+  while (playback.next()) {
+  }
+  return playback.result();
 }
 
 }  // namespace quad::dds

@@ -152,69 +152,75 @@ void Reader::fail(std::uint64_t offset, const std::string& what) const {
 }
 
 ReadResult Reader::read(const std::function<void(const Message&)>& on_message) {
-  ReadResult r;
+  while (next(on_message)) {
+  }
+  return result_;
+}
+
+bool Reader::next(const std::function<void(const Message&)>& on_message) {
+  if (done_) return false;
+  ReadResult& r = result_;
   r.whole_bytes = offset_;
-  std::string content;
   // A file that ends with the magic is whole: stopping early in it is damage (a cut or a
   // flipped length), named at its byte; one without is a killed writer's, read to its end.
   const auto stops = [&](const char* what) {
+    done_ = true;
     if (closed_)
       fail(offset_, std::string(what) + ", in a file that ends with the MCAP magic: it is damaged");
+    return false;
   };
-  bool after_data_end = false;
-  while (true) {
-    unsigned char head[9];
-    if (size_ - offset_ < 9 || !in_.read(reinterpret_cast<char*>(head), 9)) {
-      stops("no whole record here");
-      break;
-    }
-    std::uint64_t len = 0;
-    for (int i = 0; i < 8; ++i) len |= std::uint64_t{head[1 + i]} << (8 * i);
-    if (len > size_ - offset_ - 9) {  // a torn last record
-      stops(("a record of " + std::to_string(len) + " bytes runs past the end").c_str());
-      break;
-    }
-    content.resize(len);
-    if (!in_.read(content.data(), static_cast<std::streamsize>(len))) break;
-    const std::uint64_t at = offset_;
-    if (after_data_end && head[0] != kFooter) {
-      if (summary_start_ == 0) summary_start_ = at;
-      summary_crc_ = crc32_of(crc32_of(summary_crc_, head, 9), content.data(), content.size());
-    }
-    if (head[0] == kFooter) {
-      // summary_start, summary_offset_start, and the CRC-32 of the summary section through
-      // the footer's first two fields (the spec's Footer).
-      Cursor f(content, [&](const std::string& what) { fail(at, "Footer: " + what); });
-      const std::uint64_t summary_start = f.u64();
-      f.u64();
-      const std::uint32_t want = f.u32();
-      if (summary_start != summary_start_)
-        fail(at, "the footer puts the summary at byte " + std::to_string(summary_start) +
-                     ", but it starts at byte " + std::to_string(summary_start_));
-      const std::uint32_t got = crc32_of(crc32_of(summary_crc_, head, 9), content.data(), 16);
-      if (want != 0 && want != got) fail(at, "the summary section does not match its CRC-32");
-    }
-    if (head[0] == kDataEnd) after_data_end = true;
-    if (head[0] == kDataEnd) {
-      Cursor c(content, [&](const std::string& what) { fail(at, "Data End: " + what); });
-      const std::uint32_t want = c.u32();
-      if (want != 0 && want != data_crc_)
-        fail(at, "the data section's CRC-32 does not match its Data End record");
-    }
-    data_crc_ = crc32_of(crc32_of(data_crc_, head, 9), content.data(), content.size());
-    offset_ += 9 + len;
-    r.whole_bytes = offset_;
-    if (!record(head[0], content, at, on_message, r)) {  // the Footer, then the magic again
-      char magic[kMagicSize];
-      if (!in_.read(magic, kMagicSize) || std::memcmp(magic, kMagic, kMagicSize) != 0)
-        fail(offset_, "no MCAP magic after the footer");
-      offset_ += kMagicSize;
-      r.whole_bytes = offset_;
-      r.finished = true;
-      break;
-    }
+  unsigned char head[9];
+  if (size_ - offset_ < 9 || !in_.read(reinterpret_cast<char*>(head), 9))
+    return stops("no whole record here");
+  std::uint64_t len = 0;
+  for (int i = 0; i < 8; ++i) len |= std::uint64_t{head[1 + i]} << (8 * i);
+  if (len > size_ - offset_ - 9)  // a torn last record
+    return stops(("a record of " + std::to_string(len) + " bytes runs past the end").c_str());
+  content_.resize(len);
+  if (!in_.read(content_.data(), static_cast<std::streamsize>(len))) {
+    done_ = true;
+    return false;
   }
-  return r;
+  const std::string& content = content_;
+  const std::uint64_t at = offset_;
+  if (after_data_end_ && head[0] != kFooter) {
+    if (summary_start_ == 0) summary_start_ = at;
+    summary_crc_ = crc32_of(crc32_of(summary_crc_, head, 9), content.data(), content.size());
+  }
+  if (head[0] == kFooter) {
+    // summary_start, summary_offset_start, and the CRC-32 of the summary section through
+    // the footer's first two fields (the spec's Footer).
+    Cursor f(content, [&](const std::string& what) { fail(at, "Footer: " + what); });
+    const std::uint64_t summary_start = f.u64();
+    f.u64();
+    const std::uint32_t want = f.u32();
+    if (summary_start != summary_start_)
+      fail(at, "the footer puts the summary at byte " + std::to_string(summary_start) +
+                   ", but it starts at byte " + std::to_string(summary_start_));
+    const std::uint32_t got = crc32_of(crc32_of(summary_crc_, head, 9), content.data(), 16);
+    if (want != 0 && want != got) fail(at, "the summary section does not match its CRC-32");
+  }
+  if (head[0] == kDataEnd) {
+    after_data_end_ = true;
+    Cursor c(content, [&](const std::string& what) { fail(at, "Data End: " + what); });
+    const std::uint32_t want = c.u32();
+    if (want != 0 && want != data_crc_)
+      fail(at, "the data section's CRC-32 does not match its Data End record");
+  }
+  data_crc_ = crc32_of(crc32_of(data_crc_, head, 9), content.data(), content.size());
+  offset_ += 9 + len;
+  r.whole_bytes = offset_;
+  if (!record(head[0], content, at, on_message, r)) {  // the Footer, then the magic again
+    done_ = true;
+    char magic[kMagicSize];
+    if (!in_.read(magic, kMagicSize) || std::memcmp(magic, kMagic, kMagicSize) != 0)
+      fail(offset_, "no MCAP magic after the footer");
+    offset_ += kMagicSize;
+    r.whole_bytes = offset_;
+    r.finished = true;
+    return false;
+  }
+  return true;
 }
 
 bool Reader::record(std::uint8_t op, const std::string& content, std::uint64_t at,

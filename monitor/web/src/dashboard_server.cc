@@ -213,6 +213,10 @@ void DashboardServer::start() {
     try {
       const double at = param(req, "at", 0.0);
       res.set_content(src_.replay(req.has_param("at") ? &at : nullptr), kJson);
+      if (req.has_param("at")) {  // the fleet as of the new cursor, not the cached one
+        std::lock_guard<std::mutex> lock(fleet_mutex_);
+        fleet_cache_.clear();
+      }
     } catch (const std::exception& e) {
       bad_request(res, e.what());
     }

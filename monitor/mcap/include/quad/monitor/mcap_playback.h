@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 
 #include "quad/loop/vehicle_loop.h"
@@ -33,6 +34,24 @@ struct PlaybackResult {
   };
   std::map<unsigned, Vehicle> vehicles;
   long link_rows = 0, events = 0;
+};
+
+// The same read one record of the file at a time (a chunk: every message in it), the sinks
+// called as it goes: a run of any length in bounded memory (the steps still incomplete, at most
+// a window of 4096 a vehicle). next() returns false at the end, where the steps left incomplete
+// are handed out and result() is whole. Throws as play_mcap does.
+class McapPlayback {
+ public:
+  McapPlayback(const std::filesystem::path& path, PlaybackSinks sinks);
+  ~McapPlayback();
+  McapPlayback(const McapPlayback&) = delete;
+  McapPlayback& operator=(const McapPlayback&) = delete;
+  bool next();
+  const PlaybackResult& result() const;  // so far; whole once next() returned false
+
+ private:
+  struct State;
+  std::unique_ptr<State> s_;
 };
 
 // Reads `path` through: throws mcap::ReadError naming the file for damage, a channel of an

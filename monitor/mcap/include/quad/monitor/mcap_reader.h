@@ -62,6 +62,10 @@ class Reader {
   // the path and offset for a damaged record (a bad CRC, a chunk that does not decompress, a
   // message on a channel never declared), never for a file that merely stops early.
   ReadResult read(const std::function<void(const Message&)>& on_message);
+  // The same, one top-level record at a time (a chunk: all its messages): false once the file
+  // is read through (or stops early); result() then says how. Throws as read() does.
+  bool next(const std::function<void(const Message&)>& on_message);
+  const ReadResult& result() const { return result_; }
 
   const std::map<std::uint16_t, Schema>& schemas() const { return schemas_; }
   const std::map<std::uint16_t, Channel>& channels() const { return channels_; }
@@ -87,6 +91,9 @@ class Reader {
   // The file ends with the MCAP magic: it claims to be whole, so a record that runs past its
   // end is damage, not a writer killed mid-record.
   bool closed_ = false;
+  bool after_data_end_ = false, done_ = false;
+  ReadResult result_;
+  std::string content_;              // the record being read
   std::uint64_t summary_start_ = 0;  // offset of the first record after Data End; 0: none yet
   std::uint32_t summary_crc_ = 0;    // CRC-32 of the summary section's bytes read so far
   std::string profile_, library_;
