@@ -19,7 +19,11 @@ all measured in one run (about 6 minutes):
       the largest fleet within the limits again, with the recorder;
   (d) the reference runner (the same loop in one process, no DDS) on the same work;
   (e) the cost of DDS Security: the 8-vehicle lock-step and real-time runs, secured; the
-      lock-step run also with make_security.sh --data-protection NONE.
+      lock-step run also with make_security.sh --data-protection NONE;
+  (f) what the guest adds to every hop: the futex wake-up round trip of two threads across the
+      cores and within one (wake_pingpong, median of 3), and per 64-vehicle lock-step step the
+      system calls and context switches of every process (deploy/step_counts.py's; perf and
+      root, else said not measured).
 Every number comes from the runs' status files (logs/*.status.json, summary.json). Prints a
 table; writes OUT/bench_scale.csv and OUT/bench_scale.json (with the machine). Build first
 (deploy/setup.sh)."""
@@ -94,7 +98,7 @@ def main():
     a = ap.parse_args()
     out = pathlib.Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
-    bin_path = B.bin_dir(("dds_pingpong", "quad_launch", "quad_reference"))
+    bin_path = B.bin_dir(("dds_pingpong", "quad_launch", "quad_reference", "wake_pingpong"))
     lockstep_fleets = [1, 8] if a.quick else [1, 8, 32, 64]
     realtime_fleets = [8] if a.quick else [8, 16, 32, 64, 128, 192, 256, 384, 512]
     m = B.machine()
@@ -109,6 +113,11 @@ def main():
             rtts.append(d.floor_pingpong())
             rings.append(d.floor_ring())
         rtt, ring_us = B.median(rtts), B.median(rings)
+        B.say("[f] futex wake-up round trips: 3 x 20000, across the cores and within one")
+        res["wake_round_trip_us"] = wake = {}
+        for name, cpus in (("across_cores", (0, 1)), ("one_core", (0, 0))):
+            runs = [B.wake_pingpong(bin_path, cpus) for _ in range(3)]
+            wake[name] = {k: round(B.median(r[k] for r in runs), 2) for k in runs[0]}
         floor = round(1e6 / (2 * rtt))
         own = {}  # vehicles -> median of the runs' vehicle-steps per own floor step
         for n in lockstep_fleets:
@@ -143,6 +152,15 @@ def main():
                          "steps_per_s": round(sim * 1000 / rw),
                          "vehicle_steps_per_s": round(sim * 1000 * n / rw),
                          "x_real_time": round(sim / rw, 1)})
+
+        n_counted = max(lockstep_fleets)
+        B.say(f"[f] per-step counts, lock-step {n_counted} vehicles (perf stat, 4 s - 1 s runs)")
+        try:
+            res["lockstep_per_step"] = B.step_counts(d, n_counted)
+            res["lockstep_per_step"]["vehicles"] = n_counted
+        except B.BenchError as e:
+            res["lockstep_per_step"] = {"not_measured": str(e)}
+            B.say(f"    not measured: {e}")
 
         capacity, over = 0, False
         for n in realtime_fleets:
@@ -193,9 +211,28 @@ def main():
         wr.writeheader()
         wr.writerows(rows)
     res.update(report(rows, rtt, floor, ring_us, capacity, own))
+    report_guest(res)
     with open(out / "bench_scale.json", "w") as f:
         json.dump(res, f, indent=1)
     B.say(f"\nbench_scale.py: {out / 'bench_scale.csv'}, {out / 'bench_scale.json'}")
+
+
+def report_guest(res):
+    """The table's rows of what the machine adds to every hop (f)."""
+    p = print
+    m = res["machine"]
+    p(f"| machine | {m['cores']} cores, {m['cpu']}, {m['memory_gib']} GiB, Linux {m['kernel']} |")
+    for name, what in (("across_cores", "across the cores"), ("one_core", "within one core")):
+        w = res["wake_round_trip_us"][name]
+        p(f"| futex wake-up round trip {what} (median of 3) | p50 {w['p50_us']} us, p90 "
+          f"{w['p90_us']} us |")
+    c = res["lockstep_per_step"]
+    if "not_measured" in c:
+        p(f"| per lock-step step | not measured: {c['not_measured']} |")
+    else:
+        p(f"| per lock-step step, {c['vehicles']} vehicles (all processes) | {c['syscalls']} "
+          f"system calls ({c['gettid']} gettid, {c['futex']} futex), {c['context_switches']} "
+          f"context switches, {c['cpu_migrations']} CPU migrations |")
 
 
 def memory_per_vehicle(by_n):

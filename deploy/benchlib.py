@@ -112,17 +112,19 @@ class Domain:
         subprocess.run(["bash", "-c", 'source "$0/deploy/shm_cleanup.sh"; stop_domain "$1" "$2"',
                         str(HERE), str(self.domain), str(self.marker)], check=False)
 
-    def launch(self, folder, args, tries=1, must_succeed=True, log=None):
+    def launch(self, folder, args, tries=1, must_succeed=True, log=None, wrap=()):
         """quad_launch -o FOLDER -D DOMAIN --no-figures ARGS, tried up to `tries` times (a
         start-up that failed is stopped and cleaned before the next); the Run of the last try.
-        With must_succeed, a run that failed every time ends the measurement with its log."""
+        With must_succeed, a run that failed every time ends the measurement with its log.
+        `wrap`: a command the launcher runs under (e.g. perf stat ... --)."""
         folder = pathlib.Path(folder)
         for attempt in range(1, tries + 1):
             shutil.rmtree(folder, ignore_errors=True)
             log_path = self.work / "launch.log"
             with open(log_path, "w") as out:
-                rc = subprocess.run([str(self.bin / "quad_launch"), "-o", str(folder), "-D",
-                                     str(self.domain), "--no-figures", *map(str, args)],
+                rc = subprocess.run([*map(str, wrap), str(self.bin / "quad_launch"), "-o",
+                                     str(folder), "-D", str(self.domain), "--no-figures",
+                                     *map(str, args)],
                                     stdout=out, stderr=subprocess.STDOUT).returncode
             if folder.is_dir():
                 shutil.copy(log_path, folder / "launch.log")
@@ -178,6 +180,68 @@ class Domain:
                 r.send_signal(2)
             for r in relays:
                 r.wait()
+
+
+# What a lock-step step costs the kernel, counted by perf stat over every process of a run.
+STEP_EVENTS = {"syscalls": "raw_syscalls:sys_enter", "gettid": "syscalls:sys_enter_gettid",
+               "futex": "syscalls:sys_enter_futex", "context_switches": "context-switches",
+               "cpu_migrations": "cpu-migrations"}
+
+
+def perf_counts(path):
+    """The counts of `perf stat -x,` output in `path`, by STEP_EVENTS name."""
+    by_event = {v: k for k, v in STEP_EVENTS.items()}
+    out = {}
+    for line in open(path):
+        f = line.strip().split(",")
+        if len(f) > 2 and f[2] in by_event:
+            if not f[0].isdigit():
+                raise BenchError(f"{path}: perf could not count {f[2]} ({f[0]}): as root, with "
+                                 "tracefs mounted")
+            out[by_event[f[2]]] = int(f[0])
+    missing = set(STEP_EVENTS) - set(out)
+    if missing:
+        raise BenchError(f"{path}: no count of {', '.join(sorted(missing))}")
+    return out
+
+
+def step_counts(domain, n, short_s=1, long_s=4):
+    """Per lock-step step of n vehicles (the loop alone): system calls (gettid and futex among
+    them), context switches and CPU migrations of every process, the difference of a long_s
+    and a short_s run divided by their difference in steps (start-up and shut-down cancel);
+    and the long run's steps/s. Needs perf (Debian: linux-perf) and root for the tracepoints."""
+    if not shutil.which("perf"):
+        raise BenchError("perf missing (apt-get install linux-perf)", 2)
+    counts, steps, sps = {}, {}, 0.0
+    for sim in (short_s, long_s):
+        scen = fleet_scenario(n, domain.work / f"count{n}_{sim}.yaml", duration=sim)
+        stat = domain.work / f"count{n}_{sim}.perf"
+        run = domain.launch(domain.work / f"count{n}_{sim}", ["-s", scen, "--no-recorder"],
+                            wrap=["perf", "stat", "-x,", "-o", stat, "-e",
+                                  ",".join(STEP_EVENTS.values()), "--"])
+        counts[sim] = perf_counts(stat)
+        p = run.status("plant-0")
+        steps[sim] = p["steps"] if "steps" in p else round(p["steps_per_s"] * p["wall_s"])
+        sps = p["steps_per_s"]
+    d = steps[long_s] - steps[short_s]
+    if d <= 0:
+        raise BenchError(f"step_counts: {steps[long_s]} steps in {long_s} s, {steps[short_s]} "
+                         f"in {short_s} s")
+    out = {k: round((counts[long_s][k] - counts[short_s][k]) / d, 1) for k in STEP_EVENTS}
+    out["steps_per_s"] = round(sps)
+    return out
+
+
+def wake_pingpong(bin_path, cpus, n=20000):
+    """The futex wake-up round trip between two threads pinned to `cpus` (wake_pingpong):
+    {p50_us, p90_us, mean_us}."""
+    out = subprocess.run([str(bin_path / "wake_pingpong"), "-n", str(n), "--cpus",
+                          ",".join(map(str, cpus))], capture_output=True, text=True)
+    for line in out.stdout.splitlines():
+        if line.startswith("wake_pingpong "):
+            kv = dict(f.split("=", 1) for f in line.split()[1:])
+            return {k: float(kv[k]) for k in ("p50_us", "p90_us", "mean_us")}
+    raise BenchError(f"wake_pingpong --cpus {cpus}: {out.stderr.strip() or 'no result line'}")
 
 
 def machine():

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Where a lock-step run's CPU goes: perf samples every process of a run of N vehicles (loop
-# alone, 2 s simulated) and prints the share per library and the top functions.
+# alone, 2 s simulated) and prints the share per library and the top functions; then what a
+# step costs the kernel and a wake-up costs the machine (deploy/step_counts.py N).
 #   deploy/profile_lockstep.sh [N]   (default 32; needs perf: Debian package linux-perf)
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -20,3 +21,5 @@ echo "--- CPU samples per library"
 perf report -i "$work/perf.data" --sort dso --stdio 2>/dev/null | grep -v '^#' | grep . | head -12
 echo "--- top functions"
 perf report -i "$work/perf.data" --sort dso,symbol --stdio 2>/dev/null | grep -v '^#' | grep . | head -15 | cut -c1-150
+echo "--- per step, and the futex wake-up round trip (deploy/step_counts.py)"
+BUILD_DIR=${BUILD_DIR:-$here/build} python3 "$here/deploy/step_counts.py" "$n" --domain 104

@@ -133,9 +133,9 @@ assert_none_left() {
 # Flies SCENARIO in the reference runner ($work/NAME_ref) and in lock-step ($work/NAME, log
 # $work/NAME.log, exit 0 expected) and prints how many vehicles' CSVs are the same bit for bit
 # (fails when any differs).
-lockstep_vs_reference() {  # lockstep_vs_reference NAME SCENARIO
+lockstep_vs_reference() {  # lockstep_vs_reference NAME SCENARIO [QUAD_LAUNCH ARGS...]
   "$bin/quad_reference" -s "$2" -o "$work/$1_ref" -l warn >&2
-  launch_expect 0 "$work/$1.log" -s "$2" -o "$work/$1" -D "$domain" --no-figures --timeout 240
+  launch_expect 0 "$work/$1.log" -s "$2" -o "$work/$1" -D "$domain" --no-figures --timeout 240 "${@:3}"
   assert_same_csvs "$work/$1_ref" "$work/$1"
 }
 

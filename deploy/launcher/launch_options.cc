@@ -66,6 +66,7 @@ void add_launch_options(CLI::App& app, LaunchOptions& o) {
       ->check(CLI::Range(1L, 1000000L))
       ->capture_default_str();
   app.add_flag("--no-mcap", o.no_mcap, "the recorder writes no run.mcap");
+  cli::add_csv_option(app, o.csv);
   app.add_option("--mcap-compression", o.mcap_compression, "run.mcap's chunks: zstd, lz4, none")
       ->check(CLI::IsMember({"zstd", "lz4", "none"}))
       ->capture_default_str();
@@ -245,6 +246,8 @@ LaunchConfig resolve(const LaunchOptions& o) {
   c.mode = o.mode == "realtime" ? Mode::Realtime : Mode::Lockstep;
   if (o.standby && c.mode == Mode::Lockstep)
     throw ConfigError("--standby needs -m realtime (a lock-step loop has no failover to do)");
+  if (o.csv == "end" && o.no_mcap)
+    throw ConfigError("--csv end: the CSVs are written from run.mcap, which --no-mcap leaves out");
   c.rt_priority = o.rt_priority >= 0 ? o.rt_priority : (c.mode == Mode::Realtime ? 20 : 0);
   c.bin_dir = o.bin_dir.empty() ? dds::program_dir() : fs::absolute(o.bin_dir);
   c.qos = o.qos.empty() ? dds::default_qos_file() : o.qos;
@@ -293,6 +296,7 @@ PlanOptions plan_options(const LaunchOptions& o, const LaunchConfig& c, bool tty
   po.decimate = o.decimate;
   po.no_mcap = o.no_mcap;
   po.mcap_compression = o.mcap_compression;
+  po.csv = o.csv;
   // The monitor's live table goes to this terminal (its fd 3); without one, log lines.
   const bool table = o.view == "table" || (o.view == "auto" && tty);
   po.recorder_view = table ? "table" : (o.view == "none" ? "none" : "log");

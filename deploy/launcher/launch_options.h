@@ -25,6 +25,7 @@ struct LaunchOptions {
   bool no_figures = false, no_recorder = false;
   bool no_mcap = false;  // the recorder writes no run.mcap
   std::string mcap_compression = "zstd";
+  std::string csv = "auto";  // the recorder's vehicle CSVs: live, end, auto (recording_options.h)
   int respawn = 0;
   double match_timeout = -1.0;  // [s]; < 0: 10 with --security, else 60
   int startup_retries = -1;     // < 0: 3 with --security, else 0

@@ -103,8 +103,8 @@ std::vector<PlannedChild> plan_run(const PlanOptions& o, const std::vector<int>&
   expect[Role::Recorder].insert(
       expect[Role::Recorder].begin(),
       {"--out", o.out_dir.string(), "--decimate", std::to_string(o.decimate), "--mcap-compression",
-       o.mcap_compression, "--view", o.recorder_view, "--view-fd", o.view_fd, "--http",
-       std::to_string(o.http_port), "--http-bind", o.http_bind});
+       o.mcap_compression, "--csv", o.csv, "--view", o.recorder_view, "--view-fd", o.view_fd,
+       "--http", std::to_string(o.http_port), "--http-bind", o.http_bind});
   if (o.no_mcap) expect[Role::Recorder].push_back("--no-mcap");
   if (!o.no_mcap)
     expect[Role::Recorder].insert(expect[Role::Recorder].end(),

@@ -31,6 +31,7 @@ struct PlanOptions {
   long decimate = 1;
   bool no_mcap = false;
   std::string mcap_compression = "zstd";
+  std::string csv = "auto";
   std::string recorder_view = "log";  // table, log, none
   std::string view_fd = "1";
   int http_port = 0;

@@ -79,7 +79,7 @@ Recorder::Recorder(const ServiceOptions& opt, const RecorderOptions& ro)
       me_(monitor_id(opt.name_or("recorder"))),
       recorder_(role_setup(S_), ro.window, kRecordProgressEvery,
                 {[this](unsigned id, const VehicleSample& s) {
-                   if (!ro_.no_csv) csv_.at(id)->write(s);
+                   if (const auto w = csv_.find(id); w != csv_.end()) w->second->write(s);
                    live_.add(static_cast<int>(id), s);
                    if (scene_) scene_->sample(id, s, times_.log_time(s.t, clock_.now_ns()));
                  },
@@ -90,12 +90,15 @@ Recorder::Recorder(const ServiceOptions& opt, const RecorderOptions& ro)
                    p.step(step);
                    progress_.write(p);
                  }}),
-      silence_(0) {
+      silence_(0),
+      csv_at_end_(!ro.no_csv && csv_at_end(ro.csv, S_.vehicles.size(), !ro.no_mcap)) {
+  if (ro.csv == "end" && ro.no_mcap)
+    throw ConfigError("--csv end: the CSVs are written from run.mcap, which --no-mcap leaves out");
   if (S_.mode != Mode::Lockstep) node_.watch_stalls(stall_threshold_s(S_));  // stall_watch.h
   if (!ro.deploy_path.empty()) live_.set_hosts(hosts_of(ro.deploy_path, S_));
   for (const auto& v : S_.vehicles) {
     live_.expect_vehicle(v.id);
-    if (!ro.no_csv)
+    if (!ro.no_csv && !csv_at_end_)
       csv_[v.id] = std::make_unique<CsvWriter>(
           ro.out_dir / ("vehicle_" + std::to_string(v.id) + ".csv"), ro.decimate);
   }
@@ -219,6 +222,7 @@ Exit Recorder::run() {
     take_events();
     links_.close();
     if (mcap_) mcap_->close();
+    if (csv_at_end_) write_csv_from_mcap();
   } catch (const RecordingWriteError& e) {
     // A full disk: reported now, and the run ended (the launcher stops it on this status);
     // what was written is whole lines (recording.h).

@@ -50,6 +50,7 @@ class Recorder {
   void take_events();
   Exit finish(bool finished);
   void write_outputs(bool finished, double wall);
+  void write_csv_from_mcap();  // csv_at_end_: every vehicle's CSV from the closed run.mcap
 
   const dds::ServiceOptions& opt_;
   const RecorderOptions& ro_;
@@ -89,6 +90,7 @@ class Recorder {
   double sim_t_ = 0.0;     // the newest step's time seen [s]
   long long t_start_ = 0;  // steady time the recording's wall time counts from [ns]
   long long next_housekeeping_ = 0;
+  const bool csv_at_end_;  // the vehicle CSVs from run.mcap once it is closed (csv_at_end)
 };
 
 }  // namespace quad

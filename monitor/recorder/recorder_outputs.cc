@@ -1,14 +1,43 @@
-// The recorder's end: the CSVs closed, summary.json (the reference runner's format), the
-// status file (status.h) and the exit code.
+// The recorder's end: the CSVs closed (or written from run.mcap), summary.json (the reference
+// runner's format), the status file (status.h) and the exit code.
 #include <spdlog/spdlog.h>
 
+#include <chrono>
+
 #include "quad/monitor/dashboard_json.h"
+#include "quad/monitor/mcap_playback.h"
 #include "quad/runtime/status.h"
 #include "recorder.h"
 
 namespace quad {
 
 using namespace quad::dds;
+namespace fs = std::filesystem;
+
+void Recorder::write_csv_from_mcap() {
+  const auto t0 = std::chrono::steady_clock::now();
+  const fs::path file = ro_.out_dir / "run.mcap";
+  spdlog::info("writing the {} vehicle CSV(s) from {} (--csv end)", S_.vehicles.size(),
+               file.string());
+  // Decimated as run.mcap is (McapTimes::records): every step in it goes in.
+  for (const auto& v : S_.vehicles)
+    csv_[v.id] =
+        std::make_unique<CsvWriter>(ro_.out_dir / ("vehicle_" + std::to_string(v.id) + ".csv"), 1);
+  try {
+    const PlaybackResult r = play_mcap(file, {[&](unsigned id, const VehicleSample& s) {
+                                                if (const auto w = csv_.find(id); w != csv_.end())
+                                                  w->second->write(s);
+                                              },
+                                              nullptr, nullptr});
+    long steps = 0;
+    for (const auto& [id, v] : r.vehicles) steps += v.steps;
+    spdlog::info("wrote {} step(s) into the vehicle CSVs in {:.2f} s", steps,
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  } catch (const mcap::ReadError& e) {
+    // Our own file, just closed: unreadable means the disk lost it; the CSVs are not whole.
+    throw RecordingWriteError(std::string(e.what()) + " (the vehicle CSVs are written from it)");
+  }
+}
 
 void Recorder::write_outputs(bool finished, double wall) {
   const bool lockstep = S_.mode == Mode::Lockstep;
@@ -40,6 +69,9 @@ void Recorder::write_outputs(bool finished, double wall) {
   st["dropped_steps"] = recorder_.dropped();
   st["wall_s"] = wall;
   st["event_log_complete"] = !events_.failed();
+  st["csv"] = ro_.no_csv    ? "none"
+              : csv_at_end_ ? "end"
+                            : "live";  // when the vehicle CSVs were written
   st["feeds_renewed"] = feeds_.renewed;
   // When the first truth came after start-up [s] (null: never), and the warnings that nothing
   // had come yet.

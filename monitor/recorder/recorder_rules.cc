@@ -43,4 +43,9 @@ std::string SilenceWatch::Silence::message(const Context& where) const {
   return m;
 }
 
+bool csv_at_end(const std::string& mode, std::size_t vehicles, bool mcap) {
+  if (!mcap) return false;
+  return mode == "end" || (mode == "auto" && vehicles > kCsvLiveMaxVehicles);
+}
+
 }  // namespace quad

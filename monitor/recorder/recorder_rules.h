@@ -1,7 +1,8 @@
-// The recorder's rules that need no DDS: the times of a sample in run.mcap, and the warning
-// of a recorder that hears nothing.
+// The recorder's rules that need no DDS: the times of a sample in run.mcap, when the vehicle
+// CSVs are written, and the warning of a recorder that hears nothing.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -24,6 +25,16 @@ struct McapTimes {
   static std::uint64_t publish_time(long long sent_ns, std::uint64_t log_time);
   bool records(unsigned long long step) const;
 };
+
+// When the vehicle CSVs are written, for --csv `mode` (auto, live, end) and a fleet of
+// `vehicles`: true, from run.mcap once the run has ended (quad/monitor/mcap_playback.h, the
+// same lines, tests/integration/test_csv_at_end.sh); false, a line as each step is recorded.
+// auto: at the end above kCsvLiveMaxVehicles, where the recorder, one process for the whole
+// fleet, no longer keeps up in real time on two cores with the CSV's number formatting (about
+// a fifth of its CPU, docs/performance.md). No run.mcap (`mcap` false): live, whatever the mode
+// (end without one is refused before: recorder_setup.h).
+inline constexpr std::size_t kCsvLiveMaxVehicles = 128;
+bool csv_at_end(const std::string& mode, std::size_t vehicles, bool mcap);
 
 // A recorder that hears nothing says so 5 s after it started listening and every 10 s after
 // (a process started by hand beside a run would otherwise wait silently); it stays quiet from

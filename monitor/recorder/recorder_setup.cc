@@ -24,6 +24,7 @@ void add_recorder_options(CLI::App& app, RecorderOptions& o) {
       ->check(CLI::Range(1L, 1000000L))
       ->capture_default_str();
   app.add_flag("--no-csv", o.no_csv, "write no vehicle_<id>.csv (quad_figures needs them)");
+  cli::add_csv_option(app, o.csv);
   app.add_flag("--no-mcap", o.no_mcap, "write no run.mcap");
   app.add_option("--mcap-compression", o.mcap_compression, "run.mcap's chunks: zstd, lz4, none")
       ->check(CLI::IsMember({"zstd", "lz4", "none"}))

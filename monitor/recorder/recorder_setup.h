@@ -27,6 +27,7 @@ struct RecorderOptions {
   std::filesystem::path out_dir;
   long decimate = 1;
   bool no_csv = false;                    // no vehicle_<id>.csv
+  std::string csv = "auto";               // live, end or auto (quad/cli/cli.h, add_csv_option)
   bool no_mcap = false;                   // no run.mcap (quad/monitor/mcap_recording.h)
   std::string mcap_compression = "zstd";  // zstd, lz4, none
   long window = 50;

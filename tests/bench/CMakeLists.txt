@@ -8,3 +8,10 @@ target_compile_definitions(bench_reference PRIVATE QUAD_SOURCE_DIR="${PROJECT_SO
 add_executable(dds_pingpong dds_pingpong.cc)
 target_link_libraries(dds_pingpong PRIVATE quad_runtime)
 target_compile_options(dds_pingpong PRIVATE ${QUAD_WARNINGS})
+
+# The scheduler's share of a hop: two threads waking each other through a futex, for
+# deploy/bench_scale.py and deploy/profile_lockstep.sh.
+find_package(Threads REQUIRED)
+add_executable(wake_pingpong wake_pingpong.cc)
+target_link_libraries(wake_pingpong PRIVATE quad_cli Threads::Threads)
+target_compile_options(wake_pingpong PRIVATE ${QUAD_WARNINGS})

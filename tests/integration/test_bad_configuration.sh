@@ -58,6 +58,13 @@ usage "quad_launch --scene-hz nan" "--scene-hz: must be a finite number, got 'na
   "$bin/quad_launch" --scenario "$src/deploy/scenarios/paper.yaml" --scene-hz nan --domain "$domain"
 usage "quad_recorder --scene-hz nan" "--scene-hz: must be a finite number, got 'nan'" \
   "$bin/quad_recorder" --scenario "$src/deploy/scenarios/paper.yaml" --scene-hz nan --domain "$domain"
+# The CSVs written at the end come from run.mcap: not without one, before anything starts.
+check "quad_launch --csv end --no-mcap" "--csv end: the CSVs are written from run.mcap, which --no-mcap leaves out" \
+  "$bin/quad_launch" --scenario "$src/deploy/scenarios/paper.yaml" --csv end --no-mcap --out "$work/l" --domain "$domain"
+check "quad_recorder --csv end --no-mcap" "--csv end: the CSVs are written from run.mcap, which --no-mcap leaves out" \
+  "$bin/quad_recorder" --scenario "$src/deploy/scenarios/paper.yaml" --csv end --no-mcap --out "$work/rec" --domain "$domain"
+usage "quad_launch --csv sometimes" "--csv: sometimes not in \{auto,live,end\}" \
+  "$bin/quad_launch" --scenario "$src/deploy/scenarios/paper.yaml" --csv sometimes --domain "$domain"
 usage "quad_launch --timeout abc" "--timeout" \
   "$bin/quad_launch" --scenario "$src/deploy/scenarios/paper.yaml" --timeout abc --domain "$domain"
 usage "quad_plant --transport-loss inf" "--transport-loss: must be a finite number, got 'inf'" \

@@ -6,7 +6,8 @@
 # drag, a force step at 15 s, a sine torque), the wind's columns included; and sensors.yaml
 # (20 s at 500 Hz, four vehicles: noisy, delayed 100 Hz positions, attitude and gyro noise, a
 # drifting gyro bias; the observer, the finite difference and a velocity sensor as velocity
-# sources; one vehicle with rotors, wind, drag, a disturbance and the geometric law as well).
+# sources; one vehicle with rotors, wind, drag, a disturbance and the geometric law as well),
+# its CSVs written from run.mcap once the run is over (--csv end).
 source "$(dirname "$0")/../lib.sh" "$@"
 "$bin/quad_reference" -s "$src/deploy/scenarios/paper.yaml" -o "$work/ref" -l warn
 "$bin/quad_launch" -s "$src/deploy/scenarios/paper.yaml" -o "$work/dist" -D "$domain" \
@@ -46,7 +47,10 @@ python3 "$src/tests/tools/check_plant_truth.py" "$work/wind/vehicle_0.csv" --rot
 converged "$work/wind" 1 1.5
 pass "$n vehicle in wind, 16 s: distributed lock-step == reference, bit for bit; within 1.5 m"
 
-n=$(lockstep_vs_reference sensors "$src/deploy/scenarios/sensors.yaml")
+# Its CSVs written at the end, from run.mcap (--csv end): the same bytes.
+n=$(lockstep_vs_reference sensors "$src/deploy/scenarios/sensors.yaml" --csv end)
 [ "$n" -eq 4 ] || fail "sensors.yaml: expected 4 vehicles, compared $n"
+[ "$(status "$work/sensors" recorder csv)" = end ] || fail "sensors.yaml: the CSVs were not written at the end"
+[ "$(status "$work/dist" recorder csv)" = live ] || fail "paper.yaml: the CSVs were not written live"
 converged "$work/sensors" 4 0.5
 pass "$n vehicles with sensors, every velocity source, every model on, 20 s: distributed lock-step == reference, bit for bit; within 0.5 m"

@@ -59,6 +59,26 @@ with tempfile.TemporaryDirectory() as tmp:
     check("vehicle-steps/s", ls["vehicle_steps_per_s"], 7249 * 8)
     check("x real time", ls["x_real_time"], 7.25)
     check("CPU [s]", ls["cpu_s"], 4.0)
+    # perf stat -x, as it writes its counts (deploy/step_counts.py): count, unit, event, ...
+    stat = pathlib.Path(tmp) / "perf.csv"
+    stat.write_text("# started on Fri Dec 25 02:08:54 2026\n\n"
+                    "404929,,raw_syscalls:sys_enter,2663099668,100.00,,\n"
+                    "64689,,context-switches,2663099668,100.00,,\n"
+                    "291818,,syscalls:sys_enter_gettid,2663099668,100.00,,\n"
+                    "100697,,syscalls:sys_enter_futex,2663099668,100.00,,\n"
+                    "65,,cpu-migrations,2663099668,100.00,,\n")
+    counts = B.perf_counts(stat)
+    check("perf: system calls", counts["syscalls"], 404929)
+    check("perf: gettid", counts["gettid"], 291818)
+    check("perf: context switches", counts["context_switches"], 64689)
+    check("perf: migrations", counts["cpu_migrations"], 65)
+    # An event perf could not count (no root: "<not supported>") is an error, not a zero.
+    stat.write_text(stat.read_text().replace("65,,cpu-migrations", "<not supported>,,cpu-migrations"))
+    try:
+        B.perf_counts(stat)
+        failures.append("perf: an uncounted event was taken")
+    except B.BenchError as e:
+        check("perf: the uncounted event named", "cpu-migrations" in str(e), True)
     check("median of 3", B.median([3, 1, 2]), 2.0)
     check("median of 4", B.median([4, 1, 3, 2]), 2.5)
 

@@ -36,6 +36,20 @@ TEST(McapTimes, DecimationKeepsTheMultiplesOfItsFactor) {
   }
 }
 
+TEST(CsvAtEnd, AutoWritesLiveUpTo128VehiclesAndAtTheEndAbove) {
+  EXPECT_FALSE(csv_at_end("auto", 1, true));
+  EXPECT_FALSE(csv_at_end("auto", 128, true));
+  EXPECT_TRUE(csv_at_end("auto", 129, true));
+  EXPECT_TRUE(csv_at_end("auto", 512, true));
+}
+
+TEST(CsvAtEnd, LiveAndEndAreWhatTheySayAndNoMcapMeansLive) {
+  EXPECT_FALSE(csv_at_end("live", 512, true));
+  EXPECT_TRUE(csv_at_end("end", 1, true));
+  EXPECT_FALSE(csv_at_end("auto", 512, false));  // nothing to write them from at the end
+  EXPECT_FALSE(csv_at_end("end", 1, false));
+}
+
 TEST(SilenceWatch, WarnsAfterFiveSecondsAndEveryTenAfter) {
   const long long t0 = 100 * kS;
   SilenceWatch watch(t0);

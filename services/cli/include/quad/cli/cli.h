@@ -51,6 +51,17 @@ CLI::Option* add_mode_option(CLI::App& app, T& mode) {
       ->check(CLI::IsMember({"lockstep", "realtime"}))
       ->capture_default_str();
 }
+// --csv: when the recorder writes each vehicle's CSV (the recorder's rules, csv_at_end).
+template <class T>
+CLI::Option* add_csv_option(CLI::App& app, T& csv) {
+  return app
+      .add_option("--csv", csv,
+                  "when the vehicle CSVs are written: live (a line as each step is recorded), "
+                  "end (from run.mcap once the run ends: less recorder CPU while flying), auto "
+                  "(live up to 128 vehicles, end above)")
+      ->check(CLI::IsMember({"auto", "live", "end"}))
+      ->capture_default_str();
+}
 template <class T>
 CLI::Option* add_log_level_option(
     CLI::App& app, T& level, const std::string& help = "trace, debug, info, warn, error, off") {
