@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Scale benchmark: how big a fleet this machine flies, against what Fast DDS itself allows,
-all measured in one run (about 6 minutes):
+all measured in one run (6 minutes before the recorded fleets of (c) were added; they add
+up to nine 10 s flights):
   (a) the Fast DDS hop floor: ping-pong between two processes (the services' participant, QoS
       and handler model), median of 3; a lock-step step needs 4 sequential hops; the floor is
       1 / (2 round trips). Beside it, the loop time of a ring of four processes placed on the
@@ -10,13 +11,16 @@ all measured in one run (about 6 minutes):
       (dt 1 ms), CPU (all processes, user + system) and peak memory; three runs each, the
       median reported; each run right after a floor measurement of its own, and the median of
       the three runs' ratios to their own floor beside the ratio to (a)'s;
-  (c) real-time capacity at 250 Hz control and 1 kHz physics: fleets of 8 ... 512 for 10 s
-      each; the capacity is the largest fleet up to which every one is within the limits:
+  (c) real-time capacity at 250 Hz control and 1 kHz physics, with the recorder (the main
+      job's setting; the recording whole: launcher exit 0) and beside it the loop alone:
+      fleets of 8 ... 512 for 10 s each, each flown both ways (the recorded series stops at
+      its first fleet over); a capacity is the largest fleet up to which every one is within
+      the limits:
       deadline misses under 0.1 % of the (reader, vehicle, period) slots of the loop's 6
       reader links, and the plant's end-to-end loop latency p99 under one control period
       (4 ms); CPU per vehicle; the p99 of the samples on whose way the machine did not stall;
-      the p99's growth per vehicle (least squares over the fleets within the limits); then
-      the largest fleet within the limits again, with the recorder;
+      the p99's growth per vehicle (least squares over the loop-alone fleets within the
+      limits); with the recorder also its CPU (its status's);
   (d) the reference runner (the same loop in one process, no DDS) on the same work;
   (e) the cost of DDS Security: the 8-vehicle lock-step and real-time runs, secured; the
       lock-step run also with make_security.sh --data-protection NONE;
@@ -60,6 +64,33 @@ def ls_row(kind, n, sim, run):
             "x_real_time": round(sps * 0.001, 2), "cpu_s": round(cpu, 2),
             "cpu_cores_per_vehicle": round(cpu / wall / n, 4),
             "peak_mem_mib": round(run.peak_mem_mib(), 1)}
+
+
+def recorded_row(n, run):
+    """A 10 s real-time run of n vehicles with the recorder: rt_row's limits, and the recording
+    whole (launcher exit 0: every vehicle's every step recorded); the recorder's CPU."""
+    row = rt_row("realtime_250hz_recorded", n, run)
+    if run.rc != 0:
+        verdict = run.status("launch").get("verdict", {})
+        why = (verdict.get("failures") or [])[:1] + (verdict.get("gaps") or [])[:1]
+        B.say(f"    the launcher exited {run.rc}: {len(verdict.get('gaps', []))} vehicle(s) with "
+              f"steps missing from the recording; {'; '.join(why)}")
+        row["within_limits"] = f"no_exit_{run.rc}"
+    B.say(f"    the recorder: {row['recorder_cpu_cores']} cores")
+    return row
+
+
+def recorded_capacity(rows):
+    """The largest fleet up to which every recorded real-time fleet is within the limits, its
+    recording whole (0: none)."""
+    rec = {r["vehicles"]: r["within_limits"] for r in rows
+           if r["kind"] == "realtime_250hz_recorded"}
+    cap = 0
+    for n in sorted(rec):
+        if rec[n] != "yes":
+            break
+        cap = n
+    return cap
 
 
 def rt_row(kind, n, run):
@@ -162,11 +193,14 @@ def main():
             res["lockstep_per_step"] = {"not_measured": str(e)}
             B.say(f"    not measured: {e}")
 
-        capacity, over = 0, False
+        # (c) each fleet flies twice: with the recorder, as the main job flies (its capacity
+        # is the headline: the recording whole, launcher exit 0, within the limits), and the
+        # loop alone beside it. Once a recorded fleet is over, the larger ones fly without it.
+        capacity, over, over_rec = 0, False, False
         for n in realtime_fleets:
             scen = B.fleet_scenario(n, w / f"rt{n}.yaml", duration=10, control_hz=250,
                                     physics_hz=1000)
-            B.say(f"[c] real time 250 Hz, {n} vehicles, 10 s")
+            B.say(f"[c] real time 250 Hz, {n} vehicles, 10 s, the loop alone")
             row = rt_row("realtime_250hz", n,
                          d.launch(w / f"rt{n}", ["-s", scen, "-m", "realtime", "--no-recorder"]))
             rows.append(row)
@@ -174,20 +208,13 @@ def main():
                 capacity = n
             else:
                 over = True
-        if capacity:
-            # The main job's setting: every role also feeds the recorder, which shares the
-            # cores. A run whose recording is incomplete is a result here: its row says so.
-            B.say(f"[c] real time 250 Hz, {capacity} vehicles, 10 s, with the recorder")
-            run = d.launch(w / f"rt{capacity}r", ["-s", w / f"rt{capacity}.yaml", "-m",
-                                                  "realtime", "--http", "0"], must_succeed=False)
-            row = rt_row("realtime_250hz_recorded", capacity, run)
-            if run.rc != 0:
-                verdict = run.status("launch").get("verdict", {})
-                why = (verdict.get("failures") or [])[:1] + (verdict.get("gaps") or [])[:1]
-                B.say(f"    the launcher exited {run.rc}: {len(verdict.get('gaps', []))} "
-                      f"vehicle(s) with steps missing from the recording; {'; '.join(why)}")
-                row["within_limits"] = f"no_exit_{run.rc}"
+            if over_rec:
+                continue
+            B.say(f"[c] real time 250 Hz, {n} vehicles, 10 s, with the recorder")
+            row = recorded_row(n, d.launch(w / f"rt{n}r", ["-s", scen, "-m", "realtime",
+                                                           "--http", "0"], must_succeed=False))
             rows.append(row)
+            over_rec = row["within_limits"] != "yes"
 
         # (e) DDS Security (deploy/security): every participant authenticated, RTPS messages
         # encrypted whole and each payload as well (make_security.sh's default); then the
@@ -308,7 +335,11 @@ def report(rows, rtt, floor, ring_us, capacity, own):
         res["realtime_latency_p99_growth_us_per_vehicle"] = round(slope, 2)
         p(f"| real-time loop latency p99 growth (least squares, {xs[0]} to {xs[-1]} vehicles, "
           f"within the limits) | {slope:.2f} us per vehicle |")
-    p(f"| real-time capacity at 250 Hz | {capacity} vehicles |")
+    rec = {r["vehicles"]: r for r in rows if r["kind"] == "realtime_250hz_recorded"}
+    cap_rec = res["realtime_250hz_capacity_recorded_vehicles"] = recorded_capacity(rows)
+    at = (f" (the recorder {rec[cap_rec]['recorder_cpu_cores']} cores there)" if cap_rec else "")
+    p(f"| **real-time capacity at 250 Hz, with the recorder** | **{cap_rec} vehicles**{at} |")
+    p(f"| real-time capacity at 250 Hz, the loop alone | {capacity} vehicles |")
     sec = {r["kind"]: r for r in rows if "secure" in r["kind"]}
     if 8 in ls:
         a = ls[8]

@@ -52,6 +52,18 @@ with tempfile.TemporaryDirectory() as tmp:
     plant3 = dict(plant, deadline_missed=30)  # 30 x 4 = 120 slots = 0.1 %
     check("misses at 0.1 %", S.rt_row("realtime_250hz", 8, run_folder(
         tmp, "rt3", plant3, {}, kids))["within_limits"], "no")
+    # With the recorder: the launcher's exit 5 (steps missing from the recording) is over the
+    # limits whatever the latency; the capacity stops at the first fleet over.
+    gaps = run_folder(tmp, "rt8r", plant, {}, kids)
+    gaps.rc = 5
+    json.dump({"children": kids, "verdict": {"gaps": ["vehicle 3: 12 steps missing"]}},
+              open(gaps.folder / "logs/launch.status.json", "w"))
+    check("recorded, exit 5", S.recorded_row(8, gaps)["within_limits"], "no_exit_5")
+    rows = [{"kind": "realtime_250hz_recorded", "vehicles": n, "within_limits": w}
+            for n, w in ((8, "yes"), (16, "yes"), (32, "no_exit_5"), (64, "yes"))]
+    rows.append({"kind": "realtime_250hz", "vehicles": 128, "within_limits": "yes"})
+    check("capacity with the recorder", S.recorded_capacity(rows), 16)
+    check("capacity with the recorder, none", S.recorded_capacity(rows[2:3]), 0)
     # Lock-step: 8 vehicles at 7 249.4 steps/s over 1.38 s.
     ls = S.ls_row("lockstep", 8, 10, run_folder(tmp, "ls", {"wall_s": 1.38,
                                                             "steps_per_s": 7249.4}, {}, kids))
