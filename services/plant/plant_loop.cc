@@ -45,6 +45,7 @@ RealtimeRun run_realtime(Node& node, roles::PlantService& plant, const ServiceSe
   node.start_link_reports();  // not in the first physics step
   roles::TickClock ticks(steady_ns(), static_cast<long long>(R.realtime.physics_dt * 1e9));
   const long long start_wall_ns = node.clock().now_ns();
+  plant.start_clock(start_wall_ns);
   node.set_running(true);
   const long level_steps = std::lround(R.realtime.failsafe.level_s / R.control_dt);
   for (long k = 1; k <= S.last_step && !stop_requested(); ++k) {

@@ -67,7 +67,8 @@ void report(const roles::PlantService& plant, const Node& node, const ServiceOpt
     st["loop_keeping"] = {
         {"bound_s", k.params().bound_s},
         {"window_s", static_cast<double>(k.params().window_periods) * k.params().control_dt},
-        {"worst_late_share", k.worst_late_share()}};
+        {"worst_late_share", k.worst_late_share()},
+        {"commands_in_stalls", k.commands_in_stalls()}};
   }
   st["recorder_waits"] = plant.deferred();
   st["recorders_dropped"] = plant.recorders_dropped();

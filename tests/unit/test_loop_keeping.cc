@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
+#include <string>
 
 #include "quad/roles/loop_keeping.h"
 #include "role_fixture.h"
@@ -105,4 +107,52 @@ TEST(LoopKeeping, AWindowWithFewerThanAQuarterOfItsCommandsIsSilentNotSlow) {
   };
   EXPECT_FALSE(behind(99));
   EXPECT_TRUE(behind(100));
+}
+
+TEST(LoopKeeping, CommandsOnTheirWayThroughAMachineStallAreNotThePace) {
+  // 8 vehicles: a 60 ms stall makes the commands of 30 of a window's 50 periods 30 ms late
+  // (240 of 400, 60 %: behind if counted); the 10 ms after it, on time.
+  LoopKeeping keeping({0.002, 50, 0.002, "test"});
+  bool said = false;
+  for (long k = 1; k <= 50; ++k) {
+    for (int v = 0; v < 8; ++v) keeping.add(k <= 30 ? 0.030 : 0.0005, k <= 30);
+    said = keeping.end_period(k, 8) || said;
+  }
+  EXPECT_FALSE(said);
+  EXPECT_EQ(keeping.commands_in_stalls(), 240);
+  // The 160 counted were on time: nothing late in a window of them.
+  EXPECT_EQ(keeping.worst_late_share(), 0.0);
+}
+
+namespace {
+
+// 1 vehicle, 1000 periods of 2 ms (2 s): every period's command late (30 ms) and in a stall
+// when `stalled(k)`, on time outside. Whether (and at which period) the loop was behind.
+long behind_at(const std::function<bool(long)>& stalled, std::string* reason = nullptr) {
+  LoopKeeping keeping({0.002, 50, 0.002, "test"});
+  for (long k = 1; k <= 1000; ++k) {
+    keeping.add(stalled(k) ? 0.030 : 0.0005, stalled(k));
+    if (keeping.end_period(k, 1)) {
+      if (reason) *reason = keeping.reason();
+      return k;
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+TEST(LoopKeeping, AMachineThatStallsMostOfASecondIsBehind) {
+  // Stalled 60 of every 100 periods (0.12 s of each 0.2 s): the last second (500 periods)
+  // seen whole at period 500, 300 of its 500 commands through a stall.
+  std::string reason;
+  EXPECT_EQ(behind_at([](long k) { return k % 100 < 60; }, &reason), 500);
+  EXPECT_NE(reason.find("60 % of the 500 commands of the last 1.000 s were on their way while "
+                        "the machine stalled"),
+            std::string::npos)
+      << reason;
+  // Half of them (50 of every 100) is not most.
+  EXPECT_EQ(behind_at([](long k) { return k % 100 < 50; }), 0);
+  // One stall of 0.4 s in the 2 s: 200 of a second's 500.
+  EXPECT_EQ(behind_at([](long k) { return k >= 300 && k < 500; }), 0);
 }

@@ -255,6 +255,62 @@ TEST(PlantService, ADelayInjectedOnPurposeIsNotTheLoopFallingBehind) {
   EXPECT_EQ(h.service.failsafe(0), FailsafePhase::Off);
 }
 
+TEST(PlantService, CommandsLateThroughAMachineStallAreNotTheLoopFallingBehind) {
+  // 2 vehicles, 100 periods of 2 ticks (1 ms); the measurement of step j sent at 2 j ms on the
+  // wall clock. The stall watch saw the machine stalled between 10 and 150 ms; the commands
+  // arriving then (odd ticks 11 to 151) come 5 ms after their measurement, the others 1 ms.
+  // Counted, the 69 late periods would be a window of them; on their way through the stall,
+  // they are left out.
+  const auto fly = [](bool stall_seen) {
+    Harness h(paper_setup(Mode::Realtime, 2, 1000), 96,
+              [stall_seen](std::int64_t from, std::int64_t to) {
+                return stall_seen && to >= 10 * kMs && from <= 150 * kMs;
+              });
+    for (unsigned id = 0; id < 2; ++id) h.service.on_actuator(act(0, 9.8, id), 0, 0);
+    for (long tick = 1; tick <= 200; ++tick) {
+      h.service.physics_tick(tick * kMs);
+      const bool late = tick >= 11 && tick <= 151;
+      if (tick % 2 == 1 && tick >= 5)
+        for (unsigned id = 0; id < 2; ++id)
+          h.service.on_actuator(act(late ? (tick - 5) / 2 : (tick - 1) / 2, 9.8, id), tick * kMs,
+                                tick * kMs);
+      if (tick % 2 == 0) h.service.publish_step(tick / 2, tick * kMs);
+    }
+    return std::make_pair(h.service.behind(), h.service.keeping().commands_in_stalls());
+  };
+  const auto [behind, in_stalls] = fly(true);
+  EXPECT_EQ(behind, "");
+  EXPECT_EQ(in_stalls, 2 * 69);  // steps 5 to 73 (3 and 4 came after 4's on-time command)
+  // Without the stall watch's word, the same commands are a loop that fell behind.
+  EXPECT_NE(fly(false).first, "");
+}
+
+TEST(PlantService, ACommandWhoseStepCameDueInAStallIsLeftOutThoughSentAfterIt) {
+  // A plant stalled itself from 10 to 150 ms: it sends the measurements due then only after
+  // (wall clock 151 ms on), catches its ticks up, and their commands come 5 ms late on its
+  // simulated clock. Their way (sent to in) missed the stall; their due time did not.
+  const auto fly = [](bool clock_known) {
+    Harness h(paper_setup(Mode::Realtime, 2, 1000), 96, [](std::int64_t from, std::int64_t to) {
+      return to >= 10 * kMs && from <= 150 * kMs;
+    });
+    if (clock_known) h.service.start_clock(0);
+    for (unsigned id = 0; id < 2; ++id) h.service.on_actuator(act(0, 9.8, id), 0, 0);
+    for (long tick = 1; tick <= 200; ++tick) {
+      const std::int64_t wall = std::max(tick, 151L) * kMs;
+      h.service.physics_tick(tick * kMs);
+      const bool late = tick >= 11 && tick <= 151;
+      if (tick % 2 == 1 && tick >= 5)
+        for (unsigned id = 0; id < 2; ++id)
+          h.service.on_actuator(act(late ? (tick - 5) / 2 : (tick - 1) / 2, 9.8, id), tick * kMs,
+                                wall + kMs);
+      if (tick % 2 == 0) h.service.publish_step(tick / 2, wall);
+    }
+    return h.service.behind();
+  };
+  EXPECT_EQ(fly(true), "");
+  EXPECT_NE(fly(false), "");  // by the way alone, the loop fell behind
+}
+
 TEST(PlantService, ACommandOlderThanTheFailsafesTimeoutIsNotTheMachinesPace) {
   // A controller frozen and let go sends its backlog: commands 300 ms after their
   // measurement, past the failsafe's 0.25 s timeout, which handles that vehicle by itself.

@@ -34,7 +34,12 @@ LoopKeeping::Params LoopKeeping::from(const RoleSetup& setup) {
   return p;
 }
 
-void LoopKeeping::add(double lateness_s) {
+void LoopKeeping::add(double lateness_s, bool in_stall) {
+  if (in_stall) {
+    ++now_.stalled;
+    ++stalled_total_;
+    return;
+  }
   if (now_.bins.empty()) now_.bins.assign(kBins, 0);
   ++now_.commands;
   if (lateness_s > p_.bound_s) ++now_.late;
@@ -42,19 +47,47 @@ void LoopKeeping::add(double lateness_s) {
   ++now_.bins[static_cast<std::size_t>(std::min<long>(bin, kBins - 1))];
 }
 
+// More than half of the commands of the last kStallWindows windows came through a stall, with
+// at least that much seen.
+bool LoopKeeping::stalled_most(long k) {
+  const long span = kStallWindows * p_.window_periods;
+  if (static_cast<long>(stall_span_.size()) < span || 2 * span_stalled_ <= span_commands_)
+    return false;
+  behind_ = true;
+  reason_ =
+      "from step " + std::to_string(k) + " (" + fixed(static_cast<double>(k) * p_.control_dt, 3) +
+      " s): " +
+      fixed(100.0 * static_cast<double>(span_stalled_) / static_cast<double>(span_commands_), 0) +
+      " % of the " + std::to_string(span_commands_) + " commands of the last " +
+      fixed(static_cast<double>(span) * p_.control_dt, 3) +
+      " s were on their way while the machine stalled (every CPU taken from the processes, "
+      "their stall watch's threads at the highest priority included)";
+  return true;
+}
+
 bool LoopKeeping::end_period(long k, long due) {
   now_.due = due;
+  stall_span_.emplace_back(now_.commands + now_.stalled, now_.stalled);
+  span_commands_ += now_.commands + now_.stalled;
+  span_stalled_ += now_.stalled;
+  if (static_cast<long>(stall_span_.size()) > kStallWindows * p_.window_periods) {
+    span_commands_ -= stall_span_.front().first;
+    span_stalled_ -= stall_span_.front().second;
+    stall_span_.pop_front();
+  }
   window_.push_back(std::move(now_));
   now_ = Period{};
   if (static_cast<long>(window_.size()) > p_.window_periods) window_.pop_front();
   if (behind_ || static_cast<long>(window_.size()) < p_.window_periods) return false;
+  if (stalled_most(k)) return true;
   long commands = 0, late = 0, due_in_window = 0;
   for (const Period& q : window_) {
     commands += q.commands;
     late += q.late;
     due_in_window += q.due;
   }
-  if (commands == 0 || 4 * commands < due_in_window) return false;  // silent, not slow
+  // Silent, or stalled, not slow: too few commands counted to judge the pace by.
+  if (commands == 0 || 4 * commands < due_in_window) return false;
   const double share = static_cast<double>(late) / static_cast<double>(commands);
   worst_share_ = std::max(worst_share_, share);
   if (2 * late <= commands) return false;

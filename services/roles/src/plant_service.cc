@@ -107,6 +107,15 @@ void PlantService::on_actuator(const ActuatorSample& a, std::int64_t steady_ns,
   if (setup_.lockstep() && k != v.k)
     throw std::runtime_error(vehicle(id) + ": actuator step " + std::to_string(k) +
                              " at plant step " + std::to_string(v.k));
+  // The measurement's wall time, while its slot holds it; whether the machine stalled on the
+  // command's way (the loop latency's), or since its step came due (the loop keeping's: a
+  // plant that stalled sends its measurements late, then catches its ticks up).
+  const bool sent_known = v.k - k < 64;
+  const std::int64_t sent_ns = sent_known ? v.sent_ns[static_cast<std::size_t>(k % 64)] : 0;
+  const auto stalled = [&](std::int64_t from_ns) {
+    return out_.machine_stalled && from_ns <= wall_ns && out_.machine_stalled(from_ns, wall_ns);
+  };
+  const bool way_stalled = sent_known && stalled(sent_ns);
   if (!setup_.lockstep()) {
     if (!behind_.empty()) return;  // the failsafe flies every vehicle now
     // It acts from the next tick on, which starts at ticks_ physics_dt.
@@ -120,14 +129,18 @@ void PlantService::on_actuator(const ActuatorSample& a, std::int64_t steady_ns,
     const double timeout = setup_.realtime.failsafe.timeout_s;
     if (v.commanded && seconds(steady_ns - v.last_command_ns) > timeout) v.catching_up = true;
     if (v.catching_up && lateness <= keeping_.params().bound_s) v.catching_up = false;
-    if (lateness <= timeout && !v.catching_up) keeping_.add(lateness);
+    if (lateness <= timeout && !v.catching_up) {
+      const bool due_stalled =
+          clock_start_ns_ && stalled(*clock_start_ns_ + std::llround(static_cast<double>(k) *
+                                                                     setup_.control_dt * 1e9));
+      keeping_.add(lateness, way_stalled || due_stalled);
+    }
   }
   v.u = {a.thrust, a.output.tau_B};
-  if (v.k - k < 64) {
-    const std::int64_t sent_ns = v.sent_ns[static_cast<std::size_t>(k % 64)];
+  if (sent_known) {
     const double us = 1e-3 * static_cast<double>(wall_ns - sent_ns);
     latency_us_.add(us);
-    if (!out_.machine_stalled || !out_.machine_stalled(sent_ns, wall_ns)) latency_calm_us_.add(us);
+    if (!way_stalled) latency_calm_us_.add(us);
     if (us > 2000.0)
       say(Event::Level::Debug,
           vehicle(id) + ": step " + std::to_string(k) + " command after " + fixed(us, 0) + " us");

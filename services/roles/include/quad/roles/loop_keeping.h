@@ -10,7 +10,13 @@
 // slow, the failsafe's case too; a loop that cannot keep up still delivers most of them
 // (40 % and more, measured). The plant also leaves out a vehicle's commands after a silence
 // longer than the failsafe's timeout until one is on time again (a restarted controller
-// catching up, a cut link's backlog draining).
+// catching up, a cut link's backlog draining). Nor a command on its way while the machine
+// stalled (the process's stall watch, quad/dds/stall_watch.h, saw the CPUs taken from every
+// thread, its own at the highest priority: the hypervisor or the kernel, not the loop's pace):
+// a 60 ms stall makes more than half of a 0.1 s window late on a machine that keeps up
+// otherwise. A machine that stalls most of the time cannot keep real time either: when more
+// than half of the commands of the last second were on their way in a stall, the loop is
+// behind as well.
 //
 // The loop falls behind when, over the latest window of control periods, more than half of
 // the commands came later than the bound (their median lateness passed it), with at least a
@@ -25,6 +31,7 @@
 
 #include <deque>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "quad/roles/samples.h"
@@ -53,8 +60,9 @@ class LoopKeeping {
   static Params from(const RoleSetup& setup);
 
   explicit LoopKeeping(const Params& p) : p_(p) {}
-  // A command of step k arrived; `lateness_s`: its delay less the injected one.
-  void add(double lateness_s);
+  // A command of step k arrived; `lateness_s`: its delay less the injected one; `in_stall`:
+  // the machine stalled on its way (then only counted against the stalls' share).
+  void add(double lateness_s, bool in_stall = false);
   // Control period k ended, `due` commands were due in it (the vehicles flying). True once, at
   // the period the window first says the loop fell behind; reason() then says how far.
   bool end_period(long k, long due);
@@ -62,6 +70,8 @@ class LoopKeeping {
   // The largest share of late commands in a whole window so far (how close the loop came to
   // the verdict: behind past 0.5).
   double worst_late_share() const { return worst_share_; }
+  // Commands left out because the machine stalled on their way, so far.
+  long commands_in_stalls() const { return stalled_total_; }
   // "from step 51 (0.102 s): 100 % of the 25 600 commands of the last 0.100 s acted 3.0 ms or
   // more after their measurement (the median), beyond the bound of 3.18 ms (three quarters of the
   // inner loop's delay margin)"; empty while the loop keeps up.
@@ -70,14 +80,18 @@ class LoopKeeping {
 
  private:
   struct Period {
-    long commands = 0, late = 0, due = 0;
+    long commands = 0, late = 0, due = 0, stalled = 0;
     std::vector<long> bins;  // commands by lateness, kBin wide (the last: all beyond)
   };
   static constexpr double kBin = 0.0005;  // [s]
   static constexpr int kBins = 256;
+  static constexpr long kStallWindows = 10;  // the stalls' share is over 10 windows (1 s)
+  bool stalled_most(long k);
   Params p_;
   Period now_;
   std::deque<Period> window_;
+  std::deque<std::pair<long, long>> stall_span_;  // per period: commands (all), in a stall
+  long span_commands_ = 0, span_stalled_ = 0, stalled_total_ = 0;
   bool behind_ = false;
   double worst_share_ = 0.0;
   std::string reason_;

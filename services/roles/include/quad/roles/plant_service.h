@@ -49,7 +49,8 @@ class PlantService {
     std::function<void(const PlantStatusSample&)> status;
     EventSink event;
     // Real time: whether the machine stalled between two wall-clock times [ns] (the process's
-    // stall watch); a loop latency whose way it stalled is also kept apart. None: never.
+    // stall watch); a loop latency whose way it stalled is kept apart, and its command left
+    // out of the loop keeping's lateness (loop_keeping.h). None: never.
     StallQuery machine_stalled;
     // Real time: the delay [s] faults put on purpose on the way of a vehicle's commands (its
     // measurement to the attitude controller, its command to the plant), which its lateness
@@ -74,6 +75,9 @@ class PlantService {
 
   // Real time: every vehicle has its command of step 0 (the clock may start).
   bool loop_closed() const;
+  // Real time: the clock started at `wall_ns`: step k is due at wall_ns + k control_dt (so that
+  // a command whose step came due in a machine stall is known as one, loop_keeping.h).
+  void start_clock(std::int64_t wall_ns) { clock_start_ns_ = wall_ns; }
   // Real time: one physics step of physics_dt for every commanded vehicle, at `steady_ns`.
   void physics_tick(std::int64_t steady_ns);
   // Real time: the control period of step k is over: every vehicle is at step k, published.
@@ -183,6 +187,7 @@ class PlantService {
   LatencyHistogram latency_us_, latency_calm_us_;
   LoopKeeping keeping_;
   long ticks_ = 0;  // real time: physics ticks done (the plant's simulated clock)
+  std::optional<std::int64_t> clock_start_ns_;  // real time: the wall time step 0 was due at
   std::string behind_;
   long behind_step_ = -1, behind_tick_ = 0;
 };
