@@ -182,28 +182,38 @@ TEST(SampleSets, AWriterNoReaderMatchedSendsNothingAndGivesALateReaderTheLatest)
   EXPECT_EQ(taken(reader, std::chrono::milliseconds(300)), (Got{{0, 6}, {1, 6}}));
 }
 
-TEST(SampleSets, AFleetGoesOutInTwoOrThreePartsOfAtLeast15VehiclesUpTo191) {
+TEST(SampleSets, InRealTimeAFleetGoesOutInTwoOrThreePartsOfAtLeast15VehiclesUpTo191) {
   // served -> vehicles per part: one part below 32; then served / 16 parts (2 or 3), rounded
   // up; from 192 on, parts of kSampleSetMax (64).
-  EXPECT_EQ(set_part_vehicles(1), 1u);
-  EXPECT_EQ(set_part_vehicles(8), 8u);
-  EXPECT_EQ(set_part_vehicles(31), 31u);   // 31 / 16 = 1 part
-  EXPECT_EQ(set_part_vehicles(32), 16u);   // 2 parts of 16
-  EXPECT_EQ(set_part_vehicles(47), 24u);   // 2 parts: 24 + 23
-  EXPECT_EQ(set_part_vehicles(48), 16u);   // 3 parts of 16
-  EXPECT_EQ(set_part_vehicles(64), 22u);   // 3 parts: 22 + 22 + 20
-  EXPECT_EQ(set_part_vehicles(128), 43u);  // 43 + 43 + 42
-  EXPECT_EQ(set_part_vehicles(190), 64u);  // ceil(190 / 3) = 64
-  EXPECT_EQ(set_part_vehicles(192), 64u);
-  EXPECT_EQ(set_part_vehicles(512), 64u);  // 8 parts
+  const auto part = [](std::size_t served) { return set_part_vehicles(served, false); };
+  EXPECT_EQ(part(1), 1u);
+  EXPECT_EQ(part(8), 8u);
+  EXPECT_EQ(part(31), 31u);   // 31 / 16 = 1 part
+  EXPECT_EQ(part(32), 16u);   // 2 parts of 16
+  EXPECT_EQ(part(47), 24u);   // 2 parts: 24 + 23
+  EXPECT_EQ(part(48), 16u);   // 3 parts of 16
+  EXPECT_EQ(part(64), 22u);   // 3 parts: 22 + 22 + 20
+  EXPECT_EQ(part(128), 43u);  // 43 + 43 + 42
+  EXPECT_EQ(part(190), 64u);  // ceil(190 / 3) = 64
+  EXPECT_EQ(part(192), 64u);
+  EXPECT_EQ(part(512), 64u);  // 8 parts
   for (std::size_t n = 1; n <= 512; ++n) {
-    const std::size_t part = set_part_vehicles(n), parts = (n + part - 1) / part;
-    EXPECT_LE(part, kSampleSetMax) << n;
+    const std::size_t p = part(n), parts = (n + p - 1) / p;
+    EXPECT_LE(p, kSampleSetMax) << n;
     if (n < 192 && parts > 1) {
       EXPECT_LE(parts, 3u) << n;
-      EXPECT_GE(n - (parts - 1) * part, 15u) << n << ": the last part";
+      EXPECT_GE(n - (parts - 1) * p, 15u) << n << ": the last part";
     }
   }
+}
+
+TEST(SampleSets, InLockstepAFleetGoesOutInTheFewestParts) {
+  // One part up to kSampleSetMax (64) vehicles, then parts of 64: 2 at 128, 8 at 512.
+  EXPECT_EQ(set_part_vehicles(1, true), 1u);
+  EXPECT_EQ(set_part_vehicles(31, true), 31u);
+  EXPECT_EQ(set_part_vehicles(64, true), 64u);
+  EXPECT_EQ(set_part_vehicles(65, true), 64u);
+  EXPECT_EQ(set_part_vehicles(512, true), 64u);
 }
 
 }  // namespace

@@ -254,7 +254,7 @@ NodeOptions node_options(const ServiceOptions& o, const ServiceSetup& S, const c
   }
   n.input_guard = g;
   for (const auto& v : S.scenario.vehicles) n.known_vehicles.insert(static_cast<unsigned>(v.id));
-  n.set_part_vehicles = set_part_vehicles(S.vehicles.size());
+  n.set_part_vehicles = set_part_vehicles(S.vehicles.size(), S.mode == Mode::Lockstep);
   for (std::size_t pos = 0; !o.peers.empty() && pos <= o.peers.size();) {
     const std::size_t comma = o.peers.find(',', pos);
     p.initial_peers.push_back(

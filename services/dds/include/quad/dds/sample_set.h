@@ -55,13 +55,16 @@ struct has_set<Msg, std::void_t<typename set_of<Msg>::type>> : std::true_type {}
 
 inline constexpr std::size_t kSampleSetMax = quad_msgs::kSampleSetMax;
 
-// Vehicles per part of the sets of a process serving `served` vehicles: a fleet of 32 to 191
-// goes out in two or three parts of nearly equal size (15 vehicles at least), a larger one in
-// parts of kSampleSetMax. A writer sends a part as soon as it is complete (Writer::write), so that
-// in a lock-step step the next process works on one part on one core while this one makes the next
-// on the other; four or more parts cost more in messages than the overlap gains
-// (docs/performance.md has the measurements).
-constexpr std::size_t set_part_vehicles(std::size_t served) {
+// Vehicles per part of the sets of a process serving `served` vehicles. Lock-step: one part
+// up to kSampleSetMax vehicles, then parts of it: the fewest deliveries a step (each costs its
+// reader ~8 system calls in Debian's Fast DDS, and a wake-up; interleaved at 64 vehicles one
+// part made 34 % more steps/s than three, at 128 two parts of 64 12 % more than three of 43:
+// docs/performance.md). Real time: a fleet of 32 to 191 goes out in two or three parts of
+// nearly equal size (15 vehicles at least), a larger one in parts of kSampleSetMax; a writer
+// sends a part as soon as it is complete (Writer::write), so that the next process works on
+// one part on one core while this one makes the next on the other.
+constexpr std::size_t set_part_vehicles(std::size_t served, bool lockstep) {
+  if (lockstep) return std::clamp<std::size_t>(served, 1, kSampleSetMax);
   const std::size_t parts = std::clamp<std::size_t>(served / 16, 1, 3);
   return std::clamp<std::size_t>((served + parts - 1) / parts, 1, kSampleSetMax);
 }
