@@ -132,10 +132,10 @@ Recorder::Recorder(const ServiceOptions& opt, const RecorderOptions& ro)
 }
 
 template <class Msg>
-void Recorder::record(const Msg& m) {
+void Recorder::record(const Msg& m, const std::vector<std::uint8_t>* cdr) {
   if (!mcap_ || !times_.records(m.header().step())) return;
   const std::uint64_t at = times_.log_time(m.header().t(), clock_.now_ns());
-  mcap_->write(m, at, McapTimes::publish_time(m.header().send_time_ns(), at));
+  mcap_->write(m, at, McapTimes::publish_time(m.header().send_time_ns(), at), cdr);
   if constexpr (std::is_same_v<Msg, quad_msgs::Truth>)
     if (scene_) scene_->truth(m, at);
 }
@@ -177,24 +177,25 @@ bool Recorder::step() {
   control_.take(events_, live_,
                 {mcap_ ? &*mcap_ : nullptr, &links_, times_.log_time(sim_t_, clock_.now_ns()),
                  sim_t_, desk_ ? &*desk_ : nullptr, scene_ ? &*scene_ : nullptr});
-  truth_.take_each([&](const quad_msgs::Truth& tr) {
+  using Cdr = const std::vector<std::uint8_t>*;
+  truth_.take_each([&](const quad_msgs::Truth& tr, Cdr cdr) {
     silence_.on_truth(steady_ns());
     if (!recorder_.started()) t_start_ = steady_ns();
     sim_t_ = std::max(sim_t_, tr.header().t());
-    record(tr);
+    record(tr, cdr);
     recorder_.on_truth({stamp_of(tr), from_truth(tr), plant_truth_of(tr)});
   });
-  measurement_.take_each([&](const quad_msgs::Measurement& m) { record(m); });
-  estimate_.take_each([&](const quad_msgs::Estimate& e) {
-    record(e);
+  measurement_.take_each([&](const quad_msgs::Measurement& m, Cdr cdr) { record(m, cdr); });
+  estimate_.take_each([&](const quad_msgs::Estimate& e, Cdr cdr) {
+    record(e, cdr);
     recorder_.on_estimate(estimate_sample(e));
   });
-  setpoint_.take_each([&](const quad_msgs::AttitudeSetpoint& sp) {
-    record(sp);
+  setpoint_.take_each([&](const quad_msgs::AttitudeSetpoint& sp, Cdr cdr) {
+    record(sp, cdr);
     recorder_.on_setpoint(setpoint_sample(sp));
   });
-  actuator_.take_each([&](const quad_msgs::Actuator& a) {
-    record(a);
+  actuator_.take_each([&](const quad_msgs::Actuator& a, Cdr cdr) {
+    record(a, cdr);
     recorder_.on_actuator(actuator_sample(a));
   });
   const bool done = recorder_.poll();

@@ -46,7 +46,7 @@ class Recorder {
   void housekeep();  // every 100 ms: flushes, events to run.mcap, renewal, silence
   void renew_stalled();
   template <class Msg>
-  void record(const Msg& m);
+  void record(const Msg& m, const std::vector<std::uint8_t>* cdr);  // cdr: as it came, or none
   void take_events();
   Exit finish(bool finished);
   void write_outputs(bool finished, double wall);

@@ -73,6 +73,11 @@ void Recorder::write_outputs(bool finished, double wall) {
               : csv_at_end_ ? "end"
                             : "live";  // when the vehicle CSVs were written
   st["feeds_renewed"] = feeds_.renewed;
+  // run.mcap's samples in the bytes they came in, and those serialized again (batch_cdr.h).
+  st["mcap_samples"] = {{"as_received", truth_.cut() + measurement_.cut() + estimate_.cut() +
+                                            setpoint_.cut() + actuator_.cut()},
+                        {"serialized", truth_.uncut() + measurement_.uncut() + estimate_.uncut() +
+                                           setpoint_.uncut() + actuator_.uncut()}};
   // When the first truth came after start-up [s] (null: never), and the warnings that nothing
   // had come yet.
   st["first_truth_s"] =

@@ -9,11 +9,13 @@
 #include <memory>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "QuadPubSubTypes.h"
 #include "event_log.h"
 #include "fault_desk.h"
 #include "live_view.h"
+#include "quad/dds/batch_cdr.h"
 #include "quad/dds/node.h"
 #include "quad/monitor/dashboard_server.h"
 #include "quad/monitor/links_csv.h"
@@ -47,29 +49,42 @@ struct RecorderOptions {
 };
 void add_recorder_options(CLI::App& app, RecorderOptions& o);
 
-// One recorded topic: its batched feed (record_feed.h), sample by sample.
+// One recorded topic: its batched feed (record_feed.h), sample by sample, each with its CDR
+// as it came (quad/dds/batch_cdr.h), for run.mcap.
 template <typename Msg, typename Batch, typename BatchPubSub>
 class Source {
  public:
   Source(dds::Node& node, Mode mode, const std::string& feed_topic, const std::string& topic_class)
       : topic_(feed_topic),
-        batches_(
-            node.reader<Batch, BatchPubSub>(feed_topic, dds::profile(mode, topic_class, false))) {}
+        batches_(node.reader<Batch, dds::KeepCdr<BatchPubSub>>(
+            feed_topic, dds::profile(mode, topic_class, false))) {}
   const std::string& topic() const { return topic_; }
   int matched() const { return batches_.status().matched.load(); }  // writers matched now
   // A new DDS reader in place of this one (Node::renew): for a feed that stopped delivering.
   void renew(dds::Node& node) { node.renew(batches_); }
-  // Calls f on every sample that arrived, in order.
+  // Calls f(sample, cdr) on every sample that arrived, in order; `cdr`: the sample's message
+  // alone, or nullptr where the batch's bytes could not be cut (then serialize it).
   template <typename F>
   void take_each(F&& f) {
     batches_.take_each([&](const Batch& b) {
-      for (const Msg& m : b.samples()) f(m);
+      // The reader's type support makes every sample a WithCdr (KeepCdr::createData).
+      dds::BatchCdr<Msg> cut(static_cast<const dds::WithCdr<Batch>&>(b).cdr, b.samples());
+      for (std::size_t i = 0; i < b.samples().size(); ++i) {
+        const bool as_received = cut.sample(i, one_);
+        ++(as_received ? cut_ : uncut_);
+        f(b.samples()[i], as_received ? &one_ : nullptr);
+      }
     });
   }
+  // Samples handed out with their bytes as they came, and without (serialized again).
+  long cut() const { return cut_; }
+  long uncut() const { return uncut_; }
 
  private:
   std::string topic_;
   dds::Reader<Batch> batches_;
+  std::vector<std::uint8_t> one_;  // the sample's message, reused
+  long cut_ = 0, uncut_ = 0;
 };
 
 // The run's control topics the monitor shows and logs: who joined (process_ready), the faults

@@ -87,7 +87,8 @@ void McapRecording::put(const std::string& topic, const char* type, const Msg& m
 
 template <typename PubSub, typename Msg>
 void McapRecording::put_vehicle(const char* topic, const char* type, const Msg& m,
-                                std::uint64_t log_time, std::uint64_t publish_time) {
+                                std::uint64_t log_time, std::uint64_t publish_time,
+                                const std::vector<std::uint8_t>* cdr) {
   const unsigned vehicle = m.vehicle_id();
   auto it = vehicle_channels_.find({vehicle, topic});
   if (it == vehicle_channels_.end()) {
@@ -96,36 +97,40 @@ void McapRecording::put_vehicle(const char* topic, const char* type, const Msg& 
         channel("/vehicle_" + id + "/" + topic, type, "cdr", {{"vehicle_id", id}});
     it = vehicle_channels_.emplace(std::make_pair(vehicle, topic), ch).first;
   }
-  with_cdr<PubSub>(*cdr_, m, type, [&](const std::uint8_t* data, std::size_t size) {
+  const auto out = [&](const std::uint8_t* data, std::size_t size) {
     writer_.write(it->second, log_time, publish_time, data, size);
     tapped(it->second, log_time, data, size);
-  });
+  };
+  if (cdr)
+    out(cdr->data(), cdr->size());
+  else
+    with_cdr<PubSub>(*cdr_, m, type, out);
 }
 
 void McapRecording::write(const quad_msgs::Measurement& m, std::uint64_t log_time,
-                          std::uint64_t publish_time) {
+                          std::uint64_t publish_time, const std::vector<std::uint8_t>* cdr) {
   put_vehicle<quad_msgs::MeasurementPubSubType>(topics::kMeasurement, "quad_msgs::Measurement", m,
-                                                log_time, publish_time);
+                                                log_time, publish_time, cdr);
 }
 void McapRecording::write(const quad_msgs::Truth& m, std::uint64_t log_time,
-                          std::uint64_t publish_time) {
+                          std::uint64_t publish_time, const std::vector<std::uint8_t>* cdr) {
   put_vehicle<quad_msgs::TruthPubSubType>(topics::kTruth, "quad_msgs::Truth", m, log_time,
-                                          publish_time);
+                                          publish_time, cdr);
 }
 void McapRecording::write(const quad_msgs::Estimate& m, std::uint64_t log_time,
-                          std::uint64_t publish_time) {
+                          std::uint64_t publish_time, const std::vector<std::uint8_t>* cdr) {
   put_vehicle<quad_msgs::EstimatePubSubType>(topics::kEstimate, "quad_msgs::Estimate", m, log_time,
-                                             publish_time);
+                                             publish_time, cdr);
 }
 void McapRecording::write(const quad_msgs::AttitudeSetpoint& m, std::uint64_t log_time,
-                          std::uint64_t publish_time) {
+                          std::uint64_t publish_time, const std::vector<std::uint8_t>* cdr) {
   put_vehicle<quad_msgs::AttitudeSetpointPubSubType>(
-      topics::kAttitudeSetpoint, "quad_msgs::AttitudeSetpoint", m, log_time, publish_time);
+      topics::kAttitudeSetpoint, "quad_msgs::AttitudeSetpoint", m, log_time, publish_time, cdr);
 }
 void McapRecording::write(const quad_msgs::Actuator& m, std::uint64_t log_time,
-                          std::uint64_t publish_time) {
+                          std::uint64_t publish_time, const std::vector<std::uint8_t>* cdr) {
   put_vehicle<quad_msgs::ActuatorPubSubType>(topics::kActuator, "quad_msgs::Actuator", m, log_time,
-                                             publish_time);
+                                             publish_time, cdr);
 }
 
 void McapRecording::write(const quad_msgs::LinkReport& m, std::uint64_t log_time) {

@@ -18,6 +18,7 @@
 #include <memory>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "Quad.h"
 #include "quad/loop/vehicle_loop.h"
@@ -54,12 +55,18 @@ class McapRecording {
   ~McapRecording();
 
   // A vehicle's sample on its loop topic (or truth), on /vehicle_<id>/<topic>; times in ns.
-  void write(const quad_msgs::Measurement& m, std::uint64_t log_time, std::uint64_t publish_time);
-  void write(const quad_msgs::Truth& m, std::uint64_t log_time, std::uint64_t publish_time);
-  void write(const quad_msgs::Estimate& m, std::uint64_t log_time, std::uint64_t publish_time);
+  // `cdr`: the sample's message as DDS would send it alone (quad/dds/batch_cdr.h), written as
+  // it is; none: serialized here.
+  void write(const quad_msgs::Measurement& m, std::uint64_t log_time, std::uint64_t publish_time,
+             const std::vector<std::uint8_t>* cdr = nullptr);
+  void write(const quad_msgs::Truth& m, std::uint64_t log_time, std::uint64_t publish_time,
+             const std::vector<std::uint8_t>* cdr = nullptr);
+  void write(const quad_msgs::Estimate& m, std::uint64_t log_time, std::uint64_t publish_time,
+             const std::vector<std::uint8_t>* cdr = nullptr);
   void write(const quad_msgs::AttitudeSetpoint& m, std::uint64_t log_time,
-             std::uint64_t publish_time);
-  void write(const quad_msgs::Actuator& m, std::uint64_t log_time, std::uint64_t publish_time);
+             std::uint64_t publish_time, const std::vector<std::uint8_t>* cdr = nullptr);
+  void write(const quad_msgs::Actuator& m, std::uint64_t log_time, std::uint64_t publish_time,
+             const std::vector<std::uint8_t>* cdr = nullptr);
   // A control topic's sample, on its channel.
   void write(const quad_msgs::LinkReport& m, std::uint64_t log_time);
   void write(const quad_msgs::FaultTable& m, std::uint64_t log_time);
@@ -94,7 +101,7 @@ class McapRecording {
            std::uint64_t publish_time, const mcap::Metadata& metadata = {});
   template <typename PubSub, typename Msg>
   void put_vehicle(const char* topic, const char* type, const Msg& m, std::uint64_t log_time,
-                   std::uint64_t publish_time);
+                   std::uint64_t publish_time, const std::vector<std::uint8_t>* cdr);
   std::uint16_t channel(const std::string& topic, const std::string& type,
                         const std::string& encoding, const mcap::Metadata& metadata);
   std::uint16_t channel(const std::string& topic, const Schema& schema, const std::string& encoding,
