@@ -235,6 +235,11 @@ TEST(PlantService, ALoopThatFellBehindHandsEveryVehicleToTheFailsafeForGood) {
   fly_commands_5ms_late(h, 50, 50);
   ASSERT_NE(h.service.behind(), "");
   EXPECT_EQ(h.service.behind_step(), 50);
+  // At 0.1 s: the fleet is too much for the machine from the start, and the verdict says so.
+  EXPECT_NE(h.service.behind().find("; from the start: 2 vehicle(s) at 500 Hz are more than "
+                                    "this machine flies in real time"),
+            std::string::npos)
+      << h.service.behind();
   h.service.physics_tick(101 * kMs);  // the failsafe levels both, at once
   EXPECT_EQ(h.service.failsafe(0), FailsafePhase::Level);
   EXPECT_EQ(h.service.failsafe(1), FailsafePhase::Level);

@@ -238,6 +238,12 @@ void PlantService::publish_step(long k, std::int64_t wall_ns) {
   for (const auto& [id, v] : vehicles_) flying += v.commanded && !v.crashed ? 1 : 0;
   if (keeping_.end_period(k, flying)) {
     behind_ = "could not keep real time " + keeping_.reason();
+    // Within the first second: the fleet is too much for this machine from the start.
+    if (static_cast<double>(k) * setup_.control_dt <= 1.0)
+      behind_ += "; from the start: " + std::to_string(vehicles_.size()) + " vehicle(s) at " +
+                 fixed(1.0 / setup_.control_dt, 0) +
+                 " Hz are more than this machine flies in real time (fewer vehicles, a lower "
+                 "control rate, or lock-step)";
     behind_step_ = k;
     behind_tick_ = ticks_;
     say(Event::Level::Error, behind_ + ": every vehicle goes into the failsafe");
