@@ -8,6 +8,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <memory>
 #include <stdexcept>
 #include <utility>
 
@@ -64,27 +65,41 @@ std::uint32_t crc32_of(std::uint32_t crc, const std::string& s) {
       ::crc32(crc, reinterpret_cast<const Bytef*>(s.data()), static_cast<uInt>(s.size())));
 }
 
-std::string compress(Compression c, const std::string& in) {
-  std::string out;
-  if (c == Compression::Zstd) {
-    out.resize(ZSTD_compressBound(in.size()));
-    const std::size_t n = ZSTD_compress(out.data(), out.size(), in.data(), in.size(), 1);
-    if (ZSTD_isError(n)) throw std::runtime_error(std::string("zstd: ") + ZSTD_getErrorName(n));
-    out.resize(n);
-  } else if (c == Compression::Lz4) {
+}  // namespace
+
+// What a chunk is packed with, kept from one chunk to the next: zstd's context (made per call,
+// its tables were allocated and cleared for every chunk) and the buffers (each allocation of a
+// chunk's size is a fresh mapping, its pages faulted in again).
+struct Writer::Packer {
+  ZSTD_CCtx* zstd = nullptr;
+  std::unique_ptr<char[]> packed;
+  std::size_t capacity = 0;
+  std::string out;  // the chunk record and its message indexes, as written
+
+  ~Packer() { ZSTD_freeCCtx(zstd); }
+  // `in` compressed with `c` (the bytes stay valid until the next call).
+  std::pair<const char*, std::size_t> pack(Compression c, const std::string& in) {
+    if (c == Compression::None) return {in.data(), in.size()};
     LZ4F_preferences_t prefs{};
     prefs.frameInfo.contentSize = in.size();
-    out.resize(LZ4F_compressFrameBound(in.size(), &prefs));
-    const std::size_t n = LZ4F_compressFrame(out.data(), out.size(), in.data(), in.size(), &prefs);
+    const std::size_t bound = c == Compression::Zstd ? ZSTD_compressBound(in.size())
+                                                     : LZ4F_compressFrameBound(in.size(), &prefs);
+    if (bound > capacity) {
+      packed = std::make_unique<char[]>(bound);
+      capacity = bound;
+    }
+    if (c == Compression::Zstd) {
+      if (!zstd && !(zstd = ZSTD_createCCtx())) throw std::runtime_error("zstd: no context");
+      const std::size_t n =
+          ZSTD_compressCCtx(zstd, packed.get(), capacity, in.data(), in.size(), 1);
+      if (ZSTD_isError(n)) throw std::runtime_error(std::string("zstd: ") + ZSTD_getErrorName(n));
+      return {packed.get(), n};
+    }
+    const std::size_t n = LZ4F_compressFrame(packed.get(), capacity, in.data(), in.size(), &prefs);
     if (LZ4F_isError(n)) throw std::runtime_error(std::string("lz4: ") + LZ4F_getErrorName(n));
-    out.resize(n);
-  } else {
-    out = in;
+    return {packed.get(), n};
   }
-  return out;
-}
-
-}  // namespace
+};
 
 const char* compression_name(Compression c) {
   switch (c) {
@@ -106,7 +121,7 @@ Compression compression_of(const std::string& word) {
 }
 
 Writer::Writer(const std::filesystem::path& path, WriterOptions options)
-    : path_(path), options_(std::move(options)) {
+    : path_(path), options_(std::move(options)), packer_(std::make_unique<Packer>()) {
   fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_CLOEXEC, 0644);
   if (fd_ < 0)
     throw RecordingWriteError(path_.string() + ": cannot create: " + std::strerror(errno));
@@ -162,6 +177,7 @@ std::uint16_t Writer::add_channel(std::uint16_t schema_id, const std::string& to
   f.u16(id).u16(schema_id).str(topic).str(message_encoding).map(metadata);
   channel_records_.push_back(record(kChannel, f));
   channels_.emplace_back();
+  chunk_messages_.emplace_back();
   emit(channel_records_.back());
   return id;
 }
@@ -171,10 +187,10 @@ void Writer::write(std::uint16_t channel_id, std::uint64_t log_time, std::uint64
   if (channel_id == 0 || channel_id > channels_.size())
     throw std::invalid_argument("MCAP: message on unknown channel " + std::to_string(channel_id));
   ChannelInfo& ch = channels_[channel_id - 1];
-  if (chunk_messages_.empty()) chunk_start_time_ = chunk_end_time_ = log_time;
+  if (chunk_.empty()) chunk_start_time_ = chunk_end_time_ = log_time;
   chunk_start_time_ = std::min(chunk_start_time_, log_time);
   chunk_end_time_ = std::max(chunk_end_time_, log_time);
-  chunk_messages_[channel_id].push_back({log_time, chunk_.size()});
+  chunk_messages_[channel_id - 1].push_back({log_time, chunk_.size()});
   // The Message record, straight into the chunk (the recorder's hot path: no copies).
   const auto le = [this](std::uint64_t v, int n) {
     for (int i = 0; i < n; ++i) chunk_.push_back(static_cast<char>((v >> (8 * i)) & 0xFF));
@@ -196,31 +212,40 @@ void Writer::write(std::uint16_t channel_id, std::uint64_t log_time, std::uint64
 
 void Writer::write_chunk() {
   if (chunk_.empty()) return;
-  const std::string packed = compress(options_.compression, chunk_);
-  Fields c;
+  const auto [packed, packed_size] = packer_->pack(options_.compression, chunk_);
+  Fields c;  // the Chunk record's fields before its records
   c.u64(chunk_start_time_).u64(chunk_end_time_).u64(chunk_.size()).u32(crc32_of(0, chunk_));
-  c.str(compression_name(options_.compression)).u64(packed.size()).bytes(packed);
-  const std::string chunk = record(kChunk, c);
+  c.str(compression_name(options_.compression)).u64(packed_size);
+  const std::uint64_t chunk_bytes = 1 + 8 + c.data().size() + packed_size;
   // The message indexes follow the chunk, one per channel, in channel order.
   std::string indexes;
   Fields offsets;  // Map<uint16, uint64>: channel id -> its message index's file offset
-  for (const auto& [channel, messages] : chunk_messages_) {
-    offsets.u16(channel).u64(offset_ + chunk.size() + indexes.size());
+  for (std::size_t i = 0; i < chunk_messages_.size(); ++i) {
+    std::vector<ChunkMessage>& messages = chunk_messages_[i];
+    if (messages.empty()) continue;
+    const auto channel = static_cast<std::uint16_t>(i + 1);
+    offsets.u16(channel).u64(offset_ + chunk_bytes + indexes.size());
     Fields entries;
     for (const ChunkMessage& m : messages) entries.u64(m.log_time).u64(m.offset);
     Fields index;
     index.u16(channel).str(entries.data());
     indexes += record(kMessageIndex, index);
+    messages.clear();  // its capacity kept for the next chunk
   }
   Fields ci;
-  ci.u64(chunk_start_time_).u64(chunk_end_time_).u64(offset_).u64(chunk.size());
+  ci.u64(chunk_start_time_).u64(chunk_end_time_).u64(offset_).u64(chunk_bytes);
   ci.str(offsets.data()).u64(indexes.size());
-  ci.str(compression_name(options_.compression)).u64(packed.size()).u64(chunk_.size());
-  emit(chunk + indexes);  // one write: a kill leaves the chunk whole or absent
+  ci.str(compression_name(options_.compression)).u64(packed_size).u64(chunk_.size());
+  // One write: a kill leaves the chunk whole or absent.
+  Fields head;
+  head.u8(kChunk).u64(c.data().size() + packed_size);
+  std::string& out = packer_->out;
+  out.assign(head.data());
+  out.append(c.data()).append(packed, packed_size).append(indexes);
+  emit(out);
   chunk_indexes_.push_back(record(kChunkIndex, ci));
   ++chunk_count_;
   chunk_.clear();
-  chunk_messages_.clear();
 }
 
 void Writer::add_metadata(const std::string& name, const Metadata& metadata) {

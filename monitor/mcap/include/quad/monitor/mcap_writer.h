@@ -27,6 +27,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -111,7 +112,9 @@ class Writer {
   // The open chunk: its uncompressed records, time span and each channel's message offsets.
   std::string chunk_;
   std::uint64_t chunk_start_time_ = 0, chunk_end_time_ = 0;
-  std::map<std::uint16_t, std::vector<ChunkMessage>> chunk_messages_;
+  std::vector<std::vector<ChunkMessage>> chunk_messages_;  // index: channel id - 1
+  struct Packer;
+  std::unique_ptr<Packer> packer_;  // compression context and buffers, kept (mcap_writer.cc)
   // Statistics.
   std::uint64_t message_count_ = 0, start_time_ = 0, end_time_ = 0;
   std::uint32_t chunk_count_ = 0;
