@@ -90,6 +90,7 @@ quad_unit_test(test_run_folder SOURCES unit/test_run_folder.cc LIBS quad_launche
 # Through a real participant (UDP on loopback): the loop topics' sample sets.
 quad_unit_test(test_sample_sets SOURCES unit/test_sample_sets.cc LIBS quad_runtime)
 quad_unit_test(test_batch_cdr SOURCES unit/test_batch_cdr.cc LIBS quad_dds)
+quad_unit_test(test_record_batcher SOURCES unit/test_record_batcher.cc LIBS quad_runtime)
 quad_unit_test(test_reader_renew SOURCES unit/test_reader_renew.cc LIBS quad_runtime)
 quad_unit_test(test_participant_shm SOURCES unit/test_participant_shm.cc LIBS quad_dds)
 quad_unit_test(test_status SOURCES unit/test_status.cc LIBS quad_runtime)

@@ -6,9 +6,9 @@
     quad_participant for every process's single DomainParticipant.
   Lock-step loop topics: RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 96 on writers, 64 on the loop's
     readers (which take at once). The loop never runs more than a step ahead of a reader in
-    the loop. The recorder, outside it, reads batches of 32 steps (lockstep_record_*, 16
-    deep) and is kept within 96 steps by flow control (the plant waits for its
-    recorder_progress reports), so it never falls out of a history (if it did, it would
+    the loop. The recorder, outside it, reads batches of 32 steps of a group of 8 vehicles
+    (lockstep_record_*, 16 deep per writer and group) and is kept within 96 steps by flow
+    control (the plant waits for its recorder_progress reports), so it never falls out of a history (if it did, it would
     report the lost samples and fail: never a silent gap). TRANSIENT_LOCAL: a service that joins late gets what it missed.
     Depths stay small: Fast DDS 2.9's history operations are linear in the depth. (KEEP_ALL
     would hold the loop back by itself, but Fast DDS 2.9 then blocks: a durable KEEP_ALL
@@ -177,7 +177,8 @@
     </data_reader>
     <!-- the recorder: outside the loop, so it may lag; a deep reader history absorbs that -->
     <!-- Lock-step recording feeds record_* (quad/runtime/record_feed.h): a sample is a batch of 32
-         steps of one vehicle; 16 batches (512 steps) of history, far more than the 96 steps
+         steps of a group of 8 vehicles (the key: writer and group); 16 batches (512 steps) of
+         history per group, far more than the 96 steps
          the plant's flow control lets the recorder lag. -->
     <data_writer profile_name="lockstep_record_writer">
       <topic>
@@ -360,7 +361,7 @@
       </qos>
     </data_reader>
     <!-- Real-time recording feeds record_* (quad/runtime/record_feed.h): batches of 32 steps of
-         one vehicle, RELIABLE but KEEP_LAST 8 (a write never waits for the monitor: a monitor
+         a group of 8 vehicles, RELIABLE but KEEP_LAST 8 per group (a write never waits for the monitor: a monitor
          that lags 8 batches loses the oldest, and counts those steps as incomplete), VOLATILE
          (a monitor that joins late records from then on), no liveliness lease. -->
     <data_writer profile_name="realtime_record_writer">

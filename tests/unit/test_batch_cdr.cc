@@ -1,6 +1,7 @@
 // A batch's bytes, kept and cut (quad/dds/batch_cdr.h): KeepCdr's samples hold the payload they
 // were deserialized from, and BatchCdr cuts from it each sample's message exactly as the
-// sample's own type support serializes it alone, for every recorded type, at both alignments:
+// sample's own type support serializes it alone, for every recorded type, at both alignments
+// (the first sample follows the batch's 12 bytes of key and length, at 4 mod 8):
 // Truth (224 bytes) and Estimate (176) keep theirs from one sample to the next, Measurement
 // (140 alone, 136 after one), AttitudeSetpoint (196) and Actuator (92) alternate. A payload the
 // cut does not expect (big-endian, cut short, a count that is not the samples') is refused.
@@ -44,11 +45,13 @@ Msg sample(unsigned id, unsigned long long k) {
 
 template <typename Msg, typename MsgPubSub, typename Batch, typename BatchPubSub, typename Fill>
 void cuts_every_sample_as_its_type_serializes_it_alone(Fill fill) {
-  for (std::size_t n : {1u, 2u, 3u, 32u}) {
+  for (std::size_t n : {1u, 2u, 3u, 32u, 256u}) {  // 256: a full group's batch
     Batch b;
-    b.vehicle_id(5);
+    b.writer_id(0xA5C3E1F7u);
+    b.group(3);
     for (std::size_t k = 0; k < n; ++k) {
-      Msg m = sample<Msg>(5, 100 + k);
+      // A group's vehicles 24-31, step by step.
+      Msg m = sample<Msg>(24 + static_cast<unsigned>(k % 8), 100 + k / 8);
       fill(m, k);
       b.samples().push_back(m);
     }
@@ -115,7 +118,8 @@ TEST(BatchCdr, CutsEachTruthEstimateSetpointAndActuator) {
 
 TEST(BatchCdr, RefusesAPayloadItDoesNotExpect) {
   quad_msgs::MeasurementBatch b;
-  b.vehicle_id(1);
+  b.writer_id(7);
+  b.group(1);
   for (unsigned long long k = 0; k < 3; ++k)
     b.samples().push_back(sample<quad_msgs::Measurement>(1, k));
   const Bytes wire = serialized<quad_msgs::MeasurementBatchPubSubType>(b);

@@ -31,7 +31,8 @@ NodeOptions options() {
 
 quad_msgs::TruthBatch batch(long first_step) {
   quad_msgs::TruthBatch b;
-  b.vehicle_id(0);
+  b.writer_id(1);
+  b.group(0);
   quad_msgs::Truth t;
   t.vehicle_id(0);
   t.header().step(static_cast<unsigned long long>(first_step));

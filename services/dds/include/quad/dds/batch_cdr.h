@@ -7,8 +7,8 @@
 // header, then XCDR1). A reader created with it hands out Batch& that are WithCdr<Batch>.
 //
 // sample_cdr() cuts one sample out of those bytes. In XCDR1 alignment counts from the start of
-// the body (after the 4-byte header); a batch's samples follow its vehicle_id and the
-// sequence's length, the first at offset 8, each at the offset the one before ended (a
+// the body (after the 4-byte header); a batch's samples follow its key (writer_id, group) and
+// the sequence's length, the first at offset 12, each at the offset the one before ended (a
 // multiple of 4: every member is 4 or 8 bytes). Every sample type starts with vehicle_id
 // (4 bytes) and then SampleHeader (8-byte aligned); alone, a sample starts at 0, so its
 // header is at 8 after 4 bytes of padding. At an offset of 0 mod 8 in the batch the sample's
@@ -58,8 +58,9 @@ class BatchCdr {
  public:
   BatchCdr(const std::vector<std::uint8_t>& cdr, const std::vector<Msg>& samples)
       : cdr_(cdr), samples_(samples) {
-    // Little-endian CDR (encapsulation 0x0001), vehicle_id and the sequence's length.
-    ok_ = cdr_.size() >= 12 && cdr_[0] == 0 && cdr_[1] == 1 && read_u32(8) == samples_.size();
+    // Little-endian CDR (encapsulation 0x0001), the key and the sequence's length.
+    ok_ = cdr_.size() >= kHeader + kFirst && cdr_[0] == 0 && cdr_[1] == 1 &&
+          read_u32(kHeader + kFirst - 4) == samples_.size();
   }
   bool sample(std::size_t i, std::vector<std::uint8_t>& out) {
     if (!ok_ || i != next_ || i >= samples_.size()) return fail();
@@ -82,7 +83,8 @@ class BatchCdr {
   }
 
  private:
-  static constexpr std::size_t kHeader = 4;
+  static constexpr std::size_t kHeader = 4;  // the encapsulation
+  static constexpr std::size_t kFirst = 12;  // the first sample's offset in the body
   bool fail() { return ok_ = false; }
   std::uint32_t read_u32(std::size_t at) const {
     return static_cast<std::uint32_t>(cdr_[at]) | static_cast<std::uint32_t>(cdr_[at + 1]) << 8 |
@@ -91,7 +93,7 @@ class BatchCdr {
   }
   const std::vector<std::uint8_t>& cdr_;
   const std::vector<Msg>& samples_;
-  std::size_t offset_ = 8;  // the next sample's offset in the body
+  std::size_t offset_ = kFirst;  // the next sample's offset in the body
   std::size_t next_ = 0;
   bool ok_ = false;
 };
