@@ -41,6 +41,7 @@ std::optional<McapRecording> open_mcap(const RecorderOptions& ro, const ServiceS
 constexpr long long kHousekeepingNs = 100'000'000;  // CSV lines out within kFlushSeconds
 constexpr long long kStalledFeedNs = 1'000'000'000;
 constexpr long long kMcapChunkAgeNs = 1'000'000'000;  // chunks out within ~1 s
+constexpr long long kTakeTurnsNs = 50'000'000;        // the feeds' turns in one step, at most
 
 // The node's options with its endpoints' status events sent to `log`, from the first match on.
 dds::NodeOptions with_events(dds::NodeOptions o, EventLog& log) {
@@ -177,34 +178,51 @@ bool Recorder::step() {
   control_.take(events_, live_,
                 {mcap_ ? &*mcap_ : nullptr, &links_, times_.log_time(sim_t_, clock_.now_ns()),
                  sim_t_, desk_ ? &*desk_ : nullptr, scene_ ? &*scene_ : nullptr});
-  using Cdr = const std::vector<std::uint8_t>*;
-  truth_.take_each([&](const quad_msgs::Truth& tr, Cdr cdr) {
-    silence_.on_truth(steady_ns());
-    if (!recorder_.started()) t_start_ = steady_ns();
-    sim_t_ = std::max(sim_t_, tr.header().t());
-    record(tr, cdr);
-    recorder_.on_truth({stamp_of(tr), from_truth(tr), plant_truth_of(tr)});
-  });
-  measurement_.take_each([&](const quad_msgs::Measurement& m, Cdr cdr) { record(m, cdr); });
-  estimate_.take_each([&](const quad_msgs::Estimate& e, Cdr cdr) {
-    record(e, cdr);
-    recorder_.on_estimate(estimate_sample(e));
-  });
-  setpoint_.take_each([&](const quad_msgs::AttitudeSetpoint& sp, Cdr cdr) {
-    record(sp, cdr);
-    recorder_.on_setpoint(setpoint_sample(sp));
-  });
-  actuator_.take_each([&](const quad_msgs::Actuator& a, Cdr cdr) {
-    record(a, cdr);
-    recorder_.on_actuator(actuator_sample(a));
-  });
-  const bool done = recorder_.poll();
+  // The feeds in turns, a few batches each, until none has more (or 50 ms went by: then the
+  // main loop comes back at once, after the live view and the housekeeping).
+  const long long until = steady_ns() + kTakeTurnsNs;
+  bool more = true;
+  bool done = false;
+  while (more && !done) {
+    more = take_feeds();
+    done = recorder_.poll();
+    if (more && steady_ns() >= until) {
+      node_.wakeup().notify();
+      break;
+    }
+  }
   if (steady_ns() >= next_housekeeping_) {
     housekeep();
     next_housekeeping_ = steady_ns() + kHousekeepingNs;
   }
   live_.render();
   return done;
+}
+
+bool Recorder::take_feeds() {
+  using Cdr = const std::vector<std::uint8_t>*;
+  bool more = false;
+  more |= truth_.take_each([&](const quad_msgs::Truth& tr, Cdr cdr) {
+    silence_.on_truth(steady_ns());
+    if (!recorder_.started()) t_start_ = steady_ns();
+    sim_t_ = std::max(sim_t_, tr.header().t());
+    record(tr, cdr);
+    recorder_.on_truth({stamp_of(tr), from_truth(tr), plant_truth_of(tr)});
+  });
+  more |= measurement_.take_each([&](const quad_msgs::Measurement& m, Cdr cdr) { record(m, cdr); });
+  more |= estimate_.take_each([&](const quad_msgs::Estimate& e, Cdr cdr) {
+    record(e, cdr);
+    recorder_.on_estimate(estimate_sample(e));
+  });
+  more |= setpoint_.take_each([&](const quad_msgs::AttitudeSetpoint& sp, Cdr cdr) {
+    record(sp, cdr);
+    recorder_.on_setpoint(setpoint_sample(sp));
+  });
+  more |= actuator_.take_each([&](const quad_msgs::Actuator& a, Cdr cdr) {
+    record(a, cdr);
+    recorder_.on_actuator(actuator_sample(a));
+  });
+  return more;
 }
 
 Exit Recorder::run() {
@@ -216,6 +234,8 @@ Exit Recorder::run() {
   silence_ = SilenceWatch(t_start_);
   bool finished = false;
   try {
+    // On the main thread: the DDS receive threads only hand the batches over (endpoint.h).
+    node_.dispatcher().keep_to_main_thread();
     finished = run_until_done(node_, [this] { return step(); });
     live_.render(true);
     log_host_links(live_.snapshot());

@@ -42,8 +42,9 @@ class Recorder {
   struct FeedCounts {
     long renewed = 0;  // readers re-created on a stalled feed (lock-step)
   };
-  bool step();       // takes what arrived; true once every vehicle is recorded
-  void housekeep();  // every 100 ms: flushes, events to run.mcap, renewal, silence
+  bool step();        // takes what arrived; true once every vehicle is recorded
+  bool take_feeds();  // a turn of each feed; true when one may have more
+  void housekeep();   // every 100 ms: flushes, events to run.mcap, renewal, silence
   void renew_stalled();
   template <class Msg>
   void record(const Msg& m, const std::vector<std::uint8_t>* cdr);  // cdr: as it came, or none

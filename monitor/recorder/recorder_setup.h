@@ -62,19 +62,26 @@ class Source {
   int matched() const { return batches_.status().matched.load(); }  // writers matched now
   // A new DDS reader in place of this one (Node::renew): for a feed that stopped delivering.
   void renew(dds::Node& node) { node.renew(batches_); }
-  // Calls f(sample, cdr) on every sample that arrived, in order; `cdr`: the sample's message
-  // alone, or nullptr where the batch's bytes could not be cut (then serialize it).
+  // Calls f(sample, cdr) on every sample of up to kBatchesPerTake batches that arrived, in
+  // order; `cdr`: the sample's message alone, or nullptr where the batch's bytes could not be
+  // cut (then serialize it). True when it took that many (more may be waiting): the recorder
+  // takes its feeds in turns, so that one whose batches come as fast as it handles them does
+  // not starve the others (whose histories would overflow meanwhile).
+  static constexpr int kBatchesPerTake = 8;
   template <typename F>
-  void take_each(F&& f) {
-    batches_.take_each([&](const Batch& b) {
-      // The reader's type support makes every sample a WithCdr (KeepCdr::createData).
-      dds::BatchCdr<Msg> cut(static_cast<const dds::WithCdr<Batch>&>(b).cdr, b.samples());
-      for (std::size_t i = 0; i < b.samples().size(); ++i) {
-        const bool as_received = cut.sample(i, one_);
-        ++(as_received ? cut_ : uncut_);
-        f(b.samples()[i], as_received ? &one_ : nullptr);
-      }
-    });
+  bool take_each(F&& f) {
+    const std::size_t n = batches_.take_each(
+        [&](const Batch& b) {
+          // The reader's type support makes every sample a WithCdr (KeepCdr::createData).
+          dds::BatchCdr<Msg> cut(static_cast<const dds::WithCdr<Batch>&>(b).cdr, b.samples());
+          for (std::size_t i = 0; i < b.samples().size(); ++i) {
+            const bool as_received = cut.sample(i, one_);
+            ++(as_received ? cut_ : uncut_);
+            f(b.samples()[i], as_received ? &one_ : nullptr);
+          }
+        },
+        kBatchesPerTake);
+    return n >= static_cast<std::size_t>(kBatchesPerTake);
   }
   // Samples handed out with their bytes as they came, and without (serialized again).
   long cut() const { return cut_; }

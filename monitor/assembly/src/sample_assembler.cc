@@ -13,6 +13,11 @@ SampleAssembler::Parts& SampleAssembler::at(long step) {
   return p;
 }
 
+void SampleAssembler::mark(long step, Parts& p, unsigned part) {
+  p.have |= part;
+  if (p.have == kAll && step > newest_complete_) newest_complete_ = step;
+}
+
 void SampleAssembler::add_truth(long step, double t, const RigidBodyState& x,
                                 const PlantTruth& plant) {
   if (step < next_) return;
@@ -20,14 +25,14 @@ void SampleAssembler::add_truth(long step, double t, const RigidBodyState& x,
   p.s.t = t;
   p.s.truth = x;
   p.s.plant = plant;
-  p.have |= kTruth;
+  mark(step, p, kTruth);
 }
 
 void SampleAssembler::add_estimate(long step, const ObserverOutput& e) {
   if (step < next_) return;
   Parts& p = at(step);
   p.s.estimate = e;
-  p.have |= kEstimate;
+  mark(step, p, kEstimate);
 }
 
 void SampleAssembler::add_setpoint(long step, const PositionOutput& sp,
@@ -36,7 +41,7 @@ void SampleAssembler::add_setpoint(long step, const PositionOutput& sp,
   Parts& p = at(step);
   p.s.setpoint = sp;
   p.s.reference = ref;
-  p.have |= kSetpoint;
+  mark(step, p, kSetpoint);
 }
 
 void SampleAssembler::add_actuator(long step, const AttitudeOutput& a) {
@@ -44,7 +49,7 @@ void SampleAssembler::add_actuator(long step, const AttitudeOutput& a) {
   Parts& p = at(step);
   if (p.have & kActuator) return;  // the first command of a step (a standby's comes too)
   p.s.actuator = a;
-  p.have |= kActuator;
+  mark(step, p, kActuator);
 }
 
 std::string SampleAssembler::waiting_for() const {
@@ -78,22 +83,15 @@ std::vector<VehicleSample> SampleAssembler::pop_complete() {
       // joined late starts where its feeds' histories overlap: the steps older than the first
       // complete one lack a part that left some writer's history already, and never come.
       if (handed_out_) break;
-      bool later_complete = false;
-      for (const auto& [step, p] : parts_) later_complete |= p.have == kAll;
-      if (!later_complete) break;
+      if (newest_complete_ <= first->first) break;  // no later step is complete
       ++skipped_at_start_;
       next_ = first->first + 1;
       parts_.erase(first);
       continue;
     }
-    // Real time: give the oldest up once a step `window` newer is complete.
-    bool newer_complete = false;
-    for (auto it = parts_.lower_bound(first->first + window_); it != parts_.end(); ++it)
-      if (it->second.have == kAll) {
-        newer_complete = true;
-        break;
-      }
-    if (!newer_complete) break;
+    // Real time: give the oldest up once a step `window` newer is complete (every complete
+    // step at or after the oldest pending one is still pending: they go out in order).
+    if (newest_complete_ < first->first + window_) break;
     ++dropped_;
     next_ = first->first + 1;
     parts_.erase(first);

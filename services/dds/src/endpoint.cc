@@ -66,8 +66,9 @@ void EndpointListener::poke() {
 
 void EndpointListener::on_data_available(fdds::DataReader*) {
   // With a handler the data is dealt with here; the main loop only needs to hear of the end.
-  // Without one, the main loop takes it.
-  if (!dispatcher_ || !dispatcher_->has_handler() || dispatcher_->run()) poke();
+  // Without one, or with one kept to the main thread, the main loop takes it.
+  if (!dispatcher_ || !dispatcher_->has_handler() || dispatcher_->main_only() || dispatcher_->run())
+    poke();
 }
 
 void EndpointListener::on_subscription_matched(fdds::DataReader*,

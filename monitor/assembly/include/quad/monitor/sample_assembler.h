@@ -51,11 +51,14 @@ class SampleAssembler {
     unsigned have = 0;  // bits: truth, estimate, setpoint, actuator
   };
   Parts& at(long step);
+  // Adds `part` to the step's parts, noting the newest complete step.
+  void mark(long step, Parts& p, unsigned part);
   long window_;
   long next_ = 0;  // no step below this is handed out again
   long dropped_ = 0;
   long skipped_at_start_ = 0;
   bool handed_out_ = false;
+  long newest_complete_ = -1;  // the newest step that was ever complete (-1: none)
   std::map<long, Parts> parts_;
 };
 

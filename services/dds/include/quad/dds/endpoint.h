@@ -95,6 +95,11 @@ class Dispatcher {
   // instead (the main loop, which holds no DDS lock).
   bool run(bool wait = false);
   bool has_handler() const { return has_handler_; }
+  // The handler runs on the main loop's thread only: a DDS thread that has data wakes the main
+  // loop instead (the recorder: its work per sample must not hold up a receive thread, whose
+  // writers' batches would wait, then be lost, behind it).
+  void keep_to_main_thread() { main_only_ = true; }
+  bool main_only() const { return main_only_; }
   bool done() const { return done_; }
   // An exception the handler threw (on whichever thread): the run is over; the main loop
   // rethrows it.
@@ -104,7 +109,7 @@ class Dispatcher {
   mutable std::mutex mutex_;
   std::function<bool()> handler_;
   std::exception_ptr error_;
-  std::atomic<bool> has_handler_{false}, pending_{false}, done_{false};
+  std::atomic<bool> has_handler_{false}, pending_{false}, done_{false}, main_only_{false};
 };
 
 // Receives an endpoint's status events as text ("reader matched 2 writer(s)", "deadline

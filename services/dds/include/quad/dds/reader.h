@@ -36,9 +36,11 @@ class Reader {
   // time order); a sample the input guard refuses (input_guard.h: bad numbers, steps or
   // vehicle) is counted and dropped, the service keeps its last good value; a sample of a
   // writer that does not own its vehicle (owner_arbiter.h) is dropped; the rest are metered
-  // as the service gets them (link_meter.h).
+  // as the service gets them (link_meter.h). `max_samples`: take at most this many DDS samples
+  // in one take (what came meanwhile waits for the next call): a reader whose samples come
+  // as fast as f handles them then cannot keep the caller from its other readers.
   template <typename F>
-  std::size_t take_each(F&& f) {
+  std::size_t take_each(F&& f, int max_samples = 0) {
     std::size_t n = 0;
     // Held samples that fell due go first: they came before anything taken now.
     if constexpr (is_stamped<Msg>::value) {
@@ -55,7 +57,8 @@ class Reader {
     using Wire = typename wire_type<Msg>::type;  // Msg, or its sample set
     fdds::LoanableSequence<Wire> data;
     fdds::SampleInfoSeq infos;
-    while (r_->take(data, infos) == 0) {
+    const int most = max_samples > 0 ? max_samples : fdds::LENGTH_UNLIMITED;
+    while (r_->take(data, infos, most) == 0) {
       for (fdds::LoanableCollection::size_type i = 0; i < infos.length(); ++i) {
         if (!infos[i].valid_data) continue;
         const Wire& w = static_cast<const Wire&>(data[i]);
@@ -69,6 +72,7 @@ class Reader {
         }
       }
       r_->return_loan(data, infos);
+      if (max_samples > 0) break;
     }
     if constexpr (is_stamped<Msg>::value)
       if (!held_->empty() && faults_) faults_->note_due(held_->begin()->first);
