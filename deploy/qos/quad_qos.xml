@@ -361,9 +361,11 @@
       </qos>
     </data_reader>
     <!-- Real-time recording feeds record_* (quad/runtime/record_feed.h): batches of 32 steps of
-         a group of 8 vehicles, RELIABLE but KEEP_LAST 8 per group (a write never waits for the monitor: a monitor
-         that lags 8 batches loses the oldest, and counts those steps as incomplete), VOLATILE
-         (a monitor that joins late records from then on), no liveliness lease. -->
+         a group of 8 vehicles, RELIABLE but KEEP_LAST 8 per group on the writer (a write never
+         waits for the monitor), 32 on the reader: the recorder takes them on its main thread,
+         so its reader's history is its queue, 4 s at 250 Hz, and a recorder that lags more
+         loses the oldest batches and counts those steps as incomplete. VOLATILE (a monitor
+         that joins late records from then on), no liveliness lease. -->
     <data_writer profile_name="realtime_record_writer">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
@@ -384,11 +386,11 @@
     </data_writer>
     <data_reader profile_name="realtime_record_reader">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>4096</max_samples>
+          <max_samples>16384</max_samples>
           <max_instances>512</max_instances>
-          <max_samples_per_instance>8</max_samples_per_instance>
+          <max_samples_per_instance>32</max_samples_per_instance>
           <allocated_samples>8</allocated_samples>
         </resourceLimitsQos>
       </topic>
@@ -439,11 +441,11 @@
     </data_writer>
     <data_reader profile_name="realtime_record_actuator_reader">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos>
+        <historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos>
         <resourceLimitsQos>
-          <max_samples>4096</max_samples>
+          <max_samples>16384</max_samples>
           <max_instances>512</max_instances>
-          <max_samples_per_instance>8</max_samples_per_instance>
+          <max_samples_per_instance>32</max_samples_per_instance>
           <allocated_samples>8</allocated_samples>
         </resourceLimitsQos>
       </topic>
