@@ -89,16 +89,20 @@ TEST(RecordBatcher, AMemberThatSkippedAStepDoesNotHoldTheBatchUp) {
   EXPECT_EQ(b.sent[0].samples.back().h.k, 31u);
 }
 
-TEST(RecordBatcher, TheLastStepGoesOutOnceEveryMemberGaveIt) {
+TEST(RecordBatcher, TheLastStepGoesOutAtOnceThoughAMemberNeverGivesIt) {
+  // Vehicle 2 crashed and is done: it never gives step 40; the others' last steps go out.
   Batches b(40);
-  b.steps(3, 0, 40);  // 0-31 out (3 x 32), then 32-39 held
+  b.steps(3, 0, 32);  // 0-31 out (3 x 32)
+  for (long k = 32; k < 40; ++k)
+    for (unsigned v = 0; v < 2; ++v) b.batcher.add({v, {static_cast<unsigned long long>(k)}});
   ASSERT_EQ(b.sent.size(), 1u);
   b.batcher.add({0, {40}});
+  ASSERT_EQ(b.sent.size(), 2u);  // steps 32-39 of vehicles 0 and 1, and vehicle 0's 40
+  EXPECT_EQ(b.sent[1].samples.size(), 2u * 8u + 1u);
   b.batcher.add({1, {40}});
-  EXPECT_EQ(b.sent.size(), 1u);  // vehicle 2's last sample still to come
-  b.batcher.add({2, {40}});
-  ASSERT_EQ(b.sent.size(), 2u);
-  EXPECT_EQ(b.sent[1].samples.size(), 3u * 9u);  // steps 32-40
+  ASSERT_EQ(b.sent.size(), 3u);
+  ASSERT_EQ(b.sent[2].samples.size(), 1u);
+  EXPECT_EQ(b.sent[2].samples[0].id, 1u);
 }
 
 TEST(RecordBatcher, FlushAllSendsEveryBatchBegunAndNothingTwice) {

@@ -10,12 +10,13 @@
 //
 // A group's batch goes out once it holds each member's sample of its kRecordBatch steps; when
 // a sample comes for a step kRecordBatch or more after the batch's first (a member that gave
-// no sample for a step holds nothing up); once every member has given its
-// sample of the last step; and at flush_all(). So it never holds more than capacity(). Groups'
-// first batches are shorter by 0, 1, ..., kRecordBatch - 1 steps in the order the groups are
-// formed, so that a step sends the batches of 1/kRecordBatch of the groups, not all of them
-// every kRecordBatch steps.
-// Pure: std only (Msg: a generated loop type, with vehicle_id() and header().step()).
+// no sample for a step holds nothing up); with a sample of the last step, at once (a member
+// that crashed or stopped never gives its own: the others' must not wait for it; the group's
+// other last samples then go in batches of one); and at flush_all(). So it never holds more than
+// capacity(). Groups' first batches are shorter by 0, 1, ..., kRecordBatch - 1 steps in the order
+// the groups are formed, so that a step sends the batches of 1/kRecordBatch of the groups, not all
+// of them every kRecordBatch steps. Pure: std only (Msg: a generated loop type, with vehicle_id()
+// and header().step()).
 #pragma once
 
 #include <cstddef>
@@ -46,7 +47,7 @@ class RecordBatcher {
     if (g.samples.empty()) g.first = k;
     g.samples.push_back(m);
     const bool whole = g.samples.size() >= g.members * static_cast<std::size_t>(g.span);
-    if (whole || (k >= last_ && ++g.at_last >= g.members)) flush(g);
+    if (whole || k >= last_) flush(g);
   }
   // Sends every batch begun (the run's end, or a run stopped early).
   void flush_all() {
@@ -61,9 +62,8 @@ class RecordBatcher {
   struct Group {
     unsigned index = 0;
     unsigned members = 0;
-    long first = 0;        // the step of the batch's first sample
-    long span = 0;         // steps the batch covers
-    unsigned at_last = 0;  // samples of the last step in the batch
+    long first = 0;  // the step of the batch's first sample
+    long span = 0;   // steps the batch covers
     std::vector<Msg> samples;
   };
   std::size_t group_of(unsigned vehicle) {
@@ -84,7 +84,6 @@ class RecordBatcher {
     send_(g.index, g.samples);
     g.samples.clear();
     g.span = steps_;
-    g.at_last = 0;
   }
 
   long last_;
