@@ -89,20 +89,19 @@ TEST(RecordBatcher, AMemberThatSkippedAStepDoesNotHoldTheBatchUp) {
   EXPECT_EQ(b.sent[0].samples.back().h.k, 31u);
 }
 
-TEST(RecordBatcher, TheLastStepGoesOutAtOnceThoughAMemberNeverGivesIt) {
-  // Vehicle 2 crashed and is done: it never gives step 40; the others' last steps go out.
+TEST(RecordBatcher, TheLastStepGoesOutOnceEveryMemberStillFlyingGaveIt) {
+  // Vehicle 2 crashed at step 20 and is done: it never gives step 40; vehicles 0 and 1 do.
   Batches b(40);
-  b.steps(3, 0, 32);  // 0-31 out (3 x 32)
-  for (long k = 32; k < 40; ++k)
+  b.steps(3, 0, 20);
+  for (long k = 20; k < 40; ++k)
     for (unsigned v = 0; v < 2; ++v) b.batcher.add({v, {static_cast<unsigned long long>(k)}});
-  ASSERT_EQ(b.sent.size(), 1u);
+  ASSERT_EQ(b.sent.size(), 1u);  // steps 0-31: held up by nobody (the next step sent it)
+  EXPECT_EQ(b.sent[0].samples.size(), 3u * 20u + 2u * 12u);
   b.batcher.add({0, {40}});
-  ASSERT_EQ(b.sent.size(), 2u);  // steps 32-39 of vehicles 0 and 1, and vehicle 0's 40
-  EXPECT_EQ(b.sent[1].samples.size(), 2u * 8u + 1u);
+  EXPECT_EQ(b.sent.size(), 1u);  // vehicle 1 still to give step 40; vehicle 2 is not waited for
   b.batcher.add({1, {40}});
-  ASSERT_EQ(b.sent.size(), 3u);
-  ASSERT_EQ(b.sent[2].samples.size(), 1u);
-  EXPECT_EQ(b.sent[2].samples[0].id, 1u);
+  ASSERT_EQ(b.sent.size(), 2u);  // one batch for the last steps, not one per vehicle
+  EXPECT_EQ(b.sent[1].samples.size(), 2u * 9u);  // steps 32-40 of vehicles 0 and 1
 }
 
 TEST(RecordBatcher, FlushAllSendsEveryBatchBegunAndNothingTwice) {

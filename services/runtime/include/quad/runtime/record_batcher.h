@@ -10,15 +10,16 @@
 //
 // A group's batch goes out once it holds each member's sample of its kRecordBatch steps; when
 // a sample comes for a step kRecordBatch or more after the batch's first (a member that gave
-// no sample for a step holds nothing up); with a sample of the last step, at once (a member
-// that crashed or stopped never gives its own: the others' must not wait for it; the group's
-// other last samples then go in batches of one); and at flush_all(). So it never holds more than
+// no sample for a step holds nothing up); once every member still flying gave its sample of
+// the last step (a member that crashed or stopped never gives its own: it is not waited
+// for); and at flush_all(). So it never holds more than
 // capacity(). Groups' first batches are shorter by 0, 1, ..., kRecordBatch - 1 steps in the order
 // the groups are formed, so that a step sends the batches of 1/kRecordBatch of the groups, not all
 // of them every kRecordBatch steps. Pure: std only (Msg: a generated loop type, with vehicle_id()
 // and header().step()).
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <functional>
 #include <vector>
@@ -42,12 +43,14 @@ class RecordBatcher {
   // Call with every sample written on the loop topic, once per vehicle and step.
   void add(const Msg& m) {
     const long k = static_cast<long>(m.header().step());
-    Group& g = groups_[group_of(m.vehicle_id())];
+    const Place at = place_of(m.vehicle_id());
+    Group& g = groups_[at.group];
+    g.latest[at.slot] = k;
     if (!g.samples.empty() && k >= g.first + g.span) flush(g);
     if (g.samples.empty()) g.first = k;
     g.samples.push_back(m);
-    const bool whole = g.samples.size() >= g.members * static_cast<std::size_t>(g.span);
-    if (whole || k >= last_) flush(g);
+    const bool whole = g.samples.size() >= g.latest.size() * static_cast<std::size_t>(g.span);
+    if (whole || (k >= last_ && last_given(g))) flush(g);
   }
   // Sends every batch begun (the run's end, or a run stopped early).
   void flush_all() {
@@ -61,24 +64,35 @@ class RecordBatcher {
  private:
   struct Group {
     unsigned index = 0;
-    unsigned members = 0;
-    long first = 0;  // the step of the batch's first sample
-    long span = 0;   // steps the batch covers
+    long first = 0;            // the step of the batch's first sample
+    long span = 0;             // steps the batch covers
+    std::vector<long> latest;  // per member: the step of its latest sample
     std::vector<Msg> samples;
   };
-  std::size_t group_of(unsigned vehicle) {
-    if (const unsigned* g = group_.find(vehicle)) return *g;
-    const unsigned g = static_cast<unsigned>(placed_++ / group_vehicles_);
-    if (g == groups_.size()) {
+  struct Place {
+    unsigned group = 0, slot = 0;
+  };
+  Place place_of(unsigned vehicle) {
+    if (const Place* p = place_.find(vehicle)) return *p;
+    const Place p{static_cast<unsigned>(placed_ / group_vehicles_),
+                  static_cast<unsigned>(placed_ % group_vehicles_)};
+    ++placed_;
+    if (p.group == groups_.size()) {
       Group fresh;
-      fresh.index = g;
-      fresh.span = static_cast<long>(steps_ - g % steps_);  // the stagger (header)
+      fresh.index = p.group;
+      fresh.span = static_cast<long>(steps_ - p.group % steps_);  // the stagger (header)
       fresh.samples.reserve(capacity());
       groups_.push_back(std::move(fresh));
     }
-    ++groups_[g].members;
-    group_.emplace(vehicle, unsigned{g});
-    return g;
+    groups_[p.group].latest.push_back(-1);
+    place_.emplace(vehicle, Place{p});
+    return p;
+  }
+  // Every member still flying gave its last step: one that gave neither it nor the step
+  // before stopped (crashed, done), and is not waited for.
+  bool last_given(const Group& g) const {
+    return std::all_of(g.latest.begin(), g.latest.end(),
+                       [&](long k) { return k >= last_ || k < last_ - 1; });
   }
   void flush(Group& g) {
     send_(g.index, g.samples);
@@ -89,7 +103,7 @@ class RecordBatcher {
   long last_;
   Send send_;
   unsigned group_vehicles_, steps_;
-  VehicleSlots<unsigned> group_;  // by vehicle
+  VehicleSlots<Place> place_;  // by vehicle
   std::vector<Group> groups_;
   std::size_t placed_ = 0;
 };
