@@ -27,9 +27,11 @@ plant() { status "$work/rt" plant-0 "vehicles.id=$1.$2"; }
 # The other vehicles: no failsafe, and no stale input either, but for what a machine stall
 # explains: one the attitude controller's stall watch counted (machine_stalls > 0), which
 # leaves every vehicle's input late at once and costs each at most the stall's length in
-# steps: the longest stall any process of the run noted (its status's short_stalls), over
-# the control period. (Seen: a 15.8 ms stall, every vehicle stale for 1 step; a 35.6 ms one,
-# 10 steps at 2 ms.)
+# steps: the longest stall any process of the run noted (its status's short_stalls). A watcher
+# woken `late` ms late lost its CPU for up to late + 1 ms (it sleeps 1 ms at a time), and a
+# pause of S ms passes over at most floor(S / dt) + 1 step ticks, whatever its phase against
+# the steps. (Seen: a 15.8 ms stall, every vehicle stale for 1 step; a 35.6 ms one, 10 steps;
+# a 45.7 ms one, 24 steps, at 2 ms: floor(46.7 / 2) + 1 = 24.)
 att_stalls=$(status "$work/rt" attitude-0 machine_stalls)
 explained=$(python3 - "$work/rt" <<'PY'
 import glob, json, math, sys
@@ -37,7 +39,8 @@ run = sys.argv[1]
 dt_ms = 1e3 * json.load(open(f"{run}/summary.json"))["dt"]
 late = [ms for f in glob.glob(f"{run}/logs/*.status.json")
         for ms in (json.load(open(f)).get("short_stalls") or {}).get("late_ms", [])]
-print(math.ceil(max(late, default=0.0) / dt_ms))
+worst = max(late, default=None)
+print(0 if worst is None else math.floor((worst + 1.0) / dt_ms) + 1)
 PY
 )
 for v in 0 2 3; do
