@@ -20,7 +20,8 @@ up to nine 10 s flights):
       reader links, and the plant's end-to-end loop latency p99 under one control period
       (4 ms); CPU per vehicle; the p99 of the samples on whose way the machine did not stall;
       the p99's growth per vehicle (least squares over the loop-alone fleets within the
-      limits); with the recorder also its CPU (its status's);
+      limits); with the recorder also its CPU while recording (its status's cpu_s.recording
+      over the flight's wall time) and the CPU of the vehicle CSVs it writes after the flight;
   (d) the reference runner (the same loop in one process, no DDS) on the same work;
   (e) the cost of DDS Security: the 8-vehicle lock-step and real-time runs, secured; the
       lock-step run also with make_security.sh --data-protection NONE;
@@ -44,7 +45,7 @@ import benchlib as B  # noqa: E402
 COLUMNS = ["kind", "vehicles", "sim_s", "wall_s", "steps_per_s", "vehicle_steps_per_s",
            "x_real_time", "cpu_s", "cpu_cores_per_vehicle", "peak_mem_mib", "deadline_miss_pct",
            "loop_latency_p99_us", "within_limits", "loop_latency_p99_outside_stalls_us",
-           "recorder_cpu_cores"]
+           "recorder_cpu_cores", "recorder_csv_export_cpu_s"]
 LINKS = 6            # reader links of the loop (measurement x2, actuator x2, estimate, setpoint)
 MISS_LIMIT_PCT = 0.1
 P99_LIMIT_US = 4000  # one control period at 250 Hz
@@ -76,7 +77,8 @@ def recorded_row(n, run):
         B.say(f"    the launcher exited {run.rc}: {len(verdict.get('gaps', []))} vehicle(s) with "
               f"steps missing from the recording; {'; '.join(why)}")
         row["within_limits"] = f"no_exit_{run.rc}"
-    B.say(f"    the recorder: {row['recorder_cpu_cores']} cores")
+    B.say(f"    the recorder: {row['recorder_cpu_cores']} cores while recording, then "
+          f"{row['recorder_csv_export_cpu_s']} s of CPU for the vehicle CSVs")
     return row
 
 
@@ -108,7 +110,9 @@ def rt_row(kind, n, run):
     miss_pct = round(100.0 * misses / slots, 4)
     ok = miss_pct < MISS_LIMIT_PCT and p99 < P99_LIMIT_US
     cpu = run.cpu_s()
-    rec = run.cpu_s({"recorder"})
+    # The recorder's CPU while it recorded (to run.mcap's close), over the flight's wall time;
+    # the vehicle CSVs it writes from run.mcap after the flight (--csv end) beside it.
+    rec_cpu = run.status("recorder").get("cpu_s", {}) if run.cpu_s({"recorder"}) else {}
     B.say(f"    deadline misses {misses} of {slots} slots ({miss_pct} %), loop latency p99 {p99} us"
           f" ({calm} us outside machine stalls): within the limits: {'yes' if ok else 'no'}")
     return {"kind": kind, "vehicles": n, "sim_s": 10, "wall_s": round(wall, 3),
@@ -117,7 +121,8 @@ def rt_row(kind, n, run):
             "peak_mem_mib": round(run.peak_mem_mib(), 1), "deadline_miss_pct": miss_pct,
             "loop_latency_p99_us": p99, "within_limits": "yes" if ok else "no",
             "loop_latency_p99_outside_stalls_us": calm,
-            "recorder_cpu_cores": round(rec / wall, 3) if rec else ""}
+            "recorder_cpu_cores": round(rec_cpu["recording"] / wall, 3) if rec_cpu else "",
+            "recorder_csv_export_cpu_s": round(rec_cpu["csv_export"], 2) if rec_cpu else ""}
 
 
 def main():
@@ -314,8 +319,8 @@ def report(rows, rtt, floor, ring_us, capacity, own):
             lim = r["within_limits"]
             verdict = ("within the limits" if lim == "yes" else "over the limits" +
                        ("" if lim == "no" else f" (launcher exit {lim[8:]})"))
-            rec = (f", the recorder {r['recorder_cpu_cores']} cores"
-                   if r["kind"].endswith("recorded") else "")
+            rec = (f", the recorder {r['recorder_cpu_cores']} cores (then the CSVs "
+                   f"{r['recorder_csv_export_cpu_s']} s)" if r["kind"].endswith("recorded") else "")
             p(f"| real time 250 Hz, {r['vehicles']} vehicles"
               f"{', with the recorder' if r['kind'].endswith('recorded') else ''} | deadline "
               f"misses {r['deadline_miss_pct']} %, loop latency p99 {r['loop_latency_p99_us']} us "

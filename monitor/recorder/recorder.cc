@@ -1,6 +1,7 @@
 #include "recorder.h"
 
 #include <spdlog/spdlog.h>
+#include <time.h>
 
 #include <chrono>
 
@@ -47,6 +48,13 @@ constexpr long long kTakeTurnsNs = 50'000'000;        // the feeds' turns in one
 dds::NodeOptions with_events(dds::NodeOptions o, EventLog& log) {
   o.events = [&log](const std::string& topic, const std::string& e) { log.add(topic, e); };
   return o;
+}
+
+// The CPU time this process used so far [s].
+double process_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 }  // namespace
@@ -243,7 +251,9 @@ Exit Recorder::run() {
     take_events();
     links_.close();
     if (mcap_) mcap_->close();
+    cpu_recording_s_ = process_cpu_s();
     if (csv_at_end_) write_csv_from_mcap();
+    cpu_csv_export_s_ = process_cpu_s() - cpu_recording_s_;
   } catch (const RecordingWriteError& e) {
     // A full disk: reported now, and the run ended (the launcher stops it on this status);
     // what was written is whole lines (recording.h).

@@ -4,6 +4,8 @@
 // complete `window` steps later.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "quad/monitor/sample_assembler.h"
 
 using quad::SampleAssembler;
@@ -79,4 +81,26 @@ TEST(SampleAssembler, AtTheEndTheCompleteStepsGoOutAndTheIncompleteAreCounted) {
   EXPECT_EQ(a.pending(), 0);
   add_all(a, 3);  // older than what went out: ignored
   EXPECT_TRUE(a.pop_remaining().empty());
+}
+
+TEST(SampleAssembler, RealTimeBoundsWhatAFeedThatStoppedForGoodHoldsPending) {
+  // The actuator feed dies at step 100 (no standby) while the other three keep coming: no
+  // step completes again, so the window never gives one up; the bound (max_pending 64) does:
+  // a step goes once a part came for one 64 newer, so at most 64 stay pending.
+  SampleAssembler a(10, 64);
+  for (long k = 0; k < 100; ++k) add_all(a, k);
+  EXPECT_EQ(a.pop_complete().size(), 100u);
+  long most_pending = 0;
+  for (long k = 100; k < 1100; ++k) {
+    add_parts(a, k, true, true, true, false);
+    EXPECT_TRUE(a.pop_complete().empty());
+    most_pending = std::max(most_pending, a.pending());
+  }
+  EXPECT_EQ(most_pending, 64);  // 1036..1099 at the end: 1099 - 64 = 1035 went last
+  EXPECT_EQ(a.dropped(), 1100 - 100 - 64);
+  EXPECT_EQ(a.oldest_pending(), 1036);
+  // The feed back (a restarted controller): recording goes on where the bound left it.
+  add_all(a, 1100);
+  for (long k = 1036; k < 1100; ++k) a.add_actuator(k, {});
+  EXPECT_EQ(a.pop_complete().size(), 65u);
 }

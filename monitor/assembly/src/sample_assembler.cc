@@ -10,6 +10,7 @@ constexpr unsigned kTruth = SampleAssembler::kTruth, kEstimate = SampleAssembler
 SampleAssembler::Parts& SampleAssembler::at(long step) {
   Parts& p = parts_[step];
   p.s.step = step;
+  if (step > newest_) newest_ = step;
   return p;
 }
 
@@ -90,8 +91,9 @@ std::vector<VehicleSample> SampleAssembler::pop_complete() {
       continue;
     }
     // Real time: give the oldest up once a step `window` newer is complete (every complete
-    // step at or after the oldest pending one is still pending: they go out in order).
-    if (newest_complete_ < first->first + window_) break;
+    // step at or after the oldest pending one is still pending: they go out in order), or
+    // once a part came for a step `max_pending` newer.
+    if (newest_complete_ < first->first + window_ && newest_ < first->first + max_pending_) break;
     ++dropped_;
     next_ = first->first + 1;
     parts_.erase(first);

@@ -3,7 +3,9 @@
 // order. Lock-step: waits for every step (window 0) from the first complete one (a monitor
 // that joined late starts where its feeds' histories overlap). Real time: a step still
 // incomplete when a step `window` or more steps newer is complete is dropped and counted (lost
-// samples).
+// samples); so is one `max_pending` or more steps older than the newest step any part came
+// for (a feed that stopped for good, a dead controller without a standby, completes no step
+// again: without this bound every later step would stay pending, the memory unbounded).
 // Pure: Eigen and std only.
 #pragma once
 
@@ -17,7 +19,12 @@ namespace quad {
 
 class SampleAssembler {
  public:
-  explicit SampleAssembler(long window = 0) : window_(window) {}
+  // Real time's `max_pending` default: twice the recorder's feed queue in steps (32 batches of
+  // 32 steps, quad_qos.xml realtime_record_reader), so a part that far behind the newest has
+  // left its reader's history. About 1.6 MiB a vehicle at most.
+  static constexpr long kMaxPending = 2048;
+  explicit SampleAssembler(long window = 0, long max_pending = kMaxPending)
+      : window_(window), max_pending_(max_pending) {}
 
   void add_truth(long step, double t, const RigidBodyState& x, const PlantTruth& plant = {});
   void add_estimate(long step, const ObserverOutput& e);
@@ -53,12 +60,13 @@ class SampleAssembler {
   Parts& at(long step);
   // Adds `part` to the step's parts, noting the newest complete step.
   void mark(long step, Parts& p, unsigned part);
-  long window_;
+  long window_, max_pending_;
   long next_ = 0;  // no step below this is handed out again
   long dropped_ = 0;
   long skipped_at_start_ = 0;
   bool handed_out_ = false;
   long newest_complete_ = -1;  // the newest step that was ever complete (-1: none)
+  long newest_ = -1;           // the newest step a part came for (-1: none)
   std::map<long, Parts> parts_;
 };
 
