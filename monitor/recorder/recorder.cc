@@ -239,6 +239,7 @@ Exit Recorder::run() {
   recorder_.start();
   startup_.announce();
   t_start_ = steady_ns();
+  cpu_startup_s_ = process_cpu_s();
   silence_ = SilenceWatch(t_start_);
   bool finished = false;
   try {
@@ -251,9 +252,10 @@ Exit Recorder::run() {
     take_events();
     links_.close();
     if (mcap_) mcap_->close();
-    cpu_recording_s_ = process_cpu_s();
+    const double recorded = process_cpu_s();
+    cpu_recording_s_ = recorded - cpu_startup_s_;
     if (csv_at_end_) write_csv_from_mcap();
-    cpu_csv_export_s_ = process_cpu_s() - cpu_recording_s_;
+    cpu_csv_export_s_ = process_cpu_s() - recorded;
   } catch (const RecordingWriteError& e) {
     // A full disk: reported now, and the run ended (the launcher stops it on this status);
     // what was written is whole lines (recording.h).

@@ -92,10 +92,10 @@ class Recorder {
   long long t_start_ = 0;  // steady time the recording's wall time counts from [ns]
   long long next_housekeeping_ = 0;
   const bool csv_at_end_;  // the vehicle CSVs from run.mcap once it is closed (csv_at_end)
-  // The process's CPU time [s] up to run.mcap's close (the flight's recording) and that of the
-  // CSVs written from it afterwards (csv_at_end_): the first competes with the loop, the
-  // second comes once the loop is done.
-  double cpu_recording_s_ = 0.0, cpu_csv_export_s_ = 0.0;
+  // The process's CPU time [s] until its feeds matched (start-up), from then to run.mcap's
+  // close (the flight's recording), and that of the CSVs written from it afterwards
+  // (csv_at_end_): the second competes with the loop, the third comes once the loop is done.
+  double cpu_startup_s_ = 0.0, cpu_recording_s_ = 0.0, cpu_csv_export_s_ = 0.0;
 };
 
 }  // namespace quad

@@ -72,7 +72,9 @@ void Recorder::write_outputs(bool finished, double wall) {
   st["csv"] = ro_.no_csv    ? "none"
               : csv_at_end_ ? "end"
                             : "live";  // when the vehicle CSVs were written
-  st["cpu_s"] = {{"recording", cpu_recording_s_}, {"csv_export", cpu_csv_export_s_}};
+  st["cpu_s"] = {{"startup", cpu_startup_s_},
+                 {"recording", cpu_recording_s_},
+                 {"csv_export", cpu_csv_export_s_}};
   st["feeds_renewed"] = feeds_.renewed;
   // run.mcap's samples in the bytes they came in, and those serialized again (batch_cdr.h).
   st["mcap_samples"] = {{"as_received", truth_.cut() + measurement_.cut() + estimate_.cut() +
