@@ -4,7 +4,8 @@
 failsafe at the end and none crashed, the window that decided had more than half of its
 commands late, and the launcher's verdict names it as the run's failure.
 
-  check_overload.py RUN      RUN: the run's output folder (RUN/logs/*.status.json)
+  check_overload.py RUN [DT]   RUN: the run's output folder (RUN/logs/*.status.json);
+                               DT: its control period [s] (default 0.002)
 
 Exit 1 naming the first thing that does not hold."""
 import json
@@ -14,6 +15,7 @@ from pathlib import Path
 
 def main() -> int:
     run = Path(sys.argv[1])
+    dt = float(sys.argv[2]) if len(sys.argv) > 2 else 0.002
     plant = json.loads((run / "logs" / "plant-0.status.json").read_text())
     launch = json.loads((run / "logs" / "launch.status.json").read_text())
     behind = plant.get("behind")
@@ -30,7 +32,7 @@ def main() -> int:
         return f"the worst window had {share:.2f} of its commands late: not more than half"
     # The plant flew the failsafe's level time (1 s) after the verdict, then ended the run.
     step = int(behind.split("from step ")[1].split(" ")[0])
-    level_steps = round(1.0 / 0.002)
+    level_steps = round(1.0 / dt)
     if plant["steps"] != step + level_steps:
         return f"the plant ended at step {plant['steps']}, not {step} + {level_steps}"
     verdict = launch["verdict"]

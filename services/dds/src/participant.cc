@@ -15,6 +15,7 @@
 
 #include "quad/dds/endpoint.h"
 #include "quad/dds/lossy_transport.h"
+#include "quad/dds/shm_first_udp.h"
 #include "quad/process/process_log.h"
 #include "quad/process/teardown.h"
 
@@ -31,6 +32,20 @@ void explicit_transports(fdds::DomainParticipantQos& qos) {
   qos.transport().user_transports.push_back(
       std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>());
   qos.transport().use_builtin_transports = false;
+}
+
+// With shared memory beside it, UDP sends only to what shared memory does not reach
+// (quad/dds/shm_first_udp.h): the UDPv4 transport chained, as configured. (A profile left on
+// Fast DDS's builtin transports keeps them as they are.)
+void shm_first(fdds::DomainParticipantQos& qos) {
+  auto& ts = qos.transport().user_transports;
+  const bool shm = std::any_of(ts.begin(), ts.end(), [](const auto& t) {
+    return dynamic_cast<const eprosima::fastdds::rtps::SharedMemTransportDescriptor*>(t.get());
+  });
+  if (!shm) return;
+  for (auto& t : ts)
+    if (auto udp = std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(t))
+      t = std::make_shared<ShmFirstUdpDescriptor>(udp);
 }
 }  // namespace
 
@@ -209,6 +224,7 @@ Participant::Participant(const ParticipantOptions& options) : options_(options) 
       for (auto& t : qos.transport().user_transports) t->maxInitialPeersRange = 32;
     }
   }
+  shm_first(qos);
   qos.properties().properties().emplace_back("quad.run_id", options.run_id, true);
   // Who it is, for the message of a run that finds its id in use: "pid P on host H".
   char host[256] = {};
