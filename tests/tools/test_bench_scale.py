@@ -19,10 +19,16 @@ def check(what, got, want):
         failures.append(f"{what}: got {got!r}, want {want!r}")
 
 
+# A recorder's status: 1.6 s of CPU in all (the launcher's wait4), 1.0 of them while recording.
+RECORDER = {"cpu_s": {"startup": 0.2, "recording": 1.0, "csv_export": 0.4}}
+
+
 def run_folder(root, name, plant, others, children):
     d = pathlib.Path(root) / name
     (d / "logs").mkdir(parents=True)
     json.dump(plant, open(d / "logs/plant-0.status.json", "w"))
+    if any(c["role"] == "recorder" for c in children):
+        others = {"recorder": RECORDER, **others}
     for n, st in others.items():
         json.dump(st, open(d / f"logs/{n}.status.json", "w"))
     json.dump({"children": children}, open(d / "logs/launch.status.json", "w"))
@@ -32,7 +38,7 @@ def run_folder(root, name, plant, others, children):
 with tempfile.TemporaryDirectory() as tmp:
     kids = [{"role": "plant", "cpu_s": 2.0, "max_rss_kb": 30720},
             {"role": "observer", "cpu_s": 1.0, "max_rss_kb": 20480},
-            {"role": "recorder", "cpu_s": 1.0, "max_rss_kb": 51200}]
+            {"role": "recorder", "cpu_s": 1.6, "max_rss_kb": 51200}]
     # 8 vehicles, 10 s at 250 Hz: 6 links x 8 x 2500 = 120 000 slots. Misses: the plant's 1 and
     # the observer's 2, each naming a set part of 4 vehicles: 12 slots = 0.01 %.
     plant = {"wall_s": 10.0, "steps_per_s": 250.0, "set_part_vehicles": 4, "deadline_missed": 1,
@@ -42,8 +48,10 @@ with tempfile.TemporaryDirectory() as tmp:
     check("miss share [%]", row["deadline_miss_pct"], 0.01)
     check("p99 [us]", row["loop_latency_p99_us"], 3999)
     check("within the limits", row["within_limits"], "yes")
-    check("CPU per vehicle [cores]", row["cpu_cores_per_vehicle"], round(4.0 / 10.0 / 8, 4))
+    check("CPU per vehicle [cores]", row["cpu_cores_per_vehicle"], round(4.6 / 10.0 / 8, 4))
+    # While recording only (1.0 s over the plant's 10 s), not the CSVs written after the flight.
     check("the recorder's cores", row["recorder_cpu_cores"], 0.1)
+    check("the recorder's CSVs [s]", row["recorder_csv_export_cpu_s"], 0.4)
     check("peak memory [MiB]", row["peak_mem_mib"], 100.0)
     # One control period (4 ms) of p99 is over the limit; so is a 0.1 % miss share.
     plant2 = dict(plant, loop_latency={"p99_us": 4000.0})
@@ -70,7 +78,7 @@ with tempfile.TemporaryDirectory() as tmp:
     check("steps/s", ls["steps_per_s"], 7249)
     check("vehicle-steps/s", ls["vehicle_steps_per_s"], 7249 * 8)
     check("x real time", ls["x_real_time"], 7.25)
-    check("CPU [s]", ls["cpu_s"], 4.0)
+    check("CPU [s]", ls["cpu_s"], 4.6)
     # perf stat -x, as it writes its counts (deploy/step_counts.py): count, unit, event, ...
     stat = pathlib.Path(tmp) / "perf.csv"
     stat.write_text("# started on Fri Dec 25 02:08:54 2026\n\n"
