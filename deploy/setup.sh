@@ -46,13 +46,14 @@ packages=(
   openssh-client openssl procps
 )
 # ... and for the tests only (`test`): Google Test and Benchmark, a browser and its protocol's
-# client (the dashboard tests), network namespaces (iproute2: the multi-host tests), clang and
+# client (the dashboard tests), network namespaces (iproute2: the multi-host tests), strace
+# (what a process sends: test_one_copy), clang and
 # its libFuzzer runtime (deploy/fuzz.sh), Eclipse Cyclone DDS and its idlc (the
 # interoperability test), Node.js and npm (the MCAP readers of tests/node, from its lock file),
 # debootstrap (the Debian package's test installs it into a pristine Debian 12 root).
 test_packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
-  chromium python3-websocket iproute2
+  chromium python3-websocket iproute2 strace
   clang libclang-rt-14-dev
   cyclonedds-dev cyclonedds-tools debootstrap
 )

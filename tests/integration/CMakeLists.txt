@@ -30,6 +30,7 @@ quad_integration_test(test_failsafe 300 RUN_SERIAL TRUE)
 # The failsafe through the rotors from 170 deg of tilt (real time, alone).
 quad_integration_test(test_failsafe_tilted 200 RUN_SERIAL TRUE)
 quad_integration_test(test_overload 120 RUN_SERIAL TRUE)
+quad_integration_test(test_one_copy 120 RUN_SERIAL TRUE)
 quad_integration_test(test_machine_stall 120 RUN_SERIAL TRUE)
 quad_integration_test(test_delay_recording 200 RUN_SERIAL TRUE)
 quad_integration_test(test_crashed_vehicle 120)
